@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(obs_track VERSION 0.1.0 LANGUAGES CXX)
+
+option(OBS_TRACK_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
+
+set(OBS_TRACK_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(OBS_TRACK_TOP_LEVEL ON)
+endif()
+
+file(GLOB_RECURSE OBS_TRACK_LIB_SOURCES CONFIGURE_DEPENDS src/obs_track/*.cpp)
+add_library(obs_track_lib STATIC ${OBS_TRACK_LIB_SOURCES})
+target_include_directories(obs_track_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(obs_track_lib PUBLIC cxx_std_20)
+target_compile_definitions(obs_track_lib PUBLIC OBS_TRACK_VERSION="${PROJECT_VERSION}")
+target_link_libraries(obs_track_lib
+  PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+          NLopt::nlopt)
+
+if(OBS_TRACK_TOP_LEVEL)
+  # No -ffast-math: golden numbers depend on strict IEEE arithmetic.
+  target_compile_options(obs_track_lib PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+file(GLOB OBS_TRACK_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(obs_track ${OBS_TRACK_CLI_SOURCES})
+target_link_libraries(obs_track PRIVATE obs_track_lib CLI11::CLI11)
+if(OBS_TRACK_TOP_LEVEL)
+  target_compile_options(obs_track PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+install(TARGETS obs_track RUNTIME DESTINATION bin)
+install(DIRECTORY scenarios configs DESTINATION share/obs_track)
+
+if(OBS_TRACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,61 @@
+# obs_track scenario: the unicycle experiment (paper Sections IV-A, IV-B; Table I), with every
+# key written out at its built-in default. Copy it and change what you need; a key left out
+# takes the value shown here. Meanings: SCENARIOS.md section 1. Notation as in the paper:
+# x_r = x - x_ta, y_r = y - y_ta (tracker minus target), tau_e = (x_r, y_r).
+# Check a file with `obs_track validate FILE`; override a key with --set key.path=value.
+
+schema_version: 1             # format of this file; must be 1
+name: unicycle                # free text naming the run in the outputs; default: the file's stem
+
+vehicle:
+  type: unicycle              # vehicle model: unicycle (kinematic, states x_r, y_r, psi, v)
+  speed_max: 0.3              # m/s, bound on |v|; reversing is allowed (> 0)
+  turn_rate_max: 0.7853981633974483  # rad/s, bound on |u2| = |dpsi/dt|; pi/4 (> 0)
+  accel_max: 0.3              # m/s^2, bound on |u1| = |dv/dt| (> 0)
+
+target:
+  type: figure8               # target path: figure8, x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t)
+  amplitude_x: 7              # m, ax (>= 0)
+  amplitude_y: 3              # m, ay (>= 0)
+  period: 250                 # s, time of one figure-8, w = 2 pi / period (> 0)
+  center: [0, 0]              # m, [cx, cy]
+
+initial:                      # the true state at t = 0
+  relative_position: [3, 1]   # m, [x_r, y_r]: tracker minus target (initial tracking error sqrt(10) m)
+  heading: 0                  # rad, psi
+  speed: 0                    # m/s, v (|speed| <= vehicle.speed_max)
+  estimate_offset: [0.6, -0.8]  # m, the EKF's initial position estimate minus the truth; heading and speed start true
+
+noise:                        # zero-mean Gaussian measurement noise, one measurement of each at every sample
+  seed: 1                     # every random number derives from it; integer >= 0 (64-bit)
+  range_std: 0.2              # m, std of the range ||tau_e|| (>= 0)
+  heading_std: 0.02           # rad, std of the heading psi (>= 0)
+  speed_std: 0.01             # m/s, std of the speed v (>= 0)
+
+ekf:                          # EKF on [x_r, y_r, psi, v] with measurements [range, heading, speed]
+  process_std: [0.003, 0.003, 0.01, 0.005]  # [m, m, rad, m/s] per step: Q = diag(std^2) (each >= 0)
+  initial_std: [0.5, 0.5, 0.05, 0.02]       # [m, m, rad, m/s]: P0 = diag(std^2) (each > 0)
+  measurement_std: [0.2, 0.02, 0.01]        # [m, rad, m/s]: R = diag(std^2) (each > 0); if left out,
+                                            # [noise.range_std, noise.heading_std, noise.speed_std]
+
+controller:
+  nominal: one_step_mpc       # nominal tracking controller: one_step_mpc, min ||tau_e(t + dt)||^2
+  one_step_mpc:
+    turn_rate_grid: 41        # points of the coarse grid over [-turn_rate_max, turn_rate_max] before refining (integer >= 3)
+    turn_rate_tolerance: 1e-9 # rad/s, width of the golden-section bracket that ends the turn-rate search (> 0)
+
+filter:                       # safety filter on the nominal input
+  type: none                  # none, or cbf: the observability CBF-QP (paper Eq. 17)
+  gamma: 0.1                  # 1/s, class-K gain, alpha(B) = gamma B (> 0; keep it small, about 0.2 or less)
+
+feedback: state               # position the controllers use: state (true) or output (the EKF's estimate)
+
+simulation:
+  duration: 250               # s, length of the run; samples at t = 0, dt, ..., duration (> 0)
+  dt: 0.2                     # s, control and estimation period (5 Hz); duration must be a whole multiple (> 0)
+
+integrator:                   # CVODE, integrating the plant over each sample interval
+  method: adams               # adams (non-stiff) or bdf (stiff)
+  rtol: 1e-9                  # relative tolerance (> 0)
+  atol: 1e-11                 # absolute tolerance (> 0)
+  max_steps: 20000            # most internal steps per sample interval, so no scenario hangs a sweep (integer > 0)

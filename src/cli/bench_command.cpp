@@ -1,0 +1,82 @@
+// obs_track bench SCENARIO... [--runs N]
+// Times whole runs (single thread) and the per-step cost of each part of the loop; prints
+// medians over the runs. A benchmark, not a test: nothing here asserts a time.
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/sim/closed_loop.hpp"
+
+namespace obs_track::cli {
+
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> scenarios;
+  std::vector<std::string> overrides;
+  int runs = 11;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int run(const BenchOptions& o) {
+  if (o.runs < 1) {
+    std::cerr << "obs_track bench: --runs must be at least 1\n";
+    return kExitBadInput;
+  }
+  std::printf("%-44s %5s %10s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
+              "integr_us", "ekf_us", "nominal_us", "filter_us", "cvode_st");
+  for (const std::string& path : o.scenarios) {
+    Scenario sc;
+    try {
+      sc = io::load_scenario(path, o.overrides);
+    } catch (const io::ScenarioError& e) {
+      std::cerr << e.what() << '\n';
+      return kExitBadInput;
+    }
+    std::vector<double> total, integ, est, nom, filt;
+    double steps_per_sample = 0.0;
+    for (int i = 0; i < o.runs; ++i) {
+      RunRecord r;
+      try {
+        r = run_closed_loop(sc);
+      } catch (const RunError& e) {
+        std::cerr << path << ": run failed: " << e.what() << '\n';
+        return kExitRunFailed;
+      }
+      const double steps = static_cast<double>(std::max<std::size_t>(1, r.samples.size() - 1));
+      total.push_back(r.timings.total * 1e3);
+      integ.push_back(r.timings.integration / steps * 1e6);
+      est.push_back(r.timings.estimation / steps * 1e6);
+      nom.push_back(r.timings.nominal / steps * 1e6);
+      filt.push_back(r.timings.filter / steps * 1e6);
+      steps_per_sample = static_cast<double>(r.integrator.steps) / steps;
+    }
+    std::printf("%-44s %5d %10.3f %10.3f %10.2f %10.2f %10.2f %10.2f %9.1f\n", path.c_str(), o.runs, median(total),
+                *std::min_element(total.begin(), total.end()), median(integ), median(est), median(nom), median(filt),
+                steps_per_sample);
+  }
+  std::printf("run_ms: median wall time of a whole run; *_us: median per-step cost (one %s sample);\n"
+              "cvode_st: CVODE steps per sample.\n", "control");
+  return kExitOk;
+}
+
+}  // namespace
+
+Action add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Time runs: median wall time per run and per-step cost of each part");
+  cmd->add_option("scenarios", o->scenarios, "Scenario YAML files")->required();
+  cmd->add_option("--runs", o->runs, "Runs per scenario (median reported)")->capture_default_str();
+  cmd->add_option("--set", o->overrides, "Override a scenario value: key.path=value (repeatable)")->expected(1)->take_all();
+  return [o] { return run(*o); };
+}
+
+}  // namespace obs_track::cli

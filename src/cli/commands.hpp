@@ -1,0 +1,23 @@
+#pragma once
+// The subcommands of the obs_track executable. Each registers its options on the app and
+// returns the process exit code when run.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace obs_track::cli {
+
+// Exit codes shared by all subcommands.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;     // output could not be written
+inline constexpr int kExitBadInput = 2;    // bad command line, scenario file or value
+inline constexpr int kExitRunFailed = 3;   // an integrator or solver failure during a run
+
+using Action = std::function<int()>;
+
+Action add_run_command(CLI::App& app);
+Action add_validate_command(CLI::App& app);
+Action add_table_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
+
+}  // namespace obs_track::cli

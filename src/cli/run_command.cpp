@@ -1,0 +1,78 @@
+// obs_track run SCENARIO -o DIR [--seed N] [--set key.path=value ...]
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "commands.hpp"
+#include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/results_csv.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/sim/closed_loop.hpp"
+
+namespace obs_track::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string out_dir;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> overrides;
+};
+
+int run(const RunOptions& o) {
+  Scenario sc;
+  try {
+    sc = io::load_scenario(o.scenario, o.overrides);
+  } catch (const io::ScenarioError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
+  if (o.seed) sc.noise.seed = *o.seed;
+
+  RunRecord record;
+  try {
+    record = run_closed_loop(sc);
+  } catch (const RunError& e) {
+    std::cerr << o.scenario << ": run failed (seed " << sc.noise.seed << "): " << e.what() << '\n';
+    return kExitRunFailed;
+  }
+  const RunMetrics metrics = compute_metrics(record);
+
+  // Everything is computed before the first byte is written, and each file is replaced
+  // atomically: a failed run leaves no partial output.
+  try {
+    const std::filesystem::path dir(o.out_dir);
+    std::filesystem::create_directories(dir);
+    io::SummaryRow row{o.scenario, record.labels, sc.noise.seed, metrics};
+    io::write_file_atomic(dir / "timeseries.csv", io::timeseries_csv(record));
+    io::write_file_atomic(dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
+    io::write_file_atomic(dir / "scenario.yaml", io::scenario_to_yaml(sc));
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  std::printf("%s seed %llu: est err max/mean %.4f/%.4f m, track err min/max/mean %.4f/%.4f/%.4f m, "
+              "obs score %.2f s, infeasible %d, wall %.4f s -> %s\n",
+              o.scenario.c_str(), static_cast<unsigned long long>(sc.noise.seed), metrics.est_err_max_m,
+              metrics.est_err_mean_m, metrics.track_err_min_m, metrics.track_err_max_m, metrics.track_err_mean_m,
+              metrics.obs_score_s, static_cast<int>(metrics.filter_infeasible_steps), metrics.wall_time_s,
+              o.out_dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+Action add_run_command(CLI::App& app) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario; write summary.csv, timeseries.csv, scenario.yaml");
+  cmd->add_option("scenario", opts->scenario, "Scenario YAML file")->required();
+  cmd->add_option("-o,--output", opts->out_dir, "Output directory (created if missing)")->required();
+  cmd->add_option("--seed", opts->seed, "Override the scenario's noise seed");
+  cmd->add_option("--set", opts->overrides, "Override a scenario value: key.path=value (repeatable)")
+      ->expected(1)->take_all();
+  return [opts] { return run(*opts); };
+}
+
+}  // namespace obs_track::cli

@@ -1,0 +1,201 @@
+// obs_track table SCENARIO... [--seeds A-B] -o FILE.csv
+// Runs every scenario over the seeds on all cores, writes one row of statistics per scenario
+// (SCENARIOS.md §3), prints the paper's table layout, and, when the four cases of a table are
+// given, the per-seed pass rates of the paper's claims.
+
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/results_csv.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/report/column_stats.hpp"
+#include "obs_track/report/markdown_table.hpp"
+#include "obs_track/report/paper_claims.hpp"
+#include "obs_track/report/paper_values.hpp"
+#include "obs_track/sim/batch.hpp"
+#include "seed_range.hpp"
+
+namespace obs_track::cli {
+
+namespace {
+
+struct TableOptions {
+  std::vector<std::string> scenarios;
+  std::string seeds = "1";
+  std::string out_csv;
+  std::string markdown;
+  std::string claims_csv;
+  std::string paper;
+  std::vector<std::string> overrides;
+  int jobs = 0;
+};
+
+// Index of each case of Table I among the scenarios, or -1 if the set is not the four cases.
+struct CaseIndex {
+  int sn = -1, on = -1, sc = -1, oc = -1;
+  bool complete() const { return sn >= 0 && on >= 0 && sc >= 0 && oc >= 0; }
+};
+
+CaseIndex find_cases(const std::vector<Scenario>& scenarios) {
+  CaseIndex idx;
+  for (int i = 0; i < static_cast<int>(scenarios.size()); ++i) {
+    const Scenario& s = scenarios[static_cast<std::size_t>(i)];
+    const bool state = s.feedback == FeedbackKind::state, cbf = s.filter == FilterKind::cbf;
+    int& slot = state ? (cbf ? idx.sc : idx.sn) : (cbf ? idx.oc : idx.on);
+    if (slot >= 0) return {};  // two scenarios for one case: no claims
+    slot = i;
+  }
+  return idx;
+}
+
+std::string claims_report(const std::vector<Scenario>& scenarios, const std::vector<std::uint64_t>& seeds,
+                          const std::vector<BatchOutcome>& outcomes, std::string& per_seed_csv) {
+  const CaseIndex idx = find_cases(scenarios);
+  if (!idx.complete()) return "";
+  const auto& claims = unicycle_claims();
+  std::vector<int> passed(claims.size(), 0);
+  int evaluated = 0;
+  per_seed_csv = "seed";
+  for (const Claim& c : claims) per_seed_csv += std::string(",") + c.id;
+  per_seed_csv += "\n";
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    auto at = [&](int i) -> const std::optional<RunMetrics>& {
+      return outcomes[static_cast<std::size_t>(i) * seeds.size() + k].metrics;
+    };
+    if (!at(idx.sn) || !at(idx.on) || !at(idx.sc) || !at(idx.oc)) continue;
+    const TableCases cases{*at(idx.sn), *at(idx.on), *at(idx.sc), *at(idx.oc)};
+    ++evaluated;
+    per_seed_csv += std::to_string(seeds[k]);
+    for (std::size_t c = 0; c < claims.size(); ++c) {
+      const bool ok = claims[c].holds(cases);
+      passed[c] += ok;
+      per_seed_csv += ok ? ",1" : ",0";
+    }
+    per_seed_csv += "\n";
+  }
+  std::string out = "\nClaims (SCENARIOS.md §4), per seed, over " + std::to_string(evaluated) + " seeds:\n";
+  for (std::size_t c = 0; c < claims.size(); ++c) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "  %s %3d/%d (%5.1f%%)  %s\n", claims[c].id, passed[c], evaluated,
+                  evaluated ? 100.0 * passed[c] / evaluated : 0.0, claims[c].statement);
+    out += buf;
+  }
+  return out;
+}
+
+int run(const TableOptions& o) {
+  const auto seeds = parse_seed_range(o.seeds);
+  if (!seeds) {
+    std::cerr << "obs_track table: --seeds " << o.seeds << ": expected N or A-B with A <= B\n";
+    return kExitBadInput;
+  }
+  std::vector<Scenario> scenarios;
+  std::vector<std::string> errors;
+  for (const std::string& path : o.scenarios) {
+    try {
+      scenarios.push_back(io::load_scenario(path, o.overrides));
+    } catch (const io::ScenarioError& e) {
+      errors.insert(errors.end(), e.errors().begin(), e.errors().end());
+    }
+  }
+  std::map<std::string, std::map<std::string, double>> paper;
+  if (!o.paper.empty()) {
+    try {
+      paper = read_paper_values(o.paper);
+    } catch (const std::exception& e) {
+      errors.push_back(e.what());
+    }
+  }
+  if (!errors.empty()) {
+    for (const auto& e : errors) std::cerr << e << '\n';
+    return kExitBadInput;
+  }
+
+  std::vector<Scenario> runs;
+  for (const Scenario& s : scenarios) {
+    for (std::uint64_t seed : *seeds) {
+      runs.push_back(s);
+      runs.back().noise.seed = seed;
+    }
+  }
+  const std::vector<BatchOutcome> outcomes = run_batch(runs, o.jobs);
+
+  std::string csv = "scenario,seeds";
+  for (const MetricColumn& c : metric_columns())
+    for (const char* stat : {"mean", "std", "min", "max"}) csv += std::string(",") + c.name + "_" + stat;
+  csv += ",runs_failed\n";
+  std::vector<TableColumn> columns;
+  int failed_total = 0;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    TableColumn col;
+    col.title = scenarios[i].name;
+    col.filter = to_string(scenarios[i].filter);
+    col.feedback = to_string(scenarios[i].feedback);
+    col.controller = to_string(scenarios[i].nominal);
+    if (auto p = paper.find(scenarios[i].name); p != paper.end()) col.paper = p->second;
+    std::vector<const RunMetrics*> ok;
+    for (std::size_t k = 0; k < seeds->size(); ++k) {
+      const BatchOutcome& r = outcomes[i * seeds->size() + k];
+      if (r.metrics) {
+        ok.push_back(&*r.metrics);
+      } else {
+        ++col.failed;
+        std::cerr << o.scenarios[i] << ": seed " << (*seeds)[k] << " failed: " << r.error << '\n';
+      }
+    }
+    failed_total += col.failed;
+    col.seeds = static_cast<int>(seeds->size());
+    csv += io::csv_field(o.scenarios[i]) + "," + o.seeds;
+    for (const MetricColumn& c : metric_columns()) {
+      std::vector<double> values;
+      for (const RunMetrics* m : ok) values.push_back(m->*(c.member));
+      const ColumnStats s = column_stats(values);
+      col.stats[c.name] = s;
+      for (double v : {s.mean, s.std, s.min, s.max}) {
+        csv += ',';
+        io::append_number(csv, v);
+      }
+    }
+    csv += "," + std::to_string(col.failed) + "\n";
+    columns.push_back(std::move(col));
+  }
+
+  std::string per_seed_claims;
+  const std::string markdown = markdown_table(columns) + claims_report(scenarios, *seeds, outcomes, per_seed_claims);
+  try {
+    io::write_file_atomic(o.out_csv, csv);
+    if (!o.markdown.empty()) io::write_file_atomic(o.markdown, markdown);
+    if (!o.claims_csv.empty()) {
+      if (per_seed_claims.empty()) {
+        std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf)\n";
+        return kExitBadInput;
+      }
+      io::write_file_atomic(o.claims_csv, per_seed_claims);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  std::cout << markdown;
+  return failed_total == 0 ? kExitOk : kExitRunFailed;
+}
+
+}  // namespace
+
+Action add_table_command(CLI::App& app) {
+  auto o = std::make_shared<TableOptions>();
+  CLI::App* cmd = app.add_subcommand("table", "Run scenarios over seeds; write per-scenario statistics and the paper's table");
+  cmd->add_option("scenarios", o->scenarios, "Scenario YAML files (one table column each)")->required();
+  cmd->add_option("--seeds", o->seeds, "Seeds: N or A-B (inclusive)")->capture_default_str();
+  cmd->add_option("-o,--output", o->out_csv, "Output CSV (one row per scenario)")->required();
+  cmd->add_option("--markdown", o->markdown, "Also write the Markdown table (and claims) to this file");
+  cmd->add_option("--claims", o->claims_csv, "Write per-seed claim results (needs the four cases) to this CSV");
+  cmd->add_option("--paper", o->paper, "CSV of the paper's values to print beside ours");
+  cmd->add_option("--set", o->overrides, "Override a value in every scenario: key.path=value (repeatable)")->expected(1)->take_all();
+  cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
+  return [o] { return run(*o); };
+}
+
+}  // namespace obs_track::cli

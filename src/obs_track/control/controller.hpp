@@ -1,0 +1,55 @@
+#pragma once
+// The controller chain: a nominal tracking controller, then a safety filter that changes its
+// command as little as needed (paper Eq. 17).
+
+#include <Eigen/Core>
+
+#include "obs_track/math/halfspace_box_qp.hpp"
+#include "obs_track/vehicles/vehicle.hpp"
+
+namespace obs_track {
+
+class NominalController {
+ public:
+  virtual ~NominalController() = default;
+  virtual const char* name() const = 0;
+  virtual Eigen::VectorXd command(const Feedback& feedback, const InputBox& box) = 0;
+};
+
+// What the filter did at a sample; the status is recorded in every timeseries row.
+enum class FilterStatus {
+  off,         // no filter configured: u = u_nom
+  inactive,    // constraint satisfied by u_nom (within the box)
+  active,      // u changed to satisfy dB/dt + alpha(B) >= 0
+  infeasible,  // no admissible input satisfies it: best effort applied, step counted
+};
+
+const char* to_string(FilterStatus);
+
+struct FilterResult {
+  Eigen::VectorXd u;
+  FilterStatus status = FilterStatus::off;
+  double barrier = 0.0;   // B at the filter's state
+  double residual = 0.0;  // dB/dt + alpha(B) at the applied input (>= 0 unless infeasible)
+};
+
+class SafetyFilter {
+ public:
+  virtual ~SafetyFilter() = default;
+  virtual const char* name() const = 0;
+  virtual FilterResult filter(const Feedback& feedback, const InputBox& box,
+                              const Eigen::VectorXd& u_nominal) = 0;
+};
+
+// The pass-through filter for the "no CBF" cases; it still reports B for the record.
+class NoFilter final : public SafetyFilter {
+ public:
+  const char* name() const override { return "none"; }
+  FilterResult filter(const Feedback&, const InputBox& box, const Eigen::VectorXd& u_nominal) override {
+    FilterResult r;
+    r.u = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);
+    return r;
+  }
+};
+
+}  // namespace obs_track

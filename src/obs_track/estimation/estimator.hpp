@@ -1,0 +1,32 @@
+#pragma once
+// A position estimator in the closed loop. It runs in every case (state feedback too), so
+// that the estimation error is reported for all four columns of the tables.
+
+#include <Eigen/Core>
+
+#include "obs_track/estimation/kalman.hpp"
+#include "obs_track/targets/target_path.hpp"
+#include "obs_track/vehicles/vehicle.hpp"
+
+#include <string>
+#include <vector>
+
+namespace obs_track {
+
+class Estimator {
+ public:
+  virtual ~Estimator() = default;
+  // Measurement update at a sample with the (noisy) measurement vector.
+  virtual void update(const Eigen::VectorXd& measurement) = 0;
+  // Prediction over one sample with the applied input, target motion known.
+  virtual void predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
+                       const TargetState& next) = 0;
+  virtual const Belief& belief() const = 0;
+  // The estimated horizontal position relative to the target.
+  virtual Eigen::Vector2d relative_position() const = 0;
+  // The estimated relative position and velocity (for the observability score on the estimate).
+  virtual RelativeKinematics relative_kinematics(const TargetState& target) const = 0;
+  virtual std::vector<std::string> state_names() const = 0;
+};
+
+}  // namespace obs_track

@@ -1,0 +1,88 @@
+#include "obs_track/io/diagnostics.hpp"
+
+#include <algorithm>
+
+namespace obs_track::io {
+namespace {
+
+// "a.b" is within "a", and "a[2]" within "a", but "ab" is not within "a".
+bool is_within(std::string_view path, std::string_view root) {
+  if (!path.starts_with(root)) return false;
+  if (path.size() == root.size()) return true;
+  const char next = path[root.size()];
+  return next == '.' || next == '[';
+}
+
+std::string quote_scalar(const std::string& text) {
+  constexpr std::size_t kMaxShown = 60;
+  std::string shown;
+  for (char c : text) {
+    if (c == '\n') shown += "\\n";
+    else if (c == '\t') shown += "\\t";
+    else shown += c;
+  }
+  if (shown.size() > kMaxShown) shown = shown.substr(0, kMaxShown) + "...";
+  return "'" + shown + "'";
+}
+
+}  // namespace
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Scalar:
+      return is_quoted(node) ? "the quoted text " + quote_scalar(node.Scalar()) : quote_scalar(node.Scalar());
+    case YAML::NodeType::Sequence:
+      return "a list of " + std::to_string(node.size()) + (node.size() == 1 ? " item" : " items");
+    case YAML::NodeType::Map: return "a map";
+  }
+  return "nothing";
+}
+
+void Diagnostics::add_override(std::string key_path, std::string argument) {
+  overrides_.push_back({std::move(key_path), std::move(argument)});
+}
+
+void Diagnostics::report(std::string_view key_path, const YAML::Mark& mark, std::string_view message) {
+  if (const OverrideOrigin* origin = override_at(key_path)) {
+    report_override(origin->argument, message);
+  } else {
+    report_in_file(mark, message);
+  }
+}
+
+void Diagnostics::report_in_file(const YAML::Mark& mark, std::string_view message) {
+  const bool located = !mark.is_null() && mark.line >= 0 && mark.column >= 0;
+  problems_.push_back({located ? 1 : 0, mark.line, mark.column, file_position(mark) + ": " + std::string(message)});
+}
+
+void Diagnostics::report_override(std::string_view argument, std::string_view message) {
+  problems_.push_back({2, 0, 0, "--set " + std::string(argument) + ": " + std::string(message)});
+}
+
+std::vector<std::string> Diagnostics::messages() const {
+  std::vector<Problem> sorted = problems_;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Problem& a, const Problem& b) {
+    if (a.group != b.group) return a.group < b.group;
+    if (a.group != 1) return false;  // keep the order they were reported in
+    return std::pair(a.line, a.column) < std::pair(b.line, b.column);
+  });
+  std::vector<std::string> texts;
+  for (Problem& problem : sorted) texts.push_back(std::move(problem.text));
+  return texts;
+}
+
+const Diagnostics::OverrideOrigin* Diagnostics::override_at(std::string_view key_path) const {
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it)
+    if (is_within(key_path, it->key_path)) return &*it;
+  return nullptr;
+}
+
+// yaml-cpp counts lines and columns from 0; editors and compilers count from 1.
+std::string Diagnostics::file_position(const YAML::Mark& mark) const {
+  if (mark.is_null() || mark.line < 0 || mark.column < 0) return file_;
+  return file_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+}  // namespace obs_track::io

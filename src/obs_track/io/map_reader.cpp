@@ -1,0 +1,205 @@
+#include "obs_track/io/map_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "obs_track/io/did_you_mean.hpp"
+#include "obs_track/io/yaml_numbers.hpp"
+
+namespace obs_track::io {
+namespace {
+
+// " > 0" as in "a number > 0" or "a list of 4 numbers > 0".
+std::string bound_text(Range range) {
+  switch (range) {
+    case Range::any: return "";
+    case Range::positive: return " > 0";
+    case Range::non_negative: return " >= 0";
+  }
+  return "";
+}
+
+bool in_range(double value, Range range) {
+  switch (range) {
+    case Range::any: return true;
+    case Range::positive: return value > 0.0;
+    case Range::non_negative: return value >= 0.0;
+  }
+  return false;
+}
+
+}  // namespace
+
+MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& map, std::string path, YAML::Mark mark)
+    : diagnostics_(&diagnostics), path_(std::move(path)), mark_(mark) {
+  if (!map.IsMap()) return;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    entries_.push_back({it->first.IsScalar() ? it->first.Scalar() : std::string(), it->first, it->second});
+  }
+}
+
+std::string MapReader::path_of(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+const MapReader::Entry* MapReader::find(std::string_view key) {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
+  for (const Entry& entry : entries_)
+    if (!entry.key.empty() && entry.key == key) return &entry;
+  return nullptr;
+}
+
+// A key with no value ("gamma:") has a null node whose mark is the next token, often on the
+// next line: point at the key instead.
+YAML::Mark MapReader::mark_of(const Entry& entry) const {
+  return entry.value.IsNull() ? entry.key_node.Mark() : entry.value.Mark();
+}
+
+bool MapReader::has(std::string_view key) { return find(key) != nullptr; }
+
+void MapReader::fail(const std::string& path, const YAML::Mark& mark, std::string_view expectation,
+                     const YAML::Node& got) {
+  diagnostics_->report(path, mark, path + ": expected " + std::string(expectation) + ", got " + describe(got));
+}
+
+// Three checks in turn, each with its own message: is it a number at all, is it finite, is it
+// in range.
+std::optional<double> MapReader::check_real(const YAML::Node& node, const std::string& path,
+                                            const YAML::Mark& mark, Range range) {
+  const std::optional<double> value =
+      node.IsScalar() && !is_quoted(node) ? parse_real(node.Scalar()) : std::nullopt;
+  if (!value) {
+    fail(path, mark, "a number", node);
+  } else if (!std::isfinite(*value)) {
+    fail(path, mark, "a finite number", node);
+  } else if (!in_range(*value, range)) {
+    fail(path, mark, "a number" + bound_text(range), node);
+  } else {
+    return value;
+  }
+  return std::nullopt;
+}
+
+void MapReader::real(std::string_view key, double& out, Range range) {
+  const Entry* entry = find(key);
+  if (!entry) return;
+  if (auto value = check_real(entry->value, path_of(key), mark_of(*entry), range)) out = *value;
+}
+
+void MapReader::reals(std::string_view key, std::span<double> out, Range range) {
+  const Entry* entry = find(key);
+  if (!entry) return;
+  const std::string path = path_of(key);
+  const YAML::Node& list = entry->value;
+  if (!list.IsSequence() || list.size() != out.size()) {
+    const std::string count = std::to_string(out.size());
+    fail(path, mark_of(*entry), "a list of " + count + " numbers" + bound_text(range), list);
+    return;
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::string item_path = path + "[" + std::to_string(i) + "]";
+    if (auto value = check_real(list[i], item_path, list[i].Mark(), range)) out[i] = *value;
+  }
+}
+
+template <class Int>
+void MapReader::integer(std::string_view key, Int& out, Int min) {
+  const Entry* entry = find(key);
+  if (!entry) return;
+  const std::string path = path_of(key);
+  const YAML::Node& node = entry->value;
+  const YAML::Mark mark = mark_of(*entry);
+  const bool literal = node.IsScalar() && !is_quoted(node) && is_integer_literal(node.Scalar());
+  if (!literal) return fail(path, mark, "an integer", node);
+  const std::optional<Int> value = parse_integer<Int>(node.Scalar());
+  // A literal that does not fit in Int is either below every allowed value or above them.
+  if (!value && node.Scalar().front() != '-') {
+    return fail(path, mark,
+                "an integer from " + std::to_string(min) + " to " + std::to_string(std::numeric_limits<Int>::max()),
+                node);
+  }
+  if (!value || *value < min) return fail(path, mark, "an integer >= " + std::to_string(min), node);
+  out = *value;
+}
+
+template void MapReader::integer<int>(std::string_view, int&, int);
+template void MapReader::integer<long>(std::string_view, long&, long);
+template void MapReader::integer<std::uint64_t>(std::string_view, std::uint64_t&, std::uint64_t);
+
+void MapReader::text(std::string_view key, std::string& out) {
+  const Entry* entry = find(key);
+  if (!entry) return;
+  if (!entry->value.IsScalar()) return fail(path_of(key), mark_of(*entry), "text", entry->value);
+  out = entry->value.Scalar();
+}
+
+bool MapReader::choose(std::string_view key, const std::vector<std::string>& names, std::size_t& index) {
+  const Entry* entry = find(key);
+  if (!entry) return true;
+  const YAML::Node& node = entry->value;
+  if (node.IsScalar()) {
+    const auto match = std::find(names.begin(), names.end(), node.Scalar());
+    if (match != names.end()) {
+      index = static_cast<std::size_t>(match - names.begin());
+      return true;
+    }
+  }
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "'" : ", '") + name + "'";
+  const std::string path = path_of(key);
+  std::string message = path + ": expected " + (names.size() == 1 ? "" : "one of ") + list + ", got " + describe(node);
+  if (node.IsScalar()) {
+    if (auto match = closest_match(node.Scalar(), names)) message += " (did you mean '" + *match + "'?)";
+  }
+  diagnostics_->report(path, mark_of(*entry), message);
+  return false;
+}
+
+std::optional<MapReader> MapReader::section(std::string_view key) {
+  const Entry* entry = find(key);
+  if (!entry) return MapReader(*diagnostics_, YAML::Node(), path_of(key), mark_);
+  if (!entry->value.IsMap() && !entry->value.IsNull()) {
+    fail(path_of(key), mark_of(*entry), "a map", entry->value);
+    return std::nullopt;
+  }
+  return MapReader(*diagnostics_, entry->value, path_of(key), entry->key_node.Mark());
+}
+
+void MapReader::report_expected(std::string_view key, std::string_view expectation) {
+  for (const Entry& entry : entries_)
+    if (entry.key == key) return fail(path_of(key), mark_of(entry), expectation, entry.value);
+}
+
+void MapReader::report(std::string_view key, std::string_view message) {
+  for (const Entry& entry : entries_)
+    if (entry.key == key) return diagnostics_->report(path_of(key), mark_of(entry), message);
+  diagnostics_->report(path_of(key), mark_, message);
+}
+
+void MapReader::finish() {
+  for (std::size_t i = 0; i < entries_.size(); ++i) report_key_problems(i);
+}
+
+void MapReader::report_key_problems(std::size_t index) {
+  const Entry& entry = entries_[index];
+  const YAML::Mark mark = entry.key_node.Mark();
+  if (entry.key.empty()) {
+    const std::string where = path_.empty() ? "at the top level" : "in '" + path_ + "'";
+    diagnostics_->report(path_, mark, "expected a key name " + where + ", got " + describe(entry.key_node));
+    return;
+  }
+  const std::string path = path_of(entry.key);
+  for (std::size_t i = 0; i < index; ++i) {
+    if (entries_[i].key != entry.key) continue;
+    const YAML::Mark first = entries_[i].key_node.Mark();
+    const std::string line = first.is_null() ? "" : " (first given at line " + std::to_string(first.line + 1) + ")";
+    diagnostics_->report(path, mark, "duplicate key '" + path + "'" + line);
+    return;
+  }
+  if (accept_all_ || std::find(known_.begin(), known_.end(), entry.key) != known_.end()) return;
+  diagnostics_->report(path, mark, "unknown key '" + path + "'" + suggestion_suffix(entry.key, known_));
+}
+
+}  // namespace obs_track::io

@@ -1,0 +1,32 @@
+#pragma once
+// CSV renderings of a run (SCENARIOS.md §3). Numbers are printed with a fixed format and no
+// locale, and nothing depends on the clock except summary's wall_time_s, so the timeseries
+// of a scenario and seed is byte-identical from run to run.
+
+#include <cstdint>
+#include <string>
+
+#include "obs_track/sim/metrics.hpp"
+#include "obs_track/sim/run_record.hpp"
+
+namespace obs_track::io {
+
+std::string timeseries_csv(const RunRecord& record);
+
+struct SummaryRow {
+  std::string scenario;  // the scenario file's path as given
+  RunLabels labels;
+  std::uint64_t seed = 0;
+  RunMetrics metrics;
+};
+
+std::string summary_csv_header();
+std::string summary_csv_line(const SummaryRow& row);
+
+// Quote a CSV field when it needs it (commas, quotes, newlines).
+std::string csv_field(const std::string& text);
+
+// "%.12g": enough digits for plots and tables, compact for 1251-row files.
+void append_number(std::string& out, double value);
+
+}  // namespace obs_track::io

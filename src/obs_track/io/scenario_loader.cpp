@@ -1,0 +1,105 @@
+#include "obs_track/io/scenario_loader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "obs_track/io/diagnostics.hpp"
+#include "obs_track/io/map_reader.hpp"
+#include "obs_track/io/overrides.hpp"
+#include "obs_track/io/scenario_schema.hpp"
+
+namespace obs_track::io {
+namespace {
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+  return text;
+}
+
+std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diagnostics) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read file (it is a directory)");
+    return std::nullopt;
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) {
+    const std::string reason = errno != 0 ? std::strerror(errno) : "unknown error";
+    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read file (" + reason + ")");
+    return std::nullopt;
+  }
+  return text.str();
+}
+
+// The file's one document, which must be a map; nullopt after reporting otherwise.
+std::optional<YAML::Node> parse_document(const std::string& text, Diagnostics& diagnostics) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& error) {
+    diagnostics.report_in_file(error.mark, "YAML syntax error: " + error.msg);
+    return std::nullopt;
+  }
+  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
+    diagnostics.report_in_file(YAML::Mark::null_mark(), "the file is empty (a scenario needs at least 'schema_version: 1')");
+    return std::nullopt;
+  }
+  if (documents.size() > 1) {
+    diagnostics.report_in_file(documents[1].Mark(), "expected one YAML document, found " +
+                                                        std::to_string(documents.size()) + " (a second starts here)");
+    return std::nullopt;
+  }
+  if (!documents[0].IsMap()) {
+    diagnostics.report_in_file(documents[0].Mark(), "expected a map of settings at the top level, got " +
+                                                        describe(documents[0]));
+    return std::nullopt;
+  }
+  return documents[0];
+}
+
+Scenario read(const std::string& path, const std::vector<std::string>& overrides, Diagnostics& diagnostics) {
+  Scenario scenario;
+  scenario.source_path = path;
+  scenario.name = std::filesystem::path(path).stem().string();
+  std::optional<YAML::Node> document;
+  if (std::optional<std::string> text = read_text_file(path, diagnostics)) {
+    document = parse_document(*text, diagnostics);
+  }
+  YAML::Node root = document.value_or(YAML::Node());
+  apply_overrides(root, overrides, diagnostics);
+  if (!document) return scenario;
+  MapReader reader(diagnostics, root, "", root.Mark());
+  read_scenario(reader, scenario);
+  reader.finish();
+  return scenario;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::vector<std::string> errors)
+    : std::runtime_error(join_lines(errors)), errors_(std::move(errors)) {}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  Diagnostics diagnostics(path);
+  Scenario scenario = read(path, overrides, diagnostics);
+  if (!diagnostics.empty()) throw ScenarioError(diagnostics.messages());
+  return scenario;
+}
+
+std::vector<std::string> validate_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  Diagnostics diagnostics(path);
+  read(path, overrides, diagnostics);
+  return diagnostics.messages();
+}
+
+}  // namespace obs_track::io

@@ -1,0 +1,40 @@
+#pragma once
+// Scenario files in and out: the only place, with the files it uses in io/, that knows YAML.
+// The schema (version 1) and its defaults are those of scenario/scenario.hpp; the keys are
+// listed with their units in configs/unicycle.yaml.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "obs_track/scenario/scenario.hpp"
+
+namespace obs_track::io {
+
+// Every problem found in a scenario, one line each, already located:
+// "FILE:LINE:COL: key.path: what was expected, got ..." (or "--set ARG: ..." for an override).
+// what() is the lines joined by '\n'.
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(std::vector<std::string> errors);
+  const std::vector<std::string>& errors() const { return errors_; }
+
+ private:
+  std::vector<std::string> errors_;
+};
+
+// Parses the file at `path`, applies `overrides` ("key.path=value", the value in YAML, later
+// ones winning), checks everything and fills in the defaults. Throws ScenarioError listing
+// all the problems found. The result's source_path is `path`; its name defaults to the stem.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The same checks; returns the problems instead of throwing (empty: the scenario is valid).
+std::vector<std::string> validate_scenario(const std::string& path,
+                                           const std::vector<std::string>& overrides = {});
+
+// The resolved scenario as YAML with every field written (source_path excepted), so loading it
+// again gives an identical Scenario. Doubles have 17 significant digits, which round-trip
+// exactly. The text starts with a comment line saying obs_track resolved it.
+std::string scenario_to_yaml(const Scenario& scenario);
+
+}  // namespace obs_track::io

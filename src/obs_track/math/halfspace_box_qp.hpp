@@ -1,0 +1,42 @@
+#pragma once
+// The exact small QP behind the CBF filter (paper Eq. 17):
+//
+//   minimise  sum_i w_i (u_i - u_nom_i)^2
+//   subject to  a . u >= b   and   lo <= u <= hi.
+//
+// One linear constraint and a box: the KKT conditions give u(lambda) =
+// clip(u_nom + lambda a / w, lo, hi) with lambda >= 0, and a . u(lambda) is piecewise linear
+// and non-decreasing in lambda, so the active case is solved exactly by walking the
+// breakpoints. No iterations, no tolerances.
+
+#include <Eigen/Core>
+
+namespace obs_track {
+
+enum class QpStatus {
+  inactive,    // the box projection of u_nom already satisfies a . u >= b
+  active,      // the constraint binds: a . u = b at the optimum
+  infeasible,  // no box point satisfies it; u maximises a . u over the box
+};
+
+const char* to_string(QpStatus);
+
+struct HalfspaceBoxQp {
+  Eigen::VectorXd nominal;  // u_nom
+  Eigen::VectorXd weights;  // w_i > 0
+  Eigen::VectorXd a;
+  double b = 0.0;
+  Eigen::VectorXd lower;  // lo <= hi, componentwise
+  Eigen::VectorXd upper;
+};
+
+struct HalfspaceBoxQpSolution {
+  Eigen::VectorXd u;
+  QpStatus status = QpStatus::inactive;
+  double multiplier = 0.0;  // lambda of the linear constraint
+  double residual = 0.0;    // a . u - b (negative only when infeasible)
+};
+
+HalfspaceBoxQpSolution solve(const HalfspaceBoxQp& problem);
+
+}  // namespace obs_track

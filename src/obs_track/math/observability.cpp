@@ -1,0 +1,27 @@
+#include "obs_track/math/observability.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+namespace obs_track {
+
+double inverse_condition_number(const Eigen::MatrixXd& m) {
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+  if (s.size() == 0 || s[0] <= 0.0) return 0.0;
+  return s[s.size() - 1] / s[0];
+}
+
+double inverse_condition_number_2x2(double a, double b, double c, double d) {
+  // Singular values of [[a, b], [c, d]]: sigma_max * sigma_min = |det| and
+  // sigma_max^2 + sigma_min^2 = ||M||_F^2.
+  const double frob2 = a * a + b * b + c * c + d * d;
+  if (frob2 <= 0.0) return 0.0;
+  const double det = std::abs(a * d - b * c);
+  const double disc = std::sqrt(std::max(0.0, frob2 * frob2 - 4.0 * det * det));
+  const double smax2 = 0.5 * (frob2 + disc);
+  // sigma_min = det / sigma_max avoids the cancellation in (frob2 - disc) / 2.
+  return det / smax2;
+}
+
+}  // namespace obs_track

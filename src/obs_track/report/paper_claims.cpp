@@ -1,0 +1,53 @@
+#include "obs_track/report/paper_claims.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace obs_track {
+
+namespace {
+
+const double kInitialTrackingError = std::sqrt(10.0);  // |(3, 1)| m, SCENARIOS.md §1
+
+bool within_factor(double value, double reference, double factor) {
+  return value <= factor * reference && value * factor >= reference;
+}
+
+bool c1(const TableCases& c) {
+  for (const RunMetrics* other : {&c.sn, &c.sc, &c.oc}) {
+    if (c.on.track_err_mean_m < 3.0 * other->track_err_mean_m) return false;
+    if (c.on.est_err_mean_m < 3.0 * other->est_err_mean_m) return false;
+  }
+  return c.on.est_err_max_m >= kInitialTrackingError;
+}
+
+bool c2(const TableCases& c) {
+  return within_factor(c.oc.track_err_mean_m, c.sc.track_err_mean_m, 1.5) &&
+         within_factor(c.oc.est_err_mean_m, c.sc.est_err_mean_m, 1.5) &&
+         c.oc.track_err_max_m <= 1.05 * kInitialTrackingError;
+}
+
+bool c3(const TableCases& c) {
+  return std::min(c.sc.obs_score_s, c.oc.obs_score_s) > c.sn.obs_score_s && c.sn.obs_score_s > c.on.obs_score_s;
+}
+
+bool c4(const TableCases& c) {
+  return c.sn.track_err_mean_m < std::min({c.on.track_err_mean_m, c.sc.track_err_mean_m, c.oc.track_err_mean_m});
+}
+
+bool c5(const TableCases& c) { return c.oc.est_err_mean_m <= c.sn.est_err_mean_m; }
+
+}  // namespace
+
+const std::array<Claim, 5>& unicycle_claims() {
+  static const std::array<Claim, 5> claims{{
+      {"C1", "ON fails: mean tracking and estimation errors >= 3x every other case, max estimation error >= sqrt(10) m", c1},
+      {"C2", "OC behaves like SC: mean errors within 1.5x of SC's, max tracking error <= 1.05 sqrt(10) m", c2},
+      {"C3", "observability score: min(SC, OC) > SN > ON", c3},
+      {"C4", "SN has the lowest mean tracking error", c4},
+      {"C5", "OC's mean estimation error <= SN's", c5},
+  }};
+  return claims;
+}
+
+}  // namespace obs_track

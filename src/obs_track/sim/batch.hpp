@@ -1,0 +1,25 @@
+#pragma once
+// Many independent runs over a pool of threads (a sweep, a Monte Carlo, a table). Runs own
+// all their state, so they parallelise without locks; results come back in input order, so
+// the output does not depend on scheduling.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/metrics.hpp"
+#include "obs_track/sim/run_record.hpp"
+
+namespace obs_track {
+
+struct BatchOutcome {
+  std::optional<RunMetrics> metrics;  // empty when the run failed
+  RunLabels labels;
+  std::string error;                  // why it failed
+};
+
+// jobs <= 0: one worker per hardware thread.
+std::vector<BatchOutcome> run_batch(const std::vector<Scenario>& runs, int jobs);
+
+}  // namespace obs_track

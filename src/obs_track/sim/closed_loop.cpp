@@ -1,0 +1,136 @@
+#include "obs_track/sim/closed_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "obs_track/math/gaussian.hpp"
+#include "obs_track/math/observability.hpp"
+#include "obs_track/sim/cvode_integrator.hpp"
+
+namespace obs_track {
+
+namespace {
+
+// Purpose tags of the random streams derived from the scenario seed.
+constexpr std::uint64_t kMeasurementNoiseStream = 1;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string describe_state(double t, const Eigen::VectorXd& x, const std::vector<std::string>& names) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "t = " << t << " s, state";
+  for (Eigen::Index i = 0; i < x.size(); ++i) os << ' ' << names[static_cast<std::size_t>(i)] << '=' << x[i];
+  return os.str();
+}
+
+double inverse_condition(const RelativeKinematics& k) {
+  return inverse_condition_number_2x2(k.position.x(), k.position.y(), k.velocity.x(), k.velocity.y());
+}
+
+double determinant(const RelativeKinematics& k) {
+  return k.position.x() * k.velocity.y() - k.position.y() * k.velocity.x();
+}
+
+}  // namespace
+
+RunRecord run_closed_loop(const Scenario& sc) {
+  const Clock::time_point run_start = Clock::now();
+  LoopParts parts = build_parts(sc);
+  const Vehicle& vehicle = *parts.vehicle;
+  const double dt = sc.simulation.dt;
+  const long samples = std::lround(sc.simulation.duration / dt);
+
+  RunRecord record;
+  record.labels = {vehicle.name(), parts.nominal->name(), parts.filter->name(), to_string(sc.feedback),
+                   vehicle.state_names(), vehicle.input_names(), vehicle.measurement_names(),
+                   parts.estimator->state_names()};
+  record.samples.reserve(static_cast<std::size_t>(samples + 1));
+
+  std::unique_ptr<Plant> plant = vehicle.make_plant();
+  CvodeIntegrator integrator(*plant, sc.integrator);
+  GaussianStream noise(derive_stream_seed(sc.noise.seed, kMeasurementNoiseStream));
+  Estimator& estimator = *parts.estimator;
+  LoopTimings& timing = record.timings;
+
+  Eigen::VectorXd x = parts.initial_state;
+  for (long k = 0; k <= samples; ++k) {
+    // Sample times from the integer counter, never by accumulating dt.
+    const double t = static_cast<double>(k) * dt;
+    const TargetState target = parts.target->at(t);
+
+    // Draw every channel's noise every sample, whatever the controller: the noise sequence is
+    // then identical across the cases of a table.
+    Eigen::VectorXd y = vehicle.measure(x, target);
+    for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += parts.noise_std[i] * noise.next();
+
+    Clock::time_point t0 = Clock::now();
+    estimator.update(y);
+    timing.estimation += seconds_since(t0);
+
+    const RelativeKinematics truth = vehicle.relative(x, target);
+    const Eigen::Vector2d fb_position =
+        sc.feedback == FeedbackKind::state ? truth.position : estimator.relative_position();
+    const Feedback feedback{t, vehicle.feedback_state(fb_position, y), target};
+    const InputBox box = vehicle.input_box(feedback, dt);
+
+    t0 = Clock::now();
+    const Eigen::VectorXd u_nominal = parts.nominal->command(feedback, box);
+    timing.nominal += seconds_since(t0);
+    t0 = Clock::now();
+    const FilterResult filtered = parts.filter->filter(feedback, box, u_nominal);
+    timing.filter += seconds_since(t0);
+    if (!filtered.u.allFinite() || !u_nominal.allFinite()) {
+      throw RunError("controller produced a non-finite input at " + describe_state(t, x, record.labels.state_names));
+    }
+
+    SampleRecord& s = record.samples.emplace_back();
+    s.t = t;
+    s.true_state = x;
+    s.target_position = target.position;
+    s.true_relative = truth.position;
+    s.true_relative_velocity = truth.velocity;
+    s.estimate = estimator.belief().mean;
+    s.estimated_relative = estimator.relative_position();
+    s.measurement = y;
+    s.u_nominal = u_nominal;
+    s.u = filtered.u;
+    const double d = determinant(truth);
+    s.barrier_true = d * d;
+    s.barrier_filter = filtered.barrier;
+    s.filter_residual = filtered.residual;
+    s.filter_status = filtered.status;
+    s.inv_cond_true = inverse_condition(truth);
+    s.inv_cond_estimate = inverse_condition(estimator.relative_kinematics(target));
+    s.inv_cond_full = vehicle.full_observability_inverse_condition(x, target, filtered.u);
+
+    if (k == samples) break;
+
+    plant->hold(filtered.u);
+    t0 = Clock::now();
+    const double t_next = static_cast<double>(k + 1) * dt;
+    try {
+      integrator.advance(t, t_next, x);
+    } catch (const IntegrationError& e) {
+      throw RunError(std::string(e.what()) + " at " + describe_state(e.time(), x, record.labels.state_names));
+    }
+    timing.integration += seconds_since(t0);
+
+    t0 = Clock::now();
+    estimator.predict(filtered.u, dt, target, parts.target->at(t_next));
+    timing.estimation += seconds_since(t0);
+    if (!estimator.belief().mean.allFinite()) {
+      throw RunError("estimator produced a non-finite estimate at " + describe_state(t_next, x, record.labels.state_names));
+    }
+  }
+  record.integrator = integrator.stats();
+  timing.total = seconds_since(run_start);
+  return record;
+}
+
+}  // namespace obs_track

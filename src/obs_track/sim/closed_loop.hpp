@@ -1,0 +1,42 @@
+#pragma once
+// The closed loop at the sample rate (SCENARIOS.md §1, "order in a step"):
+//   measure -> estimator update -> nominal controller -> safety filter -> hold u ->
+//   integrate the plant over the sample (CVODE) -> estimator predict with the applied u.
+// It knows neither the vehicle nor the controllers beyond their interfaces.
+
+#include <memory>
+#include <stdexcept>
+
+#include "obs_track/control/controller.hpp"
+#include "obs_track/estimation/estimator.hpp"
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/run_record.hpp"
+#include "obs_track/targets/figure_eight.hpp"
+#include "obs_track/vehicles/vehicle.hpp"
+
+namespace obs_track {
+
+// A run that could not finish (integrator or solver failure, non-finite values): it names the
+// time and the true state, so that a sweep can mark the run failed and go on.
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Everything a run is made of; each run owns its parts (no shared mutable state), so runs can
+// go in parallel.
+struct LoopParts {
+  std::unique_ptr<Vehicle> vehicle;
+  std::unique_ptr<FigureEight> target;
+  std::unique_ptr<Estimator> estimator;
+  std::unique_ptr<NominalController> nominal;
+  std::unique_ptr<SafetyFilter> filter;
+  Eigen::VectorXd initial_state;  // absolute plant state at t = 0
+  Eigen::VectorXd noise_std;      // per measurement channel
+};
+
+LoopParts build_parts(const Scenario& scenario);
+
+RunRecord run_closed_loop(const Scenario& scenario);
+
+}  // namespace obs_track

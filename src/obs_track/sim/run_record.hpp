@@ -1,0 +1,54 @@
+#pragma once
+// What one run produces: a row per sample and the cost of each part of the loop.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "obs_track/control/controller.hpp"
+#include "obs_track/sim/cvode_integrator.hpp"
+
+namespace obs_track {
+
+struct SampleRecord {
+  double t = 0.0;
+  Eigen::VectorXd true_state;      // plant state (absolute position)
+  Eigen::Vector2d target_position;
+  Eigen::Vector2d true_relative;   // tau_e
+  Eigen::Vector2d true_relative_velocity;
+  Eigen::VectorXd estimate;        // estimator's posterior mean after this sample's update
+  Eigen::Vector2d estimated_relative;
+  Eigen::VectorXd measurement;     // with noise
+  Eigen::VectorXd u_nominal;
+  Eigen::VectorXd u;               // applied
+  double barrier_true = 0.0;       // B = det(O_p)^2 on the true state
+  double barrier_filter = 0.0;     // B as the filter saw it (0 without a filter)
+  double filter_residual = 0.0;
+  FilterStatus filter_status = FilterStatus::off;
+  double inv_cond_true = 0.0;      // C^{-1} of O_p (Eq. 15) on the true state
+  double inv_cond_estimate = 0.0;  // the same on the estimated state
+  double inv_cond_full = 0.0;      // C^{-1} of the vehicle's full observability matrix (Eq. 19)
+};
+
+// Wall-clock seconds spent in each part of the loop, summed over the run.
+struct LoopTimings {
+  double integration = 0.0;
+  double estimation = 0.0;  // EKF update + predict
+  double nominal = 0.0;
+  double filter = 0.0;
+  double total = 0.0;
+};
+
+struct RunLabels {
+  std::string vehicle, controller, filter, feedback;
+  std::vector<std::string> state_names, input_names, measurement_names, estimate_names;
+};
+
+struct RunRecord {
+  RunLabels labels;
+  std::vector<SampleRecord> samples;
+  LoopTimings timings;
+  IntegratorStats integrator;
+};
+
+}  // namespace obs_track

@@ -1,0 +1,14 @@
+#pragma once
+// A target's horizontal path, known in closed form to the tracker (SCENARIOS.md §1).
+
+#include <Eigen/Core>
+
+namespace obs_track {
+
+struct TargetState {
+  Eigen::Vector2d position;
+  Eigen::Vector2d velocity;
+  Eigen::Vector2d acceleration;
+};
+
+}  // namespace obs_track

@@ -1,0 +1,95 @@
+#pragma once
+// The planar unicycle of paper Eq. (18): state [x, y, psi, v], input [u1 = acceleration,
+// u2 = turn rate]. The plant integrates the absolute position; everything observability-
+// related uses the position relative to the target.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "obs_track/math/gauss_legendre.hpp"
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/vehicles/vehicle.hpp"
+
+namespace obs_track {
+
+template <class S>
+using Vector4 = Eigen::Matrix<S, 4, 1>;
+
+// Exact unicycle motion over h with (u1, u2) held and |v| saturating at vmax (the speed then
+// stays at the bound for the rest of the step, as in the plant). Position is integrated by
+// 4-point Gauss-Legendre, exact to rounding for |u2 h| <= 0.16 rad (see gauss_legendre.hpp).
+// Templated so that the EKF can differentiate it with Eigen's AutoDiff.
+template <class S>
+Vector4<S> unicycle_step(const Vector4<S>& s, double u1, double u2, double h, double vmax) {
+  using std::cos;
+  using std::sin;
+  const S psi0 = s[2];
+  const S v0 = s[3];
+  // Time at which the speed reaches its bound (h if it does not).
+  S t_sat = S(h);
+  if (u1 > 0.0) t_sat = (S(vmax) - v0) / u1;
+  if (u1 < 0.0) t_sat = (S(-vmax) - v0) / u1;
+  if (t_sat < S(0.0)) t_sat = S(0.0);
+  if (t_sat > S(h)) t_sat = S(h);
+  const S v_end = v0 + u1 * t_sat;
+
+  auto ramp = [&](const S& t) -> Eigen::Matrix<S, 2, 1> {
+    const S v = v0 + u1 * t, psi = psi0 + u2 * t;
+    return Eigen::Matrix<S, 2, 1>(v * cos(psi), v * sin(psi));
+  };
+  auto cruise = [&](const S& t) -> Eigen::Matrix<S, 2, 1> {
+    const S psi = psi0 + u2 * t;
+    return Eigen::Matrix<S, 2, 1>(v_end * cos(psi), v_end * sin(psi));
+  };
+  Eigen::Matrix<S, 2, 1> dp = GaussLegendre4::integrate(S(0.0), t_sat, ramp);
+  if (t_sat < S(h)) dp += GaussLegendre4::integrate(t_sat, S(h), cruise);
+
+  Vector4<S> out;
+  out << s[0] + dp[0], s[1] + dp[1], psi0 + u2 * h, v_end;
+  return out;
+}
+
+// Lie-derivative pieces of the observability barrier B = D^2 (paper Eq. 16) for the
+// unicycle: dB/dt = Lf B + Lg B u.
+struct BarrierTerms {
+  double D = 0.0;    // det(O_p) = x_r v_yr - y_r v_xr
+  double B = 0.0;    // D^2
+  double LfB = 0.0;  // drift part: -2 D (x_r a_yta - y_r a_xta)
+  Eigen::Vector2d LgB = Eigen::Vector2d::Zero();
+};
+
+// At the controller-side state [x_r, y_r, psi, v] and the target's motion.
+BarrierTerms unicycle_barrier(const Eigen::Vector4d& relative_state, const TargetState& target);
+
+class Unicycle final : public Vehicle {
+ public:
+  explicit Unicycle(const UnicycleParams& params) : params_(params) {}
+
+  const UnicycleParams& params() const { return params_; }
+
+  const char* name() const override { return "unicycle"; }
+  std::vector<std::string> state_names() const override { return {"x", "y", "psi", "v"}; }
+  std::vector<std::string> input_names() const override { return {"u1", "u2"}; }
+  std::vector<std::string> measurement_names() const override { return {"range", "psi", "v"}; }
+
+  std::unique_ptr<Plant> make_plant() const override;
+
+  Eigen::VectorXd measure(const Eigen::VectorXd& x, const TargetState& target) const override;
+  RelativeKinematics relative(const Eigen::VectorXd& x, const TargetState& target) const override;
+  Eigen::VectorXd feedback_state(const Eigen::Vector2d& relative_position,
+                                 const Eigen::VectorXd& measurement) const override;
+  InputBox input_box(const Feedback& feedback, double dt) const override;
+  double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
+                                              const Eigen::VectorXd& u) const override;
+
+ private:
+  UnicycleParams params_;
+};
+
+// Paper Eq. (19): gradients of h = [range^2 / 2, psi, v] and of their first Lie derivatives
+// with respect to [x_r, y_r, psi, v].
+Eigen::Matrix<double, 6, 4> unicycle_observability_matrix(const Eigen::Vector4d& relative_state,
+                                                          const TargetState& target);
+
+}  // namespace obs_track

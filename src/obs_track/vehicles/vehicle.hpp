@@ -1,0 +1,68 @@
+#pragma once
+// The interface between a vehicle and everything that drives it. A vehicle knows its
+// dynamics (as a plant for the integrator), its measurements, its input limits and its
+// observability pieces; the closed loop and the controllers know only this interface.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "obs_track/sim/ode_system.hpp"
+#include "obs_track/targets/target_path.hpp"
+
+namespace obs_track {
+
+struct InputBox {
+  Eigen::VectorXd lower;
+  Eigen::VectorXd upper;
+};
+
+// What a controller sees at a sample: the vehicle's controller-side state (relative position
+// from the truth or the estimate, the rest from measurements) and the target's known motion.
+struct Feedback {
+  double t = 0.0;
+  Eigen::VectorXd state;
+  TargetState target;
+};
+
+// Horizontal relative position and velocity (tracker minus target): tau_e and V_r of Eq. 13.
+struct RelativeKinematics {
+  Eigen::Vector2d position;
+  Eigen::Vector2d velocity;
+};
+
+// A plant: the vehicle's true dynamics with the input held over a sample.
+class Plant : public OdeSystem {
+ public:
+  virtual void hold(const Eigen::VectorXd& u) = 0;
+};
+
+class Vehicle {
+ public:
+  virtual ~Vehicle() = default;
+
+  virtual const char* name() const = 0;
+  virtual std::vector<std::string> state_names() const = 0;  // plant state, absolute position
+  virtual std::vector<std::string> input_names() const = 0;
+  virtual std::vector<std::string> measurement_names() const = 0;
+
+  virtual std::unique_ptr<Plant> make_plant() const = 0;
+
+  // Noise-free measurement of the true plant state.
+  virtual Eigen::VectorXd measure(const Eigen::VectorXd& x, const TargetState& target) const = 0;
+  virtual RelativeKinematics relative(const Eigen::VectorXd& x, const TargetState& target) const = 0;
+
+  // The controller-side state: the given relative position with everything else measured.
+  virtual Eigen::VectorXd feedback_state(const Eigen::Vector2d& relative_position,
+                                         const Eigen::VectorXd& measurement) const = 0;
+  // Input limits at this sample (may depend on the state, e.g. speed rows).
+  virtual InputBox input_box(const Feedback& feedback, double dt) const = 0;
+
+  // The inverse condition number of the vehicle's full observability matrix (unicycle: Eq. 19).
+  virtual double full_observability_inverse_condition(const Eigen::VectorXd& x,
+                                                      const TargetState& target,
+                                                      const Eigen::VectorXd& u) const = 0;
+};
+
+}  // namespace obs_track

@@ -1,0 +1,12 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+file(GLOB OBS_TRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(obs_track_tests main.cpp ${OBS_TRACK_TEST_SOURCES})
+target_link_libraries(obs_track_tests PRIVATE obs_track_lib Catch2::Catch2)
+# Tests find bundled scenarios, golden files and the CLI through these paths.
+target_compile_definitions(obs_track_tests PRIVATE
+  OBS_TRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OBS_TRACK_CLI="$<TARGET_FILE:obs_track>")
+add_dependencies(obs_track_tests obs_track)
+catch_discover_tests(obs_track_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

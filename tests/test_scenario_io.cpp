@@ -1,0 +1,578 @@
+// Scenario I/O: every class of bad input gives one clear, located line; defaults, the bundled
+// scenarios, the commented config and the resolved YAML all agree with scenario.hpp.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/did_you_mean.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/scenario/scenario.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using obs_track::Scenario;
+using obs_track::io::load_scenario;
+using obs_track::io::scenario_to_yaml;
+using obs_track::io::ScenarioError;
+using obs_track::io::validate_scenario;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+// A fresh directory under the system's temporary directory, removed with everything in it.
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device device;
+    path_ = fs::temp_directory_path() / ("obs_track_io_test_" + std::to_string(device()) + std::to_string(device()));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const fs::path& path() const { return path_; }
+
+  // Writes `contents` to `name` in this directory and returns the file's path as a string.
+  std::string write(const std::string& name, const std::string& contents) const {
+    const fs::path file = path_ / name;
+    std::ofstream(file, std::ios::binary) << contents;
+    return file.string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+// The single problem reported for `contents` (written to scenario.yaml), with its path.
+struct OneProblem {
+  std::string path;
+  std::string message;
+};
+
+OneProblem one_problem(const TempDir& dir, const std::string& contents,
+                       const std::vector<std::string>& overrides = {}) {
+  const std::string path = dir.write("scenario.yaml", contents);
+  const std::vector<std::string> problems = validate_scenario(path, overrides);
+  INFO("problems:\n" << ScenarioError(problems).what());
+  REQUIRE(problems.size() == 1);
+  return {path, problems[0]};
+}
+
+std::string source_file(const std::string& relative) { return std::string(OBS_TRACK_SOURCE_DIR) + "/" + relative; }
+
+// Every field of a Scenario but source_path (which says where it was read, not what it is).
+// When a field is added to scenario.hpp, add it here, to the schema and to the writer.
+void check_same_fields(const Scenario& a, const Scenario& b) {
+  CHECK(a.schema_version == b.schema_version);
+  CHECK(a.name == b.name);
+  CHECK(a.vehicle == b.vehicle);
+  CHECK(a.unicycle.speed_max == b.unicycle.speed_max);
+  CHECK(a.unicycle.turn_rate_max == b.unicycle.turn_rate_max);
+  CHECK(a.unicycle.accel_max == b.unicycle.accel_max);
+  CHECK(a.target == b.target);
+  CHECK(a.figure8.amplitude_x == b.figure8.amplitude_x);
+  CHECK(a.figure8.amplitude_y == b.figure8.amplitude_y);
+  CHECK(a.figure8.period == b.figure8.period);
+  CHECK(a.figure8.center_x == b.figure8.center_x);
+  CHECK(a.figure8.center_y == b.figure8.center_y);
+  CHECK(a.initial.relative_position == b.initial.relative_position);
+  CHECK(a.initial.heading == b.initial.heading);
+  CHECK(a.initial.speed == b.initial.speed);
+  CHECK(a.initial.estimate_offset == b.initial.estimate_offset);
+  CHECK(a.noise.seed == b.noise.seed);
+  CHECK(a.noise.range_std == b.noise.range_std);
+  CHECK(a.noise.heading_std == b.noise.heading_std);
+  CHECK(a.noise.speed_std == b.noise.speed_std);
+  CHECK(a.ekf.process_std == b.ekf.process_std);
+  CHECK(a.ekf.initial_std == b.ekf.initial_std);
+  CHECK(a.ekf.measurement_std == b.ekf.measurement_std);
+  CHECK(a.nominal == b.nominal);
+  CHECK(a.one_step_mpc.turn_rate_grid == b.one_step_mpc.turn_rate_grid);
+  CHECK(a.one_step_mpc.turn_rate_tolerance == b.one_step_mpc.turn_rate_tolerance);
+  CHECK(a.filter == b.filter);
+  CHECK(a.cbf.gamma == b.cbf.gamma);
+  CHECK(a.feedback == b.feedback);
+  CHECK(a.simulation.duration == b.simulation.duration);
+  CHECK(a.simulation.dt == b.simulation.dt);
+  CHECK(a.integrator.method == b.integrator.method);
+  CHECK(a.integrator.rtol == b.integrator.rtol);
+  CHECK(a.integrator.atol == b.integrator.atol);
+  CHECK(a.integrator.max_steps == b.integrator.max_steps);
+}
+
+Scenario defaults_named(const std::string& name) {
+  Scenario scenario;
+  scenario.name = name;
+  return scenario;
+}
+
+// The dotted paths of every scalar and list in a YAML map: "vehicle.speed_max", "ekf.process_std".
+void collect_key_paths(const YAML::Node& map, const std::string& prefix, std::set<std::string>& out) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string path = prefix + it->first.Scalar();
+    if (it->second.IsMap()) {
+      collect_key_paths(it->second, path + ".", out);
+    } else {
+      out.insert(path);
+    }
+  }
+}
+
+// The YAML text without its comment lines (which say where it came from).
+std::string without_comments(const std::string& yaml) {
+  std::istringstream in(yaml);
+  std::string kept, line;
+  while (std::getline(in, line))
+    if (!line.starts_with("#")) kept += line + "\n";
+  return kept;
+}
+
+constexpr const char* kMinimal = "schema_version: 1\nvehicle: {type: unicycle}\n";
+
+}  // namespace
+
+// --- the file itself -------------------------------------------------------------------------
+
+TEST_CASE("a missing file is reported with its path and the system's reason", "[io]") {
+  TempDir dir;
+  const std::string path = (dir.path() / "nowhere.yaml").string();
+  const std::vector<std::string> problems = validate_scenario(path);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0] == path + ": cannot read file (No such file or directory)");
+  CHECK_THROWS_WITH(load_scenario(path), path + ": cannot read file (No such file or directory)");
+}
+
+TEST_CASE("a directory given as the scenario is reported", "[io]") {
+  TempDir dir;
+  const std::vector<std::string> problems = validate_scenario(dir.path().string());
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0] == dir.path().string() + ": cannot read file (it is a directory)");
+}
+
+TEST_CASE("a YAML syntax error names the file, its 1-based line and column, and yaml-cpp's message", "[io]") {
+  TempDir dir;
+  const auto [path, message] = one_problem(dir, "schema_version: 1\nfilter: {type: cbf\n");
+  CHECK_THAT(message, StartsWith(path + ":3:1: YAML syntax error: "));
+  CHECK_THAT(message, Contains("flow"));
+}
+
+TEST_CASE("an empty file, or one with only comments, is reported as empty", "[io]") {
+  TempDir dir;
+  for (const std::string contents : {"", "# nothing but a comment\n", "---\n"}) {
+    const auto [path, message] = one_problem(dir, contents);
+    CHECK(message == path + ": the file is empty (a scenario needs at least 'schema_version: 1')");
+  }
+}
+
+TEST_CASE("the top level must be a map", "[io]") {
+  TempDir dir;
+  {
+    const auto [path, message] = one_problem(dir, "- schema_version: 1\n- vehicle: unicycle\n");
+    CHECK(message == path + ":1:1: expected a map of settings at the top level, got a list of 2 items");
+  }
+  {
+    const auto [path, message] = one_problem(dir, "just some words\n");
+    CHECK(message == path + ":1:1: expected a map of settings at the top level, got 'just some words'");
+  }
+}
+
+TEST_CASE("a file with two YAML documents is refused at the second", "[io]") {
+  TempDir dir;
+  const auto [path, message] = one_problem(dir, "schema_version: 1\n---\nschema_version: 1\n");
+  CHECK(message == path + ":3:1: expected one YAML document, found 2 (a second starts here)");
+}
+
+// --- keys --------------------------------------------------------------------------------------
+
+TEST_CASE("an unknown key gets a 'did you mean' among the keys valid at its level", "[io]") {
+  TempDir dir;
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nfilter:\n  type: cbf\n  gama: 0.2\n");
+    CHECK(message == path + ":4:3: unknown key 'filter.gama' (did you mean 'gamma'?)");
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nsimulaton:\n  dt: 0.1\n");
+    CHECK(message == path + ":2:1: unknown key 'simulaton' (did you mean 'simulation'?)");
+  }
+  {
+    const auto [path, message] =
+        one_problem(dir, "schema_version: 1\ncontroller:\n  one_step_mpc: {turn_rate_grd: 11}\n");
+    CHECK(message == path + ":3:18: unknown key 'controller.one_step_mpc.turn_rate_grd' (did you mean 'turn_rate_grid'?)");
+  }
+}
+
+TEST_CASE("an unknown key with no close match lists the valid keys", "[io]") {
+  TempDir dir;
+  const auto [path, message] = one_problem(dir, "schema_version: 1\nfilter:\n  colour: blue\n");
+  CHECK(message == path + ":3:3: unknown key 'filter.colour' (valid here: type, gamma)");
+}
+
+TEST_CASE("a duplicate key is reported at its second occurrence", "[io]") {
+  TempDir dir;
+  const auto [path, message] = one_problem(dir, "schema_version: 1\nfeedback: state\nfeedback: output\n");
+  CHECK(message == path + ":3:1: duplicate key 'feedback' (first given at line 2)");
+}
+
+// --- types -------------------------------------------------------------------------------------
+
+TEST_CASE("a value of the wrong type names the key path, the expected type and what was found", "[io]") {
+  TempDir dir;
+  struct Case {
+    std::string yaml;
+    std::string expected;  // after "PATH:"
+  };
+  const std::vector<Case> cases = {
+      {"simulation:\n  dt: abc\n", "3:7: simulation.dt: expected a number, got 'abc'"},
+      {"noise:\n  range_std: '0.2'\n", "3:14: noise.range_std: expected a number, got the quoted text '0.2'"},
+      {"ekf:\n  process_std: {x: 1}\n", "3:16: ekf.process_std: expected a list of 4 numbers >= 0, got a map"},
+      {"ekf:\n  initial_std: [1, 2, 3]\n", "3:16: ekf.initial_std: expected a list of 4 numbers > 0, got a list of 3 items"},
+      {"target:\n  center: 0\n", "3:11: target.center: expected a list of 2 numbers, got '0'"},
+      {"controller:\n  one_step_mpc:\n    turn_rate_grid: 41.5\n",
+       "4:21: controller.one_step_mpc.turn_rate_grid: expected an integer, got '41.5'"},
+      {"integrator:\n  max_steps: 1e4\n", "3:14: integrator.max_steps: expected an integer, got '1e4'"},
+      {"vehicle: unicycle\n", "2:10: vehicle: expected a map, got 'unicycle'"},
+      {"filter: [cbf]\n", "2:9: filter: expected a map, got a list of 1 item"},
+      {"name: [a]\n", "2:7: name: expected text, got a list of 1 item"},
+      {"filter:\n  gamma:\n  type: cbf\n", "3:3: filter.gamma: expected a number, got nothing"},
+      {"feedback: {type: state}\n", "2:11: feedback: expected one of 'state', 'output', got a map"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.yaml);
+    const auto [path, message] = one_problem(dir, "schema_version: 1\n" + c.yaml);
+    CHECK(message == path + ":" + c.expected);
+  }
+}
+
+TEST_CASE("NaN and infinite values are refused as not finite", "[io]") {
+  TempDir dir;
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nsimulation:\n  dt: .nan\n");
+    CHECK(message == path + ":3:7: simulation.dt: expected a finite number, got '.nan'");
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nekf:\n  process_std: [0.1, -.inf, 0, 0]\n");
+    CHECK(message == path + ":3:22: ekf.process_std[1]: expected a finite number, got '-.inf'");
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\ninitial:\n  heading: 1e999\n");
+    CHECK(message == path + ":3:12: initial.heading: expected a finite number, got '1e999'");
+  }
+}
+
+// --- ranges ------------------------------------------------------------------------------------
+
+TEST_CASE("values out of range say what range is expected", "[io]") {
+  TempDir dir;
+  struct Case {
+    std::string yaml;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"noise:\n  range_std: -0.1\n", "3:14: noise.range_std: expected a number >= 0, got '-0.1'"},
+      {"simulation:\n  dt: 0\n", "3:7: simulation.dt: expected a number > 0, got '0'"},
+      {"simulation:\n  dt: -0.2\n", "3:7: simulation.dt: expected a number > 0, got '-0.2'"},
+      {"ekf:\n  initial_std: [0.5, 0, 0.05, 0.02]\n", "3:22: ekf.initial_std[1]: expected a number > 0, got '0'"},
+      {"noise:\n  seed: -1\n", "3:9: noise.seed: expected an integer >= 0, got '-1'"},
+      {"noise:\n  seed: 18446744073709551616\n",
+       "3:9: noise.seed: expected an integer from 0 to 18446744073709551615, got '18446744073709551616'"},
+      {"controller:\n  one_step_mpc:\n    turn_rate_grid: 2\n",
+       "4:21: controller.one_step_mpc.turn_rate_grid: expected an integer >= 3, got '2'"},
+      {"integrator:\n  max_steps: 0\n", "3:14: integrator.max_steps: expected an integer >= 1, got '0'"},
+      {"filter:\n  type: cbff\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'cbff' (did you mean 'cbf'?)"},
+      {"filter:\n  type: CBF\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'CBF' (did you mean 'cbf'?)"},
+      {"integrator:\n  method: rk4\n", "3:11: integrator.method: expected one of 'adams', 'bdf', got 'rk4'"},
+      {"vehicle:\n  type: glider\n  wing: 1\n", "3:9: vehicle.type: expected 'unicycle', got 'glider'"},
+      {"initial:\n  speed: -0.5\n", "3:10: initial.speed: expected a speed within +-vehicle.speed_max = 0.3, got '-0.5'"},
+      {"simulation:\n  duration: 250.1\n",
+       "3:13: simulation.duration: expected a whole multiple of simulation.dt = 0.2 (1250.5 steps), got '250.1'"},
+      {"simulation:\n  dt: 0.3\n", "3:7: simulation.dt: expected a divisor of simulation.duration = 250 (833.333 steps), got '0.3'"},
+      {"simulation:\n  duration: 0.1\n",
+       "3:13: simulation.duration: expected a whole multiple of simulation.dt = 0.2 (0.5 steps), got '0.1'"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.yaml);
+    const auto [path, message] = one_problem(dir, "schema_version: 1\n" + c.yaml);
+    CHECK(message == path + ":" + c.expected);
+  }
+}
+
+TEST_CASE("duration may be a multiple of dt up to rounding", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("s.yaml", "schema_version: 1\nsimulation: {duration: 0.3, dt: 0.1}\n");
+  CHECK(validate_scenario(path).empty());
+  const std::string exact = dir.write("t.yaml", "schema_version: 1\nsimulation: {duration: 100, dt: 0.05}\n");
+  CHECK(validate_scenario(exact).empty());
+}
+
+TEST_CASE("schema_version is required and must be 1", "[io]") {
+  TempDir dir;
+  {
+    const auto [path, message] = one_problem(dir, "feedback: state\n");
+    CHECK(message == path + ":1:1: schema_version: missing (a scenario file must say 'schema_version: 1')");
+  }
+  {
+    // Another version's keys are not checked against this schema: one line, not a flood.
+    const auto [path, message] = one_problem(dir, "schema_version: 2\nnew_section: {a: 1}\n");
+    CHECK(message == path + ":1:17: schema_version: expected 1 (the only schema version this obs_track reads), got '2'");
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: one\n");
+    CHECK(message == path + ":1:17: schema_version: expected an integer, got 'one'");
+  }
+}
+
+TEST_CASE("a zero noise std needs an explicit ekf.measurement_std", "[io]") {
+  TempDir dir;
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nnoise:\n  range_std: 0\n");
+    CHECK(message == path + ":3:14: ekf.measurement_std: must be given when noise.range_std is 0 "
+                            "(it defaults to the noise stds, and a zero std makes the EKF's R singular)");
+  }
+  const std::string given =
+      dir.write("given.yaml", "schema_version: 1\nnoise: {range_std: 0}\nekf: {measurement_std: [0.1, 0.02, 0.01]}\n");
+  CHECK(load_scenario(given).ekf.measurement_std == std::array{0.1, 0.02, 0.01});
+  const std::string derived = dir.write("derived.yaml", "schema_version: 1\nnoise: {range_std: 0.5, speed_std: 0.03}\n");
+  CHECK(load_scenario(derived).ekf.measurement_std == std::array{0.5, 0.02, 0.03});
+}
+
+TEST_CASE("all the problems of a file are reported, in file order, not just the first", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("many.yaml",
+                                     "schema_version: 1\n"
+                                     "simulation:\n"
+                                     "  dt: abc\n"
+                                     "filter:\n"
+                                     "  gama: 0.2\n"
+                                     "  type: maybe\n"
+                                     "noise: {seed: 1.5, range_std: -1}\n");
+  const std::vector<std::string> expected = {
+      path + ":3:7: simulation.dt: expected a number, got 'abc'",
+      path + ":5:3: unknown key 'filter.gama' (did you mean 'gamma'?)",
+      path + ":6:9: filter.type: expected one of 'none', 'cbf', got 'maybe'",
+      path + ":7:15: noise.seed: expected an integer, got '1.5'",
+      path + ":7:31: noise.range_std: expected a number >= 0, got '-1'",
+  };
+  CHECK(validate_scenario(path) == expected);
+  try {
+    load_scenario(path);
+    FAIL("load_scenario accepted a bad file");
+  } catch (const ScenarioError& error) {
+    CHECK(error.errors() == expected);
+    std::string joined;
+    for (const std::string& line : expected) joined += (joined.empty() ? "" : "\n") + line;
+    CHECK(std::string(error.what()) == joined);
+  }
+}
+
+// --- overrides ---------------------------------------------------------------------------------
+
+TEST_CASE("overrides set values, create missing sections, and later ones win", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("base.yaml", kMinimal);
+  const Scenario s = load_scenario(path, {"filter.gamma=0.2", "noise.seed=7", "ekf.process_std=[0.01,0.01,0.01,0.01]",
+                                          "controller.one_step_mpc.turn_rate_grid=11", "feedback=state",
+                                          "feedback=output", "name=with override"});
+  CHECK(s.cbf.gamma == 0.2);
+  CHECK(s.noise.seed == 7);
+  CHECK(s.ekf.process_std == std::array{0.01, 0.01, 0.01, 0.01});
+  CHECK(s.one_step_mpc.turn_rate_grid == 11);
+  CHECK(s.feedback == obs_track::FeedbackKind::output);
+  CHECK(s.name == "with override");
+}
+
+TEST_CASE("an override replaces a bad value in the file", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("bad.yaml", "schema_version: 1\nsimulation:\n  dt: abc\n");
+  CHECK(validate_scenario(path, {"simulation.dt=0.1"}).empty());
+}
+
+TEST_CASE("problems in overridden values name the --set argument", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("base.yaml", kMinimal);
+  auto problems_with = [&](const std::string& argument) {
+    const std::vector<std::string> problems = validate_scenario(path, {argument});
+    INFO(argument);
+    REQUIRE(problems.size() == 1);
+    return problems[0];
+  };
+  CHECK(problems_with("filter.gama=0.2") == "--set filter.gama=0.2: unknown key 'filter.gama' (did you mean 'gamma'?)");
+  CHECK(problems_with("simulation.dt=abc") == "--set simulation.dt=abc: simulation.dt: expected a number, got 'abc'");
+  CHECK(problems_with("ekf.process_std=[1,2]") ==
+        "--set ekf.process_std=[1,2]: ekf.process_std: expected a list of 4 numbers >= 0, got a list of 2 items");
+  CHECK(problems_with("filter={type: cbf, gamma: -1}") ==
+        "--set filter={type: cbf, gamma: -1}: filter.gamma: expected a number > 0, got '-1'");
+  CHECK_THAT(problems_with("colour.red=1"), StartsWith("--set colour.red=1: unknown key 'colour' (valid here: schema_version, name, vehicle,"));
+  CHECK(problems_with("vehicle.type.x=1") ==
+        "--set vehicle.type.x=1: cannot set 'vehicle.type.x': 'vehicle.type' is not a map (it is 'unicycle')");
+  CHECK_THAT(problems_with("filter.gamma=[1,"), StartsWith("--set filter.gamma=[1,: YAML syntax error in the value: "));
+}
+
+TEST_CASE("a malformed override is reported", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("base.yaml", kMinimal);
+  const std::vector<std::string> problems = validate_scenario(path, {"filtergamma", "=0.2", "filter..gamma=1"});
+  const std::vector<std::string> expected = {
+      "--set filtergamma: expected KEY.PATH=VALUE, as in filter.gamma=0.2 (no '=' found)",
+      "--set =0.2: expected KEY.PATH=VALUE, as in filter.gamma=0.2 (the key is empty)",
+      "--set filter..gamma=1: expected KEY.PATH=VALUE, as in filter.gamma=0.2 (empty name in the key path)",
+  };
+  CHECK(problems == expected);
+}
+
+TEST_CASE("file positions stay on the file's own values beside overridden ones", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("mixed.yaml", "schema_version: 1\nfilter:\n  type: cbff\n");
+  const std::vector<std::string> problems = validate_scenario(path, {"filter.gamma=0"});
+  const std::vector<std::string> expected = {
+      path + ":3:9: filter.type: expected one of 'none', 'cbf', got 'cbff' (did you mean 'cbf'?)",
+      "--set filter.gamma=0: filter.gamma: expected a number > 0, got '0'",
+  };
+  CHECK(problems == expected);
+}
+
+// --- defaults, bundled files, round trip ---------------------------------------------------
+
+TEST_CASE("a minimal file gives the built-in defaults, named after the file", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("minimal_case.yaml", kMinimal);
+  const Scenario loaded = load_scenario(path);
+  check_same_fields(loaded, defaults_named("minimal_case"));
+  CHECK(loaded.source_path == path);
+  CHECK(loaded.unicycle.turn_rate_max == std::numbers::pi / 4.0);
+}
+
+TEST_CASE("sections left empty read as all defaults", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("empty_sections.yaml", "schema_version: 1\nvehicle:\nfilter: {}\nnoise:\n");
+  check_same_fields(load_scenario(path), defaults_named("empty_sections"));
+}
+
+TEST_CASE("configs/unicycle.yaml is exactly the built-in defaults, with every key written", "[io]") {
+  const std::string path = source_file("configs/unicycle.yaml");
+  const Scenario loaded = load_scenario(path);
+  check_same_fields(loaded, defaults_named("unicycle"));
+
+  // It must name every key that the resolved form writes, so it documents the whole schema.
+  std::set<std::string> config_keys, resolved_keys;
+  collect_key_paths(YAML::LoadFile(path), "", config_keys);
+  collect_key_paths(YAML::Load(scenario_to_yaml(loaded)), "", resolved_keys);
+  CHECK(config_keys == resolved_keys);
+}
+
+TEST_CASE("the bundled Table I scenarios load as the paper's four unicycle cases", "[io]") {
+  using obs_track::FeedbackKind;
+  using obs_track::FilterKind;
+  struct Case {
+    std::string stem;
+    FilterKind filter;
+    FeedbackKind feedback;
+  };
+  const std::vector<Case> cases = {{"state_nocbf", FilterKind::none, FeedbackKind::state},
+                                   {"output_nocbf", FilterKind::none, FeedbackKind::output},
+                                   {"state_cbf", FilterKind::cbf, FeedbackKind::state},
+                                   {"output_cbf", FilterKind::cbf, FeedbackKind::output}};
+  for (const Case& c : cases) {
+    INFO(c.stem);
+    Scenario expected = defaults_named("table1/" + c.stem);
+    expected.filter = c.filter;
+    expected.feedback = c.feedback;
+    check_same_fields(load_scenario(source_file("scenarios/paper/table1/" + c.stem + ".yaml")), expected);
+  }
+}
+
+TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
+  TempDir dir;
+  std::vector<Scenario> originals;
+  for (const char* stem : {"state_nocbf", "output_nocbf", "state_cbf", "output_cbf"}) {
+    originals.push_back(load_scenario(source_file("scenarios/paper/table1/") + stem + ".yaml"));
+  }
+  // Values that need all 17 digits, extremes, and a name YAML would otherwise misread.
+  const std::string base = dir.write("tricky.yaml", kMinimal);
+  originals.push_back(load_scenario(base, {"name='yes: \"quoted\" \\ # not a comment'", "filter.gamma=0.30000000000000004",
+                                           "initial.heading=-1.0471975511965976", "noise.seed=18446744073709551615",
+                                           "initial.speed=-0.3", "target.center=[-0.0, 1e-300]",
+                                           "integrator={method: bdf, rtol: 1e-12, atol: 5e-324, max_steps: 9223372036854775807}",
+                                           "ekf.process_std=[0, 0, 0, 0]", "controller.one_step_mpc.turn_rate_tolerance=0.1"}));
+
+  for (const Scenario& original : originals) {
+    INFO(original.name);
+    const std::string yaml = scenario_to_yaml(original);
+    CHECK_THAT(yaml, StartsWith("# Resolved by obs_track"));
+    const fs::path copy = dir.path() / "resolved.yaml";
+    obs_track::io::write_file_atomic(copy, yaml);
+    const Scenario reloaded = load_scenario(copy.string());
+    check_same_fields(reloaded, original);
+    CHECK(std::signbit(reloaded.figure8.center_x) == std::signbit(original.figure8.center_x));
+    CHECK(without_comments(scenario_to_yaml(reloaded)) == without_comments(yaml));
+  }
+  CHECK(originals.back().name == "yes: \"quoted\" \\ # not a comment");
+  CHECK(originals.back().integrator.atol == std::numeric_limits<double>::denorm_min());
+}
+
+TEST_CASE("the resolved YAML writes doubles with 17 significant digits", "[io]") {
+  const std::string yaml = scenario_to_yaml(defaults_named("digits"));
+  CHECK_THAT(yaml, Contains("  dt: 0.20000000000000001\n"));
+  CHECK_THAT(yaml, Contains("  turn_rate_max: 0.78539816339744828\n"));
+  CHECK_THAT(yaml, Contains("  seed: 1\n"));
+  CHECK_THAT(yaml, Contains("  max_steps: 20000\n"));
+  CHECK_THAT(yaml, Contains("name: \"digits\"\n"));
+}
+
+// --- helpers -----------------------------------------------------------------------------------
+
+TEST_CASE("edit distance and suggestions", "[io]") {
+  using obs_track::io::closest_match;
+  using obs_track::io::edit_distance;
+  CHECK(edit_distance("gama", "gamma") == 1);
+  CHECK(edit_distance("", "abc") == 3);
+  CHECK(edit_distance("kitten", "sitting") == 3);
+  const std::vector<std::string> keys = {"type", "gamma"};
+  CHECK(closest_match("gama", keys) == std::optional<std::string>("gamma"));
+  CHECK(closest_match("tpye", keys) == std::optional<std::string>("type"));
+  CHECK(closest_match("GAMMA", keys) == std::optional<std::string>("gamma"));
+  CHECK_FALSE(closest_match("colour", keys).has_value());
+}
+
+TEST_CASE("write_file_atomic replaces the file and leaves no temporary behind", "[io]") {
+  TempDir dir;
+  const fs::path target = dir.path() / "out.csv";
+  obs_track::io::write_file_atomic(target, "first\n");
+  obs_track::io::write_file_atomic(target, "second\n");
+  std::ifstream in(target, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str() == "second\n");
+  std::vector<fs::path> entries(fs::directory_iterator(dir.path()), fs::directory_iterator{});
+  CHECK(entries == std::vector<fs::path>{target});
+}
+
+TEST_CASE("write_file_atomic fails with the path named, and cleans up", "[io]") {
+  TempDir dir;
+  const fs::path missing = dir.path() / "no_such_dir" / "out.csv";
+  CHECK_THROWS_WITH(obs_track::io::write_file_atomic(missing, "x"), StartsWith("cannot write '" + missing.string() + "'"));
+
+  // The target is a non-empty directory, so the rename over it fails after the temporary exists.
+  const fs::path blocked = dir.path() / "blocked";
+  fs::create_directories(blocked / "inside");
+  CHECK_THROWS_WITH(obs_track::io::write_file_atomic(blocked, "x"), StartsWith("cannot write '" + blocked.string() + "'"));
+  std::vector<fs::path> entries(fs::directory_iterator(dir.path()), fs::directory_iterator{});
+  CHECK(entries == std::vector<fs::path>{blocked});
+}
