@@ -527,10 +527,11 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(originals.back().integrator.atol == std::numeric_limits<double>::denorm_min());
 }
 
-TEST_CASE("the resolved YAML writes doubles with 17 significant digits", "[io]") {
+TEST_CASE("the resolved YAML writes doubles in their shortest round-trip form", "[io]") {
   const std::string yaml = scenario_to_yaml(defaults_named("digits"));
-  CHECK_THAT(yaml, Contains("  dt: 0.20000000000000001\n"));
-  CHECK_THAT(yaml, Contains("  turn_rate_max: 0.78539816339744828\n"));
+  CHECK_THAT(yaml, Contains("  dt: 0.2\n"));
+  CHECK_THAT(yaml, Contains("  turn_rate_max: 0.7853981633974483\n"));
+  CHECK_THAT(yaml, Contains("  duration: 250.0\n"));
   CHECK_THAT(yaml, Contains("  seed: 1\n"));
   CHECK_THAT(yaml, Contains("  max_steps: 20000\n"));
   CHECK_THAT(yaml, Contains("name: \"digits\"\n"));

@@ -5,6 +5,16 @@
 
 #include "commands.hpp"
 
+namespace {
+
+bool is_subcommand(const CLI::App& app, const std::string& name) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == name) return true;
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace obs_track::cli;
   CLI::App app{"obs_track: range-only target tracking with an observability barrier (CBF)"};
@@ -21,6 +31,11 @@ int main(int argc, char** argv) {
   add(add_table_command, "table");
   add(add_bench_command, "bench");
 
+  // CLI11 reports an unknown subcommand only as "a subcommand is required": name it instead.
+  if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
+    std::cerr << "obs_track: unknown command '" << argv[1] << "' (expected one of: run, validate, table, bench)\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

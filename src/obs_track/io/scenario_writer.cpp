@@ -2,6 +2,7 @@
 // Written by hand rather than with YAML::Emitter, for the layout (sections, flow lists) and the
 // number format; the keys and their order are those of scenario_schema.cpp.
 
+#include <charconv>
 #include <array>
 #include <cstdio>
 #include <span>
@@ -17,11 +18,14 @@
 namespace obs_track::io {
 namespace {
 
-// 17 significant digits: enough that every double reads back as itself.
+// The shortest text that reads back as the same double (0.2, not 0.20000000000000001).
 std::string real(double value) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  std::string text(buffer, result.ptr);
+  // Keep it a YAML float, not an integer, so the type is obvious to a reader.
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
 }
 
 std::string reals(std::span<const double> values) {
