@@ -9,11 +9,14 @@ namespace obs_track {
 
 OneStepPrediction predict_one_step(const Eigen::Vector2d& r0, double psi, double v, double w,
                                    double dt, const Eigen::Vector2d& target_velocity) {
-  // I0 = int_0^dt e(psi + w t) dt, I1 = int_0^dt t e(psi + w t) dt, e(a) = (cos a, sin a).
-  auto i0 = [&](double t) { return Eigen::Vector2d(std::cos(psi + w * t), std::sin(psi + w * t)); };
-  auto i1 = [&](double t) { return Eigen::Vector2d(t * std::cos(psi + w * t), t * std::sin(psi + w * t)); };
-  const Eigen::Vector2d I0 = GaussLegendre4::integrate(0.0, dt, i0);
-  const Eigen::Vector2d I1 = GaussLegendre4::integrate(0.0, dt, i1);
+  // I0 = int_0^dt e(psi + w t) dt, I1 = int_0^dt t e(psi + w t) dt, e(a) = (cos a, sin a),
+  // in one quadrature pass (the hot loop of the controller: one cos/sin pair per node).
+  auto integrand = [&](double t) {
+    const double c = std::cos(psi + w * t), s = std::sin(psi + w * t);
+    return Eigen::Vector4d(c, s, t * c, t * s);
+  };
+  const Eigen::Vector4d I = GaussLegendre4::integrate(0.0, dt, integrand);
+  const Eigen::Vector2d I0 = I.head<2>(), I1 = I.tail<2>();
   return {r0 + v * I0 - target_velocity * dt, I1};
 }
 

@@ -5,9 +5,22 @@
 
 namespace obs_track {
 
+Scenario default_scenario(VehicleKind vehicle) {
+  Scenario s;
+  s.vehicle = vehicle;
+  if (vehicle == VehicleKind::glider) {
+    s.figure8.amplitude_x = 4.0;
+    s.figure8.amplitude_y = 2.0;
+    s.nominal = NominalKind::backstepping;
+    s.cbf.gamma = 0.5;
+  }
+  return s;
+}
+
 const char* to_string(VehicleKind kind) {
   switch (kind) {
     case VehicleKind::unicycle: return "unicycle";
+    case VehicleKind::glider: return "glider";
   }
   return "?";
 }
@@ -22,6 +35,7 @@ const char* to_string(TargetKind kind) {
 const char* to_string(NominalKind kind) {
   switch (kind) {
     case NominalKind::one_step_mpc: return "one_step_mpc";
+    case NominalKind::backstepping: return "backstepping";
   }
   return "?";
 }

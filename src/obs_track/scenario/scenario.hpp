@@ -12,9 +12,9 @@ namespace obs_track {
 
 inline constexpr int kScenarioSchemaVersion = 1;
 
-enum class VehicleKind { unicycle };
+enum class VehicleKind { unicycle, glider };
 enum class TargetKind { figure8 };
-enum class NominalKind { one_step_mpc };
+enum class NominalKind { one_step_mpc, backstepping };
 enum class FilterKind { none, cbf };
 enum class FeedbackKind { state, output };
 enum class IntegratorMethod { adams, bdf };
@@ -25,6 +25,28 @@ struct UnicycleParams {
   double accel_max = 0.3;                         // |u1| <= 0.3 m/s^2
 };
 
+// Gliding robotic fish, parameter Set A (GLIDER.md §3.1) and input box (§1). SI units,
+// angles in rad.
+struct GliderParams {
+  double g = 9.8, rho = 1000.0;
+  std::array<double, 3> mass{3.88, 9.9, 5.32};     // m1, m2, m3: rigid + added mass, kg
+  double movable_mass = 0.8;                       // m_bar, kg
+  double offset_mass = 3.7;                        // m_w, kg
+  double offset_mass_z = 0.0015;                   // r_w3, m below the CB
+  std::array<double, 3> inertia{0.8, 0.05, 0.08};  // J1, J2, J3, kg m^2
+  std::array<double, 3> rate_damping{0.0, 0.0, 0.0};  // dJ1..dJ3, N m s
+  double area = 0.012;                             // S, m^2
+  double cd0 = 0.45, cd_alpha = 17.59, cd_delta = 1.0;
+  double cfs_beta = -2.0, cfs_delta = 1.5;
+  double cl0 = 0.075, cl_alpha = 19.58;
+  bool lift_cos_alpha = false;                     // the later code's L cos(alpha) tweak
+  double cm0 = 0.0076, cmp_alpha = 0.57;
+  double cmr_beta = -0.3, cmy_beta = 5.0, cmy_delta = -0.2;
+  std::array<double, 3> kq{-0.1, -0.5, -0.1};      // rate damping inside q_S, m s / rad
+  // Input box: |m0| <= 0.1 kg, |r_p1| <= 0.02 m, |delta| <= 45 deg.
+  double m0_max = 0.1, rp1_max = 0.02, delta_max = std::numbers::pi / 4.0;
+};
+
 // x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t), w = 2 pi / period.
 struct Figure8Params {
   double amplitude_x = 7.0;
@@ -32,6 +54,7 @@ struct Figure8Params {
   double period = 250.0;
   double center_x = 0.0;
   double center_y = 0.0;
+  double depth = 0.0;  // m, positive down (the glider's target swims at this depth)
 };
 
 struct InitialConditions {
@@ -41,11 +64,32 @@ struct InitialConditions {
   std::array<double, 2> estimate_offset{0.6, -0.8};   // initial estimate minus truth, m
 };
 
+// Glider start: depth and the constant inputs of the steady glide it starts in (GLIDER.md §5);
+// horizontal position and heading come from InitialConditions.
+struct GliderInitial {
+  double depth = 1.0;      // m
+  double trim_m0 = 0.03;   // kg
+  double trim_rp1 = 0.005; // m
+};
+
 struct NoiseParams {
   std::uint64_t seed = 1;
   double range_std = 0.2;     // m
   double heading_std = 0.02;  // rad
   double speed_std = 0.01;    // m/s
+};
+
+// Glider measurement noise (SCENARIOS.md §2): range; depth; roll, pitch, yaw; body velocities;
+// body rates.
+struct GliderNoiseParams {
+  double range_std = 0.2, depth_std = 0.01, attitude_std = 0.01, velocity_std = 0.005, rate_std = 0.005;
+};
+
+// Glider EKF on the horizontal relative position only.
+struct GliderEkfParams {
+  double process_std = 0.003;  // per step, each axis, m
+  double initial_std = 0.5;    // m
+  double range_std = 0.2;      // R = range_std^2
 };
 
 // EKF on [x_r, y_r, psi, v] with measurements [range, heading, speed].
@@ -60,8 +104,22 @@ struct OneStepMpcParams {
   double turn_rate_tolerance = 1e-9;  // rad/s, golden-section bracket width
 };
 
+// The glider's baseline tracking controller (GLIDER.md §6, our reconstruction).
+struct BacksteppingParams {
+  double k_o = 1.0;       // along-track gain in the modified pitch error
+  double c = std::numbers::pi / 9.0;  // pitch modification amplitude, rad
+  double k_z = 0.08, k_1 = 0.9;       // depth backstepping gains
+  double k_xi = 4.0, k_3 = 4.0;       // pitch backstepping gains
+  double k_eta = 0.1;                  // course gain
+  double lookahead = 3.0;              // Delta, m; also the pursuit threshold
+  double turn_gain = 1.9;              // G, 1/m: psi_dot ~ G V_h delta
+  double pitch_ref = 25.0 * std::numbers::pi / 180.0;  // |theta_d|, rad
+  double depth_top = 1.0, depth_bottom = 5.0;          // m, pitch reference switches
+  double depth_rate = 0.08;            // m/s, triangle-wave depth reference
+};
+
 struct CbfParams {
-  double gamma = 0.1;  // linear class-K gain alpha(B) = gamma B, 1/s
+  double gamma = 0.1;  // linear class-K gain alpha(B) = gamma B, 1/s (glider default 0.5)
 };
 
 struct SimulationParams {
@@ -83,6 +141,11 @@ struct Scenario {
 
   VehicleKind vehicle = VehicleKind::unicycle;
   UnicycleParams unicycle;
+  GliderParams glider;
+  GliderInitial glider_initial;
+  GliderNoiseParams glider_noise;
+  GliderEkfParams glider_ekf;
+  BacksteppingParams backstepping;
 
   TargetKind target = TargetKind::figure8;
   Figure8Params figure8;
@@ -102,6 +165,10 @@ struct Scenario {
   SimulationParams simulation;
   IntegratorParams integrator;
 };
+
+// The defaults of a vehicle's scenarios: SCENARIOS.md §1 for the unicycle, §2 for the glider
+// (target amplitudes 4 m x 2 m, gamma 0.5, backstepping nominal controller).
+Scenario default_scenario(VehicleKind vehicle);
 
 const char* to_string(VehicleKind);
 const char* to_string(TargetKind);

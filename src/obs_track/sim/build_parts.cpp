@@ -1,37 +1,78 @@
 // Builds a run's parts from a validated scenario. The only place that maps scenario choices
 // (vehicle type, controller, filter) to concrete classes.
 
+#include "obs_track/control/glider_backstepping.hpp"
+#include "obs_track/control/glider_cbf_filter.hpp"
 #include "obs_track/control/unicycle_cbf_filter.hpp"
 #include "obs_track/control/unicycle_one_step_mpc.hpp"
+#include "obs_track/estimation/glider_ekf.hpp"
 #include "obs_track/estimation/unicycle_ekf.hpp"
 #include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/vehicles/glider.hpp"
+#include "obs_track/vehicles/glider_model.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 
 namespace obs_track {
 
-LoopParts build_parts(const Scenario& sc) {
-  LoopParts parts;
-  const Figure8Params& f8 = sc.figure8;
-  parts.target = std::make_unique<FigureEight>(f8.amplitude_x, f8.amplitude_y, f8.period,
-                                               Eigen::Vector2d(f8.center_x, f8.center_y));
-  const TargetState target0 = parts.target->at(0.0);
+namespace {
 
-  // Unicycle: the only vehicle of schema version 1.
-  auto unicycle = std::make_unique<Unicycle>(sc.unicycle);
-  const Eigen::Vector2d rel0(sc.initial.relative_position[0], sc.initial.relative_position[1]);
+Eigen::Vector2d vec2(const std::array<double, 2>& a) { return Eigen::Vector2d(a[0], a[1]); }
+
+void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
+  const Eigen::Vector2d rel0 = vec2(sc.initial.relative_position);
+  parts.vehicle = std::make_unique<Unicycle>(sc.unicycle);
   parts.initial_state = Eigen::Vector4d(target0.position.x() + rel0.x(), target0.position.y() + rel0.y(),
                                         sc.initial.heading, sc.initial.speed);
   parts.noise_std = Eigen::Vector3d(sc.noise.range_std, sc.noise.heading_std, sc.noise.speed_std);
-  const Eigen::Vector2d offset(sc.initial.estimate_offset[0], sc.initial.estimate_offset[1]);
-  const Eigen::Vector4d mean0(rel0.x() + offset.x(), rel0.y() + offset.y(), sc.initial.heading, sc.initial.speed);
-  parts.estimator = std::make_unique<UnicycleEkf>(sc.ekf, sc.unicycle.speed_max, mean0);
+  const Eigen::Vector2d guess = rel0 + vec2(sc.initial.estimate_offset);
+  parts.estimator = std::make_unique<UnicycleEkf>(sc.ekf, sc.unicycle.speed_max,
+                                                  Eigen::Vector4d(guess.x(), guess.y(), sc.initial.heading, sc.initial.speed));
   parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
   if (sc.filter == FilterKind::cbf) {
     parts.filter = std::make_unique<UnicycleCbfFilter>(sc.cbf);
   } else {
     parts.filter = std::make_unique<NoFilter>();
   }
-  parts.vehicle = std::move(unicycle);
+}
+
+void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
+  const Eigen::Vector2d rel0 = vec2(sc.initial.relative_position);
+  parts.vehicle = std::make_unique<Glider>(sc.glider);
+
+  // Start in the steady glide of the trim inputs, turned to the scenario's heading.
+  GliderState s = settle_glider(sc.glider, GliderInput{sc.glider_initial.trim_m0, sc.glider_initial.trim_rp1, 0.0});
+  const Eigen::Vector3d euler = euler_from_rotation(s.rotation);
+  s.rotation = rotation_from_euler(euler[0], euler[1], sc.initial.heading);
+  s.position = Eigen::Vector3d(target0.position.x() + rel0.x(), target0.position.y() + rel0.y(), sc.glider_initial.depth);
+  parts.initial_state.resize(kGliderStateSize);
+  pack_glider_state(s, parts.initial_state.data());
+
+  const GliderNoiseParams& n = sc.glider_noise;
+  parts.noise_std.resize(11);
+  parts.noise_std << n.range_std, n.depth_std, n.attitude_std, n.attitude_std, n.attitude_std, n.velocity_std,
+      n.velocity_std, n.velocity_std, n.rate_std, n.rate_std, n.rate_std;
+  parts.estimator = std::make_unique<GliderEkf>(sc.glider_ekf, rel0 + vec2(sc.initial.estimate_offset), sc.figure8.depth);
+  parts.nominal = std::make_unique<GliderBackstepping>(sc.glider, sc.backstepping, sc.simulation.dt,
+                                                       sc.glider_initial.depth);
+  if (sc.filter == FilterKind::cbf) {
+    parts.filter = std::make_unique<GliderCbfFilter>(sc.glider, sc.cbf);
+  } else {
+    parts.filter = std::make_unique<NoFilter>();
+  }
+}
+
+}  // namespace
+
+LoopParts build_parts(const Scenario& sc) {
+  LoopParts parts;
+  const Figure8Params& f8 = sc.figure8;
+  parts.target = std::make_unique<FigureEight>(f8.amplitude_x, f8.amplitude_y, f8.period,
+                                               Eigen::Vector2d(f8.center_x, f8.center_y), f8.depth);
+  const TargetState target0 = parts.target->at(0.0);
+  switch (sc.vehicle) {
+    case VehicleKind::unicycle: build_unicycle(sc, target0, parts); break;
+    case VehicleKind::glider: build_glider(sc, target0, parts); break;
+  }
   return parts;
 }
 

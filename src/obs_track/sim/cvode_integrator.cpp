@@ -130,6 +130,7 @@ void CvodeIntegrator::advance(double t0, double t1, Eigen::VectorXd& x) {
       t = t1;  // CV_SUCCESS or CV_TSTOP_RETURN: the stop time was reached exactly
     }
   }
+  m.system.end_segment(t1, y);
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(y[i])) throw IntegrationError("integrator produced a non-finite state", t1);
   }

@@ -17,6 +17,8 @@ class OdeSystem {
   virtual void on_event(double /*t*/, double* /*x*/, const int* /*which*/) {}
   // Called at the start of every held-input segment, before integration.
   virtual void begin_segment(double /*t*/, double* /*x*/) {}
+  // Called when a held-input segment ends (e.g. to re-orthonormalise a rotation matrix).
+  virtual void end_segment(double /*t*/, double* /*x*/) {}
 };
 
 }  // namespace obs_track

@@ -5,8 +5,8 @@
 
 namespace obs_track {
 
-FigureEight::FigureEight(double amplitude_x, double amplitude_y, double period, Eigen::Vector2d center)
-    : ax_(amplitude_x), ay_(amplitude_y), w_(2.0 * std::numbers::pi / period), center_(center) {}
+FigureEight::FigureEight(double amplitude_x, double amplitude_y, double period, Eigen::Vector2d center, double depth)
+    : ax_(amplitude_x), ay_(amplitude_y), w_(2.0 * std::numbers::pi / period), center_(center), depth_(depth) {}
 
 TargetState FigureEight::at(double t) const {
   const double s1 = std::sin(w_ * t), c1 = std::cos(w_ * t);
@@ -15,6 +15,7 @@ TargetState FigureEight::at(double t) const {
   s.position = center_ + Eigen::Vector2d(ax_ * s1, ay_ * s2);
   s.velocity = Eigen::Vector2d(ax_ * w_ * c1, 2.0 * ay_ * w_ * c2);
   s.acceleration = Eigen::Vector2d(-ax_ * w_ * w_ * s1, -4.0 * ay_ * w_ * w_ * s2);
+  s.depth = depth_;
   return s;
 }
 

@@ -9,6 +9,7 @@ struct TargetState {
   Eigen::Vector2d position;
   Eigen::Vector2d velocity;
   Eigen::Vector2d acceleration;
+  double depth = 0.0;  // m, positive down; constant along the path
 };
 
 }  // namespace obs_track

@@ -1,0 +1,34 @@
+#pragma once
+// The glider's baseline tracking controller (GLIDER.md §6, our reconstruction of the
+// published backstepping law, which is not available):
+// - depth and pitch each by two-step backstepping; both second derivatives are affine in
+//   (m0, r_p1) at a fixed tail angle, with a diagonal input matrix, so each is solved directly;
+// - the pitch error is modified by the along-track error (theta_r = theta_d + sgn(theta_d) c
+//   tanh(k_o e_a)): the glide steepens when ahead, flattens when behind;
+// - the tail steers the course angle through the quasi-steady turn gain (psi_dot ~ G V_h delta);
+// - pursuit (course straight at the target) once the target is more than Delta behind.
+// The pitch reference switches sign at the depth thresholds and the depth reference is a
+// triangle wave between them, both held as controller state.
+
+#include "obs_track/control/controller.hpp"
+#include "obs_track/scenario/scenario.hpp"
+
+namespace obs_track {
+
+class GliderBackstepping final : public NominalController {
+ public:
+  GliderBackstepping(const GliderParams& model, const BacksteppingParams& gains, double dt, double initial_depth);
+  const char* name() const override { return "backstepping"; }
+  Eigen::VectorXd command(const Feedback& feedback, const InputBox& box) override;
+
+ private:
+  void advance_references(double depth);
+
+  GliderParams model_;
+  BacksteppingParams k_;
+  double dt_;
+  bool descending_ = true;
+  double depth_ref_;
+};
+
+}  // namespace obs_track

@@ -1,0 +1,84 @@
+#include "obs_track/vehicles/glider.hpp"
+
+#include <cmath>
+
+#include "obs_track/math/observability.hpp"
+
+namespace obs_track {
+
+namespace {
+
+// The true glider with the inputs held over a sample. R is integrated as nine free numbers,
+// so it drifts off SO(3) at the level of the integration error; end_segment projects it back
+// after each sample (the state between samples is never seen by anyone else).
+class GliderPlant final : public Plant {
+ public:
+  explicit GliderPlant(const GliderParams& p) : params_(p) {}
+
+  int size() const override { return kGliderStateSize; }
+  void hold(const Eigen::VectorXd& u) override {
+    u_.m0 = u[GliderInputIndex::m0];
+    u_.rp1 = u[GliderInputIndex::rp1];
+    u_.delta = u[GliderInputIndex::delta];
+  }
+
+  void rhs(double, const double* x, double* xdot) const override { glider_derivative(params_, x, u_, xdot); }
+
+  void end_segment(double, double* x) override {
+    GliderState s = unpack_glider_state(x);
+    s.rotation = orthonormalize(s.rotation);
+    pack_glider_state(s, x);
+  }
+
+ private:
+  GliderParams params_;
+  GliderInput u_;
+};
+
+}  // namespace
+
+std::unique_ptr<Plant> Glider::make_plant() const { return std::make_unique<GliderPlant>(params_); }
+
+Eigen::VectorXd Glider::measure(const Eigen::VectorXd& x, const TargetState& target) const {
+  const GliderState s = unpack_glider_state(x.data());
+  const Eigen::Vector3d rel(s.position.x() - target.position.x(), s.position.y() - target.position.y(),
+                            s.position.z() - target.depth);
+  const Eigen::Vector3d euler = euler_from_rotation(s.rotation);
+  Eigen::VectorXd y(GliderMeasurementIndex::size);
+  y << rel.norm(), s.position.z(), euler, s.velocity, s.rate;
+  return y;
+}
+
+RelativeKinematics Glider::relative(const Eigen::VectorXd& x, const TargetState& target) const {
+  const GliderState s = unpack_glider_state(x.data());
+  const Eigen::Vector3d inertial_velocity = s.rotation * s.velocity;
+  return {s.position.head<2>() - target.position, inertial_velocity.head<2>() - target.velocity};
+}
+
+Eigen::VectorXd Glider::feedback_state(const Eigen::Vector2d& relative_position,
+                                       const Eigen::VectorXd& measurement) const {
+  Eigen::VectorXd f(GliderFeedbackIndex::size);
+  f.head<2>() = relative_position;
+  // Everything after the range channel, in order: depth, roll, pitch, yaw, v1..v3, w1..w3.
+  f.tail<10>() = measurement.segment<10>(GliderMeasurementIndex::depth);
+  return f;
+}
+
+InputBox Glider::input_box(const Feedback&, double) const {
+  InputBox box;
+  box.upper = Eigen::Vector3d(params_.m0_max, params_.rp1_max, params_.delta_max);
+  box.lower = -box.upper;
+  return box;
+}
+
+double Glider::full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
+                                                    const Eigen::VectorXd&) const {
+  // Depth, attitude, body velocity and rate are measured directly, so their rows of the full
+  // observability matrix are identity blocks; the only rank-relevant block is the compressed
+  // O_p of paper Eq. (22) in the horizontal relative position, [[x_r, y_r], [v_xr, v_yr]]
+  // (the range gradient and that of its first Lie derivative, as for the unicycle, Eq. 15).
+  const RelativeKinematics k = relative(x, target);
+  return inverse_condition_number_2x2(k.position.x(), k.position.y(), k.velocity.x(), k.velocity.y());
+}
+
+}  // namespace obs_track

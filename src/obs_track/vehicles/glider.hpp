@@ -1,0 +1,72 @@
+#pragma once
+// The gliding robotic fish as a Vehicle (GLIDER.md §1-§5, paper Section IV-C): the plant
+// integrates the 18-number state of glider_model.hpp (absolute position, R row-major, body
+// velocity, body rate) with the inputs u = [m0, r_p1, delta] held over each sample.
+
+#include <Eigen/Core>
+
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/vehicles/glider_model.hpp"
+#include "obs_track/vehicles/vehicle.hpp"
+
+namespace obs_track {
+
+// Layout of Glider::measure (11 channels, noise-free there): the 3D range to the target, the
+// depth, the ZYX Euler angles and the body velocity and rate.
+struct GliderMeasurementIndex {
+  static constexpr int range = 0, depth = 1, roll = 2, pitch = 3, yaw = 4;
+  static constexpr int v1 = 5, v2 = 6, v3 = 7, w1 = 8, w2 = 9, w3 = 10;
+  static constexpr int size = 11;
+};
+
+// Layout of Glider::feedback_state (12 numbers), what the controller and the barrier see:
+// the horizontal relative position (tracker minus target; from the truth under state
+// feedback, the estimate under output feedback), then the measured depth, Euler angles, body
+// velocity and body rate (the measurement without its range channel).
+struct GliderFeedbackIndex {
+  static constexpr int x_r = 0, y_r = 1, depth = 2, roll = 3, pitch = 4, yaw = 5;
+  static constexpr int v1 = 6, v2 = 7, v3 = 8, w1 = 9, w2 = 10, w3 = 11;
+  static constexpr int size = 12;
+};
+
+// Layout of the input vector (plant hold, controller output, input box).
+struct GliderInputIndex {
+  static constexpr int m0 = 0, rp1 = 1, delta = 2;
+  static constexpr int size = 3;
+};
+
+class Glider final : public Vehicle {
+ public:
+  explicit Glider(const GliderParams& params) : params_(params) {}
+
+  const GliderParams& params() const { return params_; }
+
+  const char* name() const override { return "glider"; }
+  std::vector<std::string> state_names() const override {
+    return {"x", "y", "z", "r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33",
+            "v1", "v2", "v3", "w1", "w2", "w3"};
+  }
+  std::vector<std::string> input_names() const override { return {"m0", "rp1", "delta"}; }
+  std::vector<std::string> measurement_names() const override {
+    return {"range", "depth", "roll", "pitch", "yaw", "v1", "v2", "v3", "w1", "w2", "w3"};
+  }
+
+  // hold(u) with u = [m0, r_p1, delta]; rhs = glider_derivative; no events; end_segment
+  // re-orthonormalises R in place (the integrator calls it after every sample).
+  std::unique_ptr<Plant> make_plant() const override;
+
+  Eigen::VectorXd measure(const Eigen::VectorXd& x, const TargetState& target) const override;
+  // Paper Eq. (22): horizontal relative position and horizontal relative velocity (R v)_xy - v_ta.
+  RelativeKinematics relative(const Eigen::VectorXd& x, const TargetState& target) const override;
+  Eigen::VectorXd feedback_state(const Eigen::Vector2d& relative_position,
+                                 const Eigen::VectorXd& measurement) const override;
+  // The fixed box |m0| <= m0_max, |r_p1| <= rp1_max, |delta| <= delta_max (GLIDER.md §1).
+  InputBox input_box(const Feedback& feedback, double dt) const override;
+  double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
+                                              const Eigen::VectorXd& u) const override;
+
+ private:
+  GliderParams params_;
+};
+
+}  // namespace obs_track
