@@ -19,6 +19,7 @@ target:
   amplitude_y: 3              # m, ay (>= 0)
   period: 250                 # s, time of one figure-8, w = 2 pi / period (> 0)
   center: [0, 0]              # m, [cx, cy]
+  depth: 0                    # m, the target's constant depth, positive down; 0 is the surface (>= 0; the unicycle ignores it)
 
 initial:                      # the true state at t = 0
   relative_position: [3, 1]   # m, [x_r, y_r]: tracker minus target (initial tracking error sqrt(10) m)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Reproduces the paper's Table I and Figure 1 from the bundled scenarios:
-#   results/table1.csv, results/table1.md      seed 1, our numbers beside the paper's
-#   results/table1_mc.csv, results/table1_mc.md seeds 1-100: mean ± std, claim pass rates
-#   results/table1_claims.csv                    per-seed claim results (C1-C5)
-#   results/figure1.png                          the four paths and the target's (seed 1)
+# Reproduces the paper's Tables I and II and Figures 1 and 2 from the bundled scenarios:
+#   results/tableN.csv, results/tableN.md         seed 1, our numbers beside the paper's
+#   results/tableN_mc.csv, results/tableN_mc.md   seeds 1-100: mean ± std, claim pass rates
+#   results/tableN_claims.csv                     per-seed claim results (C1-C5, G1-G3)
+#   results/figure1.png, results/figure2.png      the four paths and the target's (seed 1)
+#   results/table2_brisk*                         the glider's "brisk tracker" variant (SCENARIOS.md §2)
 # Set SEEDS (default 1-100) to change the Monte Carlo.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -14,23 +15,31 @@ res="$root/results"
 mkdir -p "$res"
 cd "$root"
 
-t1=(scenarios/paper/table1/state_nocbf.yaml scenarios/paper/table1/output_nocbf.yaml
-    scenarios/paper/table1/state_cbf.yaml scenarios/paper/table1/output_cbf.yaml)
-paper=scenarios/paper/table1/paper.csv
+# table NAME DIR TITLE: seed-1 table, Monte Carlo with claims, and the figure of seed 1.
+table() {
+  local name="$1" dir="$2" title="$3"
+  local cases=("$dir/state_nocbf.yaml" "$dir/output_nocbf.yaml" "$dir/state_cbf.yaml" "$dir/output_cbf.yaml")
+  local paper=()
+  [ -f "$dir/paper.csv" ] && paper=(--paper "$dir/paper.csv")
+  echo "== $name, seed 1"
+  "$bin" table "${cases[@]}" --seeds 1 "${paper[@]}" -o "$res/$name.csv" --markdown "$res/$name.md"
+  echo "== $name, seeds ${SEEDS:-1-100} (Monte Carlo)"
+  "$bin" table "${cases[@]}" --seeds "${SEEDS:-1-100}" "${paper[@]}" -o "$res/${name}_mc.csv" \
+    --markdown "$res/${name}_mc.md" --claims "$res/${name}_claims.csv"
+  echo "== $name: paths of seed 1"
+  local specs=()
+  for s in "${cases[@]}"; do
+    local case_name
+    case_name="$(basename "$s" .yaml)"
+    "$bin" run "$s" -o "$res/runs/$name/$case_name" >/dev/null
+    specs+=("$case_name=$res/runs/$name/$case_name")
+  done
+  "$root/scripts/plot_paths.sh" "$res/$name.png" "$title (seed 1)" "${specs[@]}"
+}
 
-echo "== Table I, seed 1"
-"$bin" table "${t1[@]}" --seeds 1 --paper "$paper" -o "$res/table1.csv" --markdown "$res/table1.md"
-
-echo "== Table I, seeds ${SEEDS:-1-100} (Monte Carlo)"
-"$bin" table "${t1[@]}" --seeds "${SEEDS:-1-100}" --paper "$paper" -o "$res/table1_mc.csv" \
-  --markdown "$res/table1_mc.md" --claims "$res/table1_claims.csv"
-
-echo "== Figure 1 (seed 1)"
-specs=()
-for s in "${t1[@]}"; do
-  name="$(basename "$s" .yaml)"
-  "$bin" run "$s" -o "$res/runs/table1/$name" >/dev/null
-  specs+=("$name=$res/runs/table1/$name")
-done
-"$root/scripts/plot_paths.sh" "$res/figure1.png" "Unicycle tracking a figure-8 target (seed 1)" "${specs[@]}"
-echo "wrote $res/table1.csv $res/table1.md $res/table1_mc.csv $res/table1_mc.md $res/table1_claims.csv $res/figure1.png"
+table table1 scenarios/paper/table1 "Unicycle tracking a figure-8 target"
+table table2 scenarios/paper/table2 "Gliding robotic fish tracking a figure-8 target, x-y projection"
+table table2_brisk scenarios/paper/table2_brisk "Glider, brisk tracker variant, x-y projection"
+cp "$res/table1.png" "$res/figure1.png"
+cp "$res/table2.png" "$res/figure2.png"
+echo "wrote $res/: table1*, table2*, table2_brisk*, figure1.png, figure2.png"

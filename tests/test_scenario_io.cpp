@@ -78,6 +78,51 @@ OneProblem one_problem(const TempDir& dir, const std::string& contents,
 
 std::string source_file(const std::string& relative) { return std::string(OBS_TRACK_SOURCE_DIR) + "/" + relative; }
 
+void check_same_glider(const obs_track::GliderParams& a, const obs_track::GliderParams& b) {
+  CHECK(a.g == b.g);
+  CHECK(a.rho == b.rho);
+  CHECK(a.mass == b.mass);
+  CHECK(a.movable_mass == b.movable_mass);
+  CHECK(a.offset_mass == b.offset_mass);
+  CHECK(a.offset_mass_z == b.offset_mass_z);
+  CHECK(a.inertia == b.inertia);
+  CHECK(a.rate_damping == b.rate_damping);
+  CHECK(a.area == b.area);
+  CHECK(a.cd0 == b.cd0);
+  CHECK(a.cd_alpha == b.cd_alpha);
+  CHECK(a.cd_delta == b.cd_delta);
+  CHECK(a.cfs_beta == b.cfs_beta);
+  CHECK(a.cfs_delta == b.cfs_delta);
+  CHECK(a.cl0 == b.cl0);
+  CHECK(a.cl_alpha == b.cl_alpha);
+  CHECK(a.lift_cos_alpha == b.lift_cos_alpha);
+  CHECK(a.cm0 == b.cm0);
+  CHECK(a.cmp_alpha == b.cmp_alpha);
+  CHECK(a.cmr_beta == b.cmr_beta);
+  CHECK(a.cmy_beta == b.cmy_beta);
+  CHECK(a.cmy_delta == b.cmy_delta);
+  CHECK(a.kq == b.kq);
+  CHECK(a.m0_max == b.m0_max);
+  CHECK(a.rp1_max == b.rp1_max);
+  CHECK(a.delta_max == b.delta_max);
+}
+
+void check_same_backstepping(const obs_track::BacksteppingParams& a, const obs_track::BacksteppingParams& b) {
+  CHECK(a.k_o == b.k_o);
+  CHECK(a.c == b.c);
+  CHECK(a.k_z == b.k_z);
+  CHECK(a.k_1 == b.k_1);
+  CHECK(a.k_xi == b.k_xi);
+  CHECK(a.k_3 == b.k_3);
+  CHECK(a.k_eta == b.k_eta);
+  CHECK(a.lookahead == b.lookahead);
+  CHECK(a.turn_gain == b.turn_gain);
+  CHECK(a.pitch_ref == b.pitch_ref);
+  CHECK(a.depth_top == b.depth_top);
+  CHECK(a.depth_bottom == b.depth_bottom);
+  CHECK(a.depth_rate == b.depth_rate);
+}
+
 // Every field of a Scenario but source_path (which says where it was read, not what it is).
 // When a field is added to scenario.hpp, add it here, to the schema and to the writer.
 void check_same_fields(const Scenario& a, const Scenario& b) {
@@ -87,12 +132,26 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.unicycle.speed_max == b.unicycle.speed_max);
   CHECK(a.unicycle.turn_rate_max == b.unicycle.turn_rate_max);
   CHECK(a.unicycle.accel_max == b.unicycle.accel_max);
+  check_same_glider(a.glider, b.glider);
+  CHECK(a.glider_initial.depth == b.glider_initial.depth);
+  CHECK(a.glider_initial.trim_m0 == b.glider_initial.trim_m0);
+  CHECK(a.glider_initial.trim_rp1 == b.glider_initial.trim_rp1);
+  CHECK(a.glider_noise.range_std == b.glider_noise.range_std);
+  CHECK(a.glider_noise.depth_std == b.glider_noise.depth_std);
+  CHECK(a.glider_noise.attitude_std == b.glider_noise.attitude_std);
+  CHECK(a.glider_noise.velocity_std == b.glider_noise.velocity_std);
+  CHECK(a.glider_noise.rate_std == b.glider_noise.rate_std);
+  CHECK(a.glider_ekf.process_std == b.glider_ekf.process_std);
+  CHECK(a.glider_ekf.initial_std == b.glider_ekf.initial_std);
+  CHECK(a.glider_ekf.range_std == b.glider_ekf.range_std);
+  check_same_backstepping(a.backstepping, b.backstepping);
   CHECK(a.target == b.target);
   CHECK(a.figure8.amplitude_x == b.figure8.amplitude_x);
   CHECK(a.figure8.amplitude_y == b.figure8.amplitude_y);
   CHECK(a.figure8.period == b.figure8.period);
   CHECK(a.figure8.center_x == b.figure8.center_x);
   CHECK(a.figure8.center_y == b.figure8.center_y);
+  CHECK(a.figure8.depth == b.figure8.depth);
   CHECK(a.initial.relative_position == b.initial.relative_position);
   CHECK(a.initial.heading == b.initial.heading);
   CHECK(a.initial.speed == b.initial.speed);
@@ -118,8 +177,8 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.integrator.max_steps == b.integrator.max_steps);
 }
 
-Scenario defaults_named(const std::string& name) {
-  Scenario scenario;
+Scenario defaults_named(const std::string& name, obs_track::VehicleKind vehicle = obs_track::VehicleKind::unicycle) {
+  Scenario scenario = obs_track::default_scenario(vehicle);
   scenario.name = name;
   return scenario;
 }
@@ -146,6 +205,9 @@ std::string without_comments(const std::string& yaml) {
 }
 
 constexpr const char* kMinimal = "schema_version: 1\nvehicle: {type: unicycle}\n";
+constexpr const char* kMinimalGlider = "schema_version: 1\nvehicle: {type: glider}\n";
+
+const std::vector<std::string> kTableStems = {"state_nocbf", "output_nocbf", "state_cbf", "output_cbf"};
 
 }  // namespace
 
@@ -299,7 +361,7 @@ TEST_CASE("values out of range say what range is expected", "[io]") {
       {"filter:\n  type: cbff\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'cbff' (did you mean 'cbf'?)"},
       {"filter:\n  type: CBF\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'CBF' (did you mean 'cbf'?)"},
       {"integrator:\n  method: rk4\n", "3:11: integrator.method: expected one of 'adams', 'bdf', got 'rk4'"},
-      {"vehicle:\n  type: glider\n  wing: 1\n", "3:9: vehicle.type: expected 'unicycle', got 'glider'"},
+      {"vehicle:\n  type: boat\n  wing: 1\n", "3:9: vehicle.type: expected one of 'unicycle', 'glider', got 'boat'"},
       {"initial:\n  speed: -0.5\n", "3:10: initial.speed: expected a speed within +-vehicle.speed_max = 0.3, got '-0.5'"},
       {"simulation:\n  duration: 250.1\n",
        "3:13: simulation.duration: expected a whole multiple of simulation.dt = 0.2 (1250.5 steps), got '250.1'"},
@@ -448,6 +510,161 @@ TEST_CASE("file positions stay on the file's own values beside overridden ones",
   CHECK(problems == expected);
 }
 
+// --- the glider: its own keys, defaults and checks ---------------------------------------------
+
+TEST_CASE("a minimal glider file gives the glider's defaults", "[io]") {
+  TempDir dir;
+  const Scenario loaded = load_scenario(dir.write("glider_case.yaml", kMinimalGlider));
+  check_same_fields(loaded, defaults_named("glider_case", obs_track::VehicleKind::glider));
+  CHECK(loaded.vehicle == obs_track::VehicleKind::glider);
+  CHECK(loaded.nominal == obs_track::NominalKind::backstepping);
+  CHECK(loaded.cbf.gamma == 0.5);
+  CHECK(loaded.figure8.amplitude_x == 4.0);
+  CHECK(loaded.figure8.amplitude_y == 2.0);
+  CHECK(loaded.glider.delta_max == std::numbers::pi / 4.0);
+
+  // The type decides the defaults wherever it stands in the file, and an override can set it.
+  const std::string late = dir.write("late.yaml", "schema_version: 1\nfilter: {type: cbf}\nvehicle: {type: glider}\n");
+  CHECK(load_scenario(late).cbf.gamma == 0.5);
+  CHECK(load_scenario(dir.write("u.yaml", kMinimal), {"vehicle.type=glider"}).nominal ==
+        obs_track::NominalKind::backstepping);
+}
+
+TEST_CASE("the glider's EKF range std defaults to its noise range std", "[io]") {
+  TempDir dir;
+  const std::string derived =
+      dir.write("derived.yaml", "schema_version: 1\nvehicle: {type: glider}\nnoise: {range_std: 0.4}\n");
+  CHECK(load_scenario(derived).glider_ekf.range_std == 0.4);
+  const auto [path, message] =
+      one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\nnoise:\n  range_std: 0\n");
+  CHECK(message == path + ":4:14: ekf.range_std: must be given when noise.range_std is 0 "
+                          "(it defaults to noise.range_std, and a zero std makes the EKF's R singular)");
+  const std::string given =
+      dir.write("given.yaml", "schema_version: 1\nvehicle: {type: glider}\nnoise: {range_std: 0}\nekf: {range_std: 0.1}\n");
+  CHECK(load_scenario(given).glider_ekf.range_std == 0.1);
+}
+
+TEST_CASE("a key of the other vehicle is unknown, and the message says whose it is", "[io]") {
+  TempDir dir;
+  struct Case {
+    std::string yaml;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"vehicle: {type: glider}\nnoise:\n  heading_std: 0.02\n",
+       "4:3: unknown key 'noise.heading_std' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "valid here: seed, range_std, depth_std, attitude_std, velocity_std, rate_std)"},
+      {"vehicle: {type: glider}\ninitial:\n  speed: 0.1\n",
+       "4:3: unknown key 'initial.speed' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "valid here: relative_position, heading, depth, trim_m0, trim_rp1, estimate_offset)"},
+      {"vehicle: {type: glider}\nekf:\n  measurement_std: [0.2, 0.02, 0.01]\n",
+       "4:3: unknown key 'ekf.measurement_std' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "valid here: process_std, initial_std, range_std)"},
+      {"vehicle: {type: glider}\ncontroller:\n  one_step_mpc: {turn_rate_grid: 3}\n",
+       "4:3: unknown key 'controller.one_step_mpc' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "valid here: nominal, backstepping)"},
+      {"vehicle: {type: glider, accel_max: 1}\n", "2:25: unknown key 'vehicle.accel_max' for vehicle.type glider "
+                                                   "(it is for vehicle.type unicycle; valid here: type, g, rho, mass,"},
+      {"vehicle: {type: glider}\nnoise:\n  depht_std: 0.02\n",
+       "4:3: unknown key 'noise.depht_std' for vehicle.type glider (did you mean 'depth_std'?)"},
+      {"initial:\n  trim_m0: 0.03\n", "3:3: unknown key 'initial.trim_m0' for vehicle.type unicycle (it is for "
+                                        "vehicle.type glider; valid here: relative_position, heading, speed, estimate_offset)"},
+      {"controller:\n  backstepping: {k_o: 1}\n",
+       "3:3: unknown key 'controller.backstepping' for vehicle.type unicycle (it is for vehicle.type glider; "
+       "valid here: nominal, one_step_mpc)"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.yaml);
+    const auto [path, message] = one_problem(dir, "schema_version: 1\n" + c.yaml);
+    CHECK_THAT(message, StartsWith(path + ":" + c.expected));
+  }
+}
+
+TEST_CASE("the nominal controller must be one of the vehicle's", "[io]") {
+  TempDir dir;
+  {
+    const auto [path, message] =
+        one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\ncontroller:\n  nominal: one_step_mpc\n");
+    CHECK(message == path + ":4:12: controller.nominal: expected a nominal controller of vehicle.type glider "
+                            "('backstepping'), got 'one_step_mpc'");
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\ncontroller:\n  nominal: backstepping\n");
+    CHECK(message == path + ":3:12: controller.nominal: expected a nominal controller of vehicle.type unicycle "
+                            "('one_step_mpc'), got 'backstepping'");
+  }
+  {
+    const auto [path, message] =
+        one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\ncontroller: {nominal: backsteping}\n");
+    CHECK(message == path + ":3:23: controller.nominal: expected one of 'one_step_mpc', 'backstepping', "
+                            "got 'backsteping' (did you mean 'backstepping'?)");
+  }
+}
+
+TEST_CASE("glider values out of range name the key path and its position", "[io]") {
+  TempDir dir;
+  struct Case {
+    std::string yaml;  // after "schema_version: 1\nvehicle:\n  type: glider\n"
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"  movable_mass: -0.8\n", "4:17: vehicle.movable_mass: expected a number > 0, got '-0.8'"},
+      {"  mass: [3.88, -9.9, 5.32]\n", "4:16: vehicle.mass[1]: expected a number > 0, got '-9.9'"},
+      {"  inertia: [0.8, 0.05]\n", "4:12: vehicle.inertia: expected a list of 3 numbers > 0, got a list of 2 items"},
+      {"  rate_damping: [0, -1, 0]\n", "4:21: vehicle.rate_damping[1]: expected a number >= 0, got '-1'"},
+      {"  rho: 0\n", "4:8: vehicle.rho: expected a number > 0, got '0'"},
+      {"  cd_alpha: .inf\n", "4:13: vehicle.cd_alpha: expected a finite number, got '.inf'"},
+      {"  delta_max: 0\n", "4:14: vehicle.delta_max: expected a number > 0, got '0'"},
+      {"  lift_cos_alpha: yes\n", "4:19: vehicle.lift_cos_alpha: expected true or false, got 'yes'"},
+      {"  lift_cos_alpha: 'true'\n", "4:19: vehicle.lift_cos_alpha: expected true or false, got the quoted text 'true'"},
+      {"target:\n  depth: -1\n", "5:10: target.depth: expected a number >= 0, got '-1'"},
+      {"initial:\n  depth: -0.5\n", "5:10: initial.depth: expected a number >= 0, got '-0.5'"},
+      {"initial:\n  trim_m0: 0.2\n",
+       "5:12: initial.trim_m0: expected a nonzero net buoyancy within +-vehicle.m0_max = 0.1, got '0.2'"},
+      {"initial:\n  trim_m0: 0\n",
+       "5:12: initial.trim_m0: expected a nonzero net buoyancy within +-vehicle.m0_max = 0.1, got '0'"},
+      {"initial:\n  trim_rp1: -0.03\n",
+       "5:13: initial.trim_rp1: expected a mass position within +-vehicle.rp1_max = 0.02, got '-0.03'"},
+      {"  rp1_max: 0.004\n", "1:1: initial.trim_rp1: expected a mass position within +-vehicle.rp1_max = 0.004, "
+                             "got the default 0.005"},
+      {"noise:\n  attitude_std: -0.01\n", "5:17: noise.attitude_std: expected a number >= 0, got '-0.01'"},
+      {"ekf:\n  initial_std: 0\n", "5:16: ekf.initial_std: expected a number > 0, got '0'"},
+      {"ekf:\n  process_std: [0.003, 0.003]\n", "5:16: ekf.process_std: expected a number, got a list of 2 items"},
+      {"controller:\n  backstepping:\n    c: -0.1\n", "6:8: controller.backstepping.c: expected a number >= 0, got '-0.1'"},
+      {"controller:\n  backstepping:\n    lookahead: 0\n",
+       "6:16: controller.backstepping.lookahead: expected a number > 0, got '0'"},
+      {"controller:\n  backstepping:\n    depth_top: 3\n    depth_bottom: 2\n",
+       "7:19: controller.backstepping.depth_bottom: expected a depth > controller.backstepping.depth_top = 3, got '2'"},
+      {"controller:\n  backstepping:\n    depth_top: 5\n",
+       "6:16: controller.backstepping.depth_top: expected a depth < controller.backstepping.depth_bottom = 5, got '5'"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.yaml);
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nvehicle:\n  type: glider\n" + c.yaml);
+    CHECK(message == path + ":" + c.expected);
+  }
+}
+
+TEST_CASE("booleans are YAML 1.2's true and false only", "[io]") {
+  TempDir dir;
+  const std::string path = dir.write("bool.yaml", kMinimalGlider);
+  const auto set_lift = [](const std::string& value) { return std::vector<std::string>{"vehicle.lift_cos_alpha=" + value}; };
+  for (const char* yes : {"true", "True", "TRUE"}) CHECK(load_scenario(path, set_lift(yes)).glider.lift_cos_alpha);
+  CHECK_FALSE(load_scenario(path, set_lift("false")).glider.lift_cos_alpha);
+  for (const char* other : {"yes", "on", "1", "y", "tru"}) {
+    INFO(other);
+    CHECK(validate_scenario(path, set_lift(other)).size() == 1);
+  }
+}
+
+TEST_CASE("an unknown vehicle type is the only problem reported", "[io]") {
+  // Every other section's keys depend on the type, so nothing else can be judged.
+  TempDir dir;
+  const auto [path, message] =
+      one_problem(dir, "schema_version: 1\nvehicle: {type: glidr, wing: 1}\nnoise: {depth_std: 0.1}\ncolour: red\n");
+  CHECK(message == path + ":2:17: vehicle.type: expected one of 'unicycle', 'glider', got 'glidr' (did you mean 'glider'?)");
+}
+
 // --- defaults, bundled files, round trip ---------------------------------------------------
 
 TEST_CASE("a minimal file gives the built-in defaults, named after the file", "[io]") {
@@ -465,21 +682,28 @@ TEST_CASE("sections left empty read as all defaults", "[io]") {
   check_same_fields(load_scenario(path), defaults_named("empty_sections"));
 }
 
-TEST_CASE("configs/unicycle.yaml is exactly the built-in defaults, with every key written", "[io]") {
-  const std::string path = source_file("configs/unicycle.yaml");
-  const Scenario loaded = load_scenario(path);
-  check_same_fields(loaded, defaults_named("unicycle"));
+TEST_CASE("configs/unicycle.yaml and configs/glider.yaml are exactly the built-in defaults, with every key written",
+          "[io]") {
+  using obs_track::VehicleKind;
+  for (const VehicleKind vehicle : {VehicleKind::unicycle, VehicleKind::glider}) {
+    const std::string stem = obs_track::to_string(vehicle);
+    INFO(stem);
+    const std::string path = source_file("configs/" + stem + ".yaml");
+    const Scenario loaded = load_scenario(path);
+    check_same_fields(loaded, defaults_named(stem, vehicle));
 
-  // It must name every key that the resolved form writes, so it documents the whole schema.
-  std::set<std::string> config_keys, resolved_keys;
-  collect_key_paths(YAML::LoadFile(path), "", config_keys);
-  collect_key_paths(YAML::Load(scenario_to_yaml(loaded)), "", resolved_keys);
-  CHECK(config_keys == resolved_keys);
+    // It must name every key that the resolved form writes, so it documents the whole schema.
+    std::set<std::string> config_keys, resolved_keys;
+    collect_key_paths(YAML::LoadFile(path), "", config_keys);
+    collect_key_paths(YAML::Load(scenario_to_yaml(loaded)), "", resolved_keys);
+    CHECK(config_keys == resolved_keys);
+  }
 }
 
-TEST_CASE("the bundled Table I scenarios load as the paper's four unicycle cases", "[io]") {
+TEST_CASE("the bundled Table I and II scenarios load as the paper's four cases of each vehicle", "[io]") {
   using obs_track::FeedbackKind;
   using obs_track::FilterKind;
+  using obs_track::VehicleKind;
   struct Case {
     std::string stem;
     FilterKind filter;
@@ -489,21 +713,36 @@ TEST_CASE("the bundled Table I scenarios load as the paper's four unicycle cases
                                    {"output_nocbf", FilterKind::none, FeedbackKind::output},
                                    {"state_cbf", FilterKind::cbf, FeedbackKind::state},
                                    {"output_cbf", FilterKind::cbf, FeedbackKind::output}};
-  for (const Case& c : cases) {
-    INFO(c.stem);
-    Scenario expected = defaults_named("table1/" + c.stem);
-    expected.filter = c.filter;
-    expected.feedback = c.feedback;
-    check_same_fields(load_scenario(source_file("scenarios/paper/table1/" + c.stem + ".yaml")), expected);
+  const std::vector<std::pair<std::string, VehicleKind>> tables = {{"table1", VehicleKind::unicycle},
+                                                                   {"table2", VehicleKind::glider}};
+  for (const auto& [table, vehicle] : tables) {
+    for (const Case& c : cases) {
+      INFO(table << "/" << c.stem);
+      Scenario expected = defaults_named(table + "/" + c.stem, vehicle);
+      expected.filter = c.filter;
+      expected.feedback = c.feedback;
+      check_same_fields(load_scenario(source_file("scenarios/paper/" + table + "/" + c.stem + ".yaml")), expected);
+    }
   }
 }
 
 TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   TempDir dir;
   std::vector<Scenario> originals;
-  for (const char* stem : {"state_nocbf", "output_nocbf", "state_cbf", "output_cbf"}) {
-    originals.push_back(load_scenario(source_file("scenarios/paper/table1/") + stem + ".yaml"));
+  for (const char* table : {"table1", "table2"}) {
+    for (const std::string& stem : kTableStems) {
+      originals.push_back(load_scenario(source_file("scenarios/paper/") + table + "/" + stem + ".yaml"));
+    }
   }
+  // A glider with every kind of value changed: lists, the boolean, negative coefficients.
+  const std::string glider = dir.write("glider.yaml", kMinimalGlider);
+  originals.push_back(load_scenario(glider, {"vehicle.mass=[4.1, 10.000000000000002, 5]", "vehicle.lift_cos_alpha=true",
+                                             "vehicle.rate_damping=[0.01, 0, 1e-300]", "vehicle.cmy_delta=-0.25",
+                                             "vehicle.offset_mass_z=-0.001", "target.depth=2.5",
+                                             "initial={depth: 0, trim_m0: -0.03, trim_rp1: -0.005}",
+                                             "noise={seed: 42, depth_std: 0, rate_std: 0.001}",
+                                             "ekf={process_std: 0, range_std: 0.3}", "controller.backstepping.c=0",
+                                             "controller.backstepping.depth_bottom=8.5", "filter.type=cbf"}));
   // Values that need all 17 digits, extremes, and a name YAML would otherwise misread.
   const std::string base = dir.write("tricky.yaml", kMinimal);
   originals.push_back(load_scenario(base, {"name='yes: \"quoted\" \\ # not a comment'", "filter.gamma=0.30000000000000004",
@@ -523,8 +762,29 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
     CHECK(std::signbit(reloaded.figure8.center_x) == std::signbit(original.figure8.center_x));
     CHECK(without_comments(scenario_to_yaml(reloaded)) == without_comments(yaml));
   }
+  const Scenario& changed_glider = originals[originals.size() - 2];
+  CHECK(changed_glider.glider.lift_cos_alpha);
+  CHECK(changed_glider.glider.mass == std::array{4.1, 10.000000000000002, 5.0});
+  CHECK(changed_glider.glider_ekf.range_std == 0.3);
   CHECK(originals.back().name == "yes: \"quoted\" \\ # not a comment");
   CHECK(originals.back().integrator.atol == std::numeric_limits<double>::denorm_min());
+}
+
+TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[io]") {
+  const std::string glider = scenario_to_yaml(defaults_named("g", obs_track::VehicleKind::glider));
+  CHECK_THAT(glider, Contains("  type: glider\n  g: 9.8\n"));
+  CHECK_THAT(glider, Contains("  lift_cos_alpha: false\n"));
+  CHECK_THAT(glider, Contains("  nominal: backstepping\n  backstepping:\n    k_o: 1.0\n"));
+  CHECK_THAT(glider, Contains("  process_std: 0.003\n  initial_std: 0.5\n  range_std: 0.2\n"));
+  CHECK_THAT(glider, Contains("  gamma: 0.5\n"));
+  for (const char* key : {"speed_max", "speed:", "heading_std", "measurement_std", "one_step_mpc"}) {
+    CHECK_THAT(glider, !Contains(key));
+  }
+  const std::string unicycle = scenario_to_yaml(defaults_named("u"));
+  for (const char* key : {"movable_mass", "trim_m0", "depth_std", "backstepping", "range_std: 0.2\n  depth"}) {
+    CHECK_THAT(unicycle, !Contains(key));
+  }
+  CHECK_THAT(unicycle, Contains("  center: [0.0, 0.0]\n  depth: 0.0\n"));
 }
 
 TEST_CASE("the resolved YAML writes doubles in their shortest round-trip form", "[io]") {

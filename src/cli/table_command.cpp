@@ -54,7 +54,10 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
                           const std::vector<BatchOutcome>& outcomes, std::string& per_seed_csv) {
   const CaseIndex idx = find_cases(scenarios);
   if (!idx.complete()) return "";
-  const auto& claims = unicycle_claims();
+  const bool glider = scenarios.front().vehicle == VehicleKind::glider;
+  for (const Scenario& s : scenarios)
+    if ((s.vehicle == VehicleKind::glider) != glider) return "";  // a mixed table has no claims
+  const std::vector<Claim>& claims = glider ? glider_claims() : unicycle_claims();
   std::vector<int> passed(claims.size(), 0);
   int evaluated = 0;
   per_seed_csv = "seed";
@@ -169,7 +172,7 @@ int run(const TableOptions& o) {
     if (!o.markdown.empty()) io::write_file_atomic(o.markdown, markdown);
     if (!o.claims_csv.empty()) {
       if (per_seed_claims.empty()) {
-        std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf)\n";
+        std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle\n";
         return kExitBadInput;
       }
       io::write_file_atomic(o.claims_csv, per_seed_claims);

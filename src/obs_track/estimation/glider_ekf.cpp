@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
 
 namespace obs_track {
 
 namespace {
-// Measurement layout of the glider (vehicles/glider.hpp): range, depth, roll, pitch, yaw, v1..v3, w1..w3.
-constexpr int kRange = 0, kDepth = 1, kRoll = 2, kVelocity = 5;
+using Meas = GliderMeasurementIndex;
 }  // namespace
 
 GliderEkf::GliderEkf(const GliderEkfParams& p, const Eigen::Vector2d& initial_mean, double target_depth)
@@ -18,8 +18,8 @@ GliderEkf::GliderEkf(const GliderEkfParams& p, const Eigen::Vector2d& initial_me
 }
 
 Eigen::Vector2d GliderEkf::measured_horizontal_velocity(const Eigen::VectorXd& y) {
-  const Eigen::Matrix3d R = rotation_from_euler(y[kRoll], y[kRoll + 1], y[kRoll + 2]);
-  return (R * y.segment<3>(kVelocity)).head<2>();
+  const Eigen::Matrix3d R = rotation_from_euler(y[Meas::roll], y[Meas::pitch], y[Meas::yaw]);
+  return (R * y.segment<3>(Meas::v1)).head<2>();
 }
 
 void GliderEkf::predict(const Eigen::VectorXd&, double dt, const TargetState& now, const TargetState& next) {
@@ -40,12 +40,12 @@ void GliderEkf::update(const Eigen::VectorXd& y) {
   have_last_ = true;
 
   // 3D range with the measured depth difference: h = sqrt(x_r^2 + y_r^2 + dz^2).
-  const double dz = y[kDepth] - target_depth_;
+  const double dz = y[Meas::depth] - target_depth_;
   const Eigen::Vector2d m = belief_.mean.head<2>();
   const double range = std::sqrt(m.squaredNorm() + dz * dz);
   Eigen::MatrixXd H(1, 2);
   H << (range > 0 ? m.x() / range : 0.0), (range > 0 ? m.y() / range : 0.0);
-  joseph_update(belief_, Eigen::VectorXd::Constant(1, y[kRange] - range), H, Eigen::MatrixXd::Constant(1, 1, range_var_));
+  joseph_update(belief_, Eigen::VectorXd::Constant(1, y[Meas::range] - range), H, Eigen::MatrixXd::Constant(1, 1, range_var_));
 }
 
 RelativeKinematics GliderEkf::relative_kinematics(const TargetState& target) const {

@@ -49,12 +49,12 @@ std::optional<std::string> closest_match(std::string_view word,
   return best;
 }
 
-std::string suggestion_suffix(std::string_view word, const std::vector<std::string>& candidates) {
-  if (auto match = closest_match(word, candidates)) return " (did you mean '" + *match + "'?)";
-  if (candidates.empty()) return " (nothing can be set here)";
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates) {
+  if (auto match = closest_match(word, candidates)) return "did you mean '" + *match + "'?";
+  if (candidates.empty()) return "nothing can be set here";
   std::string list;
   for (const std::string& candidate : candidates) list += (list.empty() ? "" : ", ") + candidate;
-  return " (valid here: " + list + ")";
+  return "valid here: " + list;
 }
 
 }  // namespace obs_track::io

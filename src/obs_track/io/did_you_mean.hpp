@@ -19,7 +19,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 std::optional<std::string> closest_match(std::string_view word,
                                          const std::vector<std::string>& candidates);
 
-// " (did you mean 'gamma'?)" when a candidate is close, else " (valid here: a, b, c)".
-std::string suggestion_suffix(std::string_view word, const std::vector<std::string>& candidates);
+// "did you mean 'gamma'?" when a candidate is close, else "valid here: a, b, c".
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates);
 
 }  // namespace obs_track::io

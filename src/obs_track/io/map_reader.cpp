@@ -128,6 +128,15 @@ template void MapReader::integer<int>(std::string_view, int&, int);
 template void MapReader::integer<long>(std::string_view, long&, long);
 template void MapReader::integer<std::uint64_t>(std::string_view, std::uint64_t&, std::uint64_t);
 
+void MapReader::boolean(std::string_view key, bool& out) {
+  const Entry* entry = find(key);
+  if (!entry) return;
+  const YAML::Node& node = entry->value;
+  const std::optional<bool> value = node.IsScalar() && !is_quoted(node) ? parse_boolean(node.Scalar()) : std::nullopt;
+  if (!value) return fail(path_of(key), mark_of(*entry), "true or false", node);
+  out = *value;
+}
+
 void MapReader::text(std::string_view key, std::string& out) {
   const Entry* entry = find(key);
   if (!entry) return;
@@ -178,6 +187,11 @@ void MapReader::report(std::string_view key, std::string_view message) {
   diagnostics_->report(path_of(key), mark_, message);
 }
 
+void MapReader::keys_depend_on(std::string setting, std::vector<KeysUnder> others) {
+  setting_ = std::move(setting);
+  others_ = std::move(others);
+}
+
 void MapReader::finish() {
   for (std::size_t i = 0; i < entries_.size(); ++i) report_key_problems(i);
 }
@@ -199,7 +213,21 @@ void MapReader::report_key_problems(std::size_t index) {
     return;
   }
   if (accept_all_ || std::find(known_.begin(), known_.end(), entry.key) != known_.end()) return;
-  diagnostics_->report(path, mark, "unknown key '" + path + "'" + suggestion_suffix(entry.key, known_));
+  diagnostics_->report(path, mark, unknown_key_message(path, entry.key));
+}
+
+// "unknown key 'noise.heading_std' for vehicle.type glider (it is for vehicle.type unicycle;
+// valid here: seed, range_std, ...)".
+std::string MapReader::unknown_key_message(const std::string& path, const std::string& key) const {
+  std::string message = "unknown key '" + path + "'";
+  if (!setting_.empty()) message += " for " + setting_;
+  std::string valid_under;
+  for (const KeysUnder& other : others_) {
+    if (std::find(other.keys.begin(), other.keys.end(), key) == other.keys.end()) continue;
+    valid_under += (valid_under.empty() ? "it is for " : ", ") + other.setting;
+  }
+  if (!valid_under.empty()) valid_under += "; ";
+  return message + " (" + valid_under + suggestion(key, known_) + ")";
 }
 
 }  // namespace obs_track::io

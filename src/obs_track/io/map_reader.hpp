@@ -40,6 +40,7 @@ class MapReader {
   void reals(std::string_view key, std::span<double> out, Range range = Range::any);
   template <class Int>  // int, long or std::uint64_t
   void integer(std::string_view key, Int& out, Int min);
+  void boolean(std::string_view key, bool& out);  // YAML 1.2's true or false (yaml_numbers.hpp)
   void text(std::string_view key, std::string& out);
   // An enum spelled as one of `allowed`'s to_string names. False when the value is present
   // but not one of them (so the caller can skip keys that depend on it).
@@ -56,6 +57,20 @@ class MapReader {
 
   // Takes every key as valid: for a map whose valid keys cannot be known (its type is bad).
   void accept_all_keys() { accept_all_ = true; }
+
+  // The keys declared valid so far, in the order the schema asked for them.
+  const std::vector<std::string>& known_keys() const { return known_; }
+
+  // The keys valid in this map under one value of a setting made elsewhere.
+  struct KeysUnder {
+    std::string setting;  // "vehicle.type unicycle"
+    std::vector<std::string> keys;
+  };
+  // For a map whose valid keys depend on a setting made elsewhere: an unknown key is reported
+  // as "unknown key 'noise.heading_std' for vehicle.type glider", and one valid under another
+  // value of that setting (`others`) says so.
+  void keys_depend_on(std::string setting, std::vector<KeysUnder> others);
+
   // Reports duplicate keys, keys that are not plain text, and keys never declared valid.
   void finish();
 
@@ -74,6 +89,7 @@ class MapReader {
   std::optional<double> check_real(const YAML::Node& node, const std::string& path,
                                    const YAML::Mark& mark, Range range);
   void report_key_problems(std::size_t index);
+  std::string unknown_key_message(const std::string& path, const std::string& key) const;
 
   Diagnostics* diagnostics_;
   std::string path_;
@@ -81,6 +97,8 @@ class MapReader {
   std::vector<Entry> entries_;
   std::vector<std::string> known_;  // in the order the schema asked, for the list of valid keys
   bool accept_all_ = false;
+  std::string setting_;  // what the valid keys depend on, if anything
+  std::vector<KeysUnder> others_;
 };
 
 template <class Enum, std::size_t N>

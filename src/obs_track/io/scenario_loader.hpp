@@ -1,7 +1,8 @@
 #pragma once
 // Scenario files in and out: the only place, with the files it uses in io/, that knows YAML.
-// The schema (version 1) and its defaults are those of scenario/scenario.hpp; the keys are
-// listed with their units in configs/unicycle.yaml.
+// The schema (version 1) and its defaults are those of scenario/scenario.hpp (each vehicle has
+// its own: default_scenario); the keys are listed with their units in configs/unicycle.yaml and
+// configs/glider.yaml.
 
 #include <stdexcept>
 #include <string>
@@ -32,8 +33,9 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 std::vector<std::string> validate_scenario(const std::string& path,
                                            const std::vector<std::string>& overrides = {});
 
-// The resolved scenario as YAML with every field written (source_path excepted), so loading it
-// again gives an identical Scenario. Doubles have 17 significant digits, which round-trip
+// The resolved scenario as YAML with every field of its vehicle written (source_path excepted;
+// the other vehicle's fields keep their defaults), so loading it again gives an identical
+// Scenario. Doubles have 17 significant digits, which round-trip
 // exactly. The text starts with a comment line saying obs_track resolved it.
 std::string scenario_to_yaml(const Scenario& scenario);
 

@@ -7,14 +7,17 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 namespace obs_track::io {
 namespace {
 
 // The values each enum key accepts; their spellings are the to_string names (scenario.cpp).
-constexpr std::array kVehicleKinds{VehicleKind::unicycle};
+constexpr std::array kVehicleKinds{VehicleKind::unicycle, VehicleKind::glider};
 constexpr std::array kTargetKinds{TargetKind::figure8};
-constexpr std::array kNominalKinds{NominalKind::one_step_mpc};
+constexpr std::array kNominalKinds{NominalKind::one_step_mpc, NominalKind::backstepping};
 constexpr std::array kFilterKinds{FilterKind::none, FilterKind::cbf};
 constexpr std::array kFeedbackKinds{FeedbackKind::state, FeedbackKind::output};
 constexpr std::array kIntegratorMethods{IntegratorMethod::adams, IntegratorMethod::bdf};
@@ -53,8 +56,61 @@ bool read_schema_version(MapReader& root, Scenario& scenario) {
   return true;
 }
 
-// --- vehicle: `type` picks the model, and the model's own keys sit beside it. A new vehicle
-// adds its enum value, a read_<vehicle> function and a case below.
+// A check spanning several keys: unless `ok`, reports `key`, whose value is `value`, as
+// "PATH: expected EXPECTATION, got 'TEXT'", or "got the default VALUE" when the file leaves it
+// out (and a limit given elsewhere excludes its default).
+void check(MapReader& map, std::string_view key, double value, bool ok, const std::string& expectation) {
+  if (ok) return;
+  if (map.has(key)) return map.report_expected(key, expectation);
+  map.report(key, map.path_of(key) + ": expected " + expectation + ", got the default " + short_number(value));
+}
+
+// "a speed within +-vehicle.speed_max = 0.3".
+std::string within_limit(std::string_view what, std::string_view limit_key, double limit) {
+  return std::string(what) + " within +-vehicle." + std::string(limit_key) + " = " + short_number(limit);
+}
+
+// --- sections whose keys depend on the vehicle. Each is read by a SectionReader that switches
+// on scenario.vehicle: a new vehicle adds its enum value and a case to each of them.
+
+using SectionReader = void (*)(MapReader&, Scenario&);
+
+std::string vehicle_setting(VehicleKind vehicle) { return std::string("vehicle.type ") + to_string(vehicle); }
+
+// The keys `read` declares for a scenario of `vehicle`: a dry run over an empty map.
+std::vector<std::string> keys_read(SectionReader read, VehicleKind vehicle) {
+  Diagnostics ignored("");
+  MapReader empty(ignored, YAML::Node(), "", YAML::Mark::null_mark());
+  Scenario scratch = default_scenario(vehicle);
+  read(empty, scratch);
+  return empty.known_keys();
+}
+
+// Tells `section` that its keys depend on the vehicle type, so that an unknown key says which
+// vehicle it was judged for, and a key of another vehicle says that it is one.
+void depend_on_vehicle(MapReader& section, VehicleKind vehicle, SectionReader read) {
+  std::vector<MapReader::KeysUnder> others;
+  for (VehicleKind other : kVehicleKinds)
+    if (other != vehicle) others.push_back({vehicle_setting(other), keys_read(read, other)});
+  section.keys_depend_on(vehicle_setting(vehicle), std::move(others));
+}
+
+// Reads the section `key` with `read`; the caller finishes it. nullopt when it is not a map.
+std::optional<MapReader> open_vehicle_section(MapReader& parent, std::string_view key, Scenario& scenario,
+                                              SectionReader read) {
+  std::optional<MapReader> section = parent.section(key);
+  if (section) {
+    depend_on_vehicle(*section, scenario.vehicle, read);
+    read(*section, scenario);
+  }
+  return section;
+}
+
+void read_vehicle_section(MapReader& parent, std::string_view key, Scenario& scenario, SectionReader read) {
+  if (std::optional<MapReader> section = open_vehicle_section(parent, key, scenario, read)) section->finish();
+}
+
+// --- vehicle: `type` picks the model, and the model's own keys sit beside it.
 
 void read_unicycle(MapReader& vehicle, UnicycleParams& params) {
   vehicle.real("speed_max", params.speed_max, Range::positive);
@@ -62,25 +118,75 @@ void read_unicycle(MapReader& vehicle, UnicycleParams& params) {
   vehicle.real("accel_max", params.accel_max, Range::positive);
 }
 
-void read_vehicle(MapReader& vehicle, Scenario& scenario) {
-  if (!vehicle.choice("type", scenario.vehicle, kVehicleKinds)) {
-    vehicle.accept_all_keys();  // without a valid type, no key beside it can be judged
-    return;
-  }
+// Hydrodynamic coefficients (GLIDER.md section 2.4): signs vary, so any finite value.
+void read_glider_coefficients(MapReader& vehicle, GliderParams& params) {
+  vehicle.real("cd0", params.cd0);
+  vehicle.real("cd_alpha", params.cd_alpha);
+  vehicle.real("cd_delta", params.cd_delta);
+  vehicle.real("cfs_beta", params.cfs_beta);
+  vehicle.real("cfs_delta", params.cfs_delta);
+  vehicle.real("cl0", params.cl0);
+  vehicle.real("cl_alpha", params.cl_alpha);
+  vehicle.boolean("lift_cos_alpha", params.lift_cos_alpha);
+  vehicle.real("cm0", params.cm0);
+  vehicle.real("cmp_alpha", params.cmp_alpha);
+  vehicle.real("cmr_beta", params.cmr_beta);
+  vehicle.real("cmy_beta", params.cmy_beta);
+  vehicle.real("cmy_delta", params.cmy_delta);
+  vehicle.reals("kq", params.kq);
+}
+
+void read_glider(MapReader& vehicle, GliderParams& params) {
+  vehicle.real("g", params.g, Range::positive);
+  vehicle.real("rho", params.rho, Range::positive);
+  vehicle.reals("mass", params.mass, Range::positive);
+  vehicle.real("movable_mass", params.movable_mass, Range::positive);
+  vehicle.real("offset_mass", params.offset_mass, Range::positive);
+  vehicle.real("offset_mass_z", params.offset_mass_z);
+  vehicle.reals("inertia", params.inertia, Range::positive);
+  vehicle.reals("rate_damping", params.rate_damping, Range::non_negative);
+  vehicle.real("area", params.area, Range::positive);
+  read_glider_coefficients(vehicle, params);
+  vehicle.real("m0_max", params.m0_max, Range::positive);
+  vehicle.real("rp1_max", params.rp1_max, Range::positive);
+  vehicle.real("delta_max", params.delta_max, Range::positive);
+}
+
+void read_vehicle_params(MapReader& vehicle, Scenario& scenario) {
   switch (scenario.vehicle) {
     case VehicleKind::unicycle: read_unicycle(vehicle, scenario.unicycle); break;
+    case VehicleKind::glider: read_glider(vehicle, scenario.glider); break;
   }
 }
 
-// The vehicle's speed limit, which bounds the initial speed.
-double speed_limit(const Scenario& scenario) {
-  switch (scenario.vehicle) {
-    case VehicleKind::unicycle: return scenario.unicycle.speed_max;
-  }
-  return std::numeric_limits<double>::infinity();
+// The defaults of every other section depend on the vehicle: start again from its defaults,
+// keeping the name and where the scenario came from.
+void start_from_defaults(Scenario& scenario, VehicleKind vehicle) {
+  Scenario fresh = default_scenario(vehicle);
+  fresh.name = std::move(scenario.name);
+  fresh.source_path = std::move(scenario.source_path);
+  scenario = std::move(fresh);
 }
 
-// --- target: the same pattern as the vehicle.
+// Read before every other section, which all depend on the type. False when the type is not
+// known (after reporting): then the rest cannot be judged.
+bool read_vehicle(MapReader& root, Scenario& scenario) {
+  std::optional<MapReader> vehicle = root.section("vehicle");
+  if (!vehicle) return false;
+  VehicleKind type = VehicleKind::unicycle;
+  const bool known = vehicle->choice("type", type, kVehicleKinds);
+  if (known) {
+    start_from_defaults(scenario, type);
+    depend_on_vehicle(*vehicle, type, read_vehicle_params);
+    read_vehicle_params(*vehicle, scenario);
+  } else {
+    vehicle->accept_all_keys();
+  }
+  vehicle->finish();
+  return known;
+}
+
+// --- target: `type` picks the path, as for the vehicle.
 
 void read_figure8(MapReader& target, Figure8Params& params) {
   target.real("amplitude_x", params.amplitude_x, Range::non_negative);
@@ -90,6 +196,7 @@ void read_figure8(MapReader& target, Figure8Params& params) {
   target.reals("center", center);
   params.center_x = center[0];
   params.center_y = center[1];
+  target.real("depth", params.depth, Range::non_negative);
 }
 
 void read_target(MapReader& target, Scenario& scenario) {
@@ -102,64 +209,192 @@ void read_target(MapReader& target, Scenario& scenario) {
   }
 }
 
+// --- initial: the horizontal start is shared; the rest of the state is the vehicle's.
+
+void read_unicycle_start(MapReader& initial, Scenario& scenario) {
+  double& speed = scenario.initial.speed;
+  const double limit = scenario.unicycle.speed_max;
+  initial.real("speed", speed);
+  check(initial, "speed", speed, std::abs(speed) <= limit, within_limit("a speed", "speed_max", limit));
+}
+
+// The glider starts in the steady glide of its trim inputs, which must lie in the input box
+// (and a zero net buoyancy gives no glide at all).
+void read_glider_start(MapReader& initial, Scenario& scenario) {
+  GliderInitial& start = scenario.glider_initial;
+  const GliderParams& box = scenario.glider;
+  initial.real("depth", start.depth, Range::non_negative);
+  initial.real("trim_m0", start.trim_m0);
+  initial.real("trim_rp1", start.trim_rp1);
+  check(initial, "trim_m0", start.trim_m0, start.trim_m0 != 0.0 && std::abs(start.trim_m0) <= box.m0_max,
+        within_limit("a nonzero net buoyancy", "m0_max", box.m0_max));
+  check(initial, "trim_rp1", start.trim_rp1, std::abs(start.trim_rp1) <= box.rp1_max,
+        within_limit("a mass position", "rp1_max", box.rp1_max));
+}
+
 void read_initial(MapReader& initial, Scenario& scenario) {
   InitialConditions& params = scenario.initial;
   initial.reals("relative_position", params.relative_position);
   initial.real("heading", params.heading);
-  initial.real("speed", params.speed);
-  initial.reals("estimate_offset", params.estimate_offset);
-  const double limit = speed_limit(scenario);
-  if (std::abs(params.speed) > limit) {
-    initial.report_expected("speed", "a speed within +-vehicle.speed_max = " + short_number(limit));
+  switch (scenario.vehicle) {
+    case VehicleKind::unicycle: read_unicycle_start(initial, scenario); break;
+    case VehicleKind::glider: read_glider_start(initial, scenario); break;
   }
+  initial.reals("estimate_offset", params.estimate_offset);
 }
 
-void read_noise(MapReader& noise, NoiseParams& params) {
-  noise.integer("seed", params.seed, std::uint64_t{0});
+// --- noise and ekf: the seed is shared; the measurements are the vehicle's.
+
+void read_unicycle_noise(MapReader& noise, NoiseParams& params) {
   noise.real("range_std", params.range_std, Range::non_negative);
   noise.real("heading_std", params.heading_std, Range::non_negative);
   noise.real("speed_std", params.speed_std, Range::non_negative);
 }
 
-// Without ekf.measurement_std the EKF assumes the true noise levels. A true level of 0 is a
-// fine simulation choice, but a zero measurement std would make the EKF's R singular, so
-// then the user must choose the EKF's value.
-void default_measurement_std(MapReader& noise, Scenario& scenario) {
-  const NoiseParams& truth = scenario.noise;
-  scenario.ekf.measurement_std = {truth.range_std, truth.heading_std, truth.speed_std};
-  const std::array<const char*, 3> keys{"range_std", "heading_std", "speed_std"};
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    if (scenario.ekf.measurement_std[i] != 0.0) continue;
-    noise.report(keys[i], std::string("ekf.measurement_std: must be given when noise.") + keys[i] +
-                              " is 0 (it defaults to the noise stds, and a zero std makes the EKF's R singular)");
+void read_glider_noise(MapReader& noise, GliderNoiseParams& params) {
+  noise.real("range_std", params.range_std, Range::non_negative);
+  noise.real("depth_std", params.depth_std, Range::non_negative);
+  noise.real("attitude_std", params.attitude_std, Range::non_negative);
+  noise.real("velocity_std", params.velocity_std, Range::non_negative);
+  noise.real("rate_std", params.rate_std, Range::non_negative);
+}
+
+void read_noise(MapReader& noise, Scenario& scenario) {
+  noise.integer("seed", scenario.noise.seed, std::uint64_t{0});
+  switch (scenario.vehicle) {
+    case VehicleKind::unicycle: read_unicycle_noise(noise, scenario.noise); break;
+    case VehicleKind::glider: read_glider_noise(noise, scenario.glider_noise); break;
   }
 }
 
-void read_ekf(MapReader& ekf, EkfParams& params) {
+void read_unicycle_ekf(MapReader& ekf, EkfParams& params) {
   ekf.reals("process_std", params.process_std, Range::non_negative);
   ekf.reals("initial_std", params.initial_std, Range::positive);
   ekf.reals("measurement_std", params.measurement_std, Range::positive);
 }
 
+void read_glider_ekf(MapReader& ekf, GliderEkfParams& params) {
+  ekf.real("process_std", params.process_std, Range::non_negative);
+  ekf.real("initial_std", params.initial_std, Range::positive);
+  ekf.real("range_std", params.range_std, Range::positive);
+}
+
+void read_ekf(MapReader& ekf, Scenario& scenario) {
+  switch (scenario.vehicle) {
+    case VehicleKind::unicycle: read_unicycle_ekf(ekf, scenario.ekf); break;
+    case VehicleKind::glider: read_glider_ekf(ekf, scenario.glider_ekf); break;
+  }
+}
+
+// An EKF measurement std left out assumes the true noise level `truth` of noise.`noise_key`
+// (`source` says so in the message). A true level of 0 is a fine simulation choice, but a zero
+// measurement std would make the EKF's R singular, so then the user must choose the EKF's value.
+void default_from_noise(MapReader& noise, std::string_view noise_key, double truth, double& measurement_std,
+                        std::string_view ekf_key, std::string_view source) {
+  measurement_std = truth;
+  if (truth != 0.0) return;
+  noise.report(noise_key, "ekf." + std::string(ekf_key) + ": must be given when noise." + std::string(noise_key) +
+                              " is 0 (it defaults to " + std::string(source) +
+                              ", and a zero std makes the EKF's R singular)");
+}
+
+void default_unicycle_measurement_std(MapReader& noise, Scenario& scenario) {
+  const NoiseParams& truth = scenario.noise;
+  const std::array<std::string_view, 3> keys{"range_std", "heading_std", "speed_std"};
+  const std::array<double, 3> levels{truth.range_std, truth.heading_std, truth.speed_std};
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    default_from_noise(noise, keys[i], levels[i], scenario.ekf.measurement_std[i], "measurement_std", "the noise stds");
+  }
+}
+
+void default_ekf_from_noise(MapReader& noise, MapReader& ekf, Scenario& scenario) {
+  switch (scenario.vehicle) {
+    case VehicleKind::unicycle:
+      if (!ekf.has("measurement_std")) default_unicycle_measurement_std(noise, scenario);
+      break;
+    case VehicleKind::glider:
+      if (!ekf.has("range_std")) {
+        default_from_noise(noise, "range_std", scenario.glider_noise.range_std, scenario.glider_ekf.range_std,
+                           "range_std", "noise.range_std");
+      }
+      break;
+  }
+}
+
 // noise before ekf, whatever their order in the file: the EKF's default depends on the noise.
 void read_noise_and_ekf(MapReader& root, Scenario& scenario) {
-  std::optional<MapReader> noise = root.section("noise");
-  if (noise) read_noise(*noise, scenario.noise);
-  std::optional<MapReader> ekf = root.section("ekf");
-  if (ekf) read_ekf(*ekf, scenario.ekf);
-  if (noise && ekf && !ekf->has("measurement_std")) default_measurement_std(*noise, scenario);
+  std::optional<MapReader> noise = open_vehicle_section(root, "noise", scenario, read_noise);
+  std::optional<MapReader> ekf = open_vehicle_section(root, "ekf", scenario, read_ekf);
+  if (noise && ekf) default_ekf_from_noise(*noise, *ekf, scenario);
   if (noise) noise->finish();
   if (ekf) ekf->finish();
 }
+
+// --- controller: each vehicle has its own nominal controller, with its own section.
 
 void read_one_step_mpc(MapReader& mpc, OneStepMpcParams& params) {
   mpc.integer("turn_rate_grid", params.turn_rate_grid, 3);
   mpc.real("turn_rate_tolerance", params.turn_rate_tolerance, Range::positive);
 }
 
+// The pitch reference switches sign at depth_top going up and at depth_bottom going down.
+void check_depth_band(MapReader& backstepping, const BacksteppingParams& params) {
+  const bool ok = params.depth_top < params.depth_bottom;
+  if (backstepping.has("depth_bottom")) {
+    check(backstepping, "depth_bottom", params.depth_bottom, ok,
+          "a depth > " + backstepping.path_of("depth_top") + " = " + short_number(params.depth_top));
+  } else {
+    check(backstepping, "depth_top", params.depth_top, ok,
+          "a depth < " + backstepping.path_of("depth_bottom") + " = " + short_number(params.depth_bottom));
+  }
+}
+
+void read_backstepping(MapReader& backstepping, BacksteppingParams& params) {
+  backstepping.real("k_o", params.k_o, Range::positive);
+  backstepping.real("c", params.c, Range::non_negative);
+  backstepping.real("k_z", params.k_z, Range::positive);
+  backstepping.real("k_1", params.k_1, Range::positive);
+  backstepping.real("k_xi", params.k_xi, Range::positive);
+  backstepping.real("k_3", params.k_3, Range::positive);
+  backstepping.real("k_eta", params.k_eta, Range::positive);
+  backstepping.real("lookahead", params.lookahead, Range::positive);
+  backstepping.real("turn_gain", params.turn_gain, Range::positive);
+  backstepping.real("pitch_ref", params.pitch_ref, Range::positive);
+  backstepping.real("depth_top", params.depth_top, Range::positive);
+  backstepping.real("depth_bottom", params.depth_bottom, Range::positive);
+  backstepping.real("depth_rate", params.depth_rate, Range::positive);
+  check_depth_band(backstepping, params);
+}
+
+bool drives(NominalKind nominal, VehicleKind vehicle) {
+  switch (nominal) {
+    case NominalKind::one_step_mpc: return vehicle == VehicleKind::unicycle;
+    case NominalKind::backstepping: return vehicle == VehicleKind::glider;
+  }
+  return false;
+}
+
+// "'backstepping'": the nominal controllers of `vehicle`, as a choice() message lists them.
+std::string nominal_names(VehicleKind vehicle) {
+  std::string names;
+  for (NominalKind nominal : kNominalKinds)
+    if (drives(nominal, vehicle)) names += (names.empty() ? "'" : ", '") + std::string(to_string(nominal)) + "'";
+  return names;
+}
+
 void read_controller(MapReader& controller, Scenario& scenario) {
-  controller.choice("nominal", scenario.nominal, kNominalKinds);
-  read_section(controller, "one_step_mpc", [&](MapReader& mpc) { read_one_step_mpc(mpc, scenario.one_step_mpc); });
+  if (controller.choice("nominal", scenario.nominal, kNominalKinds) && !drives(scenario.nominal, scenario.vehicle)) {
+    controller.report_expected("nominal", "a nominal controller of " + vehicle_setting(scenario.vehicle) + " (" +
+                                              nominal_names(scenario.vehicle) + ")");
+  }
+  switch (scenario.vehicle) {
+    case VehicleKind::unicycle:
+      read_section(controller, "one_step_mpc", [&](MapReader& mpc) { read_one_step_mpc(mpc, scenario.one_step_mpc); });
+      break;
+    case VehicleKind::glider:
+      read_section(controller, "backstepping", [&](MapReader& b) { read_backstepping(b, scenario.backstepping); });
+      break;
+  }
 }
 
 void read_filter(MapReader& filter, Scenario& scenario) {
@@ -201,11 +436,14 @@ void read_scenario(MapReader& root, Scenario& scenario) {
     return;
   }
   root.text("name", scenario.name);
-  read_section(root, "vehicle", [&](MapReader& vehicle) { read_vehicle(vehicle, scenario); });
+  if (!read_vehicle(root, scenario)) {
+    root.accept_all_keys();
+    return;
+  }
   read_section(root, "target", [&](MapReader& target) { read_target(target, scenario); });
-  read_section(root, "initial", [&](MapReader& initial) { read_initial(initial, scenario); });
+  read_vehicle_section(root, "initial", scenario, read_initial);
   read_noise_and_ekf(root, scenario);
-  read_section(root, "controller", [&](MapReader& controller) { read_controller(controller, scenario); });
+  read_vehicle_section(root, "controller", scenario, read_controller);
   read_section(root, "filter", [&](MapReader& filter) { read_filter(filter, scenario); });
   root.choice("feedback", scenario.feedback, kFeedbackKinds);
   read_section(root, "simulation", [&](MapReader& simulation) { read_simulation(simulation, scenario.simulation); });

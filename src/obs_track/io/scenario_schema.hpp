@@ -7,8 +7,9 @@
 
 namespace obs_track::io {
 
-// Reads the top-level map into `scenario`, whose fields hold the defaults on entry (and its
-// name the file's stem). Every problem goes to the reader's Diagnostics.
+// Reads the top-level map into `scenario`, whose name (the file's stem) and source_path are set
+// on entry: everything else starts from default_scenario(vehicle.type), so that a key left out
+// takes that vehicle's default. Every problem goes to the reader's Diagnostics.
 void read_scenario(MapReader& root, Scenario& scenario);
 
 }  // namespace obs_track::io

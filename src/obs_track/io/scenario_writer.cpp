@@ -80,15 +80,51 @@ class Writer {
   std::size_t depth_ = 0;
 };
 
+std::string boolean(bool value) { return value ? "true" : "false"; }
+
+// --- each section writes the keys of the scenario's vehicle only, as the schema reads them.
+
+void write_unicycle(Writer& out, const UnicycleParams& p) {
+  out.line("speed_max", real(p.speed_max));
+  out.line("turn_rate_max", real(p.turn_rate_max));
+  out.line("accel_max", real(p.accel_max));
+}
+
+void write_glider(Writer& out, const GliderParams& p) {
+  out.line("g", real(p.g));
+  out.line("rho", real(p.rho));
+  out.line("mass", reals(p.mass));
+  out.line("movable_mass", real(p.movable_mass));
+  out.line("offset_mass", real(p.offset_mass));
+  out.line("offset_mass_z", real(p.offset_mass_z));
+  out.line("inertia", reals(p.inertia));
+  out.line("rate_damping", reals(p.rate_damping));
+  out.line("area", real(p.area));
+  out.line("cd0", real(p.cd0));
+  out.line("cd_alpha", real(p.cd_alpha));
+  out.line("cd_delta", real(p.cd_delta));
+  out.line("cfs_beta", real(p.cfs_beta));
+  out.line("cfs_delta", real(p.cfs_delta));
+  out.line("cl0", real(p.cl0));
+  out.line("cl_alpha", real(p.cl_alpha));
+  out.line("lift_cos_alpha", boolean(p.lift_cos_alpha));
+  out.line("cm0", real(p.cm0));
+  out.line("cmp_alpha", real(p.cmp_alpha));
+  out.line("cmr_beta", real(p.cmr_beta));
+  out.line("cmy_beta", real(p.cmy_beta));
+  out.line("cmy_delta", real(p.cmy_delta));
+  out.line("kq", reals(p.kq));
+  out.line("m0_max", real(p.m0_max));
+  out.line("rp1_max", real(p.rp1_max));
+  out.line("delta_max", real(p.delta_max));
+}
+
 void write_vehicle(Writer& out, const Scenario& s) {
   out.open("vehicle");
   out.line("type", to_string(s.vehicle));
   switch (s.vehicle) {
-    case VehicleKind::unicycle:
-      out.line("speed_max", real(s.unicycle.speed_max));
-      out.line("turn_rate_max", real(s.unicycle.turn_rate_max));
-      out.line("accel_max", real(s.unicycle.accel_max));
-      break;
+    case VehicleKind::unicycle: write_unicycle(out, s.unicycle); break;
+    case VehicleKind::glider: write_glider(out, s.glider); break;
   }
   out.close();
 }
@@ -102,44 +138,97 @@ void write_target(Writer& out, const Scenario& s) {
       out.line("amplitude_y", real(s.figure8.amplitude_y));
       out.line("period", real(s.figure8.period));
       out.line("center", reals(std::array{s.figure8.center_x, s.figure8.center_y}));
+      out.line("depth", real(s.figure8.depth));
       break;
   }
   out.close();
 }
 
-void write_initial(Writer& out, const InitialConditions& initial) {
+void write_initial(Writer& out, const Scenario& s) {
   out.open("initial");
-  out.line("relative_position", reals(initial.relative_position));
-  out.line("heading", real(initial.heading));
-  out.line("speed", real(initial.speed));
-  out.line("estimate_offset", reals(initial.estimate_offset));
+  out.line("relative_position", reals(s.initial.relative_position));
+  out.line("heading", real(s.initial.heading));
+  switch (s.vehicle) {
+    case VehicleKind::unicycle: out.line("speed", real(s.initial.speed)); break;
+    case VehicleKind::glider:
+      out.line("depth", real(s.glider_initial.depth));
+      out.line("trim_m0", real(s.glider_initial.trim_m0));
+      out.line("trim_rp1", real(s.glider_initial.trim_rp1));
+      break;
+  }
+  out.line("estimate_offset", reals(s.initial.estimate_offset));
   out.close();
 }
 
-void write_noise(Writer& out, const NoiseParams& noise) {
+void write_noise(Writer& out, const Scenario& s) {
   out.open("noise");
-  out.line("seed", std::to_string(noise.seed));
-  out.line("range_std", real(noise.range_std));
-  out.line("heading_std", real(noise.heading_std));
-  out.line("speed_std", real(noise.speed_std));
+  out.line("seed", std::to_string(s.noise.seed));
+  switch (s.vehicle) {
+    case VehicleKind::unicycle:
+      out.line("range_std", real(s.noise.range_std));
+      out.line("heading_std", real(s.noise.heading_std));
+      out.line("speed_std", real(s.noise.speed_std));
+      break;
+    case VehicleKind::glider:
+      out.line("range_std", real(s.glider_noise.range_std));
+      out.line("depth_std", real(s.glider_noise.depth_std));
+      out.line("attitude_std", real(s.glider_noise.attitude_std));
+      out.line("velocity_std", real(s.glider_noise.velocity_std));
+      out.line("rate_std", real(s.glider_noise.rate_std));
+      break;
+  }
   out.close();
 }
 
-void write_ekf(Writer& out, const EkfParams& ekf) {
+void write_ekf(Writer& out, const Scenario& s) {
   out.open("ekf");
-  out.line("process_std", reals(ekf.process_std));
-  out.line("initial_std", reals(ekf.initial_std));
-  out.line("measurement_std", reals(ekf.measurement_std));
+  switch (s.vehicle) {
+    case VehicleKind::unicycle:
+      out.line("process_std", reals(s.ekf.process_std));
+      out.line("initial_std", reals(s.ekf.initial_std));
+      out.line("measurement_std", reals(s.ekf.measurement_std));
+      break;
+    case VehicleKind::glider:
+      out.line("process_std", real(s.glider_ekf.process_std));
+      out.line("initial_std", real(s.glider_ekf.initial_std));
+      out.line("range_std", real(s.glider_ekf.range_std));
+      break;
+  }
+  out.close();
+}
+
+void write_one_step_mpc(Writer& out, const OneStepMpcParams& p) {
+  out.open("one_step_mpc");
+  out.line("turn_rate_grid", std::to_string(p.turn_rate_grid));
+  out.line("turn_rate_tolerance", real(p.turn_rate_tolerance));
+  out.close();
+}
+
+void write_backstepping(Writer& out, const BacksteppingParams& p) {
+  out.open("backstepping");
+  out.line("k_o", real(p.k_o));
+  out.line("c", real(p.c));
+  out.line("k_z", real(p.k_z));
+  out.line("k_1", real(p.k_1));
+  out.line("k_xi", real(p.k_xi));
+  out.line("k_3", real(p.k_3));
+  out.line("k_eta", real(p.k_eta));
+  out.line("lookahead", real(p.lookahead));
+  out.line("turn_gain", real(p.turn_gain));
+  out.line("pitch_ref", real(p.pitch_ref));
+  out.line("depth_top", real(p.depth_top));
+  out.line("depth_bottom", real(p.depth_bottom));
+  out.line("depth_rate", real(p.depth_rate));
   out.close();
 }
 
 void write_controller(Writer& out, const Scenario& s) {
   out.open("controller");
   out.line("nominal", to_string(s.nominal));
-  out.open("one_step_mpc");
-  out.line("turn_rate_grid", std::to_string(s.one_step_mpc.turn_rate_grid));
-  out.line("turn_rate_tolerance", real(s.one_step_mpc.turn_rate_tolerance));
-  out.close();
+  switch (s.vehicle) {
+    case VehicleKind::unicycle: write_one_step_mpc(out, s.one_step_mpc); break;
+    case VehicleKind::glider: write_backstepping(out, s.backstepping); break;
+  }
   out.close();
 }
 
@@ -176,9 +265,9 @@ std::string scenario_to_yaml(const Scenario& s) {
   out.line("name", quoted(s.name));
   write_vehicle(out, s);
   write_target(out, s);
-  write_initial(out, s.initial);
-  write_noise(out, s.noise);
-  write_ekf(out, s.ekf);
+  write_initial(out, s);
+  write_noise(out, s);
+  write_ekf(out, s);
   write_controller(out, s);
   write_filter(out, s);
   out.line("feedback", to_string(s.feedback));

@@ -53,6 +53,14 @@ std::optional<double> parse_real(std::string_view text) {
   return value;
 }
 
+std::optional<bool> parse_boolean(std::string_view text) {
+  for (std::string_view spelling : {"true", "True", "TRUE"})
+    if (text == spelling) return true;
+  for (std::string_view spelling : {"false", "False", "FALSE"})
+    if (text == spelling) return false;
+  return std::nullopt;
+}
+
 bool is_integer_literal(std::string_view text) {
   if (!text.empty() && (text.front() == '+' || text.front() == '-')) text.remove_prefix(1);
   if (text.empty()) return false;

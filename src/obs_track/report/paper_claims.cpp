@@ -37,15 +37,47 @@ bool c4(const TableCases& c) {
 
 bool c5(const TableCases& c) { return c.oc.est_err_mean_m <= c.sn.est_err_mean_m; }
 
+bool g1(const TableCases& c) {
+  for (const RunMetrics* other : {&c.sn, &c.sc, &c.oc}) {
+    if (c.on.obs_score_s >= other->obs_score_s) return false;
+    if (c.on.track_err_max_m <= other->track_err_max_m) return false;
+    if (c.on.est_err_max_m <= other->est_err_max_m) return false;
+  }
+  return true;
+}
+
+bool g2(const TableCases& c) {
+  return within_factor(c.oc.track_err_mean_m, c.sc.track_err_mean_m, 1.5) &&
+         within_factor(c.oc.est_err_mean_m, c.sc.est_err_mean_m, 1.5) &&
+         within_factor(c.oc.obs_score_s, c.sc.obs_score_s, 1.5);
+}
+
+bool g3(const TableCases& c) {
+  for (const RunMetrics* other : {&c.on, &c.sc, &c.oc}) {
+    if (c.sn.track_err_mean_m >= other->track_err_mean_m) return false;
+    if (c.sn.est_err_mean_m >= other->est_err_mean_m) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-const std::array<Claim, 5>& unicycle_claims() {
-  static const std::array<Claim, 5> claims{{
+const std::vector<Claim>& unicycle_claims() {
+  static const std::vector<Claim> claims{{
       {"C1", "ON fails: mean tracking and estimation errors >= 3x every other case, max estimation error >= sqrt(10) m", c1},
       {"C2", "OC behaves like SC: mean errors within 1.5x of SC's, max tracking error <= 1.05 sqrt(10) m", c2},
       {"C3", "observability score: min(SC, OC) > SN > ON", c3},
       {"C4", "SN has the lowest mean tracking error", c4},
       {"C5", "OC's mean estimation error <= SN's", c5},
+  }};
+  return claims;
+}
+
+const std::vector<Claim>& glider_claims() {
+  static const std::vector<Claim> claims{{
+      {"G1", "ON: lowest score, highest max tracking error and highest max estimation error", g1},
+      {"G2", "OC within 1.5x of SC on mean tracking error, mean estimation error and score", g2},
+      {"G3", "SN: lowest mean tracking error and lowest mean estimation error", g3},
   }};
   return claims;
 }

@@ -1,8 +1,8 @@
 #pragma once
-// The paper's qualitative claims about Table I as per-seed checks (SCENARIOS.md §4).
+// The paper's qualitative claims about Tables I and II as per-seed checks (SCENARIOS.md §4).
 // Cases: SN (state, no CBF), ON (output, no CBF), SC (state, CBF), OC (output, CBF).
 
-#include <array>
+#include <vector>
 #include <string>
 
 #include "obs_track/sim/metrics.hpp"
@@ -19,7 +19,9 @@ struct Claim {
   bool (*holds)(const TableCases&);
 };
 
-// C1-C5 for the unicycle, in order.
-const std::array<Claim, 5>& unicycle_claims();
+// C1-C5 for the unicycle (Table I), in order.
+const std::vector<Claim>& unicycle_claims();
+// G1-G3 for the glider (Table II), in order.
+const std::vector<Claim>& glider_claims();
 
 }  // namespace obs_track

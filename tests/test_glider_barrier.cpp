@@ -1,0 +1,133 @@
+// The glider's observability barrier (paper Eq. 22, GLIDER.md §7): its time derivative against
+// central finite differences along the model's flow at random states, and the SLSQP filter
+// against a brute-force search.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "obs_track/control/glider_cbf_filter.hpp"
+#include "obs_track/vehicles/glider.hpp"
+#include "obs_track/vehicles/glider_model.hpp"
+#include "test_support.hpp"
+
+using namespace obs_track;
+using Index = GliderFeedbackIndex;
+
+namespace {
+
+struct RandomCase {
+  GliderState state;
+  TargetState target;
+  Eigen::Vector2d rel;
+};
+
+RandomCase random_case(test::RandomPoints& rng) {
+  RandomCase c;
+  c.state.rotation = rotation_from_euler(rng.uniform(-0.3, 0.3), rng.uniform(-0.8, 0.8), rng.uniform(-3, 3));
+  c.state.velocity = Eigen::Vector3d(rng.uniform(0.1, 0.3), rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03));
+  c.state.rate = Eigen::Vector3d(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2));
+  c.rel = Eigen::Vector2d(rng.uniform(-5, 5), rng.uniform(-5, 5));
+  c.target.position.setZero();
+  c.target.velocity = Eigen::Vector2d(rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15));
+  c.target.acceleration = Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
+  return c;
+}
+
+Feedback feedback_of(const RandomCase& c) {
+  Feedback fb;
+  fb.state.resize(Index::size);
+  const Eigen::Vector3d e = euler_from_rotation(c.state.rotation);
+  fb.state << c.rel.x(), c.rel.y(), 2.0, e[0], e[1], e[2], c.state.velocity, c.state.rate;
+  fb.target = c.target;
+  return fb;
+}
+
+// B after moving the combined state (relative position, R, v, omega, target velocity) by h
+// along its time derivative under input u.
+double barrier_after(const GliderParams& p, const RandomCase& c, const GliderInput& u, double h) {
+  double x[kGliderStateSize], dx[kGliderStateSize];
+  GliderState s = c.state;
+  s.position = Eigen::Vector3d(c.rel.x(), c.rel.y(), 2.0);
+  pack_glider_state(s, x);
+  glider_derivative(p, x, u, dx);
+  for (int i = 0; i < kGliderStateSize; ++i) x[i] += h * dx[i];
+  const GliderState moved = unpack_glider_state(x);
+  // The relative position also moves with the target: x_r' = (R v)_x - v_xta.
+  const Eigen::Vector2d rel = moved.position.head<2>() - h * c.target.velocity;
+  const Eigen::Vector2d vt = c.target.velocity + h * c.target.acceleration;
+  const Eigen::Vector2d vr = (moved.rotation * moved.velocity).head<2>() - vt;
+  const double D = rel.x() * vr.y() - rel.y() * vr.x();
+  return D * D;
+}
+
+}  // namespace
+
+TEST_CASE("glider barrier derivative matches central differences at random states", "[glider][barrier]") {
+  const GliderParams p;
+  test::RandomPoints rng(21);
+  for (int trial = 0; trial < 300; ++trial) {
+    const RandomCase c = random_case(rng);
+    const GliderInput u{rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78)};
+    const double gamma = 0.5;
+    const GliderBarrierConstraint k = glider_barrier_constraint(p, feedback_of(c), gamma);
+    const double h = 1e-6;
+    const double numeric = (barrier_after(p, c, u, h) - barrier_after(p, c, u, -h)) / (2 * h);
+    const double analytic = k.value(u.m0, u.delta) - gamma * k.B;
+    REQUIRE(analytic == Approx(numeric).epsilon(1e-5).margin(1e-9 * (1.0 + std::abs(k.B))));
+    // r_p1 does not enter: the same derivative at another movable-mass position.
+    GliderInput u2 = u;
+    u2.rp1 = -u.rp1;
+    const double numeric2 = (barrier_after(p, c, u2, h) - barrier_after(p, c, u2, -h)) / (2 * h);
+    REQUIRE(numeric2 == Approx(numeric).epsilon(1e-5).margin(1e-9));
+  }
+}
+
+TEST_CASE("glider CBF filter: SLSQP against a brute-force search", "[glider][barrier]") {
+  const GliderParams p;
+  GliderCbfFilter filter(p, CbfParams{0.5});
+  Glider vehicle(p);
+  test::RandomPoints rng(8);
+  int active = 0, infeasible = 0;
+  for (int trial = 0; trial < 400 && active < 40; ++trial) {
+    const RandomCase c = random_case(rng);
+    const Feedback fb = feedback_of(c);
+    const InputBox box = vehicle.input_box(fb, 0.2);
+    const Eigen::Vector3d u_nom(rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78));
+    const FilterResult r = filter.filter(fb, box, u_nom);
+    const GliderBarrierConstraint k = glider_barrier_constraint(p, fb, 0.5);
+    REQUIRE((r.u.array() >= box.lower.array() - 1e-12).all());
+    REQUIRE((r.u.array() <= box.upper.array() + 1e-12).all());
+    REQUIRE(r.u[1] == u_nom[1]);  // the movable mass is never changed
+    if (r.status == FilterStatus::inactive) {
+      REQUIRE(r.u == u_nom);
+      continue;
+    }
+    const double scale = std::max({std::abs(k.c0), std::abs(k.c_m) * 0.1, std::abs(k.c_d) * 0.785});
+    auto cost = [&](double m0, double d) {
+      return std::pow((m0 - u_nom[0]) / 0.1, 2) + std::pow((d - u_nom[2]) / box.upper[2], 2);
+    };
+    double best = std::numeric_limits<double>::infinity(), best_c = -best;
+    const int n = 500;
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j <= n; ++j) {
+        const double m0 = box.lower[0] + (box.upper[0] - box.lower[0]) * i / n;
+        const double d = box.lower[2] + (box.upper[2] - box.lower[2]) * j / n;
+        best_c = std::max(best_c, k.value(m0, d));
+        if (k.value(m0, d) >= 0.0) best = std::min(best, cost(m0, d));
+      }
+    }
+    if (r.status == FilterStatus::infeasible) {
+      ++infeasible;
+      REQUIRE(best_c < 0.0);
+      REQUIRE(k.value(r.u[0], r.u[2]) >= best_c - 1e-12 * scale);
+    } else {
+      ++active;
+      REQUIRE(k.value(r.u[0], r.u[2]) >= -1e-9 * scale);
+      // Grid points are feasible candidates: the solver's optimum is no worse than the best of
+      // them (up to its tolerance), and close to it.
+      REQUIRE(cost(r.u[0], r.u[2]) <= best + 1e-6);
+    }
+  }
+  CHECK(active >= 20);
+  INFO("infeasible cases seen: " << infeasible);
+}
