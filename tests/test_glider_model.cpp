@@ -4,12 +4,14 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
+#include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
@@ -95,6 +97,20 @@ Eigen::VectorXd packed(const GliderState& s) {
   Eigen::VectorXd x(kGliderStateSize);
   pack_glider_state(s, x.data());
   return x;
+}
+
+// The 21-number state of the plant with slew limits: the body state, then the actual inputs.
+Eigen::VectorXd packed(const GliderState& s, const GliderInput& actual) {
+  Eigen::VectorXd x(kGliderStateSizeWithActuators);
+  pack_glider_state(s, x.data());
+  pack_glider_actuators(actual, x.data());
+  return x;
+}
+
+GliderParams with_slew_limits() {
+  GliderParams p;
+  p.actuators.slew_limits = true;
+  return p;
 }
 
 // The tail sine used by the long runs: the trim glide of GLIDER.md §5 row 2 with a 20 deg,
@@ -462,6 +478,193 @@ TEST_CASE("glider plant under CVODE reproduces the RK4 steady glide", "[glider]"
   CHECK((s.rate - trim.rate).norm() < 1e-8);
   CHECK((s.rotation - trim.rotation).norm() < 1e-8);
   CHECK((s.position - trim.position - 20.0 * trim.rotation * trim.velocity).norm() < 1e-6);
+}
+
+// --- optional actuator slew limits (GliderParams::actuators, GLIDER.md §3.3) ------------------
+
+TEST_CASE("actuator slew limits off by default: the plant is the 18-state one", "[glider]") {
+  const GliderParams p;
+  CHECK_FALSE(p.actuators.slew_limits);
+  CHECK(p.actuators.pump_rate == 0.008);
+  CHECK(p.actuators.mass_rate == 0.005);
+  CHECK(p.actuators.tail_rate == Approx(60.0 * kDeg).epsilon(1e-15));
+  CHECK(p.actuators.gain == 9.0);
+  const Glider vehicle(p);
+  CHECK(vehicle.make_plant()->size() == kGliderStateSize);
+  CHECK(vehicle.state_size() == kGliderStateSize);
+  CHECK(vehicle.state_names().size() == static_cast<std::size_t>(kGliderStateSize));
+  CHECK(vehicle.state_names().back() == "w3");
+
+  // The held input drives the dynamics directly.
+  const GliderState glide = settle_glider(p, {0.03, 0.005, 0.0}, 100.0);
+  const Eigen::VectorXd x = packed(glide);
+  auto plant = vehicle.make_plant();
+  const GliderInput u{0.05, -0.01, 0.3};
+  plant->hold(Eigen::Vector3d(u.m0, u.rp1, u.delta));
+  Eigen::VectorXd xdot(kGliderStateSize), expected(kGliderStateSize);
+  plant->rhs(0.0, x.data(), xdot.data());
+  glider_derivative(p, x.data(), u, expected.data());
+  CHECK(xdot == expected);
+}
+
+TEST_CASE("actuator slew limits on: 21 states, the dynamics use the actual inputs", "[glider]") {
+  const GliderParams p = with_slew_limits();
+  const Glider vehicle(p);
+  auto plant = vehicle.make_plant();
+  REQUIRE(plant->size() == kGliderStateSizeWithActuators);
+  CHECK(vehicle.state_size() == kGliderStateSizeWithActuators);
+  const std::vector<std::string> names = vehicle.state_names();
+  REQUIRE(names.size() == static_cast<std::size_t>(kGliderStateSizeWithActuators));
+  CHECK(names[17] == "w3");
+  CHECK(names[18] == "m0_act");
+  CHECK(names[19] == "rp1_act");
+  CHECK(names[20] == "delta_act");
+  CHECK(vehicle.input_names() == std::vector<std::string>{"m0", "rp1", "delta"});
+
+  test::RandomPoints rng(31);
+  for (int trial = 0; trial < 50; ++trial) {
+    const RandomGlider g = random_glider(rng);
+    GliderState s;
+    s.position = Eigen::Vector3d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(0, 5));
+    s.rotation = g.R;
+    s.velocity = g.v;
+    s.rate = g.omega;
+    const GliderInput actual = g.u;
+    const GliderInput command{rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78)};
+    const Eigen::VectorXd x = packed(s, actual);
+    plant->hold(Eigen::Vector3d(command.m0, command.rp1, command.delta));
+    Eigen::VectorXd xdot(kGliderStateSizeWithActuators), body(kGliderStateSize);
+    plant->rhs(0.0, x.data(), xdot.data());
+    glider_derivative(p, x.data(), actual, body.data());
+    REQUIRE(xdot.head<kGliderStateSize>() == body);
+    const auto servo = [&](double rate, double c, double a) { return std::clamp(9.0 * (c - a), -rate, rate); };
+    REQUIRE(xdot[18] == servo(0.008, command.m0, actual.m0));
+    REQUIRE(xdot[19] == servo(0.005, command.rp1, actual.rp1));
+    REQUIRE(xdot[20] == servo(std::numbers::pi / 3.0, command.delta, actual.delta));
+
+    // Measurement, relative kinematics and observability ignore the actuator states.
+    const Eigen::VectorXd x18 = packed(s);
+    TargetState target;
+    target.position = Eigen::Vector2d(1.0, -2.0);
+    target.velocity = Eigen::Vector2d(0.03, 0.01);
+    target.acceleration = Eigen::Vector2d::Zero();
+    target.depth = 0.5;
+    REQUIRE(vehicle.measure(x, target) == vehicle.measure(x18, target));
+    const RelativeKinematics k21 = vehicle.relative(x, target), k18 = vehicle.relative(x18, target);
+    REQUIRE(k21.position == k18.position);
+    REQUIRE(k21.velocity == k18.velocity);
+    REQUIRE(vehicle.full_observability_inverse_condition(x, target, Eigen::Vector3d::Zero()) ==
+            vehicle.full_observability_inverse_condition(x18, target, Eigen::Vector3d::Zero()));
+  }
+
+  // end_segment re-orthonormalises R and leaves the actuator states alone.
+  GliderState s;
+  s.rotation = rotation_from_euler(0.1, -0.3, 0.5);
+  Eigen::VectorXd x = packed(s, {0.02, 0.004, -0.2});
+  x[3] += 1e-7;
+  plant->end_segment(0.0, x.data());
+  CHECK(orthonormality_error(x) < 1e-14);
+  CHECK(x[18] == 0.02);
+  CHECK(x[19] == 0.004);
+  CHECK(x[20] == -0.2);
+}
+
+TEST_CASE("tail slew limit: a 30 deg step moves delta at 60 deg/s, then converges at rate 9", "[glider]") {
+  const GliderParams p = with_slew_limits();
+  const Glider vehicle(p);
+  const GliderInput trim{0.03, 0.005, 0.0};
+  auto plant = vehicle.make_plant();
+  CvodeIntegrator integrator(*plant, IntegratorParams{});
+  Eigen::VectorXd x = packed(settle_glider(p, trim, 150.0), trim);
+  const double command = 30.0 * kDeg, rate = 60.0 * kDeg, gain = 9.0;
+  plant->hold(Eigen::Vector3d(trim.m0, trim.rp1, command));
+  // Saturated while gain (command - delta) > rate, i.e. until delta = command - rate / gain
+  // (23.3 deg) at t_sat = 0.389 s; from there delta = command - (rate / gain) e^{-gain (t - t_sat)}.
+  const double t_sat = (command - rate / gain) / rate;
+  const double h = 0.02;
+  bool saw_ramp = false, saw_tail = false;
+  for (int k = 0; k < 150; ++k) {  // 3 s
+    integrator.advance(k * h, (k + 1) * h, x);
+    const double t = (k + 1) * h;
+    const double expected = t <= t_sat ? rate * t : command - (rate / gain) * std::exp(-gain * (t - t_sat));
+    (t <= t_sat ? saw_ramp : saw_tail) = true;
+    INFO("t = " << t << " s: delta = " << x[20] / kDeg << " deg, expected " << expected / kDeg << " deg");
+    REQUIRE(x[20] == Approx(expected).margin(1e-8));
+    REQUIRE(x[20] <= command);
+    REQUIRE(x[18] == trim.m0);
+    REQUIRE(x[19] == trim.rp1);
+  }
+  CHECK(saw_ramp);
+  CHECK(saw_tail);
+  CHECK(command - x[20] < 1e-10);  // 3 s: e^{-9 * 2.6} of 6.7 deg
+  // The body follows the actual tail, not the command: a right turn builds up.
+  const GliderState s = unpack_glider_state(x.data());
+  CHECK(s.rate.z() > 0.0);
+}
+
+TEST_CASE("pump and mass slew limits: a buoyancy step moves m0 at exactly 0.008 kg/s", "[glider]") {
+  const GliderParams p = with_slew_limits();
+  const Glider vehicle(p);
+  const GliderInput trim{0.03, 0.005, 0.0};
+  auto plant = vehicle.make_plant();
+  CvodeIntegrator integrator(*plant, IntegratorParams{});
+  Eigen::VectorXd x = packed(settle_glider(p, trim, 150.0), trim);
+  // Dive to climb: m0 0.03 -> -0.03 kg, and the mass forward 0.005 -> 0.010 m.
+  plant->hold(Eigen::Vector3d(-0.03, 0.010, 0.0));
+  const double dt = 0.2;
+  const double m0_sat = (0.06 - 0.008 / 9.0) / 0.008;   // 7.39 s at the slew limit
+  const double rp1_sat = (0.005 - 0.005 / 9.0) / 0.005;  // 0.89 s
+  for (int k = 0; k < 60; ++k) {  // 12 s
+    integrator.advance(k * dt, (k + 1) * dt, x);
+    const double t = (k + 1) * dt;
+    INFO("t = " << t << " s: m0 = " << x[18] << " kg, rp1 = " << x[19] << " m");
+    if (t <= m0_sat) {
+      REQUIRE(x[18] == Approx(0.03 - 0.008 * t).margin(1e-12));
+    } else {
+      REQUIRE(x[18] == Approx(-0.03 + (0.008 / 9.0) * std::exp(-9.0 * (t - m0_sat))).margin(1e-9));
+    }
+    if (t <= rp1_sat) {
+      REQUIRE(x[19] == Approx(0.005 + 0.005 * t).margin(1e-12));
+    } else {
+      REQUIRE(x[19] == Approx(0.010 - (0.005 / 9.0) * std::exp(-9.0 * (t - rp1_sat))).margin(1e-9));
+    }
+    REQUIRE(x[20] == 0.0);
+  }
+}
+
+TEST_CASE("closed loop with actuator slew limits: default glider scenario, 60 s", "[glider]") {
+  Scenario sc = default_scenario(VehicleKind::glider);
+  sc.glider.actuators.slew_limits = true;
+  sc.simulation.duration = 60.0;
+  const LoopParts parts = build_parts(sc);
+  REQUIRE(parts.initial_state.size() == kGliderStateSizeWithActuators);
+  CHECK(parts.initial_state[18] == sc.glider_initial.trim_m0);
+  CHECK(parts.initial_state[19] == sc.glider_initial.trim_rp1);
+  CHECK(parts.initial_state[20] == 0.0);
+
+  RunRecord record;
+  REQUIRE_NOTHROW(record = run_closed_loop(sc));
+  REQUIRE(record.samples.size() == 301);
+  REQUIRE(record.labels.state_names.size() == static_cast<std::size_t>(kGliderStateSizeWithActuators));
+  CHECK(record.labels.state_names.back() == "delta_act");
+  const GliderParams& g = sc.glider;
+  const Eigen::Vector3d box(g.m0_max, g.rp1_max, g.delta_max);
+  const Eigen::Vector3d rates(g.actuators.pump_rate, g.actuators.mass_rate, g.actuators.tail_rate);
+  for (std::size_t k = 0; k < record.samples.size(); ++k) {
+    const SampleRecord& s = record.samples[k];
+    REQUIRE(s.true_state.size() == kGliderStateSizeWithActuators);
+    REQUIRE(s.true_state.allFinite());
+    const Eigen::Vector3d actual = s.true_state.tail<3>();
+    for (int i = 0; i < 3; ++i) {
+      INFO("t = " << s.t << " s, actuator " << i << ": " << actual[i]);
+      REQUIRE(std::abs(actual[i]) <= box[i] + 1e-9);
+      if (k > 0) {
+        // No faster than the slew limit over the sample.
+        const Eigen::Vector3d before = record.samples[k - 1].true_state.tail<3>();
+        REQUIRE(std::abs(actual[i] - before[i]) <= rates[i] * sc.simulation.dt + 1e-9);
+      }
+    }
+  }
 }
 
 // Not run by default (hidden tag): the CVODE cost of the glider, Adams vs BDF, for choosing

@@ -105,6 +105,11 @@ void check_same_glider(const obs_track::GliderParams& a, const obs_track::Glider
   CHECK(a.m0_max == b.m0_max);
   CHECK(a.rp1_max == b.rp1_max);
   CHECK(a.delta_max == b.delta_max);
+  CHECK(a.actuators.slew_limits == b.actuators.slew_limits);
+  CHECK(a.actuators.pump_rate == b.actuators.pump_rate);
+  CHECK(a.actuators.mass_rate == b.actuators.mass_rate);
+  CHECK(a.actuators.tail_rate == b.actuators.tail_rate);
+  CHECK(a.actuators.gain == b.actuators.gain);
 }
 
 void check_same_backstepping(const obs_track::BacksteppingParams& a, const obs_track::BacksteppingParams& b) {
@@ -572,6 +577,9 @@ TEST_CASE("a key of the other vehicle is unknown, and the message says whose it 
       {"controller:\n  backstepping: {k_o: 1}\n",
        "3:3: unknown key 'controller.backstepping' for vehicle.type unicycle (it is for vehicle.type glider; "
        "valid here: nominal, one_step_mpc)"},
+      {"vehicle:\n  actuators: {slew_limits: true}\n",
+       "3:3: unknown key 'vehicle.actuators' for vehicle.type unicycle (it is for vehicle.type glider; "
+       "valid here: type, speed_max, turn_rate_max, accel_max)"},
   };
   for (const Case& c : cases) {
     INFO(c.yaml);
@@ -617,6 +625,13 @@ TEST_CASE("glider values out of range name the key path and its position", "[io]
       {"  delta_max: 0\n", "4:14: vehicle.delta_max: expected a number > 0, got '0'"},
       {"  lift_cos_alpha: yes\n", "4:19: vehicle.lift_cos_alpha: expected true or false, got 'yes'"},
       {"  lift_cos_alpha: 'true'\n", "4:19: vehicle.lift_cos_alpha: expected true or false, got the quoted text 'true'"},
+      {"  actuators:\n    pump_rate: 0\n", "5:16: vehicle.actuators.pump_rate: expected a number > 0, got '0'"},
+      {"  actuators:\n    tail_rate: -1.0\n", "5:16: vehicle.actuators.tail_rate: expected a number > 0, got '-1.0'"},
+      {"  actuators: {gain: 0}\n", "4:21: vehicle.actuators.gain: expected a number > 0, got '0'"},
+      {"  actuators: {slew_limits: on}\n", "4:28: vehicle.actuators.slew_limits: expected true or false, got 'on'"},
+      {"  actuators: {slew_limit: true}\n",
+       "4:16: unknown key 'vehicle.actuators.slew_limit' (did you mean 'slew_limits'?)"},
+      {"  actuators: true\n", "4:14: vehicle.actuators: expected a map, got 'true'"},
       {"target:\n  depth: -1\n", "5:10: target.depth: expected a number >= 0, got '-1'"},
       {"initial:\n  depth: -0.5\n", "5:10: initial.depth: expected a number >= 0, got '-0.5'"},
       {"initial:\n  trim_m0: 0.2\n",
@@ -739,6 +754,8 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   originals.push_back(load_scenario(glider, {"vehicle.mass=[4.1, 10.000000000000002, 5]", "vehicle.lift_cos_alpha=true",
                                              "vehicle.rate_damping=[0.01, 0, 1e-300]", "vehicle.cmy_delta=-0.25",
                                              "vehicle.offset_mass_z=-0.001", "target.depth=2.5",
+                                             "vehicle.actuators={slew_limits: true, pump_rate: 0.01, mass_rate: 0.004, "
+                                             "tail_rate: 0.7853981633974483, gain: 12.5}",
                                              "initial={depth: 0, trim_m0: -0.03, trim_rp1: -0.005}",
                                              "noise={seed: 42, depth_std: 0, rate_std: 0.001}",
                                              "ekf={process_std: 0, range_std: 0.3}", "controller.backstepping.c=0",
@@ -766,6 +783,8 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(changed_glider.glider.lift_cos_alpha);
   CHECK(changed_glider.glider.mass == std::array{4.1, 10.000000000000002, 5.0});
   CHECK(changed_glider.glider_ekf.range_std == 0.3);
+  CHECK(changed_glider.glider.actuators.slew_limits);
+  CHECK(changed_glider.glider.actuators.tail_rate == std::numbers::pi / 4.0);
   CHECK(originals.back().name == "yes: \"quoted\" \\ # not a comment");
   CHECK(originals.back().integrator.atol == std::numeric_limits<double>::denorm_min());
 }
@@ -774,6 +793,9 @@ TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[
   const std::string glider = scenario_to_yaml(defaults_named("g", obs_track::VehicleKind::glider));
   CHECK_THAT(glider, Contains("  type: glider\n  g: 9.8\n"));
   CHECK_THAT(glider, Contains("  lift_cos_alpha: false\n"));
+  CHECK_THAT(glider, Contains("  delta_max: 0.7853981633974483\n  actuators:\n    slew_limits: false\n"
+                              "    pump_rate: 0.008\n    mass_rate: 0.005\n    tail_rate: 1.0471975511965976\n"
+                              "    gain: 9.0\n"));
   CHECK_THAT(glider, Contains("  nominal: backstepping\n  backstepping:\n    k_o: 1.0\n"));
   CHECK_THAT(glider, Contains("  process_std: 0.003\n  initial_std: 0.5\n  range_std: 0.2\n"));
   CHECK_THAT(glider, Contains("  gamma: 0.5\n"));
@@ -781,7 +803,7 @@ TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[
     CHECK_THAT(glider, !Contains(key));
   }
   const std::string unicycle = scenario_to_yaml(defaults_named("u"));
-  for (const char* key : {"movable_mass", "trim_m0", "depth_std", "backstepping", "range_std: 0.2\n  depth"}) {
+  for (const char* key : {"movable_mass", "actuators", "trim_m0", "depth_std", "backstepping", "range_std: 0.2\n  depth"}) {
     CHECK_THAT(unicycle, !Contains(key));
   }
   CHECK_THAT(unicycle, Contains("  center: [0.0, 0.0]\n  depth: 0.0\n"));

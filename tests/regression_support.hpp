@@ -1,0 +1,102 @@
+#pragma once
+// Shared pieces of the table regressions: the golden-file reader, the seed-1 comparison and the
+// Monte Carlo over the four cases of a table.
+
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/report/paper_claims.hpp"
+#include "obs_track/sim/batch.hpp"
+#include "obs_track/sim/closed_loop.hpp"
+#include "test_support.hpp"
+
+namespace obs_track::test {
+
+// The four cases in claim order: SN, ON, SC, OC.
+inline const std::vector<std::string> kTableCases = {"state_nocbf", "output_nocbf", "state_cbf", "output_cbf"};
+
+inline std::string case_path(const std::string& table, const std::string& name) {
+  return "scenarios/paper/" + table + "/" + name + ".yaml";
+}
+
+inline Scenario load_case(const std::string& table, const std::string& name) {
+  return io::load_scenario(source_path(case_path(table, name)));
+}
+
+// scenario path -> column -> value, from an `obs_track table` CSV.
+inline std::map<std::string, std::map<std::string, double>> read_table_csv(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  auto split = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line);
+  std::map<std::string, std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    const auto f = split(line);
+    for (std::size_t i = 2; i < f.size(); ++i) rows[f[0]][header[i]] = std::stod(f[i]);
+  }
+  return rows;
+}
+
+// Every summary metric of the four cases for seed 1 against the golden file (relative 1e-6,
+// absolute 1e-9 near zero), skipping what is not a result (wall time, integrator steps).
+inline void check_seed1_golden(const std::string& table) {
+  const auto golden = read_table_csv(source_path("tests/golden/" + table + "_seed1.csv"));
+  for (const std::string& name : kTableCases) {
+    INFO("case " << name);
+    REQUIRE(golden.count(case_path(table, name)) == 1);
+    const auto& expected = golden.at(case_path(table, name));
+    Scenario sc = load_case(table, name);
+    sc.noise.seed = 1;
+    const RunMetrics m = compute_metrics(run_closed_loop(sc));
+    for (const MetricColumn& c : metric_columns()) {
+      const std::string column = c.name;
+      if (column == "wall_time_s" || column == "integrator_steps") continue;
+      INFO("metric " << column);
+      REQUIRE(m.*(c.member) == Approx(expected.at(column + "_mean")).epsilon(1e-6).margin(1e-9));
+    }
+  }
+}
+
+// The four cases over seeds 1..seeds, on all cores.
+inline std::vector<TableCases> monte_carlo(const std::string& table, int seeds) {
+  std::vector<Scenario> runs;
+  for (const std::string& name : kTableCases) {
+    const Scenario base = load_case(table, name);
+    for (int s = 1; s <= seeds; ++s) {
+      runs.push_back(base);
+      runs.back().noise.seed = static_cast<std::uint64_t>(s);
+    }
+  }
+  const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  auto metrics = [&](int c, int s) {
+    const BatchOutcome& o = out[static_cast<std::size_t>(c * seeds + s)];
+    INFO(o.error);
+    REQUIRE(o.metrics.has_value());
+    return *o.metrics;
+  };
+  std::vector<TableCases> cases;
+  for (int s = 0; s < seeds; ++s) cases.push_back({metrics(0, s), metrics(1, s), metrics(2, s), metrics(3, s)});
+  return cases;
+}
+
+inline std::map<std::string, int> pass_counts(const std::vector<TableCases>& cases, const std::vector<Claim>& claims) {
+  std::map<std::string, int> passed;
+  for (const Claim& c : claims) passed[c.id] = 0;
+  for (const TableCases& t : cases)
+    for (const Claim& c : claims) passed[c.id] += c.holds(t) ? 1 : 0;
+  return passed;
+}
+
+}  // namespace obs_track::test
