@@ -22,16 +22,17 @@ table() {
   local paper=()
   [ -f "$dir/paper.csv" ] && paper=(--paper "$dir/paper.csv")
   echo "== $name, seed 1"
-  "$bin" table "${cases[@]}" --seeds 1 "${paper[@]}" -o "$res/$name.csv" --markdown "$res/$name.md"
+  # Exit code 3: some runs failed (reported on stderr, counted in the table); keep going.
+  "$bin" table "${cases[@]}" --seeds 1 "${paper[@]}" -o "$res/$name.csv" --markdown "$res/$name.md" || [ $? -eq 3 ]
   echo "== $name, seeds ${SEEDS:-1-100} (Monte Carlo)"
   "$bin" table "${cases[@]}" --seeds "${SEEDS:-1-100}" "${paper[@]}" -o "$res/${name}_mc.csv" \
-    --markdown "$res/${name}_mc.md" --claims "$res/${name}_claims.csv"
+    --markdown "$res/${name}_mc.md" --claims "$res/${name}_claims.csv" || [ $? -eq 3 ]
   echo "== $name: paths of seed 1"
   local specs=()
   for s in "${cases[@]}"; do
     local case_name
     case_name="$(basename "$s" .yaml)"
-    "$bin" run "$s" -o "$res/runs/$name/$case_name" >/dev/null
+    "$bin" run "$s" -o "$res/runs/$name/$case_name" >/dev/null || continue
     specs+=("$case_name=$res/runs/$name/$case_name")
   done
   "$root/scripts/plot_paths.sh" "$res/$name.png" "$title (seed 1)" "${specs[@]}"
