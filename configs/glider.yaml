@@ -41,6 +41,15 @@ vehicle:
   m0_max: 0.1                 # kg, bound on |u1| = |m0|, the net buoyancy (positive: heavy, sinking) (> 0)
   rp1_max: 0.02               # m, bound on |u2| = |r_p1|, the movable mass's position along x1 from the centre of buoyancy (> 0)
   delta_max: 0.7853981633974483  # rad, bound on |u3| = |delta|, the tail angle; pi/4 = 45 deg (> 0)
+  # Actuator dynamics (GLIDER.md sections 1 and 3.3). Off: the inputs act at once (ideal actuators).
+  # On: each actual input a follows its command c as a' = sat_{+-rate}(gain (c - a)), and the plant
+  # state gains m0_act, rp1_act, delta_act (not measured; they start at the trim inputs):
+  actuators:
+    slew_limits: false        # true: add the actuator states; false: ideal actuators (true or false)
+    pump_rate: 0.008          # kg/s, bound on |m0'|, the pump's slew rate; a full 0.2 kg swing in 25 s (> 0)
+    mass_rate: 0.005          # m/s, bound on |r_p1'|, the movable mass's slew rate; 5 mm/s (> 0)
+    tail_rate: 1.0471975511965976  # rad/s, bound on |delta'|, the tail servo's rate; pi/3 = 60 deg/s (> 0)
+    gain: 9                   # 1/s, servo gain of all three; 9 is the tail servo's, delta' = sat(9 (delta_c - delta)) (> 0)
 
 target:
   type: figure8               # target path: figure8, x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t)

@@ -630,7 +630,7 @@ TEST_CASE("glider values out of range name the key path and its position", "[io]
       {"  actuators: {gain: 0}\n", "4:21: vehicle.actuators.gain: expected a number > 0, got '0'"},
       {"  actuators: {slew_limits: on}\n", "4:28: vehicle.actuators.slew_limits: expected true or false, got 'on'"},
       {"  actuators: {slew_limit: true}\n",
-       "4:16: unknown key 'vehicle.actuators.slew_limit' (did you mean 'slew_limits'?)"},
+       "4:15: unknown key 'vehicle.actuators.slew_limit' (did you mean 'slew_limits'?)"},
       {"  actuators: true\n", "4:14: vehicle.actuators: expected a map, got 'true'"},
       {"target:\n  depth: -1\n", "5:10: target.depth: expected a number >= 0, got '-1'"},
       {"initial:\n  depth: -0.5\n", "5:10: initial.depth: expected a number >= 0, got '-0.5'"},

@@ -75,7 +75,7 @@ Action add_bench_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Time runs: median wall time per run and per-step cost of each part");
   cmd->add_option("scenarios", o->scenarios, "Scenario YAML files")->required();
   cmd->add_option("--runs", o->runs, "Runs per scenario (median reported)")->capture_default_str();
-  cmd->add_option("--set", o->overrides, "Override a scenario value: key.path=value (repeatable)")->expected(1)->take_all();
+  add_set_option(*cmd, o->overrides);
   return [o] { return run(*o); };
 }
 

@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace obs_track::cli {
 
@@ -14,6 +16,14 @@ inline constexpr int kExitBadInput = 2;    // bad command line, scenario file or
 inline constexpr int kExitRunFailed = 3;   // an integrator or solver failure during a run
 
 using Action = std::function<int()>;
+
+// The repeatable "--set key.path=value" option of every subcommand that reads scenarios. One
+// value per occurrence, so that it never swallows the positional scenario arguments after it.
+inline void add_set_option(CLI::App& cmd, std::vector<std::string>& overrides) {
+  cmd.add_option("--set", overrides, "Override a scenario value: key.path=value, the value in YAML (repeatable)")
+      ->expected(1)
+      ->take_all();
+}
 
 Action add_run_command(CLI::App& app);
 Action add_validate_command(CLI::App& app);

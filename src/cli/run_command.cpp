@@ -70,8 +70,7 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("scenario", opts->scenario, "Scenario YAML file")->required();
   cmd->add_option("-o,--output", opts->out_dir, "Output directory (created if missing)")->required();
   cmd->add_option("--seed", opts->seed, "Override the scenario's noise seed");
-  cmd->add_option("--set", opts->overrides, "Override a scenario value: key.path=value (repeatable)")
-      ->expected(1)->take_all();
+  add_set_option(*cmd, opts->overrides);
   return [opts] { return run(*opts); };
 }
 

@@ -196,7 +196,7 @@ Action add_table_command(CLI::App& app) {
   cmd->add_option("--markdown", o->markdown, "Also write the Markdown table (and claims) to this file");
   cmd->add_option("--claims", o->claims_csv, "Write per-seed claim results (needs the four cases) to this CSV");
   cmd->add_option("--paper", o->paper, "CSV of the paper's values to print beside ours");
-  cmd->add_option("--set", o->overrides, "Override a value in every scenario: key.path=value (repeatable)")->expected(1)->take_all();
+  add_set_option(*cmd, o->overrides);
   cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
   return [o] { return run(*o); };
 }

@@ -12,7 +12,7 @@ Action add_validate_command(CLI::App& app) {
   auto overrides = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand("validate", "Check scenario files without running them");
   cmd->add_option("files", *files, "Scenario YAML files")->required();
-  cmd->add_option("--set", *overrides, "Override a scenario value: key.path=value (repeatable)")->expected(1)->take_all();
+  add_set_option(*cmd, *overrides);
   return [files, overrides] {
     int bad = 0;
     for (const std::string& f : *files) {

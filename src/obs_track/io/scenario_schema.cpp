@@ -136,6 +136,15 @@ void read_glider_coefficients(MapReader& vehicle, GliderParams& params) {
   vehicle.reals("kq", params.kq);
 }
 
+// Optional actuator dynamics (GLIDER.md section 3.3): x_a' = sat_{+-rate}(gain (c - x_a)).
+void read_glider_actuators(MapReader& actuators, GliderParams::GliderActuators& params) {
+  actuators.boolean("slew_limits", params.slew_limits);
+  actuators.real("pump_rate", params.pump_rate, Range::positive);
+  actuators.real("mass_rate", params.mass_rate, Range::positive);
+  actuators.real("tail_rate", params.tail_rate, Range::positive);
+  actuators.real("gain", params.gain, Range::positive);
+}
+
 void read_glider(MapReader& vehicle, GliderParams& params) {
   vehicle.real("g", params.g, Range::positive);
   vehicle.real("rho", params.rho, Range::positive);
@@ -150,6 +159,7 @@ void read_glider(MapReader& vehicle, GliderParams& params) {
   vehicle.real("m0_max", params.m0_max, Range::positive);
   vehicle.real("rp1_max", params.rp1_max, Range::positive);
   vehicle.real("delta_max", params.delta_max, Range::positive);
+  read_section(vehicle, "actuators", [&](MapReader& a) { read_glider_actuators(a, params.actuators); });
 }
 
 void read_vehicle_params(MapReader& vehicle, Scenario& scenario) {

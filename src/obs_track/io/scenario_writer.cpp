@@ -117,6 +117,13 @@ void write_glider(Writer& out, const GliderParams& p) {
   out.line("m0_max", real(p.m0_max));
   out.line("rp1_max", real(p.rp1_max));
   out.line("delta_max", real(p.delta_max));
+  out.open("actuators");
+  out.line("slew_limits", boolean(p.actuators.slew_limits));
+  out.line("pump_rate", real(p.actuators.pump_rate));
+  out.line("mass_rate", real(p.actuators.mass_rate));
+  out.line("tail_rate", real(p.actuators.tail_rate));
+  out.line("gain", real(p.actuators.gain));
+  out.close();
 }
 
 void write_vehicle(Writer& out, const Scenario& s) {

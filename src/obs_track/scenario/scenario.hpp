@@ -45,6 +45,22 @@ struct GliderParams {
   std::array<double, 3> kq{-0.1, -0.5, -0.1};      // rate damping inside q_S, m s / rad
   // Input box: |m0| <= 0.1 kg, |r_p1| <= 0.02 m, |delta| <= 45 deg.
   double m0_max = 0.1, rp1_max = 0.02, delta_max = std::numbers::pi / 4.0;
+
+  // Optional actuator dynamics (GLIDER.md §1 decisions table, §3.3); off by default, when the
+  // inputs act directly (ideal actuators, zero-order hold). When on, each actual input x_a
+  // (m0, r_p1, delta) follows its command c through the same first-order servo with a rate
+  // limit, x_a' = sat_{+-rate}(gain (c - x_a)). For the tail that is exactly GLIDER.md's servo
+  // delta' = sat_{+-60 deg/s}(9 (delta_c - delta)) [CODE]. For the pump and the movable mass the
+  // spec gives only a slew limit [ASSUMED]; the same fast servo (time constant 1/gain = 0.11 s,
+  // short beside the 25 s a full pump swing takes) makes them a slew limit that settles
+  // smoothly instead of chattering about the command.
+  struct GliderActuators {
+    bool slew_limits = false;
+    double pump_rate = 0.008;                       // kg/s, |m0'| limit
+    double mass_rate = 0.005;                       // m/s, |r_p1'| limit (5 mm/s)
+    double tail_rate = std::numbers::pi / 3.0;      // rad/s, |delta'| limit (60 deg/s)
+    double gain = 9.0;                              // 1/s, servo gain of all three
+  } actuators;
 };
 
 // x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t), w = 2 pi / period.

@@ -39,13 +39,16 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
   const Eigen::Vector2d rel0 = vec2(sc.initial.relative_position);
   parts.vehicle = std::make_unique<Glider>(sc.glider);
 
-  // Start in the steady glide of the trim inputs, turned to the scenario's heading.
-  GliderState s = settle_glider(sc.glider, GliderInput{sc.glider_initial.trim_m0, sc.glider_initial.trim_rp1, 0.0});
+  // Start in the steady glide of the trim inputs, turned to the scenario's heading. With slew
+  // limits on, the actual inputs start at those trim inputs too, consistent with that glide.
+  const GliderInput trim{sc.glider_initial.trim_m0, sc.glider_initial.trim_rp1, 0.0};
+  GliderState s = settle_glider(sc.glider, trim);
   const Eigen::Vector3d euler = euler_from_rotation(s.rotation);
   s.rotation = rotation_from_euler(euler[0], euler[1], sc.initial.heading);
   s.position = Eigen::Vector3d(target0.position.x() + rel0.x(), target0.position.y() + rel0.y(), sc.glider_initial.depth);
-  parts.initial_state.resize(kGliderStateSize);
+  parts.initial_state.resize(glider_state_size(sc.glider));
   pack_glider_state(s, parts.initial_state.data());
+  if (sc.glider.actuators.slew_limits) pack_glider_actuators(trim, parts.initial_state.data());
 
   const GliderNoiseParams& n = sc.glider_noise;
   parts.noise_std.resize(11);

@@ -10,19 +10,25 @@ namespace {
 
 // The true glider with the inputs held over a sample. R is integrated as nine free numbers,
 // so it drifts off SO(3) at the level of the integration error; end_segment projects it back
-// after each sample (the state between samples is never seen by anyone else).
+// after each sample (the state between samples is never seen by anyone else). With slew
+// limits on, the held inputs are commands and the actual inputs are states 18-20.
 class GliderPlant final : public Plant {
  public:
-  explicit GliderPlant(const GliderParams& p) : params_(p) {}
+  explicit GliderPlant(const GliderParams& p) : params_(p), size_(glider_state_size(p)) {}
 
-  int size() const override { return kGliderStateSize; }
+  int size() const override { return size_; }
   void hold(const Eigen::VectorXd& u) override {
     u_.m0 = u[GliderInputIndex::m0];
     u_.rp1 = u[GliderInputIndex::rp1];
     u_.delta = u[GliderInputIndex::delta];
   }
 
-  void rhs(double, const double* x, double* xdot) const override { glider_derivative(params_, x, u_, xdot); }
+  void rhs(double, const double* x, double* xdot) const override {
+    if (!params_.actuators.slew_limits) return glider_derivative(params_, x, u_, xdot);
+    const GliderInput actual = unpack_glider_actuators(x);
+    glider_derivative(params_, x, actual, xdot);
+    pack_glider_actuators(actuator_derivative(params_.actuators, u_, actual), xdot);
+  }
 
   void end_segment(double, double* x) override {
     GliderState s = unpack_glider_state(x);
@@ -32,10 +38,18 @@ class GliderPlant final : public Plant {
 
  private:
   GliderParams params_;
+  int size_;
   GliderInput u_;
 };
 
 }  // namespace
+
+std::vector<std::string> Glider::state_names() const {
+  std::vector<std::string> names{"x",   "y",   "z",   "r11", "r12", "r13", "r21", "r22", "r23",
+                                 "r31", "r32", "r33", "v1",  "v2",  "v3",  "w1",  "w2",  "w3"};
+  if (params_.actuators.slew_limits) names.insert(names.end(), {"m0_act", "rp1_act", "delta_act"});
+  return names;
+}
 
 std::unique_ptr<Plant> Glider::make_plant() const { return std::make_unique<GliderPlant>(params_); }
 

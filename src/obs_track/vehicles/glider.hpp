@@ -2,6 +2,14 @@
 // The gliding robotic fish as a Vehicle (GLIDER.md §1-§5, paper Section IV-C): the plant
 // integrates the 18-number state of glider_model.hpp (absolute position, R row-major, body
 // velocity, body rate) with the inputs u = [m0, r_p1, delta] held over each sample.
+//
+// With the optional actuator slew limits (GliderParams::actuators.slew_limits), the plant state
+// has 21 numbers: those 18, then the actual m0, r_p1 and delta, each following its held command
+// through x_a' = sat_{+-rate}(gain (c - x_a)); the model's dynamics use the actual values. The
+// actuator positions are not measured, so measure, feedback_state and everything downstream are
+// the same for both sizes (they read the first 18 numbers only); the controllers still command
+// u = [m0, r_p1, delta]. The dynamic tail term of GLIDER.md §2.5 stays omitted (its constants
+// are unpublished).
 
 #include <Eigen/Core>
 
@@ -42,17 +50,17 @@ class Glider final : public Vehicle {
   const GliderParams& params() const { return params_; }
 
   const char* name() const override { return "glider"; }
-  std::vector<std::string> state_names() const override {
-    return {"x", "y", "z", "r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33",
-            "v1", "v2", "v3", "w1", "w2", "w3"};
-  }
+  // The 18 of glider_model.hpp, then m0_act, rp1_act, delta_act with slew limits on.
+  std::vector<std::string> state_names() const override;
+  int state_size() const { return glider_state_size(params_); }
   std::vector<std::string> input_names() const override { return {"m0", "rp1", "delta"}; }
   std::vector<std::string> measurement_names() const override {
     return {"range", "depth", "roll", "pitch", "yaw", "v1", "v2", "v3", "w1", "w2", "w3"};
   }
 
-  // hold(u) with u = [m0, r_p1, delta]; rhs = glider_derivative; no events; end_segment
-  // re-orthonormalises R in place (the integrator calls it after every sample).
+  // hold(u) with u = [m0, r_p1, delta] (the commands, with slew limits on); rhs =
+  // glider_derivative at the held (or the actual) inputs, plus the actuator servos; no events;
+  // end_segment re-orthonormalises R in place (the integrator calls it after every sample).
   std::unique_ptr<Plant> make_plant() const override;
 
   Eigen::VectorXd measure(const Eigen::VectorXd& x, const TargetState& target) const override;

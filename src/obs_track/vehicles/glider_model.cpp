@@ -49,6 +49,31 @@ void pack_glider_state(const GliderState& s, double* x) {
   for (int i = 0; i < 3; ++i) x[15 + i] = s.rate[i];
 }
 
+int glider_state_size(const GliderParams& p) {
+  return p.actuators.slew_limits ? kGliderStateSizeWithActuators : kGliderStateSize;
+}
+
+GliderInput unpack_glider_actuators(const double* x) {
+  return {x[kGliderActuatorOffset], x[kGliderActuatorOffset + 1], x[kGliderActuatorOffset + 2]};
+}
+
+void pack_glider_actuators(const GliderInput& a, double* x) {
+  x[kGliderActuatorOffset] = a.m0;
+  x[kGliderActuatorOffset + 1] = a.rp1;
+  x[kGliderActuatorOffset + 2] = a.delta;
+}
+
+double actuator_servo_rate(double gain, double rate_limit, double command, double actual) {
+  return std::clamp(gain * (command - actual), -rate_limit, rate_limit);
+}
+
+GliderInput actuator_derivative(const GliderParams::GliderActuators& a, const GliderInput& command,
+                                const GliderInput& actual) {
+  return {actuator_servo_rate(a.gain, a.pump_rate, command.m0, actual.m0),
+          actuator_servo_rate(a.gain, a.mass_rate, command.rp1, actual.rp1),
+          actuator_servo_rate(a.gain, a.tail_rate, command.delta, actual.delta)};
+}
+
 Eigen::Matrix3d rotation_from_euler(double roll, double pitch, double yaw) {
   const double cf = std::cos(roll), sf = std::sin(roll);
   const double ct = std::cos(pitch), st = std::sin(pitch);

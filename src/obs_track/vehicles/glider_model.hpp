@@ -32,6 +32,24 @@ struct GliderState {
 GliderState unpack_glider_state(const double* x);
 void pack_glider_state(const GliderState& s, double* x);
 
+// Optional actuator states (GliderParams::actuators, GLIDER.md §3.3). With slew limits on, the
+// plant state has 21 numbers: the 18 above, then the actual inputs m0 (18), r_p1 (19) and
+// delta (20), which the dynamics use; the held inputs are their commands.
+inline constexpr int kGliderActuatorOffset = kGliderStateSize;
+inline constexpr int kGliderStateSizeWithActuators = kGliderStateSize + 3;
+
+// 18, or 21 when p.actuators.slew_limits is on.
+int glider_state_size(const GliderParams& p);
+
+GliderInput unpack_glider_actuators(const double* x);  // reads x[18..20]
+void pack_glider_actuators(const GliderInput& a, double* x);  // writes x[18..20]
+
+// The first-order servo with a rate limit of every actuator: x_a' = sat_{+-rate}(gain (c - x_a)).
+double actuator_servo_rate(double gain, double rate_limit, double command, double actual);
+// The three of them: pump (m0, pump_rate), movable mass (r_p1, mass_rate), tail (delta, tail_rate).
+GliderInput actuator_derivative(const GliderParams::GliderActuators& a, const GliderInput& command,
+                                const GliderInput& actual);
+
 // R = Rz(yaw) Ry(pitch) Rx(roll) (ZYX, GLIDER.md §1), and back (valid for |pitch| < 90 deg).
 Eigen::Matrix3d rotation_from_euler(double roll, double pitch, double yaw);
 Eigen::Vector3d euler_from_rotation(const Eigen::Matrix3d& R);  // [roll, pitch, yaw]
@@ -47,7 +65,9 @@ FlowAngles flow_angles(const Eigen::Vector3d& v);
 
 // Body-frame accelerations: M v' = (M v) x w + m0 g R^T k + F_hyd and
 // J w' = (J w) x w + (M v) x v + T_hyd + m_w g r_w x R^T k + m_bar g r_p x R^T k - D_J w
-// (GLIDER.md §2.2-§2.5, quasi-static tail, lift -L along z_V).
+// (GLIDER.md §2.2-§2.5, quasi-static tail, lift -L along z_V). The dynamic (swimming) tail
+// term of §2.5, driven by the tail rate, is omitted even with the actuator states on: its
+// constants l_c, l_d, l_d2, S_delta are unpublished (and it vanishes while delta is held).
 struct GliderAccelerations {
   Eigen::Vector3d v_dot;
   Eigen::Vector3d omega_dot;
