@@ -171,6 +171,10 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.nominal == b.nominal);
   CHECK(a.one_step_mpc.turn_rate_grid == b.one_step_mpc.turn_rate_grid);
   CHECK(a.one_step_mpc.turn_rate_tolerance == b.one_step_mpc.turn_rate_tolerance);
+  CHECK(a.observability_mpc.horizon == b.observability_mpc.horizon);
+  CHECK(a.observability_mpc.beta == b.observability_mpc.beta);
+  CHECK(a.observability_mpc.max_evaluations == b.observability_mpc.max_evaluations);
+  CHECK(a.observability_mpc.tolerance == b.observability_mpc.tolerance);
   CHECK(a.filter == b.filter);
   CHECK(a.cbf.gamma == b.cbf.gamma);
   CHECK(a.feedback == b.feedback);
@@ -284,6 +288,11 @@ TEST_CASE("an unknown key gets a 'did you mean' among the keys valid at its leve
         one_problem(dir, "schema_version: 1\ncontroller:\n  one_step_mpc: {turn_rate_grd: 11}\n");
     CHECK(message == path + ":3:18: unknown key 'controller.one_step_mpc.turn_rate_grd' (did you mean 'turn_rate_grid'?)");
   }
+  {
+    const auto [path, message] =
+        one_problem(dir, "schema_version: 1\ncontroller:\n  observability_mpc:\n    horizn: 4\n");
+    CHECK(message == path + ":4:5: unknown key 'controller.observability_mpc.horizn' (did you mean 'horizon'?)");
+  }
 }
 
 TEST_CASE("an unknown key with no close match lists the valid keys", "[io]") {
@@ -315,6 +324,11 @@ TEST_CASE("a value of the wrong type names the key path, the expected type and w
       {"controller:\n  one_step_mpc:\n    turn_rate_grid: 41.5\n",
        "4:21: controller.one_step_mpc.turn_rate_grid: expected an integer, got '41.5'"},
       {"integrator:\n  max_steps: 1e4\n", "3:14: integrator.max_steps: expected an integer, got '1e4'"},
+      {"controller:\n  observability_mpc: {horizon: 2.5}\n",
+       "3:32: controller.observability_mpc.horizon: expected an integer, got '2.5'"},
+      {"controller:\n  observability_mpc: {beta: high}\n",
+       "3:29: controller.observability_mpc.beta: expected a number, got 'high'"},
+      {"controller:\n  observability_mpc: 5\n", "3:22: controller.observability_mpc: expected a map, got '5'"},
       {"vehicle: unicycle\n", "2:10: vehicle: expected a map, got 'unicycle'"},
       {"filter: [cbf]\n", "2:9: filter: expected a map, got a list of 1 item"},
       {"name: [a]\n", "2:7: name: expected text, got a list of 1 item"},
@@ -363,6 +377,22 @@ TEST_CASE("values out of range say what range is expected", "[io]") {
       {"controller:\n  one_step_mpc:\n    turn_rate_grid: 2\n",
        "4:21: controller.one_step_mpc.turn_rate_grid: expected an integer >= 3, got '2'"},
       {"integrator:\n  max_steps: 0\n", "3:14: integrator.max_steps: expected an integer >= 1, got '0'"},
+      {"controller:\n  observability_mpc:\n    horizon: 0\n",
+       "4:14: controller.observability_mpc.horizon: expected an integer from 1 to 50, got '0'"},
+      {"controller:\n  observability_mpc:\n    horizon: 51\n",
+       "4:14: controller.observability_mpc.horizon: expected an integer from 1 to 50, got '51'"},
+      {"controller:\n  observability_mpc:\n    horizon: 99999999999\n",
+       "4:14: controller.observability_mpc.horizon: expected an integer from 1 to 50, got '99999999999'"},
+      {"controller:\n  observability_mpc:\n    beta: 1.5\n",
+       "4:11: controller.observability_mpc.beta: expected a number in [0, 1], got '1.5'"},
+      {"controller:\n  observability_mpc:\n    beta: -0.1\n",
+       "4:11: controller.observability_mpc.beta: expected a number in [0, 1], got '-0.1'"},
+      {"controller:\n  observability_mpc:\n    max_evaluations: 0\n",
+       "4:22: controller.observability_mpc.max_evaluations: expected an integer >= 1, got '0'"},
+      {"controller:\n  observability_mpc:\n    tolerance: 0\n",
+       "4:16: controller.observability_mpc.tolerance: expected a number > 0, got '0'"},
+      {"controller:\n  observability_mpc:\n    tolerance: -1e-8\n",
+       "4:16: controller.observability_mpc.tolerance: expected a number > 0, got '-1e-8'"},
       {"filter:\n  type: cbff\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'cbff' (did you mean 'cbf'?)"},
       {"filter:\n  type: CBF\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'CBF' (did you mean 'cbf'?)"},
       {"integrator:\n  method: rk4\n", "3:11: integrator.method: expected one of 'adams', 'bdf', got 'rk4'"},
@@ -568,6 +598,9 @@ TEST_CASE("a key of the other vehicle is unknown, and the message says whose it 
       {"vehicle: {type: glider}\ncontroller:\n  one_step_mpc: {turn_rate_grid: 3}\n",
        "4:3: unknown key 'controller.one_step_mpc' for vehicle.type glider (it is for vehicle.type unicycle; "
        "valid here: nominal, backstepping)"},
+      {"vehicle: {type: glider}\ncontroller:\n  observability_mpc: {horizon: 5}\n",
+       "4:3: unknown key 'controller.observability_mpc' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "valid here: nominal, backstepping)"},
       {"vehicle: {type: glider, accel_max: 1}\n", "2:25: unknown key 'vehicle.accel_max' for vehicle.type glider "
                                                    "(it is for vehicle.type unicycle; valid here: type, g, rho, mass,"},
       {"vehicle: {type: glider}\nnoise:\n  depht_std: 0.02\n",
@@ -576,7 +609,7 @@ TEST_CASE("a key of the other vehicle is unknown, and the message says whose it 
                                         "vehicle.type glider; valid here: relative_position, heading, speed, estimate_offset)"},
       {"controller:\n  backstepping: {k_o: 1}\n",
        "3:3: unknown key 'controller.backstepping' for vehicle.type unicycle (it is for vehicle.type glider; "
-       "valid here: nominal, one_step_mpc)"},
+       "valid here: nominal, one_step_mpc, observability_mpc)"},
       {"vehicle:\n  actuators: {slew_limits: true}\n",
        "3:3: unknown key 'vehicle.actuators' for vehicle.type unicycle (it is for vehicle.type glider; "
        "valid here: type, speed_max, turn_rate_max, accel_max)"},
@@ -599,14 +632,41 @@ TEST_CASE("the nominal controller must be one of the vehicle's", "[io]") {
   {
     const auto [path, message] = one_problem(dir, "schema_version: 1\ncontroller:\n  nominal: backstepping\n");
     CHECK(message == path + ":3:12: controller.nominal: expected a nominal controller of vehicle.type unicycle "
-                            "('one_step_mpc'), got 'backstepping'");
+                            "('one_step_mpc', 'observability_mpc'), got 'backstepping'");
+  }
+  {
+    const auto [path, message] =
+        one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\ncontroller:\n  nominal: observability_mpc\n");
+    CHECK(message == path + ":4:12: controller.nominal: expected a nominal controller of vehicle.type glider "
+                            "('backstepping'), got 'observability_mpc'");
   }
   {
     const auto [path, message] =
         one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\ncontroller: {nominal: backsteping}\n");
     CHECK(message == path + ":3:23: controller.nominal: expected one of 'one_step_mpc', 'backstepping', "
-                            "got 'backsteping' (did you mean 'backstepping'?)");
+                            "'observability_mpc', got 'backsteping' (did you mean 'backstepping'?)");
   }
+}
+
+TEST_CASE("the unicycle takes both MPC sections whichever nominal controller it uses", "[io]") {
+  TempDir dir;
+  const std::string both = "schema_version: 1\ncontroller:\n  one_step_mpc: {turn_rate_grid: 11}\n"
+                           "  observability_mpc: {horizon: 8, beta: 1, max_evaluations: 50, tolerance: 1e-6}\n";
+  const std::string path = dir.write("both.yaml", both);
+  const Scenario one_step = load_scenario(path);
+  CHECK(one_step.nominal == obs_track::NominalKind::one_step_mpc);
+  CHECK(one_step.one_step_mpc.turn_rate_grid == 11);
+  CHECK(one_step.observability_mpc.horizon == 8);
+  CHECK(one_step.observability_mpc.beta == 1.0);
+  CHECK(one_step.observability_mpc.max_evaluations == 50);
+  CHECK(one_step.observability_mpc.tolerance == 1e-6);
+  const Scenario optimise = load_scenario(path, {"controller.nominal=observability_mpc"});
+  CHECK(optimise.nominal == obs_track::NominalKind::observability_mpc);
+  CHECK(optimise.one_step_mpc.turn_rate_grid == 11);
+  CHECK(optimise.observability_mpc.horizon == 8);
+  // The ends of the ranges are valid.
+  CHECK(validate_scenario(path, {"controller.observability_mpc={horizon: 1, beta: 0, max_evaluations: 1}"}).empty());
+  CHECK(validate_scenario(path, {"controller.observability_mpc.horizon=50"}).empty());
 }
 
 TEST_CASE("glider values out of range name the key path and its position", "[io]") {
@@ -689,6 +749,11 @@ TEST_CASE("a minimal file gives the built-in defaults, named after the file", "[
   check_same_fields(loaded, defaults_named("minimal_case"));
   CHECK(loaded.source_path == path);
   CHECK(loaded.unicycle.turn_rate_max == std::numbers::pi / 4.0);
+  CHECK(loaded.nominal == obs_track::NominalKind::one_step_mpc);
+  CHECK(loaded.observability_mpc.horizon == 5);
+  CHECK(loaded.observability_mpc.beta == 0.3);
+  CHECK(loaded.observability_mpc.max_evaluations == 200);
+  CHECK(loaded.observability_mpc.tolerance == 1e-8);
 }
 
 TEST_CASE("sections left empty read as all defaults", "[io]") {
@@ -741,6 +806,15 @@ TEST_CASE("the bundled Table I and II scenarios load as the paper's four cases o
   }
 }
 
+TEST_CASE("the bundled Table III unicycle scenario is the observability MPC under output feedback", "[io]") {
+  const std::string stem = "table3/unicycle_observability_mpc";
+  Scenario expected = defaults_named(stem);
+  expected.nominal = obs_track::NominalKind::observability_mpc;
+  expected.filter = obs_track::FilterKind::none;
+  expected.feedback = obs_track::FeedbackKind::output;
+  check_same_fields(load_scenario(source_file("scenarios/paper/" + stem + ".yaml")), expected);
+}
+
 TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   TempDir dir;
   std::vector<Scenario> originals;
@@ -767,6 +841,10 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
                                            "initial.speed=-0.3", "target.center=[-0.0, 1e-300]",
                                            "integrator={method: bdf, rtol: 1e-12, atol: 5e-324, max_steps: 9223372036854775807}",
                                            "ekf.process_std=[0, 0, 0, 0]", "controller.one_step_mpc.turn_rate_tolerance=0.1"}));
+  // The observability MPC with every one of its values changed.
+  originals.push_back(load_scenario(source_file("scenarios/paper/table3/unicycle_observability_mpc.yaml")));
+  originals.push_back(load_scenario(base, {"controller={nominal: observability_mpc, observability_mpc: {horizon: 50, "
+                                           "beta: 0.30000000000000004, max_evaluations: 2147483647, tolerance: 5e-324}}"}));
 
   for (const Scenario& original : originals) {
     INFO(original.name);
@@ -779,14 +857,21 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
     CHECK(std::signbit(reloaded.figure8.center_x) == std::signbit(original.figure8.center_x));
     CHECK(without_comments(scenario_to_yaml(reloaded)) == without_comments(yaml));
   }
-  const Scenario& changed_glider = originals[originals.size() - 2];
+  const Scenario& changed_mpc = originals.back();
+  CHECK(changed_mpc.nominal == obs_track::NominalKind::observability_mpc);
+  CHECK(changed_mpc.observability_mpc.horizon == 50);
+  CHECK(changed_mpc.observability_mpc.beta == 0.30000000000000004);
+  CHECK(changed_mpc.observability_mpc.max_evaluations == std::numeric_limits<int>::max());
+  CHECK(changed_mpc.observability_mpc.tolerance == std::numeric_limits<double>::denorm_min());
+  const Scenario& changed_glider = originals[originals.size() - 4];
   CHECK(changed_glider.glider.lift_cos_alpha);
   CHECK(changed_glider.glider.mass == std::array{4.1, 10.000000000000002, 5.0});
   CHECK(changed_glider.glider_ekf.range_std == 0.3);
   CHECK(changed_glider.glider.actuators.slew_limits);
   CHECK(changed_glider.glider.actuators.tail_rate == std::numbers::pi / 4.0);
-  CHECK(originals.back().name == "yes: \"quoted\" \\ # not a comment");
-  CHECK(originals.back().integrator.atol == std::numeric_limits<double>::denorm_min());
+  const Scenario& tricky = originals[originals.size() - 3];
+  CHECK(tricky.name == "yes: \"quoted\" \\ # not a comment");
+  CHECK(tricky.integrator.atol == std::numeric_limits<double>::denorm_min());
 }
 
 TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[io]") {
@@ -799,7 +884,7 @@ TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[
   CHECK_THAT(glider, Contains("  nominal: backstepping\n  backstepping:\n    k_o: 1.0\n"));
   CHECK_THAT(glider, Contains("  process_std: 0.003\n  initial_std: 0.5\n  range_std: 0.2\n"));
   CHECK_THAT(glider, Contains("  gamma: 0.5\n"));
-  for (const char* key : {"speed_max", "speed:", "heading_std", "measurement_std", "one_step_mpc"}) {
+  for (const char* key : {"speed_max", "speed:", "heading_std", "measurement_std", "one_step_mpc", "observability_mpc"}) {
     CHECK_THAT(glider, !Contains(key));
   }
   const std::string unicycle = scenario_to_yaml(defaults_named("u"));
@@ -807,6 +892,9 @@ TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[
     CHECK_THAT(unicycle, !Contains(key));
   }
   CHECK_THAT(unicycle, Contains("  center: [0.0, 0.0]\n  depth: 0.0\n"));
+  CHECK_THAT(unicycle, Contains("  nominal: one_step_mpc\n  one_step_mpc:\n    turn_rate_grid: 41\n"
+                                "    turn_rate_tolerance: 1e-09\n  observability_mpc:\n    horizon: 5\n"
+                                "    beta: 0.3\n    max_evaluations: 200\n    tolerance: 1e-08\n"));
 }
 
 TEST_CASE("the resolved YAML writes doubles in their shortest round-trip form", "[io]") {

@@ -50,29 +50,23 @@ CaseIndex find_cases(const std::vector<Scenario>& scenarios) {
   return idx;
 }
 
-std::string claims_report(const std::vector<Scenario>& scenarios, const std::vector<std::uint64_t>& seeds,
-                          const std::vector<BatchOutcome>& outcomes, std::string& per_seed_csv) {
-  const CaseIndex idx = find_cases(scenarios);
-  if (!idx.complete()) return "";
-  const bool glider = scenarios.front().vehicle == VehicleKind::glider;
-  for (const Scenario& s : scenarios)
-    if ((s.vehicle == VehicleKind::glider) != glider) return "";  // a mixed table has no claims
-  const std::vector<Claim>& claims = glider ? glider_claims() : unicycle_claims();
+// Per-seed evaluation of a list of claims. cases_at(k) gives seed k's cases, or nothing when
+// one of its runs failed. Fills the per-seed CSV and returns the pass-rate lines.
+template <class ClaimT, class CasesAt>
+std::string evaluate_claims(const std::vector<ClaimT>& claims, const std::vector<std::uint64_t>& seeds,
+                            CasesAt&& cases_at, std::string& per_seed_csv) {
   std::vector<int> passed(claims.size(), 0);
   int evaluated = 0;
   per_seed_csv = "seed";
-  for (const Claim& c : claims) per_seed_csv += std::string(",") + c.id;
+  for (const ClaimT& c : claims) per_seed_csv += std::string(",") + c.id;
   per_seed_csv += "\n";
   for (std::size_t k = 0; k < seeds.size(); ++k) {
-    auto at = [&](int i) -> const std::optional<RunMetrics>& {
-      return outcomes[static_cast<std::size_t>(i) * seeds.size() + k].metrics;
-    };
-    if (!at(idx.sn) || !at(idx.on) || !at(idx.sc) || !at(idx.oc)) continue;
-    const TableCases cases{*at(idx.sn), *at(idx.on), *at(idx.sc), *at(idx.oc)};
+    const auto cases = cases_at(k);
+    if (!cases) continue;
     ++evaluated;
     per_seed_csv += std::to_string(seeds[k]);
     for (std::size_t c = 0; c < claims.size(); ++c) {
-      const bool ok = claims[c].holds(cases);
+      const bool ok = claims[c].holds(*cases);
       passed[c] += ok;
       per_seed_csv += ok ? ",1" : ",0";
     }
@@ -86,6 +80,60 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
     out += buf;
   }
   return out;
+}
+
+// Table III's pair: the observability MPC and a CBF case, both under output feedback.
+struct ComparisonIndex {
+  int optimize = -1, cbf = -1;
+  bool complete() const { return optimize >= 0 && cbf >= 0; }
+};
+
+ComparisonIndex find_comparison(const std::vector<Scenario>& scenarios) {
+  if (scenarios.size() != 2) return {};
+  ComparisonIndex idx;
+  for (int i = 0; i < 2; ++i) {
+    const Scenario& s = scenarios[static_cast<std::size_t>(i)];
+    if (s.feedback != FeedbackKind::output) return {};
+    if (s.nominal == NominalKind::observability_mpc && s.filter == FilterKind::none) idx.optimize = i;
+    if (s.nominal != NominalKind::observability_mpc && s.filter == FilterKind::cbf) idx.cbf = i;
+  }
+  return idx;
+}
+
+std::string claims_report(const std::vector<Scenario>& scenarios, const std::vector<std::uint64_t>& seeds,
+                          const std::vector<BatchOutcome>& outcomes, std::string& per_seed_csv) {
+  const bool glider = scenarios.front().vehicle == VehicleKind::glider;
+  for (const Scenario& s : scenarios)
+    if ((s.vehicle == VehicleKind::glider) != glider) return "";  // a mixed table has no claims
+  auto at = [&](int i, std::size_t k) -> const std::optional<RunMetrics>& {
+    return outcomes[static_cast<std::size_t>(i) * seeds.size() + k].metrics;
+  };
+
+  if (const CaseIndex idx = find_cases(scenarios); idx.complete()) {
+    auto cases_at = [&](std::size_t k) -> std::optional<TableCases> {
+      if (!at(idx.sn, k) || !at(idx.on, k) || !at(idx.sc, k) || !at(idx.oc, k)) return std::nullopt;
+      return TableCases{*at(idx.sn, k), *at(idx.on, k), *at(idx.sc, k), *at(idx.oc, k)};
+    };
+    return evaluate_claims(glider ? glider_claims() : unicycle_claims(), seeds, cases_at, per_seed_csv);
+  }
+  if (const ComparisonIndex idx = find_comparison(scenarios); idx.complete()) {
+    double cbf_time = 0.0, mpc_time = 0.0;
+    int timed = 0;
+    auto cases_at = [&](std::size_t k) -> std::optional<ComparisonCases> {
+      if (!at(idx.optimize, k) || !at(idx.cbf, k)) return std::nullopt;
+      ++timed;
+      mpc_time += at(idx.optimize, k)->wall_time_s;
+      cbf_time += at(idx.cbf, k)->wall_time_s;
+      return ComparisonCases{*at(idx.optimize, k), *at(idx.cbf, k)};
+    };
+    std::string out = evaluate_claims(comparison_claims(), seeds, cases_at, per_seed_csv);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "  T3 run time CBF / MPC: %.4f (%.4f s / %.4f s per run; paper: 0.75 unicycle, 0.05 glider)\n",
+                  mpc_time > 0 ? cbf_time / mpc_time : 0.0, cbf_time / std::max(1, timed),
+                  mpc_time / std::max(1, timed));
+    return out + buf;
+  }
+  return "";
 }
 
 int run(const TableOptions& o) {
@@ -172,7 +220,8 @@ int run(const TableOptions& o) {
     if (!o.markdown.empty()) io::write_file_atomic(o.markdown, markdown);
     if (!o.claims_csv.empty()) {
       if (per_seed_claims.empty()) {
-        std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle\n";
+        std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle, "
+                     "or the observability MPC and a CBF case under output feedback\n";
         return kExitBadInput;
       }
       io::write_file_atomic(o.claims_csv, per_seed_claims);

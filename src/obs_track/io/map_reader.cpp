@@ -17,6 +17,7 @@ std::string bound_text(Range range) {
     case Range::any: return "";
     case Range::positive: return " > 0";
     case Range::non_negative: return " >= 0";
+    case Range::unit_interval: return " in [0, 1]";
   }
   return "";
 }
@@ -26,6 +27,7 @@ bool in_range(double value, Range range) {
     case Range::any: return true;
     case Range::positive: return value > 0.0;
     case Range::non_negative: return value >= 0.0;
+    case Range::unit_interval: return value >= 0.0 && value <= 1.0;
   }
   return false;
 }
@@ -105,7 +107,7 @@ void MapReader::reals(std::string_view key, std::span<double> out, Range range) 
 }
 
 template <class Int>
-void MapReader::integer(std::string_view key, Int& out, Int min) {
+void MapReader::integer(std::string_view key, Int& out, Int min, Int max) {
   const Entry* entry = find(key);
   if (!entry) return;
   const std::string path = path_of(key);
@@ -114,19 +116,20 @@ void MapReader::integer(std::string_view key, Int& out, Int min) {
   const bool literal = node.IsScalar() && !is_quoted(node) && is_integer_literal(node.Scalar());
   if (!literal) return fail(path, mark, "an integer", node);
   const std::optional<Int> value = parse_integer<Int>(node.Scalar());
-  // A literal that does not fit in Int is either below every allowed value or above them.
-  if (!value && node.Scalar().front() != '-') {
-    return fail(path, mark,
-                "an integer from " + std::to_string(min) + " to " + std::to_string(std::numeric_limits<Int>::max()),
-                node);
+  const std::string from_to = "an integer from " + std::to_string(min) + " to " + std::to_string(max);
+  // Without an upper bound of its own, the range reads "an integer >= MIN", except for a
+  // literal too large for Int, which is above every allowed value.
+  const bool bounded = max < std::numeric_limits<Int>::max();
+  if (!value && node.Scalar().front() != '-') return fail(path, mark, from_to, node);
+  if (!value || *value < min || *value > max) {
+    return fail(path, mark, bounded ? from_to : "an integer >= " + std::to_string(min), node);
   }
-  if (!value || *value < min) return fail(path, mark, "an integer >= " + std::to_string(min), node);
   out = *value;
 }
 
-template void MapReader::integer<int>(std::string_view, int&, int);
-template void MapReader::integer<long>(std::string_view, long&, long);
-template void MapReader::integer<std::uint64_t>(std::string_view, std::uint64_t&, std::uint64_t);
+template void MapReader::integer<int>(std::string_view, int&, int, int);
+template void MapReader::integer<long>(std::string_view, long&, long, long);
+template void MapReader::integer<std::uint64_t>(std::string_view, std::uint64_t&, std::uint64_t, std::uint64_t);
 
 void MapReader::boolean(std::string_view key, bool& out) {
   const Entry* entry = find(key);

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -20,7 +21,7 @@
 namespace obs_track::io {
 
 // Which finite numbers a field takes. NaN and infinities are never accepted.
-enum class Range { any, positive, non_negative };
+enum class Range { any, positive, non_negative, unit_interval /* [0, 1] */ };
 
 class MapReader {
  public:
@@ -38,8 +39,8 @@ class MapReader {
   bool has(std::string_view key);
   void real(std::string_view key, double& out, Range range = Range::any);
   void reals(std::string_view key, std::span<double> out, Range range = Range::any);
-  template <class Int>  // int, long or std::uint64_t
-  void integer(std::string_view key, Int& out, Int min);
+  template <class Int>  // int, long or std::uint64_t; from min to max inclusive
+  void integer(std::string_view key, Int& out, Int min, Int max = std::numeric_limits<Int>::max());
   void boolean(std::string_view key, bool& out);  // YAML 1.2's true or false (yaml_numbers.hpp)
   void text(std::string_view key, std::string& out);
   // An enum spelled as one of `allowed`'s to_string names. False when the value is present

@@ -17,7 +17,8 @@ namespace {
 // The values each enum key accepts; their spellings are the to_string names (scenario.cpp).
 constexpr std::array kVehicleKinds{VehicleKind::unicycle, VehicleKind::glider};
 constexpr std::array kTargetKinds{TargetKind::figure8};
-constexpr std::array kNominalKinds{NominalKind::one_step_mpc, NominalKind::backstepping};
+constexpr std::array kNominalKinds{NominalKind::one_step_mpc, NominalKind::backstepping,
+                                   NominalKind::observability_mpc};
 constexpr std::array kFilterKinds{FilterKind::none, FilterKind::cbf};
 constexpr std::array kFeedbackKinds{FeedbackKind::state, FeedbackKind::output};
 constexpr std::array kIntegratorMethods{IntegratorMethod::adams, IntegratorMethod::bdf};
@@ -347,6 +348,17 @@ void read_one_step_mpc(MapReader& mpc, OneStepMpcParams& params) {
   mpc.real("turn_rate_tolerance", params.turn_rate_tolerance, Range::positive);
 }
 
+// The paper's Eq. 23 MPC. Each sample solves an SLSQP problem in 2 N inputs, so the horizon is
+// capped at 50 steps (10 s at the default 5 Hz).
+constexpr int kMaxObservabilityHorizon = 50;
+
+void read_observability_mpc(MapReader& mpc, ObservabilityMpcParams& params) {
+  mpc.integer("horizon", params.horizon, 1, kMaxObservabilityHorizon);
+  mpc.real("beta", params.beta, Range::unit_interval);
+  mpc.integer("max_evaluations", params.max_evaluations, 1);
+  mpc.real("tolerance", params.tolerance, Range::positive);
+}
+
 // The pitch reference switches sign at depth_top going up and at depth_bottom going down.
 void check_depth_band(MapReader& backstepping, const BacksteppingParams& params) {
   const bool ok = params.depth_top < params.depth_bottom;
@@ -378,7 +390,8 @@ void read_backstepping(MapReader& backstepping, BacksteppingParams& params) {
 
 bool drives(NominalKind nominal, VehicleKind vehicle) {
   switch (nominal) {
-    case NominalKind::one_step_mpc: return vehicle == VehicleKind::unicycle;
+    case NominalKind::one_step_mpc:
+    case NominalKind::observability_mpc: return vehicle == VehicleKind::unicycle;
     case NominalKind::backstepping: return vehicle == VehicleKind::glider;
   }
   return false;
@@ -399,7 +412,10 @@ void read_controller(MapReader& controller, Scenario& scenario) {
   }
   switch (scenario.vehicle) {
     case VehicleKind::unicycle:
+      // Both sections are valid whichever of the two `nominal` picks.
       read_section(controller, "one_step_mpc", [&](MapReader& mpc) { read_one_step_mpc(mpc, scenario.one_step_mpc); });
+      read_section(controller, "observability_mpc",
+                   [&](MapReader& mpc) { read_observability_mpc(mpc, scenario.observability_mpc); });
       break;
     case VehicleKind::glider:
       read_section(controller, "backstepping", [&](MapReader& b) { read_backstepping(b, scenario.backstepping); });

@@ -211,6 +211,15 @@ void write_one_step_mpc(Writer& out, const OneStepMpcParams& p) {
   out.close();
 }
 
+void write_observability_mpc(Writer& out, const ObservabilityMpcParams& p) {
+  out.open("observability_mpc");
+  out.line("horizon", std::to_string(p.horizon));
+  out.line("beta", real(p.beta));
+  out.line("max_evaluations", std::to_string(p.max_evaluations));
+  out.line("tolerance", real(p.tolerance));
+  out.close();
+}
+
 void write_backstepping(Writer& out, const BacksteppingParams& p) {
   out.open("backstepping");
   out.line("k_o", real(p.k_o));
@@ -233,7 +242,10 @@ void write_controller(Writer& out, const Scenario& s) {
   out.open("controller");
   out.line("nominal", to_string(s.nominal));
   switch (s.vehicle) {
-    case VehicleKind::unicycle: write_one_step_mpc(out, s.one_step_mpc); break;
+    case VehicleKind::unicycle:
+      write_one_step_mpc(out, s.one_step_mpc);
+      write_observability_mpc(out, s.observability_mpc);
+      break;
     case VehicleKind::glider: write_backstepping(out, s.backstepping); break;
   }
   out.close();

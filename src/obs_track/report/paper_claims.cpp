@@ -60,6 +60,15 @@ bool g3(const TableCases& c) {
   return true;
 }
 
+bool t_est_max(const ComparisonCases& c) { return c.cbf.est_err_max_m < c.optimize.est_err_max_m; }
+bool t_est_mean(const ComparisonCases& c) { return c.cbf.est_err_mean_m < c.optimize.est_err_mean_m; }
+bool t_track_max(const ComparisonCases& c) { return c.cbf.track_err_max_m < c.optimize.track_err_max_m; }
+bool t_track_mean(const ComparisonCases& c) { return c.cbf.track_err_mean_m < c.optimize.track_err_mean_m; }
+bool t_score(const ComparisonCases& c) { return c.cbf.obs_score_s > c.optimize.obs_score_s; }
+bool t_all(const ComparisonCases& c) {
+  return t_est_max(c) && t_est_mean(c) && t_track_max(c) && t_track_mean(c) && t_score(c);
+}
+
 }  // namespace
 
 const std::vector<Claim>& unicycle_claims() {
@@ -69,6 +78,18 @@ const std::vector<Claim>& unicycle_claims() {
       {"C3", "observability score: min(SC, OC) > SN > ON", c3},
       {"C4", "SN has the lowest mean tracking error", c4},
       {"C5", "OC's mean estimation error <= SN's", c5},
+  }};
+  return claims;
+}
+
+const std::vector<ComparisonClaim>& comparison_claims() {
+  static const std::vector<ComparisonClaim> claims{{
+      {"T-est-max", "CBF's max estimation error < MPC's", t_est_max},
+      {"T-est-mean", "CBF's mean estimation error < MPC's", t_est_mean},
+      {"T-track-max", "CBF's max tracking error < MPC's", t_track_max},
+      {"T-track-mean", "CBF's mean tracking error < MPC's", t_track_mean},
+      {"T-score", "CBF's observability score > MPC's", t_score},
+      {"T1/T2", "all five at once (the paper's claim)", t_all},
   }};
   return claims;
 }

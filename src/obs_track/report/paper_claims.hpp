@@ -24,4 +24,19 @@ const std::vector<Claim>& unicycle_claims();
 // G1-G3 for the glider (Table II), in order.
 const std::vector<Claim>& glider_claims();
 
+// Table III: the observability-optimising MPC against the CBF, both under output feedback.
+struct ComparisonCases {
+  RunMetrics optimize, cbf;
+};
+
+struct ComparisonClaim {
+  const char* id;
+  const char* statement;
+  bool (*holds)(const ComparisonCases&);
+};
+
+// T1 (T2 for the glider) split by metric: the CBF beats the MPC on max and mean estimation
+// error, max and mean tracking error, and the score; and all five at once.
+const std::vector<ComparisonClaim>& comparison_claims();
+
 }  // namespace obs_track

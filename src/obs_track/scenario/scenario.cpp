@@ -36,6 +36,7 @@ const char* to_string(NominalKind kind) {
   switch (kind) {
     case NominalKind::one_step_mpc: return "one_step_mpc";
     case NominalKind::backstepping: return "backstepping";
+    case NominalKind::observability_mpc: return "observability_mpc";
   }
   return "?";
 }

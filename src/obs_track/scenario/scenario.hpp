@@ -14,7 +14,7 @@ inline constexpr int kScenarioSchemaVersion = 1;
 
 enum class VehicleKind { unicycle, glider };
 enum class TargetKind { figure8 };
-enum class NominalKind { one_step_mpc, backstepping };
+enum class NominalKind { one_step_mpc, backstepping, observability_mpc };
 enum class FilterKind { none, cbf };
 enum class FeedbackKind { state, output };
 enum class IntegratorMethod { adams, bdf };
@@ -120,6 +120,16 @@ struct OneStepMpcParams {
   double turn_rate_tolerance = 1e-9;  // rad/s, golden-section bracket width
 };
 
+// The observability-optimising MPC the paper compares against (Eq. 23, SCENARIOS.md §1):
+// minimise sum_{j=1..N} dt (beta ||tau_e,j||^2 - (1 - beta) B_j) over N held inputs, by NLopt
+// SLSQP warm-started from the shifted previous solution. Unicycle only (for now).
+struct ObservabilityMpcParams {
+  int horizon = 5;             // N steps of dt
+  double beta = 0.3;           // weight of the tracking term, in [0, 1]
+  int max_evaluations = 200;   // SLSQP objective evaluations per sample, at most (NLopt maxeval)
+  double tolerance = 1e-8;     // relative tolerance on the decision variables
+};
+
 // The glider's baseline tracking controller (GLIDER.md §6, our reconstruction).
 struct BacksteppingParams {
   double k_o = 1.0;       // along-track gain in the modified pitch error
@@ -172,6 +182,7 @@ struct Scenario {
 
   NominalKind nominal = NominalKind::one_step_mpc;
   OneStepMpcParams one_step_mpc;
+  ObservabilityMpcParams observability_mpc;
 
   FilterKind filter = FilterKind::none;
   CbfParams cbf;

@@ -4,6 +4,7 @@
 #include "obs_track/control/glider_backstepping.hpp"
 #include "obs_track/control/glider_cbf_filter.hpp"
 #include "obs_track/control/unicycle_cbf_filter.hpp"
+#include "obs_track/control/unicycle_observability_mpc.hpp"
 #include "obs_track/control/unicycle_one_step_mpc.hpp"
 #include "obs_track/estimation/glider_ekf.hpp"
 #include "obs_track/estimation/unicycle_ekf.hpp"
@@ -27,7 +28,11 @@ void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& p
   const Eigen::Vector2d guess = rel0 + vec2(sc.initial.estimate_offset);
   parts.estimator = std::make_unique<UnicycleEkf>(sc.ekf, sc.unicycle.speed_max,
                                                   Eigen::Vector4d(guess.x(), guess.y(), sc.initial.heading, sc.initial.speed));
-  parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
+  if (sc.nominal == NominalKind::observability_mpc) {
+    parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.observability_mpc, sc.unicycle, sc.simulation.dt);
+  } else {
+    parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
+  }
   if (sc.filter == FilterKind::cbf) {
     parts.filter = std::make_unique<UnicycleCbfFilter>(sc.cbf);
   } else {

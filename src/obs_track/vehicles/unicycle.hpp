@@ -50,6 +50,23 @@ Vector4<S> unicycle_step(const Vector4<S>& s, double u1, double u2, double h, do
   return out;
 }
 
+// The unicycle over h with (u1, u2) held and no speed bound: for predictions whose inputs keep
+// the speed in bounds by constraints (the observability MPC's speed rows). Templated on the
+// scalar of both state and input, so that AutoDiff can differentiate it in the inputs.
+template <class S>
+Vector4<S> unicycle_free_step(const Vector4<S>& s, const S& u1, const S& u2, double h) {
+  using std::cos;
+  using std::sin;
+  auto velocity = [&](const S& t) -> Eigen::Matrix<S, 2, 1> {
+    const S v = s[3] + u1 * t, psi = s[2] + u2 * t;
+    return Eigen::Matrix<S, 2, 1>(v * cos(psi), v * sin(psi));
+  };
+  const Eigen::Matrix<S, 2, 1> dp = GaussLegendre4::integrate(S(0.0), S(h), velocity);
+  Vector4<S> out;
+  out << s[0] + dp[0], s[1] + dp[1], s[2] + u2 * h, s[3] + u1 * h;
+  return out;
+}
+
 // Lie-derivative pieces of the observability barrier B = D^2 (paper Eq. 16) for the
 // unicycle: dB/dt = Lf B + Lg B u.
 struct BarrierTerms {

@@ -1,0 +1,156 @@
+#include "obs_track/control/unicycle_observability_mpc.hpp"
+
+#include <algorithm>
+#include <nlopt.hpp>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "obs_track/vehicles/unicycle.hpp"
+
+namespace obs_track {
+
+namespace {
+
+// Derivative vectors: on the stack up to 20 inputs (horizon 10), on the heap beyond.
+using SmallAD = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 20, 1>>;
+using LargeAD = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+
+template <class S>
+constexpr bool is_autodiff = std::is_same_v<S, SmallAD> || std::is_same_v<S, LargeAD>;
+
+template <class S>
+S horizon_cost(const ObservabilityMpcParams& p, const Feedback& fb, double dt, const std::vector<S>& z) {
+  const Eigen::Vector2d vt = fb.target.velocity;
+  Vector4<S> s;
+  for (int i = 0; i < 4; ++i) s[i] = S(fb.state[i]);
+  S cost = S(0.0);
+  if constexpr (is_autodiff<S>) {
+    const Eigen::Index n = static_cast<Eigen::Index>(z.size());
+    for (int i = 0; i < 4; ++i) s[i].derivatives().setZero(n);
+    cost.derivatives().setZero(n);
+  }
+  for (int j = 0; j < p.horizon; ++j) {
+    s = unicycle_free_step<S>(s, z[2 * j], z[2 * j + 1], dt);
+    // The target moves at its current velocity over the horizon (no future knowledge).
+    s[0] -= vt.x() * dt;
+    s[1] -= vt.y() * dt;
+    using std::cos;
+    using std::sin;
+    const S vxr = s[3] * cos(s[2]) - vt.x(), vyr = s[3] * sin(s[2]) - vt.y();
+    const S D = s[0] * vyr - s[1] * vxr;
+    cost += dt * (p.beta * (s[0] * s[0] + s[1] * s[1]) - (1.0 - p.beta) * D * D);
+  }
+  return cost;
+}
+
+struct SolverData {
+  const ObservabilityMpcParams* params;
+  const Feedback* feedback;
+  double dt;
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  const auto* d = static_cast<const SolverData*>(data);
+  std::vector<double> z(x, x + n);
+  std::vector<double> g;
+  const double f = observability_mpc_cost(*d->params, *d->feedback, d->dt, z, grad ? &g : nullptr);
+  if (grad) std::copy(g.begin(), g.end(), grad);
+  return f;
+}
+
+// Speed rows for predicted steps 2..N (step 1 is in the box): for j = 1..N-1,
+// v0 + dt (u1_0 + ... + u1_{j}) within +-vmax, written as 2 (N - 1) constraints c(x) <= 0.
+struct SpeedRows {
+  double v0, dt, vmax;
+};
+
+void speed_rows(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  const auto* r = static_cast<const SpeedRows*>(data);
+  if (grad) std::fill(grad, grad + m * n, 0.0);
+  double v = r->v0;
+  for (unsigned j = 0; 2 * j < m; ++j) {
+    v += r->dt * x[2 * j];  // speed after step j (j = 0 is bounded by the box; rows start at j = 1)
+    const double vj = v + r->dt * x[2 * (j + 1)];
+    result[2 * j] = vj - r->vmax;
+    result[2 * j + 1] = -vj - r->vmax;
+    if (grad) {
+      for (unsigned i = 0; i <= j + 1; ++i) {
+        grad[(2 * j) * n + 2 * i] = r->dt;
+        grad[(2 * j + 1) * n + 2 * i] = -r->dt;
+      }
+    }
+  }
+}
+
+template <class AD>
+double cost_and_gradient(const ObservabilityMpcParams& p, const Feedback& fb, double dt, const std::vector<double>& z,
+                         std::vector<double>& gradient) {
+  const Eigen::Index n = static_cast<Eigen::Index>(z.size());
+  std::vector<AD> za(z.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    za[static_cast<std::size_t>(i)].value() = z[static_cast<std::size_t>(i)];
+    za[static_cast<std::size_t>(i)].derivatives().setZero(n);
+    za[static_cast<std::size_t>(i)].derivatives()[i] = 1.0;
+  }
+  const AD c = horizon_cost<AD>(p, fb, dt, za);
+  gradient.assign(c.derivatives().data(), c.derivatives().data() + n);
+  return c.value();
+}
+
+}  // namespace
+
+double observability_mpc_cost(const ObservabilityMpcParams& p, const Feedback& fb, double dt,
+                              const std::vector<double>& z, std::vector<double>* gradient) {
+  if (!gradient) return horizon_cost<double>(p, fb, dt, z);
+  if (z.size() <= 20) return cost_and_gradient<SmallAD>(p, fb, dt, z, *gradient);
+  return cost_and_gradient<LargeAD>(p, fb, dt, z, *gradient);
+}
+
+Eigen::VectorXd UnicycleObservabilityMpc::command(const Feedback& fb, const InputBox& box) {
+  const int N = params_.horizon;
+  const std::size_t n = static_cast<std::size_t>(2 * N);
+  std::vector<double> lower(n), upper(n);
+  for (int j = 0; j < N; ++j) {
+    lower[2 * j] = -limits_.accel_max;
+    upper[2 * j] = limits_.accel_max;
+    lower[2 * j + 1] = -limits_.turn_rate_max;
+    upper[2 * j + 1] = limits_.turn_rate_max;
+  }
+  // The first step's box carries the speed rows of the current sample.
+  lower[0] = box.lower[0];
+  upper[0] = box.upper[0];
+  lower[1] = box.lower[1];
+  upper[1] = box.upper[1];
+
+  // Warm start: the previous plan shifted by one step, its last input repeated.
+  std::vector<double> x(n, 0.0);
+  if (plan_.size() == n) {
+    std::copy(plan_.begin() + 2, plan_.end(), x.begin());
+    x[n - 2] = plan_[n - 2];
+    x[n - 1] = plan_[n - 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
+
+  SolverData data{&params_, &fb, dt_};
+  SpeedRows rows{fb.state[3], dt_, limits_.speed_max};
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_min_objective(objective, &data);
+  if (N > 1) opt.add_inequality_mconstraint(speed_rows, &rows, std::vector<double>(static_cast<std::size_t>(2 * (N - 1)), 1e-9));
+  opt.set_xtol_rel(params_.tolerance);
+  opt.set_maxeval(params_.max_evaluations);
+  const std::vector<double> start = x;
+  double value = 0.0;
+  try {
+    opt.optimize(x, value);
+  } catch (const nlopt::roundoff_limited&) {
+    // x holds the best point found: good enough at this precision.
+  } catch (const std::exception&) {
+    x = start;  // a failed solve: keep the warm start, which is admissible for the first step
+  }
+  for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
+  plan_ = x;
+  return Eigen::Vector2d(x[0], x[1]);
+}
+
+}  // namespace obs_track
