@@ -87,3 +87,45 @@ TEST_CASE("with beta = 1 and one step the observability MPC is the one-step MPC"
   // SLSQP is a local method started from zero input: it finds the global optimum on most states.
   CHECK(equal >= trials * 8 / 10);
 }
+
+// Regression of Table III's unicycle columns: the observability MPC against the CBF under
+// output feedback. Golden numbers for seed 1 (tests/golden/table3_seed1.csv, written by
+// `obs_track table scenarios/paper/table3/unicycle_observability_mpc.yaml
+// scenarios/paper/table1/output_cbf.yaml --seeds 1 -o tests/golden/table3_seed1.csv`), relative
+// tolerance 1e-6; and the paper's comparison over seeds 1-4 where it holds on every seed of
+// 1-20 (observed: mean estimation error 19/20, score 20/20; see README for all of T1).
+#include "regression_support.hpp"
+
+TEST_CASE("Table III unicycle: MPC seed 1 golden and the CBF's advantage", "[regression][table3]") {
+  const auto golden = test::read_table_csv(test::source_path("tests/golden/table3_seed1.csv"));
+  const std::string mpc_path = "scenarios/paper/table3/unicycle_observability_mpc.yaml";
+  REQUIRE(golden.count(mpc_path) == 1);
+  const Scenario mpc = io::load_scenario(test::source_path(mpc_path));
+  const RunMetrics m = compute_metrics(run_closed_loop(mpc));
+  for (const char* column : {"est_err_max_m", "est_err_mean_m", "track_err_max_m", "track_err_mean_m", "obs_score_s"}) {
+    INFO(column);
+    const MetricColumn* c = nullptr;
+    for (const MetricColumn& mc : metric_columns())
+      if (std::string(mc.name) == column) c = &mc;
+    REQUIRE(c != nullptr);
+    REQUIRE(m.*(c->member) == Approx(golden.at(mpc_path).at(std::string(column) + "_mean")).epsilon(1e-6));
+  }
+
+  std::vector<Scenario> runs;
+  const Scenario cbf = io::load_scenario(test::source_path("scenarios/paper/table1/output_cbf.yaml"));
+  for (std::uint64_t seed = 2; seed <= 4; ++seed) {
+    for (const Scenario* s : {&mpc, &cbf}) {
+      runs.push_back(*s);
+      runs.back().noise.seed = seed;
+    }
+  }
+  const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  for (std::size_t k = 0; k < out.size(); k += 2) {
+    REQUIRE(out[k].metrics.has_value());
+    REQUIRE(out[k + 1].metrics.has_value());
+    const RunMetrics& o = *out[k].metrics;
+    const RunMetrics& c = *out[k + 1].metrics;
+    CHECK(c.obs_score_s > o.obs_score_s);
+    CHECK(c.est_err_mean_m < o.est_err_mean_m);
+  }
+}
