@@ -7,6 +7,7 @@
 #include "obs_track/control/unicycle_observability_mpc.hpp"
 #include "obs_track/control/unicycle_one_step_mpc.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
+#include "regression_support.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -92,9 +93,8 @@ TEST_CASE("with beta = 1 and one step the observability MPC is the one-step MPC"
 // output feedback. Golden numbers for seed 1 (tests/golden/table3_seed1.csv, written by
 // `obs_track table scenarios/paper/table3/unicycle_observability_mpc.yaml
 // scenarios/paper/table1/output_cbf.yaml --seeds 1 -o tests/golden/table3_seed1.csv`), relative
-// tolerance 1e-6; and the paper's comparison over seeds 1-4 where it holds on every seed of
-// 1-20 (observed: mean estimation error 19/20, score 20/20; see README for all of T1).
-#include "regression_support.hpp"
+// tolerance 1e-6; and the paper's comparison over seeds 2-4 on the two metrics where it holds
+// on (nearly) every seed (seeds 1-100: mean estimation error 97/100, score 100/100; README).
 
 TEST_CASE("Table III unicycle: MPC seed 1 golden and the CBF's advantage", "[regression][table3]") {
   const auto golden = test::read_table_csv(test::source_path("tests/golden/table3_seed1.csv"));
