@@ -42,6 +42,7 @@ std::string timeseries_csv(const RunRecord& r) {
   const RunLabels& l = r.labels;
   std::string out = "t";
   for (const auto& n : l.state_names) out += "," + n;
+  for (const auto& n : l.derived_names) out += "," + n;
   out += ",target_x,target_y,x_r,y_r,vx_r,vy_r";
   for (const auto& n : l.estimate_names) out += ",est_" + n;
   for (const auto& n : l.measurement_names) out += ",meas_" + n;
@@ -52,6 +53,7 @@ std::string timeseries_csv(const RunRecord& r) {
   for (const SampleRecord& s : r.samples) {
     append_number(out, s.t);
     append_vector(out, s.true_state);
+    append_vector(out, s.derived);
     append_row(out, {s.target_position.x(), s.target_position.y(), s.true_relative.x(), s.true_relative.y(),
                      s.true_relative_velocity.x(), s.true_relative_velocity.y()});
     append_vector(out, s.estimate);

@@ -49,7 +49,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
   RunRecord record;
   record.labels = {vehicle.name(), parts.nominal->name(), parts.filter->name(), to_string(sc.feedback),
                    vehicle.state_names(), vehicle.input_names(), vehicle.measurement_names(),
-                   parts.estimator->state_names()};
+                   parts.estimator->state_names(), vehicle.derived_names()};
   record.samples.reserve(static_cast<std::size_t>(samples + 1));
 
   std::unique_ptr<Plant> plant = vehicle.make_plant();
@@ -92,6 +92,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
     SampleRecord& s = record.samples.emplace_back();
     s.t = t;
     s.true_state = x;
+    s.derived = vehicle.derived(x);
     s.target_position = target.position;
     s.true_relative = truth.position;
     s.true_relative_velocity = truth.velocity;

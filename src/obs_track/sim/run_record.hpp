@@ -13,6 +13,7 @@ namespace obs_track {
 struct SampleRecord {
   double t = 0.0;
   Eigen::VectorXd true_state;      // plant state (absolute position)
+  Eigen::VectorXd derived;         // the vehicle's derived quantities of the true state
   Eigen::Vector2d target_position;
   Eigen::Vector2d true_relative;   // tau_e
   Eigen::Vector2d true_relative_velocity;
@@ -41,7 +42,7 @@ struct LoopTimings {
 
 struct RunLabels {
   std::string vehicle, controller, filter, feedback;
-  std::vector<std::string> state_names, input_names, measurement_names, estimate_names;
+  std::vector<std::string> state_names, input_names, measurement_names, estimate_names, derived_names;
 };
 
 struct RunRecord {

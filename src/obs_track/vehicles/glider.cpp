@@ -63,6 +63,14 @@ Eigen::VectorXd Glider::measure(const Eigen::VectorXd& x, const TargetState& tar
   return y;
 }
 
+Eigen::VectorXd Glider::derived(const Eigen::VectorXd& x) const {
+  const GliderState s = unpack_glider_state(x.data());
+  const FlowAngles flow = flow_angles(s.velocity);
+  Eigen::VectorXd d(5);
+  d << euler_from_rotation(s.rotation), flow.speed, flow.alpha;
+  return d;
+}
+
 RelativeKinematics Glider::relative(const Eigen::VectorXd& x, const TargetState& target) const {
   const GliderState s = unpack_glider_state(x.data());
   const Eigen::Vector3d inertial_velocity = s.rotation * s.velocity;

@@ -70,6 +70,9 @@ class Glider final : public Vehicle {
                                  const Eigen::VectorXd& measurement) const override;
   // The fixed box |m0| <= m0_max, |r_p1| <= rp1_max, |delta| <= delta_max (GLIDER.md §1).
   InputBox input_box(const Feedback& feedback, double dt) const override;
+  // roll, pitch, yaw (rad, from R), speed V (m/s) and angle of attack alpha (rad) of the true state.
+  std::vector<std::string> derived_names() const override { return {"roll", "pitch", "yaw", "speed", "alpha"}; }
+  Eigen::VectorXd derived(const Eigen::VectorXd& x) const override;
   double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
                                               const Eigen::VectorXd& u) const override;
 

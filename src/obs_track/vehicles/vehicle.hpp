@@ -60,6 +60,11 @@ class Vehicle {
   virtual InputBox input_box(const Feedback& feedback, double dt) const = 0;
 
   // The inverse condition number of the vehicle's full observability matrix (unicycle: Eq. 19).
+  // Quantities derived from the true state that a user wants in the timeseries but the state
+  // does not show directly (the glider's Euler angles, speed, angle of attack). Default: none.
+  virtual std::vector<std::string> derived_names() const { return {}; }
+  virtual Eigen::VectorXd derived(const Eigen::VectorXd& /*x*/) const { return {}; }
+
   virtual double full_observability_inverse_condition(const Eigen::VectorXd& x,
                                                       const TargetState& target,
                                                       const Eigen::VectorXd& u) const = 0;
