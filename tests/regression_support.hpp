@@ -49,15 +49,16 @@ inline std::map<std::string, std::map<std::string, double>> read_table_csv(const
   return rows;
 }
 
-// Every summary metric of the four cases for seed 1 against the golden file (relative 1e-6,
-// absolute 1e-9 near zero), skipping what is not a result (wall time, integrator steps).
-inline void check_seed1_golden(const std::string& table) {
-  const auto golden = read_table_csv(source_path("tests/golden/" + table + "_seed1.csv"));
-  for (const std::string& name : kTableCases) {
-    INFO("case " << name);
-    REQUIRE(golden.count(case_path(table, name)) == 1);
-    const auto& expected = golden.at(case_path(table, name));
-    Scenario sc = load_case(table, name);
+// Every summary metric of the given scenarios for seed 1 against a golden `obs_track table`
+// CSV (relative 1e-6, absolute 1e-9 near zero), skipping what is not a result (wall time,
+// integrator steps).
+inline void check_golden(const std::string& golden_file, const std::vector<std::string>& scenario_paths) {
+  const auto golden = read_table_csv(source_path(golden_file));
+  for (const std::string& path : scenario_paths) {
+    INFO("scenario " << path);
+    REQUIRE(golden.count(path) == 1);
+    const auto& expected = golden.at(path);
+    Scenario sc = io::load_scenario(source_path(path));
     sc.noise.seed = 1;
     const RunMetrics m = compute_metrics(run_closed_loop(sc));
     for (const MetricColumn& c : metric_columns()) {
@@ -67,6 +68,13 @@ inline void check_seed1_golden(const std::string& table) {
       REQUIRE(m.*(c.member) == Approx(expected.at(column + "_mean")).epsilon(1e-6).margin(1e-9));
     }
   }
+}
+
+// The four cases of a paper table for seed 1 against tests/golden/<table>_seed1.csv.
+inline void check_seed1_golden(const std::string& table) {
+  std::vector<std::string> paths;
+  for (const std::string& name : kTableCases) paths.push_back(case_path(table, name));
+  check_golden("tests/golden/" + table + "_seed1.csv", paths);
 }
 
 // The four cases over seeds 1..seeds, on all cores.

@@ -72,6 +72,16 @@ RandomGlider random_glider(test::RandomPoints& rng) {
   return g;
 }
 
+// A full state around the random attitude and motion, at a random position (drawn after them).
+GliderState random_state(test::RandomPoints& rng, const RandomGlider& g) {
+  GliderState s;
+  s.position = Eigen::Vector3d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(0, 5));
+  s.rotation = g.R;
+  s.velocity = g.v;
+  s.rate = g.omega;
+  return s;
+}
+
 double orthonormality_error(const Eigen::VectorXd& x) {
   const Eigen::Matrix3d R = unpack_glider_state(x.data()).rotation;
   return (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
@@ -298,11 +308,7 @@ TEST_CASE("glider_derivative: kinematics and packing", "[glider]") {
   test::RandomPoints rng(8);
   for (int trial = 0; trial < 50; ++trial) {
     const RandomGlider g = random_glider(rng);
-    GliderState s;
-    s.position = Eigen::Vector3d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(0, 5));
-    s.rotation = g.R;
-    s.velocity = g.v;
-    s.rate = g.omega;
+    const GliderState s = random_state(rng, g);
     const Eigen::VectorXd x = packed(s);
     REQUIRE(x[3 + 3 * 1 + 2] == g.R(1, 2));  // row-major R
     Eigen::VectorXd xdot(kGliderStateSize);
@@ -524,11 +530,7 @@ TEST_CASE("actuator slew limits on: 21 states, the dynamics use the actual input
   test::RandomPoints rng(31);
   for (int trial = 0; trial < 50; ++trial) {
     const RandomGlider g = random_glider(rng);
-    GliderState s;
-    s.position = Eigen::Vector3d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(0, 5));
-    s.rotation = g.R;
-    s.velocity = g.v;
-    s.rate = g.omega;
+    const GliderState s = random_state(rng, g);
     const GliderInput actual = g.u;
     const GliderInput command{rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78)};
     const Eigen::VectorXd x = packed(s, actual);

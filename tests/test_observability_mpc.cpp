@@ -96,23 +96,14 @@ TEST_CASE("with beta = 1 and one step the observability MPC is the one-step MPC"
 // tolerance 1e-6; and the paper's comparison over seeds 2-4 on the two metrics where it holds
 // on (nearly) every seed (seeds 1-100: mean estimation error 97/100, score 100/100; README).
 
-TEST_CASE("Table III unicycle: MPC seed 1 golden and the CBF's advantage", "[regression][table3]") {
-  const auto golden = test::read_table_csv(test::source_path("tests/golden/table3_seed1.csv"));
+TEST_CASE("Table III unicycle: seed 1 golden and the CBF's advantage", "[regression][table3]") {
   const std::string mpc_path = "scenarios/paper/table3/unicycle_observability_mpc.yaml";
-  REQUIRE(golden.count(mpc_path) == 1);
-  const Scenario mpc = io::load_scenario(test::source_path(mpc_path));
-  const RunMetrics m = compute_metrics(run_closed_loop(mpc));
-  for (const char* column : {"est_err_max_m", "est_err_mean_m", "track_err_max_m", "track_err_mean_m", "obs_score_s"}) {
-    INFO(column);
-    const MetricColumn* c = nullptr;
-    for (const MetricColumn& mc : metric_columns())
-      if (std::string(mc.name) == column) c = &mc;
-    REQUIRE(c != nullptr);
-    REQUIRE(m.*(c->member) == Approx(golden.at(mpc_path).at(std::string(column) + "_mean")).epsilon(1e-6));
-  }
+  const std::string cbf_path = "scenarios/paper/table1/output_cbf.yaml";
+  test::check_golden("tests/golden/table3_seed1.csv", {mpc_path, cbf_path});
 
+  const Scenario mpc = io::load_scenario(test::source_path(mpc_path));
   std::vector<Scenario> runs;
-  const Scenario cbf = io::load_scenario(test::source_path("scenarios/paper/table1/output_cbf.yaml"));
+  const Scenario cbf = io::load_scenario(test::source_path(cbf_path));
   for (std::uint64_t seed = 2; seed <= 4; ++seed) {
     for (const Scenario* s : {&mpc, &cbf}) {
       runs.push_back(*s);

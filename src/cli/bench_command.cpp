@@ -31,16 +31,24 @@ int run(const BenchOptions& o) {
     std::cerr << "obs_track bench: --runs must be at least 1\n";
     return kExitBadInput;
   }
-  std::printf("%-44s %5s %10s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
-              "integr_us", "ekf_us", "nominal_us", "filter_us", "cvode_st");
+  // Check every file before timing anything: all problems at once, and no half-finished table.
+  std::vector<Scenario> scenarios;
+  bool bad = false;
   for (const std::string& path : o.scenarios) {
-    Scenario sc;
     try {
-      sc = io::load_scenario(path, o.overrides);
+      scenarios.push_back(io::load_scenario(path, o.overrides));
     } catch (const io::ScenarioError& e) {
       std::cerr << e.what() << '\n';
-      return kExitBadInput;
+      bad = true;
     }
+  }
+  if (bad) return kExitBadInput;
+
+  std::printf("%-44s %5s %10s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
+              "integr_us", "ekf_us", "nominal_us", "filter_us", "cvode_st");
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    const std::string& path = o.scenarios[k];
+    const Scenario& sc = scenarios[k];
     std::vector<double> total, integ, est, nom, filt;
     double steps_per_sample = 0.0;
     for (int i = 0; i < o.runs; ++i) {

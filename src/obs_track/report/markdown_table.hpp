@@ -4,7 +4,6 @@
 // the paper's number beside ours where it is known.
 
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 

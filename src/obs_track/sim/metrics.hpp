@@ -2,7 +2,6 @@
 // The statistics of paper Tables I-III over one run (SCENARIOS.md §1 "error statistics",
 // "observability score").
 
-#include <array>
 #include <string>
 #include <vector>
 
