@@ -82,7 +82,8 @@ ekf:                          # EKF on the horizontal relative position [x_r, y_
   range_std: 0.2              # m: R = std^2 (> 0); if left out, noise.range_std
 
 controller:
-  nominal: backstepping       # nominal tracking controller: backstepping (GLIDER.md section 6, our reconstruction)
+  nominal: backstepping       # nominal tracking controller: backstepping (GLIDER.md section 6, our reconstruction), or
+                              # observability_mpc, the paper's Eq. 23 MPC on the tail angle (depth and pitch by the backstepping)
   backstepping:
     k_o: 1                    # 1/m, along-track gain in the modified pitch reference theta_d + sgn(theta_d) c tanh(k_o e_a) (> 0)
     c: 0.3490658503988659     # rad, amplitude of that modification; pi/9 = 20 deg; 0 turns it off (>= 0)
@@ -97,6 +98,16 @@ controller:
     depth_top: 1              # m, going up past it the glider turns to descend (> 0, < depth_bottom)
     depth_bottom: 5           # m, going down past it the glider turns to climb (> 0)
     depth_rate: 0.08          # m/s, speed of the triangle-wave depth reference between depth_top and depth_bottom (> 0)
+  observability_mpc:          # paper Eq. 23 (SCENARIOS.md section 2): over N held tail angles, minimise
+                              # sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j) on the model integrated by RK4;
+                              # m0 and r_p1 from the backstepping's depth and pitch laws; NLopt SLSQP, warm-started
+    horizon: 5                # N, steps of simulation.dt in the horizon (5 steps = 1 s) (integer from 1 to 50)
+    beta: 0.3                 # weight of the tracking term; 1 - beta weighs the observability term (in [0, 1])
+    metric: barrier           # O: barrier (O = -B, B = D^2 of Eq. 22, the paper's) or
+                              # inverse_condition (O = -sigma_min/sigma_max of O_p)
+    max_evaluations: 200      # most SLSQP evaluations per sample (integer >= 1)
+    tolerance: 1e-8           # SLSQP's relative tolerance on the inputs, which ends the search (> 0)
+    prediction_step: 0.05     # s, longest RK4 step of the model over the horizon: dt / ceil(dt / prediction_step) is used (> 0)
 
 filter:                       # safety filter on the nominal input
   type: none                  # none, or cbf: the observability CBF (paper Eq. 22), each input weighted by its bound

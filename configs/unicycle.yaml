@@ -46,10 +46,12 @@ controller:
     turn_rate_grid: 41        # points of the coarse grid over [-turn_rate_max, turn_rate_max] before refining (integer >= 3)
     turn_rate_tolerance: 1e-9 # rad/s, width of the golden-section bracket that ends the turn-rate search (> 0)
   observability_mpc:          # paper Eq. 23 (SCENARIOS.md section 1, last row): over N held inputs, minimise
-                              # sum_{j=1..N} dt (beta ||tau_e,j||^2 - (1 - beta) B_j), B = D^2 as for the CBF;
+                              # sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j);
                               # NLopt SLSQP, warm-started from the shifted previous solution
     horizon: 5                # N, steps of simulation.dt in the horizon (5 steps = 1 s) (integer from 1 to 50)
     beta: 0.3                 # weight of the tracking term; 1 - beta weighs the observability term (in [0, 1])
+    metric: barrier           # O: barrier (O = -B, B = D^2 as for the CBF, the paper's) or
+                              # inverse_condition (O = -sigma_min/sigma_max of O_p)
     max_evaluations: 200      # most SLSQP evaluations per sample (integer >= 1)
     tolerance: 1e-8           # SLSQP's relative tolerance on the inputs, which ends the search (> 0)
 

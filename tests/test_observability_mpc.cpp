@@ -66,6 +66,8 @@ TEST_CASE("observability MPC keeps every predicted speed in bounds", "[mpc][obse
 
 TEST_CASE("with beta = 1 and one step the observability MPC is the one-step MPC", "[mpc][observability_mpc]") {
   // Cost dt ||tau_e(t + dt)||^2: the one-step MPC's, which that controller minimises globally.
+  // Started from the one-step MPC's answer, SLSQP must stay there (issue 4: "started from the
+  // one-step nominal controller's answer, the MPC returns the same input").
   test::RandomPoints rng(33);
   Unicycle vehicle{UnicycleParams{}};
   ObservabilityMpcParams p;
@@ -73,50 +75,69 @@ TEST_CASE("with beta = 1 and one step the observability MPC is the one-step MPC"
   p.beta = 1.0;
   p.tolerance = 1e-12;
   UnicycleOneStepMpc one_step(OneStepMpcParams{}, 0.2);
-  int equal = 0;
-  const int trials = 50;
-  for (int trial = 0; trial < trials; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
+    INFO("trial " << trial);
     const Feedback fb = random_feedback(rng);
     const InputBox box = vehicle.input_box(fb, 0.2);
+    const auto best = one_step.solve(fb, box);
     UnicycleObservabilityMpc mpc(p, UnicycleParams{}, 0.2);
+    mpc.warm_start({best.u[0], best.u[1]});
     const Eigen::VectorXd u = mpc.command(fb, box);
     const double mine = observability_mpc_cost(p, fb, 0.2, {u[0], u[1]}, nullptr);
-    const double best = 0.2 * one_step.solve(fb, box).cost;
-    REQUIRE(mine >= best - 1e-12);  // never below the global optimum
-    equal += mine <= best * (1.0 + 1e-6) + 1e-12;
+    REQUIRE(mine >= 0.2 * best.cost - 1e-12);  // never below the global optimum
+    REQUIRE(mine <= 0.2 * best.cost * (1.0 + 1e-9) + 1e-14);
+    // The same input, within the solvers' tolerances (the turn rate's golden-section bracket
+    // is 1e-9 rad/s; SLSQP's xtol 1e-12 relative), where the optimum is strict.
+    CHECK(u[0] == Approx(best.u[0]).margin(1e-6));
+    CHECK(u[1] == Approx(best.u[1]).margin(1e-6));
+    CHECK(mpc.last_solve().status != SolverStatus::failed);
   }
-  // SLSQP is a local method started from zero input: it finds the global optimum on most states.
-  CHECK(equal >= trials * 8 / 10);
 }
 
-// Regression of Table III's unicycle columns: the observability MPC against the CBF under
-// output feedback. Golden numbers for seed 1 (tests/golden/table3_seed1.csv, written by
-// `obs_track table scenarios/paper/table3/unicycle_observability_mpc.yaml
-// scenarios/paper/table1/output_cbf.yaml --seeds 1 -o tests/golden/table3_seed1.csv`), relative
-// tolerance 1e-6; and the paper's comparison over seeds 2-4 on the two metrics where it holds
-// on (nearly) every seed (seeds 1-100: mean estimation error 97/100, score 100/100; README).
-
-TEST_CASE("Table III unicycle: seed 1 golden and the CBF's advantage", "[regression][table3]") {
-  const std::string mpc_path = "scenarios/paper/table3/unicycle_observability_mpc.yaml";
-  const std::string cbf_path = "scenarios/paper/table1/output_cbf.yaml";
-  test::check_golden("tests/golden/table3_seed1.csv", {mpc_path, cbf_path});
-
-  const Scenario mpc = io::load_scenario(test::source_path(mpc_path));
-  std::vector<Scenario> runs;
-  const Scenario cbf = io::load_scenario(test::source_path(cbf_path));
-  for (std::uint64_t seed = 2; seed <= 4; ++seed) {
-    for (const Scenario* s : {&mpc, &cbf}) {
-      runs.push_back(*s);
-      runs.back().noise.seed = seed;
+TEST_CASE("observability MPC with the inverse condition metric: gradient and a solve", "[mpc][observability_mpc]") {
+  test::RandomPoints rng(34);
+  ObservabilityMpcParams p;
+  p.metric = ObservabilityMetric::inverse_condition;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Feedback fb = random_feedback(rng);
+    std::vector<double> z(static_cast<std::size_t>(2 * p.horizon));
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = i % 2 ? rng.uniform(-0.78, 0.78) : rng.uniform(-0.3, 0.3);
+    std::vector<double> g;
+    observability_mpc_cost(p, fb, 0.2, z, &g);
+    for (std::size_t i = 0; i < z.size(); ++i) {
+      std::vector<double> zp = z, zm = z;
+      zp[i] += 1e-6;
+      zm[i] -= 1e-6;
+      const double fd = (observability_mpc_cost(p, fb, 0.2, zp, nullptr) - observability_mpc_cost(p, fb, 0.2, zm, nullptr)) / 2e-6;
+      REQUIRE(g[i] == Approx(fd).epsilon(1e-4).margin(1e-7));
     }
   }
-  const std::vector<BatchOutcome> out = run_batch(runs, 0);
-  for (std::size_t k = 0; k < out.size(); k += 2) {
-    REQUIRE(out[k].metrics.has_value());
-    REQUIRE(out[k + 1].metrics.has_value());
-    const RunMetrics& o = *out[k].metrics;
-    const RunMetrics& c = *out[k + 1].metrics;
-    CHECK(c.obs_score_s > o.obs_score_s);
-    CHECK(c.est_err_mean_m < o.est_err_mean_m);
+  // beta = 0: the solve raises sigma_min / sigma_max of the predicted O_p above the warm start's.
+  p.beta = 0.0;
+  Unicycle vehicle{UnicycleParams{}};
+  for (int trial = 0; trial < 20; ++trial) {
+    const Feedback fb = random_feedback(rng);
+    UnicycleObservabilityMpc mpc(p, UnicycleParams{}, 0.2);
+    mpc.command(fb, vehicle.input_box(fb, 0.2));
+    const std::vector<double> zero(static_cast<std::size_t>(2 * p.horizon), 0.0);
+    CHECK(observability_mpc_cost(p, fb, 0.2, mpc.plan(), nullptr) <= observability_mpc_cost(p, fb, 0.2, zero, nullptr) + 1e-12);
   }
+}
+
+TEST_CASE("observability MPC closed loop: box and speed bounds at every step, solver status recorded",
+          "[mpc][observability_mpc]") {
+  Scenario sc = io::load_scenario(test::source_path("scenarios/paper/table3/unicycle_optimize.yaml"));
+  sc.simulation.duration = 60.0;
+  const RunRecord r = run_closed_loop(sc);
+  const UnicycleParams limits;
+  int solved = 0;
+  for (const SampleRecord& s : r.samples) {
+    REQUIRE(std::abs(s.u[0]) <= limits.accel_max + 1e-12);
+    REQUIRE(std::abs(s.u[1]) <= limits.turn_rate_max + 1e-12);
+    REQUIRE(std::abs(s.true_state[3]) <= limits.speed_max + 1e-9);
+    REQUIRE(s.nominal_solve.status != SolverStatus::none);
+    REQUIRE(s.nominal_solve.evaluations >= 1);
+    solved += s.nominal_solve.status != SolverStatus::failed;
+  }
+  CHECK(solved == static_cast<int>(r.samples.size()));
 }

@@ -175,6 +175,8 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.observability_mpc.beta == b.observability_mpc.beta);
   CHECK(a.observability_mpc.max_evaluations == b.observability_mpc.max_evaluations);
   CHECK(a.observability_mpc.tolerance == b.observability_mpc.tolerance);
+  CHECK(a.observability_mpc.metric == b.observability_mpc.metric);
+  CHECK(a.observability_mpc.prediction_step == b.observability_mpc.prediction_step);
   CHECK(a.filter == b.filter);
   CHECK(a.cbf.gamma == b.cbf.gamma);
   CHECK(a.feedback == b.feedback);
@@ -293,6 +295,13 @@ TEST_CASE("an unknown key gets a 'did you mean' among the keys valid at its leve
         one_problem(dir, "schema_version: 1\ncontroller:\n  observability_mpc:\n    horizn: 4\n");
     CHECK(message == path + ":4:5: unknown key 'controller.observability_mpc.horizn' (did you mean 'horizon'?)");
   }
+  {
+    // The RK4 step of the prediction exists only for the glider.
+    const auto [path, message] =
+        one_problem(dir, "schema_version: 1\ncontroller:\n  observability_mpc:\n    prediction_step: 0.1\n");
+    CHECK(message == path + ":4:5: unknown key 'controller.observability_mpc.prediction_step' "
+                            "(valid here: horizon, beta, metric, max_evaluations, tolerance)");
+  }
 }
 
 TEST_CASE("an unknown key with no close match lists the valid keys", "[io]") {
@@ -329,6 +338,8 @@ TEST_CASE("a value of the wrong type names the key path, the expected type and w
       {"controller:\n  observability_mpc: {beta: high}\n",
        "3:29: controller.observability_mpc.beta: expected a number, got 'high'"},
       {"controller:\n  observability_mpc: 5\n", "3:22: controller.observability_mpc: expected a map, got '5'"},
+      {"controller:\n  observability_mpc: {metric: det}\n",
+       "3:31: controller.observability_mpc.metric: expected one of 'barrier', 'inverse_condition', got 'det'"},
       {"vehicle: unicycle\n", "2:10: vehicle: expected a map, got 'unicycle'"},
       {"filter: [cbf]\n", "2:9: filter: expected a map, got a list of 1 item"},
       {"name: [a]\n", "2:7: name: expected text, got a list of 1 item"},
@@ -597,10 +608,7 @@ TEST_CASE("a key of the other vehicle is unknown, and the message says whose it 
        "valid here: process_std, initial_std, range_std)"},
       {"vehicle: {type: glider}\ncontroller:\n  one_step_mpc: {turn_rate_grid: 3}\n",
        "4:3: unknown key 'controller.one_step_mpc' for vehicle.type glider (it is for vehicle.type unicycle; "
-       "valid here: nominal, backstepping)"},
-      {"vehicle: {type: glider}\ncontroller:\n  observability_mpc: {horizon: 5}\n",
-       "4:3: unknown key 'controller.observability_mpc' for vehicle.type glider (it is for vehicle.type unicycle; "
-       "valid here: nominal, backstepping)"},
+       "valid here: nominal, backstepping, observability_mpc)"},
       {"vehicle: {type: glider, accel_max: 1}\n", "2:25: unknown key 'vehicle.accel_max' for vehicle.type glider "
                                                    "(it is for vehicle.type unicycle; valid here: type, g, rho, mass,"},
       {"vehicle: {type: glider}\nnoise:\n  depht_std: 0.02\n",
@@ -627,18 +635,12 @@ TEST_CASE("the nominal controller must be one of the vehicle's", "[io]") {
     const auto [path, message] =
         one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\ncontroller:\n  nominal: one_step_mpc\n");
     CHECK(message == path + ":4:12: controller.nominal: expected a nominal controller of vehicle.type glider "
-                            "('backstepping'), got 'one_step_mpc'");
+                            "('backstepping', 'observability_mpc'), got 'one_step_mpc'");
   }
   {
     const auto [path, message] = one_problem(dir, "schema_version: 1\ncontroller:\n  nominal: backstepping\n");
     CHECK(message == path + ":3:12: controller.nominal: expected a nominal controller of vehicle.type unicycle "
                             "('one_step_mpc', 'observability_mpc'), got 'backstepping'");
-  }
-  {
-    const auto [path, message] =
-        one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\ncontroller:\n  nominal: observability_mpc\n");
-    CHECK(message == path + ":4:12: controller.nominal: expected a nominal controller of vehicle.type glider "
-                            "('backstepping'), got 'observability_mpc'");
   }
   {
     const auto [path, message] =
@@ -806,13 +808,19 @@ TEST_CASE("the bundled Table I and II scenarios load as the paper's four cases o
   }
 }
 
-TEST_CASE("the bundled Table III unicycle scenario is the observability MPC under output feedback", "[io]") {
-  const std::string stem = "table3/unicycle_observability_mpc";
-  Scenario expected = defaults_named(stem);
-  expected.nominal = obs_track::NominalKind::observability_mpc;
-  expected.filter = obs_track::FilterKind::none;
-  expected.feedback = obs_track::FeedbackKind::output;
-  check_same_fields(load_scenario(source_file("scenarios/paper/" + stem + ".yaml")), expected);
+TEST_CASE("the bundled Table III scenarios are the observability MPC and the CBF under output feedback", "[io]") {
+  using obs_track::VehicleKind;
+  for (const auto& [vehicle, name] : {std::pair{VehicleKind::unicycle, "unicycle"}, std::pair{VehicleKind::glider, "glider"}}) {
+    for (const bool optimize : {true, false}) {
+      const std::string stem = std::string("table3/") + name + (optimize ? "_optimize" : "_cbf");
+      INFO(stem);
+      Scenario expected = defaults_named(stem, vehicle);
+      if (optimize) expected.nominal = obs_track::NominalKind::observability_mpc;
+      expected.filter = optimize ? obs_track::FilterKind::none : obs_track::FilterKind::cbf;
+      expected.feedback = obs_track::FeedbackKind::output;
+      check_same_fields(load_scenario(source_file("scenarios/paper/" + stem + ".yaml")), expected);
+    }
+  }
 }
 
 TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
@@ -842,9 +850,13 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
                                            "integrator={method: bdf, rtol: 1e-12, atol: 5e-324, max_steps: 9223372036854775807}",
                                            "ekf.process_std=[0, 0, 0, 0]", "controller.one_step_mpc.turn_rate_tolerance=0.1"}));
   // The observability MPC with every one of its values changed.
-  originals.push_back(load_scenario(source_file("scenarios/paper/table3/unicycle_observability_mpc.yaml")));
+  for (const char* stem : {"unicycle_optimize", "glider_optimize"})
+    originals.push_back(load_scenario(source_file("scenarios/paper/table3/") + stem + ".yaml"));
   originals.push_back(load_scenario(base, {"controller={nominal: observability_mpc, observability_mpc: {horizon: 50, "
-                                           "beta: 0.30000000000000004, max_evaluations: 2147483647, tolerance: 5e-324}}"}));
+                                           "beta: 0.30000000000000004, metric: inverse_condition, "
+                                           "max_evaluations: 2147483647, tolerance: 5e-324}}"}));
+  originals.push_back(load_scenario(glider, {"controller={nominal: observability_mpc, observability_mpc: {horizon: 3, "
+                                             "beta: 1, metric: inverse_condition, prediction_step: 0.07}}"}));
 
   for (const Scenario& original : originals) {
     INFO(original.name);
@@ -857,19 +869,24 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
     CHECK(std::signbit(reloaded.figure8.center_x) == std::signbit(original.figure8.center_x));
     CHECK(without_comments(scenario_to_yaml(reloaded)) == without_comments(yaml));
   }
-  const Scenario& changed_mpc = originals.back();
+  const Scenario& changed_glider_mpc = originals.back();
+  CHECK(changed_glider_mpc.nominal == obs_track::NominalKind::observability_mpc);
+  CHECK(changed_glider_mpc.observability_mpc.metric == obs_track::ObservabilityMetric::inverse_condition);
+  CHECK(changed_glider_mpc.observability_mpc.prediction_step == 0.07);
+  const Scenario& changed_mpc = originals[originals.size() - 2];
   CHECK(changed_mpc.nominal == obs_track::NominalKind::observability_mpc);
+  CHECK(changed_mpc.observability_mpc.metric == obs_track::ObservabilityMetric::inverse_condition);
   CHECK(changed_mpc.observability_mpc.horizon == 50);
   CHECK(changed_mpc.observability_mpc.beta == 0.30000000000000004);
   CHECK(changed_mpc.observability_mpc.max_evaluations == std::numeric_limits<int>::max());
   CHECK(changed_mpc.observability_mpc.tolerance == std::numeric_limits<double>::denorm_min());
-  const Scenario& changed_glider = originals[originals.size() - 4];
+  const Scenario& changed_glider = originals[originals.size() - 6];
   CHECK(changed_glider.glider.lift_cos_alpha);
   CHECK(changed_glider.glider.mass == std::array{4.1, 10.000000000000002, 5.0});
   CHECK(changed_glider.glider_ekf.range_std == 0.3);
   CHECK(changed_glider.glider.actuators.slew_limits);
   CHECK(changed_glider.glider.actuators.tail_rate == std::numbers::pi / 4.0);
-  const Scenario& tricky = originals[originals.size() - 3];
+  const Scenario& tricky = originals[originals.size() - 5];
   CHECK(tricky.name == "yes: \"quoted\" \\ # not a comment");
   CHECK(tricky.integrator.atol == std::numeric_limits<double>::denorm_min());
 }
@@ -884,17 +901,20 @@ TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[
   CHECK_THAT(glider, Contains("  nominal: backstepping\n  backstepping:\n    k_o: 1.0\n"));
   CHECK_THAT(glider, Contains("  process_std: 0.003\n  initial_std: 0.5\n  range_std: 0.2\n"));
   CHECK_THAT(glider, Contains("  gamma: 0.5\n"));
-  for (const char* key : {"speed_max", "speed:", "heading_std", "measurement_std", "one_step_mpc", "observability_mpc"}) {
+  CHECK_THAT(glider, Contains("  observability_mpc:\n    horizon: 5\n    beta: 0.3\n    metric: barrier\n"
+                              "    max_evaluations: 200\n    tolerance: 1e-08\n    prediction_step: 0.05\n"));
+  for (const char* key : {"speed_max", "speed:", "heading_std", "measurement_std", "one_step_mpc"}) {
     CHECK_THAT(glider, !Contains(key));
   }
   const std::string unicycle = scenario_to_yaml(defaults_named("u"));
-  for (const char* key : {"movable_mass", "actuators", "trim_m0", "depth_std", "backstepping", "range_std: 0.2\n  depth"}) {
+  for (const char* key : {"movable_mass", "actuators", "trim_m0", "depth_std", "backstepping", "range_std: 0.2\n  depth",
+                          "prediction_step"}) {
     CHECK_THAT(unicycle, !Contains(key));
   }
   CHECK_THAT(unicycle, Contains("  center: [0.0, 0.0]\n  depth: 0.0\n"));
   CHECK_THAT(unicycle, Contains("  nominal: one_step_mpc\n  one_step_mpc:\n    turn_rate_grid: 41\n"
                                 "    turn_rate_tolerance: 1e-09\n  observability_mpc:\n    horizon: 5\n"
-                                "    beta: 0.3\n    max_evaluations: 200\n    tolerance: 1e-08\n"));
+                                "    beta: 0.3\n    metric: barrier\n    max_evaluations: 200\n    tolerance: 1e-08\n"));
 }
 
 TEST_CASE("the resolved YAML writes doubles in their shortest round-trip form", "[io]") {

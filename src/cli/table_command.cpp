@@ -3,6 +3,7 @@
 // (SCENARIOS.md §3), prints the paper's table layout, and, when the four cases of a table are
 // given, the per-seed pass rates of the paper's claims.
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -52,18 +53,23 @@ CaseIndex find_cases(const std::vector<Scenario>& scenarios) {
 
 // Per-seed evaluation of a list of claims. cases_at(k) gives seed k's cases, or nothing when
 // one of its runs failed. Fills the per-seed CSV and returns the pass-rate lines.
+// With a `label`, the CSV gets a leading "vehicle" column holding it, and its header is written
+// only when the CSV is still empty (several comparisons share one file).
 template <class ClaimT, class CasesAt>
 std::string evaluate_claims(const std::vector<ClaimT>& claims, const std::vector<std::uint64_t>& seeds,
-                            CasesAt&& cases_at, std::string& per_seed_csv) {
+                            CasesAt&& cases_at, std::string& per_seed_csv, const std::string& label = "") {
   std::vector<int> passed(claims.size(), 0);
   int evaluated = 0;
-  per_seed_csv = "seed";
-  for (const ClaimT& c : claims) per_seed_csv += std::string(",") + c.id;
-  per_seed_csv += "\n";
+  if (label.empty() || per_seed_csv.empty()) {
+    per_seed_csv += label.empty() ? "seed" : "vehicle,seed";
+    for (const ClaimT& c : claims) per_seed_csv += std::string(",") + c.id;
+    per_seed_csv += "\n";
+  }
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     const auto cases = cases_at(k);
     if (!cases) continue;
     ++evaluated;
+    if (!label.empty()) per_seed_csv += label + ",";
     per_seed_csv += std::to_string(seeds[k]);
     for (std::size_t c = 0; c < claims.size(); ++c) {
       const bool ok = claims[c].holds(*cases);
@@ -82,56 +88,86 @@ std::string evaluate_claims(const std::vector<ClaimT>& claims, const std::vector
   return out;
 }
 
-// Table III's pair: the observability MPC and a CBF case, both under output feedback.
-struct ComparisonIndex {
+// Table III's pairs: per vehicle, the observability MPC and a CBF case, both under output
+// feedback. Found only when every scenario belongs to exactly one complete pair.
+struct ComparisonPair {
+  VehicleKind vehicle;
   int optimize = -1, cbf = -1;
-  bool complete() const { return optimize >= 0 && cbf >= 0; }
 };
 
-ComparisonIndex find_comparison(const std::vector<Scenario>& scenarios) {
-  if (scenarios.size() != 2) return {};
-  ComparisonIndex idx;
-  for (int i = 0; i < 2; ++i) {
+std::vector<ComparisonPair> find_comparisons(const std::vector<Scenario>& scenarios) {
+  std::vector<ComparisonPair> pairs;
+  for (int i = 0; i < static_cast<int>(scenarios.size()); ++i) {
     const Scenario& s = scenarios[static_cast<std::size_t>(i)];
     if (s.feedback != FeedbackKind::output) return {};
-    if (s.nominal == NominalKind::observability_mpc && s.filter == FilterKind::none) idx.optimize = i;
-    if (s.nominal != NominalKind::observability_mpc && s.filter == FilterKind::cbf) idx.cbf = i;
+    const bool optimize = s.nominal == NominalKind::observability_mpc && s.filter == FilterKind::none;
+    const bool cbf = s.nominal != NominalKind::observability_mpc && s.filter == FilterKind::cbf;
+    if (!optimize && !cbf) return {};
+    auto pair = std::find_if(pairs.begin(), pairs.end(), [&](const ComparisonPair& p) { return p.vehicle == s.vehicle; });
+    if (pair == pairs.end()) pair = pairs.insert(pairs.end(), ComparisonPair{s.vehicle});
+    int& slot = optimize ? pair->optimize : pair->cbf;
+    if (slot >= 0) return {};
+    slot = i;
   }
-  return idx;
+  for (const ComparisonPair& p : pairs)
+    if (p.optimize < 0 || p.cbf < 0) return {};
+  return pairs;
+}
+
+// T3: the CBF's cost over the MPC's, per run (whole run) and per controller call, as means
+// over the seeds where both ran. Under `table` the runs share the cores, so `bench` gives the
+// figures to quote; the ratio is what the paper reports.
+std::string time_ratio_line(const char* vehicle, const std::vector<std::pair<const RunMetrics*, const RunMetrics*>>& runs) {
+  double mpc_run = 0, cbf_run = 0, mpc_ctrl = 0, cbf_ctrl = 0;
+  for (const auto& [mpc, cbf] : runs) {
+    mpc_run += mpc->wall_time_s;
+    cbf_run += cbf->wall_time_s;
+    mpc_ctrl += mpc->controller_time_s;
+    cbf_ctrl += cbf->controller_time_s;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, runs.size()));
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "  T3 %s, CBF / MPC: run time %.4f (%.4f s / %.4f s per run), controller time %.4f "
+                "(%.4f s / %.4f s per run); paper (run time): %s\n",
+                vehicle, mpc_run > 0 ? cbf_run / mpc_run : 0.0, cbf_run / n, mpc_run / n,
+                mpc_ctrl > 0 ? cbf_ctrl / mpc_ctrl : 0.0, cbf_ctrl / n, mpc_ctrl / n,
+                std::string(vehicle) == "glider" ? "0.05" : "0.75");
+  return buf;
 }
 
 std::string claims_report(const std::vector<Scenario>& scenarios, const std::vector<std::uint64_t>& seeds,
                           const std::vector<BatchOutcome>& outcomes, std::string& per_seed_csv) {
-  const bool glider = scenarios.front().vehicle == VehicleKind::glider;
-  for (const Scenario& s : scenarios)
-    if ((s.vehicle == VehicleKind::glider) != glider) return "";  // a mixed table has no claims
   auto at = [&](int i, std::size_t k) -> const std::optional<RunMetrics>& {
     return outcomes[static_cast<std::size_t>(i) * seeds.size() + k].metrics;
   };
 
+  if (const std::vector<ComparisonPair> pairs = find_comparisons(scenarios); !pairs.empty()) {
+    std::string out;
+    for (const ComparisonPair& p : pairs) {
+      const char* vehicle = to_string(p.vehicle);
+      std::vector<std::pair<const RunMetrics*, const RunMetrics*>> timed;
+      auto cases_at = [&](std::size_t k) -> std::optional<ComparisonCases> {
+        if (!at(p.optimize, k) || !at(p.cbf, k)) return std::nullopt;
+        timed.emplace_back(&*at(p.optimize, k), &*at(p.cbf, k));
+        return ComparisonCases{*at(p.optimize, k), *at(p.cbf, k)};
+      };
+      out += "\n" + std::string(vehicle) + (p.vehicle == VehicleKind::glider ? " (T2)" : " (T1)") + ":";
+      out += evaluate_claims(comparison_claims(), seeds, cases_at, per_seed_csv, vehicle);
+      out += time_ratio_line(vehicle, timed);
+    }
+    return out;
+  }
+
+  const bool glider = scenarios.front().vehicle == VehicleKind::glider;
+  for (const Scenario& s : scenarios)
+    if ((s.vehicle == VehicleKind::glider) != glider) return "";  // a mixed table has no claims
   if (const CaseIndex idx = find_cases(scenarios); idx.complete()) {
     auto cases_at = [&](std::size_t k) -> std::optional<TableCases> {
       if (!at(idx.sn, k) || !at(idx.on, k) || !at(idx.sc, k) || !at(idx.oc, k)) return std::nullopt;
       return TableCases{*at(idx.sn, k), *at(idx.on, k), *at(idx.sc, k), *at(idx.oc, k)};
     };
     return evaluate_claims(glider ? glider_claims() : unicycle_claims(), seeds, cases_at, per_seed_csv);
-  }
-  if (const ComparisonIndex idx = find_comparison(scenarios); idx.complete()) {
-    double cbf_time = 0.0, mpc_time = 0.0;
-    int timed = 0;
-    auto cases_at = [&](std::size_t k) -> std::optional<ComparisonCases> {
-      if (!at(idx.optimize, k) || !at(idx.cbf, k)) return std::nullopt;
-      ++timed;
-      mpc_time += at(idx.optimize, k)->wall_time_s;
-      cbf_time += at(idx.cbf, k)->wall_time_s;
-      return ComparisonCases{*at(idx.optimize, k), *at(idx.cbf, k)};
-    };
-    std::string out = evaluate_claims(comparison_claims(), seeds, cases_at, per_seed_csv);
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "  T3 run time CBF / MPC: %.4f (%.4f s / %.4f s per run; paper: 0.75 unicycle, 0.05 glider)\n",
-                  mpc_time > 0 ? cbf_time / mpc_time : 0.0, cbf_time / std::max(1, timed),
-                  mpc_time / std::max(1, timed));
-    return out + buf;
   }
   return "";
 }
@@ -221,7 +257,7 @@ int run(const TableOptions& o) {
     if (!o.claims_csv.empty()) {
       if (per_seed_claims.empty()) {
         std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle, "
-                     "or the observability MPC and a CBF case under output feedback\n";
+                     "or per vehicle the observability MPC and a CBF case, all under output feedback\n";
         return kExitBadInput;
       }
       io::write_file_atomic(o.claims_csv, per_seed_claims);

@@ -12,4 +12,15 @@ const char* to_string(FilterStatus s) {
   return "unknown";
 }
 
+const char* to_string(SolverStatus s) {
+  switch (s) {
+    case SolverStatus::none: return "none";
+    case SolverStatus::converged: return "converged";
+    case SolverStatus::max_evaluations: return "max_evaluations";
+    case SolverStatus::roundoff: return "roundoff";
+    case SolverStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
 }  // namespace obs_track

@@ -9,11 +9,29 @@
 
 namespace obs_track {
 
+// How an optimising nominal controller's solve ended at a sample (recorded in every row).
+enum class SolverStatus {
+  none,            // the controller does not iterate (closed form, a law)
+  converged,       // NLopt stopped on its tolerance
+  max_evaluations, // stopped at max_evaluations: the best point so far is used
+  roundoff,        // stopped by round-off: the best point so far is used
+  failed,          // NLopt failed: the warm start (admissible) is used instead
+};
+
+const char* to_string(SolverStatus);
+
+struct SolverReport {
+  SolverStatus status = SolverStatus::none;
+  int evaluations = 0;  // objective evaluations (each with its gradient)
+};
+
 class NominalController {
  public:
   virtual ~NominalController() = default;
   virtual const char* name() const = 0;
   virtual Eigen::VectorXd command(const Feedback& feedback, const InputBox& box) = 0;
+  // The solve behind the last command.
+  virtual SolverReport last_solve() const { return {}; }
 };
 
 // What the filter did at a sample; the status is recorded in every timeseries row.

@@ -60,26 +60,37 @@ void GliderBackstepping::advance_references(double depth) {
 
 Eigen::VectorXd GliderBackstepping::command(const Feedback& fb, const InputBox& box) {
   const Eigen::VectorXd& s = fb.state;
-  const double roll = s[Index::roll], pitch = s[Index::pitch], yaw = s[Index::yaw];
-  const Eigen::Vector3d v = s.segment<3>(Index::v1), w = s.segment<3>(Index::w1);
-  const Eigen::Matrix3d R = rotation_from_euler(roll, pitch, yaw);
-  const Eigen::Vector2d rel(s[Index::x_r], s[Index::y_r]);
-  const double depth = s[Index::depth];
-  advance_references(depth);
+  advance_references(s[Index::depth]);
 
   // Tracking errors in the target's path frame.
+  const Eigen::Vector2d rel(s[Index::x_r], s[Index::y_r]);
   const Eigen::Vector2d vt = fb.target.velocity;
   const double psi_r = std::atan2(vt.y(), vt.x());
   const double e_a = std::cos(psi_r) * rel.x() + std::sin(psi_r) * rel.y();   // > 0: ahead
   const double e_c = -std::sin(psi_r) * rel.x() + std::cos(psi_r) * rel.y();
 
   // Tail: course angle through the quasi-steady turn gain; pursuit when the target is behind.
-  const Eigen::Vector2d vh = (R * v).head<2>();
+  const Eigen::Matrix3d R = rotation_from_euler(s[Index::roll], s[Index::pitch], s[Index::yaw]);
+  const Eigen::Vector2d vh = (R * s.segment<3>(Index::v1)).head<2>();
   const double chi = std::atan2(vh.y(), vh.x());
   const double chi_d = e_a > k_.lookahead ? std::atan2(-rel.y(), -rel.x()) : psi_r - std::atan(e_c / k_.lookahead);
   const double eta = wrap(chi - chi_d);
   const double speed_h = std::max(vh.norm(), 0.05);  // the glider never hovers; guard the gain
   const double delta = std::clamp(-k_.k_eta * eta / (k_.turn_gain * speed_h), box.lower[2], box.upper[2]);
+  const Eigen::Vector2d vertical = depth_pitch_inputs(fb, box, delta);
+  return Eigen::Vector3d(vertical[0], vertical[1], delta);
+}
+
+Eigen::Vector2d GliderBackstepping::depth_pitch_inputs(const Feedback& fb, const InputBox& box, double delta) const {
+  const Eigen::VectorXd& s = fb.state;
+  const double roll = s[Index::roll], pitch = s[Index::pitch], yaw = s[Index::yaw];
+  const Eigen::Vector3d v = s.segment<3>(Index::v1), w = s.segment<3>(Index::w1);
+  const Eigen::Matrix3d R = rotation_from_euler(roll, pitch, yaw);
+  const Eigen::Vector2d rel(s[Index::x_r], s[Index::y_r]);
+  const double depth = s[Index::depth];
+  const Eigen::Vector2d vt = fb.target.velocity;
+  const double psi_r = std::atan2(vt.y(), vt.x());
+  const double e_a = std::cos(psi_r) * rel.x() + std::sin(psi_r) * rel.y();
 
   // Depth and pitch: second derivatives at (m0, r_p1) = 0 with the chosen tail angle, then the
   // diagonal input matrix B of GLIDER.md §6.
@@ -103,7 +114,7 @@ Eigen::VectorXd GliderBackstepping::command(const Feedback& fb, const InputBox& 
 
   const double m0 = std::clamp((z_ddot_des - k0.z_ddot) / b_depth, box.lower[0], box.upper[0]);
   const double rp1 = std::clamp((theta_ddot_des - k0.theta_ddot) / b_pitch, box.lower[1], box.upper[1]);
-  return Eigen::Vector3d(m0, rp1, delta);
+  return Eigen::Vector2d(m0, rp1);
 }
 
 }  // namespace obs_track

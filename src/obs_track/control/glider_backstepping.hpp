@@ -19,7 +19,12 @@ class GliderBackstepping final : public NominalController {
  public:
   GliderBackstepping(const GliderParams& model, const BacksteppingParams& gains, double dt, double initial_depth);
   const char* name() const override { return "backstepping"; }
+  // Advances the depth and pitch references by one sample, then applies the law.
   Eigen::VectorXd command(const Feedback& feedback, const InputBox& box) override;
+
+  // The depth and pitch channels alone, [m0, r_p1], for a given tail angle and the references
+  // as they stand (the last command advanced them). The observability MPC uses them.
+  Eigen::Vector2d depth_pitch_inputs(const Feedback& feedback, const InputBox& box, double delta) const;
 
  private:
   void advance_references(double depth);

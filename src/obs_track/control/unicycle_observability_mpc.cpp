@@ -4,6 +4,8 @@
 #include <nlopt.hpp>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "obs_track/control/slsqp_solve.hpp"
+#include "obs_track/math/observability.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 
 namespace obs_track {
@@ -36,8 +38,15 @@ S horizon_cost(const ObservabilityMpcParams& p, const Feedback& fb, double dt, c
     using std::cos;
     using std::sin;
     const S vxr = s[3] * cos(s[2]) - vt.x(), vyr = s[3] * sin(s[2]) - vt.y();
-    const S D = s[0] * vyr - s[1] * vxr;
-    cost += dt * (p.beta * (s[0] * s[0] + s[1] * s[1]) - (1.0 - p.beta) * D * D);
+    // (1 - beta) O_j with O = -B or -C^{-1}(O_p).
+    S observability_term;
+    if (p.metric == ObservabilityMetric::barrier) {
+      const S D = s[0] * vyr - s[1] * vxr;
+      observability_term = -(1.0 - p.beta) * D * D;
+    } else {
+      observability_term = -(1.0 - p.beta) * inverse_condition_number_2x2_smooth<S>(s[0], s[1], vxr, vyr);
+    }
+    cost += dt * (p.beta * (s[0] * s[0] + s[1] * s[1]) + observability_term);
   }
   return cost;
 }
@@ -121,9 +130,13 @@ Eigen::VectorXd UnicycleObservabilityMpc::command(const Feedback& fb, const Inpu
   lower[1] = box.lower[1];
   upper[1] = box.upper[1];
 
-  // Warm start: the previous plan shifted by one step, its last input repeated.
+  // Warm start: the previous plan shifted by one step, its last input repeated; or the plan a
+  // caller supplied (warm_start).
   std::vector<double> x(n, 0.0);
-  if (plan_.size() == n) {
+  if (warm_start_.size() == n) {
+    x = warm_start_;
+    warm_start_.clear();
+  } else if (plan_.size() == n) {
     std::copy(plan_.begin() + 2, plan_.end(), x.begin());
     x[n - 2] = plan_[n - 2];
     x[n - 1] = plan_[n - 1];
@@ -139,16 +152,7 @@ Eigen::VectorXd UnicycleObservabilityMpc::command(const Feedback& fb, const Inpu
   if (N > 1) opt.add_inequality_mconstraint(speed_rows, &rows, std::vector<double>(static_cast<std::size_t>(2 * (N - 1)), 1e-9));
   opt.set_xtol_rel(params_.tolerance);
   opt.set_maxeval(params_.max_evaluations);
-  const std::vector<double> start = x;
-  double value = 0.0;
-  try {
-    opt.optimize(x, value);
-  } catch (const nlopt::roundoff_limited&) {
-    // x holds the best point found: good enough at this precision.
-  } catch (const std::exception&) {
-    x = start;  // a failed solve: keep the warm start, which is admissible for the first step
-  }
-  for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
+  report_ = solve_keeping_admissible(opt, x, lower, upper);
   plan_ = x;
   return Eigen::Vector2d(x[0], x[1]);
 }

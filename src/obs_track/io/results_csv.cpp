@@ -48,7 +48,7 @@ std::string timeseries_csv(const RunRecord& r) {
   for (const auto& n : l.measurement_names) out += ",meas_" + n;
   for (const auto& n : l.input_names) out += "," + n + "_nom";
   for (const auto& n : l.input_names) out += "," + n;
-  out += ",track_err,est_err,B_true,B_filter,filter_residual,inv_cond_true,inv_cond_est,inv_cond_full,filter_status\n";
+  out += ",track_err,est_err,B_true,B_filter,filter_residual,inv_cond_true,inv_cond_est,inv_cond_full,filter_status,nominal_status,nominal_evaluations\n";
   out.reserve(out.size() + r.samples.size() * 420);
   for (const SampleRecord& s : r.samples) {
     append_number(out, s.t);
@@ -64,6 +64,10 @@ std::string timeseries_csv(const RunRecord& r) {
                      s.barrier_filter, s.filter_residual, s.inv_cond_true, s.inv_cond_estimate, s.inv_cond_full});
     out += ',';
     out += to_string(s.filter_status);
+    out += ',';
+    out += to_string(s.nominal_solve.status);
+    out += ',';
+    out += std::to_string(s.nominal_solve.evaluations);
     out += '\n';
   }
   return out;

@@ -22,6 +22,7 @@ constexpr std::array kNominalKinds{NominalKind::one_step_mpc, NominalKind::backs
 constexpr std::array kFilterKinds{FilterKind::none, FilterKind::cbf};
 constexpr std::array kFeedbackKinds{FeedbackKind::state, FeedbackKind::output};
 constexpr std::array kIntegratorMethods{IntegratorMethod::adams, IntegratorMethod::bdf};
+constexpr std::array kObservabilityMetrics{ObservabilityMetric::barrier, ObservabilityMetric::inverse_condition};
 
 std::string short_number(double value) {
   char buffer[32];
@@ -352,11 +353,15 @@ void read_one_step_mpc(MapReader& mpc, OneStepMpcParams& params) {
 // capped at 50 steps (10 s at the default 5 Hz).
 constexpr int kMaxObservabilityHorizon = 50;
 
-void read_observability_mpc(MapReader& mpc, ObservabilityMpcParams& params) {
+// The glider's prediction integrates its model over the horizon: `prediction_step` exists only
+// there (the unicycle's step is exact).
+void read_observability_mpc(MapReader& mpc, ObservabilityMpcParams& params, VehicleKind vehicle) {
   mpc.integer("horizon", params.horizon, 1, kMaxObservabilityHorizon);
   mpc.real("beta", params.beta, Range::unit_interval);
+  mpc.choice("metric", params.metric, kObservabilityMetrics);
   mpc.integer("max_evaluations", params.max_evaluations, 1);
   mpc.real("tolerance", params.tolerance, Range::positive);
+  if (vehicle == VehicleKind::glider) mpc.real("prediction_step", params.prediction_step, Range::positive);
 }
 
 // The pitch reference switches sign at depth_top going up and at depth_bottom going down.
@@ -390,8 +395,8 @@ void read_backstepping(MapReader& backstepping, BacksteppingParams& params) {
 
 bool drives(NominalKind nominal, VehicleKind vehicle) {
   switch (nominal) {
-    case NominalKind::one_step_mpc:
-    case NominalKind::observability_mpc: return vehicle == VehicleKind::unicycle;
+    case NominalKind::one_step_mpc: return vehicle == VehicleKind::unicycle;
+    case NominalKind::observability_mpc: return true;
     case NominalKind::backstepping: return vehicle == VehicleKind::glider;
   }
   return false;
@@ -414,11 +419,17 @@ void read_controller(MapReader& controller, Scenario& scenario) {
     case VehicleKind::unicycle:
       // Both sections are valid whichever of the two `nominal` picks.
       read_section(controller, "one_step_mpc", [&](MapReader& mpc) { read_one_step_mpc(mpc, scenario.one_step_mpc); });
-      read_section(controller, "observability_mpc",
-                   [&](MapReader& mpc) { read_observability_mpc(mpc, scenario.observability_mpc); });
+      read_section(controller, "observability_mpc", [&](MapReader& mpc) {
+        read_observability_mpc(mpc, scenario.observability_mpc, VehicleKind::unicycle);
+      });
       break;
     case VehicleKind::glider:
+      // The glider's observability MPC keeps the backstepping's depth and pitch channels, so
+      // both sections are valid whichever `nominal` picks.
       read_section(controller, "backstepping", [&](MapReader& b) { read_backstepping(b, scenario.backstepping); });
+      read_section(controller, "observability_mpc", [&](MapReader& mpc) {
+        read_observability_mpc(mpc, scenario.observability_mpc, VehicleKind::glider);
+      });
       break;
   }
 }

@@ -211,12 +211,14 @@ void write_one_step_mpc(Writer& out, const OneStepMpcParams& p) {
   out.close();
 }
 
-void write_observability_mpc(Writer& out, const ObservabilityMpcParams& p) {
+void write_observability_mpc(Writer& out, const ObservabilityMpcParams& p, VehicleKind vehicle) {
   out.open("observability_mpc");
   out.line("horizon", std::to_string(p.horizon));
   out.line("beta", real(p.beta));
+  out.line("metric", to_string(p.metric));
   out.line("max_evaluations", std::to_string(p.max_evaluations));
   out.line("tolerance", real(p.tolerance));
+  if (vehicle == VehicleKind::glider) out.line("prediction_step", real(p.prediction_step));
   out.close();
 }
 
@@ -244,9 +246,12 @@ void write_controller(Writer& out, const Scenario& s) {
   switch (s.vehicle) {
     case VehicleKind::unicycle:
       write_one_step_mpc(out, s.one_step_mpc);
-      write_observability_mpc(out, s.observability_mpc);
+      write_observability_mpc(out, s.observability_mpc, s.vehicle);
       break;
-    case VehicleKind::glider: write_backstepping(out, s.backstepping); break;
+    case VehicleKind::glider:
+      write_backstepping(out, s.backstepping);
+      write_observability_mpc(out, s.observability_mpc, s.vehicle);
+      break;
   }
   out.close();
 }

@@ -11,4 +11,19 @@ double inverse_condition_number(const Eigen::MatrixXd& observability_matrix);
 // The same for a 2x2 matrix in closed form (the per-step O_p of Eq. 15 and Eq. 22).
 double inverse_condition_number_2x2(double a, double b, double c, double d);
 
+// The same formula for any scalar type (AutoDiff in the MPC's cost), with the square root kept
+// differentiable where sigma_min = sigma_max: its argument (sigma_max^2 - sigma_min^2)^2 gets
+// 1e-12 ||M||_F^4 added, which moves the value by at most about 1e-6 there and by far less
+// elsewhere. Not differentiable at det = 0, where sigma_min / sigma_max has a kink (|det|).
+template <class S>
+S inverse_condition_number_2x2_smooth(const S& a, const S& b, const S& c, const S& d) {
+  using std::abs;
+  using std::sqrt;
+  const S frob2 = a * a + b * b + c * c + d * d;
+  if (frob2 <= 0.0) return S(0.0);
+  const S det = abs(a * d - b * c);
+  const S disc = sqrt(frob2 * frob2 * (1.0 + 1e-12) - 4.0 * det * det);
+  return 2.0 * det / (frob2 + disc);
+}
+
 }  // namespace obs_track

@@ -41,6 +41,14 @@ const char* to_string(NominalKind kind) {
   return "?";
 }
 
+const char* to_string(ObservabilityMetric metric) {
+  switch (metric) {
+    case ObservabilityMetric::barrier: return "barrier";
+    case ObservabilityMetric::inverse_condition: return "inverse_condition";
+  }
+  return "?";
+}
+
 const char* to_string(FilterKind kind) {
   switch (kind) {
     case FilterKind::none: return "none";

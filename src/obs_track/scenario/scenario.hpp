@@ -120,14 +120,24 @@ struct OneStepMpcParams {
   double turn_rate_tolerance = 1e-9;  // rad/s, golden-section bracket width
 };
 
-// The observability-optimising MPC the paper compares against (Eq. 23, SCENARIOS.md §1):
-// minimise sum_{j=1..N} dt (beta ||tau_e,j||^2 - (1 - beta) B_j) over N held inputs, by NLopt
-// SLSQP warm-started from the shifted previous solution. Unicycle only (for now).
+// The observability metric O of paper Eq. 23, evaluated on O_p of the predicted state.
+enum class ObservabilityMetric {
+  barrier,            // O = -B = -det(O_p)^2: the paper's choice for Table III
+  inverse_condition,  // O = -sigma_min / sigma_max of O_p (the other metric of the paper's [18])
+};
+
+// The observability-optimising MPC the paper compares against (Eq. 23, SCENARIOS.md §1-§2):
+// minimise sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j) over N held inputs, by NLopt
+// SLSQP warm-started from the shifted previous solution. The unicycle optimises both inputs
+// with its exact step; the glider optimises its tail angle over the model integrated by RK4
+// (control/glider_observability_mpc.hpp says why and how).
 struct ObservabilityMpcParams {
   int horizon = 5;             // N steps of dt
   double beta = 0.3;           // weight of the tracking term, in [0, 1]
+  ObservabilityMetric metric = ObservabilityMetric::barrier;
   int max_evaluations = 200;   // SLSQP objective evaluations per sample, at most (NLopt maxeval)
   double tolerance = 1e-8;     // relative tolerance on the decision variables
+  double prediction_step = 0.05;  // glider only: RK4 step of the horizon's prediction, s
 };
 
 // The glider's baseline tracking controller (GLIDER.md §6, our reconstruction).
@@ -203,5 +213,6 @@ const char* to_string(NominalKind);
 const char* to_string(FilterKind);
 const char* to_string(FeedbackKind);
 const char* to_string(IntegratorMethod);
+const char* to_string(ObservabilityMetric);
 
 }  // namespace obs_track

@@ -3,6 +3,7 @@
 
 #include "obs_track/control/glider_backstepping.hpp"
 #include "obs_track/control/glider_cbf_filter.hpp"
+#include "obs_track/control/glider_observability_mpc.hpp"
 #include "obs_track/control/unicycle_cbf_filter.hpp"
 #include "obs_track/control/unicycle_observability_mpc.hpp"
 #include "obs_track/control/unicycle_one_step_mpc.hpp"
@@ -60,8 +61,13 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
   parts.noise_std << n.range_std, n.depth_std, n.attitude_std, n.attitude_std, n.attitude_std, n.velocity_std,
       n.velocity_std, n.velocity_std, n.rate_std, n.rate_std, n.rate_std;
   parts.estimator = std::make_unique<GliderEkf>(sc.glider_ekf, rel0 + vec2(sc.initial.estimate_offset), sc.figure8.depth);
-  parts.nominal = std::make_unique<GliderBackstepping>(sc.glider, sc.backstepping, sc.simulation.dt,
-                                                       sc.glider_initial.depth);
+  if (sc.nominal == NominalKind::observability_mpc) {
+    parts.nominal = std::make_unique<GliderObservabilityMpc>(sc.glider, sc.backstepping, sc.observability_mpc,
+                                                             sc.simulation.dt, sc.glider_initial.depth);
+  } else {
+    parts.nominal = std::make_unique<GliderBackstepping>(sc.glider, sc.backstepping, sc.simulation.dt,
+                                                         sc.glider_initial.depth);
+  }
   if (sc.filter == FilterKind::cbf) {
     parts.filter = std::make_unique<GliderCbfFilter>(sc.glider, sc.cbf);
   } else {

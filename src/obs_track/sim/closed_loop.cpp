@@ -101,6 +101,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
     s.measurement = y;
     s.u_nominal = u_nominal;
     s.u = filtered.u;
+    s.nominal_solve = parts.nominal->last_solve();
     const double d = determinant(truth);
     s.barrier_true = d * d;
     s.barrier_filter = filtered.barrier;

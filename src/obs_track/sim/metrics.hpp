@@ -20,12 +20,22 @@ struct RunMetrics {
   double obs_score_full_s = 0;   // with the full observability matrix (Eq. 19)
   double filter_active_steps = 0;
   double integrator_steps = 0;
+  // The controller chain's cost (nominal + filter), wall clock measured around it alone: the
+  // paper's Table III run-time comparison without the plant and the EKF.
+  double controller_time_s = 0;
+  double controller_time_per_step_us = 0;
+  // The nominal controller's optimisation (observability MPC; 0 for the others).
+  double nominal_solver_failures = 0;      // samples where NLopt failed (the warm start was used)
+  double nominal_solver_capped = 0;        // samples stopped at max_evaluations
+  double nominal_evaluations_mean = 0;     // objective evaluations per sample
 };
 
-// Name and member of every numeric summary column, in output order.
+// Name and member of every numeric summary column, in output order. Clock-dependent columns
+// differ between runs of the same scenario; everything else is bit-identical.
 struct MetricColumn {
   const char* name;
   double RunMetrics::*member;
+  bool clock_dependent = false;
 };
 const std::vector<MetricColumn>& metric_columns();
 

@@ -22,6 +22,7 @@ struct SampleRecord {
   Eigen::VectorXd measurement;     // with noise
   Eigen::VectorXd u_nominal;
   Eigen::VectorXd u;               // applied
+  SolverReport nominal_solve;      // how the nominal controller's optimisation ended
   double barrier_true = 0.0;       // B = det(O_p)^2 on the true state
   double barrier_filter = 0.0;     // B as the filter saw it (0 without a filter)
   double filter_residual = 0.0;
