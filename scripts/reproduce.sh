@@ -5,7 +5,7 @@
 #   results/tableN_claims.csv                     per-seed claim results (C1-C5, G1-G3)
 #   results/figure1.png, results/figure2.png      the four paths and the target's (seed 1)
 #   results/table2_brisk*                         the glider's "brisk tracker" variant (SCENARIOS.md §2)
-#   results/table3*, results/figure3.png          the observability MPC against the CBF (unicycle)
+#   results/table3*, results/figure3.png, figure4.png   the observability MPC against the CBF (unicycle, glider)
 # Set SEEDS (default 1-100) to change the Monte Carlo.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -42,8 +42,9 @@ table() {
 table table1 scenarios/paper/table1 "Unicycle tracking a figure-8 target"
 table table2 scenarios/paper/table2 "Gliding robotic fish tracking a figure-8 target, x-y projection"
 table table2_brisk scenarios/paper/table2_brisk "Glider, brisk tracker variant, x-y projection"
-echo "== table3: the observability MPC against the CBF (unicycle, output feedback)"
-t3=(scenarios/paper/table3/unicycle_observability_mpc.yaml scenarios/paper/table1/output_cbf.yaml)
+echo "== table3: the observability MPC against the CBF (unicycle and glider, output feedback)"
+t3=(scenarios/paper/table3/unicycle_optimize.yaml scenarios/paper/table3/unicycle_cbf.yaml
+    scenarios/paper/table3/glider_optimize.yaml scenarios/paper/table3/glider_cbf.yaml)
 "$bin" table "${t3[@]}" --seeds 1 --paper scenarios/paper/table3/paper.csv -o "$res/table3.csv" --markdown "$res/table3.md" || [ $? -eq 3 ]
 "$bin" table "${t3[@]}" --seeds "${SEEDS:-1-100}" --paper scenarios/paper/table3/paper.csv -o "$res/table3_mc.csv" \
   --markdown "$res/table3_mc.md" --claims "$res/table3_claims.csv" || [ $? -eq 3 ]
@@ -51,8 +52,10 @@ for s in "${t3[@]}"; do
   "$bin" run "$s" -o "$res/runs/table3/$(basename "$s" .yaml)" >/dev/null || continue
 done
 "$root/scripts/plot_paths.sh" "$res/figure3.png" "Unicycle: observability MPC and CBF, output feedback (seed 1)" \
-  "observability MPC=$res/runs/table3/unicycle_observability_mpc" "CBF=$res/runs/table3/output_cbf"
+  "observability MPC=$res/runs/table3/unicycle_optimize" "CBF=$res/runs/table3/unicycle_cbf"
+"$root/scripts/plot_paths.sh" "$res/figure4.png" "Glider: observability MPC and CBF, output feedback, x-y projection (seed 1)" \
+  "observability MPC=$res/runs/table3/glider_optimize" "CBF=$res/runs/table3/glider_cbf"
 
 cp "$res/table1.png" "$res/figure1.png"
 cp "$res/table2.png" "$res/figure2.png"
-echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure1.png, figure2.png, figure3.png"
+echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure1.png ... figure4.png"

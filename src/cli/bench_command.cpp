@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/report/comparison_pairs.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 
 namespace obs_track::cli {
@@ -44,12 +45,13 @@ int run(const BenchOptions& o) {
   }
   if (bad) return kExitBadInput;
 
-  std::printf("%-44s %5s %10s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
-              "integr_us", "ekf_us", "nominal_us", "filter_us", "cvode_st");
+  std::printf("%-44s %5s %10s %10s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
+              "integr_us", "ekf_us", "nominal_us", "filter_us", "control_us", "cvode_st");
+  std::vector<double> run_median(scenarios.size()), control_median(scenarios.size());
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const std::string& path = o.scenarios[k];
     const Scenario& sc = scenarios[k];
-    std::vector<double> total, integ, est, nom, filt;
+    std::vector<double> total, integ, est, nom, filt, control;
     double steps_per_sample = 0.0;
     for (int i = 0; i < o.runs; ++i) {
       RunRecord r;
@@ -65,14 +67,26 @@ int run(const BenchOptions& o) {
       est.push_back(r.timings.estimation / steps * 1e6);
       nom.push_back(r.timings.nominal / steps * 1e6);
       filt.push_back(r.timings.filter / steps * 1e6);
+      control.push_back((r.timings.nominal + r.timings.filter) / steps * 1e6);
       steps_per_sample = static_cast<double>(r.integrator.steps) / steps;
     }
-    std::printf("%-44s %5d %10.3f %10.3f %10.2f %10.2f %10.2f %10.2f %9.1f\n", path.c_str(), o.runs, median(total),
-                *std::min_element(total.begin(), total.end()), median(integ), median(est), median(nom), median(filt),
-                steps_per_sample);
+    run_median[k] = median(total);
+    control_median[k] = median(control);
+    std::printf("%-44s %5d %10.3f %10.3f %10.2f %10.2f %10.2f %10.2f %10.2f %9.1f\n", path.c_str(), o.runs,
+                run_median[k], *std::min_element(total.begin(), total.end()), median(integ), median(est), median(nom),
+                median(filt), control_median[k], steps_per_sample);
   }
-  std::printf("run_ms: median wall time of a whole run; *_us: median per-step cost (one %s sample);\n"
-              "cvode_st: CVODE steps per sample.\n", "control");
+  std::printf("run_ms: median wall time of a whole run; *_us: median per-step cost (one control sample);\n"
+              "control_us: nominal + filter; cvode_st: CVODE steps per sample.\n");
+  // Table III's T3, from the medians: the paper reports the CBF's run time over the MPC's.
+  for (const ComparisonPair& p : find_comparison_pairs(scenarios)) {
+    const auto m = static_cast<std::size_t>(p.optimize), c = static_cast<std::size_t>(p.cbf);
+    std::printf("T3 %s, CBF / MPC: run time %.4f (%.3f ms / %.3f ms), controller per step %.4f (%.2f us / %.2f us); "
+                "paper (run time): %s\n",
+                to_string(p.vehicle), run_median[c] / run_median[m], run_median[c], run_median[m],
+                control_median[c] / control_median[m], control_median[c], control_median[m],
+                p.vehicle == VehicleKind::glider ? "0.05" : "0.75");
+  }
   return kExitOk;
 }
 

@@ -3,7 +3,6 @@
 // (SCENARIOS.md §3), prints the paper's table layout, and, when the four cases of a table are
 // given, the per-seed pass rates of the paper's claims.
 
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -12,6 +11,7 @@
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/report/column_stats.hpp"
+#include "obs_track/report/comparison_pairs.hpp"
 #include "obs_track/report/markdown_table.hpp"
 #include "obs_track/report/paper_claims.hpp"
 #include "obs_track/report/paper_values.hpp"
@@ -88,32 +88,6 @@ std::string evaluate_claims(const std::vector<ClaimT>& claims, const std::vector
   return out;
 }
 
-// Table III's pairs: per vehicle, the observability MPC and a CBF case, both under output
-// feedback. Found only when every scenario belongs to exactly one complete pair.
-struct ComparisonPair {
-  VehicleKind vehicle;
-  int optimize = -1, cbf = -1;
-};
-
-std::vector<ComparisonPair> find_comparisons(const std::vector<Scenario>& scenarios) {
-  std::vector<ComparisonPair> pairs;
-  for (int i = 0; i < static_cast<int>(scenarios.size()); ++i) {
-    const Scenario& s = scenarios[static_cast<std::size_t>(i)];
-    if (s.feedback != FeedbackKind::output) return {};
-    const bool optimize = s.nominal == NominalKind::observability_mpc && s.filter == FilterKind::none;
-    const bool cbf = s.nominal != NominalKind::observability_mpc && s.filter == FilterKind::cbf;
-    if (!optimize && !cbf) return {};
-    auto pair = std::find_if(pairs.begin(), pairs.end(), [&](const ComparisonPair& p) { return p.vehicle == s.vehicle; });
-    if (pair == pairs.end()) pair = pairs.insert(pairs.end(), ComparisonPair{s.vehicle});
-    int& slot = optimize ? pair->optimize : pair->cbf;
-    if (slot >= 0) return {};
-    slot = i;
-  }
-  for (const ComparisonPair& p : pairs)
-    if (p.optimize < 0 || p.cbf < 0) return {};
-  return pairs;
-}
-
 // T3: the CBF's cost over the MPC's, per run (whole run) and per controller call, as means
 // over the seeds where both ran. Under `table` the runs share the cores, so `bench` gives the
 // figures to quote; the ratio is what the paper reports.
@@ -142,7 +116,7 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
     return outcomes[static_cast<std::size_t>(i) * seeds.size() + k].metrics;
   };
 
-  if (const std::vector<ComparisonPair> pairs = find_comparisons(scenarios); !pairs.empty()) {
+  if (const std::vector<ComparisonPair> pairs = find_comparison_pairs(scenarios); !pairs.empty()) {
     std::string out;
     for (const ComparisonPair& p : pairs) {
       const char* vehicle = to_string(p.vehicle);
