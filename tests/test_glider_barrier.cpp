@@ -8,46 +8,18 @@
 #include "obs_track/control/glider_cbf_filter.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
-#include "test_support.hpp"
+#include "glider_test_support.hpp"
 
 using namespace obs_track;
 using Index = GliderFeedbackIndex;
 
 namespace {
 
-struct RandomCase {
-  GliderState state;
-  TargetState target;
-  Eigen::Vector2d rel;
-};
-
-RandomCase random_case(test::RandomPoints& rng) {
-  RandomCase c;
-  c.state.rotation = rotation_from_euler(rng.uniform(-0.3, 0.3), rng.uniform(-0.8, 0.8), rng.uniform(-3, 3));
-  c.state.velocity = Eigen::Vector3d(rng.uniform(0.1, 0.3), rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03));
-  c.state.rate = Eigen::Vector3d(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2));
-  c.rel = Eigen::Vector2d(rng.uniform(-5, 5), rng.uniform(-5, 5));
-  c.target.position.setZero();
-  c.target.velocity = Eigen::Vector2d(rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15));
-  c.target.acceleration = Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
-  return c;
-}
-
-Feedback feedback_of(const RandomCase& c) {
-  Feedback fb;
-  fb.state.resize(Index::size);
-  const Eigen::Vector3d e = euler_from_rotation(c.state.rotation);
-  fb.state << c.rel.x(), c.rel.y(), 2.0, e[0], e[1], e[2], c.state.velocity, c.state.rate;
-  fb.target = c.target;
-  return fb;
-}
-
 // B after moving the combined state (relative position, R, v, omega, target velocity) by h
 // along its time derivative under input u.
-double barrier_after(const GliderParams& p, const RandomCase& c, const GliderInput& u, double h) {
+double barrier_after(const GliderParams& p, const test::RandomGliderCase& c, const GliderInput& u, double h) {
   double x[kGliderStateSize], dx[kGliderStateSize];
-  GliderState s = c.state;
-  s.position = Eigen::Vector3d(c.rel.x(), c.rel.y(), 2.0);
+  const GliderState& s = c.state;
   pack_glider_state(s, x);
   glider_derivative(p, x, u, dx);
   for (int i = 0; i < kGliderStateSize; ++i) x[i] += h * dx[i];
@@ -66,10 +38,10 @@ TEST_CASE("glider barrier derivative matches central differences at random state
   const GliderParams p;
   test::RandomPoints rng(21);
   for (int trial = 0; trial < 300; ++trial) {
-    const RandomCase c = random_case(rng);
+    const test::RandomGliderCase c = test::random_glider_case(rng);
     const GliderInput u{rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78)};
     const double gamma = 0.5;
-    const GliderBarrierConstraint k = glider_barrier_constraint(p, feedback_of(c), gamma);
+    const GliderBarrierConstraint k = glider_barrier_constraint(p, test::glider_feedback(c), gamma);
     const double h = 1e-6;
     const double numeric = (barrier_after(p, c, u, h) - barrier_after(p, c, u, -h)) / (2 * h);
     const double analytic = k.value(u.m0, u.delta) - gamma * k.B;
@@ -89,8 +61,8 @@ TEST_CASE("glider CBF filter: SLSQP against a brute-force search", "[glider][bar
   test::RandomPoints rng(8);
   int active = 0, infeasible = 0;
   for (int trial = 0; trial < 400 && active < 40; ++trial) {
-    const RandomCase c = random_case(rng);
-    const Feedback fb = feedback_of(c);
+    const test::RandomGliderCase c = test::random_glider_case(rng);
+    const Feedback fb = test::glider_feedback(c);
     const InputBox box = vehicle.input_box(fb, 0.2);
     const Eigen::Vector3d u_nom(rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78));
     const FilterResult r = filter.filter(fb, box, u_nom);

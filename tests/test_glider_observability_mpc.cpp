@@ -9,36 +9,13 @@
 #include "obs_track/sim/cvode_integrator.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
+#include "glider_test_support.hpp"
 #include "regression_support.hpp"
 
 using namespace obs_track;
 using Index = GliderFeedbackIndex;
 
 namespace {
-
-struct RandomGliderCase {
-  GliderState state;  // position relative to the target
-  TargetState target;
-};
-
-RandomGliderCase random_case(test::RandomPoints& rng) {
-  RandomGliderCase c;
-  c.state.position = Eigen::Vector3d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(1, 5));
-  c.state.rotation = rotation_from_euler(rng.uniform(-0.3, 0.3), rng.uniform(-0.6, 0.6), rng.uniform(-3, 3));
-  c.state.velocity = Eigen::Vector3d(rng.uniform(0.1, 0.3), rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03));
-  c.state.rate = Eigen::Vector3d(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2));
-  c.target.velocity = Eigen::Vector2d(rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15));
-  return c;
-}
-
-Feedback feedback_of(const RandomGliderCase& c) {
-  Feedback fb;
-  fb.state.resize(Index::size);
-  const Eigen::Vector3d e = euler_from_rotation(c.state.rotation);
-  fb.state << c.state.position, e, c.state.velocity, c.state.rate;
-  fb.target = c.target;
-  return fb;
-}
 
 InputBox glider_box() {
   const GliderParams p;
@@ -60,13 +37,13 @@ TEST_CASE("glider MPC prediction agrees with the plant integrated by CVODE", "[g
   const double dt = 0.2;
   test::RandomPoints rng(41);
   for (int trial = 0; trial < 20; ++trial) {
-    const RandomGliderCase c = random_case(rng);
+    const test::RandomGliderCase c = test::random_glider_case(rng);
     const GliderInput u{rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78)};
-    const double predicted = glider_observability_mpc_cost(model, p, feedback_of(c), dt, u.m0, u.rp1, {u.delta}, nullptr);
+    const double predicted = glider_observability_mpc_cost(model, p, test::glider_feedback(c), dt, u.m0, u.rp1, {u.delta}, nullptr);
     ObservabilityMpcParams fine = p;
     fine.prediction_step = 0.01;
     const double predicted_fine =
-        glider_observability_mpc_cost(model, fine, feedback_of(c), dt, u.m0, u.rp1, {u.delta}, nullptr);
+        glider_observability_mpc_cost(model, fine, test::glider_feedback(c), dt, u.m0, u.rp1, {u.delta}, nullptr);
 
     Glider glider(model);
     auto plant = glider.make_plant();
@@ -90,7 +67,7 @@ TEST_CASE("glider MPC gradient matches central differences of the whole horizon"
     ObservabilityMpcParams p;
     p.metric = metric;
     for (int trial = 0; trial < 10; ++trial) {
-      const Feedback fb = feedback_of(random_case(rng));
+      const Feedback fb = test::glider_feedback(test::random_glider_case(rng));
       std::vector<double> d(static_cast<std::size_t>(p.horizon));
       for (double& x : d) x = rng.uniform(-0.7, 0.7);
       std::vector<double> g;
@@ -114,7 +91,7 @@ TEST_CASE("glider MPC never ends worse than its warm start, inside the box", "[g
   const InputBox box = glider_box();
   test::RandomPoints rng(43);
   for (int trial = 0; trial < 10; ++trial) {
-    const Feedback fb = feedback_of(random_case(rng));
+    const Feedback fb = test::glider_feedback(test::random_glider_case(rng));
     GliderObservabilityMpc mpc(model, BacksteppingParams{}, p, 0.2, fb.state[Index::depth]);
     const Eigen::VectorXd u = mpc.command(fb, box);
     REQUIRE((u.array() >= box.lower.array()).all());

@@ -23,12 +23,9 @@ Feedback random_feedback(test::RandomPoints& rng) {
   return fb;
 }
 
-}  // namespace
-
-TEST_CASE("observability MPC gradient matches central differences", "[mpc][observability_mpc]") {
-  test::RandomPoints rng(31);
-  ObservabilityMpcParams p;
-  for (int trial = 0; trial < 50; ++trial) {
+// The AutoDiff gradient of the horizon cost against central differences at random inputs.
+void check_gradient(const ObservabilityMpcParams& p, test::RandomPoints& rng, int trials, double rel, double abs) {
+  for (int trial = 0; trial < trials; ++trial) {
     const Feedback fb = random_feedback(rng);
     std::vector<double> z(static_cast<std::size_t>(2 * p.horizon));
     for (std::size_t i = 0; i < z.size(); ++i) z[i] = i % 2 ? rng.uniform(-0.78, 0.78) : rng.uniform(-0.3, 0.3);
@@ -40,9 +37,16 @@ TEST_CASE("observability MPC gradient matches central differences", "[mpc][obser
       zp[i] += 1e-6;
       zm[i] -= 1e-6;
       const double fd = (observability_mpc_cost(p, fb, 0.2, zp, nullptr) - observability_mpc_cost(p, fb, 0.2, zm, nullptr)) / 2e-6;
-      REQUIRE(g[i] == Approx(fd).epsilon(1e-5).margin(1e-8));
+      REQUIRE(g[i] == Approx(fd).epsilon(rel).margin(abs));
     }
   }
+}
+
+}  // namespace
+
+TEST_CASE("observability MPC gradient matches central differences", "[mpc][observability_mpc]") {
+  test::RandomPoints rng(31);
+  check_gradient(ObservabilityMpcParams{}, rng, 50, 1e-5, 1e-8);
 }
 
 TEST_CASE("observability MPC keeps every predicted speed in bounds", "[mpc][observability_mpc]") {
@@ -98,20 +102,7 @@ TEST_CASE("observability MPC with the inverse condition metric: gradient and a s
   test::RandomPoints rng(34);
   ObservabilityMpcParams p;
   p.metric = ObservabilityMetric::inverse_condition;
-  for (int trial = 0; trial < 50; ++trial) {
-    const Feedback fb = random_feedback(rng);
-    std::vector<double> z(static_cast<std::size_t>(2 * p.horizon));
-    for (std::size_t i = 0; i < z.size(); ++i) z[i] = i % 2 ? rng.uniform(-0.78, 0.78) : rng.uniform(-0.3, 0.3);
-    std::vector<double> g;
-    observability_mpc_cost(p, fb, 0.2, z, &g);
-    for (std::size_t i = 0; i < z.size(); ++i) {
-      std::vector<double> zp = z, zm = z;
-      zp[i] += 1e-6;
-      zm[i] -= 1e-6;
-      const double fd = (observability_mpc_cost(p, fb, 0.2, zp, nullptr) - observability_mpc_cost(p, fb, 0.2, zm, nullptr)) / 2e-6;
-      REQUIRE(g[i] == Approx(fd).epsilon(1e-4).margin(1e-7));
-    }
-  }
+  check_gradient(p, rng, 50, 1e-4, 1e-7);
   // beta = 0: the solve raises sigma_min / sigma_max of the predicted O_p above the warm start's.
   p.beta = 0.0;
   Unicycle vehicle{UnicycleParams{}};
