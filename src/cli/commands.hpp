@@ -29,5 +29,7 @@ Action add_run_command(CLI::App& app);
 Action add_validate_command(CLI::App& app);
 Action add_table_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
+Action add_sweep_command(CLI::App& app);
+Action add_collect_command(CLI::App& app);
 
 }  // namespace obs_track::cli

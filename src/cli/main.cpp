@@ -30,10 +30,12 @@ int main(int argc, char** argv) {
   add(add_validate_command, "validate");
   add(add_table_command, "table");
   add(add_bench_command, "bench");
+  add(add_sweep_command, "sweep");
+  add(add_collect_command, "collect");
 
   // CLI11 reports an unknown subcommand only as "a subcommand is required": name it instead.
   if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
-    std::cerr << "obs_track: unknown command '" << argv[1] << "' (expected one of: run, validate, table, bench)\n";
+    std::cerr << "obs_track: unknown command '" << argv[1] << "' (expected one of: run, validate, table, bench, sweep, collect)\n";
     return kExitBadInput;
   }
   try {

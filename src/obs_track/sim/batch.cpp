@@ -11,25 +11,29 @@ namespace obs_track {
 
 std::vector<BatchOutcome> run_batch(const std::vector<Scenario>& runs, int jobs) {
   std::vector<BatchOutcome> out(runs.size());
+  parallel_for(runs.size(), jobs, [&](std::size_t i) {
+    try {
+      const RunRecord record = run_closed_loop(runs[i]);
+      out[i].metrics = compute_metrics(record);
+      out[i].labels = record.labels;
+    } catch (const std::exception& e) {
+      out[i].error = e.what();
+    }
+  });
+  return out;
+}
+
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& task) {
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      try {
-        const RunRecord record = run_closed_loop(runs[i]);
-        out[i].metrics = compute_metrics(record);
-        out[i].labels = record.labels;
-      } catch (const std::exception& e) {
-        out[i].error = e.what();
-      }
-    }
+    for (std::size_t i = next++; i < count; i = next++) task(i);
   };
   unsigned workers = jobs > 0 ? static_cast<unsigned>(jobs) : std::max(1u, std::thread::hardware_concurrency());
-  workers = std::min<unsigned>(workers, static_cast<unsigned>(std::max<std::size_t>(1, runs.size())));
+  workers = std::min<unsigned>(workers, static_cast<unsigned>(std::max<std::size_t>(1, count)));
   std::vector<std::thread> pool;
   for (unsigned w = 1; w < workers; ++w) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
-  return out;
 }
 
 }  // namespace obs_track

@@ -3,6 +3,8 @@
 // all their state, so they parallelise without locks; results come back in input order, so
 // the output does not depend on scheduling.
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,5 +23,10 @@ struct BatchOutcome {
 
 // jobs <= 0: one worker per hardware thread.
 std::vector<BatchOutcome> run_batch(const std::vector<Scenario>& runs, int jobs);
+
+// Calls task(i) once for every i in [0, count), on `jobs` threads (<= 0: one per hardware
+// thread), each taking the next index when it is free. task must not throw; it runs
+// concurrently with itself, so it may share nothing mutable without synchronising.
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& task);
 
 }  // namespace obs_track

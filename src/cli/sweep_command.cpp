@@ -1,0 +1,151 @@
+// obs_track sweep SWEEP.yaml -o DIR [-j N] [--shard I/N] [--set key.path=value ...]
+// Runs every run of a sweep file (sweep/sweep_spec.hpp) that DIR does not hold finished yet,
+// in parallel, each into DIR/<run>/, then writes DIR/runs.csv and DIR/aggregate.csv. With
+// --shard it runs one share of the runs and leaves the tables to `obs_track collect DIR`.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <optional>
+
+#include "commands.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/sim/batch.hpp"
+#include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/sweep/directory_lock.hpp"
+#include "obs_track/sweep/run_plan.hpp"
+#include "obs_track/sweep/run_store.hpp"
+#include "obs_track/sweep/sweep_spec.hpp"
+#include "progress_line.hpp"
+
+namespace obs_track::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SweepOptions {
+  std::string sweep_file;
+  std::string out_dir;
+  int jobs = 0;
+  std::string shard;
+  std::vector<std::string> overrides;
+};
+
+// Runs one planned run and stores it. Returns whether it finished ok; a failure to write is
+// kept in `write_error` (the first one) and the run stays unfinished.
+bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::PlannedRun& run,
+             const std::string& base_path, std::mutex& error_mutex, std::string& write_error) {
+  sweep::clear_unfinished(dir, run);
+  Scenario scenario = sweep::run_scenario(plan, run);
+  scenario.source_path = base_path;
+  BatchOutcome outcome;
+  std::optional<RunRecord> record;
+  try {
+    record = run_closed_loop(scenario);
+    outcome.metrics = compute_metrics(*record);
+    outcome.labels = record->labels;
+  } catch (const std::exception& e) {
+    outcome.error = e.what();
+  }
+  try {
+    sweep::store_run(dir, plan, run, scenario, record ? &*record : nullptr, outcome);
+  } catch (const std::exception& e) {
+    const std::lock_guard<std::mutex> guard(error_mutex);
+    if (write_error.empty()) write_error = e.what();
+  }
+  return outcome.metrics.has_value();
+}
+
+int run(const SweepOptions& o) {
+  std::optional<sweep::Shard> shard;
+  if (!o.shard.empty()) {
+    shard = sweep::parse_shard(o.shard);
+    if (!shard) {
+      std::cerr << "obs_track sweep: --shard " << o.shard << ": expected I/N with 1 <= I <= N, as in 2/8\n";
+      return kExitBadInput;
+    }
+  }
+  sweep::SweepSpec spec;
+  sweep::SweepPlan plan;
+  try {
+    spec = sweep::load_sweep_spec(o.sweep_file);
+    plan = sweep::plan_sweep(spec, o.overrides);
+  } catch (const io::ScenarioError& e) {
+    for (const std::string& line : e.errors()) std::cerr << line << '\n';
+    return kExitBadInput;
+  }
+
+  const fs::path dir(o.out_dir);
+  std::optional<sweep::DirectoryLock> lock;
+  try {
+    lock.emplace(sweep::DirectoryLock::acquire(dir, shard));
+    sweep::prepare_plan(dir, sweep::plan_csv(plan));
+    if (!shard) sweep::remove_temporaries(dir);  // only a whole sweep owns DIR's own files
+  } catch (const sweep::PlanMismatch& e) {
+    std::cerr << "obs_track sweep: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track sweep: " << e.what() << '\n';
+    return kExitFailure;
+  }
+
+  std::vector<const sweep::PlannedRun*> todo;
+  std::size_t mine = 0;
+  for (const sweep::PlannedRun& r : plan.runs) {
+    if (shard && !shard->contains(r)) continue;
+    ++mine;
+    if (!sweep::run_finished(dir, r)) todo.push_back(&r);
+  }
+  const std::string label = shard ? "sweep shard " + o.shard : "sweep";
+  ProgressLine progress(label, mine, mine - todo.size(), ::isatty(STDERR_FILENO) == 1);
+  std::mutex error_mutex;
+  std::string write_error;
+  std::atomic<std::size_t> failed_now{0};
+  parallel_for(todo.size(), o.jobs, [&](std::size_t i) {
+    const bool ok = execute(dir, plan, *todo[i], spec.base_path, error_mutex, write_error);
+    if (!ok) ++failed_now;
+    progress.run_finished(ok);
+  });
+  progress.finish();
+  if (!write_error.empty()) {
+    std::cerr << "obs_track sweep: cannot write results: " << write_error << '\n';
+    return kExitFailure;
+  }
+  if (shard) {
+    std::printf("%s: %zu runs (%zu were already finished), %zu failed now -> %s; merge the shards with "
+                "`obs_track collect %s`\n",
+                label.c_str(), mine, mine - todo.size(), failed_now.load(), o.out_dir.c_str(), o.out_dir.c_str());
+    return failed_now == 0 ? kExitOk : kExitRunFailed;
+  }
+  sweep::CollectCounts counts;
+  try {
+    counts = sweep::collect_tables(dir);
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track sweep: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  std::printf("%s: %zu runs, %zu ok, %zu failed (errors in the status and error columns) -> %s/runs.csv, "
+              "%s/aggregate.csv\n",
+              spec.name.c_str(), plan.runs.size(), counts.ok, counts.failed, o.out_dir.c_str(), o.out_dir.c_str());
+  return counts.failed == 0 && counts.missing == 0 ? kExitOk : kExitRunFailed;
+}
+
+}  // namespace
+
+Action add_sweep_command(CLI::App& app) {
+  auto o = std::make_shared<SweepOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run a sweep file's grid of runs (resumable); write DIR/<run>/, DIR/runs.csv, DIR/aggregate.csv");
+  cmd->add_option("sweep", o->sweep_file, "Sweep YAML file (base scenario, seeds, axes)")->required();
+  cmd->add_option("-o,--output", o->out_dir, "Output directory (created if missing; a rerun resumes it)")->required();
+  cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
+  cmd->add_option("--shard", o->shard, "Run only shard I of N (1-based), as in 2/8; merge with obs_track collect");
+  add_set_option(*cmd, o->overrides);
+  return [o] { return run(*o); };
+}
+
+}  // namespace obs_track::cli

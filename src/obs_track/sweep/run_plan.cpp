@@ -1,0 +1,245 @@
+#include "obs_track/sweep/run_plan.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "obs_track/io/results_csv.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/math/gaussian.hpp"
+
+namespace obs_track::sweep {
+namespace {
+
+std::string hex(std::uint64_t value) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
+  return buffer;
+}
+
+// Keeps a directory name portable and shell-friendly: letters, digits and ._+- stay.
+std::string name_part(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                       c == '_' || c == '+' || c == '-';
+    out += plain ? c : '~';
+  }
+  return out.substr(0, 40);
+}
+
+// The last part of each key ("range_std"), or the whole key where two share a last part.
+std::vector<std::string> short_names(const std::vector<std::string>& keys) {
+  std::map<std::string, int> count;
+  auto last = [](const std::string& k) { return k.substr(k.rfind('.') + 1); };
+  for (const std::string& k : keys) ++count[last(k)];
+  std::vector<std::string> names;
+  for (const std::string& k : keys) names.push_back(count[last(k)] > 1 || last(k) == "seed" ? k : last(k));
+  return names;
+}
+
+// "0007_range_std=0.2_gamma=0.1_seed=7": the index keeps names unique and sorted.
+std::string run_name(std::size_t index, std::size_t total, const std::vector<std::string>& short_keys,
+                     const std::vector<std::string>& values, std::optional<std::uint64_t> replicate) {
+  std::string digits = std::to_string(total == 0 ? 0 : total - 1);
+  std::string id = std::to_string(index);
+  id.insert(0, std::max<std::size_t>(4, digits.size()) - id.size(), '0');
+  std::string parts;
+  for (std::size_t k = 0; k < values.size(); ++k)
+    parts += (parts.empty() ? "" : "_") + short_keys[k] + "=" + name_part(values[k]);
+  if (replicate) parts += (parts.empty() ? "" : "_") + std::string("seed=") + std::to_string(*replicate);
+  return parts.empty() ? id : id + "_" + parts;
+}
+
+// The loader reports a bad --set value as "--set KEY=TEXT: ..."; a value that came from the
+// sweep file is reported at its place there instead.
+std::string relocate(const std::string& message, const std::map<std::string, std::string>& origins) {
+  for (const auto& [argument, location] : origins) {
+    const std::string prefix = "--set " + argument + ": ";
+    if (message.rfind(prefix, 0) == 0) return location + ": " + message.substr(prefix.size());
+  }
+  return message;
+}
+
+std::string key_of(const std::string& argument) { return argument.substr(0, argument.find('=')); }
+
+}  // namespace
+
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+std::uint64_t derive_run_seed(SeedMode mode, std::uint64_t base_seed, std::optional<std::uint64_t> replicate,
+                              const std::vector<std::string>& keys, const std::vector<std::string>& values) {
+  const std::uint64_t seed = replicate.value_or(base_seed);
+  if (mode == SeedMode::common) return seed;
+  std::string text;
+  for (std::size_t k = 0; k < keys.size(); ++k) text += keys[k] + "=" + values[k] + "\n";
+  return derive_stream_seed(seed, fnv1a(text));
+}
+
+std::optional<Shard> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  Shard shard;
+  const char* a = text.data();
+  const char* end = text.data() + text.size();
+  auto [p, e1] = std::from_chars(a, a + slash, shard.index);
+  auto [q, e2] = std::from_chars(a + slash + 1, end, shard.count);
+  if (e1 != std::errc() || e2 != std::errc() || p != a + slash || q != end || slash == 0 || slash + 1 == text.size())
+    return std::nullopt;
+  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count) return std::nullopt;
+  return shard;
+}
+
+SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& overrides) {
+  SweepPlan plan;
+  plan.timeseries = spec.timeseries;
+  plan.has_replicates = spec.seeds.has_value();
+  std::map<std::string, std::string> origins;  // override argument -> where in the sweep file
+  std::vector<std::string> fixed;
+  for (const Setting& s : spec.settings) {
+    fixed.push_back(s.key + "=" + s.value.text);
+    origins.emplace(fixed.back(), s.value.location);
+  }
+  std::vector<std::string> errors;
+  std::set<std::string> varied;
+  for (const Axis& axis : spec.axes)
+    for (const KeyValues& kv : axis.keys) {
+      plan.keys.push_back(kv.key);
+      varied.insert(kv.key);
+      for (const ValueText& v : kv.values) origins.emplace(kv.key + "=" + v.text, v.location);
+    }
+  for (const std::string& o : overrides) {
+    fixed.push_back(o);
+    if (varied.count(key_of(o)))
+      errors.push_back("--set " + o + ": the key '" + key_of(o) + "' is varied by the sweep " + spec.path);
+  }
+
+  // Grid points in mixed radix over the axes, the last axis fastest.
+  std::size_t points = 1;
+  for (const Axis& axis : spec.axes) points *= axis.size();
+  const std::size_t replicates = spec.seeds ? spec.seeds->size() : 1;
+  if (points * replicates > 10000000) throw io::ScenarioError({spec.path + ": more than 10 million runs"});
+
+  std::set<std::string> seen;
+  // Every grid point is checked, so that a value that fails only with another is caught too;
+  // after the first problems, a thousand more points is enough to find the rest.
+  std::size_t first_error = points;
+  for (std::size_t g = 0; g < points && (errors.empty() || g < first_error + 1000); ++g) {
+    std::vector<std::string> arguments = fixed, values;
+    std::size_t rest = g, stride = points;
+    for (const Axis& axis : spec.axes) {
+      stride /= axis.size();
+      const std::size_t i = rest / stride;
+      rest %= stride;
+      for (const KeyValues& kv : axis.keys) {
+        values.push_back(kv.values[i].text);
+        arguments.push_back(kv.key + "=" + kv.values[i].text);
+      }
+    }
+    try {
+      Scenario s = io::load_scenario(spec.base_path, arguments);
+      plan.groups.push_back(std::move(s));
+      plan.group_values.push_back(std::move(values));
+    } catch (const io::ScenarioError& e) {
+      first_error = std::min(first_error, g);
+      // One bad value spoils every grid point it is in: report each problem once.
+      for (const std::string& m : e.errors())
+        if (seen.insert(relocate(m, origins)).second) errors.push_back(relocate(m, origins));
+      if (errors.size() > 20) break;
+    }
+  }
+  if (!errors.empty()) throw io::ScenarioError(errors);
+
+  const std::vector<std::string> short_keys = short_names(plan.keys);
+  const std::size_t total = points * replicates;
+  for (std::size_t g = 0; g < points; ++g) {
+    for (std::size_t r = 0; r < replicates; ++r) {
+      PlannedRun run;
+      run.index = plan.runs.size();
+      run.group = g;
+      if (spec.seeds) run.replicate = (*spec.seeds)[r];
+      run.seed = derive_run_seed(spec.seed_mode, plan.groups[g].noise.seed, run.replicate, plan.keys,
+                                 plan.group_values[g]);
+      run.name = run_name(run.index, total, short_keys, plan.group_values[g], run.replicate);
+      Scenario s = plan.groups[g];
+      s.noise.seed = run.seed;
+      s.source_path.clear();  // the hash must not depend on where the sweep was started
+      run.scenario_hash = fnv1a(io::scenario_to_yaml(s));
+      plan.runs.push_back(std::move(run));
+    }
+  }
+  return plan;
+}
+
+Scenario run_scenario(const SweepPlan& plan, const PlannedRun& run) {
+  Scenario s = plan.groups[run.group];
+  s.noise.seed = run.seed;
+  return s;
+}
+
+std::string plan_csv(const SweepPlan& plan) {
+  std::string out = "run,name,group,seed,scenario_hash";
+  for (const std::string& k : plan.keys) out += "," + io::csv_field(k);
+  if (plan.has_replicates) out += ",replicate";
+  out += "\n";
+  for (const PlannedRun& r : plan.runs) {
+    out += std::to_string(r.index) + "," + io::csv_field(r.name) + "," + std::to_string(r.group) + "," +
+           std::to_string(r.seed) + "," + hex(r.scenario_hash);
+    for (const std::string& v : plan.group_values[r.group]) out += "," + io::csv_field(v);
+    if (r.replicate) out += "," + std::to_string(*r.replicate);
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace obs_track::sweep
+
+#include <stdexcept>
+
+#include "obs_track/sweep/csv_line.hpp"
+
+namespace obs_track::sweep {
+
+SweepPlan parse_plan_csv(const std::string& text) {
+  const std::vector<std::string_view> lines = text_lines(text);
+  if (lines.empty()) throw std::runtime_error("plan.csv is empty");
+  const std::vector<std::string> header = split_csv_line(lines[0]);
+  constexpr std::size_t kFixed = 5;  // run,name,group,seed,scenario_hash
+  if (header.size() < kFixed || header[0] != "run" || header[4] != "scenario_hash")
+    throw std::runtime_error("plan.csv: unexpected header '" + std::string(lines[0]) + "'");
+  SweepPlan plan;
+  plan.has_replicates = header.back() == "replicate";
+  plan.keys.assign(header.begin() + kFixed, header.end() - (plan.has_replicates ? 1 : 0));
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> f = split_csv_line(lines[i]);
+    if (f.size() != header.size()) throw std::runtime_error("plan.csv:" + std::to_string(i + 1) + ": wrong field count");
+    try {
+      PlannedRun run;
+      run.index = std::stoull(f[0]);
+      run.name = f[1];
+      run.group = std::stoull(f[2]);
+      run.seed = std::stoull(f[3]);
+      run.scenario_hash = std::stoull(f[4], nullptr, 16);
+      if (plan.has_replicates) run.replicate = std::stoull(f.back());
+      if (run.index != plan.runs.size() || run.group > plan.group_values.size())
+        throw std::runtime_error("runs out of order");
+      if (run.group == plan.group_values.size())
+        plan.group_values.emplace_back(f.begin() + kFixed, f.begin() + kFixed + static_cast<long>(plan.keys.size()));
+      plan.runs.push_back(std::move(run));
+    } catch (const std::exception& e) {
+      throw std::runtime_error("plan.csv:" + std::to_string(i + 1) + ": " + e.what());
+    }
+  }
+  return plan;
+}
+
+}  // namespace obs_track::sweep

@@ -1,0 +1,73 @@
+#pragma once
+// The runs of a sweep: every grid point of the axes (crossed in order, zipped keys together)
+// times every replicate seed, each with a stable index, a directory name made of its values,
+// and a noise seed derived from the base scenario's seed and its values alone. Nothing here
+// depends on how many threads or shards will run it, so neither can change a result.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sweep/sweep_spec.hpp"
+
+namespace obs_track::sweep {
+
+struct PlannedRun {
+  std::size_t index = 0;            // position in runs.csv
+  std::string name;                 // its directory under the sweep's output directory
+  std::size_t group = 0;            // its grid point (the runs that differ only in the seed)
+  std::optional<std::uint64_t> replicate;  // its value of the seeds axis, if the sweep has one
+  std::uint64_t seed = 0;           // the noise seed it runs with
+  std::uint64_t scenario_hash = 0;  // of its resolved scenario, so a resume notices any change
+};
+
+struct SweepPlan {
+  std::vector<std::string> keys;                       // varied scenario keys, axis order
+  std::vector<std::vector<std::string>> group_values;  // per grid point, one text per key
+  std::vector<Scenario> groups;                        // per grid point, resolved (base seed)
+  std::vector<PlannedRun> runs;                        // grid points in order, seeds fastest
+  bool has_replicates = false;
+  bool timeseries = true;
+};
+
+// Applies, to the base scenario, the sweep's fixed settings, then `overrides` (the command
+// line's --set), then each grid point's values, all through the scenario loader's --set path,
+// so every value is checked as if written in a scenario file. Problems with a value written in
+// the sweep file are reported at its line there. Throws io::ScenarioError with all problems.
+SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& overrides);
+
+// The scenario a run simulates: its grid point's, with its seed.
+Scenario run_scenario(const SweepPlan& plan, const PlannedRun& run);
+
+// common: the replicate's seed (the base seed without a seeds axis), so every grid point sees
+// the same noise for a given replicate, as the paper's four cases do. per_run: that seed mixed
+// (SplitMix64) with a hash of the run's values, so each grid point has its own noise.
+std::uint64_t derive_run_seed(SeedMode mode, std::uint64_t base_seed, std::optional<std::uint64_t> replicate,
+                              const std::vector<std::string>& keys, const std::vector<std::string>& values);
+
+// "--shard I/N": shard I (1-based) of N takes the runs whose index is I-1 modulo N, so each
+// shard gets a share of every region of the grid.
+struct Shard {
+  std::size_t index = 1, count = 1;
+  bool contains(const PlannedRun& run) const { return run.index % count == index - 1; }
+};
+std::optional<Shard> parse_shard(const std::string& text);
+
+// plan.csv: one line per run (index, name, group, seed, scenario hash, the varied values).
+// Written once into the output directory; a rerun must find the same text.
+std::string plan_csv(const SweepPlan& plan);
+
+// FNV-1a, 64 bits: a stable hash of text (std::hash may differ between builds).
+std::uint64_t fnv1a(std::string_view text);
+
+}  // namespace obs_track::sweep
+
+namespace obs_track::sweep {
+
+// Reads plan.csv back (collect has only the output directory): keys, grid values and runs,
+// without the resolved scenarios. Throws std::runtime_error on a malformed file.
+SweepPlan parse_plan_csv(const std::string& text);
+
+}  // namespace obs_track::sweep

@@ -1,0 +1,57 @@
+#pragma once
+// A sweep's output directory, and what makes it safe to kill and resume:
+//   DIR/plan.csv          the runs (run_plan.hpp); a rerun must find the same plan
+//   DIR/<run>/            scenario.yaml, summary.csv, timeseries.csv (unless turned off), and
+//   DIR/<run>/result.csv  written last: the run's runs.csv row, its "finished" marker
+//   DIR/runs.csv, DIR/aggregate.csv   made from the result files (collect_tables)
+// Every file is written to a temporary name and renamed (io::write_file_atomic), so a file
+// with its final name is complete; a run without result.csv is unfinished whatever else its
+// directory holds, and is cleared and redone. Rename needs no fsync to survive a killed
+// process; surviving a power loss would (not done, for speed).
+
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/batch.hpp"
+#include "obs_track/sim/run_record.hpp"
+#include "obs_track/sweep/run_plan.hpp"
+
+namespace obs_track::sweep {
+
+// The directory holds another sweep's runs (its plan.csv differs).
+class PlanMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::filesystem::path run_directory(const std::filesystem::path& dir, const PlannedRun& run);
+
+// Writes DIR/plan.csv, or checks that the one there is `plan_text`. Throws PlanMismatch.
+void prepare_plan(const std::filesystem::path& dir, const std::string& plan_text);
+
+bool run_finished(const std::filesystem::path& dir, const PlannedRun& run);
+
+// Removes what an interrupted attempt at `run` left (partial outputs, temporaries).
+void clear_unfinished(const std::filesystem::path& dir, const PlannedRun& run);
+
+// Removes temporaries of interrupted writes in DIR itself (runs.csv, aggregate.csv).
+void remove_temporaries(const std::filesystem::path& dir);
+
+// Writes a run's outputs and then its result.csv. `record` is null for a failed run. Throws
+// std::runtime_error when a file cannot be written.
+void store_run(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run,
+               const Scenario& scenario, const RunRecord* record, const BatchOutcome& outcome);
+
+struct CollectCounts {
+  std::size_t ok = 0, failed = 0, missing = 0;
+};
+
+// Reads DIR/plan.csv and every run's result.csv, writes DIR/runs.csv and DIR/aggregate.csv.
+// Runs without a result get status missing. Throws std::runtime_error on unreadable or
+// inconsistent files.
+CollectCounts collect_tables(const std::filesystem::path& dir);
+
+}  // namespace obs_track::sweep

@@ -1,0 +1,231 @@
+#include "obs_track/sweep/sweep_spec.hpp"
+
+#include <array>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "obs_track/io/diagnostics.hpp"
+#include "obs_track/io/map_reader.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+
+namespace obs_track::sweep {
+
+const char* to_string(SeedMode mode) { return mode == SeedMode::common ? "common" : "per_run"; }
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::optional<std::uint64_t> parse_uint(std::string_view s) {
+  std::uint64_t v = 0;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+std::string location(const std::string& file, const YAML::Mark& mark) {
+  if (mark.is_null() || mark.line < 0) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+// The value as `--set key=TEXT` takes it: a plain scalar as written, a quoted one quoted again
+// (so "0.2" stays text), lists and maps in flow style.
+std::string value_text(const YAML::Node& node) {
+  if (node.IsScalar() && !io::is_quoted(node)) return node.Scalar();
+  if (node.IsScalar()) {
+    std::string out = "\"";
+    for (char c : node.Scalar()) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + "\"";
+  }
+  YAML::Emitter emitter;
+  emitter << YAML::Flow << node;
+  return emitter.c_str();
+}
+
+// The parts of the file that are not plain typed fields: set, seeds, axes.
+class SpecReader {
+ public:
+  SpecReader(io::Diagnostics& diagnostics, std::string file) : diagnostics_(diagnostics), file_(std::move(file)) {}
+
+  void seeds(const YAML::Node& node, SweepSpec& spec) {
+    const auto parsed = node.IsScalar() && !io::is_quoted(node) ? parse_seeds(node.Scalar()) : std::nullopt;
+    if (!parsed) {
+      report(node, "seeds: expected an integer N or a range A-B with A <= B (at most 1000000 seeds), got " +
+                       io::describe(node));
+      return;
+    }
+    spec.seeds = *parsed;
+  }
+
+  void settings(const YAML::Node& node, SweepSpec& spec) {
+    if (node.IsNull()) return;
+    if (!node.IsMap()) return report(node, "set: expected a map of scenario keys to values, got " + io::describe(node));
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string where = "set";
+      if (!key_ok(it->first, where)) continue;
+      spec.settings.push_back({it->first.Scalar(), {value_text(it->second), location(file_, it->second.Mark())}});
+    }
+  }
+
+  void axes(const YAML::Node& node, SweepSpec& spec) {
+    if (node.IsNull()) return;
+    if (!node.IsSequence()) {
+      return report(node, "axes: expected a list of axes ('- KEY: [values]' or '- zip: {KEY: [values], ...}'), got " +
+                              io::describe(node));
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node item = node[i];
+      const std::string where = "axes[" + std::to_string(i) + "]";
+      if (!item.IsMap() || item.size() != 1) {
+        report(item, where + ": expected one 'KEY: [values]' or 'zip: {KEY: [values], ...}', got " + io::describe(item));
+        continue;
+      }
+      const auto entry = item.begin();
+      Axis axis;
+      if (entry->first.IsScalar() && entry->first.Scalar() == "zip") {
+        if (!entry->second.IsMap() || entry->second.size() < 1) {
+          report(entry->second, where + ".zip: expected a map of scenario keys to lists of values, got " +
+                                    io::describe(entry->second));
+          continue;
+        }
+        for (auto z = entry->second.begin(); z != entry->second.end(); ++z)
+          if (auto kv = key_values(z->first, z->second, where + ".zip")) axis.keys.push_back(std::move(*kv));
+        if (axis.keys.size() != entry->second.size()) continue;
+        for (const KeyValues& kv : axis.keys) {
+          if (kv.values.size() == axis.keys.front().values.size()) continue;
+          report(entry->second, where + ".zip: expected lists of equal length (zipped keys vary together), got " +
+                                    std::to_string(axis.keys.front().values.size()) + " values for '" +
+                                    axis.keys.front().key + "' and " + std::to_string(kv.values.size()) + " for '" +
+                                    kv.key + "'");
+          axis.keys.clear();
+          break;
+        }
+      } else if (auto kv = key_values(entry->first, entry->second, where)) {
+        axis.keys.push_back(std::move(*kv));
+      }
+      if (!axis.keys.empty()) spec.axes.push_back(std::move(axis));
+    }
+  }
+
+ private:
+  void report(const YAML::Node& node, const std::string& message) {
+    diagnostics_.report_in_file(node.Mark(), message);
+  }
+
+  // A scenario key as a dotted path, given once in the whole file; the seed has its own axis.
+  bool key_ok(const YAML::Node& key, const std::string& where) {
+    if (!key.IsScalar() || key.Scalar().empty()) {
+      report(key, where + ": expected a scenario key such as noise.range_std, got " + io::describe(key));
+      return false;
+    }
+    const std::string& k = key.Scalar();
+    if (k == "noise.seed") {
+      report(key, where + ": noise.seed cannot be set or varied here; use 'seeds: A-B' (and seed_mode)");
+      return false;
+    }
+    if (k == "schema_version") {
+      report(key, where + ": schema_version belongs to the base scenario");
+      return false;
+    }
+    if (!seen_.insert(k).second) {
+      report(key, where + ": the key '" + k + "' is already set or varied above (each key once)");
+      return false;
+    }
+    return true;
+  }
+
+  std::optional<KeyValues> key_values(const YAML::Node& key, const YAML::Node& values, const std::string& where) {
+    if (!key_ok(key, where)) return std::nullopt;
+    if (!values.IsSequence() || values.size() == 0) {
+      report(values, where + "." + key.Scalar() + ": expected a non-empty list of values, got " + io::describe(values));
+      return std::nullopt;
+    }
+    KeyValues kv{key.Scalar(), {}};
+    std::set<std::string> distinct;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      ValueText v{value_text(values[i]), location(file_, values[i].Mark())};
+      if (!distinct.insert(v.text).second) {
+        report(values[i], where + "." + key.Scalar() + ": the value " + io::describe(values[i]) + " is listed twice");
+        return std::nullopt;
+      }
+      kv.values.push_back(std::move(v));
+    }
+    return kv;
+  }
+
+  io::Diagnostics& diagnostics_;
+  std::string file_;
+  std::set<std::string> seen_;
+};
+
+std::optional<YAML::Node> read_document(const std::string& path, io::Diagnostics& diagnostics) {
+  std::error_code error;
+  std::ifstream in(path, std::ios::binary);
+  if (fs::is_directory(path, error) || !in) {
+    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read the sweep file");
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    diagnostics.report_in_file(e.mark, "YAML syntax error: " + e.msg);
+    return std::nullopt;
+  }
+  if (!root.IsMap()) {
+    diagnostics.report_in_file(root.Mark(), "expected a map with sweep_version, base and axes, got " + io::describe(root));
+    return std::nullopt;
+  }
+  return root;
+}
+
+}  // namespace
+
+std::optional<std::vector<std::uint64_t>> parse_seeds(const std::string& text) {
+  const auto dash = text.find('-');
+  const auto a = parse_uint(std::string_view(text).substr(0, dash));
+  const auto b = dash == std::string::npos ? a : parse_uint(std::string_view(text).substr(dash + 1));
+  if (!a || !b || *b < *a || *b - *a >= 1000000) return std::nullopt;
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t s = *a; s <= *b; ++s) seeds.push_back(s);
+  return seeds;
+}
+
+SweepSpec load_sweep_spec(const std::string& path) {
+  io::Diagnostics diagnostics(path);
+  SweepSpec spec;
+  spec.path = path;
+  spec.name = fs::path(path).stem().string();
+  if (const std::optional<YAML::Node> root = read_document(path, diagnostics)) {
+    io::MapReader reader(diagnostics, *root, "", root->Mark());
+    int version = 0;
+    if (!reader.has("sweep_version")) reader.report("sweep_version", "sweep_version: missing (expected 'sweep_version: 1')");
+    reader.integer("sweep_version", version, 1, 1);
+    reader.text("name", spec.name);
+    std::string base;
+    if (!reader.has("base")) reader.report("base", "base: missing (expected the path of the base scenario)");
+    reader.text("base", base);
+    if (!base.empty()) spec.base_path = (fs::path(path).parent_path() / base).lexically_normal().string();
+    reader.choice("seed_mode", spec.seed_mode, std::array{SeedMode::common, SeedMode::per_run});
+    reader.boolean("timeseries", spec.timeseries);
+    SpecReader parts(diagnostics, path);
+    if (reader.has("set")) parts.settings((*root)["set"], spec);
+    if (reader.has("seeds")) parts.seeds((*root)["seeds"], spec);
+    if (reader.has("axes")) parts.axes((*root)["axes"], spec);
+    reader.finish();
+  }
+  if (!diagnostics.empty()) throw io::ScenarioError(diagnostics.messages());
+  return spec;
+}
+
+}  // namespace obs_track::sweep
