@@ -3,9 +3,10 @@
 #   results/tableN.csv, results/tableN.md         seed 1, our numbers beside the paper's
 #   results/tableN_mc.csv, results/tableN_mc.md   seeds 1-100: mean ± std, claim pass rates
 #   results/tableN_claims.csv                     per-seed claim results (C1-C5, G1-G3)
-#   results/figure1.png, results/figure2.png      the four paths and the target's (seed 1)
+#   results/figure{1,2}.{png,svg}                 the four paths, estimates and the target's (seed 1)
 #   results/table2_brisk*                         the glider's "brisk tracker" variant (SCENARIOS.md §2)
-#   results/table3*, results/figure3.png          the observability MPC against the CBF (unicycle)
+#   results/table3*, results/figure3.{png,svg}    the observability MPC against the CBF (unicycle)
+#   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)
 # Set SEEDS (default 1-100) to change the Monte Carlo.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -34,9 +35,9 @@ table() {
     local case_name
     case_name="$(basename "$s" .yaml)"
     "$bin" run "$s" -o "$res/runs/$name/$case_name" >/dev/null || continue
-    specs+=("$case_name=$res/runs/$name/$case_name")
+    specs+=("$res/runs/$name/$case_name=$case_name")
   done
-  "$root/scripts/plot_paths.sh" "$res/$name.png" "$title (seed 1)" "${specs[@]}"
+  "$root/scripts/plot-paths.sh" -o "$res/$name" -t "$title (seed 1)" "${specs[@]}"
 }
 
 table table1 scenarios/paper/table1 "Unicycle tracking a figure-8 target"
@@ -50,9 +51,19 @@ t3=(scenarios/paper/table3/unicycle_observability_mpc.yaml scenarios/paper/table
 for s in "${t3[@]}"; do
   "$bin" run "$s" -o "$res/runs/table3/$(basename "$s" .yaml)" >/dev/null || continue
 done
-"$root/scripts/plot_paths.sh" "$res/figure3.png" "Unicycle: observability MPC and CBF, output feedback (seed 1)" \
-  "observability MPC=$res/runs/table3/unicycle_observability_mpc" "CBF=$res/runs/table3/output_cbf"
+"$root/scripts/plot-paths.sh" -o "$res/figure3" -t "Unicycle: observability MPC and CBF, output feedback (seed 1)" \
+  "$res/runs/table3/unicycle_observability_mpc=observability MPC" "$res/runs/table3/output_cbf=CBF"
 
-cp "$res/table1.png" "$res/figure1.png"
-cp "$res/table2.png" "$res/figure2.png"
-echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure1.png, figure2.png, figure3.png"
+for ext in png svg; do
+  cp "$res/table1.$ext" "$res/figure1.$ext"
+  cp "$res/table2.$ext" "$res/figure2.$ext"
+done
+
+study_lines="no barrier,barrier γ=0.02,barrier γ=0.1,barrier γ=0.5,barrier γ=1,barrier γ=5"
+echo "== study: range noise x barrier gain, unicycle, output feedback (scenarios/studies/)"
+# Exit code 3: some runs failed (recorded in runs.csv); keep going.
+"$bin" sweep scenarios/studies/unicycle_noise_gain.yaml -o "$res/study_noise_gain" || [ $? -eq 3 ]
+"$root/scripts/plot-sweep.sh" -o "$res/study_noise_gain" -l -x noise.range_std -f 'track_err_max_m>5' \
+  -m track_err_mean_m,est_err_mean_m,obs_score_s -k "$study_lines" \
+  -t "Unicycle, output feedback: range noise x barrier gain, 50 seeds per point" "$res/study_noise_gain"
+echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3}.{png,svg}, study_noise_gain.{png,svg}"

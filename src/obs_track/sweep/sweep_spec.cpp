@@ -97,7 +97,7 @@ class SpecReader {
           continue;
         }
         for (auto z = entry->second.begin(); z != entry->second.end(); ++z)
-          if (auto kv = key_values(z->first, z->second, where + ".zip")) axis.keys.push_back(std::move(*kv));
+          if (auto kv = key_values(z->first, z->second, where + ".zip", false)) axis.keys.push_back(std::move(*kv));
         if (axis.keys.size() != entry->second.size()) continue;
         for (const KeyValues& kv : axis.keys) {
           if (kv.values.size() == axis.keys.front().values.size()) continue;
@@ -105,6 +105,17 @@ class SpecReader {
                                     std::to_string(axis.keys.front().values.size()) + " values for '" +
                                     axis.keys.front().key + "' and " + std::to_string(kv.values.size()) + " for '" +
                                     kv.key + "'");
+          axis.keys.clear();
+          break;
+        }
+        // A zipped key may repeat a value (cbf at several gains), a whole tuple may not.
+        std::set<std::vector<std::string>> tuples;
+        for (std::size_t v = 0; v < axis.size(); ++v) {
+          std::vector<std::string> tuple;
+          for (const KeyValues& kv : axis.keys) tuple.push_back(kv.values[v].text);
+          if (tuples.insert(tuple).second) continue;
+          report(entry->second, where + ".zip: the values at position " + std::to_string(v + 1) +
+                                    " repeat an earlier combination");
           axis.keys.clear();
           break;
         }
@@ -142,7 +153,9 @@ class SpecReader {
     return true;
   }
 
-  std::optional<KeyValues> key_values(const YAML::Node& key, const YAML::Node& values, const std::string& where) {
+  // `distinct`: each value once (a single-key axis; a zipped key's values need not be).
+  std::optional<KeyValues> key_values(const YAML::Node& key, const YAML::Node& values, const std::string& where,
+                                      bool distinct_values = true) {
     if (!key_ok(key, where)) return std::nullopt;
     if (!values.IsSequence() || values.size() == 0) {
       report(values, where + "." + key.Scalar() + ": expected a non-empty list of values, got " + io::describe(values));
@@ -152,7 +165,7 @@ class SpecReader {
     std::set<std::string> distinct;
     for (std::size_t i = 0; i < values.size(); ++i) {
       ValueText v{value_text(values[i]), location(file_, values[i].Mark())};
-      if (!distinct.insert(v.text).second) {
+      if (!distinct.insert(v.text).second && distinct_values) {
         report(values[i], where + "." + key.Scalar() + ": the value " + io::describe(values[i]) + " is listed twice");
         return std::nullopt;
       }
