@@ -98,6 +98,7 @@ TEST_CASE("sweep file problems are located one-line errors", "[sweep]") {
       {"axes:\n  - noise.seed: [1, 2]\n", "use 'seeds: A-B'"},
       {"axes:\n  - filter.gamma: [0.1]\n  - filter.gamma: [0.2]\n", "already set or varied"},
       {"axes:\n  - filter.gamma: [0.1, 0.1]\n", "listed twice"},
+      {"axes:\n  - zip: {filter.type: [cbf, cbf], filter.gamma: [0.1, 0.1]}\n", "repeat an earlier combination"},
       {"axes:\n  - simulation.dt: [0.3]\n", "simulation.duration"},  // 250 s is no multiple of 0.3 s
       {"set: {feedback: outptu}\n", "bad.yaml:3:17: feedback: expected one of 'state', 'output'"},
       {"seed_mode: sometimes\n", "seed_mode: expected one of 'common', 'per_run'"},

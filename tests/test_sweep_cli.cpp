@@ -146,6 +146,28 @@ TEST_CASE("runs.csv does not depend on -j or on sharding", "[sweep_cli]") {
   REQUIRE(cli("collect " + (dir / "sh").string()).code == 0);
   CHECK(without_wall_time(slurp(dir / "sh" / "runs.csv")) == j1);
   CHECK(slurp(dir / "sh" / "aggregate.csv").find("0,none,5,5,0,") != std::string::npos);
+
+  // The Slurm job array's tasks, as Slurm starts them (scripts/sweep-slurm.sh in its task mode;
+  // sbatch itself is not tested here).
+  for (int task = 1; task <= 2; ++task) {
+    const std::string env = "SLURM_ARRAY_TASK_ID=" + std::to_string(task) + " SLURM_CPUS_PER_TASK=2 OBS_TRACK='" +
+                            OBS_TRACK_CLI + "' ";
+    const std::string cmd = "cd '" + std::string(OBS_TRACK_SOURCE_DIR) + "' && " + env + "scripts/sweep-slurm.sh " +
+                            file.string() + " " + (dir / "slurm").string() + " 2 >/dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+  }
+  REQUIRE(cli("collect " + (dir / "slurm").string()).code == 0);
+  CHECK(without_wall_time(slurp(dir / "slurm" / "runs.csv")) == j1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("--dry-run counts the runs and writes nothing", "[sweep_cli]") {
+  const fs::path dir = scratch("dry");
+  const fs::path file = sweep_file(dir, "1-4", 10, "  - noise.range_std: [0.1, 0.2, 0.3]\n");
+  const CliResult r = cli("sweep " + file.string() + " -o " + (dir / "out").string() + " --dry-run");
+  CHECK(r.code == 0);
+  CHECK(r.out.find("24 runs (6 grid points x 4 seeds), 0 already finished") != std::string::npos);
+  CHECK(!fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
 

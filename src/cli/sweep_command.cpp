@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <iostream>
@@ -33,6 +34,7 @@ struct SweepOptions {
   int jobs = 0;
   std::string shard;
   std::vector<std::string> overrides;
+  bool dry_run = false;
 };
 
 // Runs one planned run and stores it. Returns whether it finished ok; a failure to write is
@@ -80,6 +82,14 @@ int run(const SweepOptions& o) {
   }
 
   const fs::path dir(o.out_dir);
+  if (o.dry_run) {
+    std::size_t finished = 0;
+    for (const sweep::PlannedRun& r : plan.runs) finished += sweep::run_finished(dir, r);
+    std::printf("%s: %zu runs (%zu grid points x %zu seeds), %zu already finished in %s\n", spec.name.c_str(),
+                plan.runs.size(), plan.groups.size(), plan.runs.size() / std::max<std::size_t>(1, plan.groups.size()),
+                finished, o.out_dir.c_str());
+    return kExitOk;
+  }
   std::optional<sweep::DirectoryLock> lock;
   try {
     lock.emplace(sweep::DirectoryLock::acquire(dir, shard));
@@ -145,6 +155,7 @@ Action add_sweep_command(CLI::App& app) {
   cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
   cmd->add_option("--shard", o->shard, "Run only shard I of N (1-based), as in 2/8; merge with obs_track collect");
   add_set_option(*cmd, o->overrides);
+  cmd->add_flag("--dry-run", o->dry_run, "Check the sweep file and count the runs (and those finished); run nothing");
   return [o] { return run(*o); };
 }
 
