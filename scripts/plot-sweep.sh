@@ -55,6 +55,7 @@ function numeric(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9
 function fail(msg) { print "plot-sweep.sh: " msg > "/dev/stderr"; bad = 1; exit 2 }
 BEGIN {
   split(fraction, fr, ">"); fmetric = fr[1]; flimit = fr[2] + 0
+  agg = fraction != "" ? 2 : 1  # the file number of aggregate.csv
   npanels = 0
   if (fraction != "") panel[++npanels] = "fraction of runs with " fmetric " > " fr[2]
   nm = split(metrics, mlist, ",")
@@ -62,13 +63,13 @@ BEGIN {
 }
 FNR == 1 { file++ }
 # runs.csv: count per grid point (its values of the varied keys) the ok runs over the limit.
-file == 1 && FNR == 1 {
+file < agg && FNR == 1 {
   n = csvsplit($0, h)
   for (i = 1; i <= n; i++) { if (h[i] == "scenario") scol = i; if (h[i] == fmetric) fcol = i }
   if (!fcol) fail("-f: no column " fmetric " in runs.csv")
   next
 }
-file == 1 {
+file < agg {
   csvsplit($0, f)
   if (f[3] != "ok") next
   key = ""
@@ -121,6 +122,7 @@ END {
     print (sname[s] == "" ? "all" : sname[s]) > (tmp "/labels")
   }
   if (text) for (i = 1; i <= nx; i++) print xs[i] > (tmp "/xtics")
+  else if (nx <= 12) for (i = 1; i <= nx; i++) print xs[i] > (tmp "/xvalues")
   for (i = 1; i <= npanels; i++) print panel[i] > (tmp "/panels")
   print keys[xcol - 1] > (tmp "/xlabel")
 }' $([ -n "$fraction" ] && echo "$dir/runs.csv") "$dir/aggregate.csv"
@@ -148,7 +150,7 @@ for format in png svg; do
     echo "set grid"
     echo "set key bmargin center horizontal maxrows 2"
     echo "set offsets graph 0.03, graph 0.03, graph 0.03, 0"
-    echo "set xlabel '$(gq "$xlabel")'"
+    # The x axis is named in the title: below each panel the key needs the room.
     [ "$logx" = 1 ] && echo "set logscale x"
     echo "set autoscale xfix"
     if [ -f "$tmp/xtics" ]; then
@@ -157,10 +159,12 @@ for format in png svg; do
       for i in "${!cats[@]}"; do tics+="${tics:+, }'$(gq "${cats[$i]}")' $((i + 1))"; done
       echo "set xtics ($tics)"
       echo "set xrange [0.5:$(( ${#cats[@]} ))+0.5]"
+    elif [ -f "$tmp/xvalues" ]; then
+      echo "set xtics ($(paste -sd, "$tmp/xvalues"))"  # tics at the swept values
     fi
     echo "array L[${#labels[@]}]"
     for i in "${!labels[@]}"; do echo "L[$((i + 1))] = '$(gq "${labels[$i]}")'"; done
-    echo "set multiplot layout $rows,$cols title '$(gq "$title")'"
+    echo "set multiplot layout $rows,$cols title '$(gq "$title (x axis: $xlabel)")'"
     for p in "${!panels[@]}"; do
       c=$(( 2 + 3 * p ))
       echo "set title '$(gq "${panels[$p]}")'"
