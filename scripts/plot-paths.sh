@@ -24,8 +24,20 @@ gq() { printf "%s" "${1//\'/\'\'}"; }
 
 panels=()
 for spec in "$@"; do
-  dir="${spec%%=*}"; label=""
-  [ "$spec" != "$dir" ] && label="${spec#*=}"
+  # Sweep run directories have '=' in their names: the label starts after the first '=' that
+  # ends a directory's name.
+  dir=""; label=""
+  if [ -d "$spec" ]; then
+    dir="$spec"
+  else
+    prefix=""; rest="$spec"
+    while [[ "$rest" == *=* ]]; do
+      prefix="$prefix${rest%%=*}"; rest="${rest#*=}"
+      if [ -d "$prefix" ]; then dir="$prefix"; label="$rest"; break; fi
+      prefix="$prefix="
+    done
+  fi
+  [ -n "$dir" ] || { echo "$0: $spec: no such run directory" >&2; exit 2; }
   [ -f "$dir/timeseries.csv" ] || { echo "$0: $dir/timeseries.csv: no such file (run with timeseries on)" >&2; exit 2; }
   if [ -z "$label" ]; then
     label="$(sed -n 's/^name: *"\{0,1\}\([^"]*\)"\{0,1\}$/\1/p' "$dir/scenario.yaml" 2>/dev/null | head -1)"
