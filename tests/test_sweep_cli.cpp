@@ -161,7 +161,7 @@ TEST_CASE("runs.csv does not depend on -j or on sharding", "[sweep_cli]") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("--dry-run counts the runs and writes nothing", "[sweep_cli]") {
+TEST_CASE("sweep --dry-run counts the runs and writes nothing", "[sweep_cli]") {
   const fs::path dir = scratch("dry");
   const fs::path file = sweep_file(dir, "1-4", 10, "  - noise.range_std: [0.1, 0.2, 0.3]\n");
   const CliResult r = cli("sweep " + file.string() + " -o " + (dir / "out").string() + " --dry-run");
