@@ -12,6 +12,7 @@ packages=(
   catch2                 # tests
   libnlopt-cxx-dev       # nonlinear programs (MPC, glider barrier)
   gnuplot-nox            # figures
+  munge slurmctld slurmd slurm-client  # the test of scripts/sweep-slurm.sh under a real single-node Slurm
 )
 
 missing=()

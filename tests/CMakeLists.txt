@@ -10,3 +10,9 @@ target_compile_definitions(obs_track_tests PRIVATE
   OBS_TRACK_CLI="$<TARGET_FILE:obs_track>")
 add_dependencies(obs_track_tests obs_track)
 catch_discover_tests(obs_track_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# scripts/sweep-slurm.sh under a real single-node Slurm (munge, slurmctld, slurmd from Debian,
+# which scripts/setup.sh installs); skipped (77) where it cannot run (not root).
+add_test(NAME slurm_job_array
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-slurm.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
