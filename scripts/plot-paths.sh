@@ -7,6 +7,7 @@
 # Usage: plot-paths.sh -o OUT [-t TITLE] RUN_DIR[=LABEL] ...
 # Writes OUT.png and OUT.svg. LABEL defaults to the run's scenario name.
 set -euo pipefail
+. "$(dirname "$0")/gnuplot-common.sh"
 usage() { echo "usage: $0 -o OUT [-t TITLE] RUN_DIR[=LABEL] ..." >&2; exit 2; }
 out=""; title=""
 while getopts "o:t:h" opt; do
@@ -19,8 +20,6 @@ done
 shift $((OPTIND - 1))
 [ -n "$out" ] && [ $# -ge 1 ] || usage
 
-# Single quotes inside gnuplot's single-quoted strings are doubled.
-gq() { printf "%s" "${1//\'/\'\'}"; }
 
 panels=()
 for spec in "$@"; do
@@ -53,12 +52,7 @@ tmp="$(mktemp)"
 trap 'rm -f "$tmp" "$out.png.tmp" "$out.svg.tmp"' EXIT
 for format in png svg; do
   {
-    if [ "$format" = png ]; then
-      echo "set terminal pngcairo size $((640 * cols)),$((520 * rows + 40)) noenhanced font ',10'"
-    else
-      echo "set terminal svg size $((640 * cols)),$((520 * rows + 40)) noenhanced font 'sans,10' background '#ffffff'"
-    fi
-    echo "set output '$(gq "$out.$format.tmp")'"
+    gnuplot_output "$format" $((640 * cols)) $((520 * rows + 40)) "$out.$format.tmp"
     echo "set datafile separator ','"
     echo "set size ratio -1"
     echo "set grid"

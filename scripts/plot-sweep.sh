@@ -12,6 +12,7 @@
 #   -k LIST    names for the lines, comma-separated, in the order of the grid (default KEY=VALUE ...)
 #   -l         logarithmic x axis
 set -euo pipefail
+. "$(dirname "$0")/gnuplot-common.sh"
 usage() { echo "usage: $0 [-o OUT] [-x KEY] [-m METRIC,...] [-f 'METRIC>LIMIT'] [-k NAMES] [-l] [-t TITLE] DIR" >&2; exit 2; }
 out=""; xkey=""; metrics="est_err_mean_m,track_err_mean_m,track_err_max_m,obs_score_s"; fraction=""; logx=0; title=""
 names=""
@@ -127,7 +128,6 @@ END {
   print keys[xcol - 1] > (tmp "/xlabel")
 }' $([ -n "$fraction" ] && echo "$dir/runs.csv") "$dir/aggregate.csv"
 
-gq() { printf "%s" "${1//\'/\'\'}"; }
 mapfile -t labels < "$tmp/labels"
 if [ -n "$names" ]; then
   IFS=',' read -r -a given <<< "$names"
@@ -140,12 +140,7 @@ np=${#panels[@]}
 cols=$(( np < 2 ? 1 : 2 )); rows=$(( (np + cols - 1) / cols ))
 for format in png svg; do
   {
-    if [ "$format" = png ]; then
-      echo "set terminal pngcairo size $((620 * cols)),$((430 * rows + 120)) noenhanced font ',10'"
-    else
-      echo "set terminal svg size $((620 * cols)),$((430 * rows + 120)) noenhanced font 'sans,10' background '#ffffff'"
-    fi
-    echo "set output '$(gq "$out.$format.tmp")'"
+    gnuplot_output "$format" $((620 * cols)) $((430 * rows + 120)) "$out.$format.tmp"
     echo "set datafile missing '?'"
     echo "set grid"
     echo "set key bmargin center horizontal maxrows 2"

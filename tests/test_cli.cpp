@@ -8,38 +8,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_support.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-  int code;
-  std::string err;
-  std::string out;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("obs_track_cli_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-CliResult cli(const std::string& args) {
-  const fs::path out = scratch("stdout.txt"), err = scratch("stderr.txt");
-  const std::string cmd = "cd '" + std::string(OBS_TRACK_SOURCE_DIR) + "' && '" + OBS_TRACK_CLI + "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err), slurp(out)};
-}
+using obs_track::test::cli;
+using obs_track::test::CliResult;
+using obs_track::test::scratch;
+using obs_track::test::slurp;
 
 const std::string kScenario = "scenarios/paper/table1/output_cbf.yaml";
 

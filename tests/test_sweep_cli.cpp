@@ -19,6 +19,7 @@
 
 #include "obs_track/sweep/csv_line.hpp"
 #include "obs_track/sweep/directory_lock.hpp"
+#include "cli_support.hpp"
 #include "test_support.hpp"
 
 extern char** environ;
@@ -27,32 +28,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-  int code;
-  std::string err;
-  std::string out;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("obs_track_sweep_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-CliResult cli(const std::string& args) {
-  const fs::path out = scratch("stdout.txt"), err = scratch("stderr.txt");
-  const std::string cmd = "cd '" + std::string(OBS_TRACK_SOURCE_DIR) + "' && '" + OBS_TRACK_CLI + "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err), slurp(out)};
-}
+using obs_track::test::cli;
+using obs_track::test::CliResult;
+using obs_track::test::scratch;
+using obs_track::test::slurp;
 
 // A sweep file in `dir` over the unicycle's output-feedback cases.
 fs::path sweep_file(const fs::path& dir, const std::string& seeds, double duration, const std::string& extra = "") {
