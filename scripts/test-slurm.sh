@@ -2,7 +2,7 @@
 # Tests scripts/sweep-slurm.sh under a real Slurm: starts a throwaway single-node cluster from
 # Debian's packages (munge, slurmctld, slurmd; installed if missing, as root), submits a small
 # sweep as a 3-task job array with its dependent collect, waits for them, checks that runs.csv
-# equals an unsharded sweep's (wall_time_s aside), and stops the daemons. The daemons listen on
+# equals an unsharded sweep's (the clock-dependent columns aside), and stops the daemons. The daemons listen on
 # the loopback interface only (ports 6817/6818 unless SLURM_TEST_PORT is set).
 # Usage: scripts/test-slurm.sh [BUILD_DIR]
 # Exit 0 passed, 1 failed, 77 skipped (not root, or the packages cannot be had); ctest runs it
@@ -97,7 +97,11 @@ for _ in $(seq 120); do
   sleep 1
 done
 "$bin" sweep "$t/sweep.yaml" -o "$t/whole" 2>/dev/null >/dev/null
-strip() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_time_s") c = i } { $c = ""; print }' OFS=, "$1"; }
+# Blank the clock-dependent columns (src/obs_track/sim/metrics.hpp marks them).
+strip() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i ~ /^(wall_time_s|controller_time_s|controller_time_per_step_us)$/) c[i] = 1 }
+           { for (i in c) $i = ""; print }' OFS=, "$1"
+}
 if [ -f "$t/out/runs.csv" ] && [ "$(strip "$t/out/runs.csv")" = "$(strip "$t/whole/runs.csv")" ] &&
    [ "$(ls "$t/out/slurm" | grep -c '^shard-')" -eq 3 ]; then
   echo "test-slurm: passed: 3 array tasks and the collect job gave the unsharded runs.csv"

@@ -3,7 +3,8 @@
 //   run,name,status,error,<varied keys>[,replicate],scenario,vehicle,controller,filter,feedback,
 //   seed,<every summary metric column>
 // status is ok, failed (error says why; the metrics are empty) or missing (collect found no
-// result: not run yet, or interrupted). wall_time_s is the one clock-dependent column.
+// result: not run yet, or interrupted). The clock-dependent columns (metrics.hpp: wall_time_s,
+// controller_time_s, controller_time_per_step_us) are the only ones that vary between runs.
 
 #include <optional>
 #include <string>
