@@ -58,6 +58,33 @@ controller:
 filter:                       # safety filter on the nominal input
   type: none                  # none, or cbf: the observability CBF-QP (paper Eq. 17)
   gamma: 0.1                  # 1/s, class-K gain, alpha(B) = gamma B (> 0; keep it small, about 0.2 or less)
+  barriers:                   # the barriers the CBF-QP enforces together (control/barriers/); at least one enabled
+                              # with type cbf. Soft ones get a slack s >= 0 on their condition, at cost penalty s^2
+                              # beside ||u - u_nom||^2. Infeasible steps give up observability before min_range.
+    det_op:                   # the paper's h = B - margin, B = det(O_p)^2 (Eq. 16), first order: dh/dt + gamma h >= 0
+      enabled: true           # true or false
+      margin: 0               # B_min, (m^2/s)^2 (>= 0): 0 is the paper's barrier; > 0 excludes a band around D = 0
+      soft: false             # true: a slack with the penalty below; false: a hard constraint
+      penalty: 1e4            # weight of the slack squared (> 0)
+    inverse_condition:        # h = sigma_min/sigma_max of O_p - threshold (paper Sec. IV-E), first order with gamma
+      enabled: false          # true or false
+      threshold: 0.1          # lowest inverse condition number kept (in [0, 1))
+      soft: false             # true or false
+      penalty: 1e4            # weight of the slack squared (> 0)
+    covariance:               # h = trace_max - trace(P_pos) of the EKF, exponential CBF on the continuous Riccati
+      enabled: false          # equation (relative degree 2): h'' + 2 rate h' + rate^2 h >= 0; true or false
+      trace_max: 0.02         # m^2, bound on trace of the EKF's position covariance (> 0)
+      rate: 0.5               # 1/s, double pole of the exponential CBF (> 0)
+      soft: false             # true or false
+      penalty: 1e4            # weight of the slack squared (> 0)
+    min_range:                # safety: h = ||p_r||^2 - distance^2 >= 0, exponential CBF (relative degree 2)
+      enabled: false          # true or false
+      distance: 0.3           # m, least distance to the target on the filter's position (> 0)
+      buffer: 0.03            # m, added to distance in the condition only: the sampled-data margin (>= 0)
+      estimate_sigmas: 0      # k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos)) (>= 0)
+      rate: 1.0               # 1/s, double pole of the exponential CBF (> 0)
+      soft: false             # true or false
+      penalty: 1e4            # weight of the slack squared (> 0)
 
 feedback: state               # position the controllers use: state (true) or output (the EKF's estimate)
 

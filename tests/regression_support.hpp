@@ -51,7 +51,8 @@ inline std::map<std::string, std::map<std::string, double>> read_table_csv(const
 
 // Every summary metric of the given scenarios for seed 1 against a golden `obs_track table`
 // CSV (relative 1e-6, absolute 1e-9 near zero), skipping what is not a result (the clock-dependent
-// columns, integrator steps).
+// columns, integrator steps) and columns added after the golden file was written (they are new
+// results, not changes to old ones); every column of the golden file must still be checked.
 inline void check_golden(const std::string& golden_file, const std::vector<std::string>& scenario_paths) {
   const auto golden = read_table_csv(source_path(golden_file));
   for (const std::string& path : scenario_paths) {
@@ -61,12 +62,21 @@ inline void check_golden(const std::string& golden_file, const std::vector<std::
     Scenario sc = io::load_scenario(source_path(path));
     sc.noise.seed = 1;
     const RunMetrics m = compute_metrics(run_closed_loop(sc));
+    std::size_t checked = 0, golden_columns = 0;
     for (const MetricColumn& c : metric_columns()) {
       const std::string column = c.name;
+      if (expected.count(column + "_mean") == 0) continue;
+      ++golden_columns;
       if (c.clock_dependent || column == "integrator_steps") continue;
       INFO("metric " << column);
       REQUIRE(m.*(c.member) == Approx(expected.at(column + "_mean")).epsilon(1e-6).margin(1e-9));
+      ++checked;
     }
+    // Every "<column>_mean" of the golden file is a column we know.
+    std::size_t means = 0;
+    for (const auto& [name, value] : expected) means += name.ends_with("_mean") ? 1 : 0;
+    REQUIRE(means == golden_columns);
+    REQUIRE(checked > 0);
   }
 }
 

@@ -179,6 +179,27 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.observability_mpc.prediction_step == b.observability_mpc.prediction_step);
   CHECK(a.filter == b.filter);
   CHECK(a.cbf.gamma == b.cbf.gamma);
+  const obs_track::BarrierParams &ba = a.cbf.barriers, &bb = b.cbf.barriers;
+  CHECK(ba.det_op.enabled == bb.det_op.enabled);
+  CHECK(ba.det_op.margin == bb.det_op.margin);
+  CHECK(ba.det_op.soft == bb.det_op.soft);
+  CHECK(ba.det_op.penalty == bb.det_op.penalty);
+  CHECK(ba.inverse_condition.enabled == bb.inverse_condition.enabled);
+  CHECK(ba.inverse_condition.threshold == bb.inverse_condition.threshold);
+  CHECK(ba.inverse_condition.soft == bb.inverse_condition.soft);
+  CHECK(ba.inverse_condition.penalty == bb.inverse_condition.penalty);
+  CHECK(ba.covariance.enabled == bb.covariance.enabled);
+  CHECK(ba.covariance.trace_max == bb.covariance.trace_max);
+  CHECK(ba.covariance.rate == bb.covariance.rate);
+  CHECK(ba.covariance.soft == bb.covariance.soft);
+  CHECK(ba.covariance.penalty == bb.covariance.penalty);
+  CHECK(ba.min_range.enabled == bb.min_range.enabled);
+  CHECK(ba.min_range.distance == bb.min_range.distance);
+  CHECK(ba.min_range.buffer == bb.min_range.buffer);
+  CHECK(ba.min_range.estimate_sigmas == bb.min_range.estimate_sigmas);
+  CHECK(ba.min_range.rate == bb.min_range.rate);
+  CHECK(ba.min_range.soft == bb.min_range.soft);
+  CHECK(ba.min_range.penalty == bb.min_range.penalty);
   CHECK(a.feedback == b.feedback);
   CHECK(a.simulation.duration == b.simulation.duration);
   CHECK(a.simulation.dt == b.simulation.dt);
@@ -307,7 +328,7 @@ TEST_CASE("an unknown key gets a 'did you mean' among the keys valid at its leve
 TEST_CASE("an unknown key with no close match lists the valid keys", "[io]") {
   TempDir dir;
   const auto [path, message] = one_problem(dir, "schema_version: 1\nfilter:\n  colour: blue\n");
-  CHECK(message == path + ":3:3: unknown key 'filter.colour' (valid here: type, gamma)");
+  CHECK(message == path + ":3:3: unknown key 'filter.colour' (valid here: type, gamma, barriers)");
 }
 
 TEST_CASE("a duplicate key is reported at its second occurrence", "[io]") {

@@ -3,6 +3,8 @@
 // command as little as needed (paper Eq. 17).
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "obs_track/math/halfspace_box_qp.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
@@ -44,11 +46,22 @@ enum class FilterStatus {
 
 const char* to_string(FilterStatus);
 
+// One barrier's part in a filtered step (control/barrier.hpp): its value h at the filter's
+// state, the residual of its condition at the applied input (>= 0 when it holds), the slack a
+// soft barrier used (0 for hard ones), and whether its row was in the QP's active set.
+struct BarrierReport {
+  double value = 0.0;
+  double residual = 0.0;
+  double slack = 0.0;
+  bool active = false;
+};
+
 struct FilterResult {
   Eigen::VectorXd u;
   FilterStatus status = FilterStatus::off;
-  double barrier = 0.0;   // B at the filter's state
+  double barrier = 0.0;   // B at the filter's state (the first barrier's value)
   double residual = 0.0;  // dB/dt + alpha(B) at the applied input (>= 0 unless infeasible)
+  std::vector<BarrierReport> barriers;  // one per barrier_names() entry, in that order
 };
 
 class SafetyFilter {
@@ -57,6 +70,8 @@ class SafetyFilter {
   virtual const char* name() const = 0;
   virtual FilterResult filter(const Feedback& feedback, const InputBox& box,
                               const Eigen::VectorXd& u_nominal) = 0;
+  // The barriers it reports on, in FilterResult::barriers order (none by default).
+  virtual std::vector<std::string> barrier_names() const { return {}; }
 };
 
 // The pass-through filter for the "no CBF" cases; it still reports B for the record.

@@ -68,7 +68,8 @@ double best_delta(const GliderBarrierConstraint& c, double lo, double hi) {
 
 }  // namespace
 
-GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, const Feedback& fb, double gamma) {
+GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, const Feedback& fb, double gamma,
+                                                  double margin) {
   const Eigen::VectorXd& s = fb.state;
   DeterminantRate rate;
   rate.R = rotation_from_euler(s[Index::roll], s[Index::pitch], s[Index::yaw]);
@@ -88,7 +89,7 @@ GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, con
   };
   const double at0 = d_rate(0.0, 0.0), plus = d_rate(0.0, 1.0), minus = d_rate(0.0, -1.0);
   const double m_slope = d_rate(1.0, 0.0) - at0;
-  c.c0 = 2.0 * c.D * at0 + gamma * c.B;
+  c.c0 = 2.0 * c.D * at0 + gamma * (c.B - margin);
   c.c_m = 2.0 * c.D * m_slope;
   c.c_d = 2.0 * c.D * 0.5 * (plus - minus);
   c.c_dd = 2.0 * c.D * (0.5 * (plus + minus) - at0);
@@ -96,7 +97,14 @@ GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, con
 }
 
 FilterResult GliderCbfFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
-  const GliderBarrierConstraint c = glider_barrier_constraint(model_, fb, gamma_);
+  FilterResult r = enforce(fb, box, u_nominal);
+  // The per-barrier report of the one barrier (det_op, hard): value B - B_min.
+  r.barriers = {{r.barrier - margin_, r.residual, 0.0, r.status == FilterStatus::active}};
+  return r;
+}
+
+FilterResult GliderCbfFilter::enforce(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) const {
+  const GliderBarrierConstraint c = glider_barrier_constraint(model_, fb, gamma_, margin_);
   FilterResult r;
   r.barrier = c.B;
   r.u = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);

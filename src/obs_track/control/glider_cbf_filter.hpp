@@ -23,17 +23,23 @@ struct GliderBarrierConstraint {
 };
 
 // At a glider feedback state (vehicles/glider.hpp layout) and the target's motion.
-GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, const Feedback& feedback, double gamma);
+// With a margin B_min (filter.barriers.det_op.margin) the class-K term is gamma (B - B_min).
+GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, const Feedback& feedback, double gamma,
+                                                  double margin = 0.0);
 
 class GliderCbfFilter final : public SafetyFilter {
  public:
-  GliderCbfFilter(const GliderParams& model, const CbfParams& params) : model_(model), gamma_(params.gamma) {}
+  GliderCbfFilter(const GliderParams& model, const CbfParams& params)
+      : model_(model), gamma_(params.gamma), margin_(params.barriers.det_op.margin) {}
   const char* name() const override { return "cbf"; }
   FilterResult filter(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal) override;
+  std::vector<std::string> barrier_names() const override { return {"det_op"}; }
 
  private:
   GliderParams model_;
   double gamma_;
+  double margin_;
+  FilterResult enforce(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal) const;
 };
 
 }  // namespace obs_track

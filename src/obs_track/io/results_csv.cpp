@@ -48,7 +48,11 @@ std::string timeseries_csv(const RunRecord& r) {
   for (const auto& n : l.measurement_names) out += ",meas_" + n;
   for (const auto& n : l.input_names) out += "," + n + "_nom";
   for (const auto& n : l.input_names) out += "," + n;
-  out += ",track_err,est_err,B_true,B_filter,filter_residual,inv_cond_true,inv_cond_est,inv_cond_full,filter_status,nominal_status,nominal_evaluations\n";
+  out += ",track_err,est_err,B_true,B_filter,filter_residual,inv_cond_true,inv_cond_est,inv_cond_full,filter_status,nominal_status,nominal_evaluations";
+  out += ",ekf_pos_var_max,gramian_inv_cond";
+  for (const auto& n : l.barrier_names)
+    out += ",barrier_" + n + "_value,barrier_" + n + "_residual,barrier_" + n + "_slack,barrier_" + n + "_active";
+  out += '\n';
   out.reserve(out.size() + r.samples.size() * 420);
   for (const SampleRecord& s : r.samples) {
     append_number(out, s.t);
@@ -68,6 +72,11 @@ std::string timeseries_csv(const RunRecord& r) {
     out += to_string(s.nominal_solve.status);
     out += ',';
     out += std::to_string(s.nominal_solve.evaluations);
+    append_row(out, {s.ekf_pos_var_max, s.gramian_inv_cond});
+    for (const BarrierReport& b : s.barriers) {
+      append_row(out, {b.value, b.residual, b.slack});
+      out += b.active ? ",1" : ",0";
+    }
     out += '\n';
   }
   return out;

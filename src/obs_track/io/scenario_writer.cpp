@@ -256,10 +256,46 @@ void write_controller(Writer& out, const Scenario& s) {
   out.close();
 }
 
+template <class Params>
+void write_softness(Writer& out, const Params& p) {
+  out.line("soft", boolean(p.soft));
+  out.line("penalty", real(p.penalty));
+}
+
+void write_barriers(Writer& out, const BarrierParams& b) {
+  out.open("barriers");
+  out.open("det_op");
+  out.line("enabled", boolean(b.det_op.enabled));
+  out.line("margin", real(b.det_op.margin));
+  write_softness(out, b.det_op);
+  out.close();
+  out.open("inverse_condition");
+  out.line("enabled", boolean(b.inverse_condition.enabled));
+  out.line("threshold", real(b.inverse_condition.threshold));
+  write_softness(out, b.inverse_condition);
+  out.close();
+  out.open("covariance");
+  out.line("enabled", boolean(b.covariance.enabled));
+  out.line("trace_max", real(b.covariance.trace_max));
+  out.line("rate", real(b.covariance.rate));
+  write_softness(out, b.covariance);
+  out.close();
+  out.open("min_range");
+  out.line("enabled", boolean(b.min_range.enabled));
+  out.line("distance", real(b.min_range.distance));
+  out.line("buffer", real(b.min_range.buffer));
+  out.line("estimate_sigmas", real(b.min_range.estimate_sigmas));
+  out.line("rate", real(b.min_range.rate));
+  write_softness(out, b.min_range);
+  out.close();
+  out.close();
+}
+
 void write_filter(Writer& out, const Scenario& s) {
   out.open("filter");
   out.line("type", to_string(s.filter));
   out.line("gamma", real(s.cbf.gamma));
+  write_barriers(out, s.cbf.barriers);
   out.close();
 }
 

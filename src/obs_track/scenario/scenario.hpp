@@ -154,8 +154,47 @@ struct BacksteppingParams {
   double depth_rate = 0.08;            // m/s, triangle-wave depth reference
 };
 
+// The barriers of the CBF filter (filter.barriers, control/barriers/). Each can be switched
+// on alone or beside the others; the filter enforces all that are enabled in one QP. A soft
+// barrier's condition gets a slack s >= 0 at cost penalty s^2 beside ||u - u_nom||^2.
+struct DetOpBarrierParams {        // the paper's B = det(O_p)^2 (Eq. 16), h = B - margin
+  bool enabled = true;
+  double margin = 0.0;             // B_min >= 0, (m^2/s)^2
+  bool soft = false;
+  double penalty = 1e4;
+};
+struct InverseConditionBarrierParams {  // h = sigma_min / sigma_max of O_p - threshold
+  bool enabled = false;
+  double threshold = 0.1;          // in [0, 1)
+  bool soft = false;
+  double penalty = 1e4;
+};
+struct CovarianceBarrierParams {   // h = trace_max - trace(P_pos), exponential CBF
+  bool enabled = false;
+  double trace_max = 0.02;         // m^2
+  double rate = 0.5;               // lambda, 1/s: double pole of the exponential CBF
+  bool soft = false;
+  double penalty = 1e4;
+};
+struct MinRangeBarrierParams {     // h = ||p_r||^2 - distance^2, exponential CBF
+  bool enabled = false;
+  double distance = 0.3;           // m
+  double buffer = 0.03;            // m, added to distance in the condition (sampled-data margin)
+  double estimate_sigmas = 0.0;    // k: the buffer grows by k sqrt(lambda_max(P_pos)) of the EKF
+  double rate = 1.0;               // lambda, 1/s
+  bool soft = false;
+  double penalty = 1e4;
+};
+struct BarrierParams {
+  DetOpBarrierParams det_op;
+  InverseConditionBarrierParams inverse_condition;
+  CovarianceBarrierParams covariance;
+  MinRangeBarrierParams min_range;
+};
+
 struct CbfParams {
   double gamma = 0.1;  // linear class-K gain alpha(B) = gamma B, 1/s (glider default 0.5)
+  BarrierParams barriers;  // det_op alone by default: the paper's filter
 };
 
 struct SimulationParams {

@@ -4,7 +4,11 @@
 #include "obs_track/control/glider_backstepping.hpp"
 #include "obs_track/control/glider_cbf_filter.hpp"
 #include "obs_track/control/glider_observability_mpc.hpp"
-#include "obs_track/control/unicycle_cbf_filter.hpp"
+#include "obs_track/control/barriers/covariance_barrier.hpp"
+#include "obs_track/control/barriers/det_op_barrier.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier.hpp"
+#include "obs_track/control/barriers/min_range_barrier.hpp"
+#include "obs_track/control/multi_barrier_filter.hpp"
 #include "obs_track/control/unicycle_observability_mpc.hpp"
 #include "obs_track/control/unicycle_one_step_mpc.hpp"
 #include "obs_track/estimation/glider_ekf.hpp"
@@ -19,6 +23,30 @@ namespace obs_track {
 namespace {
 
 Eigen::Vector2d vec2(const std::array<double, 2>& a) { return Eigen::Vector2d(a[0], a[1]); }
+
+template <class Params>
+BarrierSoftness softness(const Params& p) {
+  return {p.soft, p.penalty};
+}
+
+// The enabled barriers, in a fixed order (the order of their columns): the observability
+// barriers, then the safety barrier.
+BarrierList unicycle_barriers(const Scenario& sc) {
+  const BarrierParams& b = sc.cbf.barriers;
+  BarrierList list;
+  if (b.det_op.enabled)
+    list.push_back(std::make_unique<UnicycleDetOpBarrier>(sc.cbf.gamma, b.det_op.margin, softness(b.det_op)));
+  if (b.inverse_condition.enabled)
+    list.push_back(std::make_unique<UnicycleInverseConditionBarrier>(sc.cbf.gamma, b.inverse_condition.threshold,
+                                                                     softness(b.inverse_condition)));
+  if (b.covariance.enabled)
+    list.push_back(std::make_unique<UnicycleCovarianceBarrier>(sc.ekf, sc.simulation.dt, b.covariance.trace_max,
+                                                               b.covariance.rate, softness(b.covariance)));
+  if (b.min_range.enabled)
+    list.push_back(std::make_unique<UnicycleMinRangeBarrier>(b.min_range.distance, b.min_range.buffer, b.min_range.rate,
+                                                             softness(b.min_range), b.min_range.estimate_sigmas));
+  return list;
+}
 
 void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
   const Eigen::Vector2d rel0 = vec2(sc.initial.relative_position);
@@ -35,7 +63,7 @@ void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& p
     parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
   }
   if (sc.filter == FilterKind::cbf) {
-    parts.filter = std::make_unique<UnicycleCbfFilter>(sc.cbf);
+    parts.filter = std::make_unique<MultiBarrierFilter>(unicycle_barriers(sc));
   } else {
     parts.filter = std::make_unique<NoFilter>();
   }

@@ -7,6 +7,7 @@
 #include "obs_track/math/gaussian.hpp"
 #include "obs_track/math/observability.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
+#include "obs_track/sim/empirical_gramian.hpp"
 
 namespace obs_track {
 
@@ -49,7 +50,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
   RunRecord record;
   record.labels = {vehicle.name(), parts.nominal->name(), parts.filter->name(), to_string(sc.feedback),
                    vehicle.state_names(), vehicle.input_names(), vehicle.measurement_names(),
-                   parts.estimator->state_names(), vehicle.derived_names()};
+                   parts.estimator->state_names(), vehicle.derived_names(), parts.filter->barrier_names()};
   record.samples.reserve(static_cast<std::size_t>(samples + 1));
 
   std::unique_ptr<Plant> plant = vehicle.make_plant();
@@ -76,7 +77,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
     const RelativeKinematics truth = vehicle.relative(x, target);
     const Eigen::Vector2d fb_position =
         sc.feedback == FeedbackKind::state ? truth.position : estimator.relative_position();
-    const Feedback feedback{t, vehicle.feedback_state(fb_position, y), target};
+    const Feedback feedback{t, vehicle.feedback_state(fb_position, y), target, estimator.belief().covariance};
     const InputBox box = vehicle.input_box(feedback, dt);
 
     t0 = Clock::now();
@@ -110,6 +111,8 @@ RunRecord run_closed_loop(const Scenario& sc) {
     s.inv_cond_true = inverse_condition(truth);
     s.inv_cond_estimate = inverse_condition(estimator.relative_kinematics(target));
     s.inv_cond_full = vehicle.full_observability_inverse_condition(x, target, filtered.u);
+    s.barriers = filtered.barriers;
+    s.ekf_pos_var_max = largest_eigenvalue_2x2(estimator.belief().covariance.topLeftCorner<2, 2>());
 
     if (k == samples) break;
 
@@ -132,6 +135,11 @@ RunRecord run_closed_loop(const Scenario& sc) {
   }
   record.integrator = integrator.stats();
   timing.total = seconds_since(run_start);
+  // The empirical Gramian is a score of the recorded run, computed after it (it changes
+  // nothing in the run, and its cost is not the run's).
+  const std::vector<double> gramian =
+      empirical_gramian_inverse_condition(vehicle, *parts.target, record.samples, dt, EmpiricalGramianSettings{});
+  for (std::size_t k = 0; k < record.samples.size(); ++k) record.samples[k].gramian_inv_cond = gramian[k];
   return record;
 }
 

@@ -25,6 +25,25 @@ const std::vector<MetricColumn>& metric_columns() {
       {"nominal_solver_failures", &RunMetrics::nominal_solver_failures},
       {"nominal_solver_capped", &RunMetrics::nominal_solver_capped},
       {"nominal_evaluations_mean", &RunMetrics::nominal_evaluations_mean},
+      // Issue 7: second scores and barriers.
+      {"obs_score_gramian_s", &RunMetrics::obs_score_gramian_s},
+      {"ekf_pos_var_max_integral_m2s", &RunMetrics::ekf_pos_var_max_integral_m2s},
+      {"barrier_det_op_min", &RunMetrics::barrier_det_op_min},
+      {"barrier_det_op_violated_steps", &RunMetrics::barrier_det_op_violated_steps},
+      {"barrier_det_op_left_set_steps", &RunMetrics::barrier_det_op_left_set_steps},
+      {"barrier_det_op_slack_max", &RunMetrics::barrier_det_op_slack_max},
+      {"barrier_inverse_condition_min", &RunMetrics::barrier_inverse_condition_min},
+      {"barrier_inverse_condition_violated_steps", &RunMetrics::barrier_inverse_condition_violated_steps},
+      {"barrier_inverse_condition_left_set_steps", &RunMetrics::barrier_inverse_condition_left_set_steps},
+      {"barrier_inverse_condition_slack_max", &RunMetrics::barrier_inverse_condition_slack_max},
+      {"barrier_covariance_min", &RunMetrics::barrier_covariance_min},
+      {"barrier_covariance_violated_steps", &RunMetrics::barrier_covariance_violated_steps},
+      {"barrier_covariance_left_set_steps", &RunMetrics::barrier_covariance_left_set_steps},
+      {"barrier_covariance_slack_max", &RunMetrics::barrier_covariance_slack_max},
+      {"barrier_min_range_min", &RunMetrics::barrier_min_range_min},
+      {"barrier_min_range_violated_steps", &RunMetrics::barrier_min_range_violated_steps},
+      {"barrier_min_range_left_set_steps", &RunMetrics::barrier_min_range_left_set_steps},
+      {"barrier_min_range_slack_max", &RunMetrics::barrier_min_range_slack_max},
   };
   return columns;
 }
@@ -48,12 +67,39 @@ struct Stats {
   }
 };
 
+// The summary of one barrier kind over the run: NaN in all three when the run has no such
+// barrier. A step counts as violated when h < 0 although the filter found the QP feasible.
+void summarise_barrier(const RunRecord& record, const char* name, double& min, double& violated, double& left_set,
+                       double& slack_max) {
+  const auto& names = record.labels.barrier_names;
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    min = violated = left_set = slack_max = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  const std::size_t j = static_cast<std::size_t>(it - names.begin());
+  min = std::numeric_limits<double>::infinity();
+  violated = left_set = slack_max = 0.0;
+  for (std::size_t k = 0; k < record.samples.size(); ++k) {
+    const SampleRecord& s = record.samples[k];
+    const BarrierReport& b = s.barriers[j];
+    min = std::min(min, b.value);
+    if (b.value < 0.0 && s.filter_status != FilterStatus::infeasible) violated += 1;
+    if (k > 0) {
+      const SampleRecord& before = record.samples[k - 1];
+      if (b.value < 0.0 && before.barriers[j].value >= 0.0 && before.filter_status != FilterStatus::infeasible)
+        left_set += 1;
+    }
+    slack_max = std::max(slack_max, b.slack);
+  }
+}
+
 }  // namespace
 
 RunMetrics compute_metrics(const RunRecord& record) {
   RunMetrics m;
   Stats est, track;
-  std::vector<double> t, c_true, c_est, c_full;
+  std::vector<double> t, c_true, c_est, c_full, c_gramian, pos_var_max;
   for (const SampleRecord& s : record.samples) {
     est.add((s.estimated_relative - s.true_relative).norm());
     track.add(s.true_relative.norm());
@@ -61,6 +107,8 @@ RunMetrics compute_metrics(const RunRecord& record) {
     c_true.push_back(s.inv_cond_true);
     c_est.push_back(s.inv_cond_estimate);
     c_full.push_back(s.inv_cond_full);
+    c_gramian.push_back(s.gramian_inv_cond);
+    pos_var_max.push_back(s.ekf_pos_var_max);
     if (s.filter_status == FilterStatus::infeasible) m.filter_infeasible_steps += 1;
     if (s.filter_status == FilterStatus::active) m.filter_active_steps += 1;
     if (s.nominal_solve.status == SolverStatus::failed) m.nominal_solver_failures += 1;
@@ -82,6 +130,15 @@ RunMetrics compute_metrics(const RunRecord& record) {
   m.controller_time_s = record.timings.nominal + record.timings.filter;
   m.controller_time_per_step_us = 1e6 * m.controller_time_s / n;
   m.integrator_steps = static_cast<double>(record.integrator.steps);
+  m.obs_score_gramian_s = trapezoid(t, c_gramian);
+  m.ekf_pos_var_max_integral_m2s = trapezoid(t, pos_var_max);
+  summarise_barrier(record, "det_op", m.barrier_det_op_min, m.barrier_det_op_violated_steps, m.barrier_det_op_left_set_steps, m.barrier_det_op_slack_max);
+  summarise_barrier(record, "inverse_condition", m.barrier_inverse_condition_min,
+                    m.barrier_inverse_condition_violated_steps, m.barrier_inverse_condition_left_set_steps, m.barrier_inverse_condition_slack_max);
+  summarise_barrier(record, "covariance", m.barrier_covariance_min, m.barrier_covariance_violated_steps, m.barrier_covariance_left_set_steps,
+                    m.barrier_covariance_slack_max);
+  summarise_barrier(record, "min_range", m.barrier_min_range_min, m.barrier_min_range_violated_steps, m.barrier_min_range_left_set_steps,
+                    m.barrier_min_range_slack_max);
   return m;
 }
 

@@ -28,6 +28,19 @@ struct RunMetrics {
   double nominal_solver_failures = 0;      // samples where NLopt failed (the warm start was used)
   double nominal_solver_capped = 0;        // samples stopped at max_evaluations
   double nominal_evaluations_mean = 0;     // objective evaluations per sample
+  // Issue 7 (kept together): the second observability score, the EKF's own measure, and per
+  // barrier kind the minimum of its value h over the run, the steps where h < 0 although the
+  // filter reported the step feasible, the steps where h became negative right after a
+  // feasible step with h >= 0 (the set was left: a failure of forward invariance, unlike a
+  // slow return into a set the run started outside of), and the largest slack a soft barrier
+  // used. NaN for a barrier the run's filter does not have.
+  double obs_score_gramian_s = 0;          // trapezoid of lambda_min/lambda_max of the empirical Gramian, s
+  double ekf_pos_var_max_integral_m2s = 0; // trapezoid of lambda_max(P_pos), m^2 s
+  double barrier_det_op_min = 0, barrier_det_op_violated_steps = 0, barrier_det_op_left_set_steps = 0, barrier_det_op_slack_max = 0;
+  double barrier_inverse_condition_min = 0, barrier_inverse_condition_violated_steps = 0, barrier_inverse_condition_left_set_steps = 0,
+         barrier_inverse_condition_slack_max = 0;
+  double barrier_covariance_min = 0, barrier_covariance_violated_steps = 0, barrier_covariance_left_set_steps = 0, barrier_covariance_slack_max = 0;
+  double barrier_min_range_min = 0, barrier_min_range_violated_steps = 0, barrier_min_range_left_set_steps = 0, barrier_min_range_slack_max = 0;
 };
 
 // Name and member of every numeric summary column, in output order. Clock-dependent columns

@@ -30,6 +30,11 @@ struct SampleRecord {
   double inv_cond_true = 0.0;      // C^{-1} of O_p (Eq. 15) on the true state
   double inv_cond_estimate = 0.0;  // the same on the estimated state
   double inv_cond_full = 0.0;      // C^{-1} of the vehicle's full observability matrix (Eq. 19)
+  // Issue 7: the filter's per-barrier report (RunLabels::barrier_names order) and the two
+  // observability scores beside the paper's.
+  std::vector<BarrierReport> barriers;
+  double ekf_pos_var_max = 0.0;    // lambda_max of the EKF's position covariance, m^2
+  double gramian_inv_cond = 0.0;   // lambda_min / lambda_max of the empirical Gramian (sim/empirical_gramian.hpp)
 };
 
 // Wall-clock seconds spent in each part of the loop, summed over the run.
@@ -44,6 +49,7 @@ struct LoopTimings {
 struct RunLabels {
   std::string vehicle, controller, filter, feedback;
   std::vector<std::string> state_names, input_names, measurement_names, estimate_names, derived_names;
+  std::vector<std::string> barrier_names;  // the filter's barriers (none without a filter)
 };
 
 struct RunRecord {

@@ -24,6 +24,9 @@ struct Feedback {
   double t = 0.0;
   Eigen::VectorXd state;
   TargetState target;
+  // The estimator's covariance after this sample's update, in its own state's coordinates
+  // (for barriers on the estimation error; empty where no estimator is involved).
+  Eigen::MatrixXd covariance;
 };
 
 // Horizontal relative position and velocity (tracker minus target): tau_e and V_r of Eq. 13.

@@ -1,0 +1,37 @@
+#pragma once
+// An exact solver for the small QPs of the multi-barrier CBF filter:
+//
+//   minimise  sum_i w_i (z_i - c_i)^2   subject to  G z >= h,
+//
+// with w_i > 0 (strictly convex, so the optimum is unique when the set is non-empty) and few
+// variables and rows (2 inputs plus a slack per soft barrier; a row per barrier and per bound).
+// It enumerates active sets by increasing size and returns the first whose equality-constrained
+// optimum satisfies the KKT conditions (primal feasibility, multipliers >= 0). For a strictly
+// convex QP that point is the global optimum, and by Caratheodory some KKT multiplier vector has
+// linearly independent support, so skipping rank-deficient sets loses nothing: the answer is
+// exact up to rounding, with no iterations. The cost is at most sum_k C(m, k) small solves
+// (247 for 6 variables and 8 rows); only degenerate or infeasible problems get near it.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace obs_track {
+
+struct SmallQp {
+  Eigen::VectorXd weights;  // w_i > 0
+  Eigen::VectorXd target;   // c
+  Eigen::MatrixXd G;        // rows: constraints g_j . z >= h_j
+  Eigen::VectorXd h;
+};
+
+struct SmallQpSolution {
+  bool feasible = false;       // false: no z satisfies G z >= h (z is then meaningless)
+  Eigen::VectorXd z;
+  Eigen::VectorXd multipliers; // lambda_j >= 0, zero off the active set
+  std::vector<bool> active;    // rows in the optimal active set
+  int active_sets_tried = 0;
+};
+
+SmallQpSolution solve(const SmallQp& problem);
+
+}  // namespace obs_track

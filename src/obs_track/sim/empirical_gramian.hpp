@@ -1,0 +1,50 @@
+#pragma once
+// A second, estimator-independent measure of observability: the empirical observability
+// Gramian (the method of emgr and pybounds) over a sliding window of the recorded run.
+//
+// For the window of `window` samples ending at sample k (fewer at the start of the run), the
+// window's initial horizontal position is perturbed by +-epsilon along x and y (position is
+// what range-only tracking cannot measure), the vehicle is re-simulated with the recorded
+// inputs, and the outputs are differenced:
+//   W_k = sum_j dY_j^T dY_j dt / (4 epsilon^2),  dY_j = [y_j(+eps e_x) - y_j(-eps e_x), same for e_y],
+// a 2x2 matrix. Re-simulation is exact without integrating: neither vehicle's dynamics depend
+// on its horizontal position (they are invariant to horizontal translation), so the perturbed
+// run under the same inputs is the recorded one shifted by the perturbation, and
+// y_j(delta) = measure(x_j + delta, target_j). (tests/test_empirical_gramian.cpp checks this
+// against an actual re-simulation of the unicycle.)
+//
+// The score is W's inverse condition number lambda_min / lambda_max (W is symmetric positive
+// semi-definite, so its singular values are its eigenvalues), integrated over the run by the
+// trapezoid rule: `obs_score_gramian_s`. Unlike the paper's score on O_p, W sees the sensor's
+// nonlinearity over a finite window: on the target itself O_p is singular, but W is not
+// (the range there changes to first order in every direction of the perturbation).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "obs_track/sim/run_record.hpp"
+#include "obs_track/targets/figure_eight.hpp"
+#include "obs_track/vehicles/vehicle.hpp"
+
+namespace obs_track {
+
+struct EmpiricalGramianSettings {
+  int window = 10;        // samples (2 s at 5 Hz)
+  double epsilon = 0.01;  // m, the perturbation of the window's initial position
+};
+
+// W over samples [first, last] of the record (inclusive).
+Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const FigureEight& target,
+                                  const std::vector<SampleRecord>& samples, std::size_t first, std::size_t last,
+                                  double dt, double epsilon);
+
+// lambda_min / lambda_max of W for the window ending at each sample.
+std::vector<double> empirical_gramian_inverse_condition(const Vehicle& vehicle, const FigureEight& target,
+                                                        const std::vector<SampleRecord>& samples, double dt,
+                                                        const EmpiricalGramianSettings& settings);
+
+// lambda_max of a symmetric 2x2 matrix (closed form), and lambda_min / lambda_max (0 for 0).
+double largest_eigenvalue_2x2(const Eigen::Matrix2d& m);
+double inverse_condition_symmetric_2x2(const Eigen::Matrix2d& m);
+
+}  // namespace obs_track

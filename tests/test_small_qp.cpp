@@ -1,0 +1,145 @@
+// The exact active-set QP of the multi-barrier filter (math/small_qp.hpp) against the
+// one-halfspace breakpoint solver and against brute force over a fine grid.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "obs_track/math/halfspace_box_qp.hpp"
+#include "obs_track/math/small_qp.hpp"
+#include "test_support.hpp"
+
+using namespace obs_track;
+
+namespace {
+
+// Box rows lo <= z_i <= hi for the first two variables, appended to G z >= h.
+void add_box(SmallQp& qp, double lo0, double hi0, double lo1, double hi1) {
+  const Eigen::Index m = qp.G.rows(), n = qp.G.cols();
+  qp.G.conservativeResize(m + 4, n);
+  qp.h.conservativeResize(m + 4);
+  qp.G.bottomRows(4).setZero();
+  qp.G(m, 0) = 1;
+  qp.h[m] = lo0;
+  qp.G(m + 1, 0) = -1;
+  qp.h[m + 1] = -hi0;
+  qp.G(m + 2, 1) = 1;
+  qp.h[m + 2] = lo1;
+  qp.G(m + 3, 1) = -1;
+  qp.h[m + 3] = -hi1;
+}
+
+double cost(const SmallQp& qp, const Eigen::VectorXd& z) {
+  return qp.weights.dot((z - qp.target).cwiseAbs2());
+}
+
+}  // namespace
+
+TEST_CASE("small QP: no constraint active returns the target", "[small_qp]") {
+  SmallQp qp;
+  qp.weights = Eigen::Vector2d(1, 2);
+  qp.target = Eigen::Vector2d(0.1, -0.2);
+  qp.G = Eigen::MatrixXd(0, 2);
+  qp.h = Eigen::VectorXd(0);
+  add_box(qp, -1, 1, -1, 1);
+  const SmallQpSolution s = solve(qp);
+  REQUIRE(s.feasible);
+  CHECK(s.z.isApprox(qp.target));
+  CHECK(s.active_sets_tried == 1);
+}
+
+TEST_CASE("small QP: one halfspace and a box agrees with the breakpoint solver", "[small_qp]") {
+  test::RandomPoints rng(11);
+  int compared = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    HalfspaceBoxQp ref;
+    ref.nominal = Eigen::Vector2d(rng.uniform(-1, 1), rng.uniform(-1, 1));
+    ref.weights = Eigen::Vector2d(rng.uniform(0.2, 3), rng.uniform(0.2, 3));
+    ref.a = Eigen::Vector2d(rng.uniform(-1, 1), rng.uniform(-1, 1));
+    ref.b = rng.uniform(-1, 1);
+    ref.lower = Eigen::Vector2d(-0.5, -0.8);
+    ref.upper = Eigen::Vector2d(0.5, 0.8);
+    const HalfspaceBoxQpSolution r = solve(ref);
+
+    SmallQp qp;
+    qp.weights = ref.weights;
+    qp.target = ref.nominal;
+    qp.G = ref.a.transpose();
+    qp.h = Eigen::VectorXd::Constant(1, ref.b);
+    add_box(qp, -0.5, 0.5, -0.8, 0.8);
+    const SmallQpSolution s = solve(qp);
+    INFO("trial " << trial);
+    REQUIRE(s.feasible == (r.status != QpStatus::infeasible));
+    if (!s.feasible) continue;
+    REQUIRE((s.z - r.u).norm() <= 1e-9);
+    ++compared;
+  }
+  CHECK(compared > 1000);
+}
+
+TEST_CASE("small QP: several halfspaces and soft slacks against brute force on a grid", "[small_qp]") {
+  test::RandomPoints rng(5);
+  int feasible = 0, infeasible = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int hard = 1 + trial % 3;
+    const int soft = trial % 2;
+    const int rows = hard + soft;
+    SmallQp qp;
+    qp.weights = Eigen::VectorXd::Ones(2 + soft);
+    qp.target = Eigen::VectorXd::Zero(2 + soft);
+    qp.target.head<2>() = Eigen::Vector2d(rng.uniform(-1, 1), rng.uniform(-1, 1));
+    qp.G = Eigen::MatrixXd::Zero(rows, 2 + soft);
+    qp.h = Eigen::VectorXd::Zero(rows);
+    for (int j = 0; j < rows; ++j) {
+      qp.G(j, 0) = rng.uniform(-1, 1);
+      qp.G(j, 1) = rng.uniform(-1, 1);
+      qp.h[j] = rng.uniform(-0.6, 0.4);
+    }
+    const double penalty = 5.0;
+    if (soft) {
+      qp.G(rows - 1, 2) = 1.0;
+      qp.weights[2] = penalty;
+    }
+    add_box(qp, -1, 1, -1, 1);
+    const SmallQpSolution s = solve(qp);
+
+    // Brute force over u on a grid; a soft row's best slack is max(0, h - g . u).
+    const int N = 400;
+    double best = std::numeric_limits<double>::infinity();
+    Eigen::Vector2d best_u;
+    for (int i = 0; i <= N; ++i) {
+      for (int k = 0; k <= N; ++k) {
+        const Eigen::Vector2d u(-1 + 2.0 * i / N, -1 + 2.0 * k / N);
+        bool ok = true;
+        double c = (u - qp.target.head<2>()).squaredNorm();
+        for (int j = 0; j < hard; ++j) ok = ok && qp.G.row(j).head<2>().dot(u) >= qp.h[j];
+        if (!ok) continue;
+        if (soft) {
+          const double sl = std::max(0.0, qp.h[rows - 1] - qp.G.row(rows - 1).head<2>().dot(u));
+          c += penalty * sl * sl;
+        }
+        if (c < best) {
+          best = c;
+          best_u = u;
+        }
+      }
+    }
+    INFO("trial " << trial);
+    if (!s.feasible) {
+      // The grid may miss a sliver of a feasible set, never find points in an empty one.
+      REQUIRE(!std::isfinite(best));
+      ++infeasible;
+      continue;
+    }
+    ++feasible;
+    for (Eigen::Index j = 0; j < qp.G.rows(); ++j) REQUIRE(qp.G.row(j).dot(s.z) >= qp.h[j] - 1e-9);
+    if (soft) REQUIRE(s.z[2] >= -1e-12);
+    // Exact optimum: no grid point is better, and the best grid point is close to it.
+    if (std::isfinite(best)) {
+      REQUIRE(cost(qp, s.z) <= best + 1e-12);
+      REQUIRE(best - cost(qp, s.z) <= 0.1);
+    }
+  }
+  CHECK(feasible > 50);
+  CHECK(infeasible > 5);
+}
