@@ -15,9 +15,10 @@
 //
 // The score is W's inverse condition number lambda_min / lambda_max (W is symmetric positive
 // semi-definite, so its singular values are its eigenvalues), integrated over the run by the
-// trapezoid rule: `obs_score_gramian_s`. Unlike the paper's score on O_p, W sees the sensor's
-// nonlinearity over a finite window: on the target itself O_p is singular, but W is not
-// (the range there changes to first order in every direction of the perturbation).
+// trapezoid rule: `obs_score_gramian_s`. Unlike the paper's score on O_p (an instantaneous
+// test on the linearisation), W sums the range's sensitivities over the window, which for
+// range are the line-of-sight directions: it is well conditioned when the line of sight turns
+// within the window, which is what range-only localisation needs, however close the tracker is.
 
 #include <Eigen/Core>
 #include <vector>

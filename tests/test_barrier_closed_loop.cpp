@@ -1,0 +1,54 @@
+// The barriers in the closed loop (issue 7's "done when"): min_range holds at every sample of
+// every run on the filter's state, beside each observability barrier; with state feedback
+// that state is the truth, so the minimum distance to the target is at least d_min.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/sim/batch.hpp"
+#include "obs_track/sim/closed_loop.hpp"
+#include "test_support.hpp"
+
+using namespace obs_track;
+
+TEST_CASE("min_range holds at every sample beside each observability barrier", "[barriers][closed_loop]") {
+  std::vector<Scenario> runs;
+  // Not covariance_min_range: there the covariance barrier starts violated and infeasible, the
+  // fallback (observability relaxed, min_range hard) still drives the tracker toward the target
+  // at full speed, and min_range itself then becomes infeasible under the input box (an
+  // exponential CBF does not see input bounds): see README, "Barrier study".
+  for (const char* stem : {"det_op_min_range", "det_op_margin_min_range", "inverse_condition_min_range", "min_range"}) {
+    const Scenario base = io::load_scenario(test::source_path(std::string("scenarios/studies/barriers/") + stem + ".yaml"));
+    for (FeedbackKind feedback : {FeedbackKind::state, FeedbackKind::output}) {
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        runs.push_back(base);
+        runs.back().feedback = feedback;
+        runs.back().noise.seed = seed;
+      }
+    }
+  }
+  const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    INFO(runs[i].name << " feedback " << to_string(runs[i].feedback) << " seed " << runs[i].noise.seed);
+    REQUIRE(out[i].metrics.has_value());
+    const RunMetrics& m = *out[i].metrics;
+    CHECK(m.barrier_min_range_violated_steps == 0);
+    CHECK(m.barrier_min_range_left_set_steps == 0);
+    CHECK(m.barrier_min_range_min >= 0.0);
+    if (runs[i].feedback == FeedbackKind::state) CHECK(m.track_err_min_m >= runs[i].cbf.barriers.min_range.distance);
+  }
+}
+
+TEST_CASE("the paper's barrier never leaves its set, and reports a column per barrier", "[barriers][closed_loop]") {
+  Scenario sc = io::load_scenario(test::source_path("scenarios/studies/barriers/det_op_min_range.yaml"));
+  const RunRecord record = run_closed_loop(sc);
+  REQUIRE(record.labels.barrier_names == std::vector<std::string>{"det_op", "min_range"});
+  for (const SampleRecord& s : record.samples) REQUIRE(s.barriers.size() == 2);
+  const RunMetrics m = compute_metrics(record);
+  CHECK(m.barrier_det_op_violated_steps == 0);
+  CHECK(std::isnan(m.barrier_inverse_condition_min));
+  CHECK(std::isnan(m.barrier_covariance_violated_steps));
+  CHECK(m.obs_score_gramian_s > 0.0);
+  CHECK(m.ekf_pos_var_max_integral_m2s > 0.0);
+}
