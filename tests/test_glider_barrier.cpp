@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/glider_cbf_filter.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
@@ -130,4 +131,33 @@ TEST_CASE("glider CBF filter: SLSQP against a brute-force search", "[glider][bar
   }
   CHECK(active >= 20);
   INFO("infeasible cases seen: " << infeasible);
+}
+
+TEST_CASE("glider det_op through the barrier interface: the same condition, with its margin", "[glider][barrier]") {
+  const GliderParams p;
+  test::RandomPoints rng(12);
+  const double gamma = 0.5, margin = 1e-4;
+  const GliderDetOpBarrier barrier(p, gamma, margin, BarrierSoftness{});
+  for (int trial = 0; trial < 200; ++trial) {
+    const RandomCase c = random_case(rng);
+    const Feedback fb = feedback_of(c);
+    const BarrierCondition k = barrier.condition(fb);
+    const GliderBarrierConstraint plain = glider_barrier_constraint(p, fb, gamma);
+    REQUIRE(k.value == Approx(plain.B - margin).margin(1e-15));
+    REQUIRE_FALSE(k.affine());
+    REQUIRE(k.gain[1] == 0.0);
+    const Eigen::Vector3d u(rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78));
+    // dB/dt + gamma (B - margin): the margin only shifts the class-K term.
+    REQUIRE(k.at(u) == Approx(plain.value(u[0], u[2]) - gamma * margin).epsilon(1e-12).margin(1e-15));
+  }
+  // The filter reports its one barrier by name, with value and residual.
+  GliderCbfFilter filter(std::make_unique<GliderDetOpBarrier>(p, gamma, margin, BarrierSoftness{}));
+  CHECK(filter.barrier_names() == std::vector<std::string>{"det_op"});
+  Glider vehicle(p);
+  const RandomCase c = random_case(rng);
+  const Feedback fb = feedback_of(c);
+  const FilterResult r = filter.filter(fb, vehicle.input_box(fb, 0.2), Eigen::Vector3d(0.03, 0.005, 0.1));
+  REQUIRE(r.barriers.size() == 1);
+  CHECK(r.barriers[0].value == r.barrier);
+  CHECK(r.barriers[0].residual == r.residual);
 }

@@ -1,10 +1,12 @@
 #include "obs_track/control/glider_cbf_filter.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <Eigen/Geometry>
 #include <nlopt.hpp>
 
+#include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/math/halfspace_box_qp.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
@@ -96,17 +98,28 @@ GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, con
   return c;
 }
 
+GliderCbfFilter::GliderCbfFilter(const GliderParams& model, const CbfParams& params)
+    : barrier_(std::make_unique<GliderDetOpBarrier>(model, params.gamma, params.barriers.det_op.margin,
+                                                    BarrierSoftness{false, params.barriers.det_op.penalty})) {}
+
 FilterResult GliderCbfFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
-  FilterResult r = enforce(fb, box, u_nominal);
-  // The per-barrier report of the one barrier (det_op, hard): value B - B_min.
-  r.barriers = {{r.barrier - margin_, r.residual, 0.0, r.status == FilterStatus::active}};
+  // The barrier's condition as c0 + c_m m0 + c_d delta + c_dd delta^2.
+  const BarrierCondition k = barrier_->condition(fb);
+  assert(k.gain.size() == 3 && k.gain[1] == 0.0);
+  GliderBarrierConstraint c;
+  c.c0 = k.drift;
+  c.c_m = k.gain[0];
+  c.c_d = k.gain[2];
+  c.c_dd = k.affine() ? 0.0 : 0.5 * k.curvature(2, 2);
+  FilterResult r = enforce(c, box, u_nominal);
+  r.barrier = k.value;
+  r.barriers = {{k.value, r.residual, 0.0, r.status == FilterStatus::active}};
   return r;
 }
 
-FilterResult GliderCbfFilter::enforce(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) const {
-  const GliderBarrierConstraint c = glider_barrier_constraint(model_, fb, gamma_, margin_);
+FilterResult GliderCbfFilter::enforce(const GliderBarrierConstraint& c, const InputBox& box,
+                                      const Eigen::VectorXd& u_nominal) {
   FilterResult r;
-  r.barrier = c.B;
   r.u = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);
   const double m_lo = box.lower[0], m_hi = box.upper[0], d_lo = box.lower[2], d_hi = box.upper[2];
 

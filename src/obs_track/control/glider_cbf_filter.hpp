@@ -10,6 +10,9 @@
 // the nominal (a halfspace-box QP). The coefficients of c are exact: v' is evaluated at three
 // tail angles and one buoyancy, which determines a quadratic in delta and a line in m0.
 
+#include <memory>
+
+#include "obs_track/control/barrier.hpp"
 #include "obs_track/control/controller.hpp"
 #include "obs_track/scenario/scenario.hpp"
 
@@ -27,19 +30,24 @@ struct GliderBarrierConstraint {
 GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, const Feedback& feedback, double gamma,
                                                   double margin = 0.0);
 
+// The filter takes one hard barrier through the barrier interface (control/barrier.hpp) whose
+// condition has the glider's shape: gain zero on r_p1, curvature zero but on the tail angle
+// (the det_op barrier, control/barriers/det_op_barrier.hpp). Several barriers, soft ones and
+// the unicycle-only barriers are not available for the glider yet.
 class GliderCbfFilter final : public SafetyFilter {
  public:
-  GliderCbfFilter(const GliderParams& model, const CbfParams& params)
-      : model_(model), gamma_(params.gamma), margin_(params.barriers.det_op.margin) {}
+  explicit GliderCbfFilter(std::unique_ptr<Barrier> barrier) : barrier_(std::move(barrier)) {}
+  // The paper's filter: det_op with filter.gamma and filter.barriers.det_op.margin.
+  GliderCbfFilter(const GliderParams& model, const CbfParams& params);
   const char* name() const override { return "cbf"; }
   FilterResult filter(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal) override;
-  std::vector<std::string> barrier_names() const override { return {"det_op"}; }
+  std::vector<std::string> barrier_names() const override { return {barrier_->name()}; }
 
  private:
-  GliderParams model_;
-  double gamma_;
-  double margin_;
-  FilterResult enforce(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal) const;
+  // The SLSQP solve (with its linearised start and fallbacks) for c(u) >= 0.
+  static FilterResult enforce(const GliderBarrierConstraint& c, const InputBox& box, const Eigen::VectorXd& u_nominal);
+
+  std::unique_ptr<Barrier> barrier_;
 };
 
 }  // namespace obs_track

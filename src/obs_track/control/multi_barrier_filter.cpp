@@ -70,8 +70,8 @@ std::vector<std::string> MultiBarrierFilter::barrier_names() const {
 FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
   std::vector<BarrierCondition> conds;
   for (const auto& b : barriers_) {
-    assert(b->affine());
     conds.push_back(b->condition(fb));
+    assert(conds.back().affine());  // this filter's QP takes affine conditions only
   }
   FilterResult r;
   r.barriers.resize(conds.size());

@@ -6,6 +6,7 @@
 //   Lf B + Lg B u + gamma (B - B_min) >= 0.
 
 #include "obs_track/control/barrier.hpp"
+#include "obs_track/scenario/scenario.hpp"
 
 namespace obs_track {
 
@@ -17,6 +18,23 @@ class UnicycleDetOpBarrier final : public Barrier {
   BarrierCondition condition(const Feedback& feedback) const override;
 
  private:
+  double gamma_;
+  double margin_;
+};
+
+// The same barrier for the glider (paper Eq. 22, GLIDER.md §7): D' is linear in the buoyancy
+// m0, free of the movable mass r_p1 and quadratic in the tail angle delta, so the condition
+// dB/dt + gamma (B - B_min) >= 0 is drift + gain . u + c_dd delta^2 >= 0 with
+// gain = (c_m, 0, c_d) and curvature diag(0, 0, 2 c_dd) (control/glider_cbf_filter.hpp).
+class GliderDetOpBarrier final : public Barrier {
+ public:
+  GliderDetOpBarrier(const GliderParams& model, double gamma, double margin, BarrierSoftness softness)
+      : Barrier(softness), model_(model), gamma_(gamma), margin_(margin) {}
+  const char* name() const override { return "det_op"; }
+  BarrierCondition condition(const Feedback& feedback) const override;
+
+ private:
+  GliderParams model_;
   double gamma_;
   double margin_;
 };
