@@ -6,6 +6,7 @@
 #   results/figure1.png, results/figure2.png      the four paths and the target's (seed 1)
 #   results/table2_brisk*                         the glider's "brisk tracker" variant (SCENARIOS.md §2)
 #   results/table3*, results/figure3.png, figure4.png   the observability MPC against the CBF (unicycle, glider)
+#   results/barriers_mc.*, results/figure5.png    the barrier study of issue 7 (README)
 # Set SEEDS (default 1-100) to change the Monte Carlo.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -55,6 +56,20 @@ done
   "observability MPC=$res/runs/table3/unicycle_optimize" "CBF=$res/runs/table3/unicycle_cbf"
 "$root/scripts/plot_paths.sh" "$res/figure4.png" "Glider: observability MPC and CBF, output feedback, x-y projection (seed 1)" \
   "observability MPC=$res/runs/table3/glider_optimize" "CBF=$res/runs/table3/glider_cbf"
+
+echo "== barriers: each observability barrier alone and with min_range (unicycle, output feedback, issue 7)"
+barriers=(scenarios/paper/table1/output_nocbf.yaml)
+for b in det_op det_op_min_range det_op_margin det_op_margin_min_range inverse_condition inverse_condition_min_range \
+         covariance covariance_min_range covariance_soft_min_range min_range; do
+  barriers+=("scenarios/studies/barriers/$b.yaml")
+done
+"$bin" table "${barriers[@]}" --seeds "${SEEDS:-1-100}" -o "$res/barriers_mc.csv" --markdown "$res/barriers_mc.md" || [ $? -eq 3 ]
+specs=()
+for b in det_op det_op_min_range inverse_condition; do
+  "$bin" run "scenarios/studies/barriers/$b.yaml" -o "$res/runs/barriers/$b" >/dev/null || continue
+  specs+=("$b=$res/runs/barriers/$b")
+done
+"$root/scripts/plot_paths.sh" "$res/figure5.png" "Unicycle, output feedback: barriers (seed 1)" "${specs[@]}"
 
 cp "$res/table1.png" "$res/figure1.png"
 cp "$res/table2.png" "$res/figure2.png"
