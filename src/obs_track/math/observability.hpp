@@ -11,6 +11,11 @@ double inverse_condition_number(const Eigen::MatrixXd& observability_matrix);
 // The same for a 2x2 matrix in closed form (the per-step O_p of Eq. 15 and Eq. 22).
 double inverse_condition_number_2x2(double a, double b, double c, double d);
 
+// lambda_max of a symmetric 2x2 matrix (closed form), and lambda_min / lambda_max (0 for the
+// zero matrix): for covariances and Gramians, whose singular values are their eigenvalues.
+double largest_eigenvalue_2x2(const Eigen::Matrix2d& m);
+double inverse_condition_symmetric_2x2(const Eigen::Matrix2d& m);
+
 // The same formula for any scalar type (AutoDiff in the MPC's cost), with the square root kept
 // differentiable where sigma_min = sigma_max: its argument (sigma_max^2 - sigma_min^2)^2 gets
 // 1e-12 ||M||_F^4 added, which moves the value by at most about 1e-6 there and by far less

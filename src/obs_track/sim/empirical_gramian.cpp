@@ -5,23 +5,6 @@
 
 namespace obs_track {
 
-double largest_eigenvalue_2x2(const Eigen::Matrix2d& m) {
-  const double mean = 0.5 * (m(0, 0) + m(1, 1));
-  const double half_diff = 0.5 * (m(0, 0) - m(1, 1));
-  const double off = 0.5 * (m(0, 1) + m(1, 0));
-  return mean + std::hypot(half_diff, off);
-}
-
-double inverse_condition_symmetric_2x2(const Eigen::Matrix2d& m) {
-  const double mean = 0.5 * (m(0, 0) + m(1, 1));
-  const double radius = std::hypot(0.5 * (m(0, 0) - m(1, 1)), 0.5 * (m(0, 1) + m(1, 0)));
-  const double hi = mean + radius;
-  if (hi <= 0.0) return 0.0;
-  // lambda_min = det / lambda_max avoids the cancellation of mean - radius.
-  const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-  return std::max(0.0, det / hi) / hi;
-}
-
 Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const FigureEight& target,
                                   const std::vector<SampleRecord>& samples, std::size_t first, std::size_t last,
                                   double dt, double epsilon) {

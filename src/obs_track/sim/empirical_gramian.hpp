@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "obs_track/math/observability.hpp"
 #include "obs_track/sim/run_record.hpp"
 #include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
@@ -43,9 +44,5 @@ Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const FigureEight& tar
 std::vector<double> empirical_gramian_inverse_condition(const Vehicle& vehicle, const FigureEight& target,
                                                         const std::vector<SampleRecord>& samples, double dt,
                                                         const EmpiricalGramianSettings& settings);
-
-// lambda_max of a symmetric 2x2 matrix (closed form), and lambda_min / lambda_max (0 for 0).
-double largest_eigenvalue_2x2(const Eigen::Matrix2d& m);
-double inverse_condition_symmetric_2x2(const Eigen::Matrix2d& m);
 
 }  // namespace obs_track

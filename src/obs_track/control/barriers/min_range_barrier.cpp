@@ -1,5 +1,7 @@
 #include "obs_track/control/barriers/min_range_barrier.hpp"
 
+#include "obs_track/math/observability.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,8 +14,7 @@ BarrierCondition UnicycleMinRangeBarrier::condition(const Feedback& fb) const {
   const Eigen::Vector2d vr = v * Eigen::Vector2d(cs, sn) - fb.target.velocity;
   double reach = distance_ + buffer_;
   if (estimate_sigmas_ > 0.0 && fb.covariance.rows() >= 2) {
-    const Eigen::Matrix2d P = fb.covariance.topLeftCorner<2, 2>();
-    const double lambda_max = 0.5 * (P(0, 0) + P(1, 1)) + std::hypot(0.5 * (P(0, 0) - P(1, 1)), P(0, 1));
+    const double lambda_max = largest_eigenvalue_2x2(fb.covariance.topLeftCorner<2, 2>());
     reach += estimate_sigmas_ * std::sqrt(std::max(0.0, lambda_max));
   }
   const double h_buffered = p.squaredNorm() - reach * reach;
