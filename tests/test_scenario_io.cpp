@@ -870,6 +870,12 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
                                            "initial.speed=-0.3", "target.center=[-0.0, 1e-300]",
                                            "integrator={method: bdf, rtol: 1e-12, atol: 5e-324, max_steps: 9223372036854775807}",
                                            "ekf.process_std=[0, 0, 0, 0]", "controller.one_step_mpc.turn_rate_tolerance=0.1"}));
+  // Every barrier key changed.
+  originals.push_back(load_scenario(base, {"filter={type: cbf, barriers: {det_op: {enabled: false, margin: 1e-4, soft: true, "
+                                           "penalty: 0.5}, inverse_condition: {enabled: true, threshold: 0.30000000000000004, "
+                                           "soft: true, penalty: 7}, covariance: {enabled: true, trace_max: 0.003, rate: 2.5, "
+                                           "soft: true, penalty: 1e6}, min_range: {enabled: true, distance: 0.45, buffer: 0, "
+                                           "estimate_sigmas: 2.5, rate: 0.7, soft: true, penalty: 3}}}"}));
   // The observability MPC with every one of its values changed.
   for (const char* stem : {"unicycle_optimize", "glider_optimize"})
     originals.push_back(load_scenario(source_file("scenarios/paper/table3/") + stem + ".yaml"));
@@ -901,13 +907,17 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(changed_mpc.observability_mpc.beta == 0.30000000000000004);
   CHECK(changed_mpc.observability_mpc.max_evaluations == std::numeric_limits<int>::max());
   CHECK(changed_mpc.observability_mpc.tolerance == std::numeric_limits<double>::denorm_min());
-  const Scenario& changed_glider = originals[originals.size() - 6];
+  const Scenario& changed_barriers = originals[originals.size() - 5];
+  CHECK_FALSE(changed_barriers.cbf.barriers.det_op.enabled);
+  CHECK(changed_barriers.cbf.barriers.min_range.estimate_sigmas == 2.5);
+  CHECK(changed_barriers.cbf.barriers.inverse_condition.threshold == 0.30000000000000004);
+  const Scenario& changed_glider = originals[originals.size() - 7];
   CHECK(changed_glider.glider.lift_cos_alpha);
   CHECK(changed_glider.glider.mass == std::array{4.1, 10.000000000000002, 5.0});
   CHECK(changed_glider.glider_ekf.range_std == 0.3);
   CHECK(changed_glider.glider.actuators.slew_limits);
   CHECK(changed_glider.glider.actuators.tail_rate == std::numbers::pi / 4.0);
-  const Scenario& tricky = originals[originals.size() - 5];
+  const Scenario& tricky = originals[originals.size() - 6];
   CHECK(tricky.name == "yes: \"quoted\" \\ # not a comment");
   CHECK(tricky.integrator.atol == std::numeric_limits<double>::denorm_min());
 }
