@@ -64,6 +64,9 @@ for b in det_op det_op_min_range det_op_margin det_op_margin_min_range inverse_c
   barriers+=("scenarios/studies/barriers/$b.yaml")
 done
 "$bin" table "${barriers[@]}" --seeds "${SEEDS:-1-100}" -o "$res/barriers_mc.csv" --markdown "$res/barriers_mc.md" || [ $? -eq 3 ]
+"$bin" table scenarios/paper/table2/output_nocbf.yaml scenarios/paper/table2/output_cbf.yaml \
+  scenarios/studies/barriers/glider_det_op_margin.yaml --seeds "${SEEDS:-1-100}" -o "$res/barriers_glider_mc.csv" \
+  --markdown "$res/barriers_glider_mc.md" || [ $? -eq 3 ]
 specs=()
 for b in det_op det_op_min_range inverse_condition; do
   "$bin" run "scenarios/studies/barriers/$b.yaml" -o "$res/runs/barriers/$b" >/dev/null || continue

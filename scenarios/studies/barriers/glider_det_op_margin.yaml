@@ -1,0 +1,12 @@
+# Barrier study (issue 7), glider: Table II's output-feedback case with the paper's barrier and
+# a margin, B - 1e-3 >= 0 (|D| >= 0.032 m^2/s); the glider has det_op only.
+# Run with Table II's output cases: see README, "Beyond the paper" (the study).
+schema_version: 1
+name: barriers/glider_det_op_margin
+vehicle:
+  type: glider
+filter:
+  type: cbf
+  barriers:
+    det_op: {enabled: true, margin: 1.0e-3}
+feedback: output
