@@ -8,6 +8,7 @@
 #   results/table3*, results/figure{3,4}.{png,svg}  the observability MPC against the CBF (unicycle, glider)
 #   results/beta_sweep_{unicycle,glider}*         the MPC's weight beta swept (scenarios/studies/)
 #   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)
+#   results/barriers_mc.*, results/figure5.{png,svg}  the barrier study (scenarios/studies/barriers/)
 # Set SEEDS (default 1-100) to change the Monte Carlo.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -78,4 +79,21 @@ echo "== study: range noise x barrier gain, unicycle, output feedback (scenarios
 "$root/scripts/plot-sweep.sh" -o "$res/study_noise_gain" -l -x noise.range_std -f 'track_err_max_m>5' \
   -m track_err_mean_m,est_err_mean_m,obs_score_s -k "$study_lines" \
   -t "Unicycle, output feedback: range noise x barrier gain, 50 seeds per point" "$res/study_noise_gain"
-echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}"
+echo "== barriers: each observability barrier alone and with min_range (unicycle, output feedback, issue 7)"
+barriers=(scenarios/paper/table1/output_nocbf.yaml)
+for b in det_op det_op_min_range det_op_margin det_op_margin_min_range inverse_condition inverse_condition_min_range \
+         covariance covariance_min_range covariance_soft_min_range min_range; do
+  barriers+=("scenarios/studies/barriers/$b.yaml")
+done
+"$bin" table "${barriers[@]}" --seeds "${SEEDS:-1-100}" -o "$res/barriers_mc.csv" --markdown "$res/barriers_mc.md" || [ $? -eq 3 ]
+"$bin" table scenarios/paper/table2/output_nocbf.yaml scenarios/paper/table2/output_cbf.yaml \
+  scenarios/studies/barriers/glider_det_op_margin.yaml --seeds "${SEEDS:-1-100}" -o "$res/barriers_glider_mc.csv" \
+  --markdown "$res/barriers_glider_mc.md" || [ $? -eq 3 ]
+specs=()
+for b in det_op det_op_min_range inverse_condition; do
+  "$bin" run "scenarios/studies/barriers/$b.yaml" -o "$res/runs/barriers/$b" >/dev/null || continue
+  specs+=("$res/runs/barriers/$b=$b")
+done
+"$root/scripts/plot-paths.sh" -o "$res/figure5" -t "Unicycle, output feedback: barriers (seed 1)" "${specs[@]}"
+
+echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, figure5.{png,svg}"

@@ -1,10 +1,12 @@
 #include "obs_track/control/glider_cbf_filter.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <Eigen/Geometry>
 #include <nlopt.hpp>
 
+#include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/math/halfspace_box_qp.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
@@ -68,7 +70,8 @@ double best_delta(const GliderBarrierConstraint& c, double lo, double hi) {
 
 }  // namespace
 
-GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, const Feedback& fb, double gamma) {
+GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, const Feedback& fb, double gamma,
+                                                  double margin) {
   const Eigen::VectorXd& s = fb.state;
   DeterminantRate rate;
   rate.R = rotation_from_euler(s[Index::roll], s[Index::pitch], s[Index::yaw]);
@@ -88,17 +91,35 @@ GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, con
   };
   const double at0 = d_rate(0.0, 0.0), plus = d_rate(0.0, 1.0), minus = d_rate(0.0, -1.0);
   const double m_slope = d_rate(1.0, 0.0) - at0;
-  c.c0 = 2.0 * c.D * at0 + gamma * c.B;
+  c.c0 = 2.0 * c.D * at0 + gamma * (c.B - margin);
   c.c_m = 2.0 * c.D * m_slope;
   c.c_d = 2.0 * c.D * 0.5 * (plus - minus);
   c.c_dd = 2.0 * c.D * (0.5 * (plus + minus) - at0);
   return c;
 }
 
+GliderCbfFilter::GliderCbfFilter(const GliderParams& model, const CbfParams& params)
+    : barrier_(std::make_unique<GliderDetOpBarrier>(model, params.gamma, params.barriers.det_op.margin,
+                                                    BarrierSoftness{false, params.barriers.det_op.penalty})) {}
+
 FilterResult GliderCbfFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
-  const GliderBarrierConstraint c = glider_barrier_constraint(model_, fb, gamma_);
+  // The barrier's condition as c0 + c_m m0 + c_d delta + c_dd delta^2.
+  const BarrierCondition k = barrier_->condition(fb);
+  assert(k.gain.size() == 3 && k.gain[1] == 0.0);
+  GliderBarrierConstraint c;
+  c.c0 = k.drift;
+  c.c_m = k.gain[0];
+  c.c_d = k.gain[2];
+  c.c_dd = k.affine() ? 0.0 : 0.5 * k.curvature(2, 2);
+  FilterResult r = enforce(c, box, u_nominal);
+  r.barrier = k.value;
+  r.barriers = {{k.value, r.residual, 0.0, r.status == FilterStatus::active}};
+  return r;
+}
+
+FilterResult GliderCbfFilter::enforce(const GliderBarrierConstraint& c, const InputBox& box,
+                                      const Eigen::VectorXd& u_nominal) {
   FilterResult r;
-  r.barrier = c.B;
   r.u = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);
   const double m_lo = box.lower[0], m_hi = box.upper[0], d_lo = box.lower[2], d_hi = box.upper[2];
 
