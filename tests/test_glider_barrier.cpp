@@ -111,8 +111,8 @@ TEST_CASE("glider det_op through the barrier interface: the same condition, with
   const double gamma = 0.5, margin = 1e-4;
   const GliderDetOpBarrier barrier(p, gamma, margin, BarrierSoftness{});
   for (int trial = 0; trial < 200; ++trial) {
-    const RandomCase c = random_case(rng);
-    const Feedback fb = feedback_of(c);
+    const test::RandomGliderCase c = test::random_glider_case(rng);
+    const Feedback fb = test::glider_feedback(c);
     const BarrierCondition k = barrier.condition(fb);
     const GliderBarrierConstraint plain = glider_barrier_constraint(p, fb, gamma);
     REQUIRE(k.value == Approx(plain.B - margin).margin(1e-15));
@@ -126,8 +126,8 @@ TEST_CASE("glider det_op through the barrier interface: the same condition, with
   GliderCbfFilter filter(std::make_unique<GliderDetOpBarrier>(p, gamma, margin, BarrierSoftness{}));
   CHECK(filter.barrier_names() == std::vector<std::string>{"det_op"});
   Glider vehicle(p);
-  const RandomCase c = random_case(rng);
-  const Feedback fb = feedback_of(c);
+  const test::RandomGliderCase c = test::random_glider_case(rng);
+  const Feedback fb = test::glider_feedback(c);
   const FilterResult r = filter.filter(fb, vehicle.input_box(fb, 0.2), Eigen::Vector3d(0.03, 0.005, 0.1));
   REQUIRE(r.barriers.size() == 1);
   CHECK(r.barriers[0].value == r.barrier);
