@@ -184,6 +184,7 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.integrator.rtol == b.integrator.rtol);
   CHECK(a.integrator.atol == b.integrator.atol);
   CHECK(a.integrator.max_steps == b.integrator.max_steps);
+  CHECK(a.fault.nonfinite_derivative_at == b.fault.nonfinite_derivative_at);
 }
 
 Scenario defaults_named(const std::string& name, obs_track::VehicleKind vehicle = obs_track::VehicleKind::unicycle) {
@@ -378,11 +379,12 @@ TEST_CASE("values out of range say what range is expected", "[io]") {
        "4:21: controller.one_step_mpc.turn_rate_grid: expected an integer >= 3, got '2'"},
       {"integrator:\n  max_steps: 0\n", "3:14: integrator.max_steps: expected an integer >= 1, got '0'"},
       {"controller:\n  observability_mpc:\n    horizon: 0\n",
-       "4:14: controller.observability_mpc.horizon: expected an integer from 1 to 50, got '0'"},
+       "4:14: controller.observability_mpc.horizon: expected an integer >= 1, got '0'"},
       {"controller:\n  observability_mpc:\n    horizon: 51\n",
-       "4:14: controller.observability_mpc.horizon: expected an integer from 1 to 50, got '51'"},
+       "4:14: controller.observability_mpc.horizon: a horizon of 51 steps is above the limit of 50 (an SLSQP "
+       "problem in 2 N inputs is solved at every sample); pass --force to lift the limits"},
       {"controller:\n  observability_mpc:\n    horizon: 99999999999\n",
-       "4:14: controller.observability_mpc.horizon: expected an integer from 1 to 50, got '99999999999'"},
+       "4:14: controller.observability_mpc.horizon: expected an integer from 1 to 2147483647, got '99999999999'"},
       {"controller:\n  observability_mpc:\n    beta: 1.5\n",
        "4:11: controller.observability_mpc.beta: expected a number in [0, 1], got '1.5'"},
       {"controller:\n  observability_mpc:\n    beta: -0.1\n",
@@ -840,11 +842,15 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
                                            "initial.heading=-1.0471975511965976", "noise.seed=18446744073709551615",
                                            "initial.speed=-0.3", "target.center=[-0.0, 1e-300]",
                                            "integrator={method: bdf, rtol: 1e-12, atol: 5e-324, max_steps: 9223372036854775807}",
-                                           "ekf.process_std=[0, 0, 0, 0]", "controller.one_step_mpc.turn_rate_tolerance=0.1"}));
+                                           "ekf.process_std=[0, 0, 0, 0]", "controller.one_step_mpc.turn_rate_tolerance=0.1"},
+                                     obs_track::LimitPolicy::lift));
   // The observability MPC with every one of its values changed.
   originals.push_back(load_scenario(source_file("scenarios/paper/table3/unicycle_observability_mpc.yaml")));
   originals.push_back(load_scenario(base, {"controller={nominal: observability_mpc, observability_mpc: {horizon: 50, "
-                                           "beta: 0.30000000000000004, max_evaluations: 2147483647, tolerance: 5e-324}}"}));
+                                           "beta: 0.30000000000000004, max_evaluations: 2147483647, tolerance: 5e-324}}"},
+                                     obs_track::LimitPolicy::lift));
+  // A fault injected for a test is written back too.
+  originals.push_back(load_scenario(base, {"fault.nonfinite_derivative_at=12.300000000000001"}));
 
   for (const Scenario& original : originals) {
     INFO(original.name);
@@ -852,24 +858,25 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
     CHECK_THAT(yaml, StartsWith("# Resolved by obs_track"));
     const fs::path copy = dir.path() / "resolved.yaml";
     obs_track::io::write_file_atomic(copy, yaml);
-    const Scenario reloaded = load_scenario(copy.string());
+    const Scenario reloaded = load_scenario(copy.string(), {}, obs_track::LimitPolicy::lift);
     check_same_fields(reloaded, original);
     CHECK(std::signbit(reloaded.figure8.center_x) == std::signbit(original.figure8.center_x));
     CHECK(without_comments(scenario_to_yaml(reloaded)) == without_comments(yaml));
   }
-  const Scenario& changed_mpc = originals.back();
+  CHECK(originals.back().fault.nonfinite_derivative_at == 12.300000000000001);
+  const Scenario& changed_mpc = originals[originals.size() - 2];
   CHECK(changed_mpc.nominal == obs_track::NominalKind::observability_mpc);
   CHECK(changed_mpc.observability_mpc.horizon == 50);
   CHECK(changed_mpc.observability_mpc.beta == 0.30000000000000004);
   CHECK(changed_mpc.observability_mpc.max_evaluations == std::numeric_limits<int>::max());
   CHECK(changed_mpc.observability_mpc.tolerance == std::numeric_limits<double>::denorm_min());
-  const Scenario& changed_glider = originals[originals.size() - 4];
+  const Scenario& changed_glider = originals[originals.size() - 5];
   CHECK(changed_glider.glider.lift_cos_alpha);
   CHECK(changed_glider.glider.mass == std::array{4.1, 10.000000000000002, 5.0});
   CHECK(changed_glider.glider_ekf.range_std == 0.3);
   CHECK(changed_glider.glider.actuators.slew_limits);
   CHECK(changed_glider.glider.actuators.tail_rate == std::numbers::pi / 4.0);
-  const Scenario& tricky = originals[originals.size() - 3];
+  const Scenario& tricky = originals[originals.size() - 4];
   CHECK(tricky.name == "yes: \"quoted\" \\ # not a comment");
   CHECK(tricky.integrator.atol == std::numeric_limits<double>::denorm_min());
 }
@@ -940,7 +947,7 @@ TEST_CASE("write_file_atomic fails with the path named, and cleans up", "[io]") 
   const fs::path missing = dir.path() / "no_such_dir" / "out.csv";
   CHECK_THROWS_WITH(obs_track::io::write_file_atomic(missing, "x"), StartsWith("cannot write '" + missing.string() + "'"));
 
-  // The target is a non-empty directory, so the rename over it fails after the temporary exists.
+  // The target is a directory: refused before any temporary is made.
   const fs::path blocked = dir.path() / "blocked";
   fs::create_directories(blocked / "inside");
   CHECK_THROWS_WITH(obs_track::io::write_file_atomic(blocked, "x"), StartsWith("cannot write '" + blocked.string() + "'"));

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/closed_loop.hpp"
@@ -18,6 +19,7 @@ struct BenchOptions {
   std::vector<std::string> scenarios;
   std::vector<std::string> overrides;
   int runs = 11;
+  bool force = false;
 };
 
 double median(std::vector<double> v) {
@@ -36,13 +38,14 @@ int run(const BenchOptions& o) {
   bool bad = false;
   for (const std::string& path : o.scenarios) {
     try {
-      scenarios.push_back(io::load_scenario(path, o.overrides));
+      scenarios.push_back(io::load_scenario(path, o.overrides, limit_policy(o.force)));
     } catch (const io::ScenarioError& e) {
       std::cerr << e.what() << '\n';
       bad = true;
     }
   }
   if (bad) return kExitBadInput;
+  if (!within_work_limit("bench", scenarios, o.runs, o.force)) return kExitBadInput;
 
   std::printf("%-44s %5s %10s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
               "integr_us", "ekf_us", "nominal_us", "filter_us", "cvode_st");
@@ -84,6 +87,7 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("scenarios", o->scenarios, "Scenario YAML files")->required();
   cmd->add_option("--runs", o->runs, "Runs per scenario (median reported)")->capture_default_str();
   add_set_option(*cmd, o->overrides);
+  add_force_option(*cmd, o->force);
   return [o] { return run(*o); };
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "obs_track/scenario/scenario_limits.hpp"
+
 namespace obs_track::cli {
 
 // Exit codes shared by all subcommands.
@@ -24,6 +26,14 @@ inline void add_set_option(CLI::App& cmd, std::vector<std::string>& overrides) {
       ->expected(1)
       ->take_all();
 }
+
+// "--force": lift the limits of scenario_limits.hpp (run length, optimiser sizes, work per
+// command) for a user who means to spend the time and memory.
+inline void add_force_option(CLI::App& cmd, bool& force) {
+  cmd.add_flag("--force", force, "Run even what exceeds the limits on run length, solver sizes and total work");
+}
+
+inline LimitPolicy limit_policy(bool force) { return force ? LimitPolicy::lift : LimitPolicy::enforce; }
 
 Action add_run_command(CLI::App& app);
 Action add_validate_command(CLI::App& app);

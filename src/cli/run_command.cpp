@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/closed_loop.hpp"
@@ -19,36 +20,49 @@ struct RunOptions {
   std::string out_dir;
   std::optional<std::uint64_t> seed;
   std::vector<std::string> overrides;
+  bool force = false;
 };
 
 int run(const RunOptions& o) {
   Scenario sc;
   try {
-    sc = io::load_scenario(o.scenario, o.overrides);
+    sc = io::load_scenario(o.scenario, o.overrides, limit_policy(o.force));
   } catch (const io::ScenarioError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   }
   if (o.seed) sc.noise.seed = *o.seed;
+  // An unwritable or full output directory is found now, not after the run.
+  const std::filesystem::path dir(o.out_dir);
+  bool created_dir = false;
+  try {
+    created_dir = io::check_output_directory(dir);
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track run: " << e.what() << '\n';
+    return kExitFailure;
+  }
 
   RunRecord record;
   try {
     record = run_closed_loop(sc);
   } catch (const RunError& e) {
     std::cerr << o.scenario << ": run failed (seed " << sc.noise.seed << "): " << e.what() << '\n';
+    if (created_dir) {
+      std::error_code ignored;
+      std::filesystem::remove(dir, ignored);  // ours and still empty: leave no trace of the run
+    }
     return kExitRunFailed;
   }
   const RunMetrics metrics = compute_metrics(record);
 
   // Everything is computed before the first byte is written, and each file is replaced
-  // atomically: a failed run leaves no partial output.
+  // atomically: a failed or killed run leaves no partial file. summary.csv goes last, so a
+  // summary.csv that is there and newer than the others marks a complete set.
   try {
-    const std::filesystem::path dir(o.out_dir);
-    std::filesystem::create_directories(dir);
     io::SummaryRow row{o.scenario, record.labels, sc.noise.seed, metrics};
     io::write_file_atomic(dir / "timeseries.csv", io::timeseries_csv(record));
-    io::write_file_atomic(dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
     io::write_file_atomic(dir / "scenario.yaml", io::scenario_to_yaml(sc));
+    io::write_file_atomic(dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
   } catch (const std::exception& e) {
     std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
     return kExitFailure;
@@ -71,6 +85,7 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("-o,--output", opts->out_dir, "Output directory (created if missing)")->required();
   cmd->add_option("--seed", opts->seed, "Override the scenario's noise seed");
   add_set_option(*cmd, opts->overrides);
+  add_force_option(*cmd, opts->force);
   return [opts] { return run(*opts); };
 }
 

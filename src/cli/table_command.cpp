@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/report/column_stats.hpp"
@@ -30,6 +32,7 @@ struct TableOptions {
   std::string paper;
   std::vector<std::string> overrides;
   int jobs = 0;
+  bool force = false;
 };
 
 // Index of each case of Table I among the scenarios, or -1 if the set is not the four cases.
@@ -139,14 +142,14 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
 int run(const TableOptions& o) {
   const auto seeds = parse_seed_range(o.seeds);
   if (!seeds) {
-    std::cerr << "obs_track table: --seeds " << o.seeds << ": expected N or A-B with A <= B\n";
+    std::cerr << "obs_track table: --seeds " << o.seeds << ": expected N or A-B with A <= B, at most 1000000 seeds\n";
     return kExitBadInput;
   }
   std::vector<Scenario> scenarios;
   std::vector<std::string> errors;
   for (const std::string& path : o.scenarios) {
     try {
-      scenarios.push_back(io::load_scenario(path, o.overrides));
+      scenarios.push_back(io::load_scenario(path, o.overrides, limit_policy(o.force)));
     } catch (const io::ScenarioError& e) {
       errors.insert(errors.end(), e.errors().begin(), e.errors().end());
     }
@@ -162,6 +165,15 @@ int run(const TableOptions& o) {
   if (!errors.empty()) {
     for (const auto& e : errors) std::cerr << e << '\n';
     return kExitBadInput;
+  }
+  if (!within_work_limit("table", scenarios, static_cast<double>(seeds->size()), o.force)) return kExitBadInput;
+  // Where the results go is checked before the runs, not after them.
+  try {
+    for (const std::string& file : {o.out_csv, o.markdown, o.claims_csv})
+      if (!file.empty()) io::check_output_file_directory(file);
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track table: " << e.what() << '\n';
+    return kExitFailure;
   }
 
   std::vector<Scenario> runs;
@@ -246,6 +258,7 @@ Action add_table_command(CLI::App& app) {
   cmd->add_option("--claims", o->claims_csv, "Write per-seed claim results (needs the four cases) to this CSV");
   cmd->add_option("--paper", o->paper, "CSV of the paper's values to print beside ours");
   add_set_option(*cmd, o->overrides);
+  add_force_option(*cmd, o->force);
   cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
   return [o] { return run(*o); };
 }

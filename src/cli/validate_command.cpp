@@ -10,13 +10,15 @@ namespace obs_track::cli {
 Action add_validate_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto overrides = std::make_shared<std::vector<std::string>>();
+  auto force = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("validate", "Check scenario files without running them");
   cmd->add_option("files", *files, "Scenario YAML files")->required();
   add_set_option(*cmd, *overrides);
-  return [files, overrides] {
+  add_force_option(*cmd, *force);
+  return [files, overrides, force] {
     int bad = 0;
     for (const std::string& f : *files) {
-      const std::vector<std::string> errors = io::validate_scenario(f, *overrides);
+      const std::vector<std::string> errors = io::validate_scenario(f, *overrides, limit_policy(*force));
       if (errors.empty()) {
         std::cout << f << ": ok\n";
         continue;

@@ -171,12 +171,14 @@ bool MapReader::choose(std::string_view key, const std::vector<std::string>& nam
 
 std::optional<MapReader> MapReader::section(std::string_view key) {
   const Entry* entry = find(key);
-  if (!entry) return MapReader(*diagnostics_, YAML::Node(), path_of(key), mark_);
-  if (!entry->value.IsMap() && !entry->value.IsNull()) {
+  if (entry && !entry->value.IsMap() && !entry->value.IsNull()) {
     fail(path_of(key), mark_of(*entry), "a map", entry->value);
     return std::nullopt;
   }
-  return MapReader(*diagnostics_, entry->value, path_of(key), entry->key_node.Mark());
+  MapReader child = entry ? MapReader(*diagnostics_, entry->value, path_of(key), entry->key_node.Mark())
+                          : MapReader(*diagnostics_, YAML::Node(), path_of(key), mark_);
+  child.limit_policy_ = limit_policy_;
+  return child;
 }
 
 void MapReader::report_expected(std::string_view key, std::string_view expectation) {

@@ -17,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obs_track/io/diagnostics.hpp"
+#include "obs_track/scenario/scenario_limits.hpp"
 
 namespace obs_track::io {
 
@@ -55,6 +56,11 @@ class MapReader {
   void report_expected(std::string_view key, std::string_view expectation);
   // "MESSAGE", located at `key`'s value, or at this map when `key` is absent.
   void report(std::string_view key, std::string_view message);
+
+  // Whether the limits of scenario_limits.hpp apply here or --force lifted them. A section
+  // inherits its parent's policy.
+  void set_limit_policy(LimitPolicy policy) { limit_policy_ = policy; }
+  bool limits_enforced() const { return limit_policy_ == LimitPolicy::enforce; }
 
   // Takes every key as valid: for a map whose valid keys cannot be known (its type is bad).
   void accept_all_keys() { accept_all_ = true; }
@@ -98,6 +104,7 @@ class MapReader {
   std::vector<Entry> entries_;
   std::vector<std::string> known_;  // in the order the schema asked, for the list of valid keys
   bool accept_all_ = false;
+  LimitPolicy limit_policy_ = LimitPolicy::enforce;
   std::string setting_;  // what the valid keys depend on, if anything
   std::vector<KeysUnder> others_;
 };

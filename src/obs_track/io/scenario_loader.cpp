@@ -67,18 +67,21 @@ std::optional<YAML::Node> parse_document(const std::string& text, Diagnostics& d
   return documents[0];
 }
 
-Scenario read(const std::string& path, const std::vector<std::string>& overrides, Diagnostics& diagnostics) {
+// The file's text, or nullopt when it cannot be read (reported).
+using Source = std::optional<std::string>;
+
+Scenario read(const std::string& path, const Source& text, const std::vector<std::string>& overrides,
+              LimitPolicy limits, Diagnostics& diagnostics) {
   Scenario scenario;
   scenario.source_path = path;
   scenario.name = std::filesystem::path(path).stem().string();
   std::optional<YAML::Node> document;
-  if (std::optional<std::string> text = read_text_file(path, diagnostics)) {
-    document = parse_document(*text, diagnostics);
-  }
+  if (text) document = parse_document(*text, diagnostics);
   YAML::Node root = document.value_or(YAML::Node());
   apply_overrides(root, overrides, diagnostics);
   if (!document) return scenario;
   MapReader reader(diagnostics, root, "", root.Mark());
+  reader.set_limit_policy(limits);
   read_scenario(reader, scenario);
   reader.finish();
   return scenario;
@@ -89,17 +92,35 @@ Scenario read(const std::string& path, const std::vector<std::string>& overrides
 ScenarioError::ScenarioError(std::vector<std::string> errors)
     : std::runtime_error(join_lines(errors)), errors_(std::move(errors)) {}
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, LimitPolicy limits) {
   Diagnostics diagnostics(path);
-  Scenario scenario = read(path, overrides, diagnostics);
+  const Source text = read_text_file(path, diagnostics);
+  Scenario scenario = read(path, text, overrides, limits, diagnostics);
   if (!diagnostics.empty()) throw ScenarioError(diagnostics.messages());
   return scenario;
 }
 
-std::vector<std::string> validate_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+std::vector<std::string> validate_scenario(const std::string& path, const std::vector<std::string>& overrides,
+                                           LimitPolicy limits) {
   Diagnostics diagnostics(path);
-  read(path, overrides, diagnostics);
+  const Source text = read_text_file(path, diagnostics);
+  read(path, text, overrides, limits, diagnostics);
   return diagnostics.messages();
+}
+
+std::vector<std::string> validate_scenario_text(const std::string& text, const std::string& name,
+                                                const std::vector<std::string>& overrides, LimitPolicy limits) {
+  Diagnostics diagnostics(name);
+  read(name, text, overrides, limits, diagnostics);
+  return diagnostics.messages();
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& name,
+                            const std::vector<std::string>& overrides, LimitPolicy limits) {
+  Diagnostics diagnostics(name);
+  Scenario scenario = read(name, text, overrides, limits, diagnostics);
+  if (!diagnostics.empty()) throw ScenarioError(diagnostics.messages());
+  return scenario;
 }
 
 }  // namespace obs_track::io

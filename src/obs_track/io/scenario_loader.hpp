@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "obs_track/scenario/scenario.hpp"
+#include "obs_track/scenario/scenario_limits.hpp"
 
 namespace obs_track::io {
 
@@ -27,11 +28,23 @@ class ScenarioError : public std::runtime_error {
 // Parses the file at `path`, applies `overrides` ("key.path=value", the value in YAML, later
 // ones winning), checks everything and fills in the defaults. Throws ScenarioError listing
 // all the problems found. The result's source_path is `path`; its name defaults to the stem.
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+// Work beyond scenario_limits.hpp is refused unless `limits` is LimitPolicy::lift (--force).
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {},
+                       LimitPolicy limits = LimitPolicy::enforce);
 
 // The same checks; returns the problems instead of throwing (empty: the scenario is valid).
 std::vector<std::string> validate_scenario(const std::string& path,
-                                           const std::vector<std::string>& overrides = {});
+                                           const std::vector<std::string>& overrides = {},
+                                           LimitPolicy limits = LimitPolicy::enforce);
+
+// The same on text in memory, located as if it were the file `name` (the fuzzer's entry point).
+std::vector<std::string> validate_scenario_text(const std::string& text, const std::string& name,
+                                                const std::vector<std::string>& overrides = {},
+                                                LimitPolicy limits = LimitPolicy::enforce);
+// Throws ScenarioError as load_scenario does.
+Scenario load_scenario_text(const std::string& text, const std::string& name,
+                            const std::vector<std::string>& overrides = {},
+                            LimitPolicy limits = LimitPolicy::enforce);
 
 // The resolved scenario as YAML with every field of its vehicle written (source_path excepted;
 // the other vehicle's fields keep their defaults), so loading it again gives an identical

@@ -66,6 +66,15 @@ void check(MapReader& map, std::string_view key, double value, bool ok, const st
   map.report(key, map.path_of(key) + ": expected " + expectation + ", got the default " + short_number(value));
 }
 
+// Unless --force lifted the limits, reports `key` when `amount` (what it asks for, described by
+// `what`) exceeds `limit` of scenario_limits.hpp, saying the limit, why it exists and how to lift it.
+void check_limit(MapReader& map, std::string_view key, double amount, double limit, const std::string& what,
+                 const std::string& why) {
+  if (!map.limits_enforced() || amount <= limit) return;
+  map.report(key, map.path_of(key) + ": " + what + " is above the limit of " + short_number(limit) + " (" + why +
+                      "); pass --force to lift the limits");
+}
+
 // "a speed within +-vehicle.speed_max = 0.3".
 std::string within_limit(std::string_view what, std::string_view limit_key, double limit) {
   return std::string(what) + " within +-vehicle." + std::string(limit_key) + " = " + short_number(limit);
@@ -345,17 +354,21 @@ void read_noise_and_ekf(MapReader& root, Scenario& scenario) {
 
 void read_one_step_mpc(MapReader& mpc, OneStepMpcParams& params) {
   mpc.integer("turn_rate_grid", params.turn_rate_grid, 3);
+  check_limit(mpc, "turn_rate_grid", params.turn_rate_grid, limits::kMaxTurnRateGrid,
+              std::to_string(params.turn_rate_grid) + " grid points", "each is evaluated at every sample");
   mpc.real("turn_rate_tolerance", params.turn_rate_tolerance, Range::positive);
 }
 
-// The paper's Eq. 23 MPC. Each sample solves an SLSQP problem in 2 N inputs, so the horizon is
-// capped at 50 steps (10 s at the default 5 Hz).
-constexpr int kMaxObservabilityHorizon = 50;
-
+// The paper's Eq. 23 MPC.
 void read_observability_mpc(MapReader& mpc, ObservabilityMpcParams& params) {
-  mpc.integer("horizon", params.horizon, 1, kMaxObservabilityHorizon);
+  mpc.integer("horizon", params.horizon, 1);
+  check_limit(mpc, "horizon", params.horizon, limits::kMaxObservabilityHorizon,
+              "a horizon of " + std::to_string(params.horizon) + " steps",
+              "an SLSQP problem in 2 N inputs is solved at every sample");
   mpc.real("beta", params.beta, Range::unit_interval);
   mpc.integer("max_evaluations", params.max_evaluations, 1);
+  check_limit(mpc, "max_evaluations", params.max_evaluations, limits::kMaxOptimizerEvaluations,
+              std::to_string(params.max_evaluations) + " evaluations", "per sample");
   mpc.real("tolerance", params.tolerance, Range::positive);
 }
 
@@ -445,6 +458,12 @@ void read_simulation(MapReader& simulation, SimulationParams& params) {
   simulation.real("duration", params.duration, Range::positive);
   simulation.real("dt", params.dt, Range::positive);
   check_whole_steps(simulation, params);
+  const double samples = std::floor(params.duration / params.dt) + 1.0;
+  check_limit(simulation, simulation.has("duration") || !simulation.has("dt") ? "duration" : "dt", samples,
+              limits::kMaxSamplesPerRun,
+              short_number(samples) + " samples (duration " + short_number(params.duration) + " s / dt " +
+                  short_number(params.dt) + " s)",
+              "samples per run: a run keeps every sample in memory");
 }
 
 void read_integrator(MapReader& integrator, IntegratorParams& params) {
@@ -452,6 +471,16 @@ void read_integrator(MapReader& integrator, IntegratorParams& params) {
   integrator.real("rtol", params.rtol, Range::positive);
   integrator.real("atol", params.atol, Range::positive);
   integrator.integer("max_steps", params.max_steps, 1L);
+  check_limit(integrator, "max_steps", static_cast<double>(params.max_steps), limits::kMaxIntegratorStepsPerSample,
+              std::to_string(params.max_steps) + " steps", "CVODE steps per sample; the cap is what stops a stalled run");
+}
+
+// A testing aid, not a model setting: makes the integrator's right-hand side non-finite from
+// the given time on, so that the failure path of a run can be exercised end to end.
+void read_fault(MapReader& fault, FaultInjection& params) {
+  double at = std::numeric_limits<double>::quiet_NaN();  // stays NaN unless a valid time is read
+  fault.real("nonfinite_derivative_at", at, Range::non_negative);
+  if (!std::isnan(at)) params.nonfinite_derivative_at = at;
 }
 
 }  // namespace
@@ -474,6 +503,7 @@ void read_scenario(MapReader& root, Scenario& scenario) {
   root.choice("feedback", scenario.feedback, kFeedbackKinds);
   read_section(root, "simulation", [&](MapReader& simulation) { read_simulation(simulation, scenario.simulation); });
   read_section(root, "integrator", [&](MapReader& integrator) { read_integrator(integrator, scenario.integrator); });
+  read_section(root, "fault", [&](MapReader& fault) { read_fault(fault, scenario.fault); });
 }
 
 }  // namespace obs_track::io

@@ -274,6 +274,14 @@ void write_integrator(Writer& out, const IntegratorParams& integrator) {
   out.close();
 }
 
+// Only when a fault is injected: a resolved ordinary scenario never mentions this testing aid.
+void write_fault(Writer& out, const FaultInjection& fault) {
+  if (!fault.nonfinite_derivative_at) return;
+  out.open("fault");
+  out.line("nonfinite_derivative_at", real(*fault.nonfinite_derivative_at));
+  out.close();
+}
+
 }  // namespace
 
 std::string scenario_to_yaml(const Scenario& s) {
@@ -292,6 +300,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   out.line("feedback", to_string(s.feedback));
   write_simulation(out, s.simulation);
   write_integrator(out, s.integrator);
+  write_fault(out, s.fault);
   return out.take();
 }
 

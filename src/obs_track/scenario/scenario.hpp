@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace obs_track {
@@ -160,6 +161,13 @@ struct IntegratorParams {
   long max_steps = 20000;  // per sample interval: caps the work so no scenario hangs a sweep
 };
 
+// Testing aids that make a run fail on purpose, to check that a failure is reported and loses
+// nothing (scenario key `fault`, never written unless set). Not part of any model.
+struct FaultInjection {
+  // From this time on (s) the integrator's right-hand side returns NaN, as a broken model would.
+  std::optional<double> nonfinite_derivative_at;
+};
+
 struct Scenario {
   int schema_version = kScenarioSchemaVersion;
   std::string name;         // free text; defaults to the file's stem
@@ -191,6 +199,7 @@ struct Scenario {
 
   SimulationParams simulation;
   IntegratorParams integrator;
+  FaultInjection fault;
 };
 
 // The defaults of a vehicle's scenarios: SCENARIOS.md §1 for the unicycle, §2 for the glider

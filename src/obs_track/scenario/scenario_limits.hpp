@@ -1,0 +1,44 @@
+#pragma once
+// Limits on what one scenario or one command may ask for. A typo such as `duration: 2500000`
+// or `dt: 2e-6` would otherwise start a run that takes days or exhausts memory; instead it is
+// refused up front, with the limit and the way to lift it. Every limit is far above what the
+// paper's experiments need (1251 samples per run, 400 runs per table), and `--force` on run,
+// validate, table and bench lifts them all (LimitPolicy::lift) for the user who means it.
+// Sweeps count their work against the same per-command limit.
+
+namespace obs_track {
+
+enum class LimitPolicy {
+  enforce,  // refuse work beyond the limits below (the default)
+  lift,     // --force: the user accepts the time and memory
+};
+
+namespace limits {
+
+// A run keeps every sample in memory (about 0.7 kB each with the glider's 18 states) and then
+// renders the timeseries (about 0.4 kB a row): 1e6 samples are about 1 GB and a minute or two of
+// compute (25 us per unicycle sample, 80 us per glider sample). At 5 Hz that is 55 hours of
+// simulated time.
+inline constexpr double kMaxSamplesPerRun = 1e6;
+
+// table and bench: runs x samples per run. 2e8 samples are 1.5 to 4.5 hours on 2 cores; the
+// paper's Monte Carlo tables are 5e5.
+inline constexpr double kMaxSamplesPerCommand = 2e8;
+
+// integrator.max_steps caps CVODE's steps per sample so that a stiff or stalled run fails
+// instead of hanging; the default is 20000 and a sample takes 13 to 26. A cap above 1e6 steps
+// (seconds per sample) no longer protects anything.
+inline constexpr long kMaxIntegratorStepsPerSample = 1000000;
+
+// The observability MPC solves an SLSQP problem in 2 N inputs at every sample; its cost grows
+// with N^3 and its per-step prediction error with N. 50 steps (10 s at 5 Hz) is 10x the paper's.
+inline constexpr int kMaxObservabilityHorizon = 50;
+
+// SLSQP objective evaluations per sample (observability_mpc.max_evaluations); default 200.
+inline constexpr int kMaxOptimizerEvaluations = 100000;
+
+// The one-step MPC evaluates the cost at every grid point at every sample; default 41.
+inline constexpr int kMaxTurnRateGrid = 100001;
+
+}  // namespace limits
+}  // namespace obs_track
