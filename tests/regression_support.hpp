@@ -51,7 +51,7 @@ inline std::map<std::string, std::map<std::string, double>> read_table_csv(const
 
 // Every summary metric of the given scenarios for seed 1 against a golden `obs_track table`
 // CSV (relative 1e-6, absolute 1e-9 near zero), skipping what is not a result (wall time,
-// integrator steps).
+// integrator steps) and the health_* checks, which test_run_health.cpp asserts directly.
 inline void check_golden(const std::string& golden_file, const std::vector<std::string>& scenario_paths) {
   const auto golden = read_table_csv(source_path(golden_file));
   for (const std::string& path : scenario_paths) {
@@ -63,7 +63,7 @@ inline void check_golden(const std::string& golden_file, const std::vector<std::
     const RunMetrics m = compute_metrics(run_closed_loop(sc));
     for (const MetricColumn& c : metric_columns()) {
       const std::string column = c.name;
-      if (column == "wall_time_s" || column == "integrator_steps") continue;
+      if (column == "wall_time_s" || column == "integrator_steps" || column.rfind("health_", 0) == 0) continue;
       INFO("metric " << column);
       REQUIRE(m.*(c.member) == Approx(expected.at(column + "_mean")).epsilon(1e-6).margin(1e-9));
     }

@@ -31,6 +31,9 @@ struct FilterResult {
   FilterStatus status = FilterStatus::off;
   double barrier = 0.0;   // B at the filter's state
   double residual = 0.0;  // dB/dt + alpha(B) at the applied input (>= 0 unless infeasible)
+  // The size of the constraint's terms (|Lf B| + alpha(B) + |Lg B u|, or the like): the run's
+  // health check judges a negative residual relative to it, as rounding scales with it.
+  double residual_scale = 1.0;
 };
 
 class SafetyFilter {

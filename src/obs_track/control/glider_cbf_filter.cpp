@@ -101,6 +101,10 @@ FilterResult GliderCbfFilter::filter(const Feedback& fb, const InputBox& box, co
   r.barrier = c.B;
   r.u = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);
   const double m_lo = box.lower[0], m_hi = box.upper[0], d_lo = box.lower[2], d_hi = box.upper[2];
+  const double m_scale = std::max(std::abs(m_lo), std::abs(m_hi));
+  const double d_scale = std::max(std::abs(d_lo), std::abs(d_hi));
+  const double c_scale = std::max({std::abs(c.c0), std::abs(c.c_m) * m_scale, std::abs(c.c_d) * d_scale, 1e-300});
+  r.residual_scale = c_scale;
 
   if (c.value(r.u[0], r.u[2]) >= 0.0) {
     r.status = FilterStatus::inactive;
@@ -119,8 +123,6 @@ FilterResult GliderCbfFilter::filter(const Feedback& fb, const InputBox& box, co
   }
 
   // Start: the exact solution with c linearised in delta about the nominal.
-  const double m_scale = std::max(std::abs(m_lo), std::abs(m_hi));
-  const double d_scale = std::max(std::abs(d_lo), std::abs(d_hi));
   HalfspaceBoxQp qp;
   qp.nominal = Eigen::Vector2d(r.u[0], r.u[2]);
   qp.weights = Eigen::Vector2d(1.0 / (m_scale * m_scale), 1.0 / (d_scale * d_scale));
@@ -136,7 +138,6 @@ FilterResult GliderCbfFilter::filter(const Feedback& fb, const InputBox& box, co
   opt.set_lower_bounds({m_lo, d_lo});
   opt.set_upper_bounds({m_hi, d_hi});
   opt.set_min_objective(objective, &problem);
-  const double c_scale = std::max({std::abs(c.c0), std::abs(c.c_m) * m_scale, std::abs(c.c_d) * d_scale, 1e-300});
   opt.add_inequality_constraint(constraint, &problem, 1e-10 * c_scale);
   opt.set_xtol_rel(1e-10);
   opt.set_maxeval(200);

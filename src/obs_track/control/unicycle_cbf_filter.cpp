@@ -1,5 +1,7 @@
 #include "obs_track/control/unicycle_cbf_filter.hpp"
 
+#include <cmath>
+
 #include "obs_track/vehicles/unicycle.hpp"
 
 namespace obs_track {
@@ -20,6 +22,7 @@ FilterResult UnicycleCbfFilter::filter(const Feedback& fb, const InputBox& box,
   r.u = s.u;
   r.barrier = t.B;
   r.residual = s.residual;
+  r.residual_scale = std::abs(t.LfB) + gamma_ * t.B + std::abs(t.LgB.dot(s.u));
   switch (s.status) {
     case QpStatus::inactive: r.status = FilterStatus::inactive; break;
     case QpStatus::active: r.status = FilterStatus::active; break;

@@ -25,6 +25,31 @@ std::string quote_scalar(const std::string& text) {
   return "'" + shown + "'";
 }
 
+// Each problem is one line whatever text it quotes (a key or a --set argument may hold a
+// newline or a carriage return): control characters are shown escaped.
+std::string single_line(const std::string& text) {
+  static const char* const hex = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (byte < 0x20 || byte == 0x7f) {
+      out += "\\x";
+      out += hex[byte >> 4];
+      out += hex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string describe(const YAML::Node& node) {
@@ -54,11 +79,12 @@ void Diagnostics::report(std::string_view key_path, const YAML::Mark& mark, std:
 
 void Diagnostics::report_in_file(const YAML::Mark& mark, std::string_view message) {
   const bool located = !mark.is_null() && mark.line >= 0 && mark.column >= 0;
-  problems_.push_back({located ? 1 : 0, mark.line, mark.column, file_position(mark) + ": " + std::string(message)});
+  problems_.push_back(
+      {located ? 1 : 0, mark.line, mark.column, single_line(file_position(mark) + ": " + std::string(message))});
 }
 
 void Diagnostics::report_override(std::string_view argument, std::string_view message) {
-  problems_.push_back({2, 0, 0, "--set " + std::string(argument) + ": " + std::string(message)});
+  problems_.push_back({2, 0, 0, single_line("--set " + std::string(argument) + ": " + std::string(message))});
 }
 
 std::vector<std::string> Diagnostics::messages() const {

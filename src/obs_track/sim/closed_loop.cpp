@@ -7,6 +7,8 @@
 #include "obs_track/math/gaussian.hpp"
 #include "obs_track/math/observability.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
+#include "obs_track/sim/fault_injection.hpp"
+#include "obs_track/sim/run_health.hpp"
 
 namespace obs_track {
 
@@ -53,7 +55,9 @@ RunRecord run_closed_loop(const Scenario& sc) {
   record.samples.reserve(static_cast<std::size_t>(samples + 1));
 
   std::unique_ptr<Plant> plant = vehicle.make_plant();
-  CvodeIntegrator integrator(*plant, sc.integrator);
+  std::unique_ptr<OdeSystem> faulty_plant;
+  CvodeIntegrator integrator(with_injected_faults(*plant, sc.fault, faulty_plant), sc.integrator);
+  HealthMonitor health;
   GaussianStream noise(derive_stream_seed(sc.noise.seed, kMeasurementNoiseStream));
   Estimator& estimator = *parts.estimator;
   LoopTimings& timing = record.timings;
@@ -72,6 +76,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
     Clock::time_point t0 = Clock::now();
     estimator.update(y);
     timing.estimation += seconds_since(t0);
+    health.check_covariance(estimator.belief().covariance, k);
 
     const RelativeKinematics truth = vehicle.relative(x, target);
     const Eigen::Vector2d fb_position =
@@ -85,6 +90,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
     t0 = Clock::now();
     const FilterResult filtered = parts.filter->filter(feedback, box, u_nominal);
     timing.filter += seconds_since(t0);
+    health.check_barrier(filtered);
     if (!filtered.u.allFinite() || !u_nominal.allFinite()) {
       throw RunError("controller produced a non-finite input at " + describe_state(t, x, record.labels.state_names));
     }
@@ -118,18 +124,22 @@ RunRecord run_closed_loop(const Scenario& sc) {
     try {
       integrator.advance(t, t_next, x);
     } catch (const IntegrationError& e) {
-      throw RunError(std::string(e.what()) + " at " + describe_state(e.time(), x, record.labels.state_names));
+      const Eigen::VectorXd& reached = e.state().size() == x.size() ? e.state() : x;
+      throw RunError(std::string(e.what()) + " at " + describe_state(e.time(), reached, record.labels.state_names));
     }
     timing.integration += seconds_since(t0);
+    health.check_rotation(plant->rotation_drift());
 
     t0 = Clock::now();
     estimator.predict(filtered.u, dt, target, parts.target->at(t_next));
     timing.estimation += seconds_since(t0);
+    health.check_covariance(estimator.belief().covariance, k + 1);
     if (!estimator.belief().mean.allFinite()) {
       throw RunError("estimator produced a non-finite estimate at " + describe_state(t_next, x, record.labels.state_names));
     }
   }
   record.integrator = integrator.stats();
+  record.health = health.health();
   timing.total = seconds_since(run_start);
   return record;
 }

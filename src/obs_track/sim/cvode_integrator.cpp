@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct CvodeIntegrator::Impl {
   void* cvode = nullptr;
   bool initialised = false;
   std::string last_message;  // CVODE's own error text, kept for our exception
+  // The first time the right-hand side came back non-finite in this call, if it did: CVODE
+  // only sees "recoverable failure" and retries, so its message alone would not say why.
+  double nonfinite_rhs_at = std::numeric_limits<double>::quiet_NaN();
 
   Impl(OdeSystem& s, const IntegratorParams& p) : system(s), params(p) {}
 
@@ -40,8 +44,12 @@ struct CvodeIntegrator::Impl {
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
     self->system.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-    for (int i = 0; i < self->system.size(); ++i)
-      if (!std::isfinite(N_VGetArrayPointer(ydot)[i])) return 1;  // recoverable: CVODE retries smaller
+    for (int i = 0; i < self->system.size(); ++i) {
+      if (!std::isfinite(N_VGetArrayPointer(ydot)[i])) {
+        if (std::isnan(self->nonfinite_rhs_at)) self->nonfinite_rhs_at = t;
+        return 1;  // recoverable: CVODE retries with a smaller step
+      }
+    }
     return 0;
   }
 
@@ -54,12 +62,36 @@ struct CvodeIntegrator::Impl {
     static_cast<Impl*>(user)->last_message = std::string(module) + "." + function + ": " + msg;
   }
 
-  void check(int flag, const char* call, double t) {
-    if (flag >= 0) return;
+  std::string failure(int flag, const char* call) const {
     std::ostringstream os;
     os << "integrator failure in " << call << " (flag " << flag << ")";
     if (!last_message.empty()) os << ": " << last_message;
-    throw IntegrationError(os.str(), t);
+    if (!std::isnan(nonfinite_rhs_at)) {
+      os.precision(10);
+      os << " (the right-hand side was non-finite from t = " << nonfinite_rhs_at << " s)";
+    }
+    return os.str();
+  }
+
+  void check(int flag, const char* call, double t) {
+    if (flag < 0) throw IntegrationError(failure(flag, call), t);
+  }
+
+  // A failed CVode call: the time and state it had reached (its last successful step), so the
+  // report points at where the solution broke down rather than at the start of the sample.
+  [[noreturn]] void fail_in_cvode(int flag, double t_start) {
+    double reached = t_start;
+    Eigen::VectorXd state;
+    if (CVodeGetCurrentTime(cvode, &reached) == CV_SUCCESS) {
+      N_Vector at = N_VClone(y);
+      if (at && CVodeGetDky(cvode, reached, 0, at) == CV_SUCCESS) {
+        state = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(at), system.size());
+      }
+      if (at) N_VDestroy(at);
+    } else {
+      reached = t_start;
+    }
+    throw IntegrationError(failure(flag, "CVode"), reached, std::move(state));
   }
 
   void create(double t0) {
@@ -103,6 +135,7 @@ void CvodeIntegrator::advance(double t0, double t1, Eigen::VectorXd& x) {
   if (!m.initialised) m.create(t0);
   double* y = N_VGetArrayPointer(m.y);
   std::copy(x.data(), x.data() + n, y);
+  m.nonfinite_rhs_at = std::numeric_limits<double>::quiet_NaN();  // a retried step that then succeeded is no failure
   m.system.begin_segment(t0, y);
 
   double t = t0;
@@ -115,7 +148,7 @@ void CvodeIntegrator::advance(double t0, double t1, Eigen::VectorXd& x) {
     m.check(CVodeSetStopTime(m.cvode, t1), "CVodeSetStopTime", t);
     double reached = t;
     const int flag = CVode(m.cvode, t1, m.y, &reached, CV_NORMAL);
-    m.check(flag, "CVode", t);
+    if (flag < 0) m.fail_in_cvode(flag, t);
     long nsteps = 0, nrhs = 0;
     m.check(CVodeGetNumSteps(m.cvode, &nsteps), "CVodeGetNumSteps", t);
     m.check(CVodeGetNumRhsEvals(m.cvode, &nrhs), "CVodeGetNumRhsEvals", t);

@@ -13,14 +13,18 @@
 
 namespace obs_track {
 
-// A failed integration: a typed error for the run, carrying where it happened.
+// A failed integration: a typed error for the run, carrying where it happened: the time and,
+// when CVODE got that far, the state it had reached (empty: the state at the segment's start).
 class IntegrationError : public std::runtime_error {
  public:
-  IntegrationError(const std::string& what, double t) : std::runtime_error(what), t_(t) {}
+  IntegrationError(const std::string& what, double t, Eigen::VectorXd state = {})
+      : std::runtime_error(what), t_(t), state_(std::move(state)) {}
   double time() const { return t_; }
+  const Eigen::VectorXd& state() const { return state_; }
 
  private:
   double t_;
+  Eigen::VectorXd state_;
 };
 
 struct IntegratorStats {

@@ -20,6 +20,12 @@ const std::vector<MetricColumn>& metric_columns() {
       {"obs_score_full_s", &RunMetrics::obs_score_full_s},
       {"filter_active_steps", &RunMetrics::filter_active_steps},
       {"integrator_steps", &RunMetrics::integrator_steps},
+      {"health_ok", &RunMetrics::health_ok},
+      {"health_covariance_failures", &RunMetrics::health_covariance_failures},
+      {"health_first_covariance_failure_step", &RunMetrics::health_first_covariance_failure_step},
+      {"health_barrier_violations", &RunMetrics::health_barrier_violations},
+      {"health_barrier_residual_min", &RunMetrics::health_barrier_residual_min},
+      {"health_rotation_drift_max", &RunMetrics::health_rotation_drift_max},
   };
   return columns;
 }
@@ -71,6 +77,13 @@ RunMetrics compute_metrics(const RunRecord& record) {
   m.obs_score_full_s = trapezoid(t, c_full);
   m.wall_time_s = record.timings.total;
   m.integrator_steps = static_cast<double>(record.integrator.steps);
+  const RunHealth& h = record.health;
+  m.health_ok = h.ok() ? 1.0 : 0.0;
+  m.health_covariance_failures = static_cast<double>(h.covariance_failures);
+  m.health_first_covariance_failure_step = static_cast<double>(h.first_covariance_failure_step);
+  m.health_barrier_violations = static_cast<double>(h.barrier_violations);
+  m.health_barrier_residual_min = h.barrier_residual_min;
+  m.health_rotation_drift_max = h.rotation_drift_max;
   return m;
 }
 

@@ -20,6 +20,11 @@ struct RunMetrics {
   double obs_score_full_s = 0;   // with the full observability matrix (Eq. 19)
   double filter_active_steps = 0;
   double integrator_steps = 0;
+  // Numerical health (sim/run_health.hpp); a healthy run has 1, 0, -1, 0, 0 and a drift near 1e-10.
+  double health_ok = 1;
+  double health_covariance_failures = 0, health_first_covariance_failure_step = -1;
+  double health_barrier_violations = 0, health_barrier_residual_min = 0;
+  double health_rotation_drift_max = 0;
 };
 
 // Name and member of every numeric summary column, in output order.

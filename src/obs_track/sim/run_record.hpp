@@ -7,6 +7,7 @@
 
 #include "obs_track/control/controller.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
+#include "obs_track/sim/run_health.hpp"
 
 namespace obs_track {
 
@@ -50,6 +51,7 @@ struct RunRecord {
   std::vector<SampleRecord> samples;
   LoopTimings timings;
   IntegratorStats integrator;
+  RunHealth health;
 };
 
 }  // namespace obs_track

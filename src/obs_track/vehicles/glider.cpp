@@ -1,6 +1,9 @@
 #include "obs_track/vehicles/glider.hpp"
 
 #include <cmath>
+#include <limits>
+
+#include <Eigen/LU>
 
 #include "obs_track/math/observability.hpp"
 
@@ -32,14 +35,19 @@ class GliderPlant final : public Plant {
 
   void end_segment(double, double* x) override {
     GliderState s = unpack_glider_state(x);
+    drift_ = (s.rotation.transpose() * s.rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (!(s.rotation.determinant() > 0.0)) drift_ = std::numeric_limits<double>::infinity();  // a reflection
     s.rotation = orthonormalize(s.rotation);
     pack_glider_state(s, x);
   }
+
+  double rotation_drift() const override { return drift_; }
 
  private:
   GliderParams params_;
   int size_;
   GliderInput u_;
+  double drift_ = 0.0;
 };
 
 }  // namespace

@@ -36,6 +36,10 @@ struct RelativeKinematics {
 class Plant : public OdeSystem {
  public:
   virtual void hold(const Eigen::VectorXd& u) = 0;
+  // For a plant that integrates a rotation matrix (the glider): max |R^T R - I| at the last
+  // segment end, before it was projected back onto SO(3), i.e. the drift one sample of
+  // integration caused. 0 for a plant without one. The run's health check records its maximum.
+  virtual double rotation_drift() const { return 0.0; }
 };
 
 class Vehicle {
