@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(obs_track VERSION 0.1.0 LANGUAGES CXX)
 
 option(OBS_TRACK_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(OBS_TRACK_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -17,6 +18,15 @@ find_package(Threads REQUIRED)
 set(OBS_TRACK_TOP_LEVEL OFF)
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(OBS_TRACK_TOP_LEVEL ON)
+endif()
+
+if(OBS_TRACK_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OBS_TRACK_BUILD_FUZZERS needs clang's libFuzzer: configure with CXX=clang++ (scripts/fuzz.sh does)")
+  endif()
+  # Everything is instrumented for coverage and checked by ASan and UBSan; any report is a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 file(GLOB_RECURSE OBS_TRACK_LIB_SOURCES CONFIGURE_DEPENDS src/obs_track/*.cpp)
@@ -47,4 +57,8 @@ install(DIRECTORY scenarios configs DESTINATION share/obs_track)
 if(OBS_TRACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(OBS_TRACK_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -4,6 +4,8 @@ include(Catch)
 file(GLOB OBS_TRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(obs_track_tests main.cpp ${OBS_TRACK_TEST_SOURCES})
 target_link_libraries(obs_track_tests PRIVATE obs_track_lib Catch2::Catch2)
+# The fuzzer's properties, replayed on its past findings (test_fuzz_regressions.cpp).
+target_include_directories(obs_track_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 # Tests find bundled scenarios, golden files and the CLI through these paths.
 target_compile_definitions(obs_track_tests PRIVATE
   OBS_TRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,7 @@
+# The libFuzzer targets (OBS_TRACK_BUILD_FUZZERS=ON, clang only; scripts/fuzz.sh builds and
+# runs them). The library is built with -fsanitize=fuzzer-no-link,address,undefined by the top
+# level, so the fuzzer sees coverage of our code and every memory or UB error is a crash.
+add_executable(scenario_loader_fuzzer scenario_loader_fuzzer.cpp)
+target_link_libraries(scenario_loader_fuzzer PRIVATE obs_track_lib)
+target_compile_options(scenario_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+target_link_options(scenario_loader_fuzzer PRIVATE -fsanitize=fuzzer)

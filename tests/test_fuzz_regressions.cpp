@@ -1,0 +1,64 @@
+// The fuzzer's properties (fuzz/scenario_properties.hpp) on every input it ever failed on
+// (tests/fuzz_regressions/, one file each, named after what it found) and on the bundled
+// scenarios, so a finding, once fixed, stays fixed in the ordinary suite without clang.
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenario_properties.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<fs::path> files_under(const std::string& relative) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(obs_track::test::source_path(relative)))
+    if (entry.is_regular_file() && entry.path().filename() != "README.md") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("every past fuzzer finding now satisfies the loader's properties", "[io][fuzz]") {
+  const std::vector<fs::path> findings = files_under("tests/fuzz_regressions");
+  REQUIRE(!findings.empty());
+  for (const fs::path& f : findings) {
+    INFO(f.filename().string());
+    const auto problem = obs_track::fuzz::check_scenario_properties(bytes_of(f));
+    CHECK(problem.value_or("") == "");
+  }
+}
+
+TEST_CASE("the fuzzer's seeds, the bundled scenarios and configs, satisfy the properties", "[io][fuzz]") {
+  std::vector<fs::path> seeds = files_under("scenarios");
+  for (const fs::path& c : files_under("configs")) seeds.push_back(c);
+  for (const fs::path& f : seeds) {
+    if (f.extension() != ".yaml") continue;
+    INFO(f.string());
+    const auto problem = obs_track::fuzz::check_scenario_properties(bytes_of(f));
+    CHECK(problem.value_or("") == "");
+  }
+}
+
+TEST_CASE("the properties catch what they claim to", "[io][fuzz]") {
+  using obs_track::fuzz::check_scenario_properties;
+  // Problems are fine, as long as each is one located line.
+  CHECK_FALSE(check_scenario_properties("schema_version: 2\n").has_value());
+  CHECK_FALSE(check_scenario_properties(std::string("schema_version: 1\n\0filter.gama=1", 31)).has_value());
+  // Overrides after the NUL are applied: a bad one is reported at its --set argument.
+  const obs_track::fuzz::FuzzInput in = obs_track::fuzz::split_input(std::string("a\0b=1\0c=2", 9));
+  CHECK(in.text == "a");
+  CHECK(in.overrides == std::vector<std::string>{"b=1", "c=2"});
+}
