@@ -1,6 +1,9 @@
 // Scenario I/O: every class of bad input gives one clear, located line; defaults, the bundled
 // scenarios, the commented config and the resolved YAML all agree with scenario.hpp.
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -953,4 +956,18 @@ TEST_CASE("write_file_atomic fails with the path named, and cleans up", "[io]") 
   CHECK_THROWS_WITH(obs_track::io::write_file_atomic(blocked, "x"), StartsWith("cannot write '" + blocked.string() + "'"));
   std::vector<fs::path> entries(fs::directory_iterator(dir.path()), fs::directory_iterator{});
   CHECK(entries == std::vector<fs::path>{blocked});
+}
+
+TEST_CASE("write_all_synced reports a full device at the failing write", "[io][faults]") {
+  const int fd = ::open("/dev/full", O_WRONLY | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  CHECK_THROWS_WITH(obs_track::io::write_all_synced(fd, std::string(10000, 'x'), "out.csv"),
+                    "cannot write 'out.csv': write failed (No space left on device)");
+  ::close(fd);
+}
+
+TEST_CASE("write_file_atomic never replaces a device, even as root", "[io][faults]") {
+  CHECK_THROWS_WITH(obs_track::io::write_file_atomic("/dev/full", "x"),
+                    "cannot write '/dev/full': it exists and is not a regular file (only regular files are replaced)");
+  CHECK(fs::is_character_file("/dev/full"));
 }

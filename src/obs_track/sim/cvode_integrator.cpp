@@ -26,8 +26,8 @@ struct CvodeIntegrator::Impl {
   void* cvode = nullptr;
   bool initialised = false;
   std::string last_message;  // CVODE's own error text, kept for our exception
-  // The first time the right-hand side came back non-finite in this call, if it did: CVODE
-  // only sees "recoverable failure" and retries, so its message alone would not say why.
+  // The earliest time at which the right-hand side came back non-finite in this call, if it
+  // did: CVODE only sees "recoverable failure" and retries, so its message alone would not say why.
   double nonfinite_rhs_at = std::numeric_limits<double>::quiet_NaN();
 
   Impl(OdeSystem& s, const IntegratorParams& p) : system(s), params(p) {}
@@ -46,7 +46,7 @@ struct CvodeIntegrator::Impl {
     self->system.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
     for (int i = 0; i < self->system.size(); ++i) {
       if (!std::isfinite(N_VGetArrayPointer(ydot)[i])) {
-        if (std::isnan(self->nonfinite_rhs_at)) self->nonfinite_rhs_at = t;
+        if (!(self->nonfinite_rhs_at <= t)) self->nonfinite_rhs_at = t;  // NaN (none yet) or later
         return 1;  // recoverable: CVODE retries with a smaller step
       }
     }
