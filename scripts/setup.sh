@@ -12,6 +12,8 @@ packages=(
   catch2                 # tests
   libnlopt-cxx-dev       # nonlinear programs (MPC, glider barrier)
   gnuplot-nox            # figures
+  clang                  # the fuzzer: libFuzzer is clang's (fuzz/, scripts/fuzz.sh)
+  libclang-rt-14-dev     # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz target
 )
 
 missing=()

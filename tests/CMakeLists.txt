@@ -11,4 +11,6 @@ target_compile_definitions(obs_track_tests PRIVATE
   OBS_TRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OBS_TRACK_CLI="$<TARGET_FILE:obs_track>")
 add_dependencies(obs_track_tests obs_track)
-catch_discover_tests(obs_track_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# A hang (a parser loop, say) fails its test instead of holding CI: the slowest test takes
+# under a minute in Release and about ten times that under the sanitizers.
+catch_discover_tests(obs_track_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES TIMEOUT 900)

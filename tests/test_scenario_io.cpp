@@ -971,3 +971,14 @@ TEST_CASE("write_file_atomic never replaces a device, even as root", "[io][fault
                     "cannot write '/dev/full': it exists and is not a regular file (only regular files are replaced)");
   CHECK(fs::is_character_file("/dev/full"));
 }
+
+TEST_CASE("a stray ',' is a located syntax error, not a hang (yaml-cpp 0.7's LoadAll loops on it)", "[io][fuzz]") {
+  TempDir dir;
+  for (const std::string& text : {std::string(", a: b\n"), std::string("schema_version: 1\n---\n,\n")}) {
+    INFO(text);
+    const auto [path, message] = one_problem(dir, text);
+    CHECK_THAT(message, Contains("YAML syntax error: unexpected ','"));
+  }
+  const auto [path, message] = one_problem(dir, "# comment\n, x\n");
+  CHECK(message == path + ":2:1: YAML syntax error: unexpected ','");
+}

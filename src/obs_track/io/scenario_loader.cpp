@@ -1,5 +1,6 @@
 #include "obs_track/io/scenario_loader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/overrides.hpp"
 #include "obs_track/io/scenario_schema.hpp"
+#include "obs_track/io/yaml_stream.hpp"
 
 namespace obs_track::io {
 namespace {
@@ -43,28 +45,37 @@ std::optional<std::string> read_text_file(const std::string& path, Diagnostics& 
 
 // The file's one document, which must be a map; nullopt after reporting otherwise.
 std::optional<YAML::Node> parse_document(const std::string& text, Diagnostics& diagnostics) {
-  std::vector<YAML::Node> documents;
+  StreamOutline outline;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    // The outline first: YAML::LoadAll can loop forever (yaml_stream.hpp); YAML::Load reads
+    // only the first document and cannot.
+    outline = outline_stream(text);
+    if (!outline.stuck && outline.documents == 1 && !outline.first_is_null) document = YAML::Load(text);
   } catch (const YAML::Exception& error) {
     diagnostics.report_in_file(error.mark, "YAML syntax error: " + error.msg);
     return std::nullopt;
   }
-  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
+  if (outline.stuck) {
+    const std::size_t at = static_cast<std::size_t>(std::max(0, outline.stuck_at.pos));
+    const std::string token = at < text.size() ? std::string(1, text[at]) : std::string("end of file");
+    diagnostics.report_in_file(outline.stuck_at, "YAML syntax error: unexpected '" + token + "'");
+    return std::nullopt;
+  }
+  if (outline.documents == 0 || (outline.documents == 1 && outline.first_is_null)) {
     diagnostics.report_in_file(YAML::Mark::null_mark(), "the file is empty (a scenario needs at least 'schema_version: 1')");
     return std::nullopt;
   }
-  if (documents.size() > 1) {
-    diagnostics.report_in_file(documents[1].Mark(), "expected one YAML document, found " +
-                                                        std::to_string(documents.size()) + " (a second starts here)");
+  if (outline.documents > 1) {
+    diagnostics.report_in_file(outline.second_root, "expected one YAML document, found " +
+                                                        std::to_string(outline.documents) + " (a second starts here)");
     return std::nullopt;
   }
-  if (!documents[0].IsMap()) {
-    diagnostics.report_in_file(documents[0].Mark(), "expected a map of settings at the top level, got " +
-                                                        describe(documents[0]));
+  if (!document.IsMap()) {
+    diagnostics.report_in_file(document.Mark(), "expected a map of settings at the top level, got " + describe(document));
     return std::nullopt;
   }
-  return documents[0];
+  return document;
 }
 
 // The file's text, or nullopt when it cannot be read (reported).
