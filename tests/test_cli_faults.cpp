@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "child_process.hpp"
@@ -181,4 +182,32 @@ TEST_CASE("table checks its output directory before running and names the file",
   CHECK(dev.err.find("'/dev/full': it exists and is not a regular file") != std::string::npos);
   CHECK(fs::is_character_file("/dev/full"));
   fs::remove_all(dir);
+}
+
+TEST_CASE("a covariance that underflows to zero is recorded in the summary, and the run finishes", "[cli][faults][health]") {
+  // initial_std 1e-200 squares to 0 in double: P0 = 0, not positive definite, at sample 0 only
+  // (the first predict adds Q).
+  const fs::path out = fresh_dir("unhealthy");
+  const ChildResult r = run_cli({"run", kUnicycle, "-o", out.string(), "--set", "simulation.duration=10", "--set",
+                                 "ekf.initial_std=[1e-200, 1e-200, 1e-200, 1e-200]"},
+                                fresh_dir("unhealthy.err"));
+  CHECK(r.code == 0);
+  CHECK(r.err.find("warning: numerical health check failed (seed 1): covariance not SPD at 1 samples (first 0)") !=
+        std::string::npos);
+  const std::string summary = read_text(out / "summary.csv");
+  const std::string header = summary.substr(0, summary.find('\n'));
+  const std::string row = summary.substr(summary.find('\n') + 1);
+  auto field = [](const std::string& line, const std::string& name, const std::string& head) {
+    std::vector<std::string> names, values;
+    std::stringstream h(head), v(line);
+    for (std::string f; std::getline(h, f, ',');) names.push_back(f);
+    for (std::string f; std::getline(v, f, ',');) values.push_back(f);
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return values.at(i);
+    return std::string("missing");
+  };
+  CHECK(field(row, "health_ok", header) == "0");
+  CHECK(field(row, "health_covariance_failures", header) == "1");
+  CHECK(field(row, "health_first_covariance_failure_step", header) == "0");
+  fs::remove_all(out);
 }

@@ -54,6 +54,13 @@ int run(const RunOptions& o) {
     return kExitRunFailed;
   }
   const RunMetrics metrics = compute_metrics(record);
+  if (!record.health.ok()) {
+    const RunHealth& h = record.health;
+    std::cerr << o.scenario << ": warning: numerical health check failed (seed " << sc.noise.seed
+              << "): covariance not SPD at " << h.covariance_failures << " samples (first " << h.first_covariance_failure_step
+              << "), barrier violated at " << h.barrier_violations << " solved steps (worst " << h.barrier_residual_min
+              << "), rotation drift " << h.rotation_drift_max << "; recorded in summary.csv (health_*)\n";
+  }
 
   // Everything is computed before the first byte is written, and each file is replaced
   // atomically: a failed or killed run leaves no partial file. summary.csv goes last, so a

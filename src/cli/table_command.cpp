@@ -203,6 +203,9 @@ int run(const TableOptions& o) {
       const BatchOutcome& r = outcomes[i * seeds->size() + k];
       if (r.metrics) {
         ok.push_back(&*r.metrics);
+        if (r.metrics->health_ok == 0.0)
+          std::cerr << o.scenarios[i] << ": seed " << (*seeds)[k] << ": warning: numerical health check failed "
+                    << "(see the health_* columns)\n";
       } else {
         ++col.failed;
         std::cerr << o.scenarios[i] << ": seed " << (*seeds)[k] << " failed: " << r.error << '\n';
