@@ -84,6 +84,8 @@ TEST_CASE("bad input exits 2 with a one-line error and writes nothing", "[cli]")
       {"run " + kScenario + " -o " + out.string() + " --seed abc", "seed"},
       {"run " + kScenario, "output"},
       {"table " + kScenario + " --seeds 5-2 -o " + (out / "t.csv").string(), "--seeds"},
+      // Refused before the runs, not after them with the table already written.
+      {"table " + kScenario + " -o " + (out / "t.csv").string() + " --claims " + (out / "c.csv").string(), "--claims needs"},
       {"frobnicate", "frobnicate"},
   };
   for (const Case& c : cases) {

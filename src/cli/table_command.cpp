@@ -103,6 +103,14 @@ ComparisonIndex find_comparison(const std::vector<Scenario>& scenarios) {
   return idx;
 }
 
+// Whether claims_report has claims for this set of scenarios (decided before any run, so that a
+// --claims the set cannot satisfy is refused before hours of work rather than after).
+bool has_claims(const std::vector<Scenario>& scenarios) {
+  for (const Scenario& s : scenarios)
+    if (s.vehicle != scenarios.front().vehicle) return false;
+  return find_cases(scenarios).complete() || find_comparison(scenarios).complete();
+}
+
 std::string claims_report(const std::vector<Scenario>& scenarios, const std::vector<std::uint64_t>& seeds,
                           const std::vector<BatchOutcome>& outcomes, std::string& per_seed_csv) {
   const bool glider = scenarios.front().vehicle == VehicleKind::glider;
@@ -167,6 +175,11 @@ int run(const TableOptions& o) {
     return kExitBadInput;
   }
   if (!within_work_limit("table", scenarios, static_cast<double>(seeds->size()), o.force)) return kExitBadInput;
+  if (!o.claims_csv.empty() && !has_claims(scenarios)) {
+    std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle, "
+                 "or the observability MPC and a CBF case under output feedback\n";
+    return kExitBadInput;
+  }
   // Where the results go is checked before the runs, not after them.
   try {
     for (const std::string& file : {o.out_csv, o.markdown, o.claims_csv})
@@ -233,14 +246,7 @@ int run(const TableOptions& o) {
   try {
     io::write_file_atomic(o.out_csv, csv);
     if (!o.markdown.empty()) io::write_file_atomic(o.markdown, markdown);
-    if (!o.claims_csv.empty()) {
-      if (per_seed_claims.empty()) {
-        std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle, "
-                     "or the observability MPC and a CBF case under output feedback\n";
-        return kExitBadInput;
-      }
-      io::write_file_atomic(o.claims_csv, per_seed_claims);
-    }
+    if (!o.claims_csv.empty()) io::write_file_atomic(o.claims_csv, per_seed_claims);
   } catch (const std::exception& e) {
     std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
     return kExitFailure;
