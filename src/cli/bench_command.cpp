@@ -58,7 +58,7 @@ int run(const BenchOptions& o) {
       RunRecord r;
       try {
         r = run_closed_loop(sc);
-      } catch (const RunError& e) {
+      } catch (const std::exception& e) {  // RunError; or std::bad_alloc past the limits under --force
         std::cerr << path << ": run failed: " << e.what() << '\n';
         return kExitRunFailed;
       }

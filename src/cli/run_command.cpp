@@ -45,7 +45,7 @@ int run(const RunOptions& o) {
   RunRecord record;
   try {
     record = run_closed_loop(sc);
-  } catch (const RunError& e) {
+  } catch (const std::exception& e) {  // RunError; or std::bad_alloc for a run that --force let be too big
     std::cerr << o.scenario << ": run failed (seed " << sc.noise.seed << "): " << e.what() << '\n';
     if (created_dir) {
       std::error_code ignored;
