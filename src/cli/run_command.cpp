@@ -63,10 +63,12 @@ int run(const RunOptions& o) {
   }
 
   // Everything is computed before the first byte is written, and each file is replaced
-  // atomically: a failed or killed run leaves no partial file. summary.csv goes last, so a
-  // summary.csv that is there and newer than the others marks a complete set.
+  // atomically: a failed or killed run leaves no partial file. summary.csv is the mark of a
+  // complete set: an earlier run's is removed before its other files are replaced, and the new
+  // one is written last, so a summary.csv that exists belongs with the files beside it.
   try {
     io::SummaryRow row{o.scenario, record.labels, sc.noise.seed, metrics};
+    std::filesystem::remove(dir / "summary.csv");
     io::write_file_atomic(dir / "timeseries.csv", io::timeseries_csv(record));
     io::write_file_atomic(dir / "scenario.yaml", io::scenario_to_yaml(sc));
     io::write_file_atomic(dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
