@@ -13,6 +13,8 @@ packages=(
   libnlopt-cxx-dev       # nonlinear programs (MPC, glider barrier)
   gnuplot-nox            # figures
   munge slurmctld slurmd slurm-client  # the test of scripts/sweep-slurm.sh under a real single-node Slurm
+  clang                  # the fuzzer: libFuzzer is clang's (fuzz/, scripts/fuzz.sh)
+  libclang-rt-14-dev     # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz target
 )
 
 missing=()

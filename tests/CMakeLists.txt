@@ -4,12 +4,16 @@ include(Catch)
 file(GLOB OBS_TRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(obs_track_tests main.cpp ${OBS_TRACK_TEST_SOURCES})
 target_link_libraries(obs_track_tests PRIVATE obs_track_lib Catch2::Catch2)
+# The fuzzer's properties, replayed on its past findings (test_fuzz_regressions.cpp).
+target_include_directories(obs_track_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 # Tests find bundled scenarios, golden files and the CLI through these paths.
 target_compile_definitions(obs_track_tests PRIVATE
   OBS_TRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   OBS_TRACK_CLI="$<TARGET_FILE:obs_track>")
 add_dependencies(obs_track_tests obs_track)
-catch_discover_tests(obs_track_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# A hang (a parser loop, say) fails its test instead of holding CI: the slowest test takes
+# under a minute in Release and about ten times that under the sanitizers.
+catch_discover_tests(obs_track_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES TIMEOUT 900)
 
 # scripts/sweep-slurm.sh under a real single-node Slurm (munge, slurmctld, slurmd from Debian,
 # which scripts/setup.sh installs); skipped (77) where it cannot run (not root).

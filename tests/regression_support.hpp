@@ -51,8 +51,9 @@ inline std::map<std::string, std::map<std::string, double>> read_table_csv(const
 
 // Every summary metric of the given scenarios for seed 1 against a golden `obs_track table`
 // CSV (relative 1e-6, absolute 1e-9 near zero), skipping what is not a result (the clock-dependent
-// columns, integrator steps) and columns added after the golden file was written (they are new
-// results, not changes to old ones); every column of the golden file must still be checked.
+// columns, integrator steps), the health_* checks (test_run_health.cpp asserts them directly) and
+// columns added after the golden file was written (they are new results, not changes to old
+// ones); every column of the golden file must still be checked.
 inline void check_golden(const std::string& golden_file, const std::vector<std::string>& scenario_paths) {
   const auto golden = read_table_csv(source_path(golden_file));
   for (const std::string& path : scenario_paths) {
@@ -67,7 +68,7 @@ inline void check_golden(const std::string& golden_file, const std::vector<std::
       const std::string column = c.name;
       if (expected.count(column + "_mean") == 0) continue;
       ++golden_columns;
-      if (c.clock_dependent || column == "integrator_steps") continue;
+      if (c.clock_dependent || column == "integrator_steps" || column.rfind("health_", 0) == 0) continue;
       INFO("metric " << column);
       REQUIRE(m.*(c.member) == Approx(expected.at(column + "_mean")).epsilon(1e-6).margin(1e-9));
       ++checked;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/report/comparison_pairs.hpp"
@@ -19,6 +20,7 @@ struct BenchOptions {
   std::vector<std::string> scenarios;
   std::vector<std::string> overrides;
   int runs = 11;
+  bool force = false;
 };
 
 double median(std::vector<double> v) {
@@ -37,13 +39,14 @@ int run(const BenchOptions& o) {
   bool bad = false;
   for (const std::string& path : o.scenarios) {
     try {
-      scenarios.push_back(io::load_scenario(path, o.overrides));
+      scenarios.push_back(io::load_scenario(path, o.overrides, limit_policy(o.force)));
     } catch (const io::ScenarioError& e) {
       std::cerr << e.what() << '\n';
       bad = true;
     }
   }
   if (bad) return kExitBadInput;
+  if (!within_work_limit("bench", scenarios, o.runs, o.force)) return kExitBadInput;
 
   std::printf("%-44s %5s %10s %10s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
               "integr_us", "ekf_us", "nominal_us", "filter_us", "control_us", "cvode_st");
@@ -57,7 +60,7 @@ int run(const BenchOptions& o) {
       RunRecord r;
       try {
         r = run_closed_loop(sc);
-      } catch (const RunError& e) {
+      } catch (const std::exception& e) {  // RunError; or std::bad_alloc past the limits under --force
         std::cerr << path << ": run failed: " << e.what() << '\n';
         return kExitRunFailed;
       }
@@ -98,6 +101,7 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("scenarios", o->scenarios, "Scenario YAML files")->required();
   cmd->add_option("--runs", o->runs, "Runs per scenario (median reported)")->capture_default_str();
   add_set_option(*cmd, o->overrides);
+  add_force_option(*cmd, o->force);
   return [o] { return run(*o); };
 }
 

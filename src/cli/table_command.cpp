@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/report/column_stats.hpp"
@@ -31,6 +33,7 @@ struct TableOptions {
   std::string paper;
   std::vector<std::string> overrides;
   int jobs = 0;
+  bool force = false;
 };
 
 // Index of each case of Table I among the scenarios, or -1 if the set is not the four cases.
@@ -110,6 +113,15 @@ std::string time_ratio_line(const char* vehicle, const std::vector<std::pair<con
   return buf;
 }
 
+// Whether claims_report has claims for this set of scenarios (decided before any run, so that a
+// --claims the set cannot satisfy is refused before hours of work rather than after).
+bool has_claims(const std::vector<Scenario>& scenarios) {
+  if (!find_comparison_pairs(scenarios).empty()) return true;
+  for (const Scenario& s : scenarios)
+    if (s.vehicle != scenarios.front().vehicle) return false;
+  return find_cases(scenarios).complete();
+}
+
 std::string claims_report(const std::vector<Scenario>& scenarios, const std::vector<std::uint64_t>& seeds,
                           const std::vector<BatchOutcome>& outcomes, std::string& per_seed_csv) {
   auto at = [&](int i, std::size_t k) -> const std::optional<RunMetrics>& {
@@ -149,14 +161,14 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
 int run(const TableOptions& o) {
   const auto seeds = parse_seed_range(o.seeds);
   if (!seeds) {
-    std::cerr << "obs_track table: --seeds " << o.seeds << ": expected N or A-B with A <= B\n";
+    std::cerr << "obs_track table: --seeds " << o.seeds << ": expected N or A-B with A <= B, at most 1000000 seeds\n";
     return kExitBadInput;
   }
   std::vector<Scenario> scenarios;
   std::vector<std::string> errors;
   for (const std::string& path : o.scenarios) {
     try {
-      scenarios.push_back(io::load_scenario(path, o.overrides));
+      scenarios.push_back(io::load_scenario(path, o.overrides, limit_policy(o.force)));
     } catch (const io::ScenarioError& e) {
       errors.insert(errors.end(), e.errors().begin(), e.errors().end());
     }
@@ -172,6 +184,20 @@ int run(const TableOptions& o) {
   if (!errors.empty()) {
     for (const auto& e : errors) std::cerr << e << '\n';
     return kExitBadInput;
+  }
+  if (!within_work_limit("table", scenarios, static_cast<double>(seeds->size()), o.force)) return kExitBadInput;
+  if (!o.claims_csv.empty() && !has_claims(scenarios)) {
+    std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle, "
+                 "or per vehicle the observability MPC and a CBF case, all under output feedback\n";
+    return kExitBadInput;
+  }
+  // Where the results go is checked before the runs, not after them.
+  try {
+    for (const std::string& file : {o.out_csv, o.markdown, o.claims_csv})
+      if (!file.empty()) io::check_output_file_directory(file);
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track table: " << e.what() << '\n';
+    return kExitFailure;
   }
 
   std::vector<Scenario> runs;
@@ -201,6 +227,9 @@ int run(const TableOptions& o) {
       const BatchOutcome& r = outcomes[i * seeds->size() + k];
       if (r.metrics) {
         ok.push_back(&*r.metrics);
+        if (r.metrics->health_ok == 0.0)
+          std::cerr << o.scenarios[i] << ": seed " << (*seeds)[k] << ": warning: numerical health check failed "
+                    << "(see the health_* columns)\n";
       } else {
         ++col.failed;
         std::cerr << o.scenarios[i] << ": seed " << (*seeds)[k] << " failed: " << r.error << '\n';
@@ -228,14 +257,7 @@ int run(const TableOptions& o) {
   try {
     io::write_file_atomic(o.out_csv, csv);
     if (!o.markdown.empty()) io::write_file_atomic(o.markdown, markdown);
-    if (!o.claims_csv.empty()) {
-      if (per_seed_claims.empty()) {
-        std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle, "
-                     "or per vehicle the observability MPC and a CBF case, all under output feedback\n";
-        return kExitBadInput;
-      }
-      io::write_file_atomic(o.claims_csv, per_seed_claims);
-    }
+    if (!o.claims_csv.empty()) io::write_file_atomic(o.claims_csv, per_seed_claims);
   } catch (const std::exception& e) {
     std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
     return kExitFailure;
@@ -256,6 +278,7 @@ Action add_table_command(CLI::App& app) {
   cmd->add_option("--claims", o->claims_csv, "Write per-seed claim results (needs the four cases) to this CSV");
   cmd->add_option("--paper", o->paper, "CSV of the paper's values to print beside ours");
   add_set_option(*cmd, o->overrides);
+  add_force_option(*cmd, o->force);
   cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
   return [o] { return run(*o); };
 }

@@ -13,6 +13,12 @@ namespace {
 
 constexpr double kFallbackPenalty = 1e6;
 
+// The size of a condition's terms at u (|drift| + |gain u|): the run's health check judges a
+// negative residual relative to it, as rounding scales with it.
+double residual_scale(const BarrierCondition& c, const Eigen::VectorXd& u) {
+  return std::abs(c.drift) + std::abs(c.gain.dot(u));
+}
+
 // How each barrier enters one QP: a hard row, or a soft row with its slack's penalty.
 struct RowSpec {
   bool soft = false;
@@ -90,6 +96,7 @@ FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box,
     r.barrier = conds[0].value;
     r.residual = s.residual;
     r.barriers[0] = {conds[0].value, s.residual, 0.0, s.status == QpStatus::active};
+    r.residual_scale = residual_scale(conds[0], r.u);
     switch (s.status) {
       case QpStatus::inactive: r.status = FilterStatus::inactive; break;
       case QpStatus::active: r.status = FilterStatus::active; break;
@@ -126,6 +133,7 @@ FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box,
   }
   r.barrier = r.barriers.empty() ? 0.0 : r.barriers[0].value;
   r.residual = r.barriers.empty() ? 0.0 : r.barriers[0].residual;
+  if (!conds.empty()) r.residual_scale = residual_scale(conds[0], r.u);
   return r;
 }
 

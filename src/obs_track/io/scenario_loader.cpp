@@ -1,5 +1,6 @@
 #include "obs_track/io/scenario_loader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/overrides.hpp"
 #include "obs_track/io/scenario_schema.hpp"
+#include "obs_track/io/yaml_stream.hpp"
 
 namespace obs_track::io {
 namespace {
@@ -43,42 +45,54 @@ std::optional<std::string> read_text_file(const std::string& path, Diagnostics& 
 
 // The file's one document, which must be a map; nullopt after reporting otherwise.
 std::optional<YAML::Node> parse_document(const std::string& text, Diagnostics& diagnostics) {
-  std::vector<YAML::Node> documents;
+  StreamOutline outline;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    // The outline first: YAML::LoadAll can loop forever (yaml_stream.hpp); YAML::Load reads
+    // only the first document and cannot.
+    outline = outline_stream(text);
+    if (!outline.stuck && outline.documents == 1 && !outline.first_is_null) document = YAML::Load(text);
   } catch (const YAML::Exception& error) {
     diagnostics.report_in_file(error.mark, "YAML syntax error: " + error.msg);
     return std::nullopt;
   }
-  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
+  if (outline.stuck) {
+    const std::size_t at = static_cast<std::size_t>(std::max(0, outline.stuck_at.pos));
+    const std::string token = at < text.size() ? std::string(1, text[at]) : std::string("end of file");
+    diagnostics.report_in_file(outline.stuck_at, "YAML syntax error: unexpected '" + token + "'");
+    return std::nullopt;
+  }
+  if (outline.documents == 0 || (outline.documents == 1 && outline.first_is_null)) {
     diagnostics.report_in_file(YAML::Mark::null_mark(), "the file is empty (a scenario needs at least 'schema_version: 1')");
     return std::nullopt;
   }
-  if (documents.size() > 1) {
-    diagnostics.report_in_file(documents[1].Mark(), "expected one YAML document, found " +
-                                                        std::to_string(documents.size()) + " (a second starts here)");
+  if (outline.documents > 1) {
+    diagnostics.report_in_file(outline.second_root, "expected one YAML document, found " +
+                                                        std::to_string(outline.documents) + " (a second starts here)");
     return std::nullopt;
   }
-  if (!documents[0].IsMap()) {
-    diagnostics.report_in_file(documents[0].Mark(), "expected a map of settings at the top level, got " +
-                                                        describe(documents[0]));
+  if (!document.IsMap()) {
+    diagnostics.report_in_file(document.Mark(), "expected a map of settings at the top level, got " + describe(document));
     return std::nullopt;
   }
-  return documents[0];
+  return document;
 }
 
-Scenario read(const std::string& path, const std::vector<std::string>& overrides, Diagnostics& diagnostics) {
+// The file's text, or nullopt when it cannot be read (reported).
+using Source = std::optional<std::string>;
+
+Scenario read(const std::string& path, const Source& text, const std::vector<std::string>& overrides,
+              LimitPolicy limits, Diagnostics& diagnostics) {
   Scenario scenario;
   scenario.source_path = path;
   scenario.name = std::filesystem::path(path).stem().string();
   std::optional<YAML::Node> document;
-  if (std::optional<std::string> text = read_text_file(path, diagnostics)) {
-    document = parse_document(*text, diagnostics);
-  }
+  if (text) document = parse_document(*text, diagnostics);
   YAML::Node root = document.value_or(YAML::Node());
   apply_overrides(root, overrides, diagnostics);
   if (!document) return scenario;
   MapReader reader(diagnostics, root, "", root.Mark());
+  reader.set_limit_policy(limits);
   read_scenario(reader, scenario);
   reader.finish();
   return scenario;
@@ -89,17 +103,35 @@ Scenario read(const std::string& path, const std::vector<std::string>& overrides
 ScenarioError::ScenarioError(std::vector<std::string> errors)
     : std::runtime_error(join_lines(errors)), errors_(std::move(errors)) {}
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, LimitPolicy limits) {
   Diagnostics diagnostics(path);
-  Scenario scenario = read(path, overrides, diagnostics);
+  const Source text = read_text_file(path, diagnostics);
+  Scenario scenario = read(path, text, overrides, limits, diagnostics);
   if (!diagnostics.empty()) throw ScenarioError(diagnostics.messages());
   return scenario;
 }
 
-std::vector<std::string> validate_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+std::vector<std::string> validate_scenario(const std::string& path, const std::vector<std::string>& overrides,
+                                           LimitPolicy limits) {
   Diagnostics diagnostics(path);
-  read(path, overrides, diagnostics);
+  const Source text = read_text_file(path, diagnostics);
+  read(path, text, overrides, limits, diagnostics);
   return diagnostics.messages();
+}
+
+std::vector<std::string> validate_scenario_text(const std::string& text, const std::string& name,
+                                                const std::vector<std::string>& overrides, LimitPolicy limits) {
+  Diagnostics diagnostics(name);
+  read(name, text, overrides, limits, diagnostics);
+  return diagnostics.messages();
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& name,
+                            const std::vector<std::string>& overrides, LimitPolicy limits) {
+  Diagnostics diagnostics(name);
+  Scenario scenario = read(name, text, overrides, limits, diagnostics);
+  if (!diagnostics.empty()) throw ScenarioError(diagnostics.messages());
+  return scenario;
 }
 
 }  // namespace obs_track::io

@@ -44,6 +44,12 @@ const std::vector<MetricColumn>& metric_columns() {
       {"barrier_min_range_violated_steps", &RunMetrics::barrier_min_range_violated_steps},
       {"barrier_min_range_left_set_steps", &RunMetrics::barrier_min_range_left_set_steps},
       {"barrier_min_range_slack_max", &RunMetrics::barrier_min_range_slack_max},
+      {"health_ok", &RunMetrics::health_ok},
+      {"health_covariance_failures", &RunMetrics::health_covariance_failures},
+      {"health_first_covariance_failure_step", &RunMetrics::health_first_covariance_failure_step},
+      {"health_barrier_violations", &RunMetrics::health_barrier_violations},
+      {"health_barrier_residual_min", &RunMetrics::health_barrier_residual_min},
+      {"health_rotation_drift_max", &RunMetrics::health_rotation_drift_max},
   };
   return columns;
 }
@@ -139,6 +145,13 @@ RunMetrics compute_metrics(const RunRecord& record) {
                     m.barrier_covariance_slack_max);
   summarise_barrier(record, "min_range", m.barrier_min_range_min, m.barrier_min_range_violated_steps, m.barrier_min_range_left_set_steps,
                     m.barrier_min_range_slack_max);
+  const RunHealth& h = record.health;
+  m.health_ok = h.ok() ? 1.0 : 0.0;
+  m.health_covariance_failures = static_cast<double>(h.covariance_failures);
+  m.health_first_covariance_failure_step = static_cast<double>(h.first_covariance_failure_step);
+  m.health_barrier_violations = static_cast<double>(h.barrier_violations);
+  m.health_barrier_residual_min = h.barrier_residual_min;
+  m.health_rotation_drift_max = h.rotation_drift_max;
   return m;
 }
 

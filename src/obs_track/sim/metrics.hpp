@@ -41,6 +41,11 @@ struct RunMetrics {
          barrier_inverse_condition_slack_max = 0;
   double barrier_covariance_min = 0, barrier_covariance_violated_steps = 0, barrier_covariance_left_set_steps = 0, barrier_covariance_slack_max = 0;
   double barrier_min_range_min = 0, barrier_min_range_violated_steps = 0, barrier_min_range_left_set_steps = 0, barrier_min_range_slack_max = 0;
+  // Numerical health (sim/run_health.hpp); a healthy run has 1, 0, -1, 0, 0 and a drift near 1e-10.
+  double health_ok = 1;
+  double health_covariance_failures = 0, health_first_covariance_failure_step = -1;
+  double health_barrier_violations = 0, health_barrier_residual_min = 0;
+  double health_rotation_drift_max = 0;
 };
 
 // Name and member of every numeric summary column, in output order. Clock-dependent columns
