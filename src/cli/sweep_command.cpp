@@ -138,9 +138,10 @@ int run(const SweepOptions& o) {
     std::cerr << "obs_track sweep: " << e.what() << '\n';
     return kExitFailure;
   }
-  std::printf("%s: %zu runs, %zu ok, %zu failed (errors in the status and error columns) -> %s/runs.csv, "
-              "%s/aggregate.csv\n",
-              spec.name.c_str(), plan.runs.size(), counts.ok, counts.failed, o.out_dir.c_str(), o.out_dir.c_str());
+  std::printf("%s: %zu runs, %zu ok, %zu failed%s -> %s/runs.csv, %s/aggregate.csv\n", spec.name.c_str(),
+              plan.runs.size(), counts.ok, counts.failed,
+              counts.failed > 0 ? " (their errors: runs.csv's status and error columns)" : "", o.out_dir.c_str(),
+              o.out_dir.c_str());
   return counts.failed == 0 && counts.missing == 0 ? kExitOk : kExitRunFailed;
 }
 
