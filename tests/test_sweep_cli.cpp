@@ -279,6 +279,7 @@ TEST_CASE("sweep bad input exits 2 with one-line errors and writes nothing", "[s
       {"sweep " + file.string() + " -o " + (dir / "out").string() + " --shard 1", "--shard 1: expected I/N"},
       {"sweep " + file.string() + " -o " + (dir / "out").string() + " --set filter.type=cbf", "varied by the sweep"},
       {"sweep " + file.string() + " -o " + (dir / "out").string() + " --set simulation.dt=0", "simulation.dt"},
+      {"sweep " + file.string() + " -o " + (dir / "out").string() + " -j -1", "-j -1: expected a number of threads"},
       {"collect " + (dir / "nothing").string(), "no plan.csv"},
   };
   for (const Case& c : cases) {
@@ -324,4 +325,12 @@ TEST_CASE("the figure scripts draw a sweep and its paths to PNG and SVG", "[swee
   // A bad option is an error, not a silent empty figure.
   CHECK(std::system(("'" + src + "/scripts/plot-sweep.sh' -x no.such.key " + out + " >/dev/null 2>&1").c_str()) != 0);
   fs::remove_all(dir);
+}
+
+TEST_CASE("sweep and collect have help", "[sweep_cli]") {
+  for (const char* sub : {"sweep", "collect"}) {
+    const CliResult r = cli(std::string(sub) + " --help");
+    CHECK(r.code == 0);
+    CHECK(r.out.find("Usage") != std::string::npos);
+  }
 }

@@ -63,6 +63,10 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
 }
 
 int run(const SweepOptions& o) {
+  if (o.jobs < 0) {
+    std::cerr << "obs_track sweep: -j " << o.jobs << ": expected a number of threads >= 1 (0: all cores)\n";
+    return kExitBadInput;
+  }
   std::optional<sweep::Shard> shard;
   if (!o.shard.empty()) {
     shard = sweep::parse_shard(o.shard);
