@@ -4,12 +4,13 @@
 # position) and the target's figure-8. Each RUN_DIR holds a timeseries.csv and a scenario.yaml,
 # as `obs_track run` and `obs_track sweep` (with timeseries on) write them; for the glider the
 # paths are the x-y projections.
-# Usage: plot-paths.sh -o OUT [-t TITLE] RUN_DIR[=LABEL] ...
-# Writes OUT.png and OUT.svg. LABEL defaults to the run's scenario name.
+# Usage: plot-paths.sh [-o OUT] [-t TITLE] RUN_DIR[=LABEL] ...
+# Writes OUT.png and OUT.svg (default: paths.png and paths.svg here). LABEL defaults to the
+# run's scenario name.
 set -euo pipefail
 . "$(dirname "$0")/gnuplot-common.sh"
-usage() { echo "usage: $0 -o OUT [-t TITLE] RUN_DIR[=LABEL] ..." >&2; exit 2; }
-out=""; title=""
+usage() { echo "usage: $0 [-o OUT] [-t TITLE] RUN_DIR[=LABEL] ..." >&2; exit 2; }
+out="paths"; title=""
 while getopts "o:t:h" opt; do
   case "$opt" in
     o) out="$OPTARG" ;;
@@ -18,7 +19,7 @@ while getopts "o:t:h" opt; do
   esac
 done
 shift $((OPTIND - 1))
-[ -n "$out" ] && [ $# -ge 1 ] || usage
+[ $# -ge 1 ] || usage
 
 
 panels=()
