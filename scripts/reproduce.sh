@@ -5,7 +5,8 @@
 #   results/tableN_claims.csv                     per-seed claim results (C1-C5, G1-G3)
 #   results/figure{1,2}.{png,svg}                 the four paths, estimates and the target's (seed 1)
 #   results/table2_brisk*                         the glider's "brisk tracker" variant (SCENARIOS.md §2)
-#   results/table3*, results/figure3.{png,svg}    the observability MPC against the CBF (unicycle)
+#   results/table3*, results/figure{3,4}.{png,svg}  the observability MPC against the CBF (unicycle, glider)
+#   results/beta_sweep_{unicycle,glider}*         the MPC's weight beta swept (scenarios/studies/)
 #   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)
 # Set SEEDS (default 1-100) to change the Monte Carlo.
 set -euo pipefail
@@ -43,8 +44,9 @@ table() {
 table table1 scenarios/paper/table1 "Unicycle tracking a figure-8 target"
 table table2 scenarios/paper/table2 "Gliding robotic fish tracking a figure-8 target, x-y projection"
 table table2_brisk scenarios/paper/table2_brisk "Glider, brisk tracker variant, x-y projection"
-echo "== table3: the observability MPC against the CBF (unicycle, output feedback)"
-t3=(scenarios/paper/table3/unicycle_observability_mpc.yaml scenarios/paper/table1/output_cbf.yaml)
+echo "== table3: the observability MPC against the CBF (unicycle and glider, output feedback)"
+t3=(scenarios/paper/table3/unicycle_optimize.yaml scenarios/paper/table3/unicycle_cbf.yaml
+    scenarios/paper/table3/glider_optimize.yaml scenarios/paper/table3/glider_cbf.yaml)
 "$bin" table "${t3[@]}" --seeds 1 --paper scenarios/paper/table3/paper.csv -o "$res/table3.csv" --markdown "$res/table3.md" || [ $? -eq 3 ]
 "$bin" table "${t3[@]}" --seeds "${SEEDS:-1-100}" --paper scenarios/paper/table3/paper.csv -o "$res/table3_mc.csv" \
   --markdown "$res/table3_mc.md" --claims "$res/table3_claims.csv" || [ $? -eq 3 ]
@@ -52,11 +54,21 @@ for s in "${t3[@]}"; do
   "$bin" run "$s" -o "$res/runs/table3/$(basename "$s" .yaml)" >/dev/null || continue
 done
 "$root/scripts/plot-paths.sh" -o "$res/figure3" -t "Unicycle: observability MPC and CBF, output feedback (seed 1)" \
-  "$res/runs/table3/unicycle_observability_mpc=observability MPC" "$res/runs/table3/output_cbf=CBF"
+  "$res/runs/table3/unicycle_optimize=observability MPC" "$res/runs/table3/unicycle_cbf=CBF"
+"$root/scripts/plot-paths.sh" -o "$res/figure4" -t "Glider: observability MPC and CBF, output feedback, x-y projection (seed 1)" \
+  "$res/runs/table3/glider_optimize=observability MPC" "$res/runs/table3/glider_cbf=CBF"
 
 for ext in png svg; do
   cp "$res/table1.$ext" "$res/figure1.$ext"
   cp "$res/table2.$ext" "$res/figure2.$ext"
+done
+
+echo "== the observability MPC's weight beta, swept (scenarios/studies/)"
+for v in unicycle glider; do
+  "$bin" sweep "scenarios/studies/beta_sweep_$v.yaml" -o "$res/beta_sweep_$v" || [ $? -eq 3 ]
+  "$root/scripts/plot-sweep.sh" -o "$res/beta_sweep_$v" -x controller.observability_mpc.beta \
+    -m track_err_mean_m,track_err_max_m,est_err_mean_m,obs_score_s \
+    -t "$v, observability MPC, output feedback: the weight beta, 20 seeds per value" "$res/beta_sweep_$v"
 done
 
 study_lines="no barrier,barrier γ=0.02,barrier γ=0.1,barrier γ=0.5,barrier γ=1,barrier γ=5"
@@ -66,4 +78,4 @@ echo "== study: range noise x barrier gain, unicycle, output feedback (scenarios
 "$root/scripts/plot-sweep.sh" -o "$res/study_noise_gain" -l -x noise.range_std -f 'track_err_max_m>5' \
   -m track_err_mean_m,est_err_mean_m,obs_score_s -k "$study_lines" \
   -t "Unicycle, output feedback: range noise x barrier gain, 50 seeds per point" "$res/study_noise_gain"
-echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3}.{png,svg}, study_noise_gain.{png,svg}"
+echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}"
