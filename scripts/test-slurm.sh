@@ -97,7 +97,8 @@ for _ in $(seq 120); do
   sleep 1
 done
 "$bin" sweep "$t/sweep.yaml" -o "$t/whole" 2>/dev/null >/dev/null
-strip() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_time_s") c = i } { $c = ""; print }' OFS=, "$1"; }
+# Without the clock-dependent columns (wall_time_s, controller_time_s, controller_time_per_step_us).
+strip() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i ~ /_time_/) c[i] = 1 } { for (i in c) $i = ""; print }' OFS=, "$1"; }
 if [ -f "$t/out/runs.csv" ] && [ "$(strip "$t/out/runs.csv")" = "$(strip "$t/whole/runs.csv")" ] &&
    [ "$(ls "$t/out/slurm" | grep -c '^shard-')" -eq 3 ]; then
   echo "test-slurm: passed: 3 array tasks and the collect job gave the unsharded runs.csv"

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "obs_track/sim/metrics.hpp"
 #include "obs_track/sweep/csv_line.hpp"
 #include "obs_track/sweep/directory_lock.hpp"
 #include "cli_support.hpp"
@@ -62,8 +63,13 @@ std::string without_column(const std::string& csv, const std::string& name) {
   return out;
 }
 
-// runs.csv without its clock-dependent column.
-std::string without_wall_time(const std::string& csv) { return without_column(csv, "wall_time_s"); }
+// runs.csv without its clock-dependent columns (wall_time_s, controller_time_s, ...).
+std::string without_wall_time(const std::string& csv) {
+  std::string out = csv;
+  for (const obs_track::MetricColumn& c : obs_track::metric_columns())
+    if (c.clock_dependent) out = without_column(out, c.name);
+  return out;
+}
 
 std::size_t count_results(const fs::path& dir) {
   std::size_t n = 0;
