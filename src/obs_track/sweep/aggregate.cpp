@@ -6,6 +6,7 @@
 
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/sim/metrics.hpp"
+#include "obs_track/sweep/csv_line.hpp"
 
 namespace obs_track::sweep {
 
@@ -46,11 +47,14 @@ MetricSummary summarize(const std::vector<double>& values) {
 std::string aggregate_csv(const SweepPlan& plan, const std::vector<RunRow>& rows) {
   const std::vector<MetricColumn>& columns = metric_columns();
   std::string out = "group";
-  for (const std::string& k : plan.keys) out += "," + io::csv_field(k);
+  for (const std::string& k : plan.keys) append_field(out, io::csv_field(k));
   out += ",runs,ok,failed";
   for (const MetricColumn& c : columns)
-    for (const char* stat : {"mean", "std", "ci95_lo", "ci95_hi", "min", "max"})
-      out += std::string(",") + c.name + "_" + stat;
+    for (const char* stat : {"mean", "std", "ci95_lo", "ci95_hi", "min", "max"}) {
+      append_field(out, c.name);
+      out += '_';
+      out += stat;
+    }
   out += "\n";
 
   // Runs of one group are contiguous in the plan, but collect them by index to rely on nothing.
@@ -65,9 +69,8 @@ std::string aggregate_csv(const SweepPlan& plan, const std::vector<RunRow>& rows
       for (std::size_t c = 0; c < columns.size(); ++c) values[c].push_back(rows[i].metrics[c]);
     }
     out += std::to_string(g);
-    for (const std::string& v : plan.group_values[g]) out += "," + io::csv_field(v);
-    out += "," + std::to_string(members[g].size()) + "," + std::to_string(ok) + "," +
-           std::to_string(members[g].size() - ok);
+    for (const std::string& v : plan.group_values[g]) append_field(out, io::csv_field(v));
+    for (std::size_t count : {members[g].size(), ok, members[g].size() - ok}) append_field(out, std::to_string(count));
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const MetricSummary s = summarize(values[c]);
       const bool spread = s.count > 1;

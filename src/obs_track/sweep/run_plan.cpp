@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/math/gaussian.hpp"
+#include "obs_track/sweep/csv_line.hpp"
 
 namespace obs_track::sweep {
 namespace {
@@ -46,11 +48,18 @@ std::string run_name(std::size_t index, std::size_t total, const std::vector<std
   std::string digits = std::to_string(total == 0 ? 0 : total - 1);
   std::string id = std::to_string(index);
   id.insert(0, std::max<std::size_t>(4, digits.size()) - id.size(), '0');
-  std::string parts;
-  for (std::size_t k = 0; k < values.size(); ++k)
-    parts += (parts.empty() ? "" : "_") + short_keys[k] + "=" + name_part(values[k]);
-  if (replicate) parts += (parts.empty() ? "" : "_") + std::string("seed=") + std::to_string(*replicate);
-  return parts.empty() ? id : id + "_" + parts;
+  std::string name = id;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    name += '_';
+    name += short_keys[k];
+    name += '=';
+    name += name_part(values[k]);
+  }
+  if (replicate) {
+    name += "_seed=";
+    name += std::to_string(*replicate);
+  }
+  return name;
 }
 
 // The loader reports a bad --set value as "--set KEY=TEXT: ..."; a value that came from the
@@ -188,26 +197,21 @@ Scenario run_scenario(const SweepPlan& plan, const PlannedRun& run) {
 
 std::string plan_csv(const SweepPlan& plan) {
   std::string out = "run,name,group,seed,scenario_hash";
-  for (const std::string& k : plan.keys) out += "," + io::csv_field(k);
+  for (const std::string& k : plan.keys) append_field(out, io::csv_field(k));
   if (plan.has_replicates) out += ",replicate";
   out += "\n";
   for (const PlannedRun& r : plan.runs) {
-    out += std::to_string(r.index) + "," + io::csv_field(r.name) + "," + std::to_string(r.group) + "," +
-           std::to_string(r.seed) + "," + hex(r.scenario_hash);
-    for (const std::string& v : plan.group_values[r.group]) out += "," + io::csv_field(v);
-    if (r.replicate) out += "," + std::to_string(*r.replicate);
+    out += std::to_string(r.index);
+    for (const std::string& f : {io::csv_field(r.name), std::to_string(r.group), std::to_string(r.seed),
+                                 hex(r.scenario_hash)})
+      append_field(out, f);
+    for (const std::string& v : plan.group_values[r.group]) append_field(out, io::csv_field(v));
+    if (r.replicate) append_field(out, std::to_string(*r.replicate));
     out += "\n";
   }
   return out;
 }
 
-}  // namespace obs_track::sweep
-
-#include <stdexcept>
-
-#include "obs_track/sweep/csv_line.hpp"
-
-namespace obs_track::sweep {
 
 SweepPlan parse_plan_csv(const std::string& text) {
   const std::vector<std::string_view> lines = text_lines(text);

@@ -62,10 +62,6 @@ std::string plan_csv(const SweepPlan& plan);
 // FNV-1a, 64 bits: a stable hash of text (std::hash may differ between builds).
 std::uint64_t fnv1a(std::string_view text);
 
-}  // namespace obs_track::sweep
-
-namespace obs_track::sweep {
-
 // Reads plan.csv back (collect has only the output directory): keys, grid values and runs,
 // without the resolved scenarios. Throws std::runtime_error on a malformed file.
 SweepPlan parse_plan_csv(const std::string& text);
