@@ -63,9 +63,14 @@ for ext in png svg; do
   cp "$res/table2.$ext" "$res/figure2.$ext"
 done
 
+# sweep FILE DIR: a sweep from scratch, as the tables are: a directory that an older version
+# wrote holds another plan (its resolved scenarios differ), which obs_track sweep would refuse.
+# Exit code 3: some runs failed (recorded in runs.csv); keep going.
+sweep() { rm -rf "$2"; "$bin" sweep "$1" -o "$2" || [ $? -eq 3 ]; }
+
 echo "== the observability MPC's weight beta, swept (scenarios/studies/)"
 for v in unicycle glider; do
-  "$bin" sweep "scenarios/studies/beta_sweep_$v.yaml" -o "$res/beta_sweep_$v" || [ $? -eq 3 ]
+  sweep "scenarios/studies/beta_sweep_$v.yaml" "$res/beta_sweep_$v"
   "$root/scripts/plot-sweep.sh" -o "$res/beta_sweep_$v" -x controller.observability_mpc.beta \
     -m track_err_mean_m,track_err_max_m,est_err_mean_m,obs_score_s \
     -t "$v, observability MPC, output feedback: the weight beta, 20 seeds per value" "$res/beta_sweep_$v"
@@ -73,8 +78,7 @@ done
 
 study_lines="no barrier,barrier γ=0.02,barrier γ=0.1,barrier γ=0.5,barrier γ=1,barrier γ=5"
 echo "== study: range noise x barrier gain, unicycle, output feedback (scenarios/studies/)"
-# Exit code 3: some runs failed (recorded in runs.csv); keep going.
-"$bin" sweep scenarios/studies/unicycle_noise_gain.yaml -o "$res/study_noise_gain" || [ $? -eq 3 ]
+sweep scenarios/studies/unicycle_noise_gain.yaml "$res/study_noise_gain"
 "$root/scripts/plot-sweep.sh" -o "$res/study_noise_gain" -l -x noise.range_std -f 'track_err_max_m>5' \
   -m track_err_mean_m,est_err_mean_m,obs_score_s -k "$study_lines" \
   -t "Unicycle, output feedback: range noise x barrier gain, 50 seeds per point" "$res/study_noise_gain"
