@@ -158,7 +158,8 @@ TEST_CASE("sweep --dry-run counts the runs and writes nothing", "[sweep_cli]") {
 
 TEST_CASE("a sweep killed with SIGKILL leaves no incomplete result and resumes what was unfinished", "[sweep_cli]") {
   const fs::path dir = scratch("kill");
-  const fs::path file = sweep_file(dir, "1-40", 60);  // 80 runs of about 8 ms each
+  // 200 runs of about 13 ms each: a wide window for the kill even when the machine is busy.
+  const fs::path file = sweep_file(dir, "1-100", 100);
   REQUIRE(cli("sweep " + file.string() + " -o " + (dir / "whole").string()).code == 0);
 
   const fs::path out = dir / "killed";
@@ -185,7 +186,7 @@ TEST_CASE("a sweep killed with SIGKILL leaves no incomplete result and resumes w
   const std::size_t finished = count_results(out);
   INFO("finished before the kill: " << finished);
   CHECK(finished >= 10);
-  CHECK(finished < 80);
+  CHECK(finished < 200);
   CHECK(!fs::exists(out / "runs.csv"));
   std::map<fs::path, fs::file_time_type> stamps;
   for (const auto& e : fs::directory_iterator(out)) {
@@ -200,7 +201,7 @@ TEST_CASE("a sweep killed with SIGKILL leaves no incomplete result and resumes w
   // The rerun (the lock died with the process) redoes only the unfinished runs.
   const CliResult again = cli("sweep " + file.string() + " -o " + out.string());
   REQUIRE(again.code == 0);
-  CHECK(again.err.find("80/80 runs") != std::string::npos);
+  CHECK(again.err.find("200/200 runs") != std::string::npos);
   for (const auto& [path, stamp] : stamps) CHECK(fs::last_write_time(path / "result.csv") == stamp);
   CHECK(without_wall_time(slurp(out / "runs.csv")) == without_wall_time(slurp(dir / "whole" / "runs.csv")));
   CHECK(slurp(out / "aggregate.csv").substr(0, 200) == slurp(dir / "whole" / "aggregate.csv").substr(0, 200));
