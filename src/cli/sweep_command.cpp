@@ -63,6 +63,10 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
 }
 
 int run(const SweepOptions& o) {
+  if (o.jobs < 0) {
+    std::cerr << "obs_track sweep: -j " << o.jobs << ": expected a number of threads >= 1 (0: all cores)\n";
+    return kExitBadInput;
+  }
   std::optional<sweep::Shard> shard;
   if (!o.shard.empty()) {
     shard = sweep::parse_shard(o.shard);
@@ -138,9 +142,10 @@ int run(const SweepOptions& o) {
     std::cerr << "obs_track sweep: " << e.what() << '\n';
     return kExitFailure;
   }
-  std::printf("%s: %zu runs, %zu ok, %zu failed (errors in the status and error columns) -> %s/runs.csv, "
-              "%s/aggregate.csv\n",
-              spec.name.c_str(), plan.runs.size(), counts.ok, counts.failed, o.out_dir.c_str(), o.out_dir.c_str());
+  std::printf("%s: %zu runs, %zu ok, %zu failed%s -> %s/runs.csv, %s/aggregate.csv\n", spec.name.c_str(),
+              plan.runs.size(), counts.ok, counts.failed,
+              counts.failed > 0 ? " (their errors: runs.csv's status and error columns)" : "", o.out_dir.c_str(),
+              o.out_dir.c_str());
   return counts.failed == 0 && counts.missing == 0 ? kExitOk : kExitRunFailed;
 }
 
