@@ -155,6 +155,26 @@ TEST_CASE("sweep --dry-run counts the runs and writes nothing", "[sweep_cli]") {
   fs::remove_all(dir);
 }
 
+TEST_CASE("a sweep too large, or with a run too long, is refused up front unless --force", "[sweep_cli]") {
+  const fs::path dir = scratch("limits");
+  // 2 x 200000 runs of 1251 samples: 5e8 samples, above the 2e8 per command.
+  const fs::path big = sweep_file(dir, "1-200000", 250);
+  const CliResult r = cli("sweep " + big.string() + " -o " + (dir / "out").string());
+  CHECK(r.code == 2);
+  CHECK(r.err.find("above the limit of 2e+08 samples per command") != std::string::npos);
+  CHECK(r.err.find("--force") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(!fs::exists(dir / "out"));
+  CHECK(cli("sweep " + big.string() + " -o " + (dir / "out").string() + " --dry-run --force").code == 0);
+  // One run longer than 1e6 samples: the scenario limit, lifted by --force as well.
+  const fs::path long_run = sweep_file(dir, "1", 1e6);
+  const CliResult l = cli("sweep " + long_run.string() + " -o " + (dir / "out").string() + " --dry-run");
+  CHECK(l.code == 2);
+  CHECK(l.err.find("simulation.duration") != std::string::npos);
+  CHECK(cli("sweep " + long_run.string() + " -o " + (dir / "out").string() + " --dry-run --force").code == 0);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a sweep killed with SIGKILL leaves no incomplete result and resumes what was unfinished", "[sweep_cli]") {
   const fs::path dir = scratch("kill");
   // 200 runs of about 13 ms each: a wide window for the kill even when the machine is busy.

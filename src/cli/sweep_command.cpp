@@ -12,6 +12,7 @@
 #include <mutex>
 #include <optional>
 
+#include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
@@ -35,6 +36,7 @@ struct SweepOptions {
   std::string shard;
   std::vector<std::string> overrides;
   bool dry_run = false;
+  bool force = false;
 };
 
 // Runs one planned run and stores it. Returns whether it finished ok; a failure to write is
@@ -79,9 +81,16 @@ int run(const SweepOptions& o) {
   sweep::SweepPlan plan;
   try {
     spec = sweep::load_sweep_spec(o.sweep_file);
-    plan = sweep::plan_sweep(spec, o.overrides);
+    plan = sweep::plan_sweep(spec, o.overrides, o.force ? LimitPolicy::lift : LimitPolicy::enforce);
   } catch (const io::ScenarioError& e) {
     for (const std::string& line : e.errors()) std::cerr << line << '\n';
+    return kExitBadInput;
+  }
+
+  // The whole sweep's work against the per-command limit, before anything is written.
+  if (!plan.groups.empty() &&
+      !within_work_limit("sweep", plan.groups, static_cast<double>(plan.runs.size()) / static_cast<double>(plan.groups.size()),
+                         o.force)) {
     return kExitBadInput;
   }
 
@@ -160,6 +169,7 @@ Action add_sweep_command(CLI::App& app) {
   cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
   cmd->add_option("--shard", o->shard, "Run only shard I of N (1-based), as in 2/8; merge with obs_track collect");
   add_set_option(*cmd, o->overrides);
+  cmd->add_flag("--force", o->force, "Run even what exceeds the limits on run length, solver sizes and total work");
   cmd->add_flag("--dry-run", o->dry_run, "Check the sweep file and count the runs (and those finished); run nothing");
   return [o] { return run(*o); };
 }

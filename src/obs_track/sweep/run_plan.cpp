@@ -108,7 +108,7 @@ std::optional<Shard> parse_shard(const std::string& text) {
   return shard;
 }
 
-SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& overrides) {
+SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& overrides, LimitPolicy limits) {
   SweepPlan plan;
   plan.timeseries = spec.timeseries;
   plan.has_replicates = spec.seeds.has_value();
@@ -155,7 +155,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
       }
     }
     try {
-      Scenario s = io::load_scenario(spec.base_path, arguments);
+      Scenario s = io::load_scenario(spec.base_path, arguments, limits);
       plan.groups.push_back(std::move(s));
       plan.group_values.push_back(std::move(values));
     } catch (const io::ScenarioError& e) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "obs_track/scenario/scenario.hpp"
+#include "obs_track/scenario/scenario_limits.hpp"
 #include "obs_track/sweep/sweep_spec.hpp"
 
 namespace obs_track::sweep {
@@ -36,7 +37,9 @@ struct SweepPlan {
 // line's --set), then each grid point's values, all through the scenario loader's --set path,
 // so every value is checked as if written in a scenario file. Problems with a value written in
 // the sweep file are reported at its line there. Throws io::ScenarioError with all problems.
-SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& overrides);
+// `limits` applies the scenario limits of scenario_limits.hpp to every grid point (--force lifts them).
+SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& overrides,
+                     LimitPolicy limits = LimitPolicy::enforce);
 
 // The scenario a run simulates: its grid point's, with its seed.
 Scenario run_scenario(const SweepPlan& plan, const PlannedRun& run);
