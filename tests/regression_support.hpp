@@ -68,7 +68,7 @@ inline void check_golden(const std::string& golden_file, const std::vector<std::
       const std::string column = c.name;
       if (expected.count(column + "_mean") == 0) continue;
       ++golden_columns;
-      if (c.clock_dependent || column == "integrator_steps" || column.rfind("health_", 0) == 0) continue;
+      if (c.kind != ColumnKind::result) continue;
       INFO("metric " << column);
       REQUIRE(m.*(c.member) == Approx(expected.at(column + "_mean")).epsilon(1e-6).margin(1e-9));
       ++checked;

@@ -17,13 +17,8 @@ using Index = GliderFeedbackIndex;
 
 namespace {
 
-InputBox glider_box() {
-  const GliderParams p;
-  InputBox box;
-  box.upper = Eigen::Vector3d(p.m0_max, p.rp1_max, p.delta_max);
-  box.lower = -box.upper;
-  return box;
-}
+// The glider's fixed input box (it does not depend on the state).
+InputBox glider_box() { return Glider(GliderParams{}).input_box(Feedback{}, 0.2); }
 
 }  // namespace
 

@@ -66,7 +66,7 @@ std::string without_column(const std::string& csv, const std::string& name) {
 // runs.csv without its clock-dependent columns (metrics.hpp marks them).
 std::string without_wall_time(std::string csv) {
   for (const obs_track::MetricColumn& c : obs_track::metric_columns())
-    if (c.clock_dependent) csv = without_column(csv, c.name);
+    if (c.clock_dependent()) csv = without_column(csv, c.name);
   return csv;
 }
 

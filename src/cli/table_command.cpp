@@ -94,7 +94,7 @@ std::string evaluate_claims(const std::vector<ClaimT>& claims, const std::vector
 // T3: the CBF's cost over the MPC's, per run (whole run) and per controller call, as means
 // over the seeds where both ran. Under `table` the runs share the cores, so `bench` gives the
 // figures to quote; the ratio is what the paper reports.
-std::string time_ratio_line(const char* vehicle, const std::vector<std::pair<const RunMetrics*, const RunMetrics*>>& runs) {
+std::string time_ratio_line(VehicleKind vehicle, const std::vector<std::pair<const RunMetrics*, const RunMetrics*>>& runs) {
   double mpc_run = 0, cbf_run = 0, mpc_ctrl = 0, cbf_ctrl = 0;
   for (const auto& [mpc, cbf] : runs) {
     mpc_run += mpc->wall_time_s;
@@ -106,10 +106,10 @@ std::string time_ratio_line(const char* vehicle, const std::vector<std::pair<con
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "  T3 %s, CBF / MPC: run time %.4f (%.4f s / %.4f s per run), controller time %.4f "
-                "(%.4f s / %.4f s per run); paper (run time): %s\n",
-                vehicle, mpc_run > 0 ? cbf_run / mpc_run : 0.0, cbf_run / n, mpc_run / n,
+                "(%.4f s / %.4f s per run); paper (run time): %.2f\n",
+                to_string(vehicle), mpc_run > 0 ? cbf_run / mpc_run : 0.0, cbf_run / n, mpc_run / n,
                 mpc_ctrl > 0 ? cbf_ctrl / mpc_ctrl : 0.0, cbf_ctrl / n, mpc_ctrl / n,
-                std::string(vehicle) == "glider" ? "0.05" : "0.75");
+                paper_run_time_ratio(vehicle));
   return buf;
 }
 
@@ -140,7 +140,7 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
       };
       out += "\n" + std::string(vehicle) + (p.vehicle == VehicleKind::glider ? " (T2)" : " (T1)") + ":";
       out += evaluate_claims(comparison_claims(), seeds, cases_at, per_seed_csv, vehicle);
-      out += time_ratio_line(vehicle, timed);
+      out += time_ratio_line(p.vehicle, timed);
     }
     return out;
   }

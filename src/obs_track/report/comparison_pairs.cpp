@@ -23,4 +23,12 @@ std::vector<ComparisonPair> find_comparison_pairs(const std::vector<Scenario>& s
   return pairs;
 }
 
+double paper_run_time_ratio(VehicleKind vehicle) {
+  switch (vehicle) {
+    case VehicleKind::unicycle: return 0.75;
+    case VehicleKind::glider: return 0.05;
+  }
+  return 0.0;
+}
+
 }  // namespace obs_track

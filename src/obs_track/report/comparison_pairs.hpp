@@ -17,4 +17,8 @@ struct ComparisonPair {
 // complete pair.
 std::vector<ComparisonPair> find_comparison_pairs(const std::vector<Scenario>& scenarios);
 
+// The paper's T3 (Section IV-E): the CBF run's time over the MPC run's, 0.75 for the unicycle
+// and 0.05 for the glider.
+double paper_run_time_ratio(VehicleKind vehicle);
+
 }  // namespace obs_track

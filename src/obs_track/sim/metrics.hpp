@@ -48,12 +48,20 @@ struct RunMetrics {
   double health_rotation_drift_max = 0;
 };
 
-// Name and member of every numeric summary column, in output order. Clock-dependent columns
-// differ between runs of the same scenario; everything else is bit-identical.
+// What a summary column is. Only clock columns differ between runs of the same scenario;
+// everything else is bit-identical.
+enum class ColumnKind {
+  result,      // a statistic of the run: regression tests compare it with golden values
+  clock,       // wall-clock time: differs from run to run
+  diagnostic,  // how the run was computed (solver steps, health checks): asserted where it matters
+};
+
+// Name and member of every numeric summary column, in output order.
 struct MetricColumn {
   const char* name;
   double RunMetrics::*member;
-  bool clock_dependent = false;
+  ColumnKind kind = ColumnKind::result;
+  bool clock_dependent() const { return kind == ColumnKind::clock; }
 };
 const std::vector<MetricColumn>& metric_columns();
 
