@@ -112,29 +112,29 @@ controller:
 filter:                       # safety filter on the nominal input
   type: none                  # none, or cbf: the observability CBF (paper Eq. 22), each input weighted by its bound
   gamma: 0.5                  # 1/s, class-K gain, alpha(B) = gamma B (> 0; 0.1-1 tried, 0.1 was often infeasible)
-  barriers:                   # the barriers of the CBF filter; the glider has det_op only (the others must stay
-                              # disabled: their derivatives are the unicycle's). At least one enabled
+  barriers:                   # the barriers of the CBF filter, each alone or beside the others, enforced together
+                              # (SLSQP on m0 and delta, each input weighted by its bound). At least one enabled
                               # with type cbf. Soft ones get a slack s >= 0 on their condition, at cost penalty s^2
-                              # beside ||u - u_nom||^2. Infeasible steps give up observability before min_range.
-    det_op:                   # the paper's h = B - margin, B = det(O_p)^2 (Eq. 16), first order: dh/dt + gamma h >= 0
+                              # beside the weighted input change. Infeasible steps give up observability before min_range.
+    det_op:                   # the paper's h = B - margin, B = det(O_p)^2 (Eq. 22), first order: dh/dt + gamma h >= 0
       enabled: true           # true or false
       margin: 0               # B_min, (m^2/s)^2 (>= 0): 0 is the paper's barrier; > 0 excludes a band around D = 0
-      soft: false             # must be false for the glider (its det_op barrier is hard)
-      penalty: 1e4            # weight of the slack squared (> 0; unused by the glider)
-    inverse_condition:        # h = sigma_min/sigma_max of O_p - threshold (paper Sec. IV-E), first order with gamma
+      soft: false             # true or false
+      penalty: 1e4            # weight of the slack squared (> 0)
+    inverse_condition:        # h = sigma_min/sigma_max of the horizontal O_p - threshold (paper Sec. IV-E), first order with gamma
       enabled: false          # true or false
       threshold: 0.1          # lowest inverse condition number kept (in [0, 1))
       soft: false             # true or false
       penalty: 1e4            # weight of the slack squared (> 0)
     covariance:               # h = trace_max - trace(P_pos) of the EKF, exponential CBF on the continuous Riccati
-      enabled: false          # equation (relative degree 2): h'' + 2 rate h' + rate^2 h >= 0; true or false
+      enabled: false          # equation (relative degree 3 for the glider): (d/dt + rate)^3 h >= 0; true or false
       trace_max: 0.02         # m^2, bound on trace of the EKF's position covariance (> 0)
-      rate: 0.5               # 1/s, double pole of the exponential CBF (> 0)
+      rate: 0.5               # 1/s, triple pole of the exponential CBF (> 0)
       soft: false             # true or false
       penalty: 1e4            # weight of the slack squared (> 0)
-    min_range:                # safety: h = ||p_r||^2 - distance^2 >= 0, exponential CBF (relative degree 2)
+    min_range:                # safety: h = r^2 - distance^2 >= 0 on the 3D range r, exponential CBF (relative degree 2)
       enabled: false          # true or false
-      distance: 0.3           # m, least distance to the target on the filter's position (> 0)
+      distance: 0.3           # m, least 3D distance to the target on the filter's position and measured depth (> 0)
       buffer: 0.03            # m, added to distance in the condition only: the sampled-data margin (>= 0)
       estimate_sigmas: 0      # k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos)) (>= 0)
       rate: 1.0               # 1/s, double pole of the exponential CBF (> 0)

@@ -50,11 +50,14 @@ TEST_CASE("filter.barriers values are checked with their expectation", "[io][bar
   }
 }
 
-TEST_CASE("the glider has det_op only", "[io][barriers]") {
-  const std::vector<std::string> found = problems(kGlider, {"filter.barriers.min_range.enabled=true"});
-  REQUIRE(found.size() == 1);
-  CHECK_THAT(found[0], Catch::Matchers::Contains(
-                           "filter.barriers.min_range.enabled: expected false (only det_op is available for vehicle.type glider)"));
+TEST_CASE("the glider takes every barrier, hard or soft, with the same checks", "[io][barriers]") {
+  CHECK(problems(kGlider, {"filter.barriers.min_range.enabled=true"}).empty());
   CHECK(problems(kGlider, {"filter.barriers.det_op.margin=0.001"}).empty());
-  CHECK(problems(kGlider, {"filter.barriers.det_op.soft=true"}).size() == 1);
+  CHECK(problems(kGlider, {"filter.barriers.det_op.soft=true"}).empty());
+  CHECK(problems(kGlider, {"filter.barriers.det_op.enabled=false", "filter.barriers.inverse_condition.enabled=true",
+                           "filter.barriers.covariance.enabled=true", "filter.barriers.covariance.soft=true"})
+            .empty());
+  const std::vector<std::string> found = problems(kGlider, {"filter.barriers.min_range.distance=-1"});
+  REQUIRE(found.size() == 1);
+  CHECK_THAT(found[0], Catch::Matchers::Contains("filter.barriers.min_range.distance"));
 }

@@ -30,24 +30,46 @@ struct GliderBarrierConstraint {
 GliderBarrierConstraint glider_barrier_constraint(const GliderParams& model, const Feedback& feedback, double gamma,
                                                   double margin = 0.0);
 
-// The filter takes one hard barrier through the barrier interface (control/barrier.hpp) whose
-// condition has the glider's shape: gain zero on r_p1, curvature zero but on the tail angle
-// (the det_op barrier, control/barriers/det_op_barrier.hpp). Several barriers, soft ones and
-// the unicycle-only barriers are not available for the glider yet.
+// The filter takes a list of barriers through the barrier interface (control/barrier.hpp). Every
+// glider barrier's condition has the shape above, linear in m0, quadratic in delta and free of
+// r_p1 (control/barriers/glider_relative_motion.hpp), so the problem stays two-dimensional:
+//   min sum_i ((u_i - u_nom_i) / u_i,max)^2 + sum_soft penalty_j s_j^2
+//   s.t. c_j(m0, delta) >= 0 (hard), c_j(m0, delta) + s_j >= 0 (soft), u in the box.
+// For a fixed tail angle every row is linear in m0, and the problem in m0 and the slacks is
+// solved exactly (an active-set QP, math/small_qp.hpp). Because each c_j is quadratic in delta,
+// the feasible set can come in two pieces, where SLSQP alone may stop in the wrong one; so the
+// filter takes the exact best m0 at 49 tail angles across the box (and the nominal one), then
+// polishes with NLopt SLSQP (a slack variable per soft row) from the best of them and from the
+// exact solution of the problem linearised in delta about the nominal. It applies the cheapest
+// point found that meets every hard condition. (tests/test_glider_barriers.cpp checks it against
+// a 301 x 301 grid.)
+//
+// With a single hard barrier (the paper's det_op) the original one-constraint solve is used,
+// unchanged, so Tables II and III stay bit-identical.
+//
+// Infeasible (no point found that meets every hard condition): as for the unicycle
+// (multi_barrier_filter.hpp), observability is given up first: the hard observability rows
+// become soft with penalty 1e6 on the condition divided by its reach over the box
+// (max(|c_m| m0_max, |c_d| delta_max, |c_dd| delta_max^2)), min_range staying hard; if that
+// fails too, every row is relaxed. The step is reported infeasible.
 class GliderCbfFilter final : public SafetyFilter {
  public:
-  explicit GliderCbfFilter(std::unique_ptr<Barrier> barrier) : barrier_(std::move(barrier)) {}
+  explicit GliderCbfFilter(BarrierList barriers);
+  explicit GliderCbfFilter(std::unique_ptr<Barrier> barrier);
   // The paper's filter: det_op with filter.gamma and filter.barriers.det_op.margin.
   GliderCbfFilter(const GliderParams& model, const CbfParams& params);
   const char* name() const override { return "cbf"; }
   FilterResult filter(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal) override;
-  std::vector<std::string> barrier_names() const override { return {barrier_->name()}; }
+  std::vector<std::string> barrier_names() const override;
 
  private:
-  // The SLSQP solve (with its linearised start and fallbacks) for c(u) >= 0.
+  // The SLSQP solve (with its linearised start and fallbacks) for one hard c(u) >= 0.
   static FilterResult enforce(const GliderBarrierConstraint& c, const InputBox& box, const Eigen::VectorXd& u_nominal);
+  // Several barriers, or soft ones.
+  FilterResult enforce_all(const std::vector<BarrierCondition>& conditions, const InputBox& box,
+                           const Eigen::VectorXd& u_nominal) const;
 
-  std::unique_ptr<Barrier> barrier_;
+  BarrierList barriers_;
 };
 
 }  // namespace obs_track

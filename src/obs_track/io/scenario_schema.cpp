@@ -459,34 +459,24 @@ void read_softness(MapReader& barrier, Params& params) {
   barrier.real("penalty", params.penalty, Range::positive);
 }
 
-void read_barriers(MapReader& barriers, BarrierParams& params, VehicleKind vehicle) {
+void read_barriers(MapReader& barriers, BarrierParams& params) {
   read_section(barriers, "det_op", [&](MapReader& b) {
     b.boolean("enabled", params.det_op.enabled);
     b.real("margin", params.det_op.margin, Range::non_negative);
     read_softness(b, params.det_op);
-    if (params.det_op.soft && vehicle != VehicleKind::unicycle)
-      b.report_expected("soft", "false (the glider's det_op barrier is hard; soft barriers are unicycle-only)");
   });
-  // Only the paper's barrier has the glider's non-affine derivative so far; the others are
-  // derived for the unicycle (control/barriers/).
-  auto unicycle_only = [&](MapReader& b, bool enabled) {
-    if (enabled && vehicle != VehicleKind::unicycle)
-      b.report_expected("enabled", "false (only det_op is available for " + vehicle_setting(vehicle) + ")");
-  };
   read_section(barriers, "inverse_condition", [&](MapReader& b) {
     b.boolean("enabled", params.inverse_condition.enabled);
     b.real("threshold", params.inverse_condition.threshold, Range::unit_interval);
     check(b, "threshold", params.inverse_condition.threshold, params.inverse_condition.threshold < 1.0,
           "a number in [0, 1) (sigma_min / sigma_max is at most 1)");
     read_softness(b, params.inverse_condition);
-    unicycle_only(b, params.inverse_condition.enabled);
   });
   read_section(barriers, "covariance", [&](MapReader& b) {
     b.boolean("enabled", params.covariance.enabled);
     b.real("trace_max", params.covariance.trace_max, Range::positive);
     b.real("rate", params.covariance.rate, Range::positive);
     read_softness(b, params.covariance);
-    unicycle_only(b, params.covariance.enabled);
   });
   read_section(barriers, "min_range", [&](MapReader& b) {
     b.boolean("enabled", params.min_range.enabled);
@@ -495,7 +485,6 @@ void read_barriers(MapReader& barriers, BarrierParams& params, VehicleKind vehic
     b.real("estimate_sigmas", params.min_range.estimate_sigmas, Range::non_negative);
     b.real("rate", params.min_range.rate, Range::positive);
     read_softness(b, params.min_range);
-    unicycle_only(b, params.min_range.enabled);
   });
 }
 
@@ -507,7 +496,7 @@ void read_filter(MapReader& filter, Scenario& scenario) {
   filter.choice("type", scenario.filter, kFilterKinds);
   filter.real("gamma", scenario.cbf.gamma, Range::positive);
   read_section(filter, "barriers",
-               [&](MapReader& barriers) { read_barriers(barriers, scenario.cbf.barriers, scenario.vehicle); });
+               [&](MapReader& barriers) { read_barriers(barriers, scenario.cbf.barriers); });
   if (scenario.filter == FilterKind::cbf && !any_barrier(scenario.cbf.barriers))
     filter.report("barriers", filter.path_of("barriers") +
                                   ": expected at least one barrier enabled with filter.type cbf, got none");

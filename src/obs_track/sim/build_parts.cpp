@@ -48,6 +48,27 @@ BarrierList unicycle_barriers(const Scenario& sc) {
   return list;
 }
 
+// The glider's barriers, in the same order (control/barriers/: each has a glider version on
+// the relative acceleration of glider_relative_motion.hpp).
+BarrierList glider_barriers(const Scenario& sc) {
+  const BarrierParams& b = sc.cbf.barriers;
+  BarrierList list;
+  if (b.det_op.enabled)
+    list.push_back(std::make_unique<GliderDetOpBarrier>(sc.glider, sc.cbf.gamma, b.det_op.margin, softness(b.det_op)));
+  if (b.inverse_condition.enabled)
+    list.push_back(std::make_unique<GliderInverseConditionBarrier>(sc.glider, sc.cbf.gamma, b.inverse_condition.threshold,
+                                                                   softness(b.inverse_condition)));
+  if (b.covariance.enabled)
+    list.push_back(std::make_unique<GliderCovarianceBarrier>(sc.glider, sc.glider_ekf, sc.simulation.dt,
+                                                             b.covariance.trace_max, b.covariance.rate,
+                                                             softness(b.covariance)));
+  if (b.min_range.enabled)
+    list.push_back(std::make_unique<GliderMinRangeBarrier>(sc.glider, b.min_range.distance, b.min_range.buffer,
+                                                           b.min_range.rate, softness(b.min_range),
+                                                           b.min_range.estimate_sigmas));
+  return list;
+}
+
 void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
   const Eigen::Vector2d rel0 = vec2(sc.initial.relative_position);
   parts.vehicle = std::make_unique<Unicycle>(sc.unicycle);
@@ -97,7 +118,7 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
                                                          sc.glider_initial.depth);
   }
   if (sc.filter == FilterKind::cbf) {
-    parts.filter = std::make_unique<GliderCbfFilter>(sc.glider, sc.cbf);
+    parts.filter = std::make_unique<GliderCbfFilter>(glider_barriers(sc));
   } else {
     parts.filter = std::make_unique<NoFilter>();
   }

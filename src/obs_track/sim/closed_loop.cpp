@@ -72,6 +72,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
     // Draw every channel's noise every sample, whatever the controller: the noise sequence is
     // then identical across the cases of a table.
     Eigen::VectorXd y = vehicle.measure(x, target);
+    const double true_range = y[0];  // both vehicles measure the range first
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += parts.noise_std[i] * noise.next();
 
     Clock::time_point t0 = Clock::now();
@@ -102,6 +103,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
     s.derived = vehicle.derived(x);
     s.target_position = target.position;
     s.true_relative = truth.position;
+    s.true_range = true_range;
     s.true_relative_velocity = truth.velocity;
     s.estimate = estimator.belief().mean;
     s.estimated_relative = estimator.relative_position();

@@ -44,6 +44,7 @@ const std::vector<MetricColumn>& metric_columns() {
       {"barrier_min_range_violated_steps", &RunMetrics::barrier_min_range_violated_steps},
       {"barrier_min_range_left_set_steps", &RunMetrics::barrier_min_range_left_set_steps},
       {"barrier_min_range_slack_max", &RunMetrics::barrier_min_range_slack_max},
+      {"range_min_m", &RunMetrics::range_min_m},
       {"health_ok", &RunMetrics::health_ok, ColumnKind::diagnostic},
       {"health_covariance_failures", &RunMetrics::health_covariance_failures, ColumnKind::diagnostic},
       {"health_first_covariance_failure_step", &RunMetrics::health_first_covariance_failure_step, ColumnKind::diagnostic},
@@ -104,11 +105,12 @@ void summarise_barrier(const RunRecord& record, const char* name, double& min, d
 
 RunMetrics compute_metrics(const RunRecord& record) {
   RunMetrics m;
-  Stats est, track;
+  Stats est, track, range;
   std::vector<double> t, c_true, c_est, c_full, c_gramian, pos_var_max;
   for (const SampleRecord& s : record.samples) {
     est.add((s.estimated_relative - s.true_relative).norm());
     track.add(s.true_relative.norm());
+    range.add(s.true_range);
     t.push_back(s.t);
     c_true.push_back(s.inv_cond_true);
     c_est.push_back(s.inv_cond_estimate);
@@ -128,6 +130,7 @@ RunMetrics compute_metrics(const RunRecord& record) {
   m.track_err_max_m = track.max;
   m.track_err_mean_m = track.sum / n;
   m.track_err_min_m = track.min;
+  m.range_min_m = range.min;
   m.obs_score_s = trapezoid(t, c_true);
   m.obs_score_est_s = trapezoid(t, c_est);
   m.obs_score_full_s = trapezoid(t, c_full);

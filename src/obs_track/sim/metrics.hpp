@@ -36,6 +36,9 @@ struct RunMetrics {
   // used. NaN for a barrier the run's filter does not have.
   double obs_score_gramian_s = 0;          // trapezoid of lambda_min/lambda_max of the empirical Gramian, s
   double ekf_pos_var_max_integral_m2s = 0; // trapezoid of lambda_max(P_pos), m^2 s
+  // The least true distance to the target (the noise-free range: 3D for the glider, equal to
+  // track_err_min_m for the unicycle): what min_range must keep.
+  double range_min_m = 0;
   double barrier_det_op_min = 0, barrier_det_op_violated_steps = 0, barrier_det_op_left_set_steps = 0, barrier_det_op_slack_max = 0;
   double barrier_inverse_condition_min = 0, barrier_inverse_condition_violated_steps = 0, barrier_inverse_condition_left_set_steps = 0,
          barrier_inverse_condition_slack_max = 0;

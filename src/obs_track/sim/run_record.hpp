@@ -17,6 +17,7 @@ struct SampleRecord {
   Eigen::VectorXd derived;         // the vehicle's derived quantities of the true state
   Eigen::Vector2d target_position;
   Eigen::Vector2d true_relative;   // tau_e
+  double true_range = 0.0;         // the noise-free range to the target (3D for the glider)
   Eigen::Vector2d true_relative_velocity;
   Eigen::VectorXd estimate;        // estimator's posterior mean after this sample's update
   Eigen::Vector2d estimated_relative;

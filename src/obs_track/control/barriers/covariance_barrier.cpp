@@ -3,6 +3,8 @@
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "obs_track/control/barriers/glider_relative_motion.hpp"
+
 namespace obs_track {
 
 namespace {
@@ -88,6 +90,67 @@ BarrierCondition UnicycleCovarianceBarrier::condition(const Feedback& fb) const 
   c.drift = r.h_ddot_drift + 2.0 * rate_ * r.h_dot + rate_ * rate_ * r.h;
   c.gain = r.h_ddot_gain;
   return c;
+}
+
+GliderCovarianceBarrier::GliderCovarianceBarrier(const GliderParams& model, const GliderEkfParams& ekf, double dt,
+                                                 double trace_max, double rate, BarrierSoftness softness)
+    : Barrier(softness),
+      model_(model),
+      qc_(ekf.process_std * ekf.process_std / dt),
+      rho_(1.0 / (ekf.range_std * ekf.range_std * dt)),
+      trace_max_(trace_max),
+      rate_(rate) {}
+
+Eigen::Matrix2d GliderCovarianceBarrier::covariance_rate(const Eigen::Vector3d& position,
+                                                         const Eigen::Matrix2d& P) const {
+  const Eigen::Vector2d w = P * position.head<2>();
+  const double M = position.squaredNorm();
+  Eigen::Matrix2d out = qc_ * Eigen::Matrix2d::Identity();
+  if (M > 0.0) out -= rho_ * w * w.transpose() / M;
+  return out;
+}
+
+GliderCovarianceRates GliderCovarianceBarrier::rates(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                                                     const Eigen::Matrix2d& P) const {
+  GliderCovarianceRates out;
+  out.h = trace_max_ - P.trace();
+  const Eigen::Vector2d p = position.head<2>(), v = velocity.head<2>();
+  const double e = position.z(), ve = velocity.z();
+  const double M = position.squaredNorm();
+  if (M <= 0.0) {
+    out.h_dot = -2.0 * qc_;
+    return out;
+  }
+  // w = P p, M = r^2, N = ||w||^2 and P with their rates; the second rates without the input's
+  // part (the terms in a_r, collected in the weight below).
+  const Eigen::Vector2d w = P * p;
+  const double N = w.squaredNorm();
+  const Eigen::Matrix2d P1 = covariance_rate(position, P);
+  const Eigen::Vector2d w1 = P1 * p + P * v;
+  const double M1 = 2.0 * p.dot(v) + 2.0 * e * ve;
+  const double N1 = 2.0 * w.dot(w1);
+  const Eigen::Matrix2d P2 =
+      -rho_ * (w1 * w.transpose() + w * w1.transpose()) / M + rho_ * (M1 / (M * M)) * w * w.transpose();
+  const Eigen::Vector2d w2 = P2 * p + 2.0 * P1 * v;              // + P a
+  const double M2 = 2.0 * v.squaredNorm() + 2.0 * ve * ve;       // + 2 p . a + 2 e a_e
+  const double N2 = 2.0 * w1.squaredNorm() + 2.0 * w.dot(w2);    // + 2 w . P a
+  const double s1 = N1 / M - N * M1 / (M * M);
+  const double s2 = N2 / M - 2.0 * N1 * M1 / (M * M) - N * M2 / (M * M) + 2.0 * N * M1 * M1 / (M * M * M);
+  out.h_dot = -2.0 * qc_ + rho_ * N / M;
+  out.h_ddot = rho_ * s1;
+  out.h_dddot_drift = rho_ * s2;
+  const Eigen::Vector2d g = 2.0 * (P * w) / M - (2.0 * N / (M * M)) * p;
+  out.h_dddot_weight = rho_ * Eigen::Vector3d(g.x(), g.y(), -2.0 * N * e / (M * M));
+  return out;
+}
+
+BarrierCondition GliderCovarianceBarrier::condition(const Feedback& fb) const {
+  const GliderRelativeMotion m = glider_relative_motion(model_, fb);
+  const Eigen::Matrix2d P = fb.covariance.topLeftCorner<2, 2>();
+  const GliderCovarianceRates r = rates(m.position, m.velocity, P);
+  const double l = rate_;
+  const double drift = r.h_dddot_drift + 3.0 * l * r.h_ddot + 3.0 * l * l * r.h_dot + l * l * l * r.h;
+  return glider_condition(m, r.h, drift, r.h_dddot_weight);
 }
 
 }  // namespace obs_track

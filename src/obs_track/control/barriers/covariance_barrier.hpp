@@ -56,4 +56,43 @@ class UnicycleCovarianceBarrier final : public Barrier {
   double rate_;
 };
 
+// The same barrier for the glider, whose EKF estimates the horizontal position p only
+// (estimation/glider_ekf.hpp: F = I, the measured velocity drives it). Its Riccati equation has
+// no A term, P' = Q_c - rho P H^T H P with H = p^T / r the horizontal part of the 3D range's
+// gradient (r^2 = ||p||^2 + e^2, e the depth below the target) and rho = R_c^{-1}:
+//   h = c_max - trace(P),  h' = -trace(Q_c) + rho s,  s = ||P p||^2 / r^2.
+// s depends on p, e and P, none of which the input reaches within one derivative, and s' on
+// their rates p' = v_r, e' and P': h has relative degree 3 (the input enters through the
+// relative acceleration a_r(u) in p'' and e'', control/barriers/glider_relative_motion.hpp).
+// h'' = rho s' and h''' = rho s'' are written out in the .cpp (product and quotient rules on
+// w = P p, N = ||w||^2, M = r^2); s'' is affine in (p'', e''). The condition is the
+// exponential CBF with a triple pole at -lambda (`rate`):
+//   h''' + 3 lambda h'' + 3 lambda^2 h' + lambda^3 h >= 0.
+struct GliderCovarianceRates {
+  double h = 0.0, h_dot = 0.0, h_ddot = 0.0;
+  double h_dddot_drift = 0.0;                               // h''' at a_r = 0
+  Eigen::Vector3d h_dddot_weight = Eigen::Vector3d::Zero();  // h''' = drift + weight . a_r
+};
+
+class GliderCovarianceBarrier final : public Barrier {
+ public:
+  GliderCovarianceBarrier(const GliderParams& model, const GliderEkfParams& ekf, double dt, double trace_max,
+                          double rate, BarrierSoftness softness);
+  const char* name() const override { return "covariance"; }
+  BarrierCondition condition(const Feedback& feedback) const override;
+
+  // At the relative position (x_r, y_r, e) and velocity (v_xr, v_yr, e') and the 2x2 P.
+  GliderCovarianceRates rates(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                              const Eigen::Matrix2d& covariance) const;
+  // P' (the model behind the derivatives, for tests).
+  Eigen::Matrix2d covariance_rate(const Eigen::Vector3d& position, const Eigen::Matrix2d& covariance) const;
+
+ private:
+  GliderParams model_;
+  double qc_;   // Q_c = qc I
+  double rho_;  // R_c^{-1}
+  double trace_max_;
+  double rate_;
+};
+
 }  // namespace obs_track

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "obs_track/control/barriers/glider_relative_motion.hpp"
 #include "obs_track/math/observability.hpp"
 
 namespace obs_track {
@@ -41,6 +42,25 @@ BarrierCondition UnicycleInverseConditionBarrier::condition(const Feedback& fb) 
   c.drift = r.drift + gamma_ * c.value;
   c.gain = r.gain;
   return c;
+}
+
+BarrierCondition GliderInverseConditionBarrier::condition(const Feedback& fb) const {
+  const GliderRelativeMotion m = glider_relative_motion(model_, fb);
+  const Eigen::Vector2d p = m.position.head<2>(), vr = m.velocity.head<2>();
+  const double D = p.x() * vr.y() - p.y() * vr.x();
+  const double F = p.squaredNorm() + vr.squaredNorm();
+  const double c = F > 0.0 ? inverse_condition_number_2x2(p.x(), p.y(), vr.x(), vr.y()) : 0.0;
+  const double value = c - threshold_;
+  if (F <= 0.0) return glider_condition(m, value, gamma_ * value, Eigen::Vector3d::Zero());
+  // dc/dt = k (sign(D) D' F - |D| F'), k = (dc/dg) / F^2, as for the unicycle (header); the
+  // part of D' and F' in a_r is (-y_r, x_r) . a_r and 2 v_r . a_r, the rest is 2 p_r . v_r in F'.
+  const double sign = D >= 0.0 ? 1.0 : -1.0;
+  const double q = std::abs(D);
+  const double c2 = c * c;
+  const double k = (1.0 + c2) * (1.0 + c2) / std::max(1.0 - c2, 1e-6) / (F * F);
+  const Eigen::Vector2d w = k * (sign * F * Eigen::Vector2d(-p.y(), p.x()) - 2.0 * q * vr);
+  const double drift = -k * q * 2.0 * p.dot(vr) + gamma_ * value;
+  return glider_condition(m, value, drift, Eigen::Vector3d(w.x(), w.y(), 0.0));
 }
 
 }  // namespace obs_track

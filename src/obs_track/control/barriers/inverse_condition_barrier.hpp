@@ -15,6 +15,7 @@
 // from the boundary whenever c_min < 0.999, where the gain's size does not matter.
 
 #include "obs_track/control/barrier.hpp"
+#include "obs_track/scenario/scenario.hpp"
 
 namespace obs_track {
 
@@ -35,6 +36,22 @@ class UnicycleInverseConditionBarrier final : public Barrier {
   BarrierCondition condition(const Feedback& feedback) const override;
 
  private:
+  double gamma_;
+  double threshold_;
+};
+
+// The same barrier for the glider, on its horizontal O_p (paper Eq. 22): D' = x_r a_yr - y_r a_xr
+// and F' = 2 p_r . v_r + 2 v_r . a_r, so dc/dt = drift + w . a_r with the relative acceleration
+// a_r(u) of control/barriers/glider_relative_motion.hpp: linear in m0, quadratic in delta.
+class GliderInverseConditionBarrier final : public Barrier {
+ public:
+  GliderInverseConditionBarrier(const GliderParams& model, double gamma, double threshold, BarrierSoftness softness)
+      : Barrier(softness), model_(model), gamma_(gamma), threshold_(threshold) {}
+  const char* name() const override { return "inverse_condition"; }
+  BarrierCondition condition(const Feedback& feedback) const override;
+
+ private:
+  GliderParams model_;
   double gamma_;
   double threshold_;
 };

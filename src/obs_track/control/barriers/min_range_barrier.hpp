@@ -21,6 +21,7 @@
 // sample in the derivative: P changes slowly once the EKF has converged).
 
 #include "obs_track/control/barrier.hpp"
+#include "obs_track/scenario/scenario.hpp"
 
 namespace obs_track {
 
@@ -37,6 +38,33 @@ class UnicycleMinRangeBarrier final : public Barrier {
   double distance_;
   double buffer_;  // m, added to the distance in the condition only
   double rate_;  // lambda, 1/s
+  double estimate_sigmas_;
+};
+
+// The same barrier for the glider, on the 3D distance (the target swims at a constant depth):
+// h = ||p_r||^2 + (z - z_ta)^2 - d_min^2, again relative degree 2 (the inputs act on the body
+// acceleration), h'' = 2 ||v_r||^2 + 2 p_r . a_r(u) with the 3D relative acceleration of
+// control/barriers/glider_relative_motion.hpp, linear in m0 and quadratic in delta. Buffer,
+// rate and estimate_sigmas (on the EKF's horizontal covariance) as above.
+class GliderMinRangeBarrier final : public Barrier {
+ public:
+  GliderMinRangeBarrier(const GliderParams& model, double distance, double buffer, double rate,
+                        BarrierSoftness softness, double estimate_sigmas = 0.0)
+      : Barrier(softness),
+        model_(model),
+        distance_(distance),
+        buffer_(buffer),
+        rate_(rate),
+        estimate_sigmas_(estimate_sigmas) {}
+  const char* name() const override { return "min_range"; }
+  BarrierCondition condition(const Feedback& feedback) const override;
+  bool safety() const override { return true; }
+
+ private:
+  GliderParams model_;
+  double distance_;
+  double buffer_;
+  double rate_;
   double estimate_sigmas_;
 };
 
