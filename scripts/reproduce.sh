@@ -9,6 +9,7 @@
 #   results/beta_sweep_{unicycle,glider}*         the MPC's weight beta swept (scenarios/studies/)
 #   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)
 #   results/barriers_mc.*, results/figure5.{png,svg}  the barrier study (scenarios/studies/barriers/)
+#   results/barriers_glider*_mc.*, results/figure6.{png,svg}  the glider's barrier study
 # Set SEEDS (default 1-100) to change the Monte Carlo.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -93,11 +94,25 @@ done
 "$bin" table scenarios/paper/table2/output_nocbf.yaml scenarios/paper/table2/output_cbf.yaml \
   scenarios/studies/barriers/glider_det_op_margin.yaml --seeds "${SEEDS:-1-100}" -o "$res/barriers_glider_mc.csv" \
   --markdown "$res/barriers_glider_mc.md" || [ $? -eq 3 ]
+echo "== barriers, glider: the same with the target at 3 m depth, inside the glide band (issue 7)"
+gbarriers=()
+for b in none det_op det_op_min_range inverse_condition inverse_condition_min_range inverse_condition_high \
+         covariance covariance_min_range covariance_soft_min_range min_range; do
+  gbarriers+=("scenarios/studies/barriers/glider_$b.yaml")
+done
+"$bin" table "${gbarriers[@]}" --seeds "${SEEDS:-1-100}" -o "$res/barriers_glider_depth3_mc.csv" \
+  --markdown "$res/barriers_glider_depth3_mc.md" || [ $? -eq 3 ]
 specs=()
 for b in det_op det_op_min_range inverse_condition; do
   "$bin" run "scenarios/studies/barriers/$b.yaml" -o "$res/runs/barriers/$b" >/dev/null || continue
   specs+=("$res/runs/barriers/$b=$b")
 done
 "$root/scripts/plot-paths.sh" -o "$res/figure5" -t "Unicycle, output feedback: barriers (seed 1)" "${specs[@]}"
+specs=()
+for b in det_op det_op_min_range covariance min_range; do
+  "$bin" run "scenarios/studies/barriers/glider_$b.yaml" -o "$res/runs/barriers/glider_$b" >/dev/null || continue
+  specs+=("$res/runs/barriers/glider_$b=$b")
+done
+"$root/scripts/plot-paths.sh" -o "$res/figure6" -t "Glider, output feedback, target at 3 m depth: barriers (seed 1, x-y)" "${specs[@]}"
 
-echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, figure5.{png,svg}"
+echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, barriers_glider*_mc*, figure{5,6}.{png,svg}"

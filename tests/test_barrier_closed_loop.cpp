@@ -56,3 +56,41 @@ TEST_CASE("the paper's barrier never leaves its set, and reports a column per ba
   CHECK(m.obs_score_gramian_s > 0.0);
   CHECK(m.ekf_pos_var_max_integral_m2s > 0.0);
 }
+
+TEST_CASE("glider: min_range holds at every feasible sample beside each observability barrier",
+          "[barriers][closed_loop][glider]") {
+  // The glider study's rows with min_range (0.8 m in 3D, the target at 3 m depth inside the
+  // glide band), under state and output feedback.
+  std::vector<Scenario> runs;
+  for (const char* stem : {"glider_det_op_min_range", "glider_inverse_condition_min_range",
+                           "glider_covariance_soft_min_range", "glider_min_range"}) {
+    const Scenario base = io::load_scenario(test::source_path(std::string("scenarios/studies/barriers/") + stem + ".yaml"));
+    for (FeedbackKind feedback : {FeedbackKind::state, FeedbackKind::output}) {
+      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+        runs.push_back(base);
+        runs.back().feedback = feedback;
+        runs.back().noise.seed = seed;
+      }
+    }
+  }
+  const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    INFO(runs[i].name << " feedback " << to_string(runs[i].feedback) << " seed " << runs[i].noise.seed);
+    REQUIRE(out[i].metrics.has_value());
+    const RunMetrics& m = *out[i].metrics;
+    // Forward invariance: h never turns negative after a sample inside the set where
+    // min_range's condition was met. Where the filter had to give min_range up (the glider
+    // cannot always brake: unmet steps), h may dip and then return.
+    CHECK(m.barrier_min_range_left_set_steps == 0);
+    const double d = runs[i].cbf.barriers.min_range.distance;
+    if (m.barrier_min_range_unmet_steps == 0) {
+      CHECK(m.barrier_min_range_violated_steps == 0);
+      CHECK(m.barrier_min_range_min >= 0.0);
+      // On the truth: with state feedback the filter's position is the true one (the depth is
+      // measured with 1 cm noise, well inside the 3 cm buffer).
+      if (runs[i].feedback == FeedbackKind::state) CHECK(m.range_min_m >= d);
+    }
+    if (runs[i].cbf.barriers.covariance.enabled && runs[i].feedback == FeedbackKind::output)
+      CHECK(m.barrier_covariance_slack_max > 0.0);
+  }
+}

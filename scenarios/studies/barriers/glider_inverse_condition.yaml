@@ -1,7 +1,7 @@
 # Barrier study (issue 7), glider: Table II's output-feedback case, but with the target at
 # 3 m depth, inside the glider's 1-5 m glide band, so that the glider passes its depth and a
 # 3D min_range can bind (at Table II's surface target the range never falls below 1 m).
-# sigma_min/sigma_max of the horizontal O_p >= 0.1 instead of the paper's barrier.
+# sigma_min/sigma_max of the horizontal O_p >= 0.02 instead of the paper's barrier (0.1 is too high for the glider: glider_inverse_condition_high.yaml).
 # Run with the others: see README, "Beyond the paper" (the glider study). Unset keys take
 # their defaults (configs/glider.yaml).
 schema_version: 1
@@ -14,5 +14,5 @@ filter:
   type: cbf
   barriers:
     det_op: {enabled: false}
-    inverse_condition: {enabled: true, threshold: 0.1}
+    inverse_condition: {enabled: true, threshold: 0.02}
 feedback: output

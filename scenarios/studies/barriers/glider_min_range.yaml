@@ -1,7 +1,7 @@
 # Barrier study (issue 7), glider: Table II's output-feedback case, but with the target at
 # 3 m depth, inside the glider's 1-5 m glide band, so that the glider passes its depth and a
 # 3D min_range can bind (at Table II's surface target the range never falls below 1 m).
-# min_range alone (0.5 m, buffer 0.03 m + 2 EKF standard deviations).
+# min_range alone (0.8 m, buffer 0.03 m + 2 EKF standard deviations).
 # Run with the others: see README, "Beyond the paper" (the glider study). Unset keys take
 # their defaults (configs/glider.yaml).
 schema_version: 1
@@ -14,5 +14,5 @@ filter:
   type: cbf
   barriers:
     det_op: {enabled: false}
-    min_range: {enabled: true, distance: 0.5, buffer: 0.03, estimate_sigmas: 2}
+    min_range: {enabled: true, distance: 0.8, buffer: 0.03, estimate_sigmas: 2}
 feedback: output

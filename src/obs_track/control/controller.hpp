@@ -3,6 +3,7 @@
 // command as little as needed (paper Eq. 17).
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,12 +49,15 @@ const char* to_string(FilterStatus);
 
 // One barrier's part in a filtered step (control/barrier.hpp): its value h at the filter's
 // state, the residual of its condition at the applied input (>= 0 when it holds), the slack a
-// soft barrier used (0 for hard ones), and whether its row was in the QP's active set.
+// soft barrier used (0 for hard ones), whether its row was in the QP's active set, and whether
+// its condition was met at the applied input (residual >= 0 up to the solver's tolerance): false
+// when the filter gave it up on an infeasible step, or a soft barrier used its slack.
 struct BarrierReport {
   double value = 0.0;
   double residual = 0.0;
   double slack = 0.0;
   bool active = false;
+  bool met = true;
 };
 
 struct FilterResult {
@@ -65,6 +69,10 @@ struct FilterResult {
   // The size of the constraint's terms (|Lf B| + alpha(B) + |Lg B u|, or the like): the run's
   // health check judges a negative residual relative to it, as rounding scales with it.
   double residual_scale = 1.0;
+  // With several barriers, the smallest residual / scale over the hard ones (0 when all are
+  // soft): what the health check judges instead, since a soft barrier's residual is negative by
+  // design whenever it uses its slack. Unset: residual / residual_scale.
+  std::optional<double> hard_relative_residual;
 };
 
 class SafetyFilter {

@@ -359,7 +359,7 @@ FilterResult GliderCbfFilter::filter(const Feedback& fb, const InputBox& box, co
   const BarrierCondition& k = conds[0];
   FilterResult r = enforce(quadratic_in_delta(k), box, u_nominal);
   r.barrier = k.value;
-  r.barriers = {{k.value, r.residual, 0.0, r.status == FilterStatus::active}};
+  r.barriers = {{k.value, r.residual, 0.0, r.status == FilterStatus::active, r.status != FilterStatus::infeasible}};
   return r;
 }
 
@@ -487,11 +487,17 @@ FilterResult GliderCbfFilter::enforce_all(const std::vector<BarrierCondition>& c
     rep.residual = row.c.value(r.u[0], r.u[2]);
     rep.slack = barriers_[j]->softness().soft ? std::max(0.0, -rep.residual) : 0.0;
     rep.active = changed && rep.residual <= 1e-6 * row.reach;
+    rep.met = rep.residual >= -1e-9 * std::max(std::abs(row.c.c0), row.reach);
   }
   if (r.status == FilterStatus::active && !changed) r.status = FilterStatus::inactive;
   r.barrier = r.barriers.empty() ? 0.0 : r.barriers[0].value;
   r.residual = r.barriers.empty() ? 0.0 : r.barriers[0].residual;
   if (!rows.empty()) r.residual_scale = std::max(std::abs(rows[0].c.c0), rows[0].reach);
+  double hard = 0.0;
+  for (std::size_t j = 0; j < rows.size(); ++j)
+    if (!barriers_[j]->softness().soft)
+      hard = std::min(hard, r.barriers[j].residual / std::max(std::abs(rows[j].c.c0), rows[j].reach));
+  r.hard_relative_residual = hard;
   return r;
 }
 

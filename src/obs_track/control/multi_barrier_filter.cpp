@@ -12,6 +12,7 @@ namespace obs_track {
 namespace {
 
 constexpr double kFallbackPenalty = 1e6;
+constexpr double kMetTolerance = 1e-9;  // relative: the QP's solution is exact up to rounding
 
 // The size of a condition's terms at u (|drift| + |gain u|): the run's health check judges a
 // negative residual relative to it, as rounding scales with it.
@@ -95,7 +96,7 @@ FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box,
     r.u = s.u;
     r.barrier = conds[0].value;
     r.residual = s.residual;
-    r.barriers[0] = {conds[0].value, s.residual, 0.0, s.status == QpStatus::active};
+    r.barriers[0] = {conds[0].value, s.residual, 0.0, s.status == QpStatus::active, s.status != QpStatus::infeasible};
     r.residual_scale = residual_scale(conds[0], r.u);
     switch (s.status) {
       case QpStatus::inactive: r.status = FilterStatus::inactive; break;
@@ -129,11 +130,17 @@ FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box,
     rep.residual = conds[j].drift + conds[j].gain.dot(r.u);
     rep.slack = barriers_[j]->softness().soft ? std::max(0.0, -rep.residual) : 0.0;
     rep.active = s.active[j] && s.multipliers[static_cast<Eigen::Index>(j)] > 0.0;
+    rep.met = rep.residual >= -kMetTolerance * residual_scale(conds[j], r.u);
     if (rep.active && r.status == FilterStatus::inactive) r.status = FilterStatus::active;
   }
   r.barrier = r.barriers.empty() ? 0.0 : r.barriers[0].value;
   r.residual = r.barriers.empty() ? 0.0 : r.barriers[0].residual;
   if (!conds.empty()) r.residual_scale = residual_scale(conds[0], r.u);
+  double hard = 0.0;
+  for (std::size_t j = 0; j < conds.size(); ++j)
+    if (!barriers_[j]->softness().soft)
+      hard = std::min(hard, r.barriers[j].residual / std::max(residual_scale(conds[j], r.u), 1e-300));
+  r.hard_relative_residual = hard;
   return r;
 }
 

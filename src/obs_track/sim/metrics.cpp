@@ -32,18 +32,22 @@ const std::vector<MetricColumn>& metric_columns() {
       {"barrier_det_op_violated_steps", &RunMetrics::barrier_det_op_violated_steps},
       {"barrier_det_op_left_set_steps", &RunMetrics::barrier_det_op_left_set_steps},
       {"barrier_det_op_slack_max", &RunMetrics::barrier_det_op_slack_max},
+      {"barrier_det_op_unmet_steps", &RunMetrics::barrier_det_op_unmet_steps},
       {"barrier_inverse_condition_min", &RunMetrics::barrier_inverse_condition_min},
       {"barrier_inverse_condition_violated_steps", &RunMetrics::barrier_inverse_condition_violated_steps},
       {"barrier_inverse_condition_left_set_steps", &RunMetrics::barrier_inverse_condition_left_set_steps},
       {"barrier_inverse_condition_slack_max", &RunMetrics::barrier_inverse_condition_slack_max},
+      {"barrier_inverse_condition_unmet_steps", &RunMetrics::barrier_inverse_condition_unmet_steps},
       {"barrier_covariance_min", &RunMetrics::barrier_covariance_min},
       {"barrier_covariance_violated_steps", &RunMetrics::barrier_covariance_violated_steps},
       {"barrier_covariance_left_set_steps", &RunMetrics::barrier_covariance_left_set_steps},
       {"barrier_covariance_slack_max", &RunMetrics::barrier_covariance_slack_max},
+      {"barrier_covariance_unmet_steps", &RunMetrics::barrier_covariance_unmet_steps},
       {"barrier_min_range_min", &RunMetrics::barrier_min_range_min},
       {"barrier_min_range_violated_steps", &RunMetrics::barrier_min_range_violated_steps},
       {"barrier_min_range_left_set_steps", &RunMetrics::barrier_min_range_left_set_steps},
       {"barrier_min_range_slack_max", &RunMetrics::barrier_min_range_slack_max},
+      {"barrier_min_range_unmet_steps", &RunMetrics::barrier_min_range_unmet_steps},
       {"range_min_m", &RunMetrics::range_min_m},
       {"health_ok", &RunMetrics::health_ok, ColumnKind::diagnostic},
       {"health_covariance_failures", &RunMetrics::health_covariance_failures, ColumnKind::diagnostic},
@@ -74,32 +78,39 @@ struct Stats {
   }
 };
 
-// The summary of one barrier kind over the run: NaN in all three when the run has no such
-// barrier. A step counts as violated when h < 0 although the filter found the QP feasible.
-void summarise_barrier(const RunRecord& record, const char* name, double& min, double& violated, double& left_set,
-                       double& slack_max) {
+struct BarrierSummary {
+  double min = 0, violated = 0, left_set = 0, slack_max = 0, unmet = 0;
+};
+
+// The summary of one barrier kind over the run: NaN in all when the run has no such barrier.
+// A step counts as violated when h < 0 although the filter found the QP feasible; as leaving the
+// set when h turned negative right after a sample with h >= 0 where the barrier's own condition
+// was met (with several barriers, a step can be infeasible for another barrier while this one's
+// condition holds); as unmet when the barrier's condition was not met at the applied input.
+void summarise_barrier(const RunRecord& record, const char* name, BarrierSummary& out) {
   const auto& names = record.labels.barrier_names;
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end()) {
-    min = violated = left_set = slack_max = std::numeric_limits<double>::quiet_NaN();
+    out.min = out.violated = out.left_set = out.slack_max = out.unmet = std::numeric_limits<double>::quiet_NaN();
     return;
   }
   const std::size_t j = static_cast<std::size_t>(it - names.begin());
-  min = std::numeric_limits<double>::infinity();
-  violated = left_set = slack_max = 0.0;
+  out.min = std::numeric_limits<double>::infinity();
+  out.violated = out.left_set = out.slack_max = out.unmet = 0.0;
   for (std::size_t k = 0; k < record.samples.size(); ++k) {
     const SampleRecord& s = record.samples[k];
     const BarrierReport& b = s.barriers[j];
-    min = std::min(min, b.value);
-    if (b.value < 0.0 && s.filter_status != FilterStatus::infeasible) violated += 1;
+    out.min = std::min(out.min, b.value);
+    if (b.value < 0.0 && s.filter_status != FilterStatus::infeasible) out.violated += 1;
+    if (!b.met) out.unmet += 1;
     if (k > 0) {
-      const SampleRecord& before = record.samples[k - 1];
-      if (b.value < 0.0 && before.barriers[j].value >= 0.0 && before.filter_status != FilterStatus::infeasible)
-        left_set += 1;
+      const BarrierReport& before = record.samples[k - 1].barriers[j];
+      if (b.value < 0.0 && before.value >= 0.0 && before.met) out.left_set += 1;
     }
-    slack_max = std::max(slack_max, b.slack);
+    out.slack_max = std::max(out.slack_max, b.slack);
   }
 }
+
 
 }  // namespace
 
@@ -141,13 +152,25 @@ RunMetrics compute_metrics(const RunRecord& record) {
   m.integrator_steps = static_cast<double>(record.integrator.steps);
   m.obs_score_gramian_s = trapezoid(t, c_gramian);
   m.ekf_pos_var_max_integral_m2s = trapezoid(t, pos_var_max);
-  summarise_barrier(record, "det_op", m.barrier_det_op_min, m.barrier_det_op_violated_steps, m.barrier_det_op_left_set_steps, m.barrier_det_op_slack_max);
-  summarise_barrier(record, "inverse_condition", m.barrier_inverse_condition_min,
-                    m.barrier_inverse_condition_violated_steps, m.barrier_inverse_condition_left_set_steps, m.barrier_inverse_condition_slack_max);
-  summarise_barrier(record, "covariance", m.barrier_covariance_min, m.barrier_covariance_violated_steps, m.barrier_covariance_left_set_steps,
-                    m.barrier_covariance_slack_max);
-  summarise_barrier(record, "min_range", m.barrier_min_range_min, m.barrier_min_range_violated_steps, m.barrier_min_range_left_set_steps,
-                    m.barrier_min_range_slack_max);
+  auto barrier = [&](const char* name, double& min, double& violated, double& left_set, double& slack_max,
+                     double& unmet) {
+    BarrierSummary b;
+    summarise_barrier(record, name, b);
+    min = b.min;
+    violated = b.violated;
+    left_set = b.left_set;
+    slack_max = b.slack_max;
+    unmet = b.unmet;
+  };
+  barrier("det_op", m.barrier_det_op_min, m.barrier_det_op_violated_steps, m.barrier_det_op_left_set_steps,
+          m.barrier_det_op_slack_max, m.barrier_det_op_unmet_steps);
+  barrier("inverse_condition", m.barrier_inverse_condition_min, m.barrier_inverse_condition_violated_steps,
+          m.barrier_inverse_condition_left_set_steps, m.barrier_inverse_condition_slack_max,
+          m.barrier_inverse_condition_unmet_steps);
+  barrier("covariance", m.barrier_covariance_min, m.barrier_covariance_violated_steps,
+          m.barrier_covariance_left_set_steps, m.barrier_covariance_slack_max, m.barrier_covariance_unmet_steps);
+  barrier("min_range", m.barrier_min_range_min, m.barrier_min_range_violated_steps, m.barrier_min_range_left_set_steps,
+          m.barrier_min_range_slack_max, m.barrier_min_range_unmet_steps);
   const RunHealth& h = record.health;
   m.health_ok = h.ok() ? 1.0 : 0.0;
   m.health_covariance_failures = static_cast<double>(h.covariance_failures);

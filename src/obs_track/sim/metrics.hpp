@@ -31,8 +31,9 @@ struct RunMetrics {
   // Issue 7 (kept together): the second observability score, the EKF's own measure, and per
   // barrier kind the minimum of its value h over the run, the steps where h < 0 although the
   // filter reported the step feasible, the steps where h became negative right after a
-  // feasible step with h >= 0 (the set was left: a failure of forward invariance, unlike a
-  // slow return into a set the run started outside of), and the largest slack a soft barrier
+  // sample with h >= 0 where the barrier's own condition was met (the set was left: a failure
+  // of forward invariance, unlike a slow return into a set the run started outside of or was
+  // pushed out of while the condition could not be met), and the largest slack a soft barrier
   // used. NaN for a barrier the run's filter does not have.
   double obs_score_gramian_s = 0;          // trapezoid of lambda_min/lambda_max of the empirical Gramian, s
   double ekf_pos_var_max_integral_m2s = 0; // trapezoid of lambda_max(P_pos), m^2 s
@@ -44,6 +45,10 @@ struct RunMetrics {
          barrier_inverse_condition_slack_max = 0;
   double barrier_covariance_min = 0, barrier_covariance_violated_steps = 0, barrier_covariance_left_set_steps = 0, barrier_covariance_slack_max = 0;
   double barrier_min_range_min = 0, barrier_min_range_violated_steps = 0, barrier_min_range_left_set_steps = 0, barrier_min_range_slack_max = 0;
+  // Samples where the barrier's condition was not met at the applied input (given up on an
+  // infeasible step, or a soft barrier's slack used).
+  double barrier_det_op_unmet_steps = 0, barrier_inverse_condition_unmet_steps = 0, barrier_covariance_unmet_steps = 0,
+         barrier_min_range_unmet_steps = 0;
   // Numerical health (sim/run_health.hpp); a healthy run has 1, 0, -1, 0, 0 and a drift near 1e-10.
   double health_ok = 1;
   double health_covariance_failures = 0, health_first_covariance_failure_step = -1;

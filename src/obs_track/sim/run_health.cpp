@@ -22,7 +22,8 @@ void HealthMonitor::check_covariance(const Eigen::MatrixXd& P, long step) {
 
 void HealthMonitor::check_barrier(const FilterResult& r) {
   if (r.status != FilterStatus::inactive && r.status != FilterStatus::active) return;
-  const double relative = r.residual / std::max(r.residual_scale, 1e-300);
+  const double relative =
+      r.hard_relative_residual ? *r.hard_relative_residual : r.residual / std::max(r.residual_scale, 1e-300);
   // NaN compares false everywhere: count it as a violation explicitly.
   if (std::isnan(relative) || relative < -health::kBarrierTolerance) ++health_.barrier_violations;
   health_.barrier_residual_min = std::min(health_.barrier_residual_min, relative);
