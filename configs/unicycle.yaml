@@ -97,3 +97,8 @@ integrator:                   # CVODE, integrating the plant over each sample in
   rtol: 1e-9                  # relative tolerance (> 0)
   atol: 1e-11                 # absolute tolerance (> 0)
   max_steps: 20000            # most internal steps per sample interval, so no scenario hangs a sweep (integer > 0)
+
+scores:                       # scores of the recorded run, computed after it; they change nothing in the run
+  gramian_window: 10          # samples in the empirical Gramian's sliding window (10 = 2 s at 5 Hz) (integer >= 2;
+                              # samples x min(window, samples) at most 2e8 unless --force: the score sums the window at every sample)
+  gramian_perturbation: 0.01  # m, the +- perturbation of the window's initial horizontal position, epsilon (> 0)

@@ -210,6 +210,8 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.integrator.rtol == b.integrator.rtol);
   CHECK(a.integrator.atol == b.integrator.atol);
   CHECK(a.integrator.max_steps == b.integrator.max_steps);
+  CHECK(a.scores.gramian_window == b.scores.gramian_window);
+  CHECK(a.scores.gramian_perturbation == b.scores.gramian_perturbation);
   CHECK(a.fault.nonfinite_derivative_at == b.fault.nonfinite_derivative_at);
 }
 
@@ -335,6 +337,33 @@ TEST_CASE("an unknown key with no close match lists the valid keys", "[io]") {
   CHECK(message == path + ":3:3: unknown key 'filter.colour' (valid here: type, gamma, barriers)");
 }
 
+TEST_CASE("the scores section takes gramian_window and gramian_perturbation only", "[io]") {
+  TempDir dir;
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nscores:\n  gramian_windw: 20\n");
+    CHECK(message == path + ":3:3: unknown key 'scores.gramian_windw' (did you mean 'gramian_window'?)");
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nscores:\n  epsilon: 0.1\n");
+    CHECK(message == path + ":3:3: unknown key 'scores.epsilon' (valid here: gramian_window, gramian_perturbation)");
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nscore:\n  gramian_window: 20\n");
+    CHECK(message == path + ":2:1: unknown key 'score' (did you mean 'scores'?)");
+  }
+  const std::string path =
+      dir.write("scores.yaml", "schema_version: 1\nvehicle: {type: glider}\nscores: {gramian_window: 25, gramian_perturbation: 0.2}\n");
+  const Scenario loaded = load_scenario(path);
+  CHECK(loaded.scores.gramian_window == 25);
+  CHECK(loaded.scores.gramian_perturbation == 0.2);
+  const Scenario overridden = load_scenario(path, {"scores.gramian_window=3"});
+  CHECK(overridden.scores.gramian_window == 3);
+  CHECK(overridden.scores.gramian_perturbation == 0.2);
+  const std::vector<std::string> problems = validate_scenario(path, {"scores.gramian_perturbation=0"});
+  REQUIRE(problems.size() == 1);
+  CHECK_THAT(problems[0], Contains("--set scores.gramian_perturbation=0: scores.gramian_perturbation: expected a number > 0, got '0'"));
+}
+
 TEST_CASE("a duplicate key is reported at its second occurrence", "[io]") {
   TempDir dir;
   const auto [path, message] = one_problem(dir, "schema_version: 1\nfeedback: state\nfeedback: output\n");
@@ -370,6 +399,9 @@ TEST_CASE("a value of the wrong type names the key path, the expected type and w
       {"name: [a]\n", "2:7: name: expected text, got a list of 1 item"},
       {"filter:\n  gamma:\n  type: cbf\n", "3:3: filter.gamma: expected a number, got nothing"},
       {"feedback: {type: state}\n", "2:11: feedback: expected one of 'state', 'output', got a map"},
+      {"scores:\n  gramian_window: 12.5\n", "3:19: scores.gramian_window: expected an integer, got '12.5'"},
+      {"scores:\n  gramian_perturbation: 1cm\n", "3:25: scores.gramian_perturbation: expected a number, got '1cm'"},
+      {"scores: [10]\n", "2:9: scores: expected a map, got a list of 1 item"},
   };
   for (const Case& c : cases) {
     INFO(c.yaml);
@@ -440,6 +472,13 @@ TEST_CASE("values out of range say what range is expected", "[io]") {
       {"simulation:\n  dt: 0.3\n", "3:7: simulation.dt: expected a divisor of simulation.duration = 250 (833.333 steps), got '0.3'"},
       {"simulation:\n  duration: 0.1\n",
        "3:13: simulation.duration: expected a whole multiple of simulation.dt = 0.2 (0.5 steps), got '0.1'"},
+      {"scores:\n  gramian_window: 1\n", "3:19: scores.gramian_window: expected an integer >= 2, got '1'"},
+      {"scores:\n  gramian_window: -10\n", "3:19: scores.gramian_window: expected an integer >= 2, got '-10'"},
+      {"scores:\n  gramian_perturbation: 0\n", "3:25: scores.gramian_perturbation: expected a number > 0, got '0'"},
+      {"scores:\n  gramian_perturbation: -0.01\n",
+       "3:25: scores.gramian_perturbation: expected a number > 0, got '-0.01'"},
+      {"scores:\n  gramian_perturbation: .inf\n",
+       "3:25: scores.gramian_perturbation: expected a finite number, got '.inf'"},
   };
   for (const Case& c : cases) {
     INFO(c.yaml);
@@ -857,6 +896,12 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
       originals.push_back(load_scenario(source_file("scenarios/paper/") + table + "/" + stem + ".yaml"));
     }
   }
+  // The Gramian score's settings changed: a window longer than any run, 17 digits.
+  const std::string minimal = dir.write("scores.yaml", kMinimal);
+  originals.push_back(load_scenario(minimal, {"scores={gramian_window: 2147483647, gramian_perturbation: 0.30000000000000004}"}));
+  const Scenario& changed_scores = originals.back();
+  CHECK(changed_scores.scores.gramian_window == std::numeric_limits<int>::max());
+  CHECK(changed_scores.scores.gramian_perturbation == 0.30000000000000004);
   // A glider with every kind of value changed: lists, the boolean, negative coefficients.
   const std::string glider = dir.write("glider.yaml", kMinimalGlider);
   originals.push_back(load_scenario(glider, {"vehicle.mass=[4.1, 10.000000000000002, 5]", "vehicle.lift_cos_alpha=true",
@@ -953,6 +998,8 @@ TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[
     CHECK_THAT(unicycle, !Contains(key));
   }
   CHECK_THAT(unicycle, Contains("  center: [0.0, 0.0]\n  depth: 0.0\n"));
+  for (const std::string& yaml : {unicycle, glider})
+    CHECK_THAT(yaml, Contains("  max_steps: 20000\nscores:\n  gramian_window: 10\n  gramian_perturbation: 0.01\n"));
   CHECK_THAT(unicycle, Contains("  nominal: one_step_mpc\n  one_step_mpc:\n    turn_rate_grid: 41\n"
                                 "    turn_rate_tolerance: 1e-09\n  observability_mpc:\n    horizon: 5\n"
                                 "    beta: 0.3\n    metric: barrier\n    max_evaluations: 200\n    tolerance: 1e-08\n"));

@@ -42,6 +42,9 @@ TEST_CASE("each limit refuses with the key, the amount, the limit and --force", 
        "controller.one_step_mpc.turn_rate_grid: 100002 grid points is above the limit of 100001"},
       {"vehicle: {type: glider}\ncontroller: {observability_mpc: {prediction_step: 1e-5}}\n",
        "controller.observability_mpc.prediction_step: 100000 RK4 steps per second is above the limit of 10000"},
+      {"simulation: {duration: 100000}\nscores: {gramian_window: 401}\n",
+       "x.yaml:3:26: scores.gramian_window: 2.005e+08 Gramian terms (a window of 401 samples at each of 500001 samples) "
+       "is above the limit of 2e+08 (the empirical Gramian score sums its window at every sample, after the run)"},
   };
   for (const Case& c : cases) {
     INFO(c.yaml);
@@ -57,6 +60,18 @@ TEST_CASE("work at a limit is accepted; one sample over it is not", "[io][limits
   CHECK(validate_scenario_text(kHeader + "simulation: {duration: 199999.8}\n", "x.yaml").empty());
   CHECK(validate_scenario_text(kHeader + "simulation: {duration: 200000}\n", "x.yaml").size() == 1);
   CHECK(validate_scenario_text(kHeader + "controller: {observability_mpc: {horizon: 50}}\n", "x.yaml").empty());
+  // 1e6 samples x 200 = 2e8 Gramian terms exactly.
+  CHECK(validate_scenario_text(kHeader + "simulation: {duration: 199999.8}\nscores: {gramian_window: 200}\n", "x.yaml").empty());
+  CHECK(validate_scenario_text(kHeader + "simulation: {duration: 199999.8}\nscores: {gramian_window: 201}\n", "x.yaml").size() ==
+        1);
+}
+
+TEST_CASE("a Gramian window longer than the run costs the whole run, so it is within the limit", "[io][limits]") {
+  CHECK(validate_scenario_text(kHeader + "scores: {gramian_window: 2147483647}\n", "x.yaml").empty());
+  // The default window is never to blame: a run that is too long names its own key alone.
+  const auto problems = validate_scenario_text(kHeader + "simulation: {duration: 1e9}\n", "x.yaml");
+  REQUIRE(problems.size() == 1);
+  CHECK_THAT(problems[0], Contains("simulation.duration"));
 }
 
 TEST_CASE("a limit exceeded by an override names the --set argument", "[io][limits]") {

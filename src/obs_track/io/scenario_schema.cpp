@@ -547,6 +547,26 @@ void read_integrator(MapReader& integrator, IntegratorParams& params) {
               std::to_string(params.max_steps) + " steps", "CVODE steps per sample; the cap is what stops a stalled run");
 }
 
+// --- scores: computed from the run's record after it, so they change nothing in the run.
+
+// The empirical Gramian sums its window at every sample: samples x min(window, samples) terms
+// (a window longer than the run costs what the whole run costs). Only a window the file gives
+// is checked against the limit: the default's cost is bounded by the limit on samples.
+void read_scores(MapReader& scores, Scenario& scenario) {
+  ScoreParams& params = scenario.scores;
+  scores.integer("gramian_window", params.gramian_window, 2);
+  if (scores.has("gramian_window")) {
+    const double samples = std::round(scenario.simulation.duration / scenario.simulation.dt) + 1.0;
+    const double window = static_cast<double>(params.gramian_window);
+    const double terms = samples * (window < samples ? window : samples);
+    check_limit(scores, "gramian_window", terms, limits::kMaxGramianTermsPerRun,
+                short_number(terms) + " Gramian terms (a window of " + std::to_string(params.gramian_window) +
+                    " samples at each of " + short_number(samples) + " samples)",
+                "the empirical Gramian score sums its window at every sample, after the run");
+  }
+  scores.real("gramian_perturbation", params.gramian_perturbation, Range::positive);
+}
+
 // A testing aid, not a model setting: makes the integrator's right-hand side non-finite from
 // the given time on, so that the failure path of a run can be exercised end to end.
 void read_fault(MapReader& fault, FaultInjection& params) {
@@ -575,6 +595,7 @@ void read_scenario(MapReader& root, Scenario& scenario) {
   root.choice("feedback", scenario.feedback, kFeedbackKinds);
   read_section(root, "simulation", [&](MapReader& simulation) { read_simulation(simulation, scenario.simulation); });
   read_section(root, "integrator", [&](MapReader& integrator) { read_integrator(integrator, scenario.integrator); });
+  read_section(root, "scores", [&](MapReader& scores) { read_scores(scores, scenario); });
   read_section(root, "fault", [&](MapReader& fault) { read_fault(fault, scenario.fault); });
 }
 

@@ -315,6 +315,13 @@ void write_integrator(Writer& out, const IntegratorParams& integrator) {
   out.close();
 }
 
+void write_scores(Writer& out, const ScoreParams& scores) {
+  out.open("scores");
+  out.line("gramian_window", std::to_string(scores.gramian_window));
+  out.line("gramian_perturbation", real(scores.gramian_perturbation));
+  out.close();
+}
+
 // Only when a fault is injected: a resolved ordinary scenario never mentions this testing aid.
 void write_fault(Writer& out, const FaultInjection& fault) {
   if (!fault.nonfinite_derivative_at) return;
@@ -341,6 +348,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   out.line("feedback", to_string(s.feedback));
   write_simulation(out, s.simulation);
   write_integrator(out, s.integrator);
+  write_scores(out, s.scores);
   write_fault(out, s.fault);
   return out.take();
 }

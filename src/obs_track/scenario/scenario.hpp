@@ -210,6 +210,14 @@ struct IntegratorParams {
   long max_steps = 20000;  // per sample interval: caps the work so no scenario hangs a sweep
 };
 
+// Scores of the recorded run, computed after it (they change nothing in the run). The
+// empirical Gramian score (sim/empirical_gramian.hpp) sums over a sliding window of samples,
+// perturbing the window's initial horizontal position by +-gramian_perturbation.
+struct ScoreParams {
+  int gramian_window = 10;             // samples (2 s at 5 Hz), >= 2
+  double gramian_perturbation = 0.01;  // m, epsilon
+};
+
 // Testing aids that make a run fail on purpose, to check that a failure is reported and loses
 // nothing (scenario key `fault`, never written unless set). Not part of any model.
 struct FaultInjection {
@@ -248,6 +256,7 @@ struct Scenario {
 
   SimulationParams simulation;
   IntegratorParams integrator;
+  ScoreParams scores;
   FaultInjection fault;
 };
 

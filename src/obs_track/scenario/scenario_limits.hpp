@@ -45,5 +45,13 @@ inline constexpr int kMaxOptimizerEvaluations = 100000;
 // The one-step MPC evaluates the cost at every grid point at every sample; default 41.
 inline constexpr int kMaxTurnRateGrid = 100001;
 
+// The empirical Gramian score is computed after the run: at every sample it sums the samples
+// of its window (scores.gramian_window), samples x min(window, samples) terms in all, about
+// 0.3 us each for the unicycle and 0.6 us for the glider (four measurements per term). The
+// default window of 10 costs 4 to 8 ms per 1251-sample run; 2e8 terms are one to two minutes,
+// as long as the longest run kMaxSamplesPerRun allows. A window longer than the run costs what
+// the whole run costs, so at the paper's run length every window is inside the limit.
+inline constexpr double kMaxGramianTermsPerRun = 2e8;
+
 }  // namespace limits
 }  // namespace obs_track

@@ -147,8 +147,9 @@ RunRecord run_closed_loop(const Scenario& sc) {
   timing.total = seconds_since(run_start);
   // The empirical Gramian is a score of the recorded run, computed after it (it changes
   // nothing in the run, and its cost is not the run's).
+  const EmpiricalGramianSettings gramian_settings{sc.scores.gramian_window, sc.scores.gramian_perturbation};
   const std::vector<double> gramian =
-      empirical_gramian_inverse_condition(vehicle, *parts.target, record.samples, dt, EmpiricalGramianSettings{});
+      empirical_gramian_inverse_condition(vehicle, *parts.target, record.samples, dt, gramian_settings);
   for (std::size_t k = 0; k < record.samples.size(); ++k) record.samples[k].gramian_inv_cond = gramian[k];
   return record;
 }

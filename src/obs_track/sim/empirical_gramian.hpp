@@ -24,15 +24,17 @@
 #include <vector>
 
 #include "obs_track/math/observability.hpp"
+#include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/run_record.hpp"
 #include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
 namespace obs_track {
 
+// The scenario's `scores` section sets both (ScoreParams, whose defaults these are).
 struct EmpiricalGramianSettings {
-  int window = 10;        // samples (2 s at 5 Hz)
-  double epsilon = 0.01;  // m, the perturbation of the window's initial position
+  int window = ScoreParams{}.gramian_window;           // samples (2 s at 5 Hz)
+  double epsilon = ScoreParams{}.gramian_perturbation;  // m, the perturbation of the window's initial position
 };
 
 // W over samples [first, last] of the record (inclusive).
