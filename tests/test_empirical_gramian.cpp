@@ -1,12 +1,14 @@
 // The empirical observability Gramian (sim/empirical_gramian.hpp): the shift shortcut equals an
-// actual re-simulation from perturbed initial positions, and known geometries give known
-// conditioning.
+// actual re-simulation from perturbed initial positions, known geometries give known
+// conditioning, and the scenario's `scores` keys set the window and perturbation of a run's score.
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
+#include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/empirical_gramian.hpp"
+#include "obs_track/sim/metrics.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 #include "test_support.hpp"
 
@@ -113,4 +115,80 @@ TEST_CASE("symmetric 2x2 eigenvalue helpers", "[gramian]") {
   CHECK(largest_eigenvalue_2x2(m) == Approx(ev[1]));
   CHECK(inverse_condition_symmetric_2x2(m) == Approx(ev[0] / ev[1]));
   CHECK(inverse_condition_symmetric_2x2(Eigen::Matrix2d::Zero()) == 0.0);
+}
+
+// --- the scenario's `scores` section ----------------------------------------------------------
+
+namespace {
+
+// A 40 s run (201 samples) of `vehicle`'s default scenario with the given Gramian settings.
+RunRecord short_run(VehicleKind vehicle, FeedbackKind feedback, int window, double perturbation) {
+  Scenario sc = default_scenario(vehicle);
+  sc.simulation.duration = 40.0;
+  sc.feedback = feedback;
+  sc.scores.gramian_window = window;
+  sc.scores.gramian_perturbation = perturbation;
+  return run_closed_loop(sc);
+}
+
+double gramian_score(VehicleKind vehicle, FeedbackKind feedback, int window, double perturbation) {
+  return compute_metrics(short_run(vehicle, feedback, window, perturbation)).obs_score_gramian_s;
+}
+
+}  // namespace
+
+TEST_CASE("the scores defaults are the Gramian's former constants, 10 samples and 1 cm", "[gramian][closed_loop]") {
+  CHECK(ScoreParams{}.gramian_window == 10);
+  CHECK(ScoreParams{}.gramian_perturbation == 0.01);
+  CHECK(EmpiricalGramianSettings{}.window == 10);
+  CHECK(EmpiricalGramianSettings{}.epsilon == 0.01);
+  for (VehicleKind vehicle : {VehicleKind::unicycle, VehicleKind::glider}) {
+    INFO(to_string(vehicle));
+    CHECK(default_scenario(vehicle).scores.gramian_window == 10);
+    CHECK(default_scenario(vehicle).scores.gramian_perturbation == 0.01);
+  }
+  // A run with the defaults records exactly what the constants gave.
+  Scenario sc = default_scenario(VehicleKind::unicycle);
+  sc.simulation.duration = 40.0;
+  const RunRecord record = run_closed_loop(sc);
+  const LoopParts parts = build_parts(sc);
+  const std::vector<double> constants = empirical_gramian_inverse_condition(
+      *parts.vehicle, *parts.target, record.samples, sc.simulation.dt, EmpiricalGramianSettings{10, 0.01});
+  REQUIRE(constants.size() == record.samples.size());
+  for (std::size_t k = 0; k < constants.size(); ++k) REQUIRE(record.samples[k].gramian_inv_cond == constants[k]);
+}
+
+TEST_CASE("scores.gramian_window and gramian_perturbation change the run's Gramian score, and nothing else",
+          "[gramian][closed_loop]") {
+  const VehicleKind unicycle = VehicleKind::unicycle;
+  const FeedbackKind output = FeedbackKind::output, state = FeedbackKind::state;
+  // Output feedback without a barrier keeps the tracker 0.23 m or more from the target.
+  const double base = gramian_score(unicycle, output, 10, 0.01);  // 0.685 s
+  REQUIRE(base > 0.0);
+  // A longer window sums more line-of-sight directions, so W is better conditioned; a window of
+  // two samples sees the line of sight barely turn (0.024 s, 0.685 s, 2.39 s).
+  CHECK(gramian_score(unicycle, output, 30, 0.01) > 2.0 * base);
+  CHECK(gramian_score(unicycle, output, 2, 0.01) < 0.1 * base);
+  // Far from the target the range is nearly linear over 1 cm: a smaller perturbation converges
+  // to the linearisation (0.68546 s at 1 mm), a perturbation of 1 m does not (0.541 s).
+  const double fine = gramian_score(unicycle, output, 10, 0.001);
+  CHECK(fine != base);
+  CHECK(fine == Approx(base).epsilon(1e-3));
+  CHECK(gramian_score(unicycle, output, 10, 1.0) < 0.9 * base);
+  // With state feedback the tracker comes within 0.05 mm of the target, closer than any of
+  // these perturbations, and the score depends on it strongly (5.8 s at 1 cm, 9.1 s at 1 mm).
+  CHECK(gramian_score(unicycle, state, 10, 0.001) > 1.2 * gramian_score(unicycle, state, 10, 0.01));
+  // The glider's score takes the same settings.
+  const double glider = gramian_score(VehicleKind::glider, output, 10, 0.01);
+  CHECK(gramian_score(VehicleKind::glider, output, 30, 0.01) > glider);
+  CHECK(gramian_score(VehicleKind::glider, output, 10, 1.0) != glider);
+
+  // The score is computed after the run: the run itself is unchanged.
+  const RunRecord a = short_run(unicycle, output, 10, 0.01), b = short_run(unicycle, output, 40, 0.5);
+  REQUIRE(a.samples.size() == b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    REQUIRE(a.samples[k].true_state == b.samples[k].true_state);
+    REQUIRE(a.samples[k].u == b.samples[k].u);
+    REQUIRE(a.samples[k].estimate == b.samples[k].estimate);
+  }
 }
