@@ -137,48 +137,65 @@ bool meets_hard_rows(const std::vector<GliderRow>& rows, double m0, double delta
   return true;
 }
 
-// The rows linearised in delta about delta0, as the exact QP of math/small_qp.hpp in
-// (m0, delta, one slack per soft row); nullopt when its hard rows cannot all hold in the box.
-std::optional<Eigen::Vector2d> linearised_solution(const std::vector<GliderRow>& rows, double m0_0, double delta0,
-                                                   const InputBox& box, double m0_scale, double delta_scale) {
+// The exact QP (math/small_qp.hpp) of rows linear in x (x = [m0] at a fixed tail angle, or
+// [m0, delta]): row j is offset_j + slope_j . x >= 0, divided by its unit, plus a slack per soft
+// row; x within [lower, upper]. The inputs' clamped part of the solution, or nullopt when the
+// hard rows cannot all hold.
+std::optional<Eigen::VectorXd> solve_linear_rows(const std::vector<GliderRow>& rows, const std::vector<double>& offsets,
+                                                 const std::vector<Eigen::VectorXd>& slopes, const Eigen::VectorXd& target,
+                                                 const Eigen::VectorXd& weights, const Eigen::VectorXd& lower,
+                                                 const Eigen::VectorXd& upper) {
+  const Eigen::Index nx = target.size();
   Eigen::Index soft = 0;
   for (const GliderRow& row : rows) soft += row.soft ? 1 : 0;
-  const Eigen::Index n = 2 + soft, m = static_cast<Eigen::Index>(rows.size()) + 4;
+  const Eigen::Index n = nx + soft, m = static_cast<Eigen::Index>(rows.size()) + 2 * nx;
   SmallQp qp;
   qp.weights = Eigen::VectorXd::Ones(n);
-  qp.weights[0] = 1.0 / (m0_scale * m0_scale);
-  qp.weights[1] = 1.0 / (delta_scale * delta_scale);
+  qp.weights.head(nx) = weights;
   qp.target = Eigen::VectorXd::Zero(n);
-  qp.target[0] = m0_0;
-  qp.target[1] = delta0;
+  qp.target.head(nx) = target;
   qp.G = Eigen::MatrixXd::Zero(m, n);
   qp.h = Eigen::VectorXd::Zero(m);
-  Eigen::Index j = 0, slack = 2;
-  for (const GliderRow& row : rows) {
-    // c(u0) + c_m (m0 - m0_0) + slope (delta - delta0) >= 0, divided by the row's unit.
-    const double slope = row.c.c_d + 2.0 * row.c.c_dd * delta0;
+  Eigen::Index j = 0, slack = nx;
+  for (std::size_t r = 0; r < rows.size(); ++r, ++j) {
+    const GliderRow& row = rows[r];
     const double unit = row.soft ? row.unit : row.reach;
-    qp.G(j, 0) = row.c.c_m / unit;
-    qp.G(j, 1) = slope / unit;
-    qp.h[j] = -(row.c.value(m0_0, delta0) - row.c.c_m * m0_0 - slope * delta0) / unit;
+    qp.G.row(j).head(nx) = slopes[r].transpose() / unit;
+    qp.h[j] = -offsets[r] / unit;
     if (row.soft) {
       qp.G(j, slack) = 1.0;
       qp.weights[slack] = row.penalty;
       ++slack;
     }
-    ++j;
   }
-  const int inputs[2] = {GliderInputIndex::m0, GliderInputIndex::delta};
-  for (int i = 0; i < 2; ++i, j += 2) {
+  for (Eigen::Index i = 0; i < nx; ++i, j += 2) {
     qp.G(j, i) = 1.0;
-    qp.h[j] = box.lower[inputs[i]];
+    qp.h[j] = lower[i];
     qp.G(j + 1, i) = -1.0;
-    qp.h[j + 1] = -box.upper[inputs[i]];
+    qp.h[j + 1] = -upper[i];
   }
   const SmallQpSolution s = solve(qp);
   if (!s.feasible) return std::nullopt;
-  return Eigen::Vector2d(std::clamp(s.z[0], box.lower[0], box.upper[0]),
-                         std::clamp(s.z[1], box.lower[2], box.upper[2]));
+  return Eigen::VectorXd(s.z.head(nx).cwiseMax(lower).cwiseMin(upper));
+}
+
+// The rows linearised in delta about (m0_0, delta0): the start of the SLSQP polish.
+std::optional<Eigen::Vector2d> linearised_solution(const std::vector<GliderRow>& rows, double m0_0, double delta0,
+                                                   const InputBox& box, double m0_scale, double delta_scale) {
+  std::vector<double> offsets;
+  std::vector<Eigen::VectorXd> slopes;
+  for (const GliderRow& row : rows) {
+    // c(u0) + c_m (m0 - m0_0) + slope (delta - delta0) >= 0
+    const double slope = row.c.c_d + 2.0 * row.c.c_dd * delta0;
+    offsets.push_back(row.c.value(m0_0, delta0) - row.c.c_m * m0_0 - slope * delta0);
+    slopes.push_back(Eigen::Vector2d(row.c.c_m, slope));
+  }
+  const std::optional<Eigen::VectorXd> x =
+      solve_linear_rows(rows, offsets, slopes, Eigen::Vector2d(m0_0, delta0),
+                        Eigen::Vector2d(1.0 / (m0_scale * m0_scale), 1.0 / (delta_scale * delta_scale)),
+                        Eigen::Vector2d(box.lower[0], box.lower[2]), Eigen::Vector2d(box.upper[0], box.upper[2]));
+  if (!x) return std::nullopt;
+  return Eigen::Vector2d((*x)[0], (*x)[1]);
 }
 
 // The objective at (m0, delta) with each soft row's optimal slack max(0, -c / unit).
@@ -194,38 +211,21 @@ double rows_cost(const GliderRowsProblem& p, double m0, double delta) {
 }
 
 // The best m0 at a fixed tail angle: every row is then linear in m0, and the problem in m0 and
-// the slacks is solved exactly (math/small_qp.hpp); nullopt when the hard rows cannot hold.
+// the slacks is solved exactly; nullopt when the hard rows cannot hold.
 std::optional<double> best_m0_at(const std::vector<GliderRow>& rows, double delta, double m0_0, const InputBox& box,
                                  double m0_scale) {
-  Eigen::Index soft = 0;
-  for (const GliderRow& row : rows) soft += row.soft ? 1 : 0;
-  const Eigen::Index n = 1 + soft, m = static_cast<Eigen::Index>(rows.size()) + 2;
-  SmallQp qp;
-  qp.weights = Eigen::VectorXd::Ones(n);
-  qp.weights[0] = 1.0 / (m0_scale * m0_scale);
-  qp.target = Eigen::VectorXd::Zero(n);
-  qp.target[0] = m0_0;
-  qp.G = Eigen::MatrixXd::Zero(m, n);
-  qp.h = Eigen::VectorXd::Zero(m);
-  Eigen::Index j = 0, slack = 1;
+  std::vector<double> offsets;
+  std::vector<Eigen::VectorXd> slopes;
   for (const GliderRow& row : rows) {
-    const double unit = row.soft ? row.unit : row.reach;
-    qp.G(j, 0) = row.c.c_m / unit;
-    qp.h[j] = -(row.c.c0 + row.c.c_d * delta + row.c.c_dd * delta * delta) / unit;
-    if (row.soft) {
-      qp.G(j, slack) = 1.0;
-      qp.weights[slack] = row.penalty;
-      ++slack;
-    }
-    ++j;
+    offsets.push_back(row.c.c0 + row.c.c_d * delta + row.c.c_dd * delta * delta);
+    slopes.push_back(Eigen::VectorXd::Constant(1, row.c.c_m));
   }
-  qp.G(j, 0) = 1.0;
-  qp.h[j] = box.lower[0];
-  qp.G(j + 1, 0) = -1.0;
-  qp.h[j + 1] = -box.upper[0];
-  const SmallQpSolution s = solve(qp);
-  if (!s.feasible) return std::nullopt;
-  return std::clamp(s.z[0], box.lower[0], box.upper[0]);
+  const std::optional<Eigen::VectorXd> x =
+      solve_linear_rows(rows, offsets, slopes, Eigen::VectorXd::Constant(1, m0_0),
+                        Eigen::VectorXd::Constant(1, 1.0 / (m0_scale * m0_scale)),
+                        Eigen::VectorXd::Constant(1, box.lower[0]), Eigen::VectorXd::Constant(1, box.upper[0]));
+  if (!x) return std::nullopt;
+  return (*x)[0];
 }
 
 // SLSQP (with a slack variable per soft row) from a start; its answer when it meets every hard row.
