@@ -3,6 +3,7 @@
 // Monte Carlo over the four cases of a table.
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -70,7 +71,12 @@ inline void check_golden(const std::string& golden_file, const std::vector<std::
       ++golden_columns;
       if (c.kind != ColumnKind::result) continue;
       INFO("metric " << column);
-      REQUIRE(m.*(c.member) == Approx(expected.at(column + "_mean")).epsilon(1e-6).margin(1e-9));
+      const double want = expected.at(column + "_mean");
+      if (std::isnan(want)) {
+        REQUIRE(std::isnan(m.*(c.member)));  // a barrier the scenario does not have
+      } else {
+        REQUIRE(m.*(c.member) == Approx(want).epsilon(1e-6).margin(1e-9));
+      }
       ++checked;
     }
     // Every "<column>_mean" of the golden file is a column we know.

@@ -74,6 +74,7 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
     }
   }
   const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  int always_met = 0;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     INFO(runs[i].name << " feedback " << to_string(runs[i].feedback) << " seed " << runs[i].noise.seed);
     REQUIRE(out[i].metrics.has_value());
@@ -84,6 +85,7 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
     CHECK(m.barrier_min_range_left_set_steps == 0);
     const double d = runs[i].cbf.barriers.min_range.distance;
     if (m.barrier_min_range_unmet_steps == 0) {
+      ++always_met;
       CHECK(m.barrier_min_range_violated_steps == 0);
       CHECK(m.barrier_min_range_min >= 0.0);
       // On the truth: with state feedback the filter's position is the true one (the depth is
@@ -93,4 +95,7 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
     if (runs[i].cbf.barriers.covariance.enabled && runs[i].feedback == FeedbackKind::output)
       CHECK(m.barrier_covariance_slack_max > 0.0);
   }
+  // The runs where min_range's condition could be met throughout (11 of these 16 when written)
+  // are the ones that test the guarantee: they must not be rare.
+  CHECK(always_met >= 8);
 }
