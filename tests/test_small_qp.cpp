@@ -143,3 +143,36 @@ TEST_CASE("small QP: several halfspaces and soft slacks against brute force on a
   CHECK(feasible > 50);
   CHECK(infeasible > 5);
 }
+
+TEST_CASE("small QP: a relaxed barrier far out of reach at a high penalty is still solved", "[small_qp]") {
+  // The multi-barrier filter's fully relaxed fallback at t = 0.4 s of the unicycle study's
+  // covariance + min_range case (seed 1): the covariance row needs +1.0 from a gain of 2.5e-6,
+  // scaled to unit gain that is a slack of 4e5 at penalty 1e6, so the multipliers reach 1e12 and
+  // z is a small difference of large terms. Before iterative refinement every active set failed
+  // the KKT check by rounding and the QP was reported infeasible.
+  const double d0 = -1.0064611596018822, d1 = 6.1944339473051686;
+  const Eigen::Vector2d g0(2.4969926877959338e-06, -1.0050695371845023e-08), g1(6.3106496173584317, 0.02731869378220772);
+  SmallQp qp;
+  qp.weights = Eigen::Vector4d(1.0, 1.0, 1e6, 1e6);
+  qp.target = Eigen::Vector4d(-0.3, -0.78539816339744828, 0.0, 0.0);
+  qp.G = Eigen::MatrixXd::Zero(6, 4);
+  qp.h = Eigen::VectorXd::Zero(6);
+  qp.G.row(0) << g0.transpose() / g0.norm(), 1.0, 0.0;
+  qp.h[0] = -d0 / g0.norm();
+  qp.G.row(1) << g1.transpose() / g1.norm(), 0.0, 1.0;
+  qp.h[1] = -d1 / g1.norm();
+  const double hi[2] = {0.3, 0.78539816339744828};
+  for (int i = 0; i < 2; ++i) {
+    qp.G(2 + 2 * i, i) = 1.0;
+    qp.h[2 + 2 * i] = -hi[i];
+    qp.G(3 + 2 * i, i) = -1.0;
+    qp.h[3 + 2 * i] = -hi[i];
+  }
+  const SmallQpSolution s = solve(qp);
+  REQUIRE(s.feasible);
+  // The input that does most for the unreachable row: u1 at its upper bound; u2 at its lower
+  // bound (g0's second component is negative), both to rounding.
+  CHECK(s.z[0] == Approx(0.3).margin(1e-12));
+  CHECK(s.z[1] == Approx(-0.78539816339744828).margin(1e-12));
+  CHECK(s.z[3] == Approx(0.0).margin(1e-9));  // the min_range row holds without its slack
+}

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "obs_track/math/halfspace_box_qp.hpp"
 #include "obs_track/math/small_qp.hpp"
@@ -121,8 +123,12 @@ FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box,
       s = solve_rows(conds, specs, box, u_nominal);
     }
   }
-  // The box alone is never empty, so the fully relaxed problem always has a solution.
-  assert(s.feasible);
+  // The box alone is never empty, so the fully relaxed problem always has a solution; if the
+  // solver still finds none (rounding), the run stops with this error rather than apply an
+  // unfiltered input.
+  if (!s.feasible)
+    throw std::runtime_error("CBF filter: the QP with every barrier relaxed found no solution at t = " +
+                             std::to_string(fb.t) + " s (a solver failure)");
   r.u = s.z.head(u_nominal.size());
   for (std::size_t j = 0; j < conds.size(); ++j) {
     BarrierReport& rep = r.barriers[j];

@@ -44,8 +44,17 @@ Candidate solve_on(const SmallQp& p, const std::vector<int>& rows) {
   const Eigen::VectorXd d = ldlt.vectorD();
   const double scale = std::max(1.0, M.diagonal().cwiseAbs().maxCoeff());
   if (ldlt.info() != Eigen::Success || (d.array() <= 1e-12 * scale).any()) return out;
-  const Eigen::VectorXd lam = ldlt.solve(2.0 * (hA - GA * p.target));
+  Eigen::VectorXd lam = ldlt.solve(2.0 * (hA - GA * p.target));
   out.z = p.target + 0.5 * winv.cwiseProduct(GA.transpose() * lam);
+  // Iterative refinement: with large multipliers (a relaxed barrier far out of reach, paid for
+  // at a high penalty) z is a small difference of large terms, and rounding alone can leave an
+  // active bound violated by more than the KKT check's tolerance. Two corrections on the active
+  // rows' residual bring it back to rounding of z's own size.
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::VectorXd dlam = ldlt.solve(2.0 * (hA - GA * out.z));
+    out.z += 0.5 * winv.cwiseProduct(GA.transpose() * dlam);
+    lam += dlam;
+  }
   for (Eigen::Index r = 0; r < k; ++r) out.lambda[rows[static_cast<std::size_t>(r)]] = lam[r];
   out.ok = true;
   return out;
