@@ -14,13 +14,10 @@ using namespace obs_track;
 
 TEST_CASE("min_range holds at every sample beside each observability barrier", "[barriers][closed_loop]") {
   std::vector<Scenario> runs;
-  // Not covariance_min_range: there the hard covariance barrier starts violated and infeasible,
-  // the fallback (observability relaxed, min_range hard) still drives the tracker toward the
-  // target at full speed, and min_range itself then becomes infeasible under the input box (an
-  // exponential CBF does not see input bounds): see the README's barrier study. With the
-  // covariance barrier soft (covariance_soft_min_range) min_range holds.
+  // With covariance_min_range too: its hard covariance barrier starts violated and infeasible,
+  // and the fallback (observability relaxed, min_range hard) must still keep min_range.
   for (const char* stem : {"det_op_min_range", "det_op_margin_min_range", "inverse_condition_min_range",
-                           "covariance_soft_min_range", "min_range"}) {
+                           "covariance_min_range", "covariance_soft_min_range", "min_range"}) {
     const Scenario base = io::load_scenario(test::source_path(std::string("scenarios/studies/barriers/") + stem + ".yaml"));
     for (FeedbackKind feedback : {FeedbackKind::state, FeedbackKind::output}) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -40,7 +37,8 @@ TEST_CASE("min_range holds at every sample beside each observability barrier", "
     CHECK(m.barrier_min_range_min >= 0.0);
     if (runs[i].feedback == FeedbackKind::state) CHECK(m.track_err_min_m >= runs[i].cbf.barriers.min_range.distance);
     // A soft barrier that starts violated reports the slack it used.
-    if (runs[i].cbf.barriers.covariance.enabled) CHECK(m.barrier_covariance_slack_max > 0.0);
+    if (runs[i].cbf.barriers.covariance.enabled && runs[i].cbf.barriers.covariance.soft)
+      CHECK(m.barrier_covariance_slack_max > 0.0);
   }
 }
 
