@@ -63,4 +63,11 @@ class Barrier {
 
 using BarrierList = std::vector<std::unique_ptr<Barrier>>;
 
+// The barriers' names in list order (a filter's barrier_names()).
+inline std::vector<std::string> barrier_names(const BarrierList& barriers) {
+  std::vector<std::string> names;
+  for (const auto& b : barriers) names.emplace_back(b->name());
+  return names;
+}
+
 }  // namespace obs_track

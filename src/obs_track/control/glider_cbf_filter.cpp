@@ -71,6 +71,9 @@ double best_delta(const GliderBarrierConstraint& c, double lo, double hi) {
   return best;
 }
 
+// An input's size in the box, max |bound|: the filter weights each input's change by it.
+double input_scale(const InputBox& box, int i) { return std::max(std::abs(box.lower[i]), std::abs(box.upper[i])); }
+
 // A glider barrier's condition (gain zero on r_p1, curvature only on delta) as
 // c0 + c_m m0 + c_d delta + c_dd delta^2.
 GliderBarrierConstraint quadratic_in_delta(const BarrierCondition& k) {
@@ -276,8 +279,8 @@ constexpr int kDeltaGrid = 48;
 
 std::optional<Eigen::Vector2d> solve_rows(const std::vector<GliderRow>& rows, double m0_0, double delta0,
                                           const InputBox& box) {
-  const double m_scale = std::max(std::abs(box.lower[0]), std::abs(box.upper[0]));
-  const double d_scale = std::max(std::abs(box.lower[2]), std::abs(box.upper[2]));
+  const double m_scale = input_scale(box, GliderInputIndex::m0);
+  const double d_scale = input_scale(box, GliderInputIndex::delta);
   const GliderRowsProblem problem{&rows, m0_0, delta0, m_scale, d_scale, {}, 0, 0};
   std::optional<Eigen::Vector2d> best;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -342,11 +345,7 @@ GliderCbfFilter::GliderCbfFilter(const GliderParams& model, const CbfParams& par
                                                            BarrierSoftness{false, params.barriers.det_op.penalty}));
 }
 
-std::vector<std::string> GliderCbfFilter::barrier_names() const {
-  std::vector<std::string> names;
-  for (const auto& b : barriers_) names.emplace_back(b->name());
-  return names;
-}
+std::vector<std::string> GliderCbfFilter::barrier_names() const { return obs_track::barrier_names(barriers_); }
 
 FilterResult GliderCbfFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
   std::vector<BarrierCondition> conds;
@@ -368,8 +367,8 @@ FilterResult GliderCbfFilter::enforce(const GliderBarrierConstraint& c, const In
   FilterResult r;
   r.u = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);
   const double m_lo = box.lower[0], m_hi = box.upper[0], d_lo = box.lower[2], d_hi = box.upper[2];
-  const double m_scale = std::max(std::abs(m_lo), std::abs(m_hi));
-  const double d_scale = std::max(std::abs(d_lo), std::abs(d_hi));
+  const double m_scale = input_scale(box, GliderInputIndex::m0);
+  const double d_scale = input_scale(box, GliderInputIndex::delta);
   const double c_scale = std::max({std::abs(c.c0), std::abs(c.c_m) * m_scale, std::abs(c.c_d) * d_scale, 1e-300});
   r.residual_scale = c_scale;
 
@@ -438,8 +437,8 @@ FilterResult GliderCbfFilter::enforce_all(const std::vector<BarrierCondition>& c
   FilterResult r;
   r.u = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);
   const double m0_0 = r.u[0], delta0 = r.u[2];
-  const double m_scale = std::max(std::abs(box.lower[0]), std::abs(box.upper[0]));
-  const double d_scale = std::max(std::abs(box.lower[2]), std::abs(box.upper[2]));
+  const double m_scale = input_scale(box, GliderInputIndex::m0);
+  const double d_scale = input_scale(box, GliderInputIndex::delta);
   std::vector<GliderRow> rows;
   bool all_hold = true;
   for (std::size_t j = 0; j < conds.size(); ++j) {

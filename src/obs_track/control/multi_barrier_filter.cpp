@@ -70,11 +70,7 @@ RowSpec relaxed(const BarrierCondition& c) {
 
 }  // namespace
 
-std::vector<std::string> MultiBarrierFilter::barrier_names() const {
-  std::vector<std::string> names;
-  for (const auto& b : barriers_) names.emplace_back(b->name());
-  return names;
-}
+std::vector<std::string> MultiBarrierFilter::barrier_names() const { return obs_track::barrier_names(barriers_); }
 
 FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
   std::vector<BarrierCondition> conds;
