@@ -10,7 +10,10 @@
 #   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)
 #   results/barriers_mc.*, results/figure5.{png,svg}  the barrier study (scenarios/studies/barriers/)
 #   results/barriers_glider*_mc.*, results/figure6.{png,svg}  the glider's barrier study
-# Set SEEDS (default 1-100) to change the Monte Carlo.
+#   results/bench_{paper,table3}.txt              obs_track bench of the paper's cases (medians of 5 runs)
+# Then it copies the data the results pages use into docs/results/data/, regenerates every page
+# of docs/results/ from it (scripts/render-results.py) and copies the figures into docs/.
+# Set SEEDS (default 1-100) to change the Monte Carlo; the pages are regenerated only for 1-100.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/setup.sh"
@@ -19,6 +22,19 @@ bin="${OBS_TRACK_BUILD_DIR:-$root/build}/obs_track"
 res="$root/results"
 mkdir -p "$res"
 cd "$root"
+started="$(date -u '+%Y-%m-%d %H:%M UTC')"
+load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
+
+# A case's file name in words, for the figures' panel titles.
+case_label() {
+  case "$1" in
+    state_nocbf) echo "state feedback, no barrier" ;;
+    output_nocbf) echo "output feedback, no barrier" ;;
+    state_cbf) echo "state feedback, with barrier" ;;
+    output_cbf) echo "output feedback, with barrier" ;;
+    *) echo "$1" ;;
+  esac
+}
 
 # table NAME DIR TITLE: seed-1 table, Monte Carlo with claims, and the figure of seed 1.
 table() {
@@ -38,7 +54,7 @@ table() {
     local case_name
     case_name="$(basename "$s" .yaml)"
     "$bin" run "$s" -o "$res/runs/$name/$case_name" >/dev/null || continue
-    specs+=("$res/runs/$name/$case_name=$case_name")
+    specs+=("$res/runs/$name/$case_name=$(case_label "$case_name")")
   done
   "$root/scripts/plot-paths.sh" -o "$res/$name" -t "$title (seed 1)" "${specs[@]}"
 }
@@ -56,9 +72,9 @@ for s in "${t3[@]}"; do
   "$bin" run "$s" -o "$res/runs/table3/$(basename "$s" .yaml)" >/dev/null || continue
 done
 "$root/scripts/plot-paths.sh" -o "$res/figure3" -t "Unicycle: observability MPC and CBF, output feedback (seed 1)" \
-  "$res/runs/table3/unicycle_optimize=observability MPC" "$res/runs/table3/unicycle_cbf=CBF"
+  "$res/runs/table3/unicycle_optimize=observability MPC, output feedback" "$res/runs/table3/unicycle_cbf=output feedback, with barrier"
 "$root/scripts/plot-paths.sh" -o "$res/figure4" -t "Glider: observability MPC and CBF, output feedback, x-y projection (seed 1)" \
-  "$res/runs/table3/glider_optimize=observability MPC" "$res/runs/table3/glider_cbf=CBF"
+  "$res/runs/table3/glider_optimize=observability MPC, output feedback" "$res/runs/table3/glider_cbf=output feedback, with barrier"
 
 for ext in png svg; do
   cp "$res/table1.$ext" "$res/figure1.$ext"
@@ -102,17 +118,47 @@ for b in none det_op det_op_min_range inverse_condition inverse_condition_min_ra
 done
 "$bin" table "${gbarriers[@]}" --seeds "${SEEDS:-1-100}" -o "$res/barriers_glider_depth3_mc.csv" \
   --markdown "$res/barriers_glider_depth3_mc.md" || [ $? -eq 3 ]
+# A barrier study's scenario name in words.
+barrier_label() {
+  case "$1" in
+    det_op) echo "det(O_p) barrier (the paper's)" ;;
+    det_op_min_range) echo "det(O_p) barrier + minimum range" ;;
+    inverse_condition) echo "inverse-condition barrier" ;;
+    covariance) echo "EKF covariance barrier" ;;
+    min_range) echo "minimum range alone" ;;
+    *) echo "$1" ;;
+  esac
+}
 specs=()
 for b in det_op det_op_min_range inverse_condition; do
   "$bin" run "scenarios/studies/barriers/$b.yaml" -o "$res/runs/barriers/$b" >/dev/null || continue
-  specs+=("$res/runs/barriers/$b=$b")
+  specs+=("$res/runs/barriers/$b=$(barrier_label "$b")")
 done
 "$root/scripts/plot-paths.sh" -o "$res/figure5" -t "Unicycle, output feedback: barriers (seed 1)" "${specs[@]}"
 specs=()
 for b in det_op det_op_min_range covariance min_range; do
   "$bin" run "scenarios/studies/barriers/glider_$b.yaml" -o "$res/runs/barriers/glider_$b" >/dev/null || continue
-  specs+=("$res/runs/barriers/glider_$b=$b")
+  specs+=("$res/runs/barriers/glider_$b=$(barrier_label "$b")")
 done
 "$root/scripts/plot-paths.sh" -o "$res/figure6" -t "Glider, output feedback, target at 3 m depth: barriers (seed 1, x-y)" "${specs[@]}"
+
+echo "== bench: the paper's cases (5 runs each, one thread)"
+"$bin" bench scenarios/paper/table1/*.yaml scenarios/paper/table2/*.yaml --runs 5 > "$res/bench_paper.txt"
+"$bin" bench "${t3[@]}" --runs 5 > "$res/bench_table3.txt"
+
+{
+  echo "date=$started"
+  echo "commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$root" diff --quiet HEAD 2>/dev/null || echo ' (with uncommitted changes)')"
+  echo "machine=$(nproc) cores, $(uname -m), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)"
+  echo "load=load average $load_before at the start, $(cut -d' ' -f1-3 /proc/loadavg) at the end"
+  echo "seeds=${SEEDS:-1-100}"
+} > "$res/RUN_INFO"
+if [ "${SEEDS:-1-100}" = "1-100" ]; then
+  echo "== docs/results/: the pages regenerated from this run's data"
+  python3 "$root/scripts/render-results.py" --collect "$res"
+  for f in figure1 figure2 figure3 figure4 figure5 figure6 beta_sweep_unicycle beta_sweep_glider study_noise_gain; do
+    cp "$res/$f.png" "$root/docs/$f.png"
+  done
+fi
 
 echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, barriers_glider*_mc*, figure{5,6}.{png,svg}"

@@ -12,6 +12,7 @@ packages=(
   catch2                 # tests
   libnlopt-cxx-dev       # nonlinear programs (MPC, glider barrier)
   gnuplot-nox            # figures
+  python3                # docs: results pages rendered from CSV, reference pages from the program (scripts/*.py)
   munge slurmctld slurmd slurm-client  # the test of scripts/sweep-slurm.sh under a real single-node Slurm
   clang                  # the fuzzer: libFuzzer is clang's (fuzz/, scripts/fuzz.sh)
   libclang-rt-14-dev     # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz target
