@@ -51,8 +51,30 @@ if(OBS_TRACK_TOP_LEVEL)
   target_compile_options(obs_track PRIVATE -Wall -Wextra -Wpedantic)
 endif()
 
-install(TARGETS obs_track RUNTIME DESTINATION bin)
-install(DIRECTORY scenarios configs DESTINATION share/obs_track)
+# Installed in the usual places: the program, its configs and bundled scenarios, the plot and
+# cluster scripts, and the documentation (docs/guide/installing.md).
+include(GNUInstallDirs)
+install(TARGETS obs_track RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenarios configs DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track)
+install(PROGRAMS scripts/plot-paths.sh scripts/plot-sweep.sh scripts/sweep-slurm.sh
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track/scripts)
+install(FILES scripts/gnuplot-common.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track/scripts)
+install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs PATTERN "src" EXCLUDE PATTERN "data" EXCLUDE)
+
+# A Debian package (cd build && cpack -G DEB); its dependencies come from the linked libraries.
+set(CPACK_PACKAGE_NAME obs_track)
+set(CPACK_PACKAGE_VENDOR "obs_track developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Batch simulator for observability-aware range-only target tracking (CBF, EKF)")
+set(CPACK_PACKAGE_CONTACT "obs_track developers <obs_track@localhost>")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "obs_track developers <obs_track@localhost>")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_GENERATOR DEB)
+include(CPack)
 
 if(OBS_TRACK_BUILD_TESTS)
   enable_testing()

@@ -134,8 +134,22 @@ if [ -n "$names" ]; then
   [ ${#given[@]} -eq ${#labels[@]} ] || { echo "$0: -k: ${#given[@]} names for ${#labels[@]} lines" >&2; exit 2; }
   labels=("${given[@]}")
 fi
+# Column and key names in words, with their units, for titles and axes.
+in_words() {
+  local t="$1"
+  t="${t//est_err_mean_m/mean estimation error (m)}"; t="${t//est_err_max_m/max estimation error (m)}"
+  t="${t//track_err_mean_m/mean tracking error (m)}"; t="${t//track_err_max_m/max tracking error (m)}"
+  t="${t//track_err_min_m/min tracking error (m)}"; t="${t//range_min_m/least true distance (m)}"
+  t="${t//obs_score_gramian_s/Gramian observability score (s)}"; t="${t//obs_score_s/observability score (s)}"
+  t="${t//filter_infeasible_steps/infeasible filter steps}"
+  t="${t//ekf_pos_var_max_integral_m2s/EKF position variance integral (m² s)}"
+  t="${t//noise.range_std/range noise std (m)}"; t="${t//filter.gamma/barrier gain γ (1\/s)}"
+  t="${t//controller.observability_mpc.beta/MPC weight β}"
+  printf "%s" "$t"
+}
 mapfile -t panels < "$tmp/panels"
-xlabel="$(cat "$tmp/xlabel")"
+for i in "${!panels[@]}"; do panels[$i]="$(in_words "${panels[$i]}")"; done
+xlabel="$(in_words "$(cat "$tmp/xlabel")")"
 np=${#panels[@]}
 cols=$(( np < 2 ? 1 : 2 )); rows=$(( (np + cols - 1) / cols ))
 for format in png svg; do
@@ -145,7 +159,6 @@ for format in png svg; do
     echo "set grid"
     echo "set key bmargin center horizontal maxrows 2"
     echo "set offsets graph 0.03, graph 0.03, graph 0.03, 0"
-    # The x axis is named in the title: below each panel the key needs the room.
     [ "$logx" = 1 ] && echo "set logscale x"
     echo "set autoscale xfix"
     if [ -f "$tmp/xtics" ]; then
@@ -159,7 +172,8 @@ for format in png svg; do
     fi
     echo "array L[${#labels[@]}]"
     for i in "${!labels[@]}"; do echo "L[$((i + 1))] = '$(gq "${labels[$i]}")'"; done
-    echo "set multiplot layout $rows,$cols title '$(gq "$title (x axis: $xlabel)")'"
+    echo "set xlabel '$(gq "$xlabel")'"
+    echo "set multiplot layout $rows,$cols title '$(gq "$title")'"
     for p in "${!panels[@]}"; do
       c=$(( 2 + 3 * p ))
       echo "set title '$(gq "${panels[$p]}")'"

@@ -20,3 +20,19 @@ catch_discover_tests(obs_track_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DI
 add_test(NAME slurm_job_array
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-slurm.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The documentation (issue 14): the shell blocks of the README and the guides run as written;
+# the generated reference and the results pages match the program and their data; every link
+# stays inside the repository; the installed program and the Debian package run a scenario.
+find_program(OBS_TRACK_PYTHON3 python3 REQUIRED)
+file(GLOB OBS_TRACK_GUIDES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/guide/*.md)
+add_test(NAME docs_shell_blocks
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/run-doc-blocks.sh $<TARGET_FILE:obs_track>
+                 ${PROJECT_SOURCE_DIR}/README.md ${OBS_TRACK_GUIDES})
+add_test(NAME docs_reference_current
+         COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/gen-reference.py $<TARGET_FILE:obs_track> --check)
+add_test(NAME docs_results_current
+         COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render-results.py --check)
+add_test(NAME docs_self_contained COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs.py)
+add_test(NAME install_staging COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(docs_shell_blocks docs_reference_current install_staging PROPERTIES TIMEOUT 600)
