@@ -1,8 +1,9 @@
 # obs_track scenario: the gliding robotic fish experiment (paper Sections IV-C, IV-D; Table II),
 # with every key written out at its built-in default. Copy it and change what you need; a key
 # left out takes the value shown here (the glider's defaults, which differ from the unicycle's
-# in the target's amplitudes, the nominal controller and gamma). Meanings: SCENARIOS.md
-# section 2; the model, its parameters (Set A) and the controller: GLIDER.md. Frames: inertial
+# in the target's amplitudes, the nominal controller and gamma). Meanings and why:
+# docs/model/settings.md, "Glider"; the model, its parameters (Set A) and the controller:
+# docs/model/glider.md. Frames: inertial
 # x, y horizontal and z down (depth); body x1 forward, x2 starboard, x3 down. Notation as in
 # the paper: x_r = x - x_ta, y_r = y - y_ta (tracker minus target, horizontal), tau_e = (x_r, y_r).
 # Check a file with `obs_track validate FILE`; override a key with --set key.path=value.
@@ -11,7 +12,7 @@ schema_version: 1             # format of this file; must be 1
 name: glider                  # free text naming the run in the outputs; default: the file's stem
 
 vehicle:
-  type: glider                # vehicle model: glider, the gliding robotic fish (3D rigid body, GLIDER.md sections 1-2)
+  type: glider                # vehicle model: glider, the gliding robotic fish (3D rigid body, docs/model/glider.md)
                               # inputs u1 = m0 (net buoyancy), u2 = r_p1 (movable mass), u3 = delta (tail angle)
   g: 9.8                      # m/s^2, gravitational acceleration (> 0)
   rho: 1000                   # kg/m^3, water density; fresh water (> 0)
@@ -22,7 +23,7 @@ vehicle:
   inertia: [0.8, 0.05, 0.08]  # kg m^2, [J1, J2, J3]: rigid plus added inertia about the body axes (each > 0)
   rate_damping: [0, 0, 0]     # N m s, [dJ1, dJ2, dJ3]: extra linear damping of the body rates (each >= 0)
   area: 0.012                 # m^2, S: reference area of the hydrodynamic forces, q_S = rho V^2 S / 2 (> 0)
-  # Hydrodynamic coefficients (GLIDER.md section 2.4); alpha attack, beta sideslip, delta tail angle, all in rad:
+  # Hydrodynamic coefficients (docs/model/glider.md, "Hydrodynamics"); alpha attack, beta sideslip, delta tail angle, all in rad:
   cd0: 0.45                   # C_D0, drag at zero attack (dimensionless)
   cd_alpha: 17.59             # 1/rad^2, C_D^alpha: drag grows with alpha^2
   cd_delta: 1                 # 1/rad^2, C_D^delta: drag grows with delta^2
@@ -41,7 +42,7 @@ vehicle:
   m0_max: 0.1                 # kg, bound on |u1| = |m0|, the net buoyancy (positive: heavy, sinking) (> 0)
   rp1_max: 0.02               # m, bound on |u2| = |r_p1|, the movable mass's position along x1 from the centre of buoyancy (> 0)
   delta_max: 0.7853981633974483  # rad, bound on |u3| = |delta|, the tail angle; pi/4 = 45 deg (> 0)
-  # Actuator dynamics (GLIDER.md sections 1 and 3.3). Off: the inputs act at once (ideal actuators).
+  # Actuator dynamics (docs/model/glider.md, "Inputs and actuators"). Off: the inputs act at once (ideal actuators).
   # On: each actual input a follows its command c as a' = sat_{+-rate}(gain (c - a)), and the plant
   # state gains m0_act, rp1_act, delta_act (not measured; they start at the trim inputs):
   actuators:
@@ -63,7 +64,7 @@ initial:                      # the true state at t = 0
   relative_position: [3, 1]   # m, [x_r, y_r]: tracker minus target, horizontal
   heading: 0                  # rad, yaw psi
   depth: 1                    # m, the glider's depth z (>= 0)
-  trim_m0: 0.03               # kg, net buoyancy of the steady glide the glider starts in (GLIDER.md section 5); nonzero, |trim_m0| <= vehicle.m0_max
+  trim_m0: 0.03               # kg, net buoyancy of the steady glide the glider starts in (docs/model/glider.md, "Steady glides"); nonzero, |trim_m0| <= vehicle.m0_max
   trim_rp1: 0.005             # m, movable mass position of that glide (with 0.03 kg: V 0.22 m/s, pitch -25.4 deg); |trim_rp1| <= vehicle.rp1_max
   estimate_offset: [0.6, -0.8]  # m, the EKF's initial horizontal position estimate minus the truth
 
@@ -82,7 +83,7 @@ ekf:                          # EKF on the horizontal relative position [x_r, y_
   range_std: 0.2              # m: R = std^2 (> 0); if left out, noise.range_std
 
 controller:
-  nominal: backstepping       # nominal tracking controller: backstepping (GLIDER.md section 6, our reconstruction), or
+  nominal: backstepping       # nominal tracking controller: backstepping (docs/model/glider.md, "Backstepping", our reconstruction), or
                               # observability_mpc, the paper's Eq. 23 MPC on the tail angle (depth and pitch by the backstepping)
   backstepping:
     k_o: 1                    # 1/m, along-track gain in the modified pitch reference theta_d + sgn(theta_d) c tanh(k_o e_a) (> 0)
@@ -98,7 +99,7 @@ controller:
     depth_top: 1              # m, going up past it the glider turns to descend (> 0, < depth_bottom)
     depth_bottom: 5           # m, going down past it the glider turns to climb (> 0)
     depth_rate: 0.08          # m/s, speed of the triangle-wave depth reference between depth_top and depth_bottom (> 0)
-  observability_mpc:          # paper Eq. 23 (SCENARIOS.md section 2): over N held tail angles, minimise
+  observability_mpc:          # paper Eq. 23 (docs/model/controllers.md, "Glider"): over N held tail angles, minimise
                               # sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j) on the model integrated by RK4;
                               # m0 and r_p1 from the backstepping's depth and pitch laws; NLopt SLSQP, warm-started
     horizon: 5                # N, steps of simulation.dt in the horizon (5 steps = 1 s) (integer from 1 to 50)

@@ -1,6 +1,6 @@
 # obs_track scenario: the unicycle experiment (paper Sections IV-A, IV-B; Table I), with every
 # key written out at its built-in default. Copy it and change what you need; a key left out
-# takes the value shown here. Meanings: SCENARIOS.md section 1. Notation as in the paper:
+# takes the value shown here. Meanings and why: docs/model/settings.md, "Unicycle". Notation as in the paper:
 # x_r = x - x_ta, y_r = y - y_ta (tracker minus target), tau_e = (x_r, y_r).
 # Check a file with `obs_track validate FILE`; override a key with --set key.path=value.
 
@@ -45,7 +45,7 @@ controller:
   one_step_mpc:
     turn_rate_grid: 41        # points of the coarse grid over [-turn_rate_max, turn_rate_max] before refining (integer >= 3)
     turn_rate_tolerance: 1e-9 # rad/s, width of the golden-section bracket that ends the turn-rate search (> 0)
-  observability_mpc:          # paper Eq. 23 (SCENARIOS.md section 1, last row): over N held inputs, minimise
+  observability_mpc:          # paper Eq. 23 (docs/model/controllers.md, "Observability MPC"): over N held inputs, minimise
                               # sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j);
                               # NLopt SLSQP, warm-started from the shifted previous solution
     horizon: 5                # N, steps of simulation.dt in the horizon (5 steps = 1 s) (integer from 1 to 50)

@@ -4,7 +4,7 @@
 #   results/tableN_mc.csv, results/tableN_mc.md   seeds 1-100: mean ± std, claim pass rates
 #   results/tableN_claims.csv                     per-seed claim results (C1-C5, G1-G3)
 #   results/figure{1,2}.{png,svg}                 the four paths, estimates and the target's (seed 1)
-#   results/table2_brisk*                         the glider's "brisk tracker" variant (SCENARIOS.md §2)
+#   results/table2_brisk*                         the glider's "brisk tracker" variant (docs/model/settings.md)
 #   results/table3*, results/figure{3,4}.{png,svg}  the observability MPC against the CBF (unicycle, glider)
 #   results/beta_sweep_{unicycle,glider}*         the MPC's weight beta swept (scenarios/studies/)
 #   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)

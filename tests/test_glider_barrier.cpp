@@ -1,4 +1,4 @@
-// The glider's observability barrier (paper Eq. 22, GLIDER.md §7): its time derivative against
+// The glider's observability barrier (paper Eq. 22, docs/model/glider.md, "Barrier"): its time derivative against
 // central finite differences along the model's flow at random states, and the SLSQP filter
 // against a brute-force search.
 

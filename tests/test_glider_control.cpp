@@ -1,4 +1,4 @@
-// The glider's baseline backstepping controller (GLIDER.md §6) and its EKF, in closed loop
+// The glider's baseline backstepping controller (docs/model/glider.md, "Backstepping") and its EKF, in closed loop
 // and against known answers.
 
 #include <catch2/catch.hpp>
@@ -13,8 +13,8 @@ using namespace obs_track;
 namespace {
 
 // A straight reference at 0.17 m/s along +x: a figure-8 of 1000 m amplitude, so slow that it
-// is straight to 1 mm over the run, with the glider starting 2 m to the side (GLIDER.md §6's
-// reference simulation).
+// is straight to 1 mm over the run, with the glider starting 2 m to the side (the reference
+// simulation of docs/model/glider.md, "Backstepping").
 Scenario straight_line(double c) {
   Scenario sc = default_scenario(VehicleKind::glider);
   sc.figure8.amplitude_x = 1000.0;
@@ -48,7 +48,7 @@ TrackErrors errors_after(const RunRecord& r, double t0) {
 
 }  // namespace
 
-TEST_CASE("backstepping tracks a straight reference as well as GLIDER.md's reference run", "[glider][control]") {
+TEST_CASE("backstepping tracks a straight reference as well as the reference run", "[glider][control]") {
   // The reference simulation: cross-track 0.63 m RMS, along-track 0.29 m RMS after 150 s.
   const TrackErrors e = errors_after(run_closed_loop(straight_line(std::numbers::pi / 9.0)), 150.0);
   CHECK(e.cross_rms < 0.63);
@@ -59,7 +59,7 @@ TEST_CASE("backstepping tracks a straight reference as well as GLIDER.md's refer
 }
 
 TEST_CASE("without the along-track term the along-track error drifts", "[glider][control]") {
-  // GLIDER.md §6: with c = 0 the modified pitch error no longer uses e_a, and nothing else
+  // docs/model/glider.md, "Backstepping": with c = 0 the modified pitch error no longer uses e_a, and nothing else
   // corrects the along-track position.
   const TrackErrors with = errors_after(run_closed_loop(straight_line(std::numbers::pi / 9.0)), 150.0);
   const TrackErrors without = errors_after(run_closed_loop(straight_line(0.0)), 150.0);

@@ -1,5 +1,5 @@
-// The gliding robotic fish model (GLIDER.md §1-§5): steady glides and spirals of Set A against
-// the reference table of §5, the input-affine structure of §4 against finite differences,
+// The gliding robotic fish model (docs/model/glider.md): steady glides and spirals of Set A against
+// the reference table of "Steady glides", the "Input-affine structure" against finite differences,
 // the attitude parametrisation, and the plant under CVODE keeping R on SO(3).
 
 #include <Eigen/Geometry>
@@ -23,7 +23,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The steady-motion quantities of the §5 table, from a settled state.
+// The steady-motion quantities of the "Steady glides" table, from a settled state.
 struct SteadyMotion {
   double speed, pitch, roll, alpha, glide_path, depth_rate, horizontal_speed, turn_rate, radius;
 };
@@ -40,7 +40,7 @@ SteadyMotion steady_motion(const GliderState& s) {
   m.glide_path = e[1] - f.alpha;  // valid at zero roll and sideslip, as in the table
   m.depth_rate = b_dot.z();
   m.horizontal_speed = std::hypot(b_dot.x(), b_dot.y());
-  // psi_dot from the Euler kinematics (GLIDER.md §2.1, third row).
+  // psi_dot from the Euler kinematics (docs/model/glider.md, "Equations of motion", third row).
   m.turn_rate = (std::sin(e[0]) * s.rate.y() + std::cos(e[0]) * s.rate.z()) / std::cos(e[1]);
   m.radius = m.turn_rate != 0.0 ? m.horizontal_speed / std::abs(m.turn_rate) : INFINITY;
   return m;
@@ -123,7 +123,8 @@ GliderParams with_slew_limits() {
   return p;
 }
 
-// The tail sine used by the long runs: the trim glide of GLIDER.md §5 row 2 with a 20 deg,
+// The tail sine used by the long runs: the trim glide of docs/model/glider.md, "Steady glides",
+// row 2 with a 20 deg,
 // 60 s tail oscillation and a small movable-mass wobble.
 Eigen::Vector3d varying_input(double t) {
   return Eigen::Vector3d(0.03, 0.005 + 0.002 * std::sin(2.0 * std::numbers::pi * t / 90.0),
@@ -132,7 +133,7 @@ Eigen::Vector3d varying_input(double t) {
 
 }  // namespace
 
-TEST_CASE("steady glides of Set A match GLIDER.md §5", "[glider]") {
+TEST_CASE("steady glides of Set A match the reference table", "[glider]") {
   struct Row {
     double m0, rp1;                                      // kg, m
     double speed, pitch_deg, alpha_deg, path_deg, z_dot, v_h;  // reference values
@@ -171,7 +172,7 @@ TEST_CASE("zero movable-mass offset stalls into a slow high-alpha fall", "[glide
   CHECK(near(m.alpha / kDeg, 45.0, 0.05));
 }
 
-TEST_CASE("tail spirals of Set A match GLIDER.md §5", "[glider]") {
+TEST_CASE("tail spirals of Set A match the reference figures", "[glider]") {
   struct Row {
     double delta_deg, turn_rate, radius;
     double roll_deg, pitch_deg;  // NaN where the table gives none
@@ -207,7 +208,7 @@ TEST_CASE("positive tail turns right (psi' > 0), mirror-symmetric", "[glider]") 
   }
 }
 
-TEST_CASE("input-affine structure of GLIDER.md §4 against finite differences", "[glider]") {
+TEST_CASE("input-affine structure of Eq. 21 against finite differences", "[glider]") {
   const GliderParams p;
   test::RandomPoints rng(21);
   const Eigen::Vector3d m(p.mass[0], p.mass[1], p.mass[2]);
@@ -237,7 +238,8 @@ TEST_CASE("input-affine structure of GLIDER.md §4 against finite differences", 
     REQUIRE(dv_drp.norm() == Approx(0.0).margin(1e-12));  // the movable mass adds no force
     REQUIRE(dw_drp.x() == Approx(0.0).margin(1e-9));
     REQUIRE(dw_drp.y() == Approx(-p.movable_mass * p.g * r3.z() / J2).epsilon(1e-7));
-    // +m_bar g / J3, not the -m_bar g / J2 that paper Eq. (21) prints (GLIDER.md §4).
+    // +m_bar g / J3, not the -m_bar g / J2 that paper Eq. (21) prints (docs/model/glider.md,
+    // "Input-affine structure").
     REQUIRE(dw_drp.z() == Approx(p.movable_mass * p.g * r3.y() / J3).margin(1e-7));
 
     // delta: linear and quadratic in v', linear in w1' and w3', absent from w2'.
@@ -323,7 +325,7 @@ TEST_CASE("glider_derivative: kinematics and packing", "[glider]") {
     };
     const double h = 1e-5;
     REQUIRE((d.rotation - (R_at(h) - R_at(-h)) / (2 * h)).norm() < 1e-9);
-    // ...and the Euler-angle kinematics of GLIDER.md §2.1 (Coleman's Sw) along the same arc.
+    // ...and the Euler-angle kinematics of docs/model/glider.md, "Equations of motion", along the same arc.
     const Eigen::Vector3d e = euler_from_rotation(g.R);
     const double sf = std::sin(e[0]), cf = std::cos(e[0]), tt = std::tan(e[1]), ct = std::cos(e[1]);
     Eigen::Matrix3d Sw;
@@ -486,7 +488,7 @@ TEST_CASE("glider plant under CVODE reproduces the RK4 steady glide", "[glider]"
   CHECK((s.position - trim.position - 20.0 * trim.rotation * trim.velocity).norm() < 1e-6);
 }
 
-// --- optional actuator slew limits (GliderParams::actuators, GLIDER.md §3.3) ------------------
+// --- optional actuator slew limits (GliderParams::actuators, docs/model/glider.md) ------------
 
 TEST_CASE("actuator slew limits off by default: the plant is the 18-state one", "[glider]") {
   const GliderParams p;

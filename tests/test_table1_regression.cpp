@@ -6,12 +6,14 @@
 //    --seeds 1 -o tests/golden/table1_seed1.csv`). Tolerance: relative 1e-6 (absolute 1e-9
 //    near zero). The run is deterministic, so on one build the numbers agree to the last bit;
 //    the tolerance only admits other compilers' rounding of libm.
-// 2. The paper's qualitative claims C1-C4 (SCENARIOS.md §4) on a Monte Carlo of 40 seeds,
+// 2. The paper's qualitative claims C1-C4 (docs/model/claims.md) on a Monte Carlo of 40 seeds,
 //    asserted as pass rates with floors. Per seed they cannot all hold: C1 and C3 fail together
 //    on the seeds where the estimate converges before the tracker reaches the target, so no
-//    runaway starts (about a fifth of the seeds, by the physics of SCENARIOS.md §1).
+//    runaway starts (about a fifth of the seeds, by the physics of docs/model/settings.md,
+//    "Why these values").
 //    Observed when the floors were set (seeds 1-40): C1 31/40, C2 36/40, C3 31/40, C4 40/40.
-//    Seeds 1-100: C1 75, C2 89, C3 75, C4 100 (independent implementation: 79, 92, 79, 100).
+//    Seeds 1-100: C1 75, C2 89, C3 75, C4 100 (independent implementation: 79, 92, 79, 100;
+//    docs/model/settings.md, "Reference values").
 
 #include "regression_support.hpp"
 
@@ -36,6 +38,6 @@ TEST_CASE("Table I claims hold at the stated rates over 40 seeds", "[regression]
   CHECK(passed["C2"] >= 32);  // 80 %
   CHECK(passed["C3"] >= 26);  // 65 %
   CHECK(passed["C4"] >= 38);  // 95 %
-  // C5 fails on (nearly) every seed with a physical range sensor; see SCENARIOS.md §4.
+  // C5 fails on (nearly) every seed with a physical range sensor; see docs/model/claims.md.
   CHECK(passed["C5"] <= 4);
 }

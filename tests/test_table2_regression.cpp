@@ -3,9 +3,10 @@
 // 1. Golden numbers for seed 1 (tests/golden/table2_seed1.csv, written by `obs_track table
 //    scenarios/paper/table2/{state_nocbf,output_nocbf,state_cbf,output_cbf}.yaml --seeds 1
 //    -o tests/golden/table2_seed1.csv`), relative tolerance 1e-6.
-// 2. The claims G1-G3 (SCENARIOS.md §4) over seeds 1-10, as pass rates. Observed when this was
+// 2. The claims G1-G3 (docs/model/claims.md) over seeds 1-10, as pass rates. Observed when this was
 //    written: G1 0/10, G2 9/10, G3 0/10 (seeds 1-100: see README). The independent
-//    implementation of SCENARIOS.md §2 found G1 0/10, G2 8/10, G3 0/10 with these defaults.
+//    implementation (docs/model/settings.md, "Reference values") found G1 0/10, G2 8/10, G3 0/10
+//    with these defaults.
 //    G1 and G3 fail by the physics of the glider, not by a bug: a glider cannot stop on the
 //    target, each pass overshoots and swings the line of sight by about 180 deg, and with
 //    accurate velocity measurements the range-only EKF converges within one pass, so output

@@ -3,7 +3,7 @@
 //  - Golden numbers for seed 1 of all four columns (tests/golden/table3_seed1.csv, written by
 //    `obs_track table scenarios/paper/table3/{unicycle_optimize,unicycle_cbf,glider_optimize,glider_cbf}.yaml
 //    --seeds 1 -o tests/golden/table3_seed1.csv`), relative tolerance 1e-6.
-//  - The paper's claims T1 and T2 (SCENARIOS.md §4), asserted per seed on the metrics where they
+//  - The paper's claims T1 and T2 (docs/model/claims.md), asserted per seed on the metrics where they
 //    hold on (nearly) every seed of the Monte Carlo in the README: unicycle mean estimation error
 //    and score; glider max and mean tracking error and score. The metrics where they fail
 //    (unicycle max tracking error: both start at sqrt(10) m; glider mean estimation error: the

@@ -1,6 +1,6 @@
 // obs_track table SCENARIO... [--seeds A-B] -o FILE.csv
 // Runs every scenario over the seeds on all cores, writes one row of statistics per scenario
-// (SCENARIOS.md §3), prints the paper's table layout, and, when the four cases of a table are
+// (docs/model/settings.md, "Output files"), prints the paper's table layout, and, when the four cases of a table are
 // given, the per-seed pass rates of the paper's claims.
 
 #include <cstdio>
@@ -81,7 +81,7 @@ std::string evaluate_claims(const std::vector<ClaimT>& claims, const std::vector
     }
     per_seed_csv += "\n";
   }
-  std::string out = "\nClaims (SCENARIOS.md §4), per seed, over " + std::to_string(evaluated) + " seeds:\n";
+  std::string out = "\nClaims (docs/model/claims.md), per seed, over " + std::to_string(evaluated) + " seeds:\n";
   for (std::size_t c = 0; c < claims.size(); ++c) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "  %s %3d/%d (%5.1f%%)  %s\n", claims[c].id, passed[c], evaluated,

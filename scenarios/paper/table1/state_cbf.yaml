@@ -1,6 +1,6 @@
 # Paper, Table I (unicycle model), column 3 of 4: CBF yes, feedback type state
-# (case SC of the claims in SCENARIOS.md section 4).
-# Every setting not written here takes its default: SCENARIOS.md section 1, and
+# (case SC of the claims in docs/model/claims.md).
+# Every setting not written here takes its default: docs/model/settings.md, "Unicycle", and
 # configs/unicycle.yaml lists them all with their units.
 schema_version: 1
 name: table1/state_cbf

@@ -1,7 +1,8 @@
-# Glider, the "brisk tracker" variant of SCENARIOS.md §2 (not the paper's defaults): a tight
-# course law (lookahead 1 m, k_eta 0.8), range noise 0.5 m, an initial estimate error of
-# (1.2, -1.6) m and gamma 1.0. In the independent implementation it produced output-feedback
-# runaways without the barrier on 4 of 10 seeds. Case: feedback output, filter cbf.
+# Glider, the "brisk tracker" variant (docs/model/settings.md, "The brisk-tracker variant";
+# not the paper's defaults): a tight course law (lookahead 1 m, k_eta 0.8), range noise 0.5 m,
+# an initial estimate error of (1.2, -1.6) m and gamma 1.0. In the independent implementation
+# (docs/model/settings.md, "Reference values") it produced output-feedback runaways without
+# the barrier on 4 of 10 seeds. Case: feedback output, filter cbf.
 schema_version: 1
 name: table2_brisk/output_cbf
 vehicle:

@@ -1,8 +1,8 @@
 # Paper, Table III (optimisation vs constraint), column 3 of 4: "Optimize", gliding robotic
 # fish: the observability MPC of paper Eq. 23 on the tail angle, with the backstepping's depth
-# and pitch channels (control/glider_observability_mpc.hpp; SCENARIOS.md section 2: N = 5,
+# and pitch channels (control/glider_observability_mpc.hpp; docs/model/controllers.md, "Glider": N = 5,
 # beta = 0.3), no CBF, output feedback. Every setting not written here takes the glider's
-# default: SCENARIOS.md section 2 and GLIDER.md; configs/glider.yaml lists them all.
+# default: docs/model/settings.md, "Glider"; configs/glider.yaml lists them all.
 schema_version: 1
 name: table3/glider_optimize
 vehicle:

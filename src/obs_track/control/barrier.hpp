@@ -9,7 +9,7 @@
 // terms of an exponential CBF for a relative-degree-2 barrier). gain is the affine part of the
 // derivative in u, and remainder the non-affine part: zero (an empty curvature) for the
 // unicycle, whose barriers are all affine in u; for the glider the tail angle enters through
-// its drag, quadratically and exactly so (Eq. 22 with GLIDER.md's model), so a quadratic form
+// its drag, quadratically and exactly so (Eq. 22 with the model of docs/model/glider.md), so a quadratic form
 // states it without approximation. The filters know barriers only through this interface:
 // adding a barrier touches neither the loop nor the vehicles.
 

@@ -28,7 +28,7 @@ struct DepthPitchKinematics {
 };
 
 // z' = r3^T v, z'' = (r3 x w)^T v + r3^T v'; theta' = c_phi w2 - s_phi w3 and its derivative
-// (GLIDER.md §6), at the given body accelerations.
+// (docs/model/glider.md, "Backstepping"), at the given body accelerations.
 DepthPitchKinematics depth_pitch(const Eigen::Matrix3d& R, double roll, double pitch, const Eigen::Vector3d& v,
                                  const Eigen::Vector3d& w, const GliderAccelerations& acc) {
   const Eigen::Vector3d r3 = R.row(2).transpose();
@@ -93,7 +93,7 @@ Eigen::Vector2d GliderBackstepping::depth_pitch_inputs(const Feedback& fb, const
   const double e_a = std::cos(psi_r) * rel.x() + std::sin(psi_r) * rel.y();
 
   // Depth and pitch: second derivatives at (m0, r_p1) = 0 with the chosen tail angle, then the
-  // diagonal input matrix B of GLIDER.md §6.
+  // diagonal input matrix B (docs/model/glider.md, "Backstepping").
   const GliderAccelerations acc0 = glider_accelerations(model_, R, v, w, GliderInput{0.0, 0.0, delta});
   const DepthPitchKinematics k0 = depth_pitch(R, roll, pitch, v, w, acc0);
   const Eigen::Vector3d r3 = R.row(2).transpose();

@@ -1,5 +1,5 @@
 #pragma once
-// The glider's baseline tracking controller (GLIDER.md §6, our reconstruction of the
+// The glider's baseline tracking controller (docs/model/glider.md, "Backstepping": our reconstruction of the
 // published backstepping law, which is not available):
 // - depth and pitch each by two-step backstepping; both second derivatives are affine in
 //   (m0, r_p1) at a fixed tail angle, with a diagonal input matrix, so each is solved directly;

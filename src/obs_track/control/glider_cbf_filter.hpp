@@ -1,5 +1,5 @@
 #pragma once
-// The observability barrier for the glider (paper Eq. 22, GLIDER.md §7). With the horizontal
+// The observability barrier for the glider (paper Eq. 22, docs/model/glider.md, "Barrier"). With the horizontal
 // relative position and velocity, B = D^2, D = x_r v_yr - y_r v_xr, and
 // D' = x_r a_yr - y_r a_xr with a_r = [R (w x v + v')]_xy - a_ta. The body acceleration v' is
 // linear in m0 and quadratic in the tail angle delta (drag ~ delta^2) and free of r_p1, so

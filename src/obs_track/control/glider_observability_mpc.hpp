@@ -9,11 +9,11 @@
 // horizon would trade the depth cycle away for a little horizontal speed and sink or surface
 // within a minute. So the MPC takes over what decides observability, the horizontal course,
 // through the tail angle delta (N decision variables), and keeps the backstepping's depth and
-// pitch channels (GLIDER.md §6) for m0 and r_p1: over the horizon they are held at the
+// pitch channels (docs/model/glider.md, "Backstepping") for m0 and r_p1: over the horizon they are held at the
 // backstepping's values; at the sample they are recomputed for the optimised delta_0, as the
 // backstepping computes them for its own tail angle.
 //
-// Prediction: the full 18-state model of GLIDER.md §2 (vehicles/glider_model.hpp) from the
+// Prediction: the full 18-state model (docs/model/glider.md; vehicles/glider_model.hpp) from the
 // feedback state (relative position, measured depth, attitude, velocities and rates), by
 // classical RK4 with steps of dt / ceil(dt / prediction_step), the inputs held over each
 // sample; R is not re-orthonormalised inside the 1 s horizon (its drift there is ~1e-12).

@@ -1,6 +1,6 @@
 #pragma once
 // The observability-optimising MPC the paper compares the barrier against (paper Eq. 23,
-// SCENARIOS.md §1): over N held inputs of dt,
+// docs/model/controllers.md, "Observability MPC"): over N held inputs of dt,
 //   minimise  sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j),
 // O = -B (the paper's) or O = -C^{-1}(O_p),
 // with the exact unicycle prediction, the target at constant velocity over the horizon, the

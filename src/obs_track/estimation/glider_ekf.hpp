@@ -1,5 +1,6 @@
 #pragma once
-// EKF of the glider's horizontal position relative to the target (SCENARIOS.md §2): depth,
+// EKF of the glider's horizontal position relative to the target (docs/model/estimation.md,
+// "Glider EKF"): depth,
 // attitude and body velocities are measured, so only (x_r, y_r) is estimated, from the 3D range.
 // The prediction integrates the measured horizontal velocity R(attitude) v by the trapezoid rule
 // over the step, which needs the measurement at both ends; it is therefore applied when the

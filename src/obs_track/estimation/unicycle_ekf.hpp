@@ -1,5 +1,5 @@
 #pragma once
-// EKF for the unicycle (SCENARIOS.md §1): state [x_r, y_r, psi, v], measurements
+// EKF for the unicycle (docs/model/estimation.md, "Unicycle EKF"): state [x_r, y_r, psi, v], measurements
 // [range, heading, speed]; prediction by the exact unicycle step with the applied input.
 
 #include "obs_track/estimation/estimator.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// CSV renderings of a run (SCENARIOS.md §3). Numbers are printed with a fixed format and no
+// CSV renderings of a run (docs/model/settings.md, "Output files"). Numbers are printed with a fixed format and no
 // locale, and nothing depends on the clock except the summary's clock-dependent columns (metrics.hpp), so the timeseries
 // of a scenario and seed is byte-identical from run to run.
 

@@ -129,7 +129,7 @@ void read_unicycle(MapReader& vehicle, UnicycleParams& params) {
   vehicle.real("accel_max", params.accel_max, Range::positive);
 }
 
-// Hydrodynamic coefficients (GLIDER.md section 2.4): signs vary, so any finite value.
+// Hydrodynamic coefficients (docs/model/glider.md, "Hydrodynamics"): signs vary, so any finite value.
 void read_glider_coefficients(MapReader& vehicle, GliderParams& params) {
   vehicle.real("cd0", params.cd0);
   vehicle.real("cd_alpha", params.cd_alpha);
@@ -147,7 +147,7 @@ void read_glider_coefficients(MapReader& vehicle, GliderParams& params) {
   vehicle.reals("kq", params.kq);
 }
 
-// Optional actuator dynamics (GLIDER.md section 3.3): x_a' = sat_{+-rate}(gain (c - x_a)).
+// Optional actuator dynamics (docs/model/glider.md, "Inputs and actuators"): x_a' = sat_{+-rate}(gain (c - x_a)).
 void read_glider_actuators(MapReader& actuators, GliderParams::GliderActuators& params) {
   actuators.boolean("slew_limits", params.slew_limits);
   actuators.real("pump_rate", params.pump_rate, Range::positive);

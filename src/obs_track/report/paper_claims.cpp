@@ -7,7 +7,7 @@ namespace obs_track {
 
 namespace {
 
-const double kInitialTrackingError = std::sqrt(10.0);  // |(3, 1)| m, SCENARIOS.md §1
+const double kInitialTrackingError = std::sqrt(10.0);  // |(3, 1)| m, docs/model/settings.md, "Unicycle"
 
 bool within_factor(double value, double reference, double factor) {
   return value <= factor * reference && value * factor >= reference;

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's qualitative claims about Tables I and II as per-seed checks (SCENARIOS.md §4).
+// The paper's qualitative claims about Tables I and II as per-seed checks (docs/model/claims.md).
 // Cases: SN (state, no CBF), ON (output, no CBF), SC (state, CBF), OC (output, CBF).
 
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 // A validated, fully resolved scenario: plain values only. The YAML loader (io/) fills it
 // in; everything below the loop (sim/) builds its parts from it and never sees YAML.
-// Defaults are SCENARIOS.md §1 (the paper's unicycle experiment).
+// Defaults are the paper's unicycle experiment (docs/model/settings.md, "Unicycle").
 
 #include <array>
 #include <cstdint>
@@ -26,7 +26,7 @@ struct UnicycleParams {
   double accel_max = 0.3;                         // |u1| <= 0.3 m/s^2
 };
 
-// Gliding robotic fish, parameter Set A (GLIDER.md §3.1) and input box (§1). SI units,
+// Gliding robotic fish, parameter Set A and input box (docs/model/glider.md, "Parameters"). SI units,
 // angles in rad.
 struct GliderParams {
   double g = 9.8, rho = 1000.0;
@@ -47,12 +47,12 @@ struct GliderParams {
   // Input box: |m0| <= 0.1 kg, |r_p1| <= 0.02 m, |delta| <= 45 deg.
   double m0_max = 0.1, rp1_max = 0.02, delta_max = std::numbers::pi / 4.0;
 
-  // Optional actuator dynamics (GLIDER.md §1 decisions table, §3.3); off by default, when the
+  // Optional actuator dynamics (docs/model/glider.md, "Inputs and actuators"); off by default, when the
   // inputs act directly (ideal actuators, zero-order hold). When on, each actual input x_a
   // (m0, r_p1, delta) follows its command c through the same first-order servo with a rate
-  // limit, x_a' = sat_{+-rate}(gain (c - x_a)). For the tail that is exactly GLIDER.md's servo
-  // delta' = sat_{+-60 deg/s}(9 (delta_c - delta)) [CODE]. For the pump and the movable mass the
-  // spec gives only a slew limit [ASSUMED]; the same fast servo (time constant 1/gain = 0.11 s,
+  // limit, x_a' = sat_{+-rate}(gain (c - x_a)). For the tail that is exactly the group's servo
+  // delta' = sat_{+-60 deg/s}(9 (delta_c - delta)). For the pump and the movable mass only a
+  // slew limit is assumed (no source gives one); the same fast servo (time constant 1/gain = 0.11 s,
   // short beside the 25 s a full pump swing takes) makes them a slew limit that settles
   // smoothly instead of chattering about the command.
   struct GliderActuators {
@@ -81,7 +81,8 @@ struct InitialConditions {
   std::array<double, 2> estimate_offset{0.6, -0.8};   // initial estimate minus truth, m
 };
 
-// Glider start: depth and the constant inputs of the steady glide it starts in (GLIDER.md §5);
+// Glider start: depth and the constant inputs of the steady glide it starts in
+// (docs/model/glider.md, "Steady glides");
 // horizontal position and heading come from InitialConditions.
 struct GliderInitial {
   double depth = 1.0;      // m
@@ -96,7 +97,7 @@ struct NoiseParams {
   double speed_std = 0.01;    // m/s
 };
 
-// Glider measurement noise (SCENARIOS.md §2): range; depth; roll, pitch, yaw; body velocities;
+// Glider measurement noise (docs/model/settings.md, "Glider"): range; depth; roll, pitch, yaw; body velocities;
 // body rates.
 struct GliderNoiseParams {
   double range_std = 0.2, depth_std = 0.01, attitude_std = 0.01, velocity_std = 0.005, rate_std = 0.005;
@@ -127,7 +128,8 @@ enum class ObservabilityMetric {
   inverse_condition,  // O = -sigma_min / sigma_max of O_p (the other metric of the paper's [18])
 };
 
-// The observability-optimising MPC the paper compares against (Eq. 23, SCENARIOS.md §1-§2):
+// The observability-optimising MPC the paper compares against (Eq. 23; docs/model/controllers.md,
+// "Observability MPC"):
 // minimise sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j) over N held inputs, by NLopt
 // SLSQP warm-started from the shifted previous solution. The unicycle optimises both inputs
 // with its exact step; the glider optimises its tail angle over the model integrated by RK4
@@ -141,7 +143,7 @@ struct ObservabilityMpcParams {
   double prediction_step = 0.05;  // glider only: RK4 step of the horizon's prediction, s
 };
 
-// The glider's baseline tracking controller (GLIDER.md §6, our reconstruction).
+// The glider's baseline tracking controller (docs/model/glider.md, "Backstepping": our reconstruction).
 struct BacksteppingParams {
   double k_o = 1.0;       // along-track gain in the modified pitch error
   double c = std::numbers::pi / 9.0;  // pitch modification amplitude, rad
@@ -260,7 +262,7 @@ struct Scenario {
   FaultInjection fault;
 };
 
-// The defaults of a vehicle's scenarios: SCENARIOS.md §1 for the unicycle, §2 for the glider
+// The defaults of a vehicle's scenarios: docs/model/settings.md, "Unicycle" and "Glider"
 // (target amplitudes 4 m x 2 m, gamma 0.5, backstepping nominal controller).
 Scenario default_scenario(VehicleKind vehicle);
 

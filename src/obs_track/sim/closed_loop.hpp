@@ -1,5 +1,5 @@
 #pragma once
-// The closed loop at the sample rate (SCENARIOS.md §1, "order in a step"):
+// The closed loop at the sample rate (docs/model/estimation.md, "Order of a sample"):
 //   measure -> estimator update -> nominal controller -> safety filter -> hold u ->
 //   integrate the plant over the sample (CVODE) -> estimator predict with the applied u.
 // It knows neither the vehicle nor the controllers beyond their interfaces.

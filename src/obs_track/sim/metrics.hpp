@@ -1,6 +1,6 @@
 #pragma once
-// The statistics of paper Tables I-III over one run (SCENARIOS.md §1 "error statistics",
-// "observability score").
+// The statistics of paper Tables I-III over one run (docs/model/scores.md, "Error metrics",
+// "Observability score").
 
 #include <string>
 #include <vector>
@@ -15,7 +15,7 @@ struct RunMetrics {
   double obs_score_s = 0;        // trapezoid of C^{-1}(O_p) on the true state, s
   double filter_infeasible_steps = 0;
   double wall_time_s = 0;
-  // Extra columns beyond SCENARIOS.md §3's required ones.
+  // Extra columns beyond the required ones (docs/model/settings.md, "Output files").
   double obs_score_est_s = 0;    // the same on the estimated state
   double obs_score_full_s = 0;   // with the full observability matrix (Eq. 19)
   double filter_active_steps = 0;

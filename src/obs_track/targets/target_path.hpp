@@ -1,5 +1,5 @@
 #pragma once
-// A target's horizontal path, known in closed form to the tracker (SCENARIOS.md §1).
+// A target's horizontal path, known in closed form to the tracker (docs/model/settings.md, "Target").
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The gliding robotic fish as a Vehicle (GLIDER.md §1-§5, paper Section IV-C): the plant
+// The gliding robotic fish as a Vehicle (docs/model/glider.md, paper Section IV-C): the plant
 // integrates the 18-number state of glider_model.hpp (absolute position, R row-major, body
 // velocity, body rate) with the inputs u = [m0, r_p1, delta] held over each sample.
 //
@@ -8,7 +8,7 @@
 // through x_a' = sat_{+-rate}(gain (c - x_a)); the model's dynamics use the actual values. The
 // actuator positions are not measured, so measure, feedback_state and everything downstream are
 // the same for both sizes (they read the first 18 numbers only); the controllers still command
-// u = [m0, r_p1, delta]. The dynamic tail term of GLIDER.md §2.5 stays omitted (its constants
+// u = [m0, r_p1, delta]. The dynamic tail term (docs/model/glider.md, "Tail terms") stays omitted (its constants
 // are unpublished).
 
 #include <Eigen/Core>
@@ -68,7 +68,8 @@ class Glider final : public Vehicle {
   RelativeKinematics relative(const Eigen::VectorXd& x, const TargetState& target) const override;
   Eigen::VectorXd feedback_state(const Eigen::Vector2d& relative_position,
                                  const Eigen::VectorXd& measurement) const override;
-  // The fixed box |m0| <= m0_max, |r_p1| <= rp1_max, |delta| <= delta_max (GLIDER.md §1).
+  // The fixed box |m0| <= m0_max, |r_p1| <= rp1_max, |delta| <= delta_max (docs/model/glider.md,
+  // "Inputs and actuators").
   InputBox input_box(const Feedback& feedback, double dt) const override;
   // roll, pitch, yaw (rad, from R), speed V (m/s) and angle of attack alpha (rad) of the true state.
   std::vector<std::string> derived_names() const override { return {"roll", "pitch", "yaw", "speed", "alpha"}; }

@@ -17,8 +17,8 @@ Eigen::Matrix3d hat(const Eigen::Vector3d& w) {
   return m;
 }
 
-// Velocity (flow) frame to body (GLIDER.md §2.4). Entry (3,3) is c_alpha: the public
-// Rbv() / GraceAct.py matrices print c_beta there, a typo (velEstimator has c_alpha). With
+// Velocity (flow) frame to body (docs/model/glider.md, "Hydrodynamics"). Entry (3,3) is c_alpha:
+// some public versions of this matrix print c_beta there, a typo. With
 // c_alpha the columns are orthonormal and the first column is v / V.
 Eigen::Matrix3d rotation_body_from_flow(double alpha, double beta) {
   const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
@@ -78,8 +78,8 @@ Eigen::Matrix3d rotation_from_euler(double roll, double pitch, double yaw) {
   const double cf = std::cos(roll), sf = std::sin(roll);
   const double ct = std::cos(pitch), st = std::sin(pitch);
   const double cp = std::cos(yaw), sp = std::sin(yaw);
-  // Rz(psi) Ry(theta) Rx(phi) written out (GLIDER.md §1). Not the elementary product of the
-  // public eulerToRotm, which multiplies in the wrong order.
+  // Rz(psi) Ry(theta) Rx(phi) written out (docs/model/glider.md, "Frames and state"). Not built
+  // from the elementary rotations: one public helper multiplies them in the wrong order.
   Eigen::Matrix3d r;
   r << cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,  //
       sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,   //
@@ -109,7 +109,7 @@ FlowAngles flow_angles(const Eigen::Vector3d& v) {
   FlowAngles f;
   f.speed = v.norm();
   f.alpha = std::atan2(v.z(), v.x());
-  // beta = 0 at V = 0, as in the group's code (GLIDER.md §2.6).
+  // beta = 0 at V = 0, as in the group's code (docs/model/glider.md, "Integration").
   f.beta = f.speed > 0.0 ? std::asin(std::clamp(v.y() / f.speed, -1.0, 1.0)) : 0.0;
   return f;
 }
@@ -125,16 +125,17 @@ GliderAccelerations glider_accelerations(const GliderParams& p, const Eigen::Mat
   const double qs = 0.5 * p.rho * f.speed * f.speed * p.area;
   const Eigen::Matrix3d rbv = rotation_body_from_flow(a, b);
 
-  // Forces in the flow frame (§2.4): drag along -x_V, side force along y_V, lift along -z_V
+  // Forces in the flow frame (docs/model/glider.md, "Hydrodynamics"): drag along -x_V, side force
+  // along y_V, lift along -z_V
   // (the -L of the later estimators; +L gives a nonsense steady state at alpha ~ 111 deg).
-  // F_S uses its formula: GraceAct.py zeroes it in code, the spec does not.
+  // F_S uses its formula (one version of the group's code zeroes it).
   const double drag = qs * (p.cd0 + p.cd_alpha * a * a + p.cd_delta * d * d);
   const double side = qs * (p.cfs_beta * b + p.cfs_delta * d);
   double lift = qs * (p.cl0 + p.cl_alpha * a);
   if (p.lift_cos_alpha) lift *= std::cos(a);  // the later code's empirical tweak
   const Eigen::Vector3d force = rbv * Eigen::Vector3d(-drag, side, -lift);
 
-  // Moments (§2.4); the K_q rate damping sits inside q_S, so it scales with V^2.
+  // Moments ("Hydrodynamics"); the K_q rate damping sits inside q_S, so it scales with V^2.
   const Eigen::Vector3d moment_flow(qs * (p.cmr_beta * b + p.kq[0] * omega.x()),
                                     qs * (p.cm0 + p.cmp_alpha * a + p.kq[1] * omega.y()),
                                     qs * (p.cmy_beta * b + p.kq[2] * omega.z() + p.cmy_delta * d));
@@ -146,10 +147,10 @@ GliderAccelerations glider_accelerations(const GliderParams& p, const Eigen::Mat
   const Eigen::Vector3d r_w(0.0, 0.0, p.offset_mass_z);
   const Eigen::Vector3d r_p(u.rp1, 0.0, 0.0);
 
-  // §2.2: M v' = (M v) x w + m0 g R^T k + F_hyd. The movable and offset masses act only
+  // "Equations of motion": M v' = (M v) x w + m0 g R^T k + F_hyd. The movable and offset masses act only
   // through their gravity moments (the decoupled model).
   const Eigen::Vector3d m_vdot = mv.cross(omega) + u.m0 * p.g * k_body + force;
-  // §2.3: J w' = (J w) x w + (M v) x v (Munk moment) + T_hyd + m_w g r_w x R^T k
+  // J w' = (J w) x w + (M v) x v (Munk moment) + T_hyd + m_w g r_w x R^T k
   //             + m_bar g r_p x R^T k - D_J w.
   const Eigen::Vector3d j_wdot = jw.cross(omega) + mv.cross(v) + torque + p.offset_mass * p.g * r_w.cross(k_body) +
                                  p.movable_mass * p.g * r_p.cross(k_body) - dJ.cwiseProduct(omega);
@@ -169,7 +170,8 @@ void glider_derivative(const GliderParams& p, const double* x, const GliderInput
 }
 
 GliderState settle_glider(const GliderParams& p, const GliderInput& u, double settle_time) {
-  // Fixed-step classical RK4 (dt = 0.01 s, as the reference runs of GLIDER.md §5), so the
+  // Fixed-step classical RK4 (dt = 0.01 s, as the reference runs of docs/model/glider.md,
+  // "Steady glides"), so the
   // result is deterministic and independent of any tolerance. R is re-orthonormalised after
   // every step.
   constexpr double h = 0.01;

@@ -1,5 +1,5 @@
 #pragma once
-// The gliding robotic fish of GLIDER.md §1-§4: the "decoupled" Leonard-Graver/Zhang model with
+// The gliding robotic fish of docs/model/glider.md: the "decoupled" Leonard-Graver/Zhang model with
 // parameter Set A. Free functions over plain values, so that the plant, the EKF, the
 // backstepping controller and the observability barrier all use the same equations.
 //
@@ -32,9 +32,9 @@ struct GliderState {
 GliderState unpack_glider_state(const double* x);
 void pack_glider_state(const GliderState& s, double* x);
 
-// Optional actuator states (GliderParams::actuators, GLIDER.md §3.3). With slew limits on, the
-// plant state has 21 numbers: the 18 above, then the actual inputs m0 (18), r_p1 (19) and
-// delta (20), which the dynamics use; the held inputs are their commands.
+// Optional actuator states (GliderParams::actuators; docs/model/glider.md, "Inputs and actuators").
+// With slew limits on, the plant state has 21 numbers: the 18 above, then the actual inputs m0
+// (18), r_p1 (19) and delta (20), which the dynamics use; the held inputs are their commands.
 inline constexpr int kGliderActuatorOffset = kGliderStateSize;
 inline constexpr int kGliderStateSizeWithActuators = kGliderStateSize + 3;
 
@@ -50,14 +50,16 @@ double actuator_servo_rate(double gain, double rate_limit, double command, doubl
 GliderInput actuator_derivative(const GliderParams::GliderActuators& a, const GliderInput& command,
                                 const GliderInput& actual);
 
-// R = Rz(yaw) Ry(pitch) Rx(roll) (ZYX, GLIDER.md §1), and back (valid for |pitch| < 90 deg).
+// R = Rz(yaw) Ry(pitch) Rx(roll) (ZYX; docs/model/glider.md, "Frames and state"), and back (valid
+// for |pitch| < 90 deg).
 Eigen::Matrix3d rotation_from_euler(double roll, double pitch, double yaw);
 Eigen::Vector3d euler_from_rotation(const Eigen::Matrix3d& R);  // [roll, pitch, yaw]
 
 // The nearest rotation matrix (polar decomposition by SVD): removes integration drift.
 Eigen::Matrix3d orthonormalize(const Eigen::Matrix3d& R);
 
-// Speed, angle of attack and sideslip of a body velocity (GLIDER.md §2.4; beta = 0 at V = 0).
+// Speed, angle of attack and sideslip of a body velocity (docs/model/glider.md, "Hydrodynamics";
+// beta = 0 at V = 0).
 struct FlowAngles {
   double speed = 0.0, alpha = 0.0, beta = 0.0;
 };
@@ -65,9 +67,9 @@ FlowAngles flow_angles(const Eigen::Vector3d& v);
 
 // Body-frame accelerations: M v' = (M v) x w + m0 g R^T k + F_hyd and
 // J w' = (J w) x w + (M v) x v + T_hyd + m_w g r_w x R^T k + m_bar g r_p x R^T k - D_J w
-// (GLIDER.md §2.2-§2.5, quasi-static tail, lift -L along z_V). The dynamic (swimming) tail
-// term of §2.5, driven by the tail rate, is omitted even with the actuator states on: its
-// constants l_c, l_d, l_d2, S_delta are unpublished (and it vanishes while delta is held).
+// (docs/model/glider.md, "Equations of motion", quasi-static tail, lift -L along z_V). The
+// dynamic (swimming) tail term ("Tail terms"), driven by the tail rate, is omitted even with the
+// actuator states on: its constants are unpublished (and it vanishes while delta is held).
 struct GliderAccelerations {
   Eigen::Vector3d v_dot;
   Eigen::Vector3d omega_dot;
@@ -78,9 +80,10 @@ GliderAccelerations glider_accelerations(const GliderParams& p, const Eigen::Mat
 // The full state derivative in the packed layout: b' = R v, R' = R hat(omega), then the above.
 void glider_derivative(const GliderParams& p, const double* x, const GliderInput& u, double* xdot);
 
-// The steady motion reached from the given constant inputs (GLIDER.md §5): integrates from a
-// level start at 0.1 m/s forward for `settle_time` seconds and returns the final state
-// (position and heading are whatever they became). Used for initial conditions and tests.
+// The steady motion reached from the given constant inputs (docs/model/glider.md,
+// "Steady glides"): integrates from a level start at 0.1 m/s forward for `settle_time` seconds
+// and returns the final state (position and heading are whatever they became). Used for
+// initial conditions and tests.
 GliderState settle_glider(const GliderParams& p, const GliderInput& u, double settle_time = 300.0);
 
 }  // namespace obs_track

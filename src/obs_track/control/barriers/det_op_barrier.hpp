@@ -22,7 +22,7 @@ class UnicycleDetOpBarrier final : public Barrier {
   double margin_;
 };
 
-// The same barrier for the glider (paper Eq. 22, GLIDER.md §7): D' is linear in the buoyancy
+// The same barrier for the glider (paper Eq. 22, docs/model/glider.md, "Barrier"): D' is linear in the buoyancy
 // m0, free of the movable mass r_p1 and quadratic in the tail angle delta, so the condition
 // dB/dt + gamma (B - B_min) >= 0 is drift + gain . u + c_dd delta^2 >= 0 with
 // gain = (c_m, 0, c_d) and curvature diag(0, 0, 2 c_dd) (control/glider_cbf_filter.hpp).

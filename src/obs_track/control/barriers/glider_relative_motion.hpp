@@ -5,9 +5,10 @@
 // Every barrier of the glider is a function of the relative position and velocity (and, for
 // `covariance`, of the EKF's covariance), so its highest derivative that contains the input is
 // drift + w . a_r(u), with a_r = R (w x v + v') - a_ta the inertial relative acceleration
-// (GLIDER.md §7, extended to 3D: the target swims at a constant depth). The body acceleration v'
-// is linear in the buoyancy m0, quadratic in the tail angle delta (drag ~ delta^2, GLIDER.md
-// §2.4) and free of the movable mass r_p1 (a moment only, §2.3), so exactly
+// (docs/model/glider.md, "Barrier", extended to 3D: the target swims at a constant depth). The
+// body acceleration v' is linear in the buoyancy m0, quadratic in the tail angle delta (drag ~
+// delta^2) and free of the movable mass r_p1 (a moment only; docs/model/glider.md,
+// "Input-affine structure"), so exactly
 //   a_r(u) = base + m0 per_m0 + delta per_delta + delta^2 per_delta2,
 // determined by v' at three tail angles and one buoyancy. Any condition drift + w . a_r(u) is
 // then a BarrierCondition in u = [m0, r_p1, delta] with gain (w.per_m0, 0, w.per_delta) and
