@@ -97,7 +97,9 @@ controller:
     pitch_ref: 0.4363323129985824  # rad, |theta_d|: pitch -theta_d descending, +theta_d climbing; 25 deg (> 0)
     depth_top: 1              # m, going up past it the glider turns to descend (> 0, < depth_bottom)
     depth_bottom: 5           # m, going down past it the glider turns to climb (> 0)
-    depth_rate: 0.08          # m/s, speed of the triangle-wave depth reference between depth_top and depth_bottom (> 0)
+    depth_rate: 0.08          # m/s, rate of the depth reference: the triangle wave's speed, or the sink/climb rate held under 'current' (> 0)
+    depth_reference: triangle # z_d: triangle (a triangle wave between depth_top and depth_bottom at depth_rate, in step with the
+                              # pitch switch) or current (the paper's Section IV-D: z_d = z, the depth cycle from the pitch switch alone)
   observability_mpc:          # paper Eq. 23 (SCENARIOS.md section 2): over N held tail angles, minimise
                               # sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j) on the model integrated by RK4;
                               # m0 and r_p1 from the backstepping's depth and pitch laws; NLopt SLSQP, warm-started

@@ -4,9 +4,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "obs_track/control/glider_backstepping.hpp"
 #include "obs_track/estimation/glider_ekf.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/vehicles/glider.hpp"
+#include "glider_test_support.hpp"
 
 using namespace obs_track;
 
@@ -65,6 +67,62 @@ TEST_CASE("without the along-track term the along-track error drifts", "[glider]
   const TrackErrors without = errors_after(run_closed_loop(straight_line(0.0)), 150.0);
   CHECK(without.along_rms > 5.0 * with.along_rms);
   CHECK(without.along_rms > 1.0);
+}
+
+TEST_CASE("depth_reference current: z_d = z, so the depth error term is zero", "[glider][control][depth_reference]") {
+  // At the same attitude, velocity and rates, two depths inside the band (no pitch switch)
+  // give the same buoyancy under 'current' (the depth enters only through e_z = z - z_d = 0),
+  // and different buoyancy under 'triangle'; and 'current' is 'triangle' at z = z_d.
+  const GliderParams model;
+  const double dt = 0.2;
+  const InputBox box = Glider(model).input_box(Feedback{}, dt);
+  BacksteppingParams current, triangle;
+  current.depth_reference = DepthReference::current;
+  CHECK(BacksteppingParams{}.depth_reference == DepthReference::triangle);  // the default
+  test::RandomPoints rng(77);
+  int triangle_differs = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Feedback fb = test::glider_feedback(test::random_glider_case(rng));
+    auto m0_at = [&](const BacksteppingParams& k, double depth) {
+      fb.state[GliderFeedbackIndex::depth] = depth;
+      GliderBackstepping law(model, k, dt, 2.0);  // reference starts at 2 m, descending
+      return law.command(fb, box)[0];
+    };
+    CHECK(m0_at(current, 2.0) == m0_at(current, 4.0));
+    triangle_differs += m0_at(triangle, 2.0) != m0_at(triangle, 4.0);
+    // The triangle's reference after one sample is 2 + depth_rate dt.
+    CHECK(m0_at(current, 3.0) == Approx(m0_at(triangle, 2.0 + triangle.depth_rate * dt)).margin(1e-12));
+  }
+  CHECK(triangle_differs >= 10);  // unless both saturate, the triangle's depth error moves m0
+}
+
+TEST_CASE("depth_reference current: the depth cycle comes from the pitch switch", "[glider][control][depth_reference]") {
+  // Closed loop on the default figure-8 under state feedback: the depth swings between the
+  // switch depths (1 m and 5 m) and the pitch reference flips, as with the triangle wave.
+  Scenario sc = default_scenario(VehicleKind::glider);
+  sc.backstepping.depth_reference = DepthReference::current;
+  const RunRecord r = run_closed_loop(sc);
+  double depth_min = 1e9, depth_max = -1e9;
+  int reversals = 0;
+  double last_dir = 0.0;
+  for (std::size_t i = 1; i < r.samples.size(); ++i) {
+    const double z = r.samples[i].true_state[2], dz = z - r.samples[i - 1].true_state[2];
+    if (r.samples[i].t > 50.0) {
+      depth_min = std::min(depth_min, z);
+      depth_max = std::max(depth_max, z);
+    }
+    if (std::abs(dz) > 1e-3) {
+      const double dir = dz > 0 ? 1.0 : -1.0;
+      reversals += last_dir != 0.0 && dir != last_dir;
+      last_dir = dir;
+    }
+  }
+  INFO("depth " << depth_min << " to " << depth_max << " m, " << reversals << " reversals");
+  CHECK(depth_min > 0.3);
+  CHECK(depth_min < 1.5);
+  CHECK(depth_max > 4.5);
+  CHECK(depth_max < 6.0);
+  CHECK(reversals >= 4);  // 250 s at about 0.1 m/s over 4 m: several dives and climbs
 }
 
 TEST_CASE("glider EKF: trapezoid prediction and 3D range update", "[glider][ekf]") {

@@ -129,6 +129,7 @@ void check_same_backstepping(const obs_track::BacksteppingParams& a, const obs_t
   CHECK(a.depth_top == b.depth_top);
   CHECK(a.depth_bottom == b.depth_bottom);
   CHECK(a.depth_rate == b.depth_rate);
+  CHECK(a.depth_reference == b.depth_reference);
 }
 
 // Every field of a Scenario but source_path (which says where it was read, not what it is).

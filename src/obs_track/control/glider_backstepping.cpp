@@ -104,7 +104,11 @@ Eigen::Vector2d GliderBackstepping::depth_pitch_inputs(const Feedback& fb, const
                          (cphi * cphi / model_.inertia[1] + sphi * sphi / model_.inertia[2]);
 
   const double z_rate_ref = descending_ ? k_.depth_rate : -k_.depth_rate;
-  const double e_z = depth - depth_ref_;
+  // The paper's reference (Section IV-D), z_d = z, leaves no depth error: the depth law only
+  // holds the glide's sink or climb rate, whose sign the pitch switch sets. (z_d = z with
+  // z_d' = z' as well would leave the depth law nothing to do but hold z'' = 0, which keeps
+  // the glider sinking through the bottom switch, so the rate is the switch's.)
+  const double e_z = k_.depth_reference == DepthReference::current ? 0.0 : depth - depth_ref_;
   const double z_ddot_des = desired_second_derivative(e_z, k0.z_dot - z_rate_ref, k_.k_z, k_.k_1);
 
   const double theta_d = descending_ ? -k_.pitch_ref : k_.pitch_ref;

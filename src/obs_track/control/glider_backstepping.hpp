@@ -7,8 +7,9 @@
 //   tanh(k_o e_a)): the glide steepens when ahead, flattens when behind;
 // - the tail steers the course angle through the quasi-steady turn gain (psi_dot ~ G V_h delta);
 // - pursuit (course straight at the target) once the target is more than Delta behind.
-// The pitch reference switches sign at the depth thresholds and the depth reference is a
-// triangle wave between them, both held as controller state.
+// The pitch reference switches sign at the depth thresholds. The depth reference is either a
+// triangle wave between them (held as controller state) or, as in the paper (Section IV-D),
+// the current depth: z_d = z (BacksteppingParams::depth_reference).
 
 #include "obs_track/control/controller.hpp"
 #include "obs_track/scenario/scenario.hpp"

@@ -23,6 +23,7 @@ constexpr std::array kFilterKinds{FilterKind::none, FilterKind::cbf};
 constexpr std::array kFeedbackKinds{FeedbackKind::state, FeedbackKind::output};
 constexpr std::array kIntegratorMethods{IntegratorMethod::adams, IntegratorMethod::bdf};
 constexpr std::array kObservabilityMetrics{ObservabilityMetric::barrier, ObservabilityMetric::inverse_condition};
+constexpr std::array kDepthReferences{DepthReference::current, DepthReference::triangle};
 
 std::string short_number(double value) {
   char buffer[32];
@@ -407,6 +408,7 @@ void read_backstepping(MapReader& backstepping, BacksteppingParams& params) {
   backstepping.real("depth_top", params.depth_top, Range::positive);
   backstepping.real("depth_bottom", params.depth_bottom, Range::positive);
   backstepping.real("depth_rate", params.depth_rate, Range::positive);
+  backstepping.choice("depth_reference", params.depth_reference, kDepthReferences);
   check_depth_band(backstepping, params);
 }
 

@@ -237,6 +237,7 @@ void write_backstepping(Writer& out, const BacksteppingParams& p) {
   out.line("depth_top", real(p.depth_top));
   out.line("depth_bottom", real(p.depth_bottom));
   out.line("depth_rate", real(p.depth_rate));
+  out.line("depth_reference", to_string(p.depth_reference));
   out.close();
 }
 

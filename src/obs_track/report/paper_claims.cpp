@@ -52,11 +52,18 @@ bool g2(const TableCases& c) {
          within_factor(c.oc.obs_score_s, c.sc.obs_score_s, 1.5);
 }
 
+// G3 is the tracking half only: the paper's Table II itself has SC's mean estimation error
+// (0.13 m) below SN's (0.14 m), so "SN lowest" on estimation is not a claim it makes. The
+// estimation ranking is reported beside it (g3_estimation), under its own name.
 bool g3(const TableCases& c) {
-  for (const RunMetrics* other : {&c.on, &c.sc, &c.oc}) {
+  for (const RunMetrics* other : {&c.on, &c.sc, &c.oc})
     if (c.sn.track_err_mean_m >= other->track_err_mean_m) return false;
+  return true;
+}
+
+bool g3_estimation(const TableCases& c) {
+  for (const RunMetrics* other : {&c.on, &c.sc, &c.oc})
     if (c.sn.est_err_mean_m >= other->est_err_mean_m) return false;
-  }
   return true;
 }
 
@@ -98,7 +105,9 @@ const std::vector<Claim>& glider_claims() {
   static const std::vector<Claim> claims{{
       {"G1", "ON: lowest score, highest max tracking error and highest max estimation error", g1},
       {"G2", "OC within 1.5x of SC on mean tracking error, mean estimation error and score", g2},
-      {"G3", "SN: lowest mean tracking error and lowest mean estimation error", g3},
+      {"G3", "SN: lowest mean tracking error", g3},
+      {"G3-est", "beside G3, not a claim: SN also lowest mean estimation error (paper's Table II: no, SC 0.13 < SN 0.14 m)",
+       g3_estimation},
   }};
   return claims;
 }

@@ -21,7 +21,8 @@ struct Claim {
 
 // C1-C5 for the unicycle (Table I), in order.
 const std::vector<Claim>& unicycle_claims();
-// G1-G3 for the glider (Table II), in order.
+// G1-G3 for the glider (Table II), in order, then G3-est: the estimation ranking that is
+// reported beside G3 but is not one of the paper's claims.
 const std::vector<Claim>& glider_claims();
 
 // Table III: the observability-optimising MPC against the CBF, both under output feedback.

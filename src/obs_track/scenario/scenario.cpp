@@ -49,6 +49,14 @@ const char* to_string(ObservabilityMetric metric) {
   return "?";
 }
 
+const char* to_string(DepthReference reference) {
+  switch (reference) {
+    case DepthReference::current: return "current";
+    case DepthReference::triangle: return "triangle";
+  }
+  return "?";
+}
+
 const char* to_string(FilterKind kind) {
   switch (kind) {
     case FilterKind::none: return "none";

@@ -141,6 +141,15 @@ struct ObservabilityMpcParams {
   double prediction_step = 0.05;  // glider only: RK4 step of the horizon's prediction, s
 };
 
+// The glider's depth reference z_d. The paper (Section IV-D) gives it as "the current depth"
+// of the glider: z_d = z, so the depth error is zero and the depth cycle comes from the pitch
+// switch alone. The triangle wave between the switch depths is our earlier reconstruction,
+// kept as the default so that the landed results do not move.
+enum class DepthReference {
+  current,   // z_d = z; the depth law holds only the glide's sink/climb rate, +-depth_rate
+  triangle,  // z_d a triangle wave between depth_top and depth_bottom at depth_rate
+};
+
 // The glider's baseline tracking controller (GLIDER.md §6, our reconstruction).
 struct BacksteppingParams {
   double k_o = 1.0;       // along-track gain in the modified pitch error
@@ -152,7 +161,8 @@ struct BacksteppingParams {
   double turn_gain = 1.9;              // G, 1/m: psi_dot ~ G V_h delta
   double pitch_ref = 25.0 * std::numbers::pi / 180.0;  // |theta_d|, rad
   double depth_top = 1.0, depth_bottom = 5.0;          // m, pitch reference switches
-  double depth_rate = 0.08;            // m/s, triangle-wave depth reference
+  double depth_rate = 0.08;            // m/s, rate of the depth reference (either mode)
+  DepthReference depth_reference = DepthReference::triangle;
 };
 
 // The barriers of the CBF filter (filter.barriers, control/barriers/). Each can be switched
@@ -271,5 +281,6 @@ const char* to_string(FilterKind);
 const char* to_string(FeedbackKind);
 const char* to_string(IntegratorMethod);
 const char* to_string(ObservabilityMetric);
+const char* to_string(DepthReference);
 
 }  // namespace obs_track
