@@ -123,6 +123,9 @@ filter:                       # safety filter on the nominal input
       margin: 0               # B_min, (m^2/s)^2 (>= 0): 0 is the paper's barrier; > 0 excludes a band around D = 0
       soft: false             # true or false
       penalty: 1e4            # weight of the slack squared (> 0)
+      input: acceleration     # how D' sees the tail: acceleration (the paper's, from the model's body acceleration at
+                              # this sample: the tail's instantaneous side force) or turn_rate (the glider's horizontal
+                              # acceleration as the steady turn V_h (G V_h delta), G = controller.backstepping.turn_gain)
     inverse_condition:        # h = sigma_min/sigma_max of the horizontal O_p - threshold (paper Sec. IV-E), first order with gamma
       enabled: false          # true or false
       threshold: 0.1          # lowest inverse condition number kept (in [0, 1))

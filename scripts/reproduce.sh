@@ -10,6 +10,9 @@
 #   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)
 #   results/barriers_mc.*, results/figure5.{png,svg}  the barrier study (scenarios/studies/barriers/)
 #   results/barriers_glider*_mc.*, results/figure6.{png,svg}  the glider's barrier study
+#   results/table2_current_depth*, results/table2_runaway*  Table II with the paper's depth reference, and in the
+#                                                 runaway setting with both barrier inputs (issue 16)
+#   results/glider_runaway*, results/glider_runaway_figure.png  the glider runaway study and its figure (issue 16)
 # Set SEEDS (default 1-100) to change the Monte Carlo.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -46,6 +49,7 @@ table() {
 table table1 scenarios/paper/table1 "Unicycle tracking a figure-8 target"
 table table2 scenarios/paper/table2 "Gliding robotic fish tracking a figure-8 target, x-y projection"
 table table2_brisk scenarios/paper/table2_brisk "Glider, brisk tracker variant, x-y projection"
+table table2_current_depth scenarios/paper/table2_current_depth "Glider, the paper's depth reference z_d = z, x-y projection"
 echo "== table3: the observability MPC against the CBF (unicycle and glider, output feedback)"
 t3=(scenarios/paper/table3/unicycle_optimize.yaml scenarios/paper/table3/unicycle_cbf.yaml
     scenarios/paper/table3/glider_optimize.yaml scenarios/paper/table3/glider_cbf.yaml)
@@ -115,4 +119,29 @@ for b in det_op det_op_min_range covariance min_range; do
 done
 "$root/scripts/plot-paths.sh" -o "$res/figure6" -t "Glider, output feedback, target at 3 m depth: barriers (seed 1, x-y)" "${specs[@]}"
 
-echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, barriers_glider*_mc*, figure{5,6}.{png,svg}"
+echo "== the glider against the paper's text (issue 16): Table II in the runaway setting, both depth references and barrier inputs"
+runaway=(scenarios/paper/table2_runaway/{state_nocbf,output_nocbf,state_cbf,output_cbf}.yaml)
+for depth in triangle current; do
+  for input in acceleration turn_rate; do
+    name=table2_runaway_${input}_${depth}_mc
+    "$bin" table "${runaway[@]}" --seeds 1-50 --set controller.backstepping.depth_reference=$depth \
+      --set filter.barriers.det_op.input=$input -o "$res/$name.csv" --markdown "$res/$name.md" \
+      --claims "$res/${name}_claims.csv" || [ $? -eq 3 ]
+  done
+done
+"$root/scripts/claims-summary.sh" "Table II, triangle=$res/table2_claims.csv" \
+  "Table II, current=$res/table2_current_depth_claims.csv" \
+  "runaway, triangle, acceleration=$res/table2_runaway_acceleration_triangle_mc_claims.csv" \
+  "runaway, current, acceleration=$res/table2_runaway_acceleration_current_mc_claims.csv" \
+  "runaway, triangle, turn_rate=$res/table2_runaway_turn_rate_triangle_mc_claims.csv" \
+  "runaway, current, turn_rate=$res/table2_runaway_turn_rate_current_mc_claims.csv" > "$res/glider_claims_summary.md"
+echo "== the glider runaway study (scenarios/studies/glider_runaway.yaml)"
+sweep scenarios/studies/glider_runaway.yaml "$res/glider_runaway"
+"$root/scripts/glider-runaway-table.sh" "$res/glider_runaway/runs.csv" > "$res/glider_runaway_table.md"
+"$bin" run scenarios/paper/table2_runaway/output_nocbf.yaml --set noise.seed=7 -o "$res/runs/glider_runaway/nocbf" >/dev/null
+"$bin" run scenarios/paper/table2_runaway/output_cbf.yaml --set noise.seed=7 -o "$res/runs/glider_runaway/cbf" >/dev/null
+"$root/scripts/plot-glider-runaway.sh" -o "$res/glider_runaway_figure" \
+  -t "Glider, output feedback, 3 m initial estimation error, range noise 0.5 m (seed 7)" \
+  "$res/runs/glider_runaway/nocbf" "$res/runs/glider_runaway/cbf"
+
+echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, barriers_glider*_mc*, figure{5,6}.{png,svg}, table2_current_depth*, table2_runaway*, glider_runaway*"

@@ -285,3 +285,39 @@ TEST_CASE("glider filter with several barriers: feasible, optimal against a grid
   CHECK(active >= 20);
   CHECK(soft_used >= 3);
 }
+
+TEST_CASE("det_op with input turn_rate: D' of the steady turn the tail angle commands", "[glider][barrier][turn_rate]") {
+  // Independently of the barrier's algebra: turn the horizontal velocity by the steady turn
+  // rate G V_h delta over a short step h and difference D; the condition's gain on delta is
+  // 2 D times that rate's effect on D', and the drift holds the target's acceleration and gamma B.
+  const GliderParams model;
+  const double gamma = 0.5, G = 1.9, h = 1e-6;
+  GliderDetOpBarrier barrier(model, gamma, 0.0, BarrierSoftness{}, DetOpInput::turn_rate, G);
+  test::RandomPoints rng(91);
+  for (int trial = 0; trial < 20; ++trial) {
+    const test::RandomGliderCase c = test::random_glider_case(rng);
+    const Feedback fb = test::glider_feedback(c);
+    const Eigen::Vector2d rel = c.state.position.head<2>();
+    const Eigen::Vector2d vh = (c.state.rotation * c.state.velocity).head<2>();
+    auto D_after = [&](double delta) {
+      const double turn = G * vh.norm() * delta * h;  // the heading change over h
+      const Eigen::Vector2d vh_next = Eigen::Rotation2Dd(turn) * vh;
+      const Eigen::Vector2d vt_next = c.target.velocity + c.target.acceleration * h;
+      const Eigen::Vector2d rel_next = rel + (vh - c.target.velocity) * h;
+      const Eigen::Vector2d vel_next = vh_next - vt_next;
+      return rel_next.x() * vel_next.y() - rel_next.y() * vel_next.x();
+    };
+    const Eigen::Vector2d vel = vh - c.target.velocity;
+    const double D = rel.x() * vel.y() - rel.y() * vel.x();
+    const double D_rate_0 = (D_after(0.0) - D) / h, D_rate_1 = (D_after(1.0) - D) / h;
+    const BarrierCondition k = barrier.condition(fb);
+    CHECK(k.value == Approx(D * D));
+    CHECK(k.gain[0] == 0.0);
+    CHECK(k.gain[1] == 0.0);
+    CHECK(k.gain[2] == Approx(2.0 * D * (D_rate_1 - D_rate_0)).epsilon(1e-4).margin(1e-9));
+    CHECK(k.drift == Approx(2.0 * D * D_rate_0 + gamma * D * D).epsilon(1e-4).margin(1e-9));
+    CHECK((k.affine() || k.curvature.isZero()));  // affine in delta: no drag term
+  }
+  // The paper's barrier stays the default.
+  CHECK(DetOpBarrierParams{}.input == DetOpInput::acceleration);
+}

@@ -188,6 +188,7 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(ba.det_op.margin == bb.det_op.margin);
   CHECK(ba.det_op.soft == bb.det_op.soft);
   CHECK(ba.det_op.penalty == bb.det_op.penalty);
+  CHECK(ba.det_op.input == bb.det_op.input);
   CHECK(ba.inverse_condition.enabled == bb.inverse_condition.enabled);
   CHECK(ba.inverse_condition.threshold == bb.inverse_condition.threshold);
   CHECK(ba.inverse_condition.soft == bb.inverse_condition.soft);

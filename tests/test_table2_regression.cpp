@@ -4,7 +4,9 @@
 //    scenarios/paper/table2/{state_nocbf,output_nocbf,state_cbf,output_cbf}.yaml --seeds 1
 //    -o tests/golden/table2_seed1.csv`), relative tolerance 1e-6.
 // 2. The claims G1-G3 (SCENARIOS.md §4) over seeds 1-10, as pass rates. Observed when this was
-//    written: G1 0/10, G2 9/10, G3 0/10 (seeds 1-100: see README). The independent
+//    written: G1 0/10, G2 9/10, G3 0/10 (seeds 1-100: G1 0, G2 75, G3 0; G3 is the tracking
+//    half alone since issue 16, and on seeds 1-100 output feedback tracks slightly better than
+//    state feedback, mean 1.27 m against 1.31 m, so it still fails). The independent
 //    implementation of SCENARIOS.md §2 found G1 0/10, G2 8/10, G3 0/10 with these defaults.
 //    G1 and G3 fail by the physics of the glider, not by a bug: a glider cannot stop on the
 //    target, each pass overshoots and swings the line of sight by about 180 deg, and with
@@ -35,5 +37,5 @@ TEST_CASE("Table II claims over 10 seeds", "[regression][table2][claims]") {
   INFO("G1 " << passed["G1"] << " G2 " << passed["G2"] << " G3 " << passed["G3"] << " of " << cases.size());
   CHECK(passed["G2"] >= 7);  // observed 9/10
   CHECK(passed["G1"] <= 2);  // observed 0/10: no runaway without the barrier (see above)
-  CHECK(passed["G3"] <= 2);  // observed 0/10
+  CHECK(passed["G3"] <= 2);  // observed 0/10 (the tracking half alone)
 }

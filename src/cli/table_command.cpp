@@ -84,7 +84,7 @@ std::string evaluate_claims(const std::vector<ClaimT>& claims, const std::vector
   std::string out = "\nClaims (SCENARIOS.md §4), per seed, over " + std::to_string(evaluated) + " seeds:\n";
   for (std::size_t c = 0; c < claims.size(); ++c) {
     char buf[256];
-    std::snprintf(buf, sizeof buf, "  %s %3d/%d (%5.1f%%)  %s\n", claims[c].id, passed[c], evaluated,
+    std::snprintf(buf, sizeof buf, "  %-6s %3d/%d (%5.1f%%)  %s\n", claims[c].id, passed[c], evaluated,
                   evaluated ? 100.0 * passed[c] / evaluated : 0.0, claims[c].statement);
     out += buf;
   }

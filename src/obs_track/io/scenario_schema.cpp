@@ -24,6 +24,7 @@ constexpr std::array kFeedbackKinds{FeedbackKind::state, FeedbackKind::output};
 constexpr std::array kIntegratorMethods{IntegratorMethod::adams, IntegratorMethod::bdf};
 constexpr std::array kObservabilityMetrics{ObservabilityMetric::barrier, ObservabilityMetric::inverse_condition};
 constexpr std::array kDepthReferences{DepthReference::current, DepthReference::triangle};
+constexpr std::array kDetOpInputs{DetOpInput::acceleration, DetOpInput::turn_rate};
 
 std::string short_number(double value) {
   char buffer[32];
@@ -461,11 +462,13 @@ void read_softness(MapReader& barrier, Params& params) {
   barrier.real("penalty", params.penalty, Range::positive);
 }
 
-void read_barriers(MapReader& barriers, BarrierParams& params) {
+// det_op.input exists only for the glider (the unicycle's turn rate is its input already).
+void read_barriers(MapReader& barriers, BarrierParams& params, VehicleKind vehicle) {
   read_section(barriers, "det_op", [&](MapReader& b) {
     b.boolean("enabled", params.det_op.enabled);
     b.real("margin", params.det_op.margin, Range::non_negative);
     read_softness(b, params.det_op);
+    if (vehicle == VehicleKind::glider) b.choice("input", params.det_op.input, kDetOpInputs);
   });
   read_section(barriers, "inverse_condition", [&](MapReader& b) {
     b.boolean("enabled", params.inverse_condition.enabled);
@@ -498,7 +501,7 @@ void read_filter(MapReader& filter, Scenario& scenario) {
   filter.choice("type", scenario.filter, kFilterKinds);
   filter.real("gamma", scenario.cbf.gamma, Range::positive);
   read_section(filter, "barriers",
-               [&](MapReader& barriers) { read_barriers(barriers, scenario.cbf.barriers); });
+               [&](MapReader& barriers) { read_barriers(barriers, scenario.cbf.barriers, scenario.vehicle); });
   if (scenario.filter == FilterKind::cbf && !any_barrier(scenario.cbf.barriers))
     filter.report("barriers", filter.path_of("barriers") +
                                   ": expected at least one barrier enabled with filter.type cbf, got none");

@@ -263,12 +263,13 @@ void write_softness(Writer& out, const Params& p) {
   out.line("penalty", real(p.penalty));
 }
 
-void write_barriers(Writer& out, const BarrierParams& b) {
+void write_barriers(Writer& out, const BarrierParams& b, VehicleKind vehicle) {
   out.open("barriers");
   out.open("det_op");
   out.line("enabled", boolean(b.det_op.enabled));
   out.line("margin", real(b.det_op.margin));
   write_softness(out, b.det_op);
+  if (vehicle == VehicleKind::glider) out.line("input", to_string(b.det_op.input));
   out.close();
   out.open("inverse_condition");
   out.line("enabled", boolean(b.inverse_condition.enabled));
@@ -296,7 +297,7 @@ void write_filter(Writer& out, const Scenario& s) {
   out.open("filter");
   out.line("type", to_string(s.filter));
   out.line("gamma", real(s.cbf.gamma));
-  write_barriers(out, s.cbf.barriers);
+  write_barriers(out, s.cbf.barriers, s.vehicle);
   out.close();
 }
 

@@ -57,6 +57,14 @@ const char* to_string(DepthReference reference) {
   return "?";
 }
 
+const char* to_string(DetOpInput input) {
+  switch (input) {
+    case DetOpInput::acceleration: return "acceleration";
+    case DetOpInput::turn_rate: return "turn_rate";
+  }
+  return "?";
+}
+
 const char* to_string(FilterKind kind) {
   switch (kind) {
     case FilterKind::none: return "none";

@@ -168,11 +168,22 @@ struct BacksteppingParams {
 // The barriers of the CBF filter (filter.barriers, control/barriers/). Each can be switched
 // on alone or beside the others; the filter enforces all that are enabled in one QP. A soft
 // barrier's condition gets a slack s >= 0 at cost penalty s^2 beside ||u - u_nom||^2.
+// How the glider's det_op barrier sees the tail (glider only). The paper's Eq. 22 derivative
+// takes the relative acceleration from the body acceleration v', where the tail enters only
+// through its instantaneous side force (and drag). The tail steers mainly through the steady
+// turn it sets up (psi' ~ G V_h delta, GLIDER.md §5), which v' at the current sample does not
+// contain; turn_rate models the glider's horizontal acceleration as that steady turn instead.
+enum class DetOpInput {
+  acceleration,  // the paper's: D' from v'(u) of the model at the current state (exact, relative degree 1)
+  turn_rate,     // D' from a_h = V_h (G V_h delta) n, the steady turn at the commanded tail angle
+};
+
 struct DetOpBarrierParams {        // the paper's B = det(O_p)^2 (Eq. 16), h = B - margin
   bool enabled = true;
   double margin = 0.0;             // B_min >= 0, (m^2/s)^2
   bool soft = false;
   double penalty = 1e4;
+  DetOpInput input = DetOpInput::acceleration;  // glider only
 };
 struct InverseConditionBarrierParams {  // h = sigma_min / sigma_max of O_p - threshold
   bool enabled = false;
@@ -282,5 +293,6 @@ const char* to_string(FeedbackKind);
 const char* to_string(IntegratorMethod);
 const char* to_string(ObservabilityMetric);
 const char* to_string(DepthReference);
+const char* to_string(DetOpInput);
 
 }  // namespace obs_track

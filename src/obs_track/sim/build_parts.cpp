@@ -54,7 +54,8 @@ BarrierList glider_barriers(const Scenario& sc) {
   const BarrierParams& b = sc.cbf.barriers;
   BarrierList list;
   if (b.det_op.enabled)
-    list.push_back(std::make_unique<GliderDetOpBarrier>(sc.glider, sc.cbf.gamma, b.det_op.margin, softness(b.det_op)));
+    list.push_back(std::make_unique<GliderDetOpBarrier>(sc.glider, sc.cbf.gamma, b.det_op.margin, softness(b.det_op),
+                                                        b.det_op.input, sc.backstepping.turn_gain));
   if (b.inverse_condition.enabled)
     list.push_back(std::make_unique<GliderInverseConditionBarrier>(sc.glider, sc.cbf.gamma, b.inverse_condition.threshold,
                                                                    softness(b.inverse_condition)));
