@@ -33,7 +33,7 @@ TEST_CASE("glider claims: G1-G3, then the estimation ranking under its own name"
   CHECK(ids == "G1 G2 G3 G3-est ");
 }
 
-TEST_CASE("G3 is SN's mean tracking error alone; G3-est is the estimation ranking", "[claims]") {
+TEST_CASE("G3 is SN's mean tracking error alone, G3-est the estimation ranking", "[claims]") {
   // The paper's Table II means: SN 1.96/0.14, ON 6.81/9.94, SC 2.98/0.13, OC 2.96/0.15 m
   // (tracking/estimation): G3 holds, the estimation ranking does not.
   const TableCases paper{errors(1.9622, 0.14), errors(6.8107, 9.94), errors(2.9828, 0.13), errors(2.9577, 0.15)};

@@ -171,7 +171,7 @@ struct BacksteppingParams {
 // How the glider's det_op barrier sees the tail (glider only). The paper's Eq. 22 derivative
 // takes the relative acceleration from the body acceleration v', where the tail enters only
 // through its instantaneous side force (and drag). The tail steers mainly through the steady
-// turn it sets up (psi' ~ G V_h delta, GLIDER.md §5), which v' at the current sample does not
+// turn it sets up (psi' ~ G V_h delta, the steady spirals of the model), which v' at the current sample does not
 // contain; turn_rate models the glider's horizontal acceleration as that steady turn instead.
 enum class DetOpInput {
   acceleration,  // the paper's: D' from v'(u) of the model at the current state (exact, relative degree 1)
