@@ -138,6 +138,8 @@ done
 echo "== the glider runaway study (scenarios/studies/glider_runaway.yaml)"
 sweep scenarios/studies/glider_runaway.yaml "$res/glider_runaway"
 "$root/scripts/glider-runaway-table.sh" "$res/glider_runaway/runs.csv" > "$res/glider_runaway_table.md"
+sweep scenarios/studies/glider_runaway_turn_rate.yaml "$res/glider_runaway_turn_rate"
+"$root/scripts/glider-runaway-table.sh" "$res/glider_runaway_turn_rate/runs.csv" > "$res/glider_runaway_turn_rate_table.md"
 "$bin" run scenarios/paper/table2_runaway/output_nocbf.yaml --set noise.seed=7 -o "$res/runs/glider_runaway/nocbf" >/dev/null
 "$bin" run scenarios/paper/table2_runaway/output_cbf.yaml --set noise.seed=7 -o "$res/runs/glider_runaway/cbf" >/dev/null
 "$root/scripts/plot-glider-runaway.sh" -o "$res/glider_runaway_figure" \
