@@ -272,7 +272,7 @@ def render(template_name):
 # the columns to keep of a large CSV or None for all).
 DATA_FILES = [
     (f"{t}{suffix}", f"{t}{suffix}", None)
-    for t in ("table1", "table2", "table2_brisk", "table3")
+    for t in ("table1", "table2", "table2_brisk", "table2_current_depth", "table3")
     for suffix in (".csv", ".md", "_mc.csv", "_mc.md", "_claims.csv")
 ] + [
     ("barriers_mc.csv", "barriers_mc.csv", None),
@@ -283,6 +283,11 @@ DATA_FILES = [
     ("study_noise_gain/runs.csv", "study_noise_gain_runs.csv",
      ["run", "status", "noise.range_std", "filter.type", "filter.gamma", "seed", "track_err_max_m",
       "track_err_mean_m", "est_err_mean_m", "obs_score_s"]),
+    ("glider_claims_summary.md", "glider_claims_summary.md", None),
+    ("glider_runaway_table.md", "glider_runaway_table.md", None),
+    ("glider_runaway_turn_rate_table.md", "glider_runaway_turn_rate_table.md", None),
+    ("runs/glider_runaway/nocbf/summary.csv", "glider_seed7_nocbf_summary.csv", None),
+    ("runs/glider_runaway/cbf/summary.csv", "glider_seed7_cbf_summary.csv", None),
     ("bench_table3.txt", "bench_table3.txt", None),
     ("bench_paper.txt", "bench_paper.txt", None),
     ("RUN_INFO", "RUN_INFO", None),

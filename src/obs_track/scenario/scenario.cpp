@@ -49,6 +49,22 @@ const char* to_string(ObservabilityMetric metric) {
   return "?";
 }
 
+const char* to_string(DepthReference reference) {
+  switch (reference) {
+    case DepthReference::current: return "current";
+    case DepthReference::triangle: return "triangle";
+  }
+  return "?";
+}
+
+const char* to_string(DetOpInput input) {
+  switch (input) {
+    case DetOpInput::acceleration: return "acceleration";
+    case DetOpInput::turn_rate: return "turn_rate";
+  }
+  return "?";
+}
+
 const char* to_string(FilterKind kind) {
   switch (kind) {
     case FilterKind::none: return "none";

@@ -143,6 +143,15 @@ struct ObservabilityMpcParams {
   double prediction_step = 0.05;  // glider only: RK4 step of the horizon's prediction, s
 };
 
+// The glider's depth reference z_d. The paper (Section IV-D) gives it as "the current depth"
+// of the glider: z_d = z, so the depth error is zero and the depth cycle comes from the pitch
+// switch alone. The triangle wave between the switch depths is our earlier reconstruction,
+// kept as the default so that the landed results do not move.
+enum class DepthReference {
+  current,   // z_d = z; the depth law holds only the glide's sink/climb rate, +-depth_rate
+  triangle,  // z_d a triangle wave between depth_top and depth_bottom at depth_rate
+};
+
 // The glider's baseline tracking controller (docs/model/glider.md, "Backstepping": our reconstruction).
 struct BacksteppingParams {
   double k_o = 1.0;       // along-track gain in the modified pitch error
@@ -154,17 +163,29 @@ struct BacksteppingParams {
   double turn_gain = 1.9;              // G, 1/m: psi_dot ~ G V_h delta
   double pitch_ref = 25.0 * std::numbers::pi / 180.0;  // |theta_d|, rad
   double depth_top = 1.0, depth_bottom = 5.0;          // m, pitch reference switches
-  double depth_rate = 0.08;            // m/s, triangle-wave depth reference
+  double depth_rate = 0.08;            // m/s, rate of the depth reference (either mode)
+  DepthReference depth_reference = DepthReference::triangle;
 };
 
 // The barriers of the CBF filter (filter.barriers, control/barriers/). Each can be switched
 // on alone or beside the others; the filter enforces all that are enabled in one QP. A soft
 // barrier's condition gets a slack s >= 0 at cost penalty s^2 beside ||u - u_nom||^2.
+// How the glider's det_op barrier sees the tail (glider only). The paper's Eq. 22 derivative
+// takes the relative acceleration from the body acceleration v', where the tail enters only
+// through its instantaneous side force (and drag). The tail steers mainly through the steady
+// turn it sets up (psi' ~ G V_h delta, the steady spirals of the model), which v' at the current sample does not
+// contain; turn_rate models the glider's horizontal acceleration as that steady turn instead.
+enum class DetOpInput {
+  acceleration,  // the paper's: D' from v'(u) of the model at the current state (exact, relative degree 1)
+  turn_rate,     // D' from a_h = V_h (G V_h delta) n, the steady turn at the commanded tail angle
+};
+
 struct DetOpBarrierParams {        // the paper's B = det(O_p)^2 (Eq. 16), h = B - margin
   bool enabled = true;
   double margin = 0.0;             // B_min >= 0, (m^2/s)^2
   bool soft = false;
   double penalty = 1e4;
+  DetOpInput input = DetOpInput::acceleration;  // glider only
 };
 struct InverseConditionBarrierParams {  // h = sigma_min / sigma_max of O_p - threshold
   bool enabled = false;
@@ -273,5 +294,7 @@ const char* to_string(FilterKind);
 const char* to_string(FeedbackKind);
 const char* to_string(IntegratorMethod);
 const char* to_string(ObservabilityMetric);
+const char* to_string(DepthReference);
+const char* to_string(DetOpInput);
 
 }  // namespace obs_track
