@@ -52,7 +52,7 @@ vehicle:
     gain: 9                   # 1/s, servo gain of all three; 9 is the tail servo's, delta' = sat(9 (delta_c - delta)) (> 0)
 
 target:
-  type: figure8               # target path: figure8, x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t)
+  type: figure8               # target path: figure8, x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t); or circle, line, waypoints, recorded (their keys: docs/reference/scenario-keys.md, "Target paths")
   amplitude_x: 4              # m, ax (>= 0)
   amplitude_y: 2              # m, ay (>= 0)
   period: 250                 # s, time of one figure-8, w = 2 pi / period (> 0)

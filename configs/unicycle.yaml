@@ -14,7 +14,7 @@ vehicle:
   accel_max: 0.3              # m/s^2, bound on |u1| = |dv/dt| (> 0)
 
 target:
-  type: figure8               # target path: figure8, x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t)
+  type: figure8               # target path: figure8, x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t); or circle, line, waypoints, recorded (their keys: docs/reference/scenario-keys.md, "Target paths")
   amplitude_x: 7              # m, ax (>= 0)
   amplitude_y: 3              # m, ay (>= 0)
   period: 250                 # s, time of one figure-8, w = 2 pi / period (> 0)

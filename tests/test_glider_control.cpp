@@ -17,9 +17,9 @@ namespace {
 // reference simulation).
 Scenario straight_line(double c) {
   Scenario sc = default_scenario(VehicleKind::glider);
-  sc.figure8.amplitude_x = 1000.0;
-  sc.figure8.amplitude_y = 0.0;
-  sc.figure8.period = 2.0 * std::numbers::pi * 1000.0 / 0.17;
+  sc.target.figure8.amplitude_x = 1000.0;
+  sc.target.figure8.amplitude_y = 0.0;
+  sc.target.figure8.period = 2.0 * std::numbers::pi * 1000.0 / 0.17;
   sc.initial.relative_position = {0.0, 2.0};
   sc.simulation.duration = 300.0;
   sc.backstepping.c = c;

@@ -153,13 +153,13 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.glider_ekf.initial_std == b.glider_ekf.initial_std);
   CHECK(a.glider_ekf.range_std == b.glider_ekf.range_std);
   check_same_backstepping(a.backstepping, b.backstepping);
-  CHECK(a.target == b.target);
-  CHECK(a.figure8.amplitude_x == b.figure8.amplitude_x);
-  CHECK(a.figure8.amplitude_y == b.figure8.amplitude_y);
-  CHECK(a.figure8.period == b.figure8.period);
-  CHECK(a.figure8.center_x == b.figure8.center_x);
-  CHECK(a.figure8.center_y == b.figure8.center_y);
-  CHECK(a.figure8.depth == b.figure8.depth);
+  CHECK(a.target.type == b.target.type);
+  CHECK(a.target.figure8.amplitude_x == b.target.figure8.amplitude_x);
+  CHECK(a.target.figure8.amplitude_y == b.target.figure8.amplitude_y);
+  CHECK(a.target.figure8.period == b.target.figure8.period);
+  CHECK(a.target.figure8.center[0] == b.target.figure8.center[0]);
+  CHECK(a.target.figure8.center[1] == b.target.figure8.center[1]);
+  CHECK(a.target.figure8.depth == b.target.figure8.depth);
   CHECK(a.initial.relative_position == b.initial.relative_position);
   CHECK(a.initial.heading == b.initial.heading);
   CHECK(a.initial.speed == b.initial.speed);
@@ -630,8 +630,8 @@ TEST_CASE("a minimal glider file gives the glider's defaults", "[io]") {
   CHECK(loaded.vehicle == obs_track::VehicleKind::glider);
   CHECK(loaded.nominal == obs_track::NominalKind::backstepping);
   CHECK(loaded.cbf.gamma == 0.5);
-  CHECK(loaded.figure8.amplitude_x == 4.0);
-  CHECK(loaded.figure8.amplitude_y == 2.0);
+  CHECK(loaded.target.figure8.amplitude_x == 4.0);
+  CHECK(loaded.target.figure8.amplitude_y == 2.0);
   CHECK(loaded.glider.delta_max == std::numbers::pi / 4.0);
 
   // The type decides the defaults wherever it stands in the file, and an override can set it.
@@ -947,7 +947,7 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
     obs_track::io::write_file_atomic(copy, yaml);
     const Scenario reloaded = load_scenario(copy.string(), {}, obs_track::LimitPolicy::lift);
     check_same_fields(reloaded, original);
-    CHECK(std::signbit(reloaded.figure8.center_x) == std::signbit(original.figure8.center_x));
+    CHECK(std::signbit(reloaded.target.figure8.center[0]) == std::signbit(original.target.figure8.center[0]));
     CHECK(without_comments(scenario_to_yaml(reloaded)) == without_comments(yaml));
   }
   CHECK(originals.back().fault.nonfinite_derivative_at == 12.300000000000001);

@@ -38,6 +38,7 @@ inline LimitPolicy limit_policy(bool force) { return force ? LimitPolicy::lift :
 Action add_run_command(CLI::App& app);
 Action add_validate_command(CLI::App& app);
 Action add_table_command(CLI::App& app);
+Action add_keys_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
 Action add_collect_command(CLI::App& app);

@@ -32,10 +32,11 @@ int main(int argc, char** argv) {
   add(add_bench_command, "bench");
   add(add_sweep_command, "sweep");
   add(add_collect_command, "collect");
+  add(add_keys_command, "keys");
 
   // CLI11 reports an unknown subcommand only as "a subcommand is required": name it instead.
   if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
-    std::cerr << "obs_track: unknown command '" << argv[1] << "' (expected one of: run, validate, table, bench, sweep, collect)\n";
+    std::cerr << "obs_track: unknown command '" << argv[1] << "' (expected one of: run, validate, table, bench, sweep, collect, keys)\n";
     return kExitBadInput;
   }
   try {

@@ -26,6 +26,7 @@ void GliderEkf::predict(const Eigen::VectorXd&, double dt, const TargetState& no
   pending_ = true;
   pending_dt_ = dt;
   pending_target_shift_ = next.position - now.position;
+  target_depth_ = next.depth;  // the depth at the next update (constant on most paths)
 }
 
 void GliderEkf::update(const Eigen::VectorXd& y) {

@@ -147,6 +147,32 @@ void MapReader::text(std::string_view key, std::string& out) {
   out = entry->value.Scalar();
 }
 
+void MapReader::points(std::string_view key, std::vector<std::array<double, 2>>& out, std::size_t min_count) {
+  const Entry* entry = find(key);
+  if (!entry) return;
+  const std::string path = path_of(key);
+  const YAML::Node& list = entry->value;
+  const std::string expected = "a list of at least " + std::to_string(min_count) + " points [x, y]";
+  if (!list.IsSequence() || list.size() < min_count) return fail(path, mark_of(*entry), expected, list);
+  std::vector<std::array<double, 2>> read(list.size());
+  bool ok = true;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string item_path = path + "[" + std::to_string(i) + "]";
+    const YAML::Node& point = list[i];
+    if (!point.IsSequence() || point.size() != 2) {
+      fail(item_path, point.Mark(), "a point [x, y]", point);
+      ok = false;
+      continue;
+    }
+    for (std::size_t j = 0; j < 2; ++j) {
+      const std::optional<double> value =
+          check_real(point[j], item_path + "[" + std::to_string(j) + "]", point[j].Mark(), Range::any);
+      if (value) read[i][j] = *value; else ok = false;
+    }
+  }
+  if (ok) out = std::move(read);
+}
+
 bool MapReader::choose(std::string_view key, const std::vector<std::string>& names, std::size_t& index) {
   const Entry* entry = find(key);
   if (!entry) return true;

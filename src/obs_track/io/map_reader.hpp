@@ -17,12 +17,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obs_track/io/diagnostics.hpp"
+#include "obs_track/scenario/key_range.hpp"
 #include "obs_track/scenario/scenario_limits.hpp"
 
 namespace obs_track::io {
 
 // Which finite numbers a field takes. NaN and infinities are never accepted.
-enum class Range { any, positive, non_negative, unit_interval /* [0, 1] */ };
+using Range = KeyRange;
 
 class MapReader {
  public:
@@ -44,6 +45,8 @@ class MapReader {
   void integer(std::string_view key, Int& out, Int min, Int max = std::numeric_limits<Int>::max());
   void boolean(std::string_view key, bool& out);  // YAML 1.2's true or false (yaml_numbers.hpp)
   void text(std::string_view key, std::string& out);
+  // A list of at least `min_count` points [x, y] (a list of lists of two numbers).
+  void points(std::string_view key, std::vector<std::array<double, 2>>& out, std::size_t min_count);
   // An enum spelled as one of `allowed`'s to_string names. False when the value is present
   // but not one of them (so the caller can skip keys that depend on it).
   template <class Enum, std::size_t N>

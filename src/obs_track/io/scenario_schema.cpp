@@ -11,12 +11,16 @@
 #include <utility>
 #include <vector>
 
+#include <filesystem>
+#include <memory>
+
+#include "obs_track/io/key_reader.hpp"
+
 namespace obs_track::io {
 namespace {
 
 // The values each enum key accepts; their spellings are the to_string names (scenario.cpp).
 constexpr std::array kVehicleKinds{VehicleKind::unicycle, VehicleKind::glider};
-constexpr std::array kTargetKinds{TargetKind::figure8};
 constexpr std::array kNominalKinds{NominalKind::one_step_mpc, NominalKind::backstepping,
                                    NominalKind::observability_mpc};
 constexpr std::array kFilterKinds{FilterKind::none, FilterKind::cbf};
@@ -207,27 +211,64 @@ bool read_vehicle(MapReader& root, Scenario& scenario) {
   return known;
 }
 
-// --- target: `type` picks the path, as for the vehicle.
+// --- target: `type` picks the path, and the path's own keys (declared once beside it, in
+// targets/) sit beside it.
 
-void read_figure8(MapReader& target, Figure8Params& params) {
-  target.real("amplitude_x", params.amplitude_x, Range::non_negative);
-  target.real("amplitude_y", params.amplitude_y, Range::non_negative);
-  target.real("period", params.period, Range::positive);
-  std::array<double, 2> center{params.center_x, params.center_y};
-  target.reals("center", center);
-  params.center_x = center[0];
-  params.center_y = center[1];
-  target.real("depth", params.depth, Range::non_negative);
+// The directory a scenario's relative paths are resolved against: the scenario file's.
+std::filesystem::path scenario_directory(const Scenario& scenario) {
+  return std::filesystem::path(scenario.source_path).parent_path();
+}
+
+// A recorded track's file is read with the scenario, so that `validate` judges it too.
+void load_recorded_track(MapReader& target, Scenario& scenario) {
+  RecordedTrackParams& p = scenario.target.recorded;
+  if (p.file.empty()) {
+    target.report("file", target.path_of("file") + ": missing (a recorded target needs its track file, a CSV of t,x,y[,z])");
+    return;
+  }
+  const std::filesystem::path file(p.file);
+  p.resolved = (file.is_absolute() ? file : scenario_directory(scenario) / file).lexically_normal().string();
+  auto track = std::make_shared<TrackData>();
+  if (const std::optional<TrackProblem> problem = load_track(p.resolved, *track)) {
+    const std::string where = problem->line ? p.resolved + ":" + std::to_string(problem->line) : p.resolved;
+    target.report("file", target.path_of("file") + ": " + where + ": " + problem->message);
+    return;
+  }
+  p.track = std::move(track);
 }
 
 void read_target(MapReader& target, Scenario& scenario) {
-  if (!target.choice("type", scenario.target, kTargetKinds)) {
+  if (!target.choice("type", scenario.target.type, kTargetKinds)) {
     target.accept_all_keys();
     return;
   }
-  switch (scenario.target) {
-    case TargetKind::figure8: read_figure8(target, scenario.figure8); break;
+  KeyReader keys{target};
+  declare_target_keys(keys, scenario.target);
+  switch (scenario.target.type) {
+    case TargetKind::figure8:
+    case TargetKind::circle:
+    case TargetKind::line: break;
+    case TargetKind::waypoints:
+      if (const std::string problem = waypoints_problem(scenario.target.waypoints); !problem.empty()) {
+        target.report_expected("points", "waypoints making a path (" + problem + ")");
+      }
+      break;
+    case TargetKind::recorded: load_recorded_track(target, scenario); break;
   }
+}
+
+// A recorded track must cover the run: from t <= 0 to t >= simulation.duration.
+void check_track_covers_run(MapReader& root, const Scenario& scenario) {
+  const RecordedTrackParams& p = scenario.target.recorded;
+  if (scenario.target.type != TargetKind::recorded || !p.track) return;
+  const double first = p.track->t.front(), last = p.track->t.back();
+  const double duration = scenario.simulation.duration;
+  if (first <= 0.0 && last >= duration) return;
+  std::optional<MapReader> target = root.section("target");
+  if (!target) return;
+  target->report("file", target->path_of("file") + ": " + p.resolved + ": the track covers t = " + short_number(first) +
+                             " to " + short_number(last) + " s, the run t = 0 to " + short_number(duration) +
+                             " s (simulation.duration)");
 }
 
 // --- initial: the horizontal start is shared; the rest of the state is the vehicle's.
@@ -585,6 +626,7 @@ void read_scenario(MapReader& root, Scenario& scenario) {
   read_section(root, "simulation", [&](MapReader& simulation) { read_simulation(simulation, scenario.simulation); });
   read_section(root, "integrator", [&](MapReader& integrator) { read_integrator(integrator, scenario.integrator); });
   read_section(root, "scores", [&](MapReader& scores) { read_scores(scores, scenario); });
+  check_track_covers_run(root, scenario);
   read_section(root, "fault", [&](MapReader& fault) { read_fault(fault, scenario.fault); });
 }
 

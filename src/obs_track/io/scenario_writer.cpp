@@ -3,12 +3,15 @@
 // number format; the keys and their order are those of scenario_schema.cpp.
 
 #include <charconv>
+#include <filesystem>
+#include <vector>
 #include <array>
 #include <cstdio>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "obs_track/io/declared_keys.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 
 #ifndef OBS_TRACK_VERSION
@@ -136,18 +139,34 @@ void write_vehicle(Writer& out, const Scenario& s) {
   out.close();
 }
 
+// Writes keys a part declares once (targets/): each as "key: value" in its own format.
+struct KeyWriter {
+  Writer& out;
+  void real(const char* key, double v, KeyRange, const char*, const char*) { out.line(key, obs_track::io::real(v)); }
+  template <std::size_t N>
+  void reals(const char* key, const std::array<double, N>& v, KeyRange, const char*, const char*) {
+    out.line(key, obs_track::io::reals(v));
+  }
+  void boolean(const char* key, bool v, const char*) { out.line(key, v ? "true" : "false"); }
+  void text(const char* key, const std::string& v, const char*) { out.line(key, obs_track::io::quoted(std::string_view(v))); }
+  void points(const char* key, const std::vector<std::array<double, 2>>& v, std::size_t, const char*, const char*) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) text += (i == 0 ? "" : ", ") + obs_track::io::reals(v[i]);
+    out.line(key, text + "]");
+  }
+};
+
 void write_target(Writer& out, const Scenario& s) {
   out.open("target");
-  out.line("type", to_string(s.target));
-  switch (s.target) {
-    case TargetKind::figure8:
-      out.line("amplitude_x", real(s.figure8.amplitude_x));
-      out.line("amplitude_y", real(s.figure8.amplitude_y));
-      out.line("period", real(s.figure8.period));
-      out.line("center", reals(std::array{s.figure8.center_x, s.figure8.center_y}));
-      out.line("depth", real(s.figure8.depth));
-      break;
+  out.line("type", to_string(s.target.type));
+  // The recorded track's file is written as the absolute path that was read, so that the
+  // resolved scenario runs from anywhere.
+  TargetSpec spec = s.target;
+  if (spec.type == TargetKind::recorded && !spec.recorded.resolved.empty()) {
+    spec.recorded.file = std::filesystem::absolute(spec.recorded.resolved).lexically_normal().string();
   }
+  KeyWriter keys{out};
+  declare_target_keys(keys, spec);
   out.close();
 }
 
@@ -337,7 +356,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   out.comment("Resolved by obs_track " OBS_TRACK_VERSION ": every setting written out, so loading this file gives the same scenario.");
   if (!s.source_path.empty()) out.comment("From: " + s.source_path);
   out.line("schema_version", std::to_string(s.schema_version));
-  out.line("name", quoted(s.name));
+  out.line("name", obs_track::io::quoted(s.name));
   write_vehicle(out, s);
   write_target(out, s);
   write_initial(out, s);
@@ -351,6 +370,57 @@ std::string scenario_to_yaml(const Scenario& s) {
   write_scores(out, s.scores);
   write_fault(out, s.fault);
   return out.take();
+}
+
+namespace {
+
+std::string range_text(KeyRange range) {
+  switch (range) {
+    case KeyRange::any: return "any";
+    case KeyRange::positive: return "> 0";
+    case KeyRange::non_negative: return ">= 0";
+    case KeyRange::unit_interval: return "[0, 1]";
+  }
+  return "?";
+}
+
+// Lists each declaration with its default (formatted as the resolved scenario writes it).
+struct KeyLister {
+  std::string section, prefix;
+  std::vector<DeclaredKey>& out;
+  void add(const char* key, std::string value, const char* unit, std::string range, const char* meaning) {
+    out.push_back({section, prefix + key, std::move(value), unit, std::move(range), meaning});
+  }
+  void real(const char* key, double v, KeyRange r, const char* unit, const char* meaning) {
+    add(key, obs_track::io::real(v), unit, range_text(r), meaning);
+  }
+  template <std::size_t N>
+  void reals(const char* key, const std::array<double, N>& v, KeyRange r, const char* unit, const char* meaning) {
+    add(key, obs_track::io::reals(v), unit, range_text(r) + " each", meaning);
+  }
+  void boolean(const char* key, bool v, const char* meaning) { add(key, v ? "true" : "false", "-", "true or false", meaning); }
+  void text(const char* key, const std::string& v, const char* meaning) {
+    add(key, v.empty() ? "(none)" : obs_track::io::quoted(std::string_view(v)), "-", "text", meaning);
+  }
+  void points(const char* key, const std::vector<std::array<double, 2>>& v, std::size_t min_count, const char* unit,
+              const char* meaning) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) text += (i == 0 ? "" : ", ") + obs_track::io::reals(v[i]);
+    add(key, text + "]", unit, "at least " + std::to_string(min_count) + " points", meaning);
+  }
+};
+
+}  // namespace
+
+std::vector<DeclaredKey> declared_keys() {
+  std::vector<DeclaredKey> out;
+  for (TargetKind kind : kTargetKinds) {
+    TargetSpec spec;
+    spec.type = kind;
+    KeyLister lister{std::string("target (type: ") + to_string(kind) + ")", "target.", out};
+    declare_target_keys(lister, spec);
+  }
+  return out;
 }
 
 }  // namespace obs_track::io

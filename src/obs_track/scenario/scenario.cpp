@@ -9,8 +9,8 @@ Scenario default_scenario(VehicleKind vehicle) {
   Scenario s;
   s.vehicle = vehicle;
   if (vehicle == VehicleKind::glider) {
-    s.figure8.amplitude_x = 4.0;
-    s.figure8.amplitude_y = 2.0;
+    s.target.figure8.amplitude_x = 4.0;
+    s.target.figure8.amplitude_y = 2.0;
     s.nominal = NominalKind::backstepping;
     s.cbf.gamma = 0.5;
   }
@@ -21,13 +21,6 @@ const char* to_string(VehicleKind kind) {
   switch (kind) {
     case VehicleKind::unicycle: return "unicycle";
     case VehicleKind::glider: return "glider";
-  }
-  return "?";
-}
-
-const char* to_string(TargetKind kind) {
-  switch (kind) {
-    case TargetKind::figure8: return "figure8";
   }
   return "?";
 }

@@ -9,12 +9,13 @@
 #include <optional>
 #include <string>
 
+#include "obs_track/targets/target_paths.hpp"
+
 namespace obs_track {
 
 inline constexpr int kScenarioSchemaVersion = 1;
 
 enum class VehicleKind { unicycle, glider };
-enum class TargetKind { figure8 };
 enum class NominalKind { one_step_mpc, backstepping, observability_mpc };
 enum class FilterKind { none, cbf };
 enum class FeedbackKind { state, output };
@@ -64,15 +65,6 @@ struct GliderParams {
   } actuators;
 };
 
-// x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t), w = 2 pi / period.
-struct Figure8Params {
-  double amplitude_x = 7.0;
-  double amplitude_y = 3.0;
-  double period = 250.0;
-  double center_x = 0.0;
-  double center_y = 0.0;
-  double depth = 0.0;  // m, positive down (the glider's target swims at this depth)
-};
 
 struct InitialConditions {
   std::array<double, 2> relative_position{3.0, 1.0};  // tracker minus target, m
@@ -238,8 +230,7 @@ struct Scenario {
   GliderEkfParams glider_ekf;
   BacksteppingParams backstepping;
 
-  TargetKind target = TargetKind::figure8;
-  Figure8Params figure8;
+  TargetSpec target;
 
   InitialConditions initial;
   NoiseParams noise;
@@ -265,7 +256,6 @@ struct Scenario {
 Scenario default_scenario(VehicleKind vehicle);
 
 const char* to_string(VehicleKind);
-const char* to_string(TargetKind);
 const char* to_string(NominalKind);
 const char* to_string(FilterKind);
 const char* to_string(FeedbackKind);

@@ -109,7 +109,7 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
   parts.noise_std.resize(11);
   parts.noise_std << n.range_std, n.depth_std, n.attitude_std, n.attitude_std, n.attitude_std, n.velocity_std,
       n.velocity_std, n.velocity_std, n.rate_std, n.rate_std, n.rate_std;
-  parts.estimator = std::make_unique<GliderEkf>(sc.glider_ekf, rel0 + vec2(sc.initial.estimate_offset), sc.figure8.depth);
+  parts.estimator = std::make_unique<GliderEkf>(sc.glider_ekf, rel0 + vec2(sc.initial.estimate_offset), target0.depth);
   if (sc.nominal == NominalKind::observability_mpc) {
     parts.nominal = std::make_unique<GliderObservabilityMpc>(sc.glider, sc.backstepping, sc.observability_mpc,
                                                              sc.simulation.dt, sc.glider_initial.depth);
@@ -128,9 +128,7 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
 
 LoopParts build_parts(const Scenario& sc) {
   LoopParts parts;
-  const Figure8Params& f8 = sc.figure8;
-  parts.target = std::make_unique<FigureEight>(f8.amplitude_x, f8.amplitude_y, f8.period,
-                                               Eigen::Vector2d(f8.center_x, f8.center_y), f8.depth);
+  parts.target = make_target_path(sc.target);
   const TargetState target0 = parts.target->at(0.0);
   switch (sc.vehicle) {
     case VehicleKind::unicycle: build_unicycle(sc, target0, parts); break;

@@ -11,7 +11,7 @@
 #include "obs_track/estimation/estimator.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/run_record.hpp"
-#include "obs_track/targets/figure_eight.hpp"
+#include "obs_track/targets/target_path.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
 namespace obs_track {
@@ -27,7 +27,7 @@ class RunError : public std::runtime_error {
 // go in parallel.
 struct LoopParts {
   std::unique_ptr<Vehicle> vehicle;
-  std::unique_ptr<FigureEight> target;
+  std::unique_ptr<TargetPath> target;
   std::unique_ptr<Estimator> estimator;
   std::unique_ptr<NominalController> nominal;
   std::unique_ptr<SafetyFilter> filter;

@@ -5,7 +5,7 @@
 
 namespace obs_track {
 
-Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const FigureEight& target,
+Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const TargetPath& target,
                                   const std::vector<SampleRecord>& samples, std::size_t first, std::size_t last,
                                   double dt, double epsilon) {
   Eigen::Matrix2d W = Eigen::Matrix2d::Zero();
@@ -26,7 +26,7 @@ Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const FigureEight& tar
   return W / (4.0 * epsilon * epsilon);
 }
 
-std::vector<double> empirical_gramian_inverse_condition(const Vehicle& vehicle, const FigureEight& target,
+std::vector<double> empirical_gramian_inverse_condition(const Vehicle& vehicle, const TargetPath& target,
                                                         const std::vector<SampleRecord>& samples, double dt,
                                                         const EmpiricalGramianSettings& settings) {
   std::vector<double> out;

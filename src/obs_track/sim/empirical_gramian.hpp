@@ -26,7 +26,7 @@
 #include "obs_track/math/observability.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/run_record.hpp"
-#include "obs_track/targets/figure_eight.hpp"
+#include "obs_track/targets/target_path.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
 namespace obs_track {
@@ -38,12 +38,12 @@ struct EmpiricalGramianSettings {
 };
 
 // W over samples [first, last] of the record (inclusive).
-Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const FigureEight& target,
+Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const TargetPath& target,
                                   const std::vector<SampleRecord>& samples, std::size_t first, std::size_t last,
                                   double dt, double epsilon);
 
 // lambda_min / lambda_max of W for the window ending at each sample.
-std::vector<double> empirical_gramian_inverse_condition(const Vehicle& vehicle, const FigureEight& target,
+std::vector<double> empirical_gramian_inverse_condition(const Vehicle& vehicle, const TargetPath& target,
                                                         const std::vector<SampleRecord>& samples, double dt,
                                                         const EmpiricalGramianSettings& settings);
 

@@ -5,6 +5,9 @@
 
 namespace obs_track {
 
+FigureEight::FigureEight(const Figure8Params& p)
+    : FigureEight(p.amplitude_x, p.amplitude_y, p.period, Eigen::Vector2d(p.center[0], p.center[1]), p.depth) {}
+
 FigureEight::FigureEight(double amplitude_x, double amplitude_y, double period, Eigen::Vector2d center, double depth)
     : ax_(amplitude_x), ay_(amplitude_y), w_(2.0 * std::numbers::pi / period), center_(center), depth_(depth) {}
 

@@ -1,0 +1,168 @@
+#include "obs_track/targets/recorded_track.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace obs_track {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    const auto a = cell.find_first_not_of(" \t\r");
+    const auto b = cell.find_last_not_of(" \t\r");
+    out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+  }
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+std::optional<double> parse_number(const std::string& text) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, std::size_t max_bytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) return TrackProblem{0, "no such file"};
+  if (!fs::is_regular_file(status)) return TrackProblem{0, "not a regular file"};
+  if (fs::file_size(path, ec) > max_bytes) {
+    return TrackProblem{0, "larger than " + std::to_string(max_bytes >> 20) + " MiB"};
+  }
+  std::ifstream in(path);
+  if (!in) return TrackProblem{0, "cannot be read"};
+  std::string line;
+  std::size_t number = 0;
+  // Header: t, x, y and optionally z, in that order.
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") != std::string::npos) break;
+  }
+  const std::vector<std::string> header = split(line);
+  const bool with_z = header.size() == 4;
+  const std::vector<std::string> expected{"t", "x", "y", "z"};
+  if (header.size() < 3 || header.size() > 4) {
+    return TrackProblem{number, "expected the header 't,x,y' or 't,x,y,z', got '" + line + "'"};
+  }
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] != expected[i]) {
+      return TrackProblem{number, "unknown column '" + header[i] + "' (expected the header 't,x,y' or 't,x,y,z')"};
+    }
+  }
+  TrackData data;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size()) {
+      return TrackProblem{number, "expected " + std::to_string(header.size()) + " values, got " +
+                                      std::to_string(cells.size())};
+    }
+    double v[4] = {0, 0, 0, 0};
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const std::optional<double> value = parse_number(cells[i]);
+      if (!value) return TrackProblem{number, header[i] + ": expected a finite number, got '" + cells[i] + "'"};
+      v[i] = *value;
+    }
+    if (!data.t.empty() && !(v[0] > data.t.back())) {
+      std::ostringstream m;
+      m << "t must increase from row to row, got " << v[0] << " after " << data.t.back();
+      return TrackProblem{number, m.str()};
+    }
+    if (with_z && v[3] < 0.0) return TrackProblem{number, "z: expected a depth >= 0 (positive down)"};
+    data.t.push_back(v[0]);
+    data.x.push_back(v[1]);
+    data.y.push_back(v[2]);
+    if (with_z) data.z.push_back(v[3]);
+  }
+  if (data.t.size() < 2) return TrackProblem{0, "expected at least two rows of t,x,y, got " + std::to_string(data.t.size())};
+  out = std::move(data);
+  return std::nullopt;
+}
+
+// The natural cubic spline through (t_i, y_i): second derivatives m with m_0 = m_n = 0, from the
+// tridiagonal system h_{i-1} m_{i-1} + 2 (h_{i-1} + h_i) m_i + h_i m_{i+1} = 6 (d_i - d_{i-1}).
+RecordedTrack::Spline RecordedTrack::fit(const std::vector<double>& t, const std::vector<double>& y) {
+  const std::size_t n = t.size();
+  Spline s{y, std::vector<double>(n, 0.0)};
+  if (n < 3) return s;
+  std::vector<double> diag(n, 0.0), upper(n, 0.0), rhs(n, 0.0);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
+    diag[i] = 2.0 * (h0 + h1);
+    upper[i] = h1;
+    rhs[i] = 6.0 * ((y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0);
+  }
+  // Thomas algorithm over the interior knots (the system is diagonally dominant).
+  for (std::size_t i = 2; i + 1 < n; ++i) {
+    const double lower = t[i] - t[i - 1];
+    const double f = lower / diag[i - 1];
+    diag[i] -= f * upper[i - 1];
+    rhs[i] -= f * rhs[i - 1];
+  }
+  for (std::size_t i = n - 2; i >= 1; --i) {
+    s.m[i] = (rhs[i] - upper[i] * s.m[i + 1]) / diag[i];
+    if (i == 1) break;
+  }
+  return s;
+}
+
+void RecordedTrack::eval(const Spline& s, double t, double& value, double& slope, double& curve) const {
+  const std::vector<double>& k = track_->t;
+  const std::size_t n = k.size();
+  if (t >= k[n - 1] || t <= k[0]) {
+    // Beyond either end: straight on at the end's velocity (the spline's slope there).
+    const bool end = t >= k[n - 1];
+    const std::size_t i = end ? n - 2 : 0;
+    const double h = k[i + 1] - k[i];
+    const double d = (s.y[i + 1] - s.y[i]) / h;
+    const double end_slope = end ? d + h * (2.0 * s.m[i + 1] + s.m[i]) / 6.0 : d - h * (2.0 * s.m[i] + s.m[i + 1]) / 6.0;
+    const double knot = end ? k[n - 1] : k[0];
+    value = (end ? s.y[n - 1] : s.y[0]) + end_slope * (t - knot);
+    slope = end_slope;
+    curve = 0.0;
+    return;
+  }
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(k.begin(), k.end(), t) - k.begin()) - 1;
+  const double h = k[i + 1] - k[i];
+  const double a = (k[i + 1] - t) / h, b = (t - k[i]) / h;
+  value = a * s.y[i] + b * s.y[i + 1] + ((a * a * a - a) * s.m[i] + (b * b * b - b) * s.m[i + 1]) * h * h / 6.0;
+  slope = (s.y[i + 1] - s.y[i]) / h + ((1.0 - 3.0 * a * a) * s.m[i] + (3.0 * b * b - 1.0) * s.m[i + 1]) * h / 6.0;
+  curve = a * s.m[i] + b * s.m[i + 1];
+}
+
+RecordedTrack::RecordedTrack(std::shared_ptr<const TrackData> track, double depth)
+    : track_(std::move(track)), depth_(depth) {
+  sx_ = fit(track_->t, track_->x);
+  sy_ = fit(track_->t, track_->y);
+  if (!track_->z.empty()) sz_ = fit(track_->t, track_->z);
+}
+
+TargetState RecordedTrack::at(double t) const {
+  TargetState s;
+  eval(sx_, t, s.position.x(), s.velocity.x(), s.acceleration.x());
+  eval(sy_, t, s.position.y(), s.velocity.y(), s.acceleration.y());
+  s.depth = depth_;
+  if (!track_->z.empty()) {
+    double rate = 0.0, curve = 0.0;
+    eval(sz_, t, s.depth, rate, curve);
+    s.depth = std::max(s.depth, 0.0);
+  }
+  return s;
+}
+
+}  // namespace obs_track
