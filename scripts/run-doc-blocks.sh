@@ -15,9 +15,11 @@ shift
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 status=0
+index=0
 for doc in "$@"; do
   [ -f "$doc" ] || { echo "$0: $doc: no such file" >&2; exit 2; }
-  dir="$work/$(basename "$doc" .md)"
+  index=$((index + 1))
+  dir="$work/$index-$(basename "$doc" .md)"
   mkdir -p "$dir/build"
   ln -s "$bin" "$dir/build/obs_track"
   for d in scenarios scripts configs; do ln -s "$root/$d" "$dir/$d"; done
