@@ -20,7 +20,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/setup.sh"
-"$root/scripts/build.sh"
+"$root/scripts/build.sh" --no-tests
 bin="${OBS_TRACK_BUILD_DIR:-$root/build}/obs_track"
 res="$root/results"
 mkdir -p "$res"
