@@ -13,6 +13,7 @@ packages=(
   libnlopt-cxx-dev       # nonlinear programs (MPC, glider barrier)
   gnuplot-nox            # figures
   python3                # docs: results pages rendered from CSV, reference pages from the program (scripts/*.py)
+  file dpkg-dev          # the Debian package: CPack finds its library dependencies with file and dpkg-shlibdeps
   munge slurmctld slurmd slurm-client  # the test of scripts/sweep-slurm.sh under a real single-node Slurm
   clang                  # the fuzzer: libFuzzer is clang's (fuzz/, scripts/fuzz.sh)
   libclang-rt-14-dev     # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz target
