@@ -1,13 +1,16 @@
 #include "obs_track/io/results_csv.hpp"
 
-#include <cstdio>
+#include <charconv>
 
 namespace obs_track::io {
 
 void append_number(std::string& out, double value) {
+  // std::to_chars in general format with a precision is specified as printf's "%.*g" in the C
+  // locale, so this writes the very bytes of snprintf("%.12g") (tests/test_number_format.cpp
+  // compares them) at a fraction of the cost: no format string to parse, no locale.
   char buf[32];
-  const int n = std::snprintf(buf, sizeof buf, "%.12g", value);
-  out.append(buf, static_cast<std::size_t>(n));
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 12);
+  out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }
 
 std::string csv_field(const std::string& text) {
@@ -38,8 +41,7 @@ void append_vector(std::string& out, const Eigen::VectorXd& v) {
 
 }  // namespace
 
-std::string timeseries_csv(const RunRecord& r) {
-  const RunLabels& l = r.labels;
+std::string timeseries_header(const RunLabels& l) {
   std::string out = "t";
   for (const auto& n : l.state_names) out += "," + n;
   for (const auto& n : l.derived_names) out += "," + n;
@@ -53,32 +55,41 @@ std::string timeseries_csv(const RunRecord& r) {
   for (const auto& n : l.barrier_names)
     out += ",barrier_" + n + "_value,barrier_" + n + "_residual,barrier_" + n + "_slack,barrier_" + n + "_active";
   out += '\n';
-  out.reserve(out.size() + r.samples.size() * 420);
-  for (const SampleRecord& s : r.samples) {
-    append_number(out, s.t);
-    append_vector(out, s.true_state);
-    append_vector(out, s.derived);
-    append_row(out, {s.target_position.x(), s.target_position.y(), s.true_relative.x(), s.true_relative.y(),
-                     s.true_relative_velocity.x(), s.true_relative_velocity.y()});
-    append_vector(out, s.estimate);
-    append_vector(out, s.measurement);
-    append_vector(out, s.u_nominal);
-    append_vector(out, s.u);
-    append_row(out, {s.true_relative.norm(), (s.estimated_relative - s.true_relative).norm(), s.barrier_true,
-                     s.barrier_filter, s.filter_residual, s.inv_cond_true, s.inv_cond_estimate, s.inv_cond_full});
-    out += ',';
-    out += to_string(s.filter_status);
-    out += ',';
-    out += to_string(s.nominal_solve.status);
-    out += ',';
-    out += std::to_string(s.nominal_solve.evaluations);
-    append_row(out, {s.ekf_pos_var_max, s.gramian_inv_cond});
-    for (const BarrierReport& b : s.barriers) {
-      append_row(out, {b.value, b.residual, b.slack});
-      out += b.active ? ",1" : ",0";
-    }
-    out += '\n';
+  return out;
+}
+
+void append_timeseries_row(std::string& out, const SampleRecord& s) {
+  append_number(out, s.t);
+  append_vector(out, s.true_state);
+  append_vector(out, s.derived);
+  append_row(out, {s.target_position.x(), s.target_position.y(), s.true_relative.x(), s.true_relative.y(),
+                   s.true_relative_velocity.x(), s.true_relative_velocity.y()});
+  append_vector(out, s.estimate);
+  append_vector(out, s.measurement);
+  append_vector(out, s.u_nominal);
+  append_vector(out, s.u);
+  append_row(out, {s.true_relative.norm(), (s.estimated_relative - s.true_relative).norm(), s.barrier_true,
+                   s.barrier_filter, s.filter_residual, s.inv_cond_true, s.inv_cond_estimate, s.inv_cond_full});
+  out += ',';
+  out += to_string(s.filter_status);
+  out += ',';
+  out += to_string(s.nominal_solve.status);
+  out += ',';
+  char buf[16];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, s.nominal_solve.evaluations);
+  out.append(buf, static_cast<std::size_t>(r.ptr - buf));
+  append_row(out, {s.ekf_pos_var_max, s.gramian_inv_cond});
+  for (const BarrierReport& b : s.barriers) {
+    append_row(out, {b.value, b.residual, b.slack});
+    out += b.active ? ",1" : ",0";
   }
+  out += '\n';
+}
+
+std::string timeseries_csv(const RunRecord& r) {
+  std::string out = timeseries_header(r.labels);
+  out.reserve(out.size() + r.samples.size() * 420);
+  for (const SampleRecord& s : r.samples) append_timeseries_row(out, s);
   return out;
 }
 

@@ -11,6 +11,11 @@
 
 namespace obs_track::io {
 
+// The timeseries: its header line from the run's labels, then a line per sample (both with
+// their newline). timeseries_csv is the whole file of a stored record; a run streams the same
+// lines through io/timeseries_writer.hpp.
+std::string timeseries_header(const RunLabels& labels);
+void append_timeseries_row(std::string& out, const SampleRecord& sample);
 std::string timeseries_csv(const RunRecord& record);
 
 struct SummaryRow {
@@ -26,7 +31,7 @@ std::string summary_csv_line(const SummaryRow& row);
 // Quote a CSV field when it needs it (commas, quotes, newlines).
 std::string csv_field(const std::string& text);
 
-// "%.12g": enough digits for plots and tables, compact for 1251-row files.
+// "%.12g" (byte for byte): enough digits for plots and tables, compact for 1251-row files.
 void append_number(std::string& out, double value);
 
 }  // namespace obs_track::io
