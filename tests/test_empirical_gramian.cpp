@@ -192,3 +192,27 @@ TEST_CASE("scores.gramian_window and gramian_perturbation change the run's Grami
     REQUIRE(a.samples[k].estimate == b.samples[k].estimate);
   }
 }
+
+TEST_CASE("the online Gramian window equals the window sum recomputed from scratch, to the bit", "[gramian]") {
+  // Each sample's term is computed once and the window summed from a ring; the score must be
+  // what summing the whole window again at every sample gives (empirical_gramian), exactly,
+  // for both vehicles, at the start of the run (short windows) and after.
+  for (VehicleKind vehicle : {VehicleKind::unicycle, VehicleKind::glider}) {
+    INFO(to_string(vehicle));
+    for (int window : {1, 2, 10, 37}) {
+      Scenario sc = default_scenario(vehicle);
+      sc.simulation.duration = 20.0;
+      sc.scores.gramian_window = window;
+      const RunRecord record = run_closed_loop(sc);
+      const LoopParts parts = build_parts(sc);
+      const double eps = sc.scores.gramian_perturbation;
+      const std::size_t n = static_cast<std::size_t>(window);
+      for (std::size_t k = 0; k < record.samples.size(); ++k) {
+        const std::size_t first = k + 1 >= n ? k + 1 - n : 0;
+        const double from_scratch = inverse_condition_symmetric_2x2(
+            empirical_gramian(*parts.vehicle, *parts.target, record.samples, first, k, sc.simulation.dt, eps));
+        REQUIRE(record.samples[k].gramian_inv_cond == from_scratch);
+      }
+    }
+  }
+}

@@ -9,6 +9,7 @@
 #include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/io/timeseries_writer.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 
 namespace obs_track::cli {
@@ -42,39 +43,48 @@ int run(const RunOptions& o) {
     return kExitFailure;
   }
 
-  RunRecord record;
+  // The timeseries is streamed to its temporary as the run goes (io/timeseries_writer.hpp) and
+  // renamed into place only once everything else is computed; a failed or killed run leaves no
+  // partial file under a final name. summary.csv is the mark of a complete set: an earlier
+  // run's is removed before its other files are replaced, and the new one is written last, so
+  // a summary.csv that exists belongs with the files beside it.
+  auto cannot_write = [](const std::exception& e) {
+    std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
+    return kExitFailure;
+  };
+  std::optional<io::TimeseriesWriter> timeseries;
+  RunResult result;
   try {
-    record = run_closed_loop(sc);
+    timeseries.emplace(dir / "timeseries.csv");
+    result = run_closed_loop(sc, *timeseries);
+  } catch (const io::WriteError& e) {
+    return cannot_write(e);
   } catch (const std::exception& e) {  // RunError; or std::bad_alloc for a run that --force let be too big
     std::cerr << o.scenario << ": run failed (seed " << sc.noise.seed << "): " << e.what() << '\n';
+    timeseries.reset();  // removes the temporary
     if (created_dir) {
       std::error_code ignored;
-      std::filesystem::remove(dir, ignored);  // ours and still empty: leave no trace of the run
+      std::filesystem::remove(dir, ignored);  // ours and now empty: leave no trace of the run
     }
     return kExitRunFailed;
   }
-  const RunMetrics metrics = compute_metrics(record);
-  if (!record.health.ok()) {
-    const RunHealth& h = record.health;
+  const RunMetrics& metrics = result.metrics;
+  if (!result.health.ok()) {
+    const RunHealth& h = result.health;
     std::cerr << o.scenario << ": warning: numerical health check failed (seed " << sc.noise.seed
               << "): covariance not SPD at " << h.covariance_failures << " samples (first " << h.first_covariance_failure_step
               << "), barrier violated at " << h.barrier_violations << " solved steps (worst " << h.barrier_residual_min
               << "), rotation drift " << h.rotation_drift_max << "; recorded in summary.csv (health_*)\n";
   }
 
-  // Everything is computed before the first byte is written, and each file is replaced
-  // atomically: a failed or killed run leaves no partial file. summary.csv is the mark of a
-  // complete set: an earlier run's is removed before its other files are replaced, and the new
-  // one is written last, so a summary.csv that exists belongs with the files beside it.
   try {
-    io::SummaryRow row{o.scenario, record.labels, sc.noise.seed, metrics};
+    io::SummaryRow row{o.scenario, result.labels, sc.noise.seed, metrics};
     std::filesystem::remove(dir / "summary.csv");
-    io::write_file_atomic(dir / "timeseries.csv", io::timeseries_csv(record));
+    timeseries->commit();
     io::write_file_atomic(dir / "scenario.yaml", io::scenario_to_yaml(sc));
     io::write_file_atomic(dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
   } catch (const std::exception& e) {
-    std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
-    return kExitFailure;
+    return cannot_write(e);
   }
   std::printf("%s seed %llu: est err max/mean %.4f/%.4f m, track err min/max/mean %.4f/%.4f/%.4f m, "
               "obs score %.2f s, infeasible %d, wall %.4f s -> %s\n",

@@ -15,6 +15,7 @@
 #include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/io/timeseries_writer.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sweep/directory_lock.hpp"
@@ -47,19 +48,39 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
   Scenario scenario = sweep::run_scenario(plan, run);
   scenario.source_path = base_path;
   BatchOutcome outcome;
-  std::optional<RunRecord> record;
-  try {
-    record = run_closed_loop(scenario);
-    outcome.metrics = compute_metrics(*record);
-    outcome.labels = record->labels;
-  } catch (const std::exception& e) {
-    outcome.error = e.what();
-  }
-  try {
-    sweep::store_run(dir, plan, run, scenario, record ? &*record : nullptr, outcome);
-  } catch (const std::exception& e) {
+  auto keep_write_error = [&](const std::exception& e) {
     const std::lock_guard<std::mutex> guard(error_mutex);
     if (write_error.empty()) write_error = e.what();
+  };
+  // The timeseries is streamed into the run's directory as the run goes (io/timeseries_writer.hpp)
+  // and renamed into place by store_run; without one, the run keeps no rows at all.
+  std::optional<io::TimeseriesWriter> timeseries;
+  try {
+    if (plan.timeseries) {
+      fs::create_directories(sweep::run_directory(dir, run));
+      timeseries.emplace(sweep::run_directory(dir, run) / "timeseries.csv");
+    }
+  } catch (const std::exception& e) {
+    keep_write_error(e);
+    return false;
+  }
+  try {
+    DiscardingSink discard;
+    SampleSink& rows = timeseries ? static_cast<SampleSink&>(*timeseries) : discard;
+    RunResult result = run_closed_loop(scenario, rows);
+    outcome.metrics = result.metrics;
+    outcome.labels = std::move(result.labels);
+  } catch (const io::WriteError& e) {
+    keep_write_error(e);  // the run stays unfinished; its temporary is removed with the writer
+    return false;
+  } catch (const std::exception& e) {
+    outcome.error = e.what();
+    timeseries.reset();
+  }
+  try {
+    sweep::store_run(dir, plan, run, scenario, timeseries ? &*timeseries : nullptr, outcome);
+  } catch (const std::exception& e) {
+    keep_write_error(e);
   }
   return outcome.metrics.has_value();
 }

@@ -3,15 +3,46 @@
 // disk or a sweep killed midway leaves either the old file or the new one, never a truncated mix.
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace obs_track::io {
 
+// A file that could not be written: "cannot write 'NAME': REASON". A std::runtime_error, so a
+// caller that does not care catches it as any other; one that streams a file during a run
+// tells it apart from the run's own failures by its type.
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A file written in pieces and published at once: the pieces go to a temporary beside `path`
+// (as write_file_atomic's), and commit() flushes it to the device and renames it over `path`.
+// Destroyed without commit() (a failed run, an exception), it removes the temporary: `path` is
+// then untouched, never half-written. Throws WriteError at the first failure, as
+// write_file_atomic does.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(const std::filesystem::path& path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(std::string_view contents);
+  void commit();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_, temporary_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
 // Writes `contents` to a temporary file beside `path` (".NAME.<16 hex digits>.tmp", in the same
 // directory so the rename cannot cross file systems), flushes it to the device, then renames it
 // over `path`. Throws std::runtime_error naming `path` and the system's reason at the first
-// failure (a full disk at the write that fails); the temporary is removed. Refuses to replace
+// failure (a full disk at the write that fails; WriteError); the temporary is removed. Refuses to replace
 // anything but a regular file (a device such as /dev/full, a directory, a pipe).
 void write_file_atomic(const std::filesystem::path& path, std::string_view contents);
 

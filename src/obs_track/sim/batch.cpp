@@ -13,9 +13,11 @@ std::vector<BatchOutcome> run_batch(const std::vector<Scenario>& runs, int jobs)
   std::vector<BatchOutcome> out(runs.size());
   parallel_for(runs.size(), jobs, [&](std::size_t i) {
     try {
-      const RunRecord record = run_closed_loop(runs[i]);
-      out[i].metrics = compute_metrics(record);
-      out[i].labels = record.labels;
+      // Statistics only: no rows are kept, so a batch's memory does not grow with run length.
+      DiscardingSink rows;
+      RunResult result = run_closed_loop(runs[i], rows);
+      out[i].metrics = result.metrics;
+      out[i].labels = std::move(result.labels);
     } catch (const std::exception& e) {
       out[i].error = e.what();
     }

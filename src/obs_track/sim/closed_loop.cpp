@@ -42,18 +42,23 @@ double determinant(const RelativeKinematics& k) {
 
 }  // namespace
 
-RunRecord run_closed_loop(const Scenario& sc) {
+RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   const Clock::time_point run_start = Clock::now();
   LoopParts parts = build_parts(sc);
   const Vehicle& vehicle = *parts.vehicle;
   const double dt = sc.simulation.dt;
   const long samples = std::lround(sc.simulation.duration / dt);
 
-  RunRecord record;
-  record.labels = {vehicle.name(), parts.nominal->name(), parts.filter->name(), to_string(sc.feedback),
+  RunResult result;
+  result.labels = {vehicle.name(), parts.nominal->name(), parts.filter->name(), to_string(sc.feedback),
                    vehicle.state_names(), vehicle.input_names(), vehicle.measurement_names(),
                    parts.estimator->state_names(), vehicle.derived_names(), parts.filter->barrier_names()};
-  record.samples.reserve(static_cast<std::size_t>(samples + 1));
+  const RunLabels& labels = result.labels;
+  // The sink's own time (formatting and writing the timeseries) is output, not the run's cost.
+  double output_seconds = 0.0;
+  Clock::time_point t0 = Clock::now();
+  sink.begin(labels);
+  output_seconds += seconds_since(t0);
 
   std::unique_ptr<Plant> plant = vehicle.make_plant();
   std::unique_ptr<OdeSystem> faulty_plant;
@@ -61,7 +66,14 @@ RunRecord run_closed_loop(const Scenario& sc) {
   HealthMonitor health;
   GaussianStream noise(derive_stream_seed(sc.noise.seed, kMeasurementNoiseStream));
   Estimator& estimator = *parts.estimator;
-  LoopTimings& timing = record.timings;
+  LoopTimings& timing = result.timings;
+  // The two scores of the rows that look back over the run: the empirical Gramian's window
+  // (sim/empirical_gramian.hpp) and the run's statistics. They change nothing in the run.
+  const EmpiricalGramianSettings gramian_settings{sc.scores.gramian_window, sc.scores.gramian_perturbation};
+  EmpiricalGramianWindow gramian(vehicle, *parts.target, dt, gramian_settings);
+  MetricsAccumulator metrics(labels.barrier_names);
+  // One row object for the whole run: its vectors keep their storage from sample to sample.
+  SampleRecord s;
 
   Eigen::VectorXd x = parts.initial_state;
   for (long k = 0; k <= samples; ++k) {
@@ -75,7 +87,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
     const double true_range = y[0];  // both vehicles measure the range first
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += parts.noise_std[i] * noise.next();
 
-    Clock::time_point t0 = Clock::now();
+    t0 = Clock::now();
     estimator.update(y);
     timing.estimation += seconds_since(t0);
     health.check_covariance(estimator.belief().covariance, k);
@@ -94,10 +106,9 @@ RunRecord run_closed_loop(const Scenario& sc) {
     timing.filter += seconds_since(t0);
     health.check_barrier(filtered);
     if (!filtered.u.allFinite() || !u_nominal.allFinite()) {
-      throw RunError("controller produced a non-finite input at " + describe_state(t, x, record.labels.state_names));
+      throw RunError("controller produced a non-finite input at " + describe_state(t, x, labels.state_names));
     }
 
-    SampleRecord& s = record.samples.emplace_back();
     s.t = t;
     s.true_state = x;
     s.derived = vehicle.derived(x);
@@ -121,6 +132,11 @@ RunRecord run_closed_loop(const Scenario& sc) {
     s.inv_cond_full = vehicle.full_observability_inverse_condition(x, target, filtered.u);
     s.barriers = filtered.barriers;
     s.ekf_pos_var_max = largest_eigenvalue_2x2(estimator.belief().covariance.topLeftCorner<2, 2>());
+    s.gramian_inv_cond = gramian.add(s);
+    metrics.add(s);
+    t0 = Clock::now();
+    sink.add(s);
+    output_seconds += seconds_since(t0);
 
     if (k == samples) break;
 
@@ -131,7 +147,7 @@ RunRecord run_closed_loop(const Scenario& sc) {
       integrator.advance(t, t_next, x);
     } catch (const IntegrationError& e) {
       const Eigen::VectorXd& reached = e.state().size() == x.size() ? e.state() : x;
-      throw RunError(std::string(e.what()) + " at " + describe_state(e.time(), reached, record.labels.state_names));
+      throw RunError(std::string(e.what()) + " at " + describe_state(e.time(), reached, labels.state_names));
     }
     timing.integration += seconds_since(t0);
     health.check_rotation(plant->rotation_drift());
@@ -141,18 +157,26 @@ RunRecord run_closed_loop(const Scenario& sc) {
     timing.estimation += seconds_since(t0);
     health.check_covariance(estimator.belief().covariance, k + 1);
     if (!estimator.belief().mean.allFinite()) {
-      throw RunError("estimator produced a non-finite estimate at " + describe_state(t_next, x, record.labels.state_names));
+      throw RunError("estimator produced a non-finite estimate at " + describe_state(t_next, x, labels.state_names));
     }
   }
-  record.integrator = integrator.stats();
-  record.health = health.health();
-  timing.total = seconds_since(run_start);
-  // The empirical Gramian is a score of the recorded run, computed after it (it changes
-  // nothing in the run, and its cost is not the run's).
-  const EmpiricalGramianSettings gramian_settings{sc.scores.gramian_window, sc.scores.gramian_perturbation};
-  const std::vector<double> gramian =
-      empirical_gramian_inverse_condition(vehicle, *parts.target, record.samples, dt, gramian_settings);
-  for (std::size_t k = 0; k < record.samples.size(); ++k) record.samples[k].gramian_inv_cond = gramian[k];
+  result.integrator = integrator.stats();
+  result.health = health.health();
+  timing.total = seconds_since(run_start) - output_seconds;
+  result.metrics = metrics.finish(timing, result.integrator, result.health);
+  return result;
+}
+
+RunRecord run_closed_loop(const Scenario& sc) {
+  CollectingSink sink;
+  sink.samples.reserve(static_cast<std::size_t>(std::lround(sc.simulation.duration / sc.simulation.dt) + 1));
+  RunResult result = run_closed_loop(sc, sink);
+  RunRecord record;
+  record.labels = std::move(result.labels);
+  record.samples = std::move(sink.samples);
+  record.timings = result.timings;
+  record.integrator = result.integrator;
+  record.health = result.health;
   return record;
 }
 

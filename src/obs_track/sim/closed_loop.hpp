@@ -10,7 +10,9 @@
 #include "obs_track/control/controller.hpp"
 #include "obs_track/estimation/estimator.hpp"
 #include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/metrics.hpp"
 #include "obs_track/sim/run_record.hpp"
+#include "obs_track/sim/sample_sink.hpp"
 #include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
@@ -37,6 +39,21 @@ struct LoopParts {
 
 LoopParts build_parts(const Scenario& scenario);
 
+// A run without its rows: the rows went to the sink as they were made, and the statistics
+// were accumulated from them on the way (MetricsAccumulator).
+struct RunResult {
+  RunLabels labels;
+  LoopTimings timings;
+  IntegratorStats integrator;
+  RunHealth health;
+  RunMetrics metrics;
+};
+
+// Runs the scenario, handing every sample to `sink` as it is made; the run's memory does not
+// grow with its length. Throws RunError; whatever the sink throws passes through unchanged.
+RunResult run_closed_loop(const Scenario& scenario, SampleSink& sink);
+
+// The same run with every row kept (tests, the benchmark, short runs).
 RunRecord run_closed_loop(const Scenario& scenario);
 
 }  // namespace obs_track

@@ -5,6 +5,46 @@
 
 namespace obs_track {
 
+namespace {
+
+// One sample's term of W: dY^T dY dt with dY the outputs' differences of the +-epsilon
+// perturbations of the horizontal position: the very expression empirical_gramian() adds up,
+// so that the online score is bit-identical to its window sum (tests/test_empirical_gramian.cpp).
+Eigen::Matrix2d gramian_term(const Vehicle& vehicle, const FigureEight& target, const SampleRecord& s, double dt,
+                             double epsilon) {
+  const TargetState tg = target.at(s.t);
+  Eigen::MatrixXd dY;
+  for (int axis = 0; axis < 2; ++axis) {
+    Eigen::VectorXd plus = s.true_state, minus = s.true_state;
+    plus[axis] += epsilon;
+    minus[axis] -= epsilon;
+    const Eigen::VectorXd d = vehicle.measure(plus, tg) - vehicle.measure(minus, tg);
+    if (axis == 0) dY.resize(d.size(), 2);
+    dY.col(axis) = d;
+  }
+  return dY.transpose() * dY * dt;
+}
+
+}  // namespace
+
+EmpiricalGramianWindow::EmpiricalGramianWindow(const Vehicle& vehicle, const FigureEight& target, double dt,
+                                               const EmpiricalGramianSettings& settings)
+    : vehicle_(vehicle),
+      target_(target),
+      dt_(dt),
+      epsilon_(settings.epsilon),
+      terms_(static_cast<std::size_t>(std::max(1, settings.window))) {}
+
+double EmpiricalGramianWindow::add(const SampleRecord& sample) {
+  const std::size_t n = terms_.size();
+  terms_[count_ % n] = gramian_term(vehicle_, target_, sample, dt_, epsilon_);
+  ++count_;
+  const std::size_t in_window = std::min(count_, n);
+  Eigen::Matrix2d W = Eigen::Matrix2d::Zero();
+  for (std::size_t j = count_ - in_window; j < count_; ++j) W += terms_[j % n];
+  return inverse_condition_symmetric_2x2(W / (4.0 * epsilon_ * epsilon_));
+}
+
 Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const FigureEight& target,
                                   const std::vector<SampleRecord>& samples, std::size_t first, std::size_t last,
                                   double dt, double epsilon) {
@@ -31,12 +71,8 @@ std::vector<double> empirical_gramian_inverse_condition(const Vehicle& vehicle, 
                                                         const EmpiricalGramianSettings& settings) {
   std::vector<double> out;
   out.reserve(samples.size());
-  const std::size_t n = static_cast<std::size_t>(std::max(1, settings.window));
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const std::size_t first = k + 1 >= n ? k + 1 - n : 0;
-    out.push_back(inverse_condition_symmetric_2x2(
-        empirical_gramian(vehicle, target, samples, first, k, dt, settings.epsilon)));
-  }
+  EmpiricalGramianWindow window(vehicle, target, dt, settings);
+  for (const SampleRecord& s : samples) out.push_back(window.add(s));
   return out;
 }
 

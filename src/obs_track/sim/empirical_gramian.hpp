@@ -42,6 +42,25 @@ Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const FigureEight& tar
                                   const std::vector<SampleRecord>& samples, std::size_t first, std::size_t last,
                                   double dt, double epsilon);
 
+// The score as the run goes: add() takes each sample in order and returns lambda_min /
+// lambda_max of W for the window ending at it. Each sample's term dY^T dY dt is computed once
+// (the window used to recompute all of its terms at every sample) and kept in a ring of the
+// window's length; W is summed over the ring in sample order, oldest first, as
+// empirical_gramian() sums it, so the score is bit-identical to it.
+class EmpiricalGramianWindow {
+ public:
+  EmpiricalGramianWindow(const Vehicle& vehicle, const FigureEight& target, double dt,
+                         const EmpiricalGramianSettings& settings);
+  double add(const SampleRecord& sample);
+
+ private:
+  const Vehicle& vehicle_;
+  const FigureEight& target_;
+  double dt_, epsilon_;
+  std::vector<Eigen::Matrix2d> terms_;  // ring: the last `window` terms
+  std::size_t count_ = 0;
+};
+
 // lambda_min / lambda_max of W for the window ending at each sample.
 std::vector<double> empirical_gramian_inverse_condition(const Vehicle& vehicle, const FigureEight& target,
                                                         const std::vector<SampleRecord>& samples, double dt,

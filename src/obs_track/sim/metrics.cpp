@@ -65,113 +65,112 @@ double trapezoid(const std::vector<double>& t, const std::vector<double>& y) {
   return sum;
 }
 
-namespace {
+MetricsAccumulator::Stats::Stats()
+    : max(-std::numeric_limits<double>::infinity()), min(std::numeric_limits<double>::infinity()) {}
 
-struct Stats {
-  double max = -std::numeric_limits<double>::infinity();
-  double min = std::numeric_limits<double>::infinity();
-  double sum = 0.0;
-  void add(double x) {
-    max = std::max(max, x);
-    min = std::min(min, x);
-    sum += x;
-  }
-};
-
-struct BarrierSummary {
-  double min = 0, violated = 0, left_set = 0, slack_max = 0, unmet = 0;
-};
-
-// The summary of one barrier kind over the run: NaN in all when the run has no such barrier.
-// A step counts as violated when h < 0 although the filter found the QP feasible; as leaving the
-// set when h turned negative right after a sample with h >= 0 where the barrier's own condition
-// was met (with several barriers, a step can be infeasible for another barrier while this one's
-// condition holds); as unmet when the barrier's condition was not met at the applied input.
-void summarise_barrier(const RunRecord& record, const char* name, BarrierSummary& out) {
-  const auto& names = record.labels.barrier_names;
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) {
-    out.min = out.violated = out.left_set = out.slack_max = out.unmet = std::numeric_limits<double>::quiet_NaN();
-    return;
-  }
-  const std::size_t j = static_cast<std::size_t>(it - names.begin());
-  out.min = std::numeric_limits<double>::infinity();
-  out.violated = out.left_set = out.slack_max = out.unmet = 0.0;
-  for (std::size_t k = 0; k < record.samples.size(); ++k) {
-    const SampleRecord& s = record.samples[k];
-    const BarrierReport& b = s.barriers[j];
-    out.min = std::min(out.min, b.value);
-    if (b.value < 0.0 && s.filter_status != FilterStatus::infeasible) out.violated += 1;
-    if (!b.met) out.unmet += 1;
-    if (k > 0) {
-      const BarrierReport& before = record.samples[k - 1].barriers[j];
-      if (b.value < 0.0 && before.value >= 0.0 && before.met) out.left_set += 1;
-    }
-    out.slack_max = std::max(out.slack_max, b.slack);
-  }
+void MetricsAccumulator::Stats::add(double x) {
+  max = std::max(max, x);
+  min = std::min(min, x);
+  sum += x;
 }
 
+MetricsAccumulator::BarrierState::BarrierState() : min(std::numeric_limits<double>::infinity()) {}
 
-}  // namespace
+MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) {
+  auto find = [&](const char* name, BarrierState& b) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it != names.end()) b.index = static_cast<int>(it - names.begin());
+  };
+  find("det_op", det_op_);
+  find("inverse_condition", inverse_condition_);
+  find("covariance", covariance_);
+  find("min_range", min_range_);
+}
 
-RunMetrics compute_metrics(const RunRecord& record) {
-  RunMetrics m;
-  Stats est, track, range;
-  std::vector<double> t, c_true, c_est, c_full, c_gramian, pos_var_max;
-  for (const SampleRecord& s : record.samples) {
-    est.add((s.estimated_relative - s.true_relative).norm());
-    track.add(s.true_relative.norm());
-    range.add(s.true_range);
-    t.push_back(s.t);
-    c_true.push_back(s.inv_cond_true);
-    c_est.push_back(s.inv_cond_estimate);
-    c_full.push_back(s.inv_cond_full);
-    c_gramian.push_back(s.gramian_inv_cond);
-    pos_var_max.push_back(s.ekf_pos_var_max);
-    if (s.filter_status == FilterStatus::infeasible) m.filter_infeasible_steps += 1;
-    if (s.filter_status == FilterStatus::active) m.filter_active_steps += 1;
-    if (s.nominal_solve.status == SolverStatus::failed) m.nominal_solver_failures += 1;
-    if (s.nominal_solve.status == SolverStatus::max_evaluations) m.nominal_solver_capped += 1;
-    m.nominal_evaluations_mean += s.nominal_solve.evaluations;
+// The trapezoid rule, one point at a time: the same sum, in the same order, as trapezoid().
+void MetricsAccumulator::add_point(Trapezoid& integral, double t, double y, bool first) {
+  if (!first) integral.sum += 0.5 * (t - integral.t) * (y + integral.y);
+  integral.t = t;
+  integral.y = y;
+}
+
+// A barrier kind's summary over the run. A step counts as violated when h < 0 although the
+// filter found the QP feasible; as leaving the set when h turned negative right after a sample
+// with h >= 0 where the barrier's own condition was met (with several barriers, a step can be
+// infeasible for another barrier while this one's condition holds); as unmet when the
+// barrier's condition was not met at the applied input.
+void MetricsAccumulator::add(const SampleRecord& s) {
+  const bool first = count_ == 0;
+  est_.add((s.estimated_relative - s.true_relative).norm());
+  track_.add(s.true_relative.norm());
+  range_.add(s.true_range);
+  add_point(c_true_, s.t, s.inv_cond_true, first);
+  add_point(c_est_, s.t, s.inv_cond_estimate, first);
+  add_point(c_full_, s.t, s.inv_cond_full, first);
+  add_point(c_gramian_, s.t, s.gramian_inv_cond, first);
+  add_point(pos_var_max_, s.t, s.ekf_pos_var_max, first);
+  if (s.filter_status == FilterStatus::infeasible) m_.filter_infeasible_steps += 1;
+  if (s.filter_status == FilterStatus::active) m_.filter_active_steps += 1;
+  if (s.nominal_solve.status == SolverStatus::failed) m_.nominal_solver_failures += 1;
+  if (s.nominal_solve.status == SolverStatus::max_evaluations) m_.nominal_solver_capped += 1;
+  m_.nominal_evaluations_mean += s.nominal_solve.evaluations;
+  for (BarrierState* b : {&det_op_, &inverse_condition_, &covariance_, &min_range_}) {
+    if (b->index < 0) continue;
+    const BarrierReport& r = s.barriers[static_cast<std::size_t>(b->index)];
+    b->min = std::min(b->min, r.value);
+    if (r.value < 0.0 && s.filter_status != FilterStatus::infeasible) b->violated += 1;
+    if (!r.met) b->unmet += 1;
+    if (!first && r.value < 0.0 && b->previous_value >= 0.0 && b->previous_met) b->left_set += 1;
+    b->slack_max = std::max(b->slack_max, r.slack);
+    b->previous_value = r.value;
+    b->previous_met = r.met;
   }
-  const double n = static_cast<double>(std::max<std::size_t>(1, record.samples.size()));
-  m.est_err_max_m = est.max;
-  m.est_err_mean_m = est.sum / n;
-  m.est_err_min_m = est.min;
-  m.track_err_max_m = track.max;
-  m.track_err_mean_m = track.sum / n;
-  m.track_err_min_m = track.min;
-  m.range_min_m = range.min;
-  m.obs_score_s = trapezoid(t, c_true);
-  m.obs_score_est_s = trapezoid(t, c_est);
-  m.obs_score_full_s = trapezoid(t, c_full);
+  ++count_;
+}
+
+RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const IntegratorStats& integrator,
+                                      const RunHealth& h) const {
+  RunMetrics m = m_;
+  const double n = static_cast<double>(std::max<std::size_t>(1, count_));
+  m.est_err_max_m = est_.max;
+  m.est_err_mean_m = est_.sum / n;
+  m.est_err_min_m = est_.min;
+  m.track_err_max_m = track_.max;
+  m.track_err_mean_m = track_.sum / n;
+  m.track_err_min_m = track_.min;
+  m.range_min_m = range_.min;
+  m.obs_score_s = c_true_.sum;
+  m.obs_score_est_s = c_est_.sum;
+  m.obs_score_full_s = c_full_.sum;
   m.nominal_evaluations_mean /= n;
-  m.wall_time_s = record.timings.total;
-  m.controller_time_s = record.timings.nominal + record.timings.filter;
+  m.wall_time_s = timings.total;
+  m.controller_time_s = timings.nominal + timings.filter;
   m.controller_time_per_step_us = 1e6 * m.controller_time_s / n;
-  m.integrator_steps = static_cast<double>(record.integrator.steps);
-  m.obs_score_gramian_s = trapezoid(t, c_gramian);
-  m.ekf_pos_var_max_integral_m2s = trapezoid(t, pos_var_max);
-  auto barrier = [&](const char* name, double& min, double& violated, double& left_set, double& slack_max,
-                     double& unmet) {
-    BarrierSummary b;
-    summarise_barrier(record, name, b);
+  m.integrator_steps = static_cast<double>(integrator.steps);
+  m.obs_score_gramian_s = c_gramian_.sum;
+  m.ekf_pos_var_max_integral_m2s = pos_var_max_.sum;
+  // NaN in all of a kind's columns when the run has no such barrier.
+  auto barrier = [](const BarrierState& b, double& min, double& violated, double& left_set, double& slack_max,
+                    double& unmet) {
+    if (b.index < 0) {
+      min = violated = left_set = slack_max = unmet = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
     min = b.min;
     violated = b.violated;
     left_set = b.left_set;
     slack_max = b.slack_max;
     unmet = b.unmet;
   };
-  barrier("det_op", m.barrier_det_op_min, m.barrier_det_op_violated_steps, m.barrier_det_op_left_set_steps,
+  barrier(det_op_, m.barrier_det_op_min, m.barrier_det_op_violated_steps, m.barrier_det_op_left_set_steps,
           m.barrier_det_op_slack_max, m.barrier_det_op_unmet_steps);
-  barrier("inverse_condition", m.barrier_inverse_condition_min, m.barrier_inverse_condition_violated_steps,
+  barrier(inverse_condition_, m.barrier_inverse_condition_min, m.barrier_inverse_condition_violated_steps,
           m.barrier_inverse_condition_left_set_steps, m.barrier_inverse_condition_slack_max,
           m.barrier_inverse_condition_unmet_steps);
-  barrier("covariance", m.barrier_covariance_min, m.barrier_covariance_violated_steps,
+  barrier(covariance_, m.barrier_covariance_min, m.barrier_covariance_violated_steps,
           m.barrier_covariance_left_set_steps, m.barrier_covariance_slack_max, m.barrier_covariance_unmet_steps);
-  barrier("min_range", m.barrier_min_range_min, m.barrier_min_range_violated_steps, m.barrier_min_range_left_set_steps,
+  barrier(min_range_, m.barrier_min_range_min, m.barrier_min_range_violated_steps, m.barrier_min_range_left_set_steps,
           m.barrier_min_range_slack_max, m.barrier_min_range_unmet_steps);
-  const RunHealth& h = record.health;
   m.health_ok = h.ok() ? 1.0 : 0.0;
   m.health_covariance_failures = static_cast<double>(h.covariance_failures);
   m.health_first_covariance_failure_step = static_cast<double>(h.first_covariance_failure_step);
@@ -179,6 +178,12 @@ RunMetrics compute_metrics(const RunRecord& record) {
   m.health_barrier_residual_min = h.barrier_residual_min;
   m.health_rotation_drift_max = h.rotation_drift_max;
   return m;
+}
+
+RunMetrics compute_metrics(const RunRecord& record) {
+  MetricsAccumulator acc(record.labels.barrier_names);
+  for (const SampleRecord& s : record.samples) acc.add(s);
+  return acc.finish(record.timings, record.integrator, record.health);
 }
 
 }  // namespace obs_track

@@ -73,6 +73,43 @@ struct MetricColumn {
 };
 const std::vector<MetricColumn>& metric_columns();
 
+// The statistics accumulated sample by sample, as a run makes its rows: a run's memory then
+// does not grow with its length. Every sum is taken in sample order with the same operations as
+// over a stored record, so the result is bit-identical to compute_metrics on the same rows.
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(const std::vector<std::string>& barrier_names);
+  void add(const SampleRecord& sample);
+  // The statistics of the samples so far, with the run's timings, solver and health figures.
+  RunMetrics finish(const LoopTimings& timings, const IntegratorStats& integrator, const RunHealth& health) const;
+
+ private:
+  struct Stats {
+    double max, min, sum = 0.0;
+    Stats();
+    void add(double x);
+  };
+  struct Trapezoid {
+    double sum = 0.0, t = 0.0, y = 0.0;
+  };
+  // One barrier kind's summary (see summarise in metrics.cpp); index < 0: the run has none.
+  struct BarrierState {
+    int index = -1;
+    double min, violated = 0, left_set = 0, slack_max = 0, unmet = 0;
+    double previous_value = 0.0;
+    bool previous_met = false;
+    BarrierState();
+  };
+  static void add_point(Trapezoid& integral, double t, double y, bool first);
+
+  RunMetrics m_;
+  std::size_t count_ = 0;
+  Stats est_, track_, range_;
+  Trapezoid c_true_, c_est_, c_full_, c_gramian_, pos_var_max_;
+  BarrierState det_op_, inverse_condition_, covariance_, min_range_;
+};
+
+// The statistics of a stored record (a MetricsAccumulator over its rows).
 RunMetrics compute_metrics(const RunRecord& record);
 
 // Trapezoidal integral of samples y at uniformly or non-uniformly spaced times t.

@@ -63,13 +63,13 @@ void remove_temporaries(const fs::path& dir) {
 }
 
 void store_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run, const Scenario& scenario,
-               const RunRecord* record, const BatchOutcome& outcome) {
+               io::TimeseriesWriter* timeseries, const BatchOutcome& outcome) {
   const fs::path out = run_directory(dir, run);
   fs::create_directories(out);
   io::write_file_atomic(out / "scenario.yaml", io::scenario_to_yaml(scenario));
-  if (record && outcome.metrics) {
-    if (plan.timeseries) io::write_file_atomic(out / "timeseries.csv", io::timeseries_csv(*record));
-    const io::SummaryRow row{run.name + "/scenario.yaml", record->labels, scenario.noise.seed, *outcome.metrics};
+  if (outcome.metrics) {
+    if (timeseries) timeseries->commit();
+    const io::SummaryRow row{run.name + "/scenario.yaml", outcome.labels, scenario.noise.seed, *outcome.metrics};
     io::write_file_atomic(out / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
   }
   // Last: from here on the run counts as finished.

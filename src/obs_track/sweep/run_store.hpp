@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "obs_track/io/timeseries_writer.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/run_record.hpp"
@@ -40,10 +41,11 @@ void clear_unfinished(const std::filesystem::path& dir, const PlannedRun& run);
 // Removes temporaries of interrupted writes in DIR itself (runs.csv, aggregate.csv).
 void remove_temporaries(const std::filesystem::path& dir);
 
-// Writes a run's outputs and then its result.csv. `record` is null for a failed run. Throws
-// std::runtime_error when a file cannot be written.
+// Writes a run's outputs and then its result.csv: for a finished run (outcome.metrics set) its
+// streamed timeseries is committed (when the plan keeps one: `timeseries` not null) and its
+// summary written. Throws std::runtime_error when a file cannot be written.
 void store_run(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run,
-               const Scenario& scenario, const RunRecord* record, const BatchOutcome& outcome);
+               const Scenario& scenario, io::TimeseriesWriter* timeseries, const BatchOutcome& outcome);
 
 struct CollectCounts {
   std::size_t ok = 0, failed = 0, missing = 0;
