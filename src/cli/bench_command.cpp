@@ -1,6 +1,8 @@
 // obs_track bench SCENARIO... [--runs N]
 // Times whole runs (single thread) and the per-step cost of each part of the loop; prints
-// medians over the runs. A benchmark, not a test: nothing here asserts a time.
+// medians over the runs. After every run it also times the integrator's floor of that run (the
+// plant alone under the run's recorded inputs, sim/integration_floor.hpp) and prints the run's
+// time over it. A benchmark, not a test: nothing here asserts a time.
 
 #include <algorithm>
 #include <cstdio>
@@ -11,6 +13,7 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/report/comparison_pairs.hpp"
 #include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/sim/integration_floor.hpp"
 
 namespace obs_track::cli {
 
@@ -21,6 +24,17 @@ struct BenchOptions {
   std::vector<std::string> overrides;
   int runs = 11;
   bool force = false;
+};
+
+// What the floor needs of a run: its initial state and the input applied at every sample.
+class InputRecorder final : public SampleSink {
+ public:
+  void add(const SampleRecord& s) override {
+    if (inputs.empty()) initial_state = s.true_state;
+    inputs.push_back(s.u);
+  }
+  Eigen::VectorXd initial_state;
+  std::vector<Eigen::VectorXd> inputs;
 };
 
 double median(std::vector<double> v) {
@@ -48,24 +62,38 @@ int run(const BenchOptions& o) {
   if (bad) return kExitBadInput;
   if (!within_work_limit("bench", scenarios, o.runs, o.force)) return kExitBadInput;
 
-  std::printf("%-44s %5s %10s %10s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
-              "integr_us", "ekf_us", "nominal_us", "filter_us", "control_us", "cvode_st");
+  std::printf("%-44s %5s %10s %10s %9s %7s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
+              "floor_ms", "ratio", "integr_us", "ekf_us", "nominal_us", "filter_us", "control_us", "cvode_st");
   std::vector<double> run_median(scenarios.size()), control_median(scenarios.size());
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const std::string& path = o.scenarios[k];
     const Scenario& sc = scenarios[k];
-    std::vector<double> total, integ, est, nom, filt, control;
+    std::vector<double> total, floor_ms, ratio, integ, est, nom, filt, control;
     double steps_per_sample = 0.0;
     for (int i = 0; i < o.runs; ++i) {
-      RunRecord r;
+      InputRecorder recorder;
+      RunResult r;
       try {
-        r = run_closed_loop(sc);
+        r = run_closed_loop(sc, recorder);
       } catch (const std::exception& e) {  // RunError; or std::bad_alloc past the limits under --force
         std::cerr << path << ": run failed: " << e.what() << '\n';
         return kExitRunFailed;
       }
-      const double steps = static_cast<double>(std::max<std::size_t>(1, r.samples.size() - 1));
+      // The floor right after its run, so that a pair sees the same machine; the ratio is taken
+      // pair by pair and its median printed.
+      // The last sample's input is never applied: the run ends there.
+      recorder.inputs.pop_back();
+      FloorResult f;
+      try {
+        f = integrate_recorded_inputs(sc, recorder.initial_state, recorder.inputs);
+      } catch (const std::exception& e) {
+        std::cerr << path << ": the floor's integration failed: " << e.what() << '\n';
+        return kExitRunFailed;
+      }
+      const double steps = static_cast<double>(std::max<std::size_t>(1, recorder.inputs.size()));
       total.push_back(r.timings.total * 1e3);
+      floor_ms.push_back(f.seconds * 1e3);
+      ratio.push_back(r.timings.total / f.seconds);
       integ.push_back(r.timings.integration / steps * 1e6);
       est.push_back(r.timings.estimation / steps * 1e6);
       nom.push_back(r.timings.nominal / steps * 1e6);
@@ -75,11 +103,13 @@ int run(const BenchOptions& o) {
     }
     run_median[k] = median(total);
     control_median[k] = median(control);
-    std::printf("%-44s %5d %10.3f %10.3f %10.2f %10.2f %10.2f %10.2f %10.2f %9.1f\n", path.c_str(), o.runs,
-                run_median[k], *std::min_element(total.begin(), total.end()), median(integ), median(est), median(nom),
-                median(filt), control_median[k], steps_per_sample);
+    std::printf("%-44s %5d %10.3f %10.3f %9.3f %7.3f %10.2f %10.2f %10.2f %10.2f %10.2f %9.1f\n", path.c_str(),
+                o.runs, run_median[k], *std::min_element(total.begin(), total.end()), median(floor_ms), median(ratio),
+                median(integ), median(est), median(nom), median(filt), control_median[k], steps_per_sample);
   }
-  std::printf("run_ms: median wall time of a whole run; *_us: median per-step cost (one control sample);\n"
+  std::printf("run_ms: median wall time of a whole run; floor_ms: median wall time of the bare integration of\n"
+              "the run's recorded inputs (same CVODE settings, root function and re-initialisation per sample);\n"
+              "ratio: median of run / floor, pair by pair; *_us: median per-step cost (one control sample);\n"
               "control_us: nominal + filter; cvode_st: CVODE steps per sample.\n");
   // Table III's T3, from the medians: the paper reports the CBF's run time over the MPC's.
   for (const ComparisonPair& p : find_comparison_pairs(scenarios)) {
@@ -97,7 +127,7 @@ int run(const BenchOptions& o) {
 
 Action add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Time runs: median wall time per run and per-step cost of each part");
+  CLI::App* cmd = app.add_subcommand("bench", "Time runs: median wall time per run, its integrator floor and the per-step cost of each part");
   cmd->add_option("scenarios", o->scenarios, "Scenario YAML files")->required();
   cmd->add_option("--runs", o->runs, "Runs per scenario (median reported)")->capture_default_str();
   add_set_option(*cmd, o->overrides);
