@@ -72,6 +72,20 @@ TEST_CASE("inverse condition number against the SVD and known cases", "[observab
   }
 }
 
+TEST_CASE("the fixed-size SVD of Eq. 19's matrix gives the dynamic one's score to the bit", "[observability]") {
+  // The unicycle's per-sample inv_cond_full uses JacobiSVD<Matrix<double, 6, 4>>; it replaced
+  // JacobiSVD<MatrixXd>, and every timeseries must keep its digits.
+  test::RandomPoints rng(21);
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector4d s(rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(-4, 4), rng.uniform(-0.3, 0.3));
+    const TargetState tg{Eigen::Vector2d::Zero(), Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)),
+                         Eigen::Vector2d::Zero()};
+    const Eigen::Matrix<double, 6, 4> o = unicycle_observability_matrix(s, tg);
+    const Eigen::MatrixXd dynamic = o;
+    REQUIRE(inverse_condition_number(o) == inverse_condition_number(dynamic));
+  }
+}
+
 TEST_CASE("full observability matrix (Eq. 19) rows are gradients of the Lie derivatives", "[observability]") {
   test::RandomPoints rng(3);
   for (int i = 0; i < 100; ++i) {

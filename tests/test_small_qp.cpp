@@ -7,6 +7,7 @@
 
 #include "obs_track/math/halfspace_box_qp.hpp"
 #include "obs_track/math/small_qp.hpp"
+#include "reference_small_qp.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -175,4 +176,62 @@ TEST_CASE("small QP: a relaxed barrier far out of reach at a high penalty is sti
   CHECK(s.z[0] == Approx(0.3).margin(1e-12));
   CHECK(s.z[1] == Approx(-0.78539816339744828).margin(1e-12));
   CHECK(s.z[3] == Approx(0.0).margin(1e-9));  // the min_range row holds without its slack
+}
+
+TEST_CASE("small QP: the fixed-size solver matches the former dynamic-size one to the bit", "[small_qp]") {
+  // Random problems of every size the filters build (2 or 3 inputs, up to 4 barrier rows, hard
+  // or soft, with penalties up to the fallback's 1e6, feasible and infeasible, box rows last):
+  // the allocation-free solver must give the same z, multipliers, active set and effort as the
+  // solver it replaced (tests/reference_small_qp.hpp), or the filters' outputs would move.
+  test::RandomPoints rng(2026);
+  int feasible = 0, infeasible = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int nu = 2 + trial % 2;
+    const int barriers = 1 + (trial / 2) % 4;
+    int soft = 0;
+    std::vector<bool> is_soft(static_cast<std::size_t>(barriers));
+    for (int j = 0; j < barriers; ++j) soft += (is_soft[static_cast<std::size_t>(j)] = rng.uniform(0, 1) < 0.4) ? 1 : 0;
+    const int n = nu + soft, m = barriers + 2 * nu;
+    reference::ReferenceQp ref;
+    ref.weights = Eigen::VectorXd::Ones(n);
+    ref.target = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < nu; ++i) ref.target[i] = rng.uniform(-1.5, 1.5);
+    ref.G = Eigen::MatrixXd::Zero(m, n);
+    ref.h = Eigen::VectorXd::Zero(m);
+    int slack = nu;
+    for (int j = 0; j < barriers; ++j) {
+      const double scale = std::pow(10.0, rng.uniform(-3, 3));
+      for (int i = 0; i < nu; ++i) ref.G(j, i) = scale * rng.uniform(-1, 1);
+      ref.h[j] = scale * rng.uniform(-1, 1.5);
+      if (is_soft[static_cast<std::size_t>(j)]) {
+        ref.G(j, slack) = 1.0;
+        ref.weights[slack] = std::pow(10.0, rng.uniform(0, 6));
+        ++slack;
+      }
+    }
+    for (int i = 0; i < nu; ++i) {
+      ref.G(barriers + 2 * i, i) = 1.0;
+      ref.h[barriers + 2 * i] = -rng.uniform(0.1, 1);
+      ref.G(barriers + 2 * i + 1, i) = -1.0;
+      ref.h[barriers + 2 * i + 1] = -rng.uniform(0.1, 1);
+    }
+    SmallQp qp;
+    qp.weights = ref.weights;
+    qp.target = ref.target;
+    qp.G = ref.G;
+    qp.h = ref.h;
+    const reference::ReferenceSolution want = reference::solve(ref);
+    const SmallQpSolution got = solve(qp);
+    INFO("trial " << trial);
+    REQUIRE(got.feasible == want.feasible);
+    REQUIRE(got.active_sets_tried == want.active_sets_tried);
+    (want.feasible ? feasible : infeasible) += 1;
+    REQUIRE(got.z.size() == want.z.size());
+    for (Eigen::Index i = 0; i < want.z.size(); ++i) REQUIRE(got.z[i] == want.z[i]);
+    REQUIRE(got.multipliers.size() == want.multipliers.size());
+    for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
+    for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
+  }
+  CHECK(feasible > 500);
+  CHECK(infeasible > 200);
 }

@@ -22,12 +22,7 @@ double residual_scale(const BarrierCondition& c, const Eigen::VectorXd& u) {
   return std::abs(c.drift) + std::abs(c.gain.dot(u));
 }
 
-// How each barrier enters one QP: a hard row, or a soft row with its slack's penalty.
-struct RowSpec {
-  bool soft = false;
-  double penalty = 0.0;
-  double scale = 1.0;  // the row is divided by this (fallback rows: the gain's norm)
-};
+using RowSpec = MultiBarrierFilter::RowSpec;
 
 // Builds and solves the QP for the given row specs; the slack variables follow the inputs.
 SmallQpSolution solve_rows(const std::vector<BarrierCondition>& conds, const std::vector<RowSpec>& specs,
@@ -36,12 +31,13 @@ SmallQpSolution solve_rows(const std::vector<BarrierCondition>& conds, const std
   const Eigen::Index nb = static_cast<Eigen::Index>(conds.size());
   Eigen::Index ns = 0;
   for (const RowSpec& r : specs) ns += r.soft ? 1 : 0;
+  // SmallQp keeps its storage inside the object: building and solving it allocates nothing.
   SmallQp qp;
-  qp.weights = Eigen::VectorXd::Ones(nu + ns);
-  qp.target = Eigen::VectorXd::Zero(nu + ns);
+  qp.weights.setOnes(nu + ns);
+  qp.target.setZero(nu + ns);
   qp.target.head(nu) = u_nominal;
-  qp.G = Eigen::MatrixXd::Zero(nb + 2 * nu, nu + ns);
-  qp.h = Eigen::VectorXd::Zero(nb + 2 * nu);
+  qp.G.setZero(nb + 2 * nu, nu + ns);
+  qp.h.setZero(nb + 2 * nu);
   Eigen::Index slack = nu;
   for (Eigen::Index j = 0; j < nb; ++j) {
     const RowSpec& r = specs[static_cast<std::size_t>(j)];
@@ -73,14 +69,15 @@ RowSpec relaxed(const BarrierCondition& c) {
 std::vector<std::string> MultiBarrierFilter::barrier_names() const { return obs_track::barrier_names(barriers_); }
 
 FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
-  std::vector<BarrierCondition> conds;
-  for (const auto& b : barriers_) {
-    conds.push_back(b->condition(fb));
-    assert(conds.back().affine());  // this filter's QP takes affine conditions only
+  // The conditions and row specs live in the filter from step to step (no allocation here).
+  std::vector<BarrierCondition>& conds = conditions_;
+  conds.resize(barriers_.size());
+  for (std::size_t j = 0; j < barriers_.size(); ++j) {
+    conds[j] = barriers_[j]->condition(fb);
+    assert(conds[j].affine());  // this filter's QP takes affine conditions only
   }
   FilterResult r;
   r.barriers.resize(conds.size());
-  std::vector<bool> active(conds.size(), false);
 
   if (conds.size() == 1 && !barriers_[0]->softness().soft) {
     HalfspaceBoxQp qp;
@@ -104,7 +101,8 @@ FilterResult MultiBarrierFilter::filter(const Feedback& fb, const InputBox& box,
     return r;
   }
 
-  std::vector<RowSpec> specs;
+  std::vector<RowSpec>& specs = specs_;
+  specs.clear();
   for (const auto& b : barriers_) specs.push_back({b->softness().soft, b->softness().penalty, 1.0});
   SmallQpSolution s = solve_rows(conds, specs, box, u_nominal);
   r.status = FilterStatus::inactive;

@@ -27,13 +27,27 @@ namespace obs_track {
 
 class MultiBarrierFilter final : public SafetyFilter {
  public:
-  explicit MultiBarrierFilter(BarrierList barriers) : barriers_(std::move(barriers)) {}
+  explicit MultiBarrierFilter(BarrierList barriers) : barriers_(std::move(barriers)) {
+    conditions_.resize(barriers_.size());
+    specs_.reserve(barriers_.size());
+  }
   const char* name() const override { return "cbf"; }
   FilterResult filter(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal) override;
   std::vector<std::string> barrier_names() const override;
 
+  // How each barrier enters one QP: a hard row, or a soft row with its slack's penalty.
+  struct RowSpec {
+    bool soft = false;
+    double penalty = 0.0;
+    double scale = 1.0;  // the row is divided by this (fallback rows: the gain's norm)
+  };
+
  private:
   BarrierList barriers_;
+  // Workspaces kept from step to step, so that a step allocates only what the barriers' and
+  // the filter's interfaces return by value.
+  std::vector<BarrierCondition> conditions_;
+  std::vector<RowSpec> specs_;
 };
 
 }  // namespace obs_track

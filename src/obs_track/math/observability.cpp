@@ -6,11 +6,17 @@
 
 namespace obs_track {
 
-double inverse_condition_number(const Eigen::MatrixXd& m) {
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+template <int Rows, int Cols>
+double inverse_condition_number(const Eigen::Matrix<double, Rows, Cols>& m) {
+  using Matrix = Eigen::Matrix<double, Rows, Cols>;
+  const auto s = Eigen::JacobiSVD<Matrix>(m).singularValues();
   if (s.size() == 0 || s[0] <= 0.0) return 0.0;
   return s[s.size() - 1] / s[0];
 }
+
+template double inverse_condition_number(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>&);
+template double inverse_condition_number(const Eigen::Matrix<double, 6, 4>&);
+template double inverse_condition_number(const Eigen::Matrix<double, 2, 2>&);
 
 double inverse_condition_number_2x2(double a, double b, double c, double d) {
   // Singular values of [[a, b], [c, d]]: sigma_max * sigma_min = |det| and

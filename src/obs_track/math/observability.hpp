@@ -5,8 +5,12 @@
 
 namespace obs_track {
 
-// sigma_min / sigma_max in [0, 1] (the paper's C^{-1}); 0 for the zero matrix.
-double inverse_condition_number(const Eigen::MatrixXd& observability_matrix);
+// sigma_min / sigma_max in [0, 1] (the paper's C^{-1}); 0 for the zero matrix. Instantiated
+// for dynamic sizes and for the unicycle's 6x4 matrix of Eq. 19: a fixed-size SVD allocates
+// nothing, and for this matrix gives the dynamic one's values to the bit (tested), so the
+// per-sample score costs less without changing a digit.
+template <int Rows, int Cols>
+double inverse_condition_number(const Eigen::Matrix<double, Rows, Cols>& observability_matrix);
 
 // The same for a 2x2 matrix in closed form (the per-step O_p of Eq. 15 and Eq. 22).
 double inverse_condition_number_2x2(double a, double b, double c, double d);

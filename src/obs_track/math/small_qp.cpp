@@ -14,50 +14,61 @@ namespace {
 constexpr double kFeasibilityTolerance = 1e-10;
 constexpr double kMultiplierTolerance = 1e-10;
 
+// The active set's size is at most the number of variables.
+using ActiveMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallQpMaxVariables, kSmallQpMaxVariables>;
+using ActiveRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallQpMaxVariables, kSmallQpMaxVariables>;
+using ActiveVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallQpMaxVariables, 1>;
+
+struct Subset {
+  std::array<int, kSmallQpMaxVariables> rows{};
+  int size = 0;
+};
+
 struct Candidate {
   bool ok = false;
-  Eigen::VectorXd z, lambda;
+  SmallQpVector z;
+  SmallQpRowVector lambda;
 };
 
 // The equality-constrained optimum on `rows`: z = c + W^{-1} G_A^T lambda / 2 with
-// (G_A W^{-1} G_A^T) lambda = 2 (h_A - G_A c); rejected when G_A is rank-deficient.
-Candidate solve_on(const SmallQp& p, const std::vector<int>& rows) {
-  Candidate out;
+// (G_A W^{-1} G_A^T) lambda = 2 (h_A - G_A c); rejected when G_A is rank-deficient. The same
+// operations, in the same order, as the solver's former dynamic-size version (the results
+// are bit-identical to it: tests/test_small_qp.cpp).
+void solve_on(const SmallQp& p, const SmallQpVector& winv, const Subset& rows, Candidate& out) {
+  out.ok = false;
   const Eigen::Index n = p.target.size();
-  const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
-  const Eigen::VectorXd winv = p.weights.cwiseInverse();
-  out.lambda = Eigen::VectorXd::Zero(p.G.rows());
+  const Eigen::Index k = rows.size;
+  out.lambda.setZero(p.G.rows());
   if (k == 0) {
     out.z = p.target;
     out.ok = true;
-    return out;
+    return;
   }
-  Eigen::MatrixXd GA(k, n);
-  Eigen::VectorXd hA(k);
+  ActiveRows GA(k, n);
+  ActiveVector hA(k);
   for (Eigen::Index r = 0; r < k; ++r) {
-    GA.row(r) = p.G.row(rows[static_cast<std::size_t>(r)]);
-    hA[r] = p.h[rows[static_cast<std::size_t>(r)]];
+    GA.row(r) = p.G.row(rows.rows[static_cast<std::size_t>(r)]);
+    hA[r] = p.h[rows.rows[static_cast<std::size_t>(r)]];
   }
-  const Eigen::MatrixXd M = GA * winv.asDiagonal() * GA.transpose();
-  Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
+  const ActiveMatrix M = GA * winv.asDiagonal() * GA.transpose();
+  Eigen::LDLT<ActiveMatrix> ldlt(M);
   // Rank test on the pivots of the (positive semi-definite) Gram matrix.
-  const Eigen::VectorXd d = ldlt.vectorD();
+  const ActiveVector d = ldlt.vectorD();
   const double scale = std::max(1.0, M.diagonal().cwiseAbs().maxCoeff());
-  if (ldlt.info() != Eigen::Success || (d.array() <= 1e-12 * scale).any()) return out;
-  Eigen::VectorXd lam = ldlt.solve(2.0 * (hA - GA * p.target));
+  if (ldlt.info() != Eigen::Success || (d.array() <= 1e-12 * scale).any()) return;
+  ActiveVector lam = ldlt.solve(2.0 * (hA - GA * p.target));
   out.z = p.target + 0.5 * winv.cwiseProduct(GA.transpose() * lam);
   // Iterative refinement: with large multipliers (a relaxed barrier far out of reach, paid for
   // at a high penalty) z is a small difference of large terms, and rounding alone can leave an
   // active bound violated by more than the KKT check's tolerance. Two corrections on the active
   // rows' residual bring it back to rounding of z's own size.
   for (int pass = 0; pass < 2; ++pass) {
-    const Eigen::VectorXd dlam = ldlt.solve(2.0 * (hA - GA * out.z));
+    const ActiveVector dlam = ldlt.solve(2.0 * (hA - GA * out.z));
     out.z += 0.5 * winv.cwiseProduct(GA.transpose() * dlam);
     lam += dlam;
   }
-  for (Eigen::Index r = 0; r < k; ++r) out.lambda[rows[static_cast<std::size_t>(r)]] = lam[r];
+  for (Eigen::Index r = 0; r < k; ++r) out.lambda[rows.rows[static_cast<std::size_t>(r)]] = lam[r];
   out.ok = true;
-  return out;
 }
 
 bool satisfies_kkt(const SmallQp& p, const Candidate& c) {
@@ -73,10 +84,12 @@ bool satisfies_kkt(const SmallQp& p, const Candidate& c) {
 // Calls visit(rows) for every k-subset of {0..m-1} in lexicographic order until it returns true.
 template <class Visit>
 bool for_each_subset(int m, int k, Visit visit) {
-  std::vector<int> rows(static_cast<std::size_t>(k));
+  Subset s;
+  s.size = k;
+  auto& rows = s.rows;
   for (int i = 0; i < k; ++i) rows[static_cast<std::size_t>(i)] = i;
   while (true) {
-    if (visit(rows)) return true;
+    if (visit(s)) return true;
     int i = k - 1;
     while (i >= 0 && rows[static_cast<std::size_t>(i)] == m - k + i) --i;
     if (i < 0) return false;
@@ -93,23 +106,25 @@ SmallQpSolution solve(const SmallQp& p) {
   SmallQpSolution out;
   const int m = static_cast<int>(p.G.rows());
   const int n = static_cast<int>(p.target.size());
+  const SmallQpVector winv = p.weights.cwiseInverse();
+  Candidate c;
   for (int k = 0; k <= std::min(m, n); ++k) {
-    const bool found = for_each_subset(m, k, [&](const std::vector<int>& rows) {
+    const bool found = for_each_subset(m, k, [&](const Subset& rows) {
       ++out.active_sets_tried;
-      const Candidate c = solve_on(p, rows);
+      solve_on(p, winv, rows, c);
       if (!c.ok || !satisfies_kkt(p, c)) return false;
       out.feasible = true;
       out.z = c.z;
       out.multipliers = c.lambda;
-      out.active.assign(static_cast<std::size_t>(m), false);
-      for (int r : rows) out.active[static_cast<std::size_t>(r)] = true;
+      out.active.fill(false);
+      for (int r = 0; r < rows.size; ++r) out.active[static_cast<std::size_t>(rows.rows[static_cast<std::size_t>(r)])] = true;
       return true;
     });
     if (found) return out;
   }
   out.z = p.target;
-  out.multipliers = Eigen::VectorXd::Zero(m);
-  out.active.assign(static_cast<std::size_t>(m), false);
+  out.multipliers = SmallQpRowVector::Zero(m);
+  out.active.fill(false);
   return out;
 }
 

@@ -12,23 +12,37 @@
 // exact up to rounding, with no iterations. The cost is at most sum_k C(m, k) small solves
 // (247 for 6 variables and 8 rows); only degenerate or infeasible problems get near it.
 
+//
+// Every matrix and vector has its storage inside the object (Eigen types of dynamic size and a
+// fixed largest size), so neither building a problem nor solving it allocates: the filters
+// solve one or more of these at every control step.
+
 #include <Eigen/Core>
-#include <vector>
+#include <array>
 
 namespace obs_track {
 
+// The largest problem: 3 inputs and a slack for each of 4 barriers; a row per barrier and two
+// per input bound.
+inline constexpr int kSmallQpMaxVariables = 8;
+inline constexpr int kSmallQpMaxRows = 12;
+
+using SmallQpVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallQpMaxVariables, 1>;
+using SmallQpRowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallQpMaxRows, 1>;
+using SmallQpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallQpMaxRows, kSmallQpMaxVariables>;
+
 struct SmallQp {
-  Eigen::VectorXd weights;  // w_i > 0
-  Eigen::VectorXd target;   // c
-  Eigen::MatrixXd G;        // rows: constraints g_j . z >= h_j
-  Eigen::VectorXd h;
+  SmallQpVector weights;  // w_i > 0
+  SmallQpVector target;   // c
+  SmallQpMatrix G;        // rows: constraints g_j . z >= h_j
+  SmallQpRowVector h;
 };
 
 struct SmallQpSolution {
-  bool feasible = false;       // false: no z satisfies G z >= h (z is then meaningless)
-  Eigen::VectorXd z;
-  Eigen::VectorXd multipliers; // lambda_j >= 0, zero off the active set
-  std::vector<bool> active;    // rows in the optimal active set
+  bool feasible = false;          // false: no z satisfies G z >= h (z is then meaningless)
+  SmallQpVector z;
+  SmallQpRowVector multipliers;   // lambda_j >= 0, zero off the active set
+  std::array<bool, kSmallQpMaxRows> active{};  // rows in the optimal active set
   int active_sets_tried = 0;
 };
 
