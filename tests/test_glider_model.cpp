@@ -15,6 +15,7 @@
 #include "obs_track/sim/cvode_integrator.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
+#include "obs_track/vehicles/settled_glide_cache.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -738,4 +739,22 @@ TEST_CASE("CVODE cost of the glider plant, Adams vs BDF", "[.glider-bench]") {
     }
   }
   SUCCEED();
+}
+
+TEST_CASE("the settled-glide cache returns settle_glider's own state, per parameter set", "[glider][cache]") {
+  auto same = [](const GliderState& a, const GliderState& b) {
+    return a.position == b.position && a.rotation == b.rotation && a.velocity == b.velocity && a.rate == b.rate;
+  };
+  GliderParams p;
+  const GliderInput u{0.03, 0.005, 0.0};
+  const GliderState direct = settle_glider(p, u, 50.0);
+  CHECK(same(settled_glide(p, u, 50.0), direct));  // computed
+  CHECK(same(settled_glide(p, u, 50.0), direct));  // from the cache
+  // Another parameter, input or time is another glide, not the cached one.
+  GliderParams heavier = p;
+  heavier.movable_mass = 0.9;
+  CHECK(same(settled_glide(heavier, u, 50.0), settle_glider(heavier, u, 50.0)));
+  CHECK_FALSE(same(settled_glide(heavier, u, 50.0), direct));
+  CHECK_FALSE(same(settled_glide(p, {0.03, 0.006, 0.0}, 50.0), direct));
+  CHECK_FALSE(same(settled_glide(p, u, 40.0), direct));
 }

@@ -61,7 +61,11 @@ struct GliderParams {
     double mass_rate = 0.005;                       // m/s, |r_p1'| limit (5 mm/s)
     double tail_rate = std::numbers::pi / 3.0;      // rad/s, |delta'| limit (60 deg/s)
     double gain = 9.0;                              // 1/s, servo gain of all three
+    bool operator==(const GliderActuators&) const = default;
   } actuators;
+
+  // Member by member (the settled-glide cache, vehicles/settled_glide_cache.hpp, keys on it).
+  bool operator==(const GliderParams&) const = default;
 };
 
 // x_ta = cx + ax sin(w t), y_ta = cy + ay sin(2 w t), w = 2 pi / period.

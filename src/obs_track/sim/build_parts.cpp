@@ -16,6 +16,7 @@
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
+#include "obs_track/vehicles/settled_glide_cache.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 
 namespace obs_track {
@@ -97,7 +98,7 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
   // Start in the steady glide of the trim inputs, turned to the scenario's heading. With slew
   // limits on, the actual inputs start at those trim inputs too, consistent with that glide.
   const GliderInput trim{sc.glider_initial.trim_m0, sc.glider_initial.trim_rp1, 0.0};
-  GliderState s = settle_glider(sc.glider, trim);
+  GliderState s = settled_glide(sc.glider, trim);
   const Eigen::Vector3d euler = euler_from_rotation(s.rotation);
   s.rotation = rotation_from_euler(euler[0], euler[1], sc.initial.heading);
   s.position = Eigen::Vector3d(target0.position.x() + rel0.x(), target0.position.y() + rel0.y(), sc.glider_initial.depth);
