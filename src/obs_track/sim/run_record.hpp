@@ -45,6 +45,8 @@ struct LoopTimings {
   double estimation = 0.0;  // EKF update + predict
   double nominal = 0.0;
   double filter = 0.0;
+  // The whole run: set-up (settling the glider included), the loop, the Gramian score and the
+  // statistics; not the sink's time (formatting and writing the timeseries is output).
   double total = 0.0;
 };
 
