@@ -175,6 +175,7 @@ sweep scenarios/studies/glider_runaway_turn_rate.yaml "$res/glider_runaway_turn_
 
 
 echo "== bench: the paper's cases (5 runs each, one thread)"
+bench_at="$(date -u '+%Y-%m-%d %H:%M UTC')"
 "$bin" bench scenarios/paper/table1/*.yaml scenarios/paper/table2/*.yaml --runs 5 > "$res/bench_paper.txt"
 "$bin" bench "${t3[@]}" --runs 5 > "$res/bench_table3.txt"
 
@@ -184,6 +185,7 @@ echo "== bench: the paper's cases (5 runs each, one thread)"
   echo "machine=$(nproc) cores, $(uname -m), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)"
   echo "load=load average $load_before at the start, $(cut -d' ' -f1-3 /proc/loadavg) at the end"
   echo "seeds=${SEEDS:-1-100}"
+  echo "bench=$bench_at, the same build, load average $(cut -d' ' -f1-3 /proc/loadavg) after it"
 } > "$res/RUN_INFO"
 if [ "${SEEDS:-1-100}" = "1-100" ]; then
   echo "== docs/results/: the pages regenerated from this run's data"
