@@ -5,3 +5,10 @@ add_executable(scenario_loader_fuzzer scenario_loader_fuzzer.cpp)
 target_link_libraries(scenario_loader_fuzzer PRIVATE obs_track_lib)
 target_compile_options(scenario_loader_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(scenario_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The sweep-file reader and planner; its inputs name a base scenario of the source tree.
+add_executable(sweep_file_fuzzer sweep_file_fuzzer.cpp)
+target_link_libraries(sweep_file_fuzzer PRIVATE obs_track_lib)
+target_compile_definitions(sweep_file_fuzzer PRIVATE OBS_TRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(sweep_file_fuzzer PRIVATE -fsanitize=fuzzer)
+target_link_options(sweep_file_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -45,6 +45,7 @@ for spec in "$@"; do
   fi
   panels+=("$dir" "$label")
 done
+gnuplot_text_ok "$out" "$title" "${panels[@]}"
 n=$(( ${#panels[@]} / 2 ))
 cols=$(( n < 2 ? 1 : 2 ))
 rows=$(( (n + cols - 1) / cols ))

@@ -138,6 +138,7 @@ mapfile -t panels < "$tmp/panels"
 xlabel="$(cat "$tmp/xlabel")"
 np=${#panels[@]}
 cols=$(( np < 2 ? 1 : 2 )); rows=$(( (np + cols - 1) / cols ))
+gnuplot_text_ok "$out" "$title" "$xlabel" "$tmp"
 for format in png svg; do
   {
     gnuplot_output "$format" $((620 * cols)) $((430 * rows + 120)) "$out.$format.tmp"
@@ -163,7 +164,7 @@ for format in png svg; do
     for p in "${!panels[@]}"; do
       c=$(( 2 + 3 * p ))
       echo "set title '$(gq "${panels[$p]}")'"
-      echo "plot for [s=1:${#labels[@]}] '$tmp/data' index (s-1) using 1:$c:$((c + 1)):$((c + 2)) with yerrorlines lw 1.5 pt 7 ps 0.6 title L[s]"
+      echo "plot for [s=1:${#labels[@]}] '$(gq "$tmp/data")' index (s-1) using 1:$c:$((c + 1)):$((c + 2)) with yerrorlines lw 1.5 pt 7 ps 0.6 title L[s]"
     done
     echo "unset multiplot"
   } > "$tmp/plot.gp"

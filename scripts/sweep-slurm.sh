@@ -28,6 +28,11 @@ if [ -z "$bin" ]; then
   [ -x "$bin" ] || bin="$(command -v obs_track || true)"
 fi
 [ -x "$bin" ] || { echo "$0: no obs_track executable (set OBS_TRACK)" >&2; exit 2; }
+# sbatch reads '%' in --output as a pattern (%a, %j) and a path cannot carry a newline through
+# its options: such a DIR would put the logs elsewhere.
+case "$dir$bin" in
+  *%*|*$'\n'*|*$'\r'*) echo "$0: DIR and OBS_TRACK cannot hold '%' or a newline (sbatch's --output): '$dir'" >&2; exit 2 ;;
+esac
 
 if [ -n "${SLURM_ARRAY_TASK_ID:-}" ]; then
   exec "$bin" sweep "$sweep" -o "$dir" --shard "$SLURM_ARRAY_TASK_ID/$shards" -j "${SLURM_CPUS_PER_TASK:-1}"
@@ -41,7 +46,10 @@ name="obs_track-$(basename "$sweep" .yaml)"
 array_id="$(sbatch --parsable --job-name="$name" --array="1-$shards" --output="$dir/slurm/shard-%a.out" \
   --export=ALL,OBS_TRACK="$bin" "$@" "$self" "$sweep" "$dir" "$shards")"
 array_id="${array_id%%;*}"
+# --wrap's text is run by a shell on the node: every word is quoted for it (printf %q), so a
+# path with a space, a quote or "$(...)" reaches obs_track as written and runs nothing.
+collect_command="$(printf '%q ' "$bin" collect "$dir")"
 collect_id="$(sbatch --parsable --job-name="$name-collect" --dependency="afterany:$array_id" \
-  --output="$dir/slurm/collect.out" --wrap="'$bin' collect '$dir'")"
+  --output="$dir/slurm/collect.out" --wrap="$collect_command")"
 echo "submitted shards as job array $array_id (1-$shards) and the collect as job ${collect_id%%;*};" \
      "results: $dir/runs.csv, $dir/aggregate.csv; logs: $dir/slurm/"

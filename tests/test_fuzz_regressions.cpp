@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "scenario_properties.hpp"
+#include "sweep_properties.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -61,4 +62,17 @@ TEST_CASE("the properties catch what they claim to", "[io][fuzz]") {
   const obs_track::fuzz::FuzzInput in = obs_track::fuzz::split_input(std::string("a\0b=1\0c=2", 9));
   CHECK(in.text == "a");
   CHECK(in.overrides == std::vector<std::string>{"b=1", "c=2"});
+}
+
+TEST_CASE("every past sweep-fuzzer finding and every bundled sweep file satisfy the sweep properties", "[sweep][fuzz]") {
+  // Findings of fuzz/sweep_file_fuzzer.cpp, and the fuzzer's seeds: the bundled study files.
+  std::vector<fs::path> inputs = files_under("tests/fuzz_regressions_sweep");
+  for (const fs::path& f : files_under("scenarios/studies"))
+    if (f.extension() == ".yaml") inputs.push_back(f);
+  REQUIRE(inputs.size() >= 4);
+  for (const fs::path& f : inputs) {
+    INFO(f.string());
+    const auto problem = obs_track::fuzz::check_sweep_properties(bytes_of(f));
+    CHECK(problem.value_or("") == "");
+  }
 }

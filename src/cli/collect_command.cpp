@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 #include "obs_track/sweep/directory_lock.hpp"
@@ -31,8 +32,10 @@ int collect(const std::string& dir) {
   std::printf("%s: %zu ok, %zu failed, %zu missing -> %s/runs.csv, %s/aggregate.csv\n", dir.c_str(), counts.ok,
               counts.failed, counts.missing, dir.c_str(), dir.c_str());
   if (counts.missing > 0)
-    std::cerr << "obs_track collect: " << counts.missing << " runs have no result yet (status missing in runs.csv); "
-              << "run the missing shards (or the sweep again) and collect again\n";
+    std::cerr << "obs_track collect: " << counts.missing << " runs have no result yet (status missing in runs.csv"
+              << (counts.stale > 0 ? "; " + std::to_string(counts.stale) + " of them hold a stale result.csv, of another "
+                                     "plan or edited" : std::string())
+              << "); run the missing shards (or the sweep again) and collect again\n";
   return counts.failed == 0 && counts.missing == 0 ? kExitOk : kExitRunFailed;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The limit on one command's total work (limits::kMaxSamplesPerCommand): table and bench add up
-// their runs' samples before starting any of them.
+// The limit on one command's total work (limits::kMaxSamplesPerCommand, in plain samples of
+// scenario/run_work.hpp): run, table, bench and sweep add up their runs' work before starting any.
 
 #include <cstddef>
 #include <string>
@@ -9,9 +9,6 @@
 #include "obs_track/scenario/scenario.hpp"
 
 namespace obs_track::cli {
-
-// Samples one run of `scenario` takes (t = 0, dt, ..., duration).
-double samples_per_run(const Scenario& scenario);
 
 // Unless `force`, prints "obs_track COMMAND: ... above the limit ..." and returns false when
 // `runs_each` runs of every scenario exceed the limit.

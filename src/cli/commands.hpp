@@ -3,6 +3,7 @@
 // returns the process exit code when run.
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -32,6 +33,16 @@ inline void add_set_option(CLI::App& cmd, std::vector<std::string>& overrides) {
 inline void add_force_option(CLI::App& cmd, bool& force) {
   cmd.add_flag("--force", force, "Run even what exceeds the limits on run length, solver sizes and total work");
 }
+
+// -j: threads beyond this many cannot be the machine's cores (the largest nodes have a few
+// hundred), and each costs a stack; a typo such as -j 1000000 would abort creating them.
+inline constexpr int kMaxJobs = 1024;
+
+// "-j N": 0 (all cores) to kMaxJobs; false after saying why.
+bool jobs_ok(const char* command, int jobs);
+
+// "--seed N": a whole number in [0, 2^64 - 1], as noise.seed takes it; false after saying why.
+bool parse_seed_option(const char* command, const std::string& text, std::uint64_t& seed);
 
 inline LimitPolicy limit_policy(bool force) { return force ? LimitPolicy::lift : LimitPolicy::enforce; }
 

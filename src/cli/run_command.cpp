@@ -4,8 +4,10 @@
 #include <iostream>
 #include <optional>
 
+#include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/lock_file.hpp"
 #include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
@@ -18,7 +20,7 @@ namespace {
 struct RunOptions {
   std::string scenario;
   std::string out_dir;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::string> seed;  // checked by parse_seed_option
   std::vector<std::string> overrides;
   bool force = false;
 };
@@ -31,29 +33,38 @@ int run(const RunOptions& o) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   }
-  if (o.seed) sc.noise.seed = *o.seed;
+  if (o.seed && !parse_seed_option("run", *o.seed, sc.noise.seed)) return kExitBadInput;
+  if (!within_work_limit("run", {sc}, 1.0, o.force)) return kExitBadInput;
   // An unwritable or full output directory is found now, not after the run.
   const std::filesystem::path dir(o.out_dir);
-  bool created_dir = false;
+  io::CreatedDirectories created;
   try {
-    created_dir = io::check_output_directory(dir);
+    created = io::check_output_directory(dir);
   } catch (const std::exception& e) {
+    std::cerr << "obs_track run: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  // Two commands writing into one directory at once would mix their files.
+  std::optional<io::LockFile> lock;
+  try {
+    lock.emplace(io::lock_output_directory(dir));
+  } catch (const std::exception& e) {
+    io::remove_created(created);
     std::cerr << "obs_track run: " << e.what() << '\n';
     return kExitFailure;
   }
 
   RunRecord record;
+  RunMetrics metrics;
   try {
     record = run_closed_loop(sc);
+    metrics = checked_metrics(record);
   } catch (const std::exception& e) {  // RunError; or std::bad_alloc for a run that --force let be too big
     std::cerr << o.scenario << ": run failed (seed " << sc.noise.seed << "): " << e.what() << '\n';
-    if (created_dir) {
-      std::error_code ignored;
-      std::filesystem::remove(dir, ignored);  // ours and still empty: leave no trace of the run
-    }
+    if (!created.paths.empty()) std::filesystem::remove(dir / ".obs_track.lock");  // ours: the directory is new
+    io::remove_created(created);  // ours and still empty (parents included): leave no trace of the run
     return kExitRunFailed;
   }
-  const RunMetrics metrics = compute_metrics(record);
   if (!record.health.ok()) {
     const RunHealth& h = record.health;
     std::cerr << o.scenario << ": warning: numerical health check failed (seed " << sc.noise.seed
@@ -62,16 +73,14 @@ int run(const RunOptions& o) {
               << "), rotation drift " << h.rotation_drift_max << "; recorded in summary.csv (health_*)\n";
   }
 
-  // Everything is computed before the first byte is written, and each file is replaced
-  // atomically: a failed or killed run leaves no partial file. summary.csv is the mark of a
-  // complete set: an earlier run's is removed before its other files are replaced, and the new
-  // one is written last, so a summary.csv that exists belongs with the files beside it.
+  // Everything is computed before the first byte is written, and the three files are written
+  // as one set (io::write_files_atomic): a failed write (a full disk) leaves an earlier run's
+  // set whole, and summary.csv, the mark of a complete set, is replaced last.
   try {
     io::SummaryRow row{o.scenario, record.labels, sc.noise.seed, metrics};
-    std::filesystem::remove(dir / "summary.csv");
-    io::write_file_atomic(dir / "timeseries.csv", io::timeseries_csv(record));
-    io::write_file_atomic(dir / "scenario.yaml", io::scenario_to_yaml(sc));
-    io::write_file_atomic(dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
+    io::write_files_atomic({{dir / "timeseries.csv", io::timeseries_csv(record)},
+                            {dir / "scenario.yaml", io::scenario_to_yaml(sc)},
+                            {dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row)}});
   } catch (const std::exception& e) {
     std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
     return kExitFailure;

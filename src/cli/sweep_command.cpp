@@ -12,7 +12,6 @@
 #include <mutex>
 #include <optional>
 
-#include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
@@ -50,7 +49,7 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
   std::optional<RunRecord> record;
   try {
     record = run_closed_loop(scenario);
-    outcome.metrics = compute_metrics(*record);
+    outcome.metrics = checked_metrics(*record);
     outcome.labels = record->labels;
   } catch (const std::exception& e) {
     outcome.error = e.what();
@@ -65,10 +64,7 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
 }
 
 int run(const SweepOptions& o) {
-  if (o.jobs < 0) {
-    std::cerr << "obs_track sweep: -j " << o.jobs << ": expected a number of threads >= 1 (0: all cores)\n";
-    return kExitBadInput;
-  }
+  if (!jobs_ok("sweep", o.jobs)) return kExitBadInput;
   std::optional<sweep::Shard> shard;
   if (!o.shard.empty()) {
     shard = sweep::parse_shard(o.shard);
@@ -87,17 +83,25 @@ int run(const SweepOptions& o) {
     return kExitBadInput;
   }
 
-  // The whole sweep's work against the per-command limit, before anything is written.
-  if (!plan.groups.empty() &&
-      !within_work_limit("sweep", plan.groups, static_cast<double>(plan.runs.size()) / static_cast<double>(plan.groups.size()),
-                         o.force)) {
-    return kExitBadInput;
-  }
-
   const fs::path dir(o.out_dir);
   if (o.dry_run) {
+    // The real sweep's checks, in its order, without writing anything: the same refusal (or
+    // none) with the same message and exit code.
+    try {
+      std::error_code error;
+      if (fs::exists(dir, error) && !fs::is_directory(dir, error))
+        throw std::runtime_error("cannot create directory '" + o.out_dir + "': it exists and is not a directory");
+      sweep::DirectoryLock::check_free(dir, shard);
+      sweep::check_plan(dir, sweep::plan_csv(plan));
+    } catch (const sweep::PlanMismatch& e) {
+      std::cerr << "obs_track sweep: " << e.what() << '\n';
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "obs_track sweep: " << e.what() << '\n';
+      return kExitFailure;
+    }
     std::size_t finished = 0;
-    for (const sweep::PlannedRun& r : plan.runs) finished += sweep::run_finished(dir, r);
+    for (const sweep::PlannedRun& r : plan.runs) finished += sweep::run_finished(dir, plan, r);
     std::printf("%s: %zu runs (%zu grid points x %zu seeds), %zu already finished in %s\n", spec.name.c_str(),
                 plan.runs.size(), plan.groups.size(), plan.runs.size() / std::max<std::size_t>(1, plan.groups.size()),
                 finished, o.out_dir.c_str());
@@ -121,7 +125,7 @@ int run(const SweepOptions& o) {
   for (const sweep::PlannedRun& r : plan.runs) {
     if (shard && !shard->contains(r)) continue;
     ++mine;
-    if (!sweep::run_finished(dir, r)) todo.push_back(&r);
+    if (!sweep::run_finished(dir, plan, r)) todo.push_back(&r);
   }
   const std::string label = shard ? "sweep shard " + o.shard : "sweep";
   ProgressLine progress(label, mine, mine - todo.size(), ::isatty(STDERR_FILENO) == 1);

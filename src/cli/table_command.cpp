@@ -5,10 +5,12 @@
 
 #include <cstdio>
 #include <iostream>
+#include <set>
 
 #include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/lock_file.hpp"
 #include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
@@ -18,6 +20,7 @@
 #include "obs_track/report/paper_claims.hpp"
 #include "obs_track/report/paper_values.hpp"
 #include "obs_track/sim/batch.hpp"
+#include "obs_track/sweep/sweep_spec.hpp"
 #include "seed_range.hpp"
 
 namespace obs_track::cli {
@@ -161,9 +164,11 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
 int run(const TableOptions& o) {
   const auto seeds = parse_seed_range(o.seeds);
   if (!seeds) {
-    std::cerr << "obs_track table: --seeds " << o.seeds << ": expected N or A-B with A <= B, at most 1000000 seeds\n";
+    std::cerr << "obs_track table: --seeds " << o.seeds << ": expected N or A-B with 0 <= A <= B <= "
+              << "18446744073709551615 (2^64 - 1), at most " << sweep::kMaxSeeds << " seeds\n";
     return kExitBadInput;
   }
+  if (!jobs_ok("table", o.jobs)) return kExitBadInput;
   std::vector<Scenario> scenarios;
   std::vector<std::string> errors;
   for (const std::string& path : o.scenarios) {
@@ -191,10 +196,30 @@ int run(const TableOptions& o) {
                  "or per vehicle the observability MPC and a CBF case, all under output feedback\n";
     return kExitBadInput;
   }
-  // Where the results go is checked before the runs, not after them.
+  // Where the results go is checked before the runs, not after them; each output directory is
+  // locked so that two commands cannot mix their files there.
+  std::vector<std::string> outputs;
+  for (const std::string& file : {o.out_csv, o.markdown, o.claims_csv})
+    if (!file.empty()) outputs.push_back(file);
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code ignored;
+      if (std::filesystem::weakly_canonical(outputs[i], ignored) == std::filesystem::weakly_canonical(outputs[j], ignored)) {
+        std::cerr << "obs_track table: " << outputs[i] << " is given for two outputs (-o, --markdown, --claims): "
+                  << "expected a file for each\n";
+        return kExitBadInput;
+      }
+    }
+  std::vector<io::LockFile> locks;
   try {
-    for (const std::string& file : {o.out_csv, o.markdown, o.claims_csv})
-      if (!file.empty()) io::check_output_file_directory(file);
+    std::set<std::filesystem::path> directories;
+    for (const std::string& file : outputs) {
+      io::check_output_file_directory(file);
+      const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+      std::error_code ignored;
+      directories.insert(std::filesystem::weakly_canonical(parent.empty() ? "." : parent, ignored));
+    }
+    for (const std::filesystem::path& d : directories) locks.push_back(io::lock_output_directory(d));
   } catch (const std::exception& e) {
     std::cerr << "obs_track table: " << e.what() << '\n';
     return kExitFailure;
@@ -255,9 +280,12 @@ int run(const TableOptions& o) {
   std::string per_seed_claims;
   const std::string markdown = markdown_table(columns) + claims_report(scenarios, *seeds, outcomes, per_seed_claims);
   try {
-    io::write_file_atomic(o.out_csv, csv);
-    if (!o.markdown.empty()) io::write_file_atomic(o.markdown, markdown);
-    if (!o.claims_csv.empty()) io::write_file_atomic(o.claims_csv, per_seed_claims);
+    // One set: the CSV, its markdown and its claims are all new or all old.
+    std::vector<std::pair<std::filesystem::path, std::string>> files;
+    if (!o.markdown.empty()) files.emplace_back(o.markdown, markdown);
+    if (!o.claims_csv.empty()) files.emplace_back(o.claims_csv, per_seed_claims);
+    files.emplace_back(o.out_csv, csv);
+    io::write_files_atomic(files);
   } catch (const std::exception& e) {
     std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
     return kExitFailure;

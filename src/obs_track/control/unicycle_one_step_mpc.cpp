@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "obs_track/math/gauss_legendre.hpp"
 
@@ -54,7 +55,12 @@ OneStepChoice UnicycleOneStepMpc::solve(const Feedback& fb, const InputBox& box)
   constexpr double kInvPhi = 0.6180339887498949;
   double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
   OneStepChoice c1 = at(x1), c2 = at(x2);
-  while (b - a > params_.turn_rate_tolerance) {
+  // The bracket cannot shrink below the spacing of doubles near it: a tolerance finer than
+  // that (1e-300, say) would loop forever, so the search also stops at a few ulps, and after
+  // the iterations that shrink any bracket of doubles to that (0.618^k below 2^-1074 / range).
+  const double resolution = 8.0 * std::numeric_limits<double>::epsilon() * std::max({std::abs(a), std::abs(b), 1e-300});
+  const double tolerance = std::max(params_.turn_rate_tolerance, resolution);
+  for (int iteration = 0; b - a > tolerance && iteration < 2000; ++iteration) {
     if (c1.cost <= c2.cost) {
       b = x2;
       x2 = x1;

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 namespace obs_track::io {
 namespace {
@@ -80,23 +82,73 @@ void write_all_synced(int fd, std::string_view contents, const std::string& name
   if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) fail(name, "flush failed (" + reason(errno) + ")");
 }
 
-void write_file_atomic(const fs::path& path, std::string_view contents) {
+namespace {
+
+void check_replaceable(const fs::path& path) {
   const std::string name = path.string();
   if (path.filename().empty()) fail(name, "not a file name");
   std::error_code error;
   const fs::file_status existing = fs::status(path, error);  // a link to a regular file is fine
   if (fs::exists(existing) && !fs::is_regular_file(existing))
     fail(name, "it exists and is not a regular file (only regular files are replaced)");
+}
 
-  const fs::path temporary = temporary_beside(path);
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) fail(name, "cannot create '" + temporary.string() + "' (" + reason(errno) + ")");
-  Temporary file(temporary, fd);
-  write_all_synced(file.fd(), contents, name);
-  if (const int e = file.close(); e != 0) fail(name, "close failed (" + reason(e) + ")");
-  fs::rename(temporary, path, error);  // atomic replacement on POSIX file systems
-  if (error) fail(name, "cannot rename '" + temporary.string() + "' over it (" + error.message() + ")");
-  file.release();
+// The written, flushed and closed temporary of one file, removed unless renamed into place.
+class Staged {
+ public:
+  Staged(fs::path path, std::string_view contents) : path_(std::move(path)), temporary_(temporary_beside(path_)) {
+    const std::string name = path_.string();
+    const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) fail(name, "cannot create '" + temporary_.string() + "' (" + reason(errno) + ")");
+    Temporary file(temporary_, fd);
+    write_all_synced(file.fd(), contents, name);
+    if (const int e = file.close(); e != 0) fail(name, "close failed (" + reason(e) + ")");
+    file.release();
+  }
+  Staged(Staged&& other) noexcept
+      : path_(std::move(other.path_)), temporary_(std::move(other.temporary_)), done_(std::exchange(other.done_, true)) {}
+  Staged(const Staged&) = delete;
+  Staged& operator=(const Staged&) = delete;
+  ~Staged() {
+    if (done_) return;
+    std::error_code ignored;
+    fs::remove(temporary_, ignored);
+  }
+  void commit() {
+    check_replaceable(path_);  // again: something may have appeared there meanwhile
+    std::error_code error;
+    fs::rename(temporary_, path_, error);  // atomic replacement on POSIX file systems
+    if (error) fail(path_.string(), "cannot rename '" + temporary_.string() + "' over it (" + error.message() + ")");
+    done_ = true;
+  }
+
+ private:
+  fs::path path_;
+  fs::path temporary_;
+  bool done_ = false;
+};
+
+}  // namespace
+
+void write_file_atomic(const fs::path& path, std::string_view contents) {
+  check_replaceable(path);
+  Staged staged(path, contents);
+  staged.commit();
+}
+
+void write_files_atomic(const std::vector<std::pair<fs::path, std::string>>& files) {
+  for (const auto& [path, contents] : files) check_replaceable(path);
+  std::vector<Staged> staged;
+  staged.reserve(files.size());
+  for (const auto& [path, contents] : files) staged.emplace_back(path, contents);
+  // Only renames are left: they do not allocate blocks, so a full disk cannot stop them. The
+  // last file marks the set complete: the old one goes before the others are replaced (a kill
+  // in between leaves a set without its mark, never an old mark beside new files).
+  if (staged.size() > 1) {
+    std::error_code ignored;
+    if (fs::is_regular_file(fs::symlink_status(files.back().first, ignored))) fs::remove(files.back().first, ignored);
+  }
+  for (Staged& s : staged) s.commit();
 }
 
 }  // namespace obs_track::io

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace obs_track::io {
 
@@ -14,6 +16,14 @@ namespace obs_track::io {
 // failure (a full disk at the write that fails); the temporary is removed. Refuses to replace
 // anything but a regular file (a device such as /dev/full, a directory, a pipe).
 void write_file_atomic(const std::filesystem::path& path, std::string_view contents);
+
+// A set of files that belong together (a table and its markdown; a run's summary with its
+// timeseries): all are written and flushed to temporaries first, and only when every one of
+// them is complete are they renamed into place, in the order given. The last file marks the set
+// complete: an old one is removed before the others are renamed, so a kill among the renames
+// leaves a set without its mark, never an old mark beside new files. A failure while writing (a full disk) leaves every old file as it was and
+// no temporary. Refuses, before writing anything, if any path is not a regular file.
+void write_files_atomic(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 // Writes all of `contents` to the open descriptor `fd` and flushes it (fsync), retrying short
 // writes. Throws std::runtime_error "cannot write 'NAME': write failed (REASON)" at the first

@@ -78,19 +78,33 @@ std::optional<double> MapReader::check_real(const YAML::Node& node, const std::s
     fail(path, mark, "a finite number", node);
   } else if (!in_range(*value, range)) {
     fail(path, mark, "a number" + bound_text(range), node);
+  } else if (std::abs(*value) > kMaxMagnitude) {
+    fail(path, mark, "a number" + bound_text(range) + " of magnitude at most 1e9 (beyond it the models' products overflow)",
+         node);
   } else {
     return value;
   }
   return std::nullopt;
 }
 
+void MapReader::note_real(const std::string& path, Range range) {
+  if (!numeric_keys_) return;
+  NumericKey k{path, false, -kMaxMagnitude, kMaxMagnitude, false};
+  if (range == Range::positive) k = {path, false, 0.0, kMaxMagnitude, true};
+  if (range == Range::non_negative) k = {path, false, 0.0, kMaxMagnitude, false};
+  if (range == Range::unit_interval) k = {path, false, 0.0, 1.0, false};
+  numeric_keys_->push_back(k);
+}
+
 void MapReader::real(std::string_view key, double& out, Range range) {
+  note_real(path_of(key), range);
   const Entry* entry = find(key);
   if (!entry) return;
   if (auto value = check_real(entry->value, path_of(key), mark_of(*entry), range)) out = *value;
 }
 
 void MapReader::reals(std::string_view key, std::span<double> out, Range range) {
+  for (std::size_t i = 0; i < out.size(); ++i) note_real(path_of(key) + "[" + std::to_string(i) + "]", range);
   const Entry* entry = find(key);
   if (!entry) return;
   const std::string path = path_of(key);
@@ -108,6 +122,8 @@ void MapReader::reals(std::string_view key, std::span<double> out, Range range) 
 
 template <class Int>
 void MapReader::integer(std::string_view key, Int& out, Int min, Int max) {
+  if (numeric_keys_)
+    numeric_keys_->push_back({path_of(key), true, static_cast<double>(min), static_cast<double>(max), false});
   const Entry* entry = find(key);
   if (!entry) return;
   const std::string path = path_of(key);
@@ -178,6 +194,7 @@ std::optional<MapReader> MapReader::section(std::string_view key) {
   MapReader child = entry ? MapReader(*diagnostics_, entry->value, path_of(key), entry->key_node.Mark())
                           : MapReader(*diagnostics_, YAML::Node(), path_of(key), mark_);
   child.limit_policy_ = limit_policy_;
+  child.numeric_keys_ = numeric_keys_;
   return child;
 }
 

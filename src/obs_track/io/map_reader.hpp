@@ -21,8 +21,24 @@
 
 namespace obs_track::io {
 
-// Which finite numbers a field takes. NaN and infinities are never accepted.
+// Which finite numbers a field takes. NaN and infinities are never accepted, nor any number
+// of magnitude above kMaxMagnitude.
 enum class Range { any, positive, non_negative, unit_interval /* [0, 1] */ };
+
+// No scenario value needs more than this (the largest in the paper are tens of metres and
+// seconds); the models multiply values together (det(O_p)^2 is a product of up to twelve range
+// and speed factors), so 1e9 keeps every product far from double's overflow at 1.8e308
+// (1e9^12 = 1e108), where a value of 1e30 already gives an infinity.
+inline constexpr double kMaxMagnitude = 1e9;
+
+// A numeric key as the schema declares it: its dotted path and the closed or open interval it
+// takes (for the property test of every numeric key, tests/test_numeric_keys.cpp).
+struct NumericKey {
+  std::string path;    // "noise.range_std"; a list's items are "ekf.process_std[0]"
+  bool integer = false;
+  double min = 0, max = 0;
+  bool min_open = false;  // (0, max] for Range::positive
+};
 
 class MapReader {
  public:
@@ -64,6 +80,9 @@ class MapReader {
 
   // Takes every key as valid: for a map whose valid keys cannot be known (its type is bad).
   void accept_all_keys() { accept_all_ = true; }
+
+  // Every numeric key read from here on (in sections too) is also listed in `out`.
+  void record_numeric_keys(std::vector<NumericKey>* out) { numeric_keys_ = out; }
 
   // The keys declared valid so far, in the order the schema asked for them.
   const std::vector<std::string>& known_keys() const { return known_; }
@@ -107,6 +126,8 @@ class MapReader {
   LimitPolicy limit_policy_ = LimitPolicy::enforce;
   std::string setting_;  // what the valid keys depend on, if anything
   std::vector<KeysUnder> others_;
+  std::vector<NumericKey>* numeric_keys_ = nullptr;
+  void note_real(const std::string& path, Range range);
 };
 
 template <class Enum, std::size_t N>

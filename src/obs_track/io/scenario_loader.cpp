@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obs_track/io/diagnostics.hpp"
+#include "obs_track/io/input_file.hpp"
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/overrides.hpp"
 #include "obs_track/io/scenario_schema.hpp"
@@ -26,21 +27,12 @@ std::string join_lines(const std::vector<std::string>& lines) {
 }
 
 std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diagnostics) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read file (it is a directory)");
+  auto read = read_input_file(path);
+  if (auto* problem = std::get_if<InputFileProblem>(&read)) {
+    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read file (" + problem->reason + ")");
     return std::nullopt;
   }
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (in) text << in.rdbuf();
-  if (!in || in.bad()) {
-    const std::string reason = errno != 0 ? std::strerror(errno) : "unknown error";
-    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read file (" + reason + ")");
-    return std::nullopt;
-  }
-  return text.str();
+  return std::move(std::get<std::string>(read));
 }
 
 // The file's one document, which must be a map; nullopt after reporting otherwise.

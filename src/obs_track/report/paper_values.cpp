@@ -1,9 +1,11 @@
 #include "obs_track/report/paper_values.hpp"
 
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 #include <vector>
+
+#include "obs_track/io/input_file.hpp"
 
 namespace obs_track {
 
@@ -20,8 +22,10 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 std::map<std::string, std::map<std::string, double>> read_paper_values(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read file");
+  auto read = io::read_input_file(path);
+  if (auto* problem = std::get_if<io::InputFileProblem>(&read))
+    throw std::runtime_error(path + ": cannot read file (" + problem->reason + ")");
+  std::istringstream in(std::get<std::string>(read));
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = split(line);

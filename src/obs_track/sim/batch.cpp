@@ -14,7 +14,7 @@ std::vector<BatchOutcome> run_batch(const std::vector<Scenario>& runs, int jobs)
   parallel_for(runs.size(), jobs, [&](std::size_t i) {
     try {
       const RunRecord record = run_closed_loop(runs[i]);
-      out[i].metrics = compute_metrics(record);
+      out[i].metrics = checked_metrics(record);
       out[i].labels = record.labels;
     } catch (const std::exception& e) {
       out[i].error = e.what();

@@ -1,6 +1,7 @@
 #include "obs_track/sim/metrics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace obs_track {
@@ -179,6 +180,34 @@ RunMetrics compute_metrics(const RunRecord& record) {
   m.health_barrier_residual_min = h.barrier_residual_min;
   m.health_rotation_drift_max = h.rotation_drift_max;
   return m;
+}
+
+std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const RunRecord& record) {
+  const auto& present = record.labels.barrier_names;
+  auto absent_barrier_column = [&](const std::string& column) {
+    if (!column.starts_with("barrier_")) return false;
+    for (const char* kind : {"det_op", "inverse_condition", "covariance", "min_range"}) {
+      if (!column.starts_with(std::string("barrier_") + kind + "_")) continue;
+      return std::find(present.begin(), present.end(), kind) == present.end();
+    }
+    return false;
+  };
+  for (const MetricColumn& c : metric_columns()) {
+    const double v = metrics.*(c.member);
+    if (std::isfinite(v) || (std::isnan(v) && absent_barrier_column(c.name))) continue;
+    return std::string(c.name) + " is " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+  }
+  return std::nullopt;
+}
+
+RunMetrics checked_metrics(const RunRecord& record) {
+  RunMetrics metrics = compute_metrics(record);
+  if (const std::optional<std::string> column = nonfinite_column(metrics, record)) {
+    throw NonfiniteResult("non-finite result: " + *column +
+                          " (the scenario's values are beyond what the numerics can carry; exit 0 promises finite "
+                          "results)");
+  }
+  return metrics;
 }
 
 }  // namespace obs_track

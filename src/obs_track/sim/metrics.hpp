@@ -2,6 +2,8 @@
 // The statistics of paper Tables I-III over one run (SCENARIOS.md §1 "error statistics",
 // "observability score").
 
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,20 @@ struct MetricColumn {
 const std::vector<MetricColumn>& metric_columns();
 
 RunMetrics compute_metrics(const RunRecord& record);
+
+// The promise behind exit 0: every result column is finite, except the columns of a barrier
+// the run's filter does not have, which are NaN by design. The first column that breaks it
+// ("obs_score_s is inf"), or nullopt.
+std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const RunRecord& record);
+
+// compute_metrics, then nonfinite_column: throws NonfiniteResult "non-finite result: COLUMN is
+// VALUE (the scenario's values are beyond what the numerics can carry)" instead of returning
+// such metrics, so a run that produced one fails (exit 3) with the reason.
+class NonfiniteResult : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+RunMetrics checked_metrics(const RunRecord& record);
 
 // Trapezoidal integral of samples y at uniformly or non-uniformly spaced times t.
 double trapezoid(const std::vector<double>& t, const std::vector<double>& y);

@@ -4,12 +4,15 @@
 // DIR/shard-I-of-N.lock exclusively, so the same shard cannot run twice. The locks are flock(2)
 // locks: the kernel drops them when the holder exits or is killed (even by SIGKILL), so there
 // is no stale lock to clean up; the lock files stay, holding the last holder's pid and host for
-// the message. (flock over NFS works on Linux through its byte-range locks.)
+// the message, which names only a holder that is alive: sweep.lock names the last whole sweep or
+// collect (shards share it and do not write it), each shard lock its shard. (flock over NFS works
+// on Linux through its byte-range locks.)
 
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 
+#include "obs_track/io/lock_file.hpp"
 #include "obs_track/sweep/run_plan.hpp"
 
 namespace obs_track::sweep {
@@ -25,15 +28,19 @@ class DirectoryLock {
   // it, naming it, and std::runtime_error when the lock file cannot be opened.
   static DirectoryLock acquire(const std::filesystem::path& dir, std::optional<Shard> shard);
 
-  DirectoryLock(DirectoryLock&& other) noexcept;
+  // acquire's check without creating anything (for --dry-run): throws the LockError acquire
+  // would throw now, or nothing.
+  static void check_free(const std::filesystem::path& dir, std::optional<Shard> shard);
+
+  DirectoryLock(DirectoryLock&& other) noexcept = default;
   DirectoryLock& operator=(DirectoryLock&&) = delete;
   DirectoryLock(const DirectoryLock&) = delete;
-  ~DirectoryLock();
 
  private:
-  DirectoryLock() = default;
-  int sweep_fd_ = -1;
-  int shard_fd_ = -1;
+  DirectoryLock(io::LockFile sweep, std::optional<io::LockFile> shard)
+      : sweep_(std::move(sweep)), shard_(std::move(shard)) {}
+  io::LockFile sweep_;
+  std::optional<io::LockFile> shard_;
 };
 
 }  // namespace obs_track::sweep

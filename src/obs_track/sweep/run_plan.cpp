@@ -10,10 +10,15 @@
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/math/gaussian.hpp"
+#include "obs_track/scenario/run_work.hpp"
 #include "obs_track/sweep/csv_line.hpp"
 
 namespace obs_track::sweep {
 namespace {
+
+// Room for a run's directory name; NAME_MAX is 255 and the atomic writer's temporaries live in
+// the run's directory, not beside it, so the whole of it is the name.
+constexpr std::size_t kMaxRunNameBytes = 200;
 
 std::string hex(std::uint64_t value) {
   char buffer[17];
@@ -59,6 +64,10 @@ std::string run_name(std::size_t index, std::size_t total, const std::vector<std
     name += "_seed=";
     name += std::to_string(*replicate);
   }
+  // A file name is at most 255 bytes (NAME_MAX on Linux file systems). A longer one keeps its
+  // start (the index, which alone keeps names unique, and the first values) and ends in a hash
+  // of the whole name, so it still says which run it is.
+  if (name.size() > kMaxRunNameBytes) name = name.substr(0, kMaxRunNameBytes - 18) + "_h" + hex(fnv1a(name));
   return name;
 }
 
@@ -133,10 +142,27 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
   }
 
   // Grid points in mixed radix over the axes, the last axis fastest.
-  std::size_t points = 1;
-  for (const Axis& axis : spec.axes) points *= axis.size();
+  // Counted in doubles first: 64 axes of two values are 2^64 points, which wraps a size_t to 0.
+  double points_exact = 1.0;
+  for (const Axis& axis : spec.axes) points_exact *= static_cast<double>(axis.size());
   const std::size_t replicates = spec.seeds ? spec.seeds->size() : 1;
-  if (points * replicates > 10000000) throw io::ScenarioError({spec.path + ": more than 10 million runs"});
+  if (points_exact * static_cast<double>(replicates) > kMaxRuns) {
+    char message[4096];
+    std::snprintf(message, sizeof message, "%s: the axes make %.17g grid points x %zu seeds = %.17g runs, above the "
+                  "limit of %.17g runs per sweep (each grid point is resolved and checked before anything runs)",
+                  spec.path.c_str(), points_exact, replicates, points_exact * static_cast<double>(replicates), kMaxRuns);
+    throw io::ScenarioError({message});
+  }
+  // Resolving a grid point loads a scenario (about 0.1 ms): more points than this are refused
+  // before any is resolved, so that refusing a huge sweep takes no time.
+  if (limits == LimitPolicy::enforce && points_exact > kMaxGridPoints) {
+    char message[4096];
+    std::snprintf(message, sizeof message, "%s: the axes make %.17g grid points, above the limit of %.17g grid points "
+                  "per sweep (each is resolved and checked before anything runs); pass --force to lift the limits",
+                  spec.path.c_str(), points_exact, kMaxGridPoints);
+    throw io::ScenarioError({message});
+  }
+  const std::size_t points = static_cast<std::size_t>(points_exact);
 
   std::set<std::string> seen;
   // Every grid point is checked, so that a value that fails only with another is caught too;
@@ -167,6 +193,10 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
     }
   }
   if (!errors.empty()) throw io::ScenarioError(errors);
+  // The whole sweep's work against the per-command limit, before its runs are listed.
+  if (limits == LimitPolicy::enforce)
+    if (const std::optional<std::string> problem = work_limit_problem(plan.groups, static_cast<double>(replicates)))
+      throw io::ScenarioError({spec.path + ": " + *problem});
 
   const std::vector<std::string> short_keys = short_names(plan.keys);
   const std::size_t total = points * replicates;

@@ -38,6 +38,11 @@ struct SweepPlan {
 // so every value is checked as if written in a scenario file. Problems with a value written in
 // the sweep file are reported at its line there. Throws io::ScenarioError with all problems.
 // `limits` applies the scenario limits of scenario_limits.hpp to every grid point (--force lifts them).
+// More runs than this are refused before any grid point is resolved (resolving is about 0.1 ms
+// a point): the limit on work (scenario_limits.hpp) is what a sweep of fewer runs meets.
+inline constexpr double kMaxRuns = 1e7;
+// More grid points than this are refused before any is resolved unless limits are lifted.
+inline constexpr double kMaxGridPoints = 1e5;
 SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& overrides,
                      LimitPolicy limits = LimitPolicy::enforce);
 

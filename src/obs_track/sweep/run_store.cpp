@@ -1,5 +1,6 @@
 #include "obs_track/sweep/run_store.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -17,6 +18,16 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kResult = "result.csv";
+// result.csv's last line: the hash of the scenario the run simulated (run_plan.hpp). A result
+// counts only for the run of the plan with that hash, so a result left by another sweep, by
+// an edited or deleted plan.csv, or by a hand-edited result.csv cannot pass as this sweep's.
+constexpr std::string_view kHashField = "scenario_hash,";
+
+std::string hash_line(const PlannedRun& run) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(run.scenario_hash));
+  return std::string(kHashField) + buffer + "\n";
+}
 
 std::optional<std::string> read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -37,18 +48,38 @@ bool is_temporary(const fs::path& p) {
 
 fs::path run_directory(const fs::path& dir, const PlannedRun& run) { return dir / run.name; }
 
-void prepare_plan(const fs::path& dir, const std::string& plan_text) {
-  const fs::path path = dir / "plan.csv";
-  if (const std::optional<std::string> existing = read_file(path)) {
-    if (*existing == plan_text) return;
-    throw PlanMismatch(dir.string() + ": holds the runs of a different sweep (its plan.csv differs: other axes, "
-                                      "values, seeds or scenario settings); use another output directory");
-  }
-  io::write_file_atomic(path, plan_text);
+bool check_plan(const fs::path& dir, const std::string& plan_text) {
+  const std::optional<std::string> existing = read_file(dir / "plan.csv");
+  if (!existing) return false;
+  if (*existing == plan_text) return true;
+  throw PlanMismatch(dir.string() + ": holds the runs of a different sweep (its plan.csv differs: other axes, "
+                                    "values, seeds or scenario settings); use another output directory");
 }
 
-bool run_finished(const fs::path& dir, const PlannedRun& run) {
-  return fs::exists(run_directory(dir, run) / kResult);
+void prepare_plan(const fs::path& dir, const std::string& plan_text) {
+  if (!check_plan(dir, plan_text)) io::write_file_atomic(dir / "plan.csv", plan_text);
+}
+
+ResultCheck check_result(const std::string& text, const SweepPlan& plan, const PlannedRun& run) {
+  const std::string header = runs_csv_header(plan);
+  const std::string hash = hash_line(run);
+  ResultCheck check;
+  if (!text.starts_with(header) || !text.ends_with(hash) || text.size() <= header.size() + hash.size()) {
+    check.problem = "not a result of this run (its header or scenario hash differs from the plan's)";
+    return check;
+  }
+  const std::string_view row = std::string_view(text).substr(header.size(), text.size() - header.size() - hash.size());
+  if (row.back() != '\n' || row.find('\n') != row.size() - 1) {
+    check.problem = "not a result of this run (expected one row)";
+    return check;
+  }
+  check.row = std::string(row);
+  return check;
+}
+
+bool run_finished(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run) {
+  const std::optional<std::string> text = read_file(run_directory(dir, run) / kResult);
+  return text && check_result(*text, plan, run).row.has_value();
 }
 
 void clear_unfinished(const fs::path& dir, const PlannedRun& run) {
@@ -73,7 +104,7 @@ void store_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run
     io::write_file_atomic(out / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
   }
   // Last: from here on the run counts as finished.
-  io::write_file_atomic(out / kResult, runs_csv_header(plan) + runs_csv_row(plan, run, scenario, outcome));
+  io::write_file_atomic(out / kResult, runs_csv_header(plan) + runs_csv_row(plan, run, scenario, outcome) + hash_line(run));
 }
 
 CollectCounts collect_tables(const fs::path& dir) {
@@ -93,9 +124,16 @@ CollectCounts collect_tables(const fs::path& dir) {
       ++counts.missing;
       continue;
     }
-    if (!text->starts_with(header) || text->size() == header.size() || text->back() != '\n')
-      throw std::runtime_error(path.string() + ": not a result of this sweep (its header differs)");
-    const std::string_view line = std::string_view(*text).substr(header.size());
+    const ResultCheck check = check_result(*text, plan, run);
+    if (!check.row) {
+      // A stale result (another plan's) is no result of this sweep: missing, to be run again.
+      runs += missing_row(plan, run);
+      rows.push_back({"missing", {}});
+      ++counts.missing;
+      ++counts.stale;
+      continue;
+    }
+    const std::string_view line = *check.row;
     try {
       rows.push_back(parse_runs_row(plan, line.substr(0, line.size() - 1)));
     } catch (const std::exception& e) {

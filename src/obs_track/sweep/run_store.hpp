@@ -2,7 +2,8 @@
 // A sweep's output directory, and what makes it safe to kill and resume:
 //   DIR/plan.csv          the runs (run_plan.hpp); a rerun must find the same plan
 //   DIR/<run>/            scenario.yaml, summary.csv, timeseries.csv (unless turned off), and
-//   DIR/<run>/result.csv  written last: the run's runs.csv row, its "finished" marker
+//   DIR/<run>/result.csv  written last: the run's runs.csv row and its scenario hash, its
+//                         "finished" marker (check_result)
 //   DIR/runs.csv, DIR/aggregate.csv   made from the result files (collect_tables)
 // Every file is written to a temporary name and renamed (io::write_file_atomic), so a file
 // with its final name is complete; a run without result.csv is unfinished whatever else its
@@ -11,6 +12,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -32,7 +34,20 @@ std::filesystem::path run_directory(const std::filesystem::path& dir, const Plan
 // Writes DIR/plan.csv, or checks that the one there is `plan_text`. Throws PlanMismatch.
 void prepare_plan(const std::filesystem::path& dir, const std::string& plan_text);
 
-bool run_finished(const std::filesystem::path& dir, const PlannedRun& run);
+// prepare_plan's check alone (for --dry-run): true when DIR/plan.csv is `plan_text`, false when
+// there is none; throws PlanMismatch when it differs.
+bool check_plan(const std::filesystem::path& dir, const std::string& plan_text);
+
+// Whether a result.csv's text is `run`'s: the plan's header, one row, and the run's scenario
+// hash as the last line. `row` is the row (with its newline) when it is; else `problem` says why.
+struct ResultCheck {
+  std::optional<std::string> row;
+  std::string problem;
+};
+ResultCheck check_result(const std::string& text, const SweepPlan& plan, const PlannedRun& run);
+
+// Whether `run` has a result in DIR that check_result accepts (a stale one does not count).
+bool run_finished(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run);
 
 // Removes what an interrupted attempt at `run` left (partial outputs, temporaries).
 void clear_unfinished(const std::filesystem::path& dir, const PlannedRun& run);
@@ -47,6 +62,7 @@ void store_run(const std::filesystem::path& dir, const SweepPlan& plan, const Pl
 
 struct CollectCounts {
   std::size_t ok = 0, failed = 0, missing = 0;
+  std::size_t stale = 0;  // of the missing: a result.csv is there but of another plan (scenario hash)
 };
 
 // Reads DIR/plan.csv and every run's result.csv, writes DIR/runs.csv and DIR/aggregate.csv.

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obs_track/io/diagnostics.hpp"
+#include "obs_track/io/input_file.hpp"
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 
@@ -58,7 +59,7 @@ class SpecReader {
   void seeds(const YAML::Node& node, SweepSpec& spec) {
     const auto parsed = node.IsScalar() && !io::is_quoted(node) ? parse_seeds(node.Scalar()) : std::nullopt;
     if (!parsed) {
-      report(node, "seeds: expected an integer N or a range A-B with A <= B (at most 1000000 seeds), got " +
+      report(node, "seeds: expected an integer N or a range A-B with 0 <= A <= B <= 18446744073709551615 (at most " + std::to_string(kMaxSeeds) + " seeds), got " +
                        io::describe(node));
       return;
     }
@@ -71,7 +72,9 @@ class SpecReader {
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string where = "set";
       if (!key_ok(it->first, where)) continue;
-      spec.settings.push_back({it->first.Scalar(), {value_text(it->second), location(file_, it->second.Mark())}});
+      const std::string text = value_text(it->second);
+      if (!one_line(it->second, text, "set." + it->first.Scalar())) continue;
+      spec.settings.push_back({it->first.Scalar(), {text, location(file_, it->second.Mark())}});
     }
   }
 
@@ -131,8 +134,22 @@ class SpecReader {
     diagnostics_.report_in_file(node.Mark(), message);
   }
 
+  // A value's text goes into run directory names, plan.csv, runs.csv and --set arguments: a
+  // comma, a quote or a slash is quoted or replaced there, but a line break or another control
+  // character would split a CSV line (or a message), so it is refused here.
+  bool one_line(const YAML::Node& node, const std::string& text, const std::string& where) {
+    for (char c : text) {
+      if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) continue;
+      report(node, where + ": expected a value without line breaks or control characters (values become file "
+                           "names and CSV fields)");
+      return false;
+    }
+    return true;
+  }
+
   // A scenario key as a dotted path, given once in the whole file; the seed has its own axis.
   bool key_ok(const YAML::Node& key, const std::string& where) {
+    if (key.IsScalar() && !one_line(key, key.Scalar(), where)) return false;
     if (!key.IsScalar() || key.Scalar().empty()) {
       report(key, where + ": expected a scenario key such as noise.range_std, got " + io::describe(key));
       return false;
@@ -165,6 +182,7 @@ class SpecReader {
     std::set<std::string> distinct;
     for (std::size_t i = 0; i < values.size(); ++i) {
       ValueText v{value_text(values[i]), location(file_, values[i].Mark())};
+      if (!one_line(values[i], v.text, where + "." + key.Scalar())) return std::nullopt;
       if (!distinct.insert(v.text).second && distinct_values) {
         report(values[i], where + "." + key.Scalar() + ": the value " + io::describe(values[i]) + " is listed twice");
         return std::nullopt;
@@ -179,18 +197,10 @@ class SpecReader {
   std::set<std::string> seen_;
 };
 
-std::optional<YAML::Node> read_document(const std::string& path, io::Diagnostics& diagnostics) {
-  std::error_code error;
-  std::ifstream in(path, std::ios::binary);
-  if (fs::is_directory(path, error) || !in) {
-    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read the sweep file");
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
+std::optional<YAML::Node> parse_sweep_document(const std::string& text, io::Diagnostics& diagnostics) {
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     diagnostics.report_in_file(e.mark, "YAML syntax error: " + e.msg);
     return std::nullopt;
@@ -202,43 +212,64 @@ std::optional<YAML::Node> read_document(const std::string& path, io::Diagnostics
   return root;
 }
 
+void read_spec(const YAML::Node& root, io::Diagnostics& diagnostics, SweepSpec& spec) {
+  io::MapReader reader(diagnostics, root, "", root.Mark());
+  int version = 0;
+  if (!reader.has("sweep_version")) reader.report("sweep_version", "sweep_version: missing (expected 'sweep_version: 1')");
+  reader.integer("sweep_version", version, 1, 1);
+  reader.text("name", spec.name);
+  std::string base;
+  if (!reader.has("base")) reader.report("base", "base: missing (expected the path of the base scenario)");
+  reader.text("base", base);
+  if (!base.empty()) spec.base_path = (fs::path(spec.path).parent_path() / base).lexically_normal().string();
+  reader.choice("seed_mode", spec.seed_mode, std::array{SeedMode::common, SeedMode::per_run});
+  reader.boolean("timeseries", spec.timeseries);
+  SpecReader parts(diagnostics, spec.path);
+  if (reader.has("set")) parts.settings(root["set"], spec);
+  if (reader.has("seeds")) parts.seeds(root["seeds"], spec);
+  if (reader.has("axes")) parts.axes(root["axes"], spec);
+  reader.finish();
+}
+
+SweepSpec spec_from_text(const std::optional<std::string>& text, const std::string& path, io::Diagnostics& diagnostics) {
+  SweepSpec spec;
+  spec.path = path;
+  spec.name = fs::path(path).stem().string();
+  if (text)
+    if (const std::optional<YAML::Node> root = parse_sweep_document(*text, diagnostics)) read_spec(*root, diagnostics, spec);
+  if (!diagnostics.empty()) throw io::ScenarioError(diagnostics.messages());
+  return spec;
+}
+
 }  // namespace
 
 std::optional<std::vector<std::uint64_t>> parse_seeds(const std::string& text) {
   const auto dash = text.find('-');
   const auto a = parse_uint(std::string_view(text).substr(0, dash));
   const auto b = dash == std::string::npos ? a : parse_uint(std::string_view(text).substr(dash + 1));
-  if (!a || !b || *b < *a || *b - *a >= 1000000) return std::nullopt;
+  if (!a || !b || *b < *a || *b - *a >= kMaxSeeds) return std::nullopt;
+  // Counted, not compared: "A <= B" as the loop's condition never ends when B is 2^64 - 1.
+  const std::uint64_t count = *b - *a + 1;
   std::vector<std::uint64_t> seeds;
-  for (std::uint64_t s = *a; s <= *b; ++s) seeds.push_back(s);
+  seeds.reserve(count);
+  for (std::uint64_t i = 0; i < count; ++i) seeds.push_back(*a + i);
   return seeds;
 }
 
 SweepSpec load_sweep_spec(const std::string& path) {
   io::Diagnostics diagnostics(path);
-  SweepSpec spec;
-  spec.path = path;
-  spec.name = fs::path(path).stem().string();
-  if (const std::optional<YAML::Node> root = read_document(path, diagnostics)) {
-    io::MapReader reader(diagnostics, *root, "", root->Mark());
-    int version = 0;
-    if (!reader.has("sweep_version")) reader.report("sweep_version", "sweep_version: missing (expected 'sweep_version: 1')");
-    reader.integer("sweep_version", version, 1, 1);
-    reader.text("name", spec.name);
-    std::string base;
-    if (!reader.has("base")) reader.report("base", "base: missing (expected the path of the base scenario)");
-    reader.text("base", base);
-    if (!base.empty()) spec.base_path = (fs::path(path).parent_path() / base).lexically_normal().string();
-    reader.choice("seed_mode", spec.seed_mode, std::array{SeedMode::common, SeedMode::per_run});
-    reader.boolean("timeseries", spec.timeseries);
-    SpecReader parts(diagnostics, path);
-    if (reader.has("set")) parts.settings((*root)["set"], spec);
-    if (reader.has("seeds")) parts.seeds((*root)["seeds"], spec);
-    if (reader.has("axes")) parts.axes((*root)["axes"], spec);
-    reader.finish();
-  }
-  if (!diagnostics.empty()) throw io::ScenarioError(diagnostics.messages());
-  return spec;
+  auto read = io::read_input_file(path);
+  std::optional<std::string> text;
+  if (auto* problem = std::get_if<io::InputFileProblem>(&read))
+    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read the sweep file (" + problem->reason + ")");
+  else
+    text = std::move(std::get<std::string>(read));
+  return spec_from_text(text, path, diagnostics);
+}
+
+SweepSpec load_sweep_spec_text(const std::string& text, const std::string& path) {
+  io::Diagnostics diagnostics(path);
+  return spec_from_text(text, path, diagnostics);
 }
 
 }  // namespace obs_track::sweep

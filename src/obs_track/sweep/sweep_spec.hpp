@@ -66,9 +66,18 @@ struct SweepSpec {
 
 // Reads and checks a sweep file. Throws io::ScenarioError with every problem, one located
 // line each ("FILE:LINE:COL: axes[1]: ...").
+// The file must be a regular file of at most io::kMaxInputFileBytes (io/input_file.hpp).
 SweepSpec load_sweep_spec(const std::string& path);
 
-// "N" or "A-B" (inclusive, A <= B, at most a million seeds); nullopt when malformed.
+// The same for the text of a sweep file known as `path` (base is resolved against its
+// directory): for the fuzzer and the tests.
+SweepSpec load_sweep_spec_text(const std::string& text, const std::string& path);
+
+// The most seeds one range may list (a sweep file's seeds, table's --seeds).
+inline constexpr std::uint64_t kMaxSeeds = 1000000;
+
+// "N" or "A-B" (inclusive, A <= B, at most kMaxSeeds seeds, any uint64 values up to
+// 2^64 - 1); nullopt when malformed, negative or out of range.
 std::optional<std::vector<std::uint64_t>> parse_seeds(const std::string& text);
 
 }  // namespace obs_track::sweep

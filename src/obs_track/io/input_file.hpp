@@ -1,0 +1,31 @@
+#pragma once
+// Reading an input file (a scenario, a sweep file, the paper's values) whole, safely: only a
+// regular file, and only up to a size cap, both checked on the opened descriptor before the
+// first byte is read. A device (/dev/zero, /dev/urandom), a FIFO or a pipe (/dev/stdin under a
+// shell pipeline) or a terminal would otherwise be read forever or block the command, and a
+// multi-gigabyte file would be read into memory only to be refused later.
+
+#include <cstddef>
+#include <string>
+#include <variant>
+
+namespace obs_track::io {
+
+// Far above any real input (the bundled scenarios are 1 to 4 kB, a sweep with ten thousand
+// listed values about 100 kB), and small enough that reading and parsing it takes well under
+// a second.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{4} << 20;  // 4 MiB
+
+// The problem with an input file, as the clause after "cannot read file": "it is a FIFO (named
+// pipe), not a regular file", "it is 5000000 bytes, above the limit of 4194304 bytes for an
+// input file", "No such file or directory".
+struct InputFileProblem {
+  std::string reason;
+};
+
+// The file's bytes, or why it cannot be read. Opening does not block (O_NONBLOCK), so a FIFO
+// with no writer is refused at once instead of hanging the command.
+std::variant<std::string, InputFileProblem> read_input_file(const std::string& path,
+                                                            std::size_t max_bytes = kMaxInputFileBytes);
+
+}  // namespace obs_track::io

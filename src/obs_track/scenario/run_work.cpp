@@ -1,0 +1,66 @@
+#include "obs_track/scenario/run_work.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "obs_track/scenario/scenario_limits.hpp"
+
+namespace obs_track {
+namespace {
+
+std::string number(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.15g", value);
+  return buffer;
+}
+
+}  // namespace
+
+RunWork run_work(const Scenario& s) {
+  RunWork w;
+  w.samples = std::floor(s.simulation.duration / s.simulation.dt) + 1.0;
+  if (s.nominal == NominalKind::observability_mpc) {
+    const ObservabilityMpcParams& mpc = s.observability_mpc;
+    const double evaluations = mpc.max_evaluations, horizon = mpc.horizon;
+    if (s.vehicle == VehicleKind::glider) {
+      const double substeps = std::max(1.0, std::ceil(s.simulation.dt / mpc.prediction_step));
+      w.per_sample += evaluations * horizon * substeps * kGliderPredictionSubstepWork;
+      w.optimiser = "max_evaluations " + number(evaluations) + " x horizon " + number(horizon) + " x " +
+                    number(substeps) + " RK4 substeps x " + number(kGliderPredictionSubstepWork);
+    } else {
+      w.per_sample += evaluations * horizon * kUnicyclePredictionStepWork;
+      w.optimiser = "max_evaluations " + number(evaluations) + " x horizon " + number(horizon) + " x " +
+                    number(kUnicyclePredictionStepWork);
+    }
+  } else if (s.nominal == NominalKind::one_step_mpc && s.one_step_mpc.turn_rate_grid > 41) {
+    const double extra = s.one_step_mpc.turn_rate_grid - 41;
+    w.per_sample += extra * kTurnRateGridPointWork;
+    w.optimiser = number(extra) + " grid points beyond 41 x " + number(kTurnRateGridPointWork);
+  }
+  return w;
+}
+
+std::optional<std::string> work_limit_problem(const std::vector<Scenario>& scenarios, double runs_each) {
+  double total = 0.0;
+  std::size_t costliest = 0;
+  std::vector<RunWork> work;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    work.push_back(run_work(scenarios[i]));
+    total += runs_each * work.back().total();
+    if (work.back().total() > work[costliest].total()) costliest = i;
+  }
+  if (total <= limits::kMaxSamplesPerCommand) return std::nullopt;
+  const RunWork& w = work[costliest];
+  std::string what = number(runs_each) + " runs of each of " + std::to_string(scenarios.size()) + " scenario(s) are " +
+                     number(total) + " sample-equivalents";
+  what += " (the costliest, " + scenarios[costliest].name + ": " + number(w.samples) + " samples x " +
+          number(w.per_sample) + " per sample" + (w.optimiser.empty() ? "" : " = 1 + " + w.optimiser) + ")";
+  char limit[32];
+  std::snprintf(limit, sizeof limit, "%g", limits::kMaxSamplesPerCommand);
+  return what + ", above the limit of " + limit +
+         " samples per command (hours of compute on 2 cores); use fewer seeds, runs or evaluations, or pass --force "
+         "to lift the limits";
+}
+
+}  // namespace obs_track
