@@ -106,7 +106,7 @@ controller:
     metric: barrier           # O: barrier (O = -B, B = D^2 of Eq. 22, the paper's) or
                               # inverse_condition (O = -sigma_min/sigma_max of O_p)
     max_evaluations: 200      # most SLSQP evaluations per sample (integer >= 1)
-    tolerance: 1e-8           # SLSQP's relative tolerance on the inputs, which ends the search (> 0)
+    tolerance: 1e-8           # SLSQP's relative tolerance on the inputs, which ends the search (>= 1e-15)
     prediction_step: 0.05     # s, longest RK4 step of the model over the horizon: dt / ceil(dt / prediction_step) is used (> 0)
 
 filter:                       # safety filter on the nominal input
@@ -150,11 +150,11 @@ simulation:
 
 integrator:                   # CVODE, integrating the plant over each sample interval
   method: adams               # adams (non-stiff) or bdf (stiff)
-  rtol: 1e-9                  # relative tolerance (> 0)
+  rtol: 1e-9                  # relative tolerance (>= 1e-14)
   atol: 1e-11                 # absolute tolerance (> 0)
   max_steps: 20000            # most internal steps per sample interval, so no scenario hangs a sweep (integer > 0)
 
 scores:                       # scores of the recorded run, computed after it; they change nothing in the run
   gramian_window: 10          # samples in the empirical Gramian's sliding window (10 = 2 s at 5 Hz) (integer >= 2;
                               # samples x min(window, samples) at most 2e8 unless --force: the score sums the window at every sample)
-  gramian_perturbation: 0.01  # m, the +- perturbation of the window's initial horizontal position, epsilon (> 0)
+  gramian_perturbation: 0.01  # m, the +- perturbation of the window's initial horizontal position, epsilon (>= 1e-9)

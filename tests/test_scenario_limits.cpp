@@ -93,7 +93,8 @@ TEST_CASE("the CLI refuses a run, a table and a bench beyond the limits, and --f
 
   r = run_cli({"table", scenario, "--seeds", "1-200000", "-o", out + "/t.csv"}, err);
   CHECK(r.code == 2);
-  CHECK_THAT(r.err, Contains("obs_track table: 2e+05 runs of 1 scenario(s) are 2.5e+08 samples, above the limit of "
+  CHECK_THAT(r.err, Contains("obs_track table: 200000 runs of each of 1 scenario(s) are 250200000 sample-equivalents "
+                             "(the costliest, table1/output_cbf: 1251 samples x 1 per sample), above the limit of "
                              "2e+08 samples per command") && Contains("--force"));
   CHECK(!std::filesystem::exists(out));
 

@@ -211,7 +211,7 @@ TEST_CASE("a sweep killed with SIGKILL leaves no incomplete result and resumes w
   for (const auto& e : fs::directory_iterator(out)) {
     if (!fs::exists(e.path() / "result.csv")) continue;
     const std::string text = slurp(e.path() / "result.csv");
-    CHECK(std::count(text.begin(), text.end(), '\n') == 2);
+    CHECK(std::count(text.begin(), text.end(), '\n') == 3);  // header, row, scenario hash
     CHECK(text.find(",ok,") != std::string::npos);
     CHECK(fs::exists(e.path() / "summary.csv"));
     stamps[e.path()] = fs::last_write_time(e.path() / "result.csv");

@@ -61,7 +61,7 @@ int run(const RunOptions& o) {
     metrics = checked_metrics(record);
   } catch (const std::exception& e) {  // RunError; or std::bad_alloc for a run that --force let be too big
     std::cerr << o.scenario << ": run failed (seed " << sc.noise.seed << "): " << e.what() << '\n';
-    if (!created.paths.empty()) std::filesystem::remove(dir / ".obs_track.lock");  // ours: the directory is new
+    lock.reset();                 // removes its lock file
     io::remove_created(created);  // ours and still empty (parents included): leave no trace of the run
     return kExitRunFailed;
   }

@@ -12,7 +12,6 @@ namespace obs_track::io {
 namespace {
 
 const char* kind_of(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
   if (S_ISFIFO(mode)) return "a FIFO or pipe";
   if (S_ISCHR(mode)) return "a character device";
   if (S_ISBLK(mode)) return "a block device";
@@ -47,6 +46,7 @@ std::variant<std::string, InputFileProblem> read_input_file(const std::string& p
   struct stat st {};
   if (::fstat(fd.get(), &st) != 0) return InputFileProblem{std::strerror(errno)};
   // The descriptor's own type, not the path's: nothing can swap the file in between.
+  if (S_ISDIR(st.st_mode)) return InputFileProblem{"it is a directory"};
   if (!S_ISREG(st.st_mode)) return InputFileProblem{std::string("it is ") + kind_of(st.st_mode) + ", not a regular file"};
   if (static_cast<unsigned long long>(st.st_size) > max_bytes)
     return InputFileProblem{too_big(static_cast<std::size_t>(st.st_size), max_bytes)};

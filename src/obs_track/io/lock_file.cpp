@@ -28,15 +28,18 @@ std::string this_host() {
 std::optional<LockFile> LockFile::try_acquire(const fs::path& path, Mode mode) {
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot open lock file '" + path.string() + "': " + std::strerror(errno));
-  LockFile lock(fd);
+  LockFile lock(fd, path);
   if (::flock(fd, (mode == Mode::shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) return std::nullopt;
   return lock;
 }
 
-LockFile::LockFile(LockFile&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+LockFile::LockFile(LockFile&& other) noexcept
+    : fd_(std::exchange(other.fd_, -1)), path_(std::move(other.path_)), remove_(std::exchange(other.remove_, false)) {}
 
 LockFile::~LockFile() {
-  if (fd_ >= 0) ::close(fd_);  // releases the flock
+  if (fd_ < 0) return;
+  if (remove_) ::unlink(path_.c_str());  // while still held: nobody else holds this file now
+  ::close(fd_);                          // releases the flock
 }
 
 void LockFile::record_holder() const {
@@ -81,6 +84,7 @@ LockFile lock_output_directory(const fs::path& dir) {
                    " is released when that process ends (or use another output directory)");
   }
   lock->record_holder();
+  lock->remove_on_release();
   return std::move(*lock);
 }
 

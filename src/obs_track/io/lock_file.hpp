@@ -33,9 +33,17 @@ class LockFile {
   // Writes "pid PID on HOST" into the file, for the next one's message.
   void record_holder() const;
 
+  // Removes the file when the lock is released (an output directory keeps no lock file once
+  // the command is done). Another command that opened the file just before may then lock the
+  // removed file while a third locks a new one: a window of the few microseconds between the
+  // removal and the close, after this command's last write.
+  void remove_on_release() { remove_ = true; }
+
  private:
-  explicit LockFile(int fd) : fd_(fd) {}
+  LockFile(int fd, std::filesystem::path path) : fd_(fd), path_(std::move(path)) {}
   int fd_ = -1;
+  std::filesystem::path path_;
+  bool remove_ = false;
 };
 
 // " (pid 1234 on host)" when the file names a holder that is alive (or on another host, where
@@ -47,7 +55,7 @@ std::string live_holder(const std::filesystem::path& path);
 bool lock_is_held(const std::filesystem::path& path);
 
 // The lock of an output directory for `obs_track run` and `obs_track table`: DIR/.obs_track.lock,
-// exclusive. Throws LockBusy "DIR: another obs_track command is writing into it (pid ...); ..."
+// exclusive, removed again when released. Throws LockBusy "DIR: another obs_track command is writing into it (pid ...); ..."
 // when held.
 LockFile lock_output_directory(const std::filesystem::path& dir);
 

@@ -89,10 +89,10 @@ std::optional<double> MapReader::check_real(const YAML::Node& node, const std::s
 
 void MapReader::note_real(const std::string& path, Range range) {
   if (!numeric_keys_) return;
-  NumericKey k{path, false, -kMaxMagnitude, kMaxMagnitude, false};
-  if (range == Range::positive) k = {path, false, 0.0, kMaxMagnitude, true};
-  if (range == Range::non_negative) k = {path, false, 0.0, kMaxMagnitude, false};
-  if (range == Range::unit_interval) k = {path, false, 0.0, 1.0, false};
+  NumericKey k{path, false, -kMaxMagnitude, kMaxMagnitude, false, "", ""};
+  if (range == Range::positive) k = {path, false, 0.0, kMaxMagnitude, true, "", ""};
+  if (range == Range::non_negative) k = {path, false, 0.0, kMaxMagnitude, false, "", ""};
+  if (range == Range::unit_interval) k = {path, false, 0.0, 1.0, false, "", ""};
   numeric_keys_->push_back(k);
 }
 
@@ -123,7 +123,8 @@ void MapReader::reals(std::string_view key, std::span<double> out, Range range) 
 template <class Int>
 void MapReader::integer(std::string_view key, Int& out, Int min, Int max) {
   if (numeric_keys_)
-    numeric_keys_->push_back({path_of(key), true, static_cast<double>(min), static_cast<double>(max), false});
+    numeric_keys_->push_back({path_of(key), true, static_cast<double>(min), static_cast<double>(max), false,
+                              std::to_string(min), std::to_string(max)});
   const Entry* entry = find(key);
   if (!entry) return;
   const std::string path = path_of(key);

@@ -38,6 +38,7 @@ struct NumericKey {
   bool integer = false;
   double min = 0, max = 0;
   bool min_open = false;  // (0, max] for Range::positive
+  std::string min_text, max_text;  // an integer key's bounds exactly (a double cannot hold 2^64 - 1)
 };
 
 class MapReader {

@@ -76,6 +76,14 @@ void check_limit(MapReader& map, std::string_view key, double amount, double lim
                       "); pass --force to lift the limits");
 }
 
+// Tolerances and perturbations below what double precision resolves (a relative 2.2e-16):
+// a search for them never meets its test, or a difference of two values that equal each other
+// in doubles is 0 (a NaN score). `minimum` and `why` say what the numerics can do.
+void check_resolvable(MapReader& map, std::string_view key, double value, double minimum, const std::string& why) {
+  if (!map.has(key) || value >= minimum) return;
+  map.report_expected(key, "a value of at least " + short_number(minimum) + " (" + why + ")");
+}
+
 // "a speed within +-vehicle.speed_max = 0.3".
 std::string within_limit(std::string_view what, std::string_view limit_key, double limit) {
   return std::string(what) + " within +-vehicle." + std::string(limit_key) + " = " + short_number(limit);
@@ -358,6 +366,8 @@ void read_one_step_mpc(MapReader& mpc, OneStepMpcParams& params) {
   check_limit(mpc, "turn_rate_grid", params.turn_rate_grid, limits::kMaxTurnRateGrid,
               std::to_string(params.turn_rate_grid) + " grid points", "each is evaluated at every sample");
   mpc.real("turn_rate_tolerance", params.turn_rate_tolerance, Range::positive);
+  check_resolvable(mpc, "turn_rate_tolerance", params.turn_rate_tolerance, 1e-12,
+                   "rad/s: the golden-section bracket cannot shrink below the spacing of doubles near the turn rates");
 }
 
 // The paper's Eq. 23 MPC. The glider's prediction integrates its model over the horizon:
@@ -373,6 +383,8 @@ void read_observability_mpc(MapReader& mpc, ObservabilityMpcParams& params, Vehi
   check_limit(mpc, "max_evaluations", params.max_evaluations, limits::kMaxOptimizerEvaluations,
               std::to_string(params.max_evaluations) + " evaluations", "per sample");
   mpc.real("tolerance", params.tolerance, Range::positive);
+  check_resolvable(mpc, "tolerance", params.tolerance, 1e-15,
+                   "relative: below double precision SLSQP cannot meet it and runs to max_evaluations");
   if (vehicle == VehicleKind::glider) {
     mpc.real("prediction_step", params.prediction_step, Range::positive);
     check_limit(mpc, "prediction_step", 1.0 / params.prediction_step, limits::kMaxPredictionStepsPerSecond,
@@ -530,6 +542,8 @@ void read_simulation(MapReader& simulation, SimulationParams& params) {
 void read_integrator(MapReader& integrator, IntegratorParams& params) {
   integrator.choice("method", params.method, kIntegratorMethods);
   integrator.real("rtol", params.rtol, Range::positive);
+  check_resolvable(integrator, "rtol", params.rtol, 1e-14,
+                   "relative: CVODE cannot meet a relative tolerance near double precision and fails every step");
   integrator.real("atol", params.atol, Range::positive);
   integrator.integer("max_steps", params.max_steps, 1L);
   check_limit(integrator, "max_steps", static_cast<double>(params.max_steps), limits::kMaxIntegratorStepsPerSample,
@@ -554,6 +568,8 @@ void read_scores(MapReader& scores, Scenario& scenario) {
                 "the empirical Gramian score sums its window at every sample, after the run");
   }
   scores.real("gramian_perturbation", params.gramian_perturbation, Range::positive);
+  check_resolvable(scores, "gramian_perturbation", params.gramian_perturbation, 1e-9,
+                   "m: the central difference of ranges of metres needs a perturbation far above their 1e-16 m spacing");
 }
 
 // A testing aid, not a model setting: makes the integrator's right-hand side non-finite from

@@ -148,8 +148,8 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
   const std::size_t replicates = spec.seeds ? spec.seeds->size() : 1;
   if (points_exact * static_cast<double>(replicates) > kMaxRuns) {
     char message[4096];
-    std::snprintf(message, sizeof message, "%s: the axes make %.17g grid points x %zu seeds = %.17g runs, above the "
-                  "limit of %.17g runs per sweep (each grid point is resolved and checked before anything runs)",
+    std::snprintf(message, sizeof message, "%s: the axes make %.0f grid points x %zu seeds = %.0f runs, above the "
+                  "limit of %.0f runs per sweep (each grid point is resolved and checked before anything runs)",
                   spec.path.c_str(), points_exact, replicates, points_exact * static_cast<double>(replicates), kMaxRuns);
     throw io::ScenarioError({message});
   }
@@ -157,7 +157,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
   // before any is resolved, so that refusing a huge sweep takes no time.
   if (limits == LimitPolicy::enforce && points_exact > kMaxGridPoints) {
     char message[4096];
-    std::snprintf(message, sizeof message, "%s: the axes make %.17g grid points, above the limit of %.17g grid points "
+    std::snprintf(message, sizeof message, "%s: the axes make %.0f grid points, above the limit of %.0f grid points "
                   "per sweep (each is resolved and checked before anything runs); pass --force to lift the limits",
                   spec.path.c_str(), points_exact, kMaxGridPoints);
     throw io::ScenarioError({message});
