@@ -51,3 +51,12 @@ for fuzzer in $fuzzers; do
     *) echo "$0: unknown fuzzer '$fuzzer' (expected scenario or sweep)" >&2; exit 2 ;;
   esac
 done
+
+# More of the property test over every numeric scenario key (tests/test_numeric_keys.cpp): the
+# suite tries each end of each range and the special doubles; here NUMERIC_KEY_DRAWS (default
+# 20) log-uniform values inside each range are added, with the Release test binary of
+# scripts/build.sh when it is there.
+tests="${OBS_TRACK_BUILD_DIR:-$root/build}/tests/obs_track_tests"
+if [ -x "$tests" ] && [ "${NUMERIC_KEY_DRAWS:-20}" != 0 ]; then
+  OBS_TRACK_NUMERIC_KEY_DRAWS="${NUMERIC_KEY_DRAWS:-20}" "$tests" "[numeric_keys]"
+fi

@@ -932,7 +932,7 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
     originals.push_back(load_scenario(source_file("scenarios/paper/table3/") + stem + ".yaml"));
   originals.push_back(load_scenario(base, {"controller={nominal: observability_mpc, observability_mpc: {horizon: 50, "
                                            "beta: 0.30000000000000004, metric: inverse_condition, "
-                                           "max_evaluations: 2147483647, tolerance: 5e-324}}"},
+                                           "max_evaluations: 2147483647, tolerance: 1.0000000000000002e-15}}"},
                                     obs_track::LimitPolicy::lift));
   originals.push_back(load_scenario(glider, {"controller={nominal: observability_mpc, observability_mpc: {horizon: 3, "
                                              "beta: 1, metric: inverse_condition, prediction_step: 0.07}}"}));

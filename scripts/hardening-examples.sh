@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The example inputs of docs/results/hardening.md, one or more per class of issue 13, run
+# against an obs_track executable: prints each command, its output (cut at 400 characters a
+# line), its exit code, and what it left behind where that is the point. Each command gets 20 s
+# (exit 124: killed, a hang). Scratch files go to a temporary directory, removed at the end.
+# Usage: scripts/hardening-examples.sh [OBS_TRACK]   (default: build/obs_track)
+set -uo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+B="$(realpath "${1:-$root/build/obs_track}")"
+cd "$root"
+S=scenarios/paper/table1/output_nocbf.yaml
+T="$(mktemp -d)"
+trap 'rm -rf "$T"' EXIT
+# ex COMMAND [CHECK]: the command (20 s at most), its output and exit code, then CHECK's output.
+ex() {
+  echo "\$ $1"
+  eval "timeout 20 $1" > $T/out.txt 2>&1
+  local rc=$?
+  cut -c1-400 $T/out.txt | sed 's/^/  /'
+  echo "  [exit $rc$([ $rc = 124 ] && echo ': killed after 20 s')]"
+  if [ -n "${2:-}" ]; then echo "  \$ $2"; eval "$2" 2>&1 | sed 's/^/    /'; fi
+}
+ex "$B table $S --seeds 18446744073709551615-18446744073709551616 -o $T/t.csv"
+ex "$B table $S --seeds 18446744073709551615 -o $T/t.csv --set simulation.duration=1 > /dev/null" "tail -n 1 $T/t.csv | cut -c1-70"
+ex "$B run $S -o $T/r --seed -1"
+ex "$B sweep scenarios/studies/unicycle_noise_gain.yaml -o $T/s -j 100000"
+printf "sweep_version: 1\nbase: $root/$S\naxes:\n" > $T/wide.yaml; for k in $(seq 0 63); do echo "  - key$k: [1, 2]" >> $T/wide.yaml; done
+ex "$B sweep $T/wide.yaml -o $T/s --dry-run --force"
+mkfifo $T/fifo.yaml
+ex "$B validate /dev/zero"
+ex "$B validate $T/fifo.yaml"
+ex "echo | $B validate /dev/stdin"
+ex "$B validate /dev/stdin < $S"
+ex "$B sweep /dev/urandom -o $T/s"
+mkdir -p $T/run; mkfifo $T/run/summary.csv
+ex "$B run $S -o $T/run --set simulation.duration=1" "ls -l $T/run | cut -c1-10,45-"
+ex "$B run $S -o $T/new/a/b --set simulation.duration=1 --set fault.nonfinite_derivative_at=0.5" "ls -R $T/new"
+ex "$B run $S -o $T/r --set controller.one_step_mpc.turn_rate_tolerance=1e-300"
+ex "$B run $S -o $T/r2 --set scores.gramian_perturbation=1e-300 --set simulation.duration=2" "grep -o 'obs_score_gramian_s' $T/r2/summary.csv; python3 -c \"import csv; print(next(csv.DictReader(open('$T/r2/summary.csv')))['obs_score_gramian_s'])\""
+ex "$B run $S -o $T/r --set initial.relative_position=[1e200,0]"
+ex "$B run $S -o $T/r --set scores.gramian_perturbation=5e-324 --set simulation.duration=2" "ls $T/r"
+ex "$B run $S -o $T/r3 --set target.period=5e-324 --set simulation.duration=1" "ls $T/r3"
+ex "$B run $S -o $T/r --set controller.nominal=observability_mpc --set controller.observability_mpc.horizon=50 --set controller.observability_mpc.max_evaluations=100000 --set simulation.duration=300"
+printf "sweep_version: 1\nbase: $root/$S\ntimeseries: false\nset: {simulation.duration: 1}\naxes:\n  - name: [\"a\\\\nb\", plain]\n" > $T/nl.yaml
+ex "$B sweep $T/nl.yaml -o $T/nl"
