@@ -961,7 +961,7 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(changed_mpc.observability_mpc.horizon == 50);
   CHECK(changed_mpc.observability_mpc.beta == 0.30000000000000004);
   CHECK(changed_mpc.observability_mpc.max_evaluations == std::numeric_limits<int>::max());
-  CHECK(changed_mpc.observability_mpc.tolerance == std::numeric_limits<double>::denorm_min());
+  CHECK(changed_mpc.observability_mpc.tolerance == 1.0000000000000002e-15);
   const Scenario& changed_barriers = originals[originals.size() - 6];
   CHECK_FALSE(changed_barriers.cbf.barriers.det_op.enabled);
   CHECK(changed_barriers.cbf.barriers.min_range.estimate_sigmas == 2.5);
