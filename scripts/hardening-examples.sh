@@ -11,6 +11,13 @@ cd "$root"
 S=scenarios/paper/table1/output_nocbf.yaml
 T="$(mktemp -d)"
 trap 'rm -rf "$T"' EXIT
+# The non-finite fields of a summary.csv's row, by column name.
+nonfinite() {
+  [ -f "$1" ] || { echo "no $(basename "$1")"; return; }
+  paste -d= <(head -n 1 "$1" | tr , '\n') <(tail -n 1 "$1" | tr , '\n') | grep -Ei '=-?(nan|inf)$' | grep -v '^barrier_' ||
+    echo "no non-finite field (barrier columns aside)"
+}
+
 # ex COMMAND [CHECK]: the command (20 s at most), its output and exit code, then CHECK's output.
 ex() {
   echo "\$ $1"
@@ -36,7 +43,7 @@ mkdir -p $T/run; mkfifo $T/run/summary.csv
 ex "$B run $S -o $T/run --set simulation.duration=1" "ls -l $T/run | cut -c1-10,45-"
 ex "$B run $S -o $T/new/a/b --set simulation.duration=1 --set fault.nonfinite_derivative_at=0.5" "ls -R $T/new"
 ex "$B run $S -o $T/r --set controller.one_step_mpc.turn_rate_tolerance=1e-300"
-ex "$B run $S -o $T/r2 --set scores.gramian_perturbation=1e-300 --set simulation.duration=2" "grep -o 'obs_score_gramian_s' $T/r2/summary.csv; python3 -c \"import csv; print(next(csv.DictReader(open('$T/r2/summary.csv')))['obs_score_gramian_s'])\""
+ex "$B run $S -o $T/r2 --set scores.gramian_perturbation=1e-300 --set simulation.duration=2" "nonfinite $T/r2/summary.csv"
 ex "$B run $S -o $T/r --set initial.relative_position=[1e200,0]"
 ex "$B run $S -o $T/r --set scores.gramian_perturbation=5e-324 --set simulation.duration=2" "ls $T/r"
 ex "$B run $S -o $T/r3 --set target.period=5e-324 --set simulation.duration=1" "ls $T/r3"

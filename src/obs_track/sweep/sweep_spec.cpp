@@ -1,11 +1,13 @@
 #include "obs_track/sweep/sweep_spec.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
@@ -221,6 +223,14 @@ void read_spec(const YAML::Node& root, io::Diagnostics& diagnostics, SweepSpec& 
   std::string base;
   if (!reader.has("base")) reader.report("base", "base: missing (expected the path of the base scenario)");
   reader.text("base", base);
+  // The name and the base path are printed and written into messages and run directories as
+  // they are: a line break or another control character there is refused, as in a value.
+  for (const auto& [key, text] : {std::pair<const char*, std::string*>{"name", &spec.name}, {"base", &base}}) {
+    if (std::none_of(text->begin(), text->end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+      continue;
+    reader.report(key, std::string(key) + ": expected text without line breaks or control characters");
+    text->clear();
+  }
   if (!base.empty()) spec.base_path = (fs::path(spec.path).parent_path() / base).lexically_normal().string();
   reader.choice("seed_mode", spec.seed_mode, std::array{SeedMode::common, SeedMode::per_run});
   reader.boolean("timeseries", spec.timeseries);
