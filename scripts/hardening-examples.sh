@@ -50,3 +50,18 @@ ex "$B run $S -o $T/r3 --set target.period=5e-324 --set simulation.duration=1" "
 ex "$B run $S -o $T/r --set controller.nominal=observability_mpc --set controller.observability_mpc.horizon=50 --set controller.observability_mpc.max_evaluations=100000 --set simulation.duration=300"
 printf "sweep_version: 1\nbase: $root/$S\ntimeseries: false\nset: {simulation.duration: 1}\naxes:\n  - name: [\"a\\\\nb\", plain]\n" > $T/nl.yaml
 ex "$B sweep $T/nl.yaml -o $T/nl"
+# Class 6: a deleted plan.csv, then another sweep with the same run names.
+printf "sweep_version: 1\nbase: $root/$S\ntimeseries: false\nseeds: 1-2\nset: {simulation.duration: 1}\naxes:\n  - filter.type: [none, cbf]\n" > $T/a.yaml
+sed 's/duration: 1}/duration: 2}/' $T/a.yaml > $T/b.yaml
+$B sweep $T/a.yaml -o $T/ab > /dev/null 2>&1; rm -f $T/ab/plan.csv
+ex "$B sweep $T/b.yaml -o $T/ab --dry-run"
+# Class 8: sweep-slurm.sh (of the executable's source tree) with a fake sbatch that runs --wrap
+# with sh, a fake obs_track that records its arguments, and a DIR holding a quote and $(...).
+mkdir -p "$T/bin" "$T/slurm"
+printf '#!/bin/sh\nfor a in "$@"; do case "$a" in --wrap=*) sh -c "${a#--wrap=}";; esac; done\necho 4242\n' > "$T/bin/sbatch"
+printf '#!/bin/sh\necho "obs_track called with: $*" >> "%s/calls.txt"\n' "$T" > "$T/bin/obs_track"
+chmod +x "$T/bin/sbatch" "$T/bin/obs_track"
+slurm_script="$(dirname "$B")/../scripts/sweep-slurm.sh"
+cd "$T/slurm"
+ex "env PATH=$T/bin:\$PATH OBS_TRACK=$T/bin/obs_track bash $slurm_script sweep.yaml \"out dir 'q' x'\\\$(touch pwned)'y\" 2" "cat $T/calls.txt; ls $T/slurm"
+cd "$root"

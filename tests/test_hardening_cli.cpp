@@ -220,7 +220,7 @@ TEST_CASE("hardening 8: sweep-slurm.sh hands a path with a space, a quote and $(
                                    << "'\n";
   fs::permissions(bin / "sbatch", fs::perms::owner_all);
   fs::permissions(bin / "obs_track", fs::perms::owner_all);
-  const std::string out = (dir / "out dir 'quoted' $(touch pwned)").string();
+  const std::string out = (dir / "out dir 'quoted' x'$(touch pwned)'y").string();
   const std::string command = "cd '" + dir.string() + "' && PATH='" + bin.string() + "':\"$PATH\" OBS_TRACK='" +
                               (bin / "obs_track").string() + "' bash '" +
                               obs_track::test::source_path("scripts/sweep-slurm.sh") + "' sweep.yaml \"$OUT\" 2 >/dev/null 2>&1";
