@@ -28,6 +28,7 @@ inline const std::string& sweep_fuzz_path() {
 // Plans with more grid points than this are not planned here (each point loads a scenario, and
 // the fuzzer must stay fast); the spec reader still sees every input.
 inline constexpr double kMaxFuzzGridPoints = 64;
+inline constexpr double kMaxFuzzRuns = 256;  // each planned run renders and hashes its scenario
 
 inline std::optional<std::string> check_problems(const io::ScenarioError& e, const std::string& base) {
   for (const std::string& p : e.errors()) {
@@ -51,7 +52,8 @@ inline std::optional<std::string> check_sweep_properties(std::string_view bytes)
   }
   double points = 1;
   for (const sweep::Axis& axis : spec.axes) points *= static_cast<double>(axis.size());
-  if (points > kMaxFuzzGridPoints) return std::nullopt;
+  const double seeds = spec.seeds ? static_cast<double>(spec.seeds->size()) : 1.0;
+  if (points > kMaxFuzzGridPoints || points * seeds > kMaxFuzzRuns) return std::nullopt;
   sweep::SweepPlan plan;
   try {
     plan = sweep::plan_sweep(spec, {});

@@ -3,7 +3,8 @@
 # each (default 60) with libFuzzer, ASan and UBSan: builds build-fuzz/ (or
 # $OBS_TRACK_FUZZ_BUILD_DIR) with clang, seeds each corpus with the bundled files and past
 # findings, and fails if either fuzzer finds anything. FUZZERS (default "scenario sweep")
-# picks which run. Findings are written to build-fuzz/artifacts/; each one becomes a regression
+# picks which run; FUZZ_TIMEOUT (default 10 s) is the time one input may take before it counts
+# as a hang (raise it on a loaded machine). Findings are written to build-fuzz/artifacts/; each one becomes a regression
 # test when copied to tests/fuzz_regressions/ (scenario) or tests/fuzz_regressions_sweep/
 # (sweep): test_fuzz_regressions.cpp replays every file there.
 # Usage: scripts/fuzz.sh [SECONDS]
@@ -36,7 +37,7 @@ for fuzzer in $fuzzers; do
   case "$fuzzer" in
     scenario)
       seed_corpus "$build/corpus" "$root/scenarios" "$root/configs" "$root/tests/fuzz_regressions"
-      "$build/fuzz/scenario_loader_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      "$build/fuzz/scenario_loader_fuzzer" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
         -max_len=16384 -dict="$root/fuzz/scenario.dict" -artifact_prefix="$build/artifacts/scenario-" \
         -print_final_stats=1 "$build/corpus"
       ;;
@@ -44,7 +45,7 @@ for fuzzer in $fuzzers; do
       seed_corpus "$build/corpus-sweep" "$root/scenarios/studies" "$root/tests/fuzz_regressions_sweep"
       # The sweep dictionary is the sweep file's own words plus the scenario keys its axes name.
       cat "$root/fuzz/sweep.dict" "$root/fuzz/scenario.dict" > "$build/sweep-all.dict"
-      "$build/fuzz/sweep_file_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      "$build/fuzz/sweep_file_fuzzer" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
         -max_len=8192 -dict="$build/sweep-all.dict" -artifact_prefix="$build/artifacts/sweep-" \
         -print_final_stats=1 "$build/corpus-sweep"
       ;;
