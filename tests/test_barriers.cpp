@@ -231,7 +231,7 @@ TEST_CASE("multi-barrier filter keeps every hard barrier when the QP is feasible
   CHECK(infeasible > 0);
 }
 
-TEST_CASE("a soft barrier reports its slack; hard ones still hold", "[barriers][filter]") {
+TEST_CASE("a soft barrier reports its slack, and hard ones still hold", "[barriers][filter]") {
   // Heading straight at a static target 0.5 m away at full speed: min_range (hard) needs
   // braking; a soft det_op with a margin it cannot meet (D = 0 on this line) takes a slack.
   TargetState tg{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};

@@ -66,7 +66,7 @@ void check_complete_or_absent(const fs::path& dir, std::size_t samples) {
 
 }  // namespace
 
-TEST_CASE("an injected non-finite derivative fails the run with time, state and CVODE's message; nothing is written",
+TEST_CASE("an injected non-finite derivative fails the run with time, state and CVODE's message, and nothing is written",
           "[cli][faults]") {
   const fs::path out = fresh_dir("nonfinite");
   const ChildResult r = run_cli({"run", kUnicycle, "-o", out.string(), "--set", "fault.nonfinite_derivative_at=12.3"},

@@ -113,7 +113,7 @@ TEST_CASE("hardening 6: a deleted plan.csv or an edited result.csv cannot pass o
   fs::remove_all(dir);
 }
 
-TEST_CASE("hardening 6: axis values with a line break are refused; commas, quotes and slashes are quoted", "[sweep_cli][hardening]") {
+TEST_CASE("hardening 6: axis values with a line break are refused, and commas, quotes and slashes are quoted", "[sweep_cli][hardening]") {
   const fs::path dir = scratch("h6values");
   for (const char* value : {"\"a\\nb\"", "\"a\\rb\"", "\"tab\\there\"", "\"nul\\0\""}) {
     const fs::path f = write_sweep(dir, "bad.yaml", std::string("axes:\n  - name: [") + value + ", plain]\n");

@@ -55,7 +55,7 @@ TEST_CASE("each limit refuses with the key, the amount, the limit and --force", 
   }
 }
 
-TEST_CASE("work at a limit is accepted; one sample over it is not", "[io][limits]") {
+TEST_CASE("work at a limit is accepted, one sample over it is not", "[io][limits]") {
   // 1e6 samples exactly: t = 0, 0.2, ..., 199999.8 s.
   CHECK(validate_scenario_text(kHeader + "simulation: {duration: 199999.8}\n", "x.yaml").empty());
   CHECK(validate_scenario_text(kHeader + "simulation: {duration: 200000}\n", "x.yaml").size() == 1);

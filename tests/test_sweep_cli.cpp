@@ -80,7 +80,7 @@ std::size_t count_results(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("sweep writes one directory per run, runs.csv and aggregate.csv; a run reproduces alone", "[sweep_cli]") {
+TEST_CASE("sweep writes one directory per run, runs.csv and aggregate.csv, and a run reproduces alone", "[sweep_cli]") {
   const fs::path dir = scratch("basic");
   const fs::path file = sweep_file(dir, "1-3", 20, "  - noise.range_std: [0.1, 0.3]\n");
   const CliResult r = cli("sweep " + file.string() + " -o " + (dir / "out").string() + " -j 2");
@@ -101,8 +101,10 @@ TEST_CASE("sweep writes one directory per run, runs.csv and aggregate.csv; a run
     return without_wall_time(without_column(summary_csv, "scenario"));  // the path differs
   };
   CHECK(metrics_of(slurp(dir / "alone" / "summary.csv")) == metrics_of(slurp(run_dir / "summary.csv")));
-  CHECK(runs.find(slurp(run_dir / "result.csv").substr(slurp(run_dir / "result.csv").find('\n') + 1)) !=
-        std::string::npos);
+  // result.csv: the header, the run's row (as in runs.csv), its scenario hash.
+  const std::string result = slurp(run_dir / "result.csv");
+  const std::size_t row_start = result.find('\n') + 1;
+  CHECK(runs.find(result.substr(row_start, result.find('\n', row_start) + 1 - row_start)) != std::string::npos);
   fs::remove_all(dir);
 }
 
