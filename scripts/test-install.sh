@@ -25,7 +25,9 @@ done
 echo "== cpack -G DEB"
 (cd "$build" && cpack -G DEB -B "$work/package" >/dev/null)
 deb="$(ls "$work"/package/obs_track_*.deb)"
-dpkg-deb --info "$deb" | grep -q "Depends:.*libsundials" || { echo "FAIL: $deb does not depend on SUNDIALS" >&2; dpkg-deb --info "$deb" >&2; exit 1; }
+# (Read whole first: grep -q stops early, and under pipefail dpkg-deb's SIGPIPE would fail the test.)
+info="$(dpkg-deb --info "$deb")"
+[[ "$info" == *"Depends:"*"libsundials"* ]] || { echo "FAIL: $deb does not depend on SUNDIALS" >&2; echo "$info" >&2; exit 1; }
 dpkg-deb -x "$deb" "$work/root"
 root_bin="$work/root/usr/bin/obs_track"
 [ -x "$root_bin" ] || { echo "FAIL: $deb has no usr/bin/obs_track" >&2; exit 1; }

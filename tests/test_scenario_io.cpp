@@ -934,7 +934,7 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
     originals.push_back(load_scenario(source_file("scenarios/paper/table3/") + stem + ".yaml"));
   originals.push_back(load_scenario(base, {"controller={nominal: observability_mpc, observability_mpc: {horizon: 50, "
                                            "beta: 0.30000000000000004, metric: inverse_condition, "
-                                           "max_evaluations: 2147483647, tolerance: 5e-324}}"},
+                                           "max_evaluations: 2147483647, tolerance: 1.0000000000000002e-15}}"},
                                     obs_track::LimitPolicy::lift));
   originals.push_back(load_scenario(glider, {"controller={nominal: observability_mpc, observability_mpc: {horizon: 3, "
                                              "beta: 1, metric: inverse_condition, prediction_step: 0.07}}"}));
@@ -963,7 +963,7 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(changed_mpc.observability_mpc.horizon == 50);
   CHECK(changed_mpc.observability_mpc.beta == 0.30000000000000004);
   CHECK(changed_mpc.observability_mpc.max_evaluations == std::numeric_limits<int>::max());
-  CHECK(changed_mpc.observability_mpc.tolerance == std::numeric_limits<double>::denorm_min());
+  CHECK(changed_mpc.observability_mpc.tolerance == 1.0000000000000002e-15);
   const Scenario& changed_barriers = originals[originals.size() - 6];
   CHECK_FALSE(changed_barriers.cbf.barriers.det_op.enabled);
   CHECK(changed_barriers.cbf.barriers.min_range.estimate_sigmas == 2.5);

@@ -4,8 +4,10 @@
 #include <iostream>
 #include <optional>
 
+#include "command_work_limit.hpp"
 #include "commands.hpp"
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/lock_file.hpp"
 #include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
@@ -19,7 +21,7 @@ namespace {
 struct RunOptions {
   std::string scenario;
   std::string out_dir;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::string> seed;  // checked by parse_seed_option
   std::vector<std::string> overrides;
   bool force = false;
 };
@@ -32,23 +34,31 @@ int run(const RunOptions& o) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   }
-  if (o.seed) sc.noise.seed = *o.seed;
+  if (o.seed && !parse_seed_option("run", *o.seed, sc.noise.seed)) return kExitBadInput;
+  if (!within_work_limit("run", {sc}, 1.0, o.force)) return kExitBadInput;
   // An unwritable or full output directory is found now, not after the run.
   const std::filesystem::path dir(o.out_dir);
-  bool created_dir = false;
+  io::CreatedDirectories created;
   try {
-    created_dir = io::check_output_directory(dir);
+    created = io::check_output_directory(dir);
   } catch (const std::exception& e) {
+    std::cerr << "obs_track run: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  // Two commands writing into one directory at once would mix their files.
+  std::optional<io::LockFile> lock;
+  try {
+    lock.emplace(io::lock_output_directory(dir));
+  } catch (const std::exception& e) {
+    io::remove_created(created);
     std::cerr << "obs_track run: " << e.what() << '\n';
     return kExitFailure;
   }
 
   // The timeseries is streamed to its temporary as the run goes (io/timeseries_writer.hpp) and
   // renamed into place only once everything else is computed; a failed or killed run leaves no
-  // partial file under a final name. summary.csv is the mark of a complete set: an earlier
-  // run's is removed before its other files are replaced, and the new one is written last, so
-  // a summary.csv that exists belongs with the files beside it.
-  auto cannot_write = [](const std::exception& e) {
+  // partial file under a final name.
+  auto cannot_write = [&](const std::exception& e) {
     std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
     return kExitFailure;
   };
@@ -57,15 +67,14 @@ int run(const RunOptions& o) {
   try {
     timeseries.emplace(dir / "timeseries.csv");
     result = run_closed_loop(sc, *timeseries);
+    check_finite(result.metrics, result.labels.barrier_names);  // exit 0 promises finite results
   } catch (const io::WriteError& e) {
     return cannot_write(e);
   } catch (const std::exception& e) {  // RunError; or std::bad_alloc for a run that --force let be too big
     std::cerr << o.scenario << ": run failed (seed " << sc.noise.seed << "): " << e.what() << '\n';
-    timeseries.reset();  // removes the temporary
-    if (created_dir) {
-      std::error_code ignored;
-      std::filesystem::remove(dir, ignored);  // ours and now empty: leave no trace of the run
-    }
+    timeseries.reset();           // removes the temporary
+    lock.reset();                 // removes its lock file
+    io::remove_created(created);  // ours and still empty (parents included): leave no trace of the run
     return kExitRunFailed;
   }
   const RunMetrics& metrics = result.metrics;
@@ -77,12 +86,16 @@ int run(const RunOptions& o) {
               << "), rotation drift " << h.rotation_drift_max << "; recorded in summary.csv (health_*)\n";
   }
 
+  // The three files are one set (io::write_files_atomic): the small ones are written and flushed
+  // to temporaries first (a full disk there leaves an earlier run's set whole), then
+  // summary.csv, the mark of a complete set, is removed, the streamed timeseries committed and
+  // the others renamed, summary.csv last: a summary.csv that exists belongs with its neighbours.
   try {
     io::SummaryRow row{o.scenario, result.labels, sc.noise.seed, metrics};
-    std::filesystem::remove(dir / "summary.csv");
-    timeseries->commit();
-    io::write_file_atomic(dir / "scenario.yaml", io::scenario_to_yaml(sc));
-    io::write_file_atomic(dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
+    timeseries->finish();
+    io::write_files_atomic({{dir / "scenario.yaml", io::scenario_to_yaml(sc)},
+                            {dir / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row)}},
+                           [&] { timeseries->commit(); });
   } catch (const std::exception& e) {
     return cannot_write(e);
   }

@@ -3,9 +3,12 @@
 // disk or a sweep killed midway leaves either the old file or the new one, never a truncated mix.
 
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace obs_track::io {
 
@@ -30,6 +33,7 @@ class AtomicFileWriter {
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
 
   void write(std::string_view contents);
+  void finish();  // flushes to the device and closes; commit() then only renames
   void commit();
   const std::filesystem::path& path() const { return path_; }
 
@@ -37,6 +41,7 @@ class AtomicFileWriter {
   std::filesystem::path path_, temporary_;
   int fd_ = -1;
   bool committed_ = false;
+  bool finished_ = false;
 };
 
 // Writes `contents` to a temporary file beside `path` (".NAME.<16 hex digits>.tmp", in the same
@@ -45,6 +50,18 @@ class AtomicFileWriter {
 // failure (a full disk at the write that fails; WriteError); the temporary is removed. Refuses to replace
 // anything but a regular file (a device such as /dev/full, a directory, a pipe).
 void write_file_atomic(const std::filesystem::path& path, std::string_view contents);
+
+// A set of files that belong together (a table and its markdown; a run's summary with its
+// timeseries): all are written and flushed to temporaries first, and only when every one of
+// them is complete are they renamed into place, in the order given. The last file marks the set
+// complete: an old one is removed before the others are renamed, so a kill among the renames
+// leaves a set without its mark, never an old mark beside new files. A failure while writing (a full disk) leaves every old file as it was and
+// no temporary. Refuses, before writing anything, if any path is not a regular file.
+// `before_renames`, when given, runs once every temporary is complete and the old mark removed,
+// just before the renames: a member of the set that was streamed (an AtomicFileWriter) is
+// committed there, so that a full disk while writing the others still leaves the old set whole.
+void write_files_atomic(const std::vector<std::pair<std::filesystem::path, std::string>>& files,
+                        const std::function<void()>& before_renames = {});
 
 // Writes all of `contents` to the open descriptor `fd` and flushes it (fsync), retrying short
 // writes. Throws std::runtime_error "cannot write 'NAME': write failed (REASON)" at the first

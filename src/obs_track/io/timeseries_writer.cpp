@@ -28,6 +28,11 @@ void TimeseriesWriter::flush() {
   block_.clear();
 }
 
+void TimeseriesWriter::finish() {
+  flush();
+  file_.finish();
+}
+
 void TimeseriesWriter::commit() {
   flush();
   file_.commit();

@@ -20,6 +20,9 @@ class TimeseriesWriter final : public SampleSink {
 
   void begin(const RunLabels& labels) override;
   void add(const SampleRecord& sample) override;  // throws WriteError (a full disk, say)
+  // Writes what is left and flushes it to the device, leaving only the rename to commit(): a
+  // full disk shows here, before anything of a set is replaced. Throws WriteError.
+  void finish();
   void commit();                                   // throws WriteError
 
  private:

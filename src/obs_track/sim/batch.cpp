@@ -16,6 +16,7 @@ std::vector<BatchOutcome> run_batch(const std::vector<Scenario>& runs, int jobs)
       // Statistics only: no rows are kept, so a batch's memory does not grow with run length.
       DiscardingSink rows;
       RunResult result = run_closed_loop(runs[i], rows);
+      check_finite(result.metrics, result.labels.barrier_names);
       out[i].metrics = result.metrics;
       out[i].labels = std::move(result.labels);
     } catch (const std::exception& e) {

@@ -2,6 +2,8 @@
 // The statistics of paper Tables I-III over one run (docs/model/scores.md, "Error metrics",
 // "Observability score").
 
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -111,6 +113,22 @@ class MetricsAccumulator {
 
 // The statistics of a stored record (a MetricsAccumulator over its rows).
 RunMetrics compute_metrics(const RunRecord& record);
+
+// The promise behind exit 0: every result column is finite, except the columns of a barrier
+// the run's filter does not have, which are NaN by design. The first column that breaks it
+// ("obs_score_s is inf"), or nullopt.
+std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std::vector<std::string>& barrier_names);
+
+// compute_metrics, then nonfinite_column: throws NonfiniteResult "non-finite result: COLUMN is
+// VALUE (the scenario's values are beyond what the numerics can carry)" instead of returning
+// such metrics, so a run that produced one fails (exit 3) with the reason.
+class NonfiniteResult : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+RunMetrics checked_metrics(const RunRecord& record);
+// The same check on metrics accumulated on line (a streamed run): throws NonfiniteResult.
+void check_finite(const RunMetrics& metrics, const std::vector<std::string>& barrier_names);
 
 // Trapezoidal integral of samples y at uniformly or non-uniformly spaced times t.
 double trapezoid(const std::vector<double>& t, const std::vector<double>& y);
