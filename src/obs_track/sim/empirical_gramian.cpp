@@ -8,8 +8,8 @@ namespace obs_track {
 namespace {
 
 // One sample's term of W: dY^T dY dt with dY the outputs' differences of the +-epsilon
-// perturbations of the horizontal position: the very expression empirical_gramian() adds up,
-// so that the online score is bit-identical to its window sum (tests/test_empirical_gramian.cpp).
+// perturbations of the horizontal position. empirical_gramian() adds these up, so the online
+// score is bit-identical to its window sum (tests/test_empirical_gramian.cpp).
 Eigen::Matrix2d gramian_term(const Vehicle& vehicle, const TargetPath& target, const SampleRecord& s, double dt,
                              double epsilon) {
   const TargetState tg = target.at(s.t);
@@ -49,20 +49,7 @@ Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const TargetPath& targ
                                   const std::vector<SampleRecord>& samples, std::size_t first, std::size_t last,
                                   double dt, double epsilon) {
   Eigen::Matrix2d W = Eigen::Matrix2d::Zero();
-  for (std::size_t j = first; j <= last; ++j) {
-    const SampleRecord& s = samples[j];
-    const TargetState tg = target.at(s.t);
-    Eigen::MatrixXd dY;
-    for (int axis = 0; axis < 2; ++axis) {
-      Eigen::VectorXd plus = s.true_state, minus = s.true_state;
-      plus[axis] += epsilon;
-      minus[axis] -= epsilon;
-      const Eigen::VectorXd d = vehicle.measure(plus, tg) - vehicle.measure(minus, tg);
-      if (axis == 0) dY.resize(d.size(), 2);
-      dY.col(axis) = d;
-    }
-    W += dY.transpose() * dY * dt;
-  }
+  for (std::size_t j = first; j <= last; ++j) W += gramian_term(vehicle, target, samples[j], dt, epsilon);
   return W / (4.0 * epsilon * epsilon);
 }
 
