@@ -74,7 +74,8 @@ BarrierList four_barriers() {
 
 TEST_CASE("the small QP allocates nothing, infeasible problems and the fallback included", "[small_qp][allocations]") {
 #ifdef OBS_TRACK_NO_MALLOC_COUNT
-  SKIP("malloc is not counted under a sanitizer");
+  WARN("malloc is not counted under a sanitizer: the Release suite counts it");
+  return;
 #endif
   REQUIRE(count_allocations([] { void* p = std::malloc(16); std::free(p); }) == 1);  // the counter counts
   test::RandomPoints rng(4);
@@ -111,7 +112,8 @@ TEST_CASE("the small QP allocates nothing, infeasible problems and the fallback 
 
 TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers][filter][allocations]") {
 #ifdef OBS_TRACK_NO_MALLOC_COUNT
-  SKIP("malloc is not counted under a sanitizer");
+  WARN("malloc is not counted under a sanitizer: the Release suite counts it");
+  return;
 #endif
   MultiBarrierFilter filter(four_barriers());
   const InputBox box{Eigen::Vector2d(-0.3, -0.785), Eigen::Vector2d(0.3, 0.785)};
