@@ -33,11 +33,15 @@ EmpiricalGramianWindow::EmpiricalGramianWindow(const Vehicle& vehicle, const Tar
       target_(target),
       dt_(dt),
       epsilon_(settings.epsilon),
-      terms_(static_cast<std::size_t>(std::max(1, settings.window))) {}
+      window_(static_cast<std::size_t>(std::max(1, settings.window))) {}
 
 double EmpiricalGramianWindow::add(const SampleRecord& sample) {
-  const std::size_t n = terms_.size();
-  terms_[count_ % n] = gramian_term(vehicle_, target_, sample, dt_, epsilon_);
+  const std::size_t n = window_;
+  if (terms_.size() < n) {
+    terms_.push_back(gramian_term(vehicle_, target_, sample, dt_, epsilon_));  // count_ % n == count_ here
+  } else {
+    terms_[count_ % n] = gramian_term(vehicle_, target_, sample, dt_, epsilon_);
+  }
   ++count_;
   const std::size_t in_window = std::min(count_, n);
   Eigen::Matrix2d W = Eigen::Matrix2d::Zero();

@@ -57,7 +57,10 @@ class EmpiricalGramianWindow {
   const Vehicle& vehicle_;
   const TargetPath& target_;
   double dt_, epsilon_;
-  std::vector<Eigen::Matrix2d> terms_;  // ring: the last `window` terms
+  std::size_t window_;
+  // Ring of the last `window_` terms. It grows as samples come: a window longer than the run
+  // (allowed, up to the work limit) must not allocate for samples that never come.
+  std::vector<Eigen::Matrix2d> terms_;
   std::size_t count_ = 0;
 };
 
