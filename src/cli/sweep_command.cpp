@@ -85,6 +85,24 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
   return outcome.metrics.has_value();
 }
 
+// Runs the checks (or the set-up) of a sweep's directory: nullopt when they pass, else the exit
+// code after reporting: 2 for a directory that holds another sweep's plan, 1 for anything else
+// (a lock held, a path that is not a directory). The dry run and the real sweep share it, so
+// they give the same verdict.
+template <class Checks>
+std::optional<int> refusal_of(Checks checks) {
+  try {
+    checks();
+    return std::nullopt;
+  } catch (const sweep::PlanMismatch& e) {
+    std::cerr << "obs_track sweep: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track sweep: " << e.what() << '\n';
+    return kExitFailure;
+  }
+}
+
 int run(const SweepOptions& o) {
   if (!jobs_ok("sweep", o.jobs)) return kExitBadInput;
   std::optional<sweep::Shard> shard;
@@ -109,19 +127,14 @@ int run(const SweepOptions& o) {
   if (o.dry_run) {
     // The real sweep's checks, in its order, without writing anything: the same refusal (or
     // none) with the same message and exit code.
-    try {
-      std::error_code error;
-      if (fs::exists(dir, error) && !fs::is_directory(dir, error))
-        throw std::runtime_error("cannot create directory '" + o.out_dir + "': it exists and is not a directory");
-      sweep::DirectoryLock::check_free(dir, shard);
-      sweep::check_plan(dir, sweep::plan_csv(plan));
-    } catch (const sweep::PlanMismatch& e) {
-      std::cerr << "obs_track sweep: " << e.what() << '\n';
-      return kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "obs_track sweep: " << e.what() << '\n';
-      return kExitFailure;
-    }
+    if (const std::optional<int> refused = refusal_of([&] {
+          std::error_code error;
+          if (fs::exists(dir, error) && !fs::is_directory(dir, error))
+            throw std::runtime_error("cannot create directory '" + o.out_dir + "': it exists and is not a directory");
+          sweep::DirectoryLock::check_free(dir, shard);
+          sweep::check_plan(dir, sweep::plan_csv(plan));
+        }))
+      return *refused;
     std::size_t finished = 0;
     for (const sweep::PlannedRun& r : plan.runs) finished += sweep::run_finished(dir, plan, r);
     std::printf("%s: %zu runs (%zu grid points x %zu seeds), %zu already finished in %s\n", spec.name.c_str(),
@@ -130,17 +143,12 @@ int run(const SweepOptions& o) {
     return kExitOk;
   }
   std::optional<sweep::DirectoryLock> lock;
-  try {
-    lock.emplace(sweep::DirectoryLock::acquire(dir, shard));
-    sweep::prepare_plan(dir, sweep::plan_csv(plan));
-    if (!shard) sweep::remove_temporaries(dir);  // only a whole sweep owns DIR's own files
-  } catch (const sweep::PlanMismatch& e) {
-    std::cerr << "obs_track sweep: " << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "obs_track sweep: " << e.what() << '\n';
-    return kExitFailure;
-  }
+  if (const std::optional<int> refused = refusal_of([&] {
+        lock.emplace(sweep::DirectoryLock::acquire(dir, shard));
+        sweep::prepare_plan(dir, sweep::plan_csv(plan));
+        if (!shard) sweep::remove_temporaries(dir);  // only a whole sweep owns DIR's own files
+      }))
+    return *refused;
 
   std::vector<const sweep::PlannedRun*> todo;
   std::size_t mine = 0;
