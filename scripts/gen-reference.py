@@ -1,18 +1,19 @@
 #!/usr/bin/env python3
-"""Generates docs/reference/{scenario-keys,output-columns,cli}.md from obs_track itself.
+"""Generates docs/reference/{scenario-keys,output-columns,cli}.md, configs/*.yaml and
+fuzz/scenario.dict from obs_track itself.
 
-- scenario-keys.md: every key of configs/unicycle.yaml and configs/glider.yaml (which the test
-  suite keeps equal to the built-in defaults), with its default and the comment that states its
-  unit, range and meaning. The key set is checked against the resolved scenario.yaml that
-  `obs_track run` writes for each config, so a key the schema reads but the configs do not
-  list (or the reverse) fails.
+- scenario-keys.md: every key as declared once in the code (`obs_track keys`), with its default
+  for each vehicle, unit, range (and the reason for its bounds) and meaning.
+- configs/unicycle.yaml, configs/glider.yaml: `obs_track keys --config VEHICLE`, the same
+  declarations as commented defaults (the test suite also loads them against the defaults).
+- fuzz/scenario.dict: every declared key name and enum value, and YAML's own tokens.
 - output-columns.md: the columns of summary.csv and timeseries.csv as obs_track writes them
   (short runs of both vehicles with every barrier), described by docs/reference/src/columns.txt;
   a written column without a description, or a description of a column no longer written, fails.
 - cli.md: `obs_track --help` and every subcommand's `--help`.
 
 Usage: gen-reference.py OBS_TRACK_BINARY [--check]
-With --check nothing is written; the exit code is 1 when a page differs from what would be
+With --check nothing is written; the exit code is 1 when a file differs from what would be
 generated (ctest: docs_reference_current).
 """
 import os
@@ -33,53 +34,6 @@ def fail(message):
     sys.exit(1)
 
 
-def parse_config(path):
-    """Leaf and section keys of a block-style YAML config: {dotted: (value, comment)}, in order."""
-    keys = {}
-    order = []
-    stack = []  # (indent, name)
-    last = None
-    for raw in open(path, encoding="utf-8"):
-        line = raw.rstrip("\n")
-        stripped = line.strip()
-        if not stripped:
-            continue
-        if stripped.startswith("#"):
-            # A comment indented under a key's comment continues it; one at column 0 is prose.
-            if last is not None and not line.startswith("#"):
-                value, comment = keys[last]
-                keys[last] = (value, (comment + " " + stripped[1:].strip()).strip())
-            continue
-        m = re.match(r"^(\s*)([A-Za-z0-9_]+):\s*(.*)$", line)
-        if not m:
-            fail(f"{path}: cannot read line: {line}")
-        indent, name, rest = len(m.group(1)), m.group(2), m.group(3)
-        value, comment = rest, ""
-        # The comment starts at the first '#' preceded by a space, outside quotes.
-        in_quote = False
-        for i, c in enumerate(rest):
-            if c == '"':
-                in_quote = not in_quote
-            if c == "#" and not in_quote and (i == 0 or rest[i - 1] == " "):
-                value, comment = rest[:i].strip(), rest[i + 1:].strip()
-                break
-        value = value.strip()
-        while stack and stack[-1][0] >= indent:
-            stack.pop()
-        dotted = ".".join([s[1] for s in stack] + [name])
-        keys[dotted] = (value, comment)
-        order.append(dotted)
-        last = dotted
-        if value == "":
-            stack.append((indent, name))
-    return order, keys
-
-
-def leaf_keys(order, keys):
-    sections = {k.rsplit(".", 1)[0] for k in order if "." in k}
-    return [k for k in order if k not in sections]
-
-
 def run(args, **kw):
     return subprocess.run(args, capture_output=True, text=True, **kw)
 
@@ -97,77 +51,106 @@ def header_of(path):
         return f.readline().strip().split(",")
 
 
-def scenario_keys_page(binary, workdir):
-    configs = {v: parse_config(os.path.join(ROOT, "configs", v + ".yaml")) for v in ("unicycle", "glider")}
-    for vehicle, (order, keys) in configs.items():
-        resolved = os.path.join(short_run(binary, os.path.join(ROOT, "configs", vehicle + ".yaml"), workdir,
-                                          "keys_" + vehicle), "scenario.yaml")
-        r_order, r_keys = parse_config(resolved)
-        have, want = set(leaf_keys(order, keys)), set(leaf_keys(r_order, r_keys))
-        # The resolved file may name the run's source; the config's `name` is the vehicle's.
-        if have - want:
-            fail(f"configs/{vehicle}.yaml lists keys the resolved scenario does not have: {sorted(have - want)}")
-        if want - have:
-            fail(f"configs/{vehicle}.yaml misses keys obs_track reads: {sorted(want - have)}")
-    u_order, u_keys = configs["unicycle"]
-    g_order, g_keys = configs["glider"]
-    merged = list(u_order) + [k for k in g_order if k not in u_keys]
-    lines = [HEADER.format(src="configs/unicycle.yaml and configs/glider.yaml"),
-             "# Scenario keys\n\n",
-             "Every key a scenario file may set, with its default for each vehicle (`-`: the key does not\n"
-             "exist for that vehicle) and its unit, range and meaning as `configs/*.yaml` state them. Every\n"
-             "key is optional except `schema_version`; an unknown key is an error. A list is written\n"
-             "`[a, b]`. Keys are dotted paths: `filter.barriers.min_range.distance` is `distance` in\n"
-             "section `min_range` of section `barriers` of section `filter`, and `--set` takes the same path.\n"
-             "The testing aid `fault.nonfinite_derivative_at` (a time in s from which the plant's derivative\n"
-             "is NaN, to produce a failing run on purpose) is never written unless set.\n\n"]
-    section = None
-    for key in merged:
-        top = key.split(".")[0]
-        is_section = (u_keys.get(key, g_keys.get(key, ("", "")))[0] == "")
-        if top != section:
-            section = top
-            lines.append(f"\n## `{top}`\n\n")
-            if is_section:
-                comment = u_keys.get(key, ("", ""))[1] or g_keys.get(key, ("", ""))[1]
-                if comment:
-                    lines.append(comment.replace("|", "\\|") + "\n\n")
-            lines.append("| key | unicycle | glider | unit, range and meaning |\n|---|---|---|---|\n")
-            if is_section:
-                continue
-        if is_section:
-            continue
-
-        def cell(keys):
-            if key not in keys:
-                return "-"
-            return "`" + keys[key][0].replace("|", "\\|") + "`"
-        meaning = u_keys.get(key, ("", ""))[1]
-        g_meaning = g_keys.get(key, ("", ""))[1]
-        if not meaning or (g_meaning and g_meaning != meaning):
-            meaning = (meaning + ("; glider: " if meaning else "") + g_meaning) if g_meaning else meaning
-        lines.append(f"| `{key}` | {cell(u_keys)} | {cell(g_keys)} | {meaning.replace('|', chr(92) + '|')} |\n")
-    lines.append(declared_keys_section(binary))
-    return "".join(lines)
-
-
-def declared_keys_section(binary):
-    """The keys that parts declare once in the code (`obs_track keys`): the target paths."""
+def declared_keys(binary):
+    """`obs_track keys`: one dict per declared key or section, in declaration order."""
     r = run([binary, "keys"])
     if r.returncode != 0:
         fail(f"obs_track keys failed: {r.stderr.strip()}")
-    rows = [line.split("\t") for line in r.stdout.splitlines()[1:] if line]
-    out = ["\n## Target paths\n\n",
-           "`target.type` picks the path; each path's keys are declared once beside it in\n"
-           "`src/obs_track/targets/` (this table is `obs_track keys`). The defaults are those of a scenario\n"
-           "that names the type and nothing else (the figure-8's glider amplitudes are 4 m x 2 m).\n"]
+    lines = r.stdout.splitlines()
+    names = lines[0].split("\t")
+    return [dict(zip(names, line.split("\t"))) for line in lines[1:] if line]
+
+
+def md(text):
+    return text.replace("|", "\\|")
+
+
+def scenario_keys_page(binary):
+    rows = declared_keys(binary)
+    vehicles = []
+    for r in rows:
+        if r["vehicle"] not in vehicles:
+            vehicles.append(r["vehicle"])
+    # Merge the vehicles' rows of one key (in the first order seen), per section label.
+    order, merged = [], {}
+    for r in rows:
+        ident = (r["section"], r["key"])
+        if ident not in merged:
+            merged[ident] = {}
+            order.append(ident)
+        merged[ident][r["vehicle"]] = r
+    lines = [HEADER.format(src="`obs_track keys` (the keys' declarations, src/obs_track/scenario/scenario_keys.hpp)"),
+             "# Scenario keys\n\n",
+             "Every key a scenario file may set, as declared once beside its part in the code: its default for\n"
+             "each vehicle (`-`: the key does not exist for that vehicle), unit, allowed range (with the reason\n"
+             "for its bounds) and meaning. `configs/unicycle.yaml` and `configs/glider.yaml` are the same\n"
+             "declarations written as commented files (`obs_track keys --config VEHICLE`). Every key is\n"
+             "optional except `schema_version`; an unknown key is an error, and so is a value outside its\n"
+             "range: `(0, 100]` excludes 0 and includes 100; `any` is any number of magnitude at most 1e9.\n"
+             "A list is written `[a, b]`. Keys are dotted paths: `filter.barriers.min_range.distance` is\n"
+             "`distance` in section `min_range` of section `barriers` of section `filter`, and `--set` takes\n"
+             "the same path. Checks that span several keys (a duration that is a whole number of steps, a trim\n"
+             "input inside the input box) and the work limits (lifted by `--force`) come on top of the ranges.\n"
+             "The testing aid `fault.nonfinite_derivative_at` is never written unless set.\n"
+             "`target.type` picks the path; each path's keys are listed under its own heading, with the\n"
+             "defaults of a scenario that names the type and nothing else.\n"]
     section = None
-    for sec, key, default, unit, rng, meaning in rows:
-        if sec != section:
-            section = sec
-            out.append(f"\n### {sec}\n\n| key | default | unit | range | meaning |\n|---|---|---|---|---|\n")
-        out.append(f"| `{key}` | `{default}` | {unit} | {rng} | {meaning} |\n")
-    return "".join(out)
+    head = "| key | " + " | ".join(vehicles) + " | unit | range | meaning |\n|" + "---|" * (len(vehicles) + 4) + "\n"
+    for ident in order:
+        label, key = ident
+        per = merged[ident]
+        first = next(iter(per.values()))
+        if label != section:
+            section = label
+            lines.append(f"\n## `{label}`\n\n" if "(" not in label else f"\n### `{label}`\n\n")
+            if first["range"] == "section" and first["key"] == label:
+                lines.append(md(first["meaning"]) + "\n\n")
+                lines.append(head)
+                continue
+            lines.append(head)
+        if first["range"] == "section" and first["key"] == label:
+            continue
+
+        def joined(field):
+            values = {v: per[v][field] for v in vehicles if v in per}
+            distinct = list(dict.fromkeys(values.values()))
+            if len(distinct) == 1:
+                return md(distinct[0])
+            return "; ".join(f"{v}: {md(t)}" for v, t in values.items())
+        cells = [f"`{md(per[v]['default'])}`" if v in per and per[v]["range"] != "section" else
+                 ("section" if v in per else "-") for v in vehicles]
+        lines.append(f"| `{key}` | " + " | ".join(cells) + f" | {joined('unit')} | {joined('range')} | {joined('meaning')} |\n")
+    return "".join(lines)
+
+
+def config_files(binary):
+    """configs/VEHICLE.yaml: `obs_track keys --config VEHICLE`."""
+    out = {}
+    vehicles = list(dict.fromkeys(r["vehicle"] for r in declared_keys(binary)))
+    for vehicle in vehicles:
+        r = run([binary, "keys", "--config", vehicle])
+        if r.returncode != 0:
+            fail(f"obs_track keys --config {vehicle} failed: {r.stderr.strip()}")
+        out[os.path.join("configs", vehicle + ".yaml")] = r.stdout
+    return out
+
+
+YAML_TOKENS = ["true", "false", ".nan", ".inf", "-.inf", "1e308", "~", "null", ": ", "\\x0a", "- ", "[", "]", "{", "}", ", ", "&a",
+               "*a", "!!str", "\\x22", "'", "---", "...", "#", "|", ">"]
+
+
+def fuzz_dictionary(binary):
+    """fuzz/scenario.dict: every declared key name and enum value, then YAML's own tokens."""
+    words = set()
+    for r in declared_keys(binary):
+        words.add(r["key"].rsplit(".", 1)[-1])
+        if r["range"].startswith("one of "):
+            words.update(v.strip() for v in r["range"][len("one of "):].split(","))
+    text = ["# libFuzzer dictionary: the scenario schema's keys and values (generated by scripts/gen-reference.py\n",
+            "# from `obs_track keys`; do not edit), and YAML's own tokens.\n"]
+    text += [f'"{w}"\n' for w in sorted(words)]
+    text += [f'"{t}"\n' for t in YAML_TOKENS]
+    return "".join(text)
 
 
 def read_columns():
@@ -260,13 +243,15 @@ def main():
     binary = os.path.abspath(args[0])
     with tempfile.TemporaryDirectory() as work:
         pages = {
-            "scenario-keys.md": scenario_keys_page(binary, work),
-            "output-columns.md": output_columns_page(binary, work),
-            "cli.md": cli_page(binary),
+            os.path.join(REF, "scenario-keys.md"): scenario_keys_page(binary),
+            os.path.join(REF, "output-columns.md"): output_columns_page(binary, work),
+            os.path.join(REF, "cli.md"): cli_page(binary),
+            os.path.join(ROOT, "fuzz", "scenario.dict"): fuzz_dictionary(binary),
         }
+        pages.update({os.path.join(ROOT, p): t for p, t in config_files(binary).items()})
     stale = []
-    for name, text in pages.items():
-        path = os.path.join(REF, name)
+    for path, text in pages.items():
+        name = os.path.relpath(path, ROOT)
         old = open(path, encoding="utf-8").read() if os.path.exists(path) else None
         if old == text:
             continue
@@ -276,9 +261,9 @@ def main():
             with open(path + ".tmp", "w", encoding="utf-8") as f:
                 f.write(text)
             os.replace(path + ".tmp", path)
-            print(f"wrote docs/reference/{name}")
+            print(f"wrote {name}")
     if stale:
-        fail("out of date (run scripts/gen-reference.py build/obs_track): " + ", ".join("docs/reference/" + s for s in stale))
+        fail("out of date (run scripts/gen-reference.py build/obs_track): " + ", ".join(stale))
 
 
 if __name__ == "__main__":

@@ -8,8 +8,9 @@
 //   exit 3: the run threw (a solver failure, a non-finite result) with a one-line reason;
 //   exit 0: every result column finite, or NaN by design (the columns of an absent barrier).
 // Runs are three samples long (simulation.duration = 2 dt), so a few thousand cases take
-// seconds. OBS_TRACK_NUMERIC_KEY_DRAWS=N adds N log-uniform draws inside each key's range
-// (scripts/fuzz.sh runs it so).
+// seconds. Each key also gets draws inside its declared range and outside it: one each by
+// default, N each with OBS_TRACK_NUMERIC_KEY_DRAWS=N (scripts/fuzz.sh runs it so). A value
+// outside must be refused (exit 2) with the key's path in its one line.
 
 #include <catch2/catch.hpp>
 #include <algorithm>
@@ -81,23 +82,42 @@ std::string integer_text(const std::string& bound, int delta) {
   return below ? "-" + out : out;
 }
 
-// The values tried for `key`: each end, just past it, and the special doubles.
-std::vector<std::string> values_for(const NumericKey& key, std::mt19937_64& rng, int draws) {
-  std::vector<std::string> values{".nan", "nan", ".inf", "-.inf", "-0", "1e308", "5e-324", "-5e-324"};
+// The values tried for `key`: each end, just past it, and the special doubles; then `draws`
+// values inside its declared range (log-uniform over the magnitudes, either sign where it
+// allows) and `draws` outside it (beyond the upper end by up to 1e3 times, below the lower).
+// Each value with whether it lies outside the declared range (and so must be refused).
+struct Value {
+  std::string text;
+  bool outside = false;
+};
+
+std::vector<Value> values_for(const NumericKey& key, std::mt19937_64& rng, int draws) {
+  std::vector<Value> values{{".nan", true}, {"nan", false}, {".inf", true}, {"-.inf", true}, {"-0", false},
+                            {"1e308", true}, {"5e-324", false}, {"-5e-324", false}};
   if (key.integer) {
     for (const std::string* bound : {&key.min_text, &key.max_text})
-      for (int delta : {-1, 0, 1}) values.push_back(integer_text(*bound, delta));
+      for (int delta : {-1, 0, 1}) values.push_back({integer_text(*bound, delta), false});
+    values[values.size() - 6].outside = values.back().outside = true;  // min - 1, max + 1
     return values;
   }
   const double lo = key.min, hi = key.max;
-  for (double v : {lo, std::nextafter(lo, -INFINITY), hi, std::nextafter(hi, INFINITY)}) values.push_back(real_text(v));
-  if (key.min_open) values.push_back(real_text(std::nextafter(lo, INFINITY)));  // the least value inside (0, max]
-  // Log-uniform draws over the magnitudes inside the range, either sign where it allows.
-  std::uniform_real_distribution<double> exponent(-300.0, std::log10(std::max(std::abs(lo), std::abs(hi))));
+  values.push_back({real_text(lo), key.min_open});
+  values.push_back({real_text(std::nextafter(lo, -INFINITY)), true});
+  values.push_back({real_text(hi), key.max_open});
+  values.push_back({real_text(std::nextafter(hi, INFINITY)), true});
+  if (key.min_open) values.push_back({real_text(std::nextafter(lo, INFINITY))});  // the least value inside (0, max]
+  if (key.max_open) values.push_back({real_text(std::nextafter(hi, -INFINITY))});  // the largest inside [0, 1)
+  const double top = std::max(std::abs(lo), std::abs(hi));
+  const double bottom = lo > 0 ? lo : 1e-300;
+  std::uniform_real_distribution<double> exponent(std::log10(bottom), std::log10(top));
+  std::uniform_real_distribution<double> beyond(0.0, 3.0);
   for (int i = 0; i < draws; ++i) {
     double v = std::pow(10.0, exponent(rng));
     if (lo < 0 && (rng() & 1)) v = -v;
-    values.push_back(real_text(std::clamp(v, lo, hi)));
+    values.push_back({real_text(std::clamp(v, lo, hi))});
+    // Outside: past the upper end, or below the lower end (a negative value where it has none).
+    const double out = (rng() & 1) ? hi * std::pow(10.0, beyond(rng)) + 1.0 : (lo > 0 ? lo / 2 : lo - 1.0 - std::abs(lo) * beyond(rng));
+    values.push_back({real_text(out), true});
   }
   return values;
 }
@@ -117,9 +137,17 @@ struct Tally {
 };
 
 // One case as the executable would end it; a broken property fails the test with its input.
-void check_case(const std::string& text, const std::string& name, const std::vector<std::string>& overrides, Tally& tally) {
+// `refused_key`: the value lies outside the key's range, so it must be refused with a line
+// naming the key.
+void check_case(const std::string& text, const std::string& name, const std::vector<std::string>& overrides, Tally& tally,
+                const std::string& refused_key = "") {
   INFO(name << " --set " << overrides.back());
   const std::vector<std::string> problems = obs_track::io::validate_scenario_text(text, name, overrides);
+  if (!refused_key.empty()) {
+    REQUIRE(!problems.empty());
+    CHECK(std::any_of(problems.begin(), problems.end(),
+                      [&](const std::string& p) { return p.find(": " + refused_key) != std::string::npos; }));
+  }
   if (!problems.empty()) {
     for (const std::string& p : problems) {
       INFO(p);
@@ -152,7 +180,7 @@ void check_case(const std::string& text, const std::string& name, const std::vec
 TEST_CASE("every numeric key at and past the ends of its range, and the special doubles, end in exit 0, 2 or 3",
           "[io][hardening][numeric_keys]") {
   const char* env = std::getenv("OBS_TRACK_NUMERIC_KEY_DRAWS");
-  const int draws = env ? std::atoi(env) : 0;
+  const int draws = env ? std::atoi(env) : 1;
   std::mt19937_64 rng(13);
   int cases = 0;
   // One scenario per vehicle with every key, and per vehicle its observability MPC with the
@@ -178,11 +206,11 @@ TEST_CASE("every numeric key at and past the ends of its range, and the special 
       const std::string list = key.path.substr(0, key.path.find('['));
       if (!list.starts_with(prefix) || !done.insert(list).second) continue;  // a list once, all its items together
       const bool duration_key = key.path == "simulation.duration";
-      for (const std::string& value : values_for(key, rng, draws)) {
+      for (const Value& value : values_for(key, rng, draws)) {
         std::vector<std::string> overrides;
         if (!duration_key) overrides.push_back(short_run);
-        overrides.push_back(override_for(key, value, list_sizes));
-        check_case(text, "base.yaml", overrides, tally);
+        overrides.push_back(override_for(key, value.text, list_sizes));
+        check_case(text, "base.yaml", overrides, tally, value.outside ? list : "");
         ++cases;
       }
     }

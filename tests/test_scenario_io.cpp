@@ -22,6 +22,7 @@
 
 #include "obs_track/io/atomic_file.hpp"
 #include "obs_track/io/did_you_mean.hpp"
+#include "obs_track/io/declared_keys.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/scenario/scenario.hpp"
 
@@ -322,14 +323,17 @@ TEST_CASE("an unknown key gets a 'did you mean' among the keys valid at its leve
   {
     const auto [path, message] =
         one_problem(dir, "schema_version: 1\ncontroller:\n  observability_mpc:\n    horizn: 4\n");
-    CHECK(message == path + ":4:5: unknown key 'controller.observability_mpc.horizn' (did you mean 'horizon'?)");
+    // Its keys differ between the vehicles (the glider's prediction_step), so it says which it judged.
+    CHECK(message == path + ":4:5: unknown key 'controller.observability_mpc.horizn' for vehicle.type unicycle "
+                            "(did you mean 'horizon'?)");
   }
   {
     // The RK4 step of the prediction exists only for the glider.
     const auto [path, message] =
         one_problem(dir, "schema_version: 1\ncontroller:\n  observability_mpc:\n    prediction_step: 0.1\n");
-    CHECK(message == path + ":4:5: unknown key 'controller.observability_mpc.prediction_step' "
-                            "(valid here: horizon, beta, metric, max_evaluations, tolerance)");
+    CHECK(message == path + ":4:5: unknown key 'controller.observability_mpc.prediction_step' for vehicle.type "
+                            "unicycle (it is for vehicle.type glider; valid here: horizon, beta, metric, "
+                            "max_evaluations, tolerance)");
   }
 }
 
@@ -363,7 +367,7 @@ TEST_CASE("the scores section takes gramian_window and gramian_perturbation only
   CHECK(overridden.scores.gramian_perturbation == 0.2);
   const std::vector<std::string> problems = validate_scenario(path, {"scores.gramian_perturbation=0"});
   REQUIRE(problems.size() == 1);
-  CHECK_THAT(problems[0], Contains("--set scores.gramian_perturbation=0: scores.gramian_perturbation: expected a number > 0, got '0'"));
+  CHECK_THAT(problems[0], Contains("--set scores.gramian_perturbation=0: scores.gramian_perturbation: expected a number in [1e-09, 10000] (m: the central difference of ranges of metres needs a perturbation far above their 1e-16 m spacing, and one of 10 km is no derivative), got '0'"));
 }
 
 TEST_CASE("a duplicate key is reported at its second occurrence", "[io]") {
@@ -461,9 +465,9 @@ TEST_CASE("values out of range say what range is expected", "[io]") {
       {"controller:\n  observability_mpc:\n    max_evaluations: 0\n",
        "4:22: controller.observability_mpc.max_evaluations: expected an integer >= 1, got '0'"},
       {"controller:\n  observability_mpc:\n    tolerance: 0\n",
-       "4:16: controller.observability_mpc.tolerance: expected a number > 0, got '0'"},
+       "4:16: controller.observability_mpc.tolerance: expected a number in [1e-15, 1] (relative: below double precision SLSQP cannot meet it and runs to max_evaluations; 1 is the whole input), got '0'"},
       {"controller:\n  observability_mpc:\n    tolerance: -1e-8\n",
-       "4:16: controller.observability_mpc.tolerance: expected a number > 0, got '-1e-8'"},
+       "4:16: controller.observability_mpc.tolerance: expected a number in [1e-15, 1] (relative: below double precision SLSQP cannot meet it and runs to max_evaluations; 1 is the whole input), got '-1e-8'"},
       {"filter:\n  type: cbff\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'cbff' (did you mean 'cbf'?)"},
       {"filter:\n  type: CBF\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'CBF' (did you mean 'cbf'?)"},
       {"integrator:\n  method: rk4\n", "3:11: integrator.method: expected one of 'adams', 'bdf', got 'rk4'"},
@@ -476,9 +480,9 @@ TEST_CASE("values out of range say what range is expected", "[io]") {
        "3:13: simulation.duration: expected a whole multiple of simulation.dt = 0.2 (0.5 steps), got '0.1'"},
       {"scores:\n  gramian_window: 1\n", "3:19: scores.gramian_window: expected an integer >= 2, got '1'"},
       {"scores:\n  gramian_window: -10\n", "3:19: scores.gramian_window: expected an integer >= 2, got '-10'"},
-      {"scores:\n  gramian_perturbation: 0\n", "3:25: scores.gramian_perturbation: expected a number > 0, got '0'"},
+      {"scores:\n  gramian_perturbation: 0\n", "3:25: scores.gramian_perturbation: expected a number in [1e-09, 10000] (m: the central difference of ranges of metres needs a perturbation far above their 1e-16 m spacing, and one of 10 km is no derivative), got '0'"},
       {"scores:\n  gramian_perturbation: -0.01\n",
-       "3:25: scores.gramian_perturbation: expected a number > 0, got '-0.01'"},
+       "3:25: scores.gramian_perturbation: expected a number in [1e-09, 10000] (m: the central difference of ranges of metres needs a perturbation far above their 1e-16 m spacing, and one of 10 km is no derivative), got '-0.01'"},
       {"scores:\n  gramian_perturbation: .inf\n",
        "3:25: scores.gramian_perturbation: expected a finite number, got '.inf'"},
   };
@@ -846,6 +850,13 @@ TEST_CASE("configs/unicycle.yaml and configs/glider.yaml are exactly the built-i
     collect_key_paths(YAML::LoadFile(path), "", config_keys);
     collect_key_paths(YAML::Load(scenario_to_yaml(loaded)), "", resolved_keys);
     CHECK(config_keys == resolved_keys);
+
+    // And it is the keys' declarations written out, units, ranges and meanings included
+    // (regenerate with scripts/gen-reference.py).
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    CHECK(text.str() == obs_track::io::default_config(vehicle));
   }
 }
 

@@ -75,9 +75,9 @@ TEST_CASE("a Gramian window longer than the run costs the whole run, so it is wi
 }
 
 TEST_CASE("a limit exceeded by an override names the --set argument", "[io][limits]") {
-  const auto problems = validate_scenario_text(kHeader, "x.yaml", {"simulation.duration=1e9"});
+  const auto problems = validate_scenario_text(kHeader, "x.yaml", {"simulation.duration=1e7"});
   REQUIRE(problems.size() == 1);
-  CHECK_THAT(problems[0], Contains("--set simulation.duration=1e9: simulation.duration: 5e+09 samples"));
+  CHECK_THAT(problems[0], Contains("--set simulation.duration=1e7: simulation.duration: 5e+07 samples"));
 }
 
 TEST_CASE("the CLI refuses a run, a table and a bench beyond the limits, and --force lifts them", "[cli][limits]") {

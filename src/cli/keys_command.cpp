@@ -1,8 +1,12 @@
-// obs_track keys: the scenario keys that parts declare once (today the target paths), one per
-// line, tab-separated: section, key, default, unit, range, meaning. scripts/gen-reference.py
-// builds docs/reference/scenario-keys.md's target tables from it.
+// obs_track keys: every scenario key, as declared once beside its part, one per line,
+// tab-separated: vehicle, section, key, default, unit, range, meaning (sections too, with range
+// "section"). scripts/gen-reference.py builds docs/reference/scenario-keys.md from it. With
+// --config VEHICLE: that vehicle's commented defaults, configs/VEHICLE.yaml.
 
 #include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "obs_track/io/declared_keys.hpp"
@@ -11,13 +15,22 @@ namespace obs_track::cli {
 
 Action add_keys_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
-      "keys", "List the scenario keys that parts declare (the target paths): section, key, default, unit, range, meaning");
-  (void)cmd;
-  return [] {
-    std::cout << "section\tkey\tdefault\tunit\trange\tmeaning\n";
+      "keys", "List every scenario key: vehicle, section, key, default, unit, range, meaning (tab-separated)");
+  auto config = std::make_shared<std::string>();
+  std::vector<std::string> vehicles;
+  for (VehicleKind vehicle : kVehicleKinds) vehicles.emplace_back(to_string(vehicle));
+  cmd->add_option("--config", *config, "Print the commented defaults of this vehicle instead (configs/VEHICLE.yaml)")
+      ->check(CLI::IsMember(vehicles));
+  return [config] {
+    if (!config->empty()) {
+      for (VehicleKind vehicle : kVehicleKinds)
+        if (*config == to_string(vehicle)) std::cout << io::default_config(vehicle);
+      return kExitOk;
+    }
+    std::cout << "vehicle\tsection\tkey\tdefault\tunit\trange\tmeaning\n";
     for (const io::DeclaredKey& k : io::declared_keys()) {
-      std::cout << k.section << '\t' << k.key << '\t' << k.default_text << '\t' << k.unit << '\t' << k.range << '\t'
-                << k.meaning << '\n';
+      std::cout << k.vehicle << '\t' << k.section << '\t' << k.key << '\t' << k.default_text << '\t' << k.unit << '\t'
+                << k.range << '\t' << k.meaning << '\n';
     }
     return kExitOk;
   };

@@ -11,25 +11,22 @@
 namespace obs_track::io {
 namespace {
 
-// " > 0" as in "a number > 0" or "a list of 4 numbers > 0".
-std::string bound_text(Range range) {
-  switch (range) {
-    case Range::any: return "";
-    case Range::positive: return " > 0";
-    case Range::non_negative: return " >= 0";
-    case Range::unit_interval: return " in [0, 1]";
-  }
-  return "";
+// " > 0" or " >= 0" for a range starting at 0, else the whole range: what a list of the wrong
+// length is expected to hold, and what a value below 0 missed.
+std::string lower_text(Range range) {
+  if (range.min == -range.max) return "";  // symmetric: any sign
+  if (range.min != 0.0) return range.text();
+  return range.min_open ? " > 0" : " >= 0";
 }
 
-bool in_range(double value, Range range) {
-  switch (range) {
-    case Range::any: return true;
-    case Range::positive: return value > 0.0;
-    case Range::non_negative: return value >= 0.0;
-    case Range::unit_interval: return value >= 0.0 && value <= 1.0;
-  }
-  return false;
+// "a number in (0, 100] (why)" for `value` outside `range`. A value below a lower end of 0 is
+// told only that end (its reason is the upper end's).
+std::string number_in(Range range, double value) {
+  const bool below = range.min_open ? value <= range.min : value < range.min;
+  if (below && range.min == 0.0 && *range.why) return "a number" + lower_text(range);
+  std::string text = "a number" + range.text();
+  if (*range.why) text += std::string(" (") + range.why + ")";
+  return text;
 }
 
 }  // namespace
@@ -76,11 +73,15 @@ std::optional<double> MapReader::check_real(const YAML::Node& node, const std::s
     fail(path, mark, "a number", node);
   } else if (!std::isfinite(*value)) {
     fail(path, mark, "a finite number", node);
-  } else if (!in_range(*value, range)) {
-    fail(path, mark, "a number" + bound_text(range), node);
-  } else if (std::abs(*value) > kMaxMagnitude) {
-    fail(path, mark, "a number" + bound_text(range) + " of magnitude at most 1e9 (beyond it the models' products overflow)",
-         node);
+  } else if (!range.contains(*value)) {
+    // A range with only the magnitude bound says so apart from its lower end.
+    const bool lower_ok = range.min_open ? *value > range.min : *value >= range.min;
+    if (range.magnitude_bound_only() && std::abs(*value) > kMaxMagnitude && (lower_ok || range.min == -kMaxMagnitude)) {
+      fail(path, mark, "a number" + range.text() + " of magnitude at most 1e9 (beyond it the models' products overflow)",
+           node);
+    } else {
+      fail(path, mark, number_in(range, *value), node);
+    }
   } else {
     return value;
   }
@@ -89,11 +90,7 @@ std::optional<double> MapReader::check_real(const YAML::Node& node, const std::s
 
 void MapReader::note_real(const std::string& path, Range range) {
   if (!numeric_keys_) return;
-  NumericKey k{path, false, -kMaxMagnitude, kMaxMagnitude, false, "", ""};
-  if (range == Range::positive) k = {path, false, 0.0, kMaxMagnitude, true, "", ""};
-  if (range == Range::non_negative) k = {path, false, 0.0, kMaxMagnitude, false, "", ""};
-  if (range == Range::unit_interval) k = {path, false, 0.0, 1.0, false, "", ""};
-  numeric_keys_->push_back(k);
+  numeric_keys_->push_back({path, false, range.min, range.max, range.min_open, range.max_open, "", ""});
 }
 
 void MapReader::real(std::string_view key, double& out, Range range) {
@@ -111,7 +108,7 @@ void MapReader::reals(std::string_view key, std::span<double> out, Range range) 
   const YAML::Node& list = entry->value;
   if (!list.IsSequence() || list.size() != out.size()) {
     const std::string count = std::to_string(out.size());
-    fail(path, mark_of(*entry), "a list of " + count + " numbers" + bound_text(range), list);
+    fail(path, mark_of(*entry), "a list of " + count + " numbers" + lower_text(range), list);
     return;
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -123,7 +120,7 @@ void MapReader::reals(std::string_view key, std::span<double> out, Range range) 
 template <class Int>
 void MapReader::integer(std::string_view key, Int& out, Int min, Int max) {
   if (numeric_keys_)
-    numeric_keys_->push_back({path_of(key), true, static_cast<double>(min), static_cast<double>(max), false,
+    numeric_keys_->push_back({path_of(key), true, static_cast<double>(min), static_cast<double>(max), false, false,
                               std::to_string(min), std::to_string(max)});
   const Entry* entry = find(key);
   if (!entry) return;
@@ -222,6 +219,19 @@ std::optional<MapReader> MapReader::section(std::string_view key) {
                           : MapReader(*diagnostics_, YAML::Node(), path_of(key), mark_);
   child.limit_policy_ = limit_policy_;
   child.numeric_keys_ = numeric_keys_;
+  return child;
+}
+
+std::optional<MapReader> MapReader::lookup(std::string_view key) const {
+  for (const Entry& entry : entries_) {
+    if (entry.key.empty() || entry.key != key) continue;
+    if (!entry.value.IsMap() && !entry.value.IsNull()) return std::nullopt;
+    MapReader child(*diagnostics_, entry.value, path_of(key), entry.key_node.Mark());
+    child.limit_policy_ = limit_policy_;
+    return child;
+  }
+  MapReader child(*diagnostics_, YAML::Node(), path_of(key), mark_);
+  child.limit_policy_ = limit_policy_;
   return child;
 }
 

@@ -22,15 +22,9 @@
 
 namespace obs_track::io {
 
-// Which finite numbers a field takes. NaN and infinities are never accepted, nor any number
-// of magnitude above kMaxMagnitude.
+// Which finite numbers a field takes (scenario/key_range.hpp: an interval with its reason).
+// NaN and infinities are never accepted.
 using Range = KeyRange;
-
-// No scenario value needs more than this (the largest in the paper are tens of metres and
-// seconds); the models multiply values together (det(O_p)^2 is a product of up to twelve range
-// and speed factors), so 1e9 keeps every product far from double's overflow at 1.8e308
-// (1e9^12 = 1e108), where a value of 1e30 already gives an infinity.
-inline constexpr double kMaxMagnitude = 1e9;
 
 // A numeric key as the schema declares it: its dotted path and the closed or open interval it
 // takes (for the property test of every numeric key, tests/test_numeric_keys.cpp).
@@ -38,7 +32,7 @@ struct NumericKey {
   std::string path;    // "noise.range_std"; a list's items are "ekf.process_std[0]"
   bool integer = false;
   double min = 0, max = 0;
-  bool min_open = false;  // (0, max] for Range::positive
+  bool min_open = false, max_open = false;  // (0, max] for Range::positive, [0, 1) for a threshold
   std::string min_text, max_text;  // an integer key's bounds exactly (a double cannot hold 2^64 - 1)
 };
 
@@ -70,6 +64,9 @@ class MapReader {
   bool choice(std::string_view key, Enum& out, const std::array<Enum, N>& allowed);
   // A nested map (absent reads as empty); nullopt, after reporting, when it is not a map.
   std::optional<MapReader> section(std::string_view key);
+  // The same without declaring or reporting anything: for the checks that run after reading,
+  // which locate their problems in a section already read. nullopt when it is not a map.
+  std::optional<MapReader> lookup(std::string_view key) const;
 
   // "KEY.PATH: expected EXPECTATION, got VALUE" for a present key failing a check that spans
   // several fields (duration a multiple of dt, say).

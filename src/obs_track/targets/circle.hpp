@@ -5,6 +5,7 @@
 #include <array>
 
 #include "obs_track/scenario/key_range.hpp"
+#include "obs_track/targets/target_bounds.hpp"
 #include "obs_track/targets/target_path.hpp"
 
 namespace obs_track {
@@ -20,12 +21,12 @@ struct CircleParams {
 
 template <class Keys>
 void declare_keys(Keys& keys, CircleParams& p) {
-  keys.reals("center", p.center, KeyRange::any, "m", "the circle's centre [x, y]");
-  keys.real("radius", p.radius, KeyRange::positive, "m", "radius");
-  keys.real("period", p.period, KeyRange::positive, "s", "time of one lap");
-  keys.real("phase", p.phase, KeyRange::any, "rad", "the start's angle from the x axis");
+  keys.reals("center", p.center, target_bounds::kPlace, "m", "the circle's centre [x, y]");
+  keys.real("radius", p.radius, target_bounds::kRadius, "m", "radius");
+  keys.real("period", p.period, target_bounds::kPeriod, "s", "time of one lap");
+  keys.real("phase", p.phase, target_bounds::kAngle, "rad", "the start's angle from the x axis");
   keys.boolean("clockwise", p.clockwise, "direction of travel; false is counter-clockwise");
-  keys.real("depth", p.depth, KeyRange::non_negative, "m", "the target's constant depth, positive down");
+  keys.real("depth", p.depth, target_bounds::kDepth, "m", "the target's constant depth, positive down");
 }
 
 class Circle : public TargetPath {

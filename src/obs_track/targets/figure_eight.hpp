@@ -4,6 +4,7 @@
 #include <array>
 
 #include "obs_track/scenario/key_range.hpp"
+#include "obs_track/targets/target_bounds.hpp"
 #include "obs_track/targets/target_path.hpp"
 
 namespace obs_track {
@@ -20,11 +21,11 @@ struct Figure8Params {
 // reference (io/target_keys.hpp).
 template <class Keys>
 void declare_keys(Keys& keys, Figure8Params& p) {
-  keys.real("amplitude_x", p.amplitude_x, KeyRange::non_negative, "m", "ax");
-  keys.real("amplitude_y", p.amplitude_y, KeyRange::non_negative, "m", "ay");
-  keys.real("period", p.period, KeyRange::positive, "s", "time of one figure-8, w = 2 pi / period");
-  keys.reals("center", p.center, KeyRange::any, "m", "[cx, cy]");
-  keys.real("depth", p.depth, KeyRange::non_negative, "m",
+  keys.real("amplitude_x", p.amplitude_x, target_bounds::kSize, "m", "ax");
+  keys.real("amplitude_y", p.amplitude_y, target_bounds::kSize, "m", "ay");
+  keys.real("period", p.period, target_bounds::kPeriod, "s", "time of one figure-8, w = 2 pi / period");
+  keys.reals("center", p.center, target_bounds::kPlace, "m", "[cx, cy]");
+  keys.real("depth", p.depth, target_bounds::kDepth, "m",
             "the target's constant depth, positive down; 0 is the surface (the unicycle ignores it)");
 }
 

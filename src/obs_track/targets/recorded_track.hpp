@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "obs_track/scenario/key_range.hpp"
+#include "obs_track/targets/target_bounds.hpp"
 #include "obs_track/targets/target_path.hpp"
 
 namespace obs_track {
@@ -34,7 +35,7 @@ struct RecordedTrackParams {
 template <class Keys>
 void declare_keys(Keys& keys, RecordedTrackParams& p) {
   keys.text("file", p.file, "CSV file of the track, `t,x,y[,z]` in s and m, relative to the scenario file");
-  keys.real("depth", p.depth, KeyRange::non_negative, "m", "the target's depth when the file has no z column");
+  keys.real("depth", p.depth, target_bounds::kDepth, "m", "the target's depth when the file has no z column");
 }
 
 // A problem with a track file: the 1-based line (0: the file as a whole) and what is wrong.

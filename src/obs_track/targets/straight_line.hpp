@@ -4,6 +4,7 @@
 #include <array>
 
 #include "obs_track/scenario/key_range.hpp"
+#include "obs_track/targets/target_bounds.hpp"
 #include "obs_track/targets/target_path.hpp"
 
 namespace obs_track {
@@ -16,9 +17,9 @@ struct LineParams {
 
 template <class Keys>
 void declare_keys(Keys& keys, LineParams& p) {
-  keys.reals("start", p.start, KeyRange::any, "m", "the position at t = 0 [x, y]");
-  keys.reals("velocity", p.velocity, KeyRange::any, "m/s", "the constant velocity [vx, vy]");
-  keys.real("depth", p.depth, KeyRange::non_negative, "m", "the target's constant depth, positive down");
+  keys.reals("start", p.start, target_bounds::kPlace, "m", "the position at t = 0 [x, y]");
+  keys.reals("velocity", p.velocity, target_bounds::kVelocity, "m/s", "the constant velocity [vx, vy]");
+  keys.real("depth", p.depth, target_bounds::kDepth, "m", "the target's constant depth, positive down");
 }
 
 class StraightLine : public TargetPath {

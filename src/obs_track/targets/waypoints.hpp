@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "obs_track/scenario/key_range.hpp"
+#include "obs_track/targets/target_bounds.hpp"
 #include "obs_track/targets/target_path.hpp"
 
 namespace obs_track {
@@ -26,11 +27,11 @@ struct WaypointsParams {
 template <class Keys>
 void declare_keys(Keys& keys, WaypointsParams& p) {
   keys.points("points", p.points, 2, "m", "the waypoints [[x, y], ...] in order, at least 2, consecutive ones distinct");
-  keys.real("speed", p.speed, KeyRange::positive, "m/s", "the target's constant speed");
-  keys.real("corner_radius", p.corner_radius, KeyRange::positive, "m",
+  keys.real("speed", p.speed, target_bounds::kSpeed, "m/s", "the target's constant speed");
+  keys.real("corner_radius", p.corner_radius, target_bounds::kRadius, "m",
             "radius of the arcs that round the corners (smaller where the legs are short)");
   keys.boolean("loop", p.loop, "close the path (last waypoint back to the first) and repeat it");
-  keys.real("depth", p.depth, KeyRange::non_negative, "m", "the target's constant depth, positive down");
+  keys.real("depth", p.depth, target_bounds::kDepth, "m", "the target's constant depth, positive down");
 }
 
 // Empty when `p` makes a path, else what is wrong with it (a waypoint equal to the next, a leg

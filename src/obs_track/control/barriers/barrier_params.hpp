@@ -1,0 +1,127 @@
+#pragma once
+// The barriers of the CBF filter (filter.barriers, control/barriers/), their parameters and
+// keys, declared once. Each can be switched on alone or beside the others; the filter enforces
+// all that are enabled in one QP. A soft barrier's condition gets a slack s >= 0 at cost
+// penalty s^2 beside ||u - u_nom||^2. That at least one is enabled under filter.type cbf is a
+// check after reading.
+
+#include <array>
+
+#include "obs_track/scenario/key_range.hpp"
+
+namespace obs_track {
+
+// How the glider's det_op barrier sees the tail (glider only). The paper's Eq. 22 derivative
+// takes the relative acceleration from the body acceleration v', where the tail enters only
+// through its instantaneous side force (and drag). The tail steers mainly through the steady
+// turn it sets up (psi' ~ G V_h delta, the steady spirals of the model), which v' at the current sample does not
+// contain; turn_rate models the glider's horizontal acceleration as that steady turn instead.
+enum class DetOpInput {
+  acceleration,  // the paper's: D' from v'(u) of the model at the current state (exact, relative degree 1)
+  turn_rate,     // D' from a_h = V_h (G V_h delta) n, the steady turn at the commanded tail angle
+};
+inline constexpr std::array kDetOpInputs{DetOpInput::acceleration, DetOpInput::turn_rate};
+const char* to_string(DetOpInput);
+
+struct DetOpBarrierParams {        // the paper's B = det(O_p)^2 (Eq. 16), h = B - margin
+  bool enabled = true;
+  double margin = 0.0;             // B_min >= 0, (m^2/s)^2
+  bool soft = false;
+  double penalty = 1e4;
+  DetOpInput input = DetOpInput::acceleration;  // glider only
+};
+struct InverseConditionBarrierParams {  // h = sigma_min / sigma_max of O_p - threshold
+  bool enabled = false;
+  double threshold = 0.1;          // in [0, 1)
+  bool soft = false;
+  double penalty = 1e4;
+};
+struct CovarianceBarrierParams {   // h = trace_max - trace(P_pos), exponential CBF
+  bool enabled = false;
+  double trace_max = 0.02;         // m^2
+  double rate = 0.5;               // lambda, 1/s: double pole of the exponential CBF
+  bool soft = false;
+  double penalty = 1e4;
+};
+struct MinRangeBarrierParams {     // h = ||p_r||^2 - distance^2, exponential CBF
+  bool enabled = false;
+  double distance = 0.3;           // m
+  double buffer = 0.03;            // m, added to distance in the condition (sampled-data margin)
+  double estimate_sigmas = 0.0;    // k: the buffer grows by k sqrt(lambda_max(P_pos)) of the EKF
+  double rate = 1.0;               // lambda, 1/s
+  bool soft = false;
+  double penalty = 1e4;
+};
+struct BarrierParams {
+  DetOpBarrierParams det_op;
+  InverseConditionBarrierParams inverse_condition;
+  CovarianceBarrierParams covariance;
+  MinRangeBarrierParams min_range;
+};
+
+namespace barrier_bounds {
+// A pole of 1e3/s is a time constant of 1 ms, 200 times shorter than the sample period: the
+// sampled condition cannot follow it.
+inline constexpr KeyRange kRate = KeyRange::positive.at_most(1e3, "1/s: a time constant far below the sample period");
+inline constexpr KeyRange kDistance = KeyRange::positive.at_most(1e4, "m: ten kilometres, beyond any run's distances");
+}  // namespace barrier_bounds
+
+template <class Keys, class Params>
+void declare_softness(Keys& keys, Params& p) {
+  keys.boolean("soft", p.soft, "true: a slack with the penalty below; false: a hard constraint");
+  keys.real("penalty", p.penalty, KeyRange::positive, "-", "weight of the slack squared");
+}
+
+// `det_op_input`: the vehicle's det_op barrier can see its input in two ways (the glider).
+template <class Keys>
+void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
+  using namespace barrier_bounds;
+  keys.section("det_op", "the paper's h = B - margin, B = det(O_p)^2 (Eq. 16), first order: dh/dt + gamma h >= 0",
+               [&](auto& k) {
+                 k.boolean("enabled", b.det_op.enabled, "enforce this barrier");
+                 k.real("margin", b.det_op.margin, KeyRange::non_negative, "(m^2/s)^2",
+                        "B_min: 0 is the paper's barrier; > 0 excludes a band around D = 0");
+                 declare_softness(k, b.det_op);
+                 if (det_op_input) {
+                   k.choice("input", b.det_op.input, kDetOpInputs,
+                            "how D' sees the tail: acceleration (the paper's, from the model's body acceleration at "
+                            "this sample: the tail's instantaneous side force) or turn_rate (the horizontal "
+                            "acceleration as the steady turn V_h (G V_h delta), G = controller.backstepping.turn_gain)");
+                 }
+               });
+  keys.section("inverse_condition",
+               "h = sigma_min/sigma_max of O_p - threshold (paper Sec. IV-E), first order with gamma", [&](auto& k) {
+                 k.boolean("enabled", b.inverse_condition.enabled, "enforce this barrier");
+                 k.real("threshold", b.inverse_condition.threshold,
+                        KeyRange::unit_interval.below(1.0, "sigma_min / sigma_max is at most 1"), "-",
+                        "lowest inverse condition number kept");
+                 declare_softness(k, b.inverse_condition);
+               });
+  keys.section("covariance",
+               "h = trace_max - trace(P_pos) of the EKF, exponential CBF on the continuous Riccati equation",
+               [&](auto& k) {
+                 k.boolean("enabled", b.covariance.enabled, "enforce this barrier");
+                 k.real("trace_max", b.covariance.trace_max, KeyRange::positive.at_most(1e8, "m^2: a std of 10 km"),
+                        "m^2", "bound on trace of the EKF's position covariance");
+                 k.real("rate", b.covariance.rate, kRate, "1/s", "repeated pole of the exponential CBF");
+                 declare_softness(k, b.covariance);
+               });
+  keys.section("min_range", "safety: h = range^2 - distance^2 >= 0, exponential CBF (relative degree 2)", [&](auto& k) {
+    k.boolean("enabled", b.min_range.enabled, "enforce this barrier");
+    k.real("distance", b.min_range.distance, kDistance, "m", "least distance to the target on the filter's position");
+    k.real("buffer", b.min_range.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
+           "added to distance in the condition only: the sampled-data margin");
+    k.real("estimate_sigmas", b.min_range.estimate_sigmas,
+           KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
+           "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
+    k.real("rate", b.min_range.rate, kRate, "1/s", "double pole of the exponential CBF");
+    declare_softness(k, b.min_range);
+  });
+}
+
+struct CbfParams {
+  double gamma = 0.1;  // linear class-K gain alpha(B) = gamma B, 1/s (glider default 0.5)
+  BarrierParams barriers;  // det_op alone by default: the paper's filter
+};
+
+}  // namespace obs_track

@@ -1,0 +1,30 @@
+#pragma once
+// Scores of the recorded run, computed after it (they change nothing in the run), and their
+// keys (scores section), declared once. The empirical Gramian score (sim/empirical_gramian.hpp)
+// sums over a sliding window of samples, perturbing the window's initial horizontal position by
+// +-gramian_perturbation. The window's work is a limit (scenario_limits.hpp, a check after reading).
+
+#include <climits>
+
+#include "obs_track/scenario/key_range.hpp"
+
+namespace obs_track {
+
+struct ScoreParams {
+  int gramian_window = 10;             // samples (2 s at 5 Hz), >= 2
+  double gramian_perturbation = 0.01;  // m, epsilon
+};
+
+template <class Keys>
+void declare_keys(Keys& keys, ScoreParams& p) {
+  keys.integer("gramian_window", p.gramian_window, 2, INT_MAX, "samples",
+               "samples in the empirical Gramian's sliding window (10 = 2 s at 5 Hz); samples x min(window, samples) "
+               "at most 2e8 unless --force: the score sums the window at every sample");
+  keys.real("gramian_perturbation", p.gramian_perturbation,
+            KeyRange::between(1e-9, 1e4,
+                              "m: the central difference of ranges of metres needs a perturbation far above their "
+                              "1e-16 m spacing, and one of 10 km is no derivative"),
+            "m", "the +- perturbation of the window's initial horizontal position, epsilon");
+}
+
+}  // namespace obs_track
