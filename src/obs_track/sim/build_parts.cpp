@@ -1,5 +1,9 @@
 // Builds a run's parts from a validated scenario. The only place that maps scenario choices
-// (vehicle type, controller, filter) to concrete classes.
+// (vehicle type, controller, filter) to concrete classes; each choice is an exhaustive switch
+// (-Wswitch), so a new kind cannot silently run a default.
+
+#include <stdexcept>
+#include <string>
 
 #include "obs_track/control/glider_backstepping.hpp"
 #include "obs_track/control/glider_cbf_filter.hpp"
@@ -24,6 +28,24 @@ namespace obs_track {
 namespace {
 
 Eigen::Vector2d vec2(const std::array<double, 2>& a) { return Eigen::Vector2d(a[0], a[1]); }
+
+// A nominal controller the vehicle has none of. The schema refuses such a scenario with a
+// located error (controller.nominal: "expected a nominal controller of vehicle.type ..."), so
+// reaching this is a bug in the caller, who built a Scenario by hand.
+[[noreturn]] void unsupported(const Scenario& sc) {
+  throw std::invalid_argument(std::string("build_parts: vehicle.type ") + to_string(sc.vehicle) +
+                              " has no nominal controller " + to_string(sc.nominal));
+}
+
+// Every FilterKind is one the vehicles' filter lines below handle (-Wswitch flags a new one
+// here, before it could silently run unfiltered).
+void require_known(FilterKind kind) {
+  switch (kind) {
+    case FilterKind::none:
+    case FilterKind::cbf: return;
+  }
+  throw std::logic_error("build_parts: unknown filter kind");
+}
 
 template <class Params>
 BarrierSoftness softness(const Params& p) {
@@ -80,11 +102,16 @@ void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& p
   const Eigen::Vector2d guess = rel0 + vec2(sc.initial.estimate_offset);
   parts.estimator = std::make_unique<UnicycleEkf>(sc.ekf, sc.unicycle.speed_max,
                                                   Eigen::Vector4d(guess.x(), guess.y(), sc.initial.heading, sc.initial.speed));
-  if (sc.nominal == NominalKind::observability_mpc) {
-    parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.observability_mpc, sc.unicycle, sc.simulation.dt);
-  } else {
-    parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
+  switch (sc.nominal) {
+    case NominalKind::observability_mpc:
+      parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.observability_mpc, sc.unicycle, sc.simulation.dt);
+      break;
+    case NominalKind::one_step_mpc:
+      parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
+      break;
+    case NominalKind::backstepping: unsupported(sc);
   }
+  require_known(sc.filter);
   if (sc.filter == FilterKind::cbf) {
     parts.filter = std::make_unique<MultiBarrierFilter>(unicycle_barriers(sc));
   } else {
@@ -112,13 +139,18 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
   parts.noise_std << n.range_std, n.depth_std, n.attitude_std, n.attitude_std, n.attitude_std, n.velocity_std,
       n.velocity_std, n.velocity_std, n.rate_std, n.rate_std, n.rate_std;
   parts.estimator = std::make_unique<GliderEkf>(sc.glider_ekf, rel0 + vec2(sc.initial.estimate_offset), target0.depth);
-  if (sc.nominal == NominalKind::observability_mpc) {
-    parts.nominal = std::make_unique<GliderObservabilityMpc>(sc.glider, sc.backstepping, sc.observability_mpc,
-                                                             sc.simulation.dt, sc.glider_initial.depth);
-  } else {
-    parts.nominal = std::make_unique<GliderBackstepping>(sc.glider, sc.backstepping, sc.simulation.dt,
-                                                         sc.glider_initial.depth);
+  switch (sc.nominal) {
+    case NominalKind::observability_mpc:
+      parts.nominal = std::make_unique<GliderObservabilityMpc>(sc.glider, sc.backstepping, sc.observability_mpc,
+                                                               sc.simulation.dt, sc.glider_initial.depth);
+      break;
+    case NominalKind::backstepping:
+      parts.nominal = std::make_unique<GliderBackstepping>(sc.glider, sc.backstepping, sc.simulation.dt,
+                                                           sc.glider_initial.depth);
+      break;
+    case NominalKind::one_step_mpc: unsupported(sc);
   }
+  require_known(sc.filter);
   if (sc.filter == FilterKind::cbf) {
     parts.filter = std::make_unique<GliderCbfFilter>(glider_barriers(sc));
   } else {

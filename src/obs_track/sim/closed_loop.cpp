@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "obs_track/math/gaussian.hpp"
 #include "obs_track/math/observability.hpp"
@@ -38,6 +39,15 @@ double inverse_condition(const RelativeKinematics& k) {
 
 double determinant(const RelativeKinematics& k) {
   return k.position.x() * k.velocity.y() - k.position.y() * k.velocity.x();
+}
+
+// The horizontal relative position the controllers are fed (scenario key `feedback`).
+Eigen::Vector2d feedback_position(FeedbackKind kind, const Eigen::Vector2d& truth, const Estimator& estimator) {
+  switch (kind) {
+    case FeedbackKind::state: return truth;
+    case FeedbackKind::output: return estimator.relative_position();
+  }
+  throw std::logic_error("feedback_position: unknown feedback kind");
 }
 
 }  // namespace
@@ -93,8 +103,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     health.check_covariance(estimator.belief().covariance, k);
 
     const RelativeKinematics truth = vehicle.relative(x, target);
-    const Eigen::Vector2d fb_position =
-        sc.feedback == FeedbackKind::state ? truth.position : estimator.relative_position();
+    const Eigen::Vector2d fb_position = feedback_position(sc.feedback, truth.position, estimator);
     const Feedback feedback{t, vehicle.feedback_state(fb_position, y), target, estimator.belief().covariance};
     const InputBox box = vehicle.input_box(feedback, dt);
 
