@@ -1,8 +1,9 @@
 #pragma once
 // Scenario files in and out: the only place, with the files it uses in io/, that knows YAML.
-// The schema (version 1) and its defaults are those of scenario/scenario.hpp (each vehicle has
-// its own: default_scenario); the keys are listed with their units in configs/unicycle.yaml and
-// configs/glider.yaml.
+// The schema (version 1) is declared once in scenario/scenario_keys.hpp and beside each part;
+// the defaults are scenario/scenario.hpp's (each vehicle has its own: default_scenario). The
+// keys are listed with their units, ranges and meanings by `obs_track keys` and in
+// configs/unicycle.yaml and configs/glider.yaml, generated from the same declarations.
 
 #include <stdexcept>
 #include <string>
