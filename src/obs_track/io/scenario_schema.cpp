@@ -83,15 +83,25 @@ struct KeyNames {
 
 // Each section whose keys differ between vehicles is told so, so that an unknown key says which
 // vehicle it was judged for, and a key of another vehicle says that it is one.
-class VehicleDependence : public SectionDependence {
- public:
-  explicit VehicleDependence(VehicleKind vehicle) : vehicle_(vehicle) {
+using SectionKeys = std::map<VehicleKind, std::map<std::string, std::vector<std::string>>>;
+
+// Per vehicle, each section's keys: the declarations over the vehicle's defaults, collected once.
+const SectionKeys& section_keys() {
+  static const SectionKeys keys = [] {
+    SectionKeys out;
     for (VehicleKind kind : kVehicleKinds) {
       Scenario defaults = default_scenario(kind);
-      KeyNames names{"", &keys_[kind]};
+      KeyNames names{"", &out[kind]};
       declare_scenario_keys(names, defaults);
     }
-  }
+    return out;
+  }();
+  return keys;
+}
+
+class VehicleDependence : public SectionDependence {
+ public:
+  explicit VehicleDependence(VehicleKind vehicle) : vehicle_(vehicle), keys_(section_keys()) {}
   void apply(MapReader& section) const override {
     const std::vector<std::string>& mine = keys_of(vehicle_, section.path());
     std::vector<MapReader::KeysUnder> others;
@@ -114,7 +124,7 @@ class VehicleDependence : public SectionDependence {
     return it == sections.end() ? none : it->second;
   }
   VehicleKind vehicle_;
-  std::map<VehicleKind, std::map<std::string, std::vector<std::string>>> keys_;
+  const SectionKeys& keys_;
 };
 
 // The defaults of every other section depend on the vehicle: start again from its defaults,
