@@ -71,14 +71,17 @@ def scenario_keys_page(binary):
     for r in rows:
         if r["vehicle"] not in vehicles:
             vehicles.append(r["vehicle"])
-    # Merge the vehicles' rows of one key (in the first order seen), per section label.
-    order, merged = [], {}
+    # Merge the vehicles' rows of one key; a key only one vehicle has goes right after the key
+    # that precedes it in that vehicle's listing, so each section stays in one piece.
+    order, merged, last = [], {}, {}
     for r in rows:
         ident = (r["section"], r["key"])
         if ident not in merged:
             merged[ident] = {}
-            order.append(ident)
+            prev = last.get(r["vehicle"])
+            order.insert(order.index(prev) + 1 if prev in order else len(order), ident)
         merged[ident][r["vehicle"]] = r
+        last[r["vehicle"]] = ident
     lines = [HEADER.format(src="`obs_track keys` (the keys' declarations, src/obs_track/scenario/scenario_keys.hpp)"),
              "# Scenario keys\n\n",
              "Every key a scenario file may set, as declared once beside its part in the code: its default for\n"
