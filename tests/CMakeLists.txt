@@ -36,3 +36,7 @@ add_test(NAME docs_results_current
 add_test(NAME docs_self_contained COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs.py)
 add_test(NAME install_staging COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(docs_shell_blocks docs_reference_current install_staging PROPERTIES TIMEOUT 600)
+
+# The re-baselining policy's guard logic (scripts/guards.py, docs/guide/testing.md "Golden values
+# and re-baselining") on fabricated inputs; the full guards run in scripts/rebaseline.sh.
+add_test(NAME golden_guards COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/test_guards.py)

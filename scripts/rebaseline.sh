@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# Re-baselines the seed-1 golden files, allowed only when the statistical guards hold
+# (docs/guide/testing.md, "Golden values and re-baselining"; the logic is scripts/guards.py).
+#   1. Runs Tables I-III and the barrier study over seeds 1-100 with the obs_track under test
+#      (niced): per-seed claim pass counts, failed runs, and the Monte Carlo means of the tables'
+#      metrics with their 95 % intervals.
+#   2. Compares them with the baseline tests/golden/guards.csv and refuses (exit 1, a table of
+#      what failed) unless every claim count and failed-run count is within 3 seeds of the
+#      baseline and every mean within 2 % of it or inside its 95 % interval.
+#   3. Only then regenerates tests/golden/{table1,table2,table3,barriers}_seed1.csv (seed 1 of the
+#      scenarios each file already lists, in its order) and the baseline, and prints which guard
+#      numbers moved, before -> after, for the commit message.
+# Usage: scripts/rebaseline.sh [--check] [--init] [--from DIR] [-o DIR]
+#   --check     compute and compare, change nothing (exit 0 when the guards hold)
+#   --init      write the first baseline without comparing (no baseline yet)
+#   -o DIR      where the runs go (emptied first; default results/rebaseline/); reused by --from
+#   --from DIR  take the runs from an earlier invocation's DIR instead of running them again;
+#               refused unless they came from this very obs_track binary
+# The obs_track under test is ${OBS_TRACK_BUILD_DIR:-build}/obs_track (build it first);
+# OBS_TRACK_JOBS sets its worker threads (default: all cores). About 20 min on 2 cores.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bin="${OBS_TRACK_BUILD_DIR:-$root/build}/obs_track"
+golden="$root/tests/golden"
+baseline="$golden/guards.csv"
+seeds=1-100
+check=0 init=0 from="" out="$root/results/rebaseline"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --check) check=1 ;;
+    --init) init=1 ;;
+    --from) from="${2:?--from needs a directory}"; shift ;;
+    -o) out="${2:?-o needs a directory}"; shift ;;
+    *) echo "usage: $0 [--check] [--init] [--from DIR] [-o DIR]" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ -x "$bin" ] || { echo "$0: $bin: no obs_track (build it first: scripts/build.sh)" >&2; exit 2; }
+[ "$init" = 1 ] || [ -f "$baseline" ] || { echo "$0: $baseline: no baseline (create it with --init)" >&2; exit 2; }
+cd "$root"
+jobs=(-j "${OBS_TRACK_JOBS:-$(nproc)}")
+binary_sum="$(sha256sum "$bin" | cut -d' ' -f1)"
+commit="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src 2>/dev/null || echo '+changes')"
+
+# The scenarios of a golden file, in its order (its first column).
+golden_scenarios() { tail -n +2 "$golden/$1_seed1.csv" | cut -d, -f1; }
+
+if [ -n "$from" ]; then
+  out="$from"
+  [ "$(cat "$out/BINARY" 2>/dev/null)" = "$binary_sum" ] ||
+    { echo "$0: $out: its runs are not of $bin (BINARY differs): run without --from" >&2; exit 2; }
+else
+  started=$(date +%s)
+  rm -rf "$out"
+  mkdir -p "$out"
+  for t in table1 table2 table3 barriers; do
+    mapfile -t cases < <(golden_scenarios "$t")
+    claims=()
+    [ "$t" = barriers ] || claims=(--claims "$out/${t}_claims.csv")
+    echo "== $t: ${#cases[@]} scenarios, seeds $seeds"
+    # Exit code 3: some runs failed; they are counted (runs_failed is a guard).
+    nice -n 10 "$bin" table "${cases[@]}" --seeds "$seeds" "${jobs[@]}" -o "$out/${t}_mc.csv" "${claims[@]}" \
+      > "$out/$t.log" 2>&1 || [ $? -eq 3 ] || { cat "$out/$t.log" >&2; exit 1; }
+  done
+  echo "$binary_sum" > "$out/BINARY"
+  echo "== runs took $(( $(date +%s) - started )) s"
+fi
+python3 "$root/scripts/guards.py" compute "$out" -o "$out/guards.csv" --commit "$commit" \
+  --date "$(date -u '+%Y-%m-%d %H:%M UTC')" --seeds "$seeds"
+
+if [ "$init" = 0 ]; then
+  echo "== the guards against $baseline"
+  if ! python3 "$root/scripts/guards.py" compare "$baseline" "$out/guards.csv"; then
+    echo "$0: the statistical guards do not hold: the goldens stay as they are" >&2
+    exit 1
+  fi
+fi
+if [ "$check" = 1 ]; then
+  echo "== --check: nothing changed. Guard numbers that moved:"
+  python3 "$root/scripts/guards.py" moved "$baseline" "$out/guards.csv"
+  exit 0
+fi
+
+echo "== regenerating the seed-1 goldens"
+for t in table1 table2 table3 barriers; do
+  mapfile -t cases < <(golden_scenarios "$t")
+  nice -n 10 "$bin" table "${cases[@]}" --seeds 1 "${jobs[@]}" -o "$out/${t}_seed1.csv" > "$out/${t}_seed1.log" 2>&1 ||
+    { cat "$out/${t}_seed1.log" >&2; exit 1; }
+done
+for t in table1 table2 table3 barriers; do cp "$out/${t}_seed1.csv" "$golden/${t}_seed1.csv"; done
+if [ "$init" = 0 ]; then
+  echo "== guard numbers that moved (before -> after), for the commit message:"
+  python3 "$root/scripts/guards.py" moved "$baseline" "$out/guards.csv"
+fi
+cp "$out/guards.csv" "$baseline"
+echo "== wrote $baseline and tests/golden/{table1,table2,table3,barriers}_seed1.csv; run ctest, then commit"
