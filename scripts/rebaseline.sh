@@ -12,7 +12,7 @@
 #      numbers moved, before -> after, for the commit message.
 # Usage: scripts/rebaseline.sh [--check] [--init] [--from DIR] [-o DIR]
 #   --check     compute and compare, change nothing (exit 0 when the guards hold)
-#   --init      write the first baseline without comparing (no baseline yet)
+#   --init      write the first baseline without comparing and leave the goldens (no baseline yet)
 #   -o DIR      where the runs go (emptied first; default results/rebaseline/); reused by --from
 #   --from DIR  take the runs from an earlier invocation's DIR instead of running them again;
 #               refused unless they came from this very obs_track binary
@@ -49,6 +49,7 @@ if [ -n "$from" ]; then
   out="$from"
   [ "$(cat "$out/BINARY" 2>/dev/null)" = "$binary_sum" ] ||
     { echo "$0: $out: its runs are not of $bin (BINARY differs): run without --from" >&2; exit 2; }
+  commit="$(cat "$out/COMMIT")"
 else
   started=$(date +%s)
   rm -rf "$out"
@@ -63,17 +64,21 @@ else
       > "$out/$t.log" 2>&1 || [ $? -eq 3 ] || { cat "$out/$t.log" >&2; exit 1; }
   done
   echo "$binary_sum" > "$out/BINARY"
+  echo "$commit" > "$out/COMMIT"
   echo "== runs took $(( $(date +%s) - started )) s"
 fi
 python3 "$root/scripts/guards.py" compute "$out" -o "$out/guards.csv" --commit "$commit" \
   --date "$(date -u '+%Y-%m-%d %H:%M UTC')" --seeds "$seeds"
 
-if [ "$init" = 0 ]; then
-  echo "== the guards against $baseline"
-  if ! python3 "$root/scripts/guards.py" compare "$baseline" "$out/guards.csv"; then
-    echo "$0: the statistical guards do not hold: the goldens stay as they are" >&2
-    exit 1
-  fi
+if [ "$init" = 1 ]; then
+  cp "$out/guards.csv" "$baseline"
+  echo "== --init: wrote $baseline (the goldens are left as they are)"
+  exit 0
+fi
+echo "== the guards against $baseline"
+if ! python3 "$root/scripts/guards.py" compare "$baseline" "$out/guards.csv"; then
+  echo "$0: the statistical guards do not hold: the goldens stay as they are" >&2
+  exit 1
 fi
 if [ "$check" = 1 ]; then
   echo "== --check: nothing changed. Guard numbers that moved:"
@@ -88,9 +93,7 @@ for t in table1 table2 table3 barriers; do
     { cat "$out/${t}_seed1.log" >&2; exit 1; }
 done
 for t in table1 table2 table3 barriers; do cp "$out/${t}_seed1.csv" "$golden/${t}_seed1.csv"; done
-if [ "$init" = 0 ]; then
-  echo "== guard numbers that moved (before -> after), for the commit message:"
-  python3 "$root/scripts/guards.py" moved "$baseline" "$out/guards.csv"
-fi
+echo "== guard numbers that moved (before -> after), for the commit message:"
+python3 "$root/scripts/guards.py" moved "$baseline" "$out/guards.csv"
 cp "$out/guards.csv" "$baseline"
 echo "== wrote $baseline and tests/golden/{table1,table2,table3,barriers}_seed1.csv; run ctest, then commit"
