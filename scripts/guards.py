@@ -16,6 +16,8 @@ Usage:
         the guard table (failures only, or every guard with --all); exit 1 if any fails
   guards.py moved BEFORE AFTER
         which guard numbers moved, before -> after (for the commit message)
+  guards.py markdown BEFORE AFTER
+        the claim counts, failed runs and the means that moved over 2 %, as Markdown tables
 """
 import csv
 import math
@@ -189,6 +191,31 @@ def moved(before, after):
     return lines
 
 
+def markdown(before, after):
+    """Markdown tables for a results page: every claim count and every nonzero failed-run count,
+    before and after, then the means that moved by more than 2 %, with their verdict."""
+    index = {guard_key(g): g for g in after}
+    lines = ["| claim | before | after |", "|---|---|---|"]
+    lines += [f"| {b['table']} {b['name']} | {fmt(b)} | {fmt(index.get(guard_key(b)))} |"
+              for b in before if b["kind"] == "claim"]
+    lines += ["", "| runs failed | before | after |", "|---|---|---|"]
+    for b in before:
+        a = index.get(guard_key(b))
+        if b["kind"] == "failed" and (b["value"] or (a and a["value"])):
+            lines.append(f"| {b['table']} {short_case(b['case'])} | {fmt(b)} | {fmt(a)} |")
+    lines += ["", "| mean moved by more than 2 % | before ± 95 % | after | change | guard |", "|---|---|---|---|---|"]
+    for b in before:
+        a = index.get(guard_key(b))
+        if b["kind"] != "mean" or a is None or math.isnan(b["value"]) or math.isnan(a["value"]):
+            continue
+        if abs(a["value"] - b["value"]) > MEAN_RELATIVE * abs(b["value"]):
+            rel = (a["value"] - b["value"]) / abs(b["value"]) * 100 if b["value"] else float("inf")
+            ok, _ = check_guard(b, a)
+            lines.append(f"| {guard_label(b)} | {b['value']:.4g} ± {b['half_width']:.2g} | {a['value']:.4g} | "
+                         f"{rel:+.1f} % | {'inside its interval' if ok else 'FAIL'} |")
+    return lines
+
+
 def print_table(rows, out=sys.stdout):
     widths = [max(len(str(r[i])) for r in rows + [("guard", "before", "after", "allowed")]) for i in range(4)]
     line = "  ".join(f"{{:<{w}}}" for w in widths) + "  {}"
@@ -198,7 +225,7 @@ def print_table(rows, out=sys.stdout):
 
 
 def main(argv):
-    if len(argv) < 2 or argv[1] not in ("compute", "compare", "moved"):
+    if len(argv) < 2 or argv[1] not in ("compute", "compare", "moved", "markdown"):
         print(__doc__, file=sys.stderr)
         return 2
     try:
@@ -221,6 +248,9 @@ def main(argv):
         if seeds[0] != seeds[1]:
             print(f"guards.py: the baseline has {seeds[0]}, this run {seeds[1]}: not comparable", file=sys.stderr)
             return 1
+        if argv[1] == "markdown":
+            print("\n".join(markdown(before, after)))
+            return 0
         if argv[1] == "moved":
             lines = moved(before, after)
             print("\n".join(lines) if lines else "no guard number moved")

@@ -17,7 +17,8 @@
 #   --from DIR  take the runs from an earlier invocation's DIR instead of running them again;
 #               refused unless they came from this very obs_track binary
 # The obs_track under test is ${OBS_TRACK_BUILD_DIR:-build}/obs_track (build it first);
-# OBS_TRACK_JOBS sets its worker threads (default: all cores). About 20 min on 2 cores.
+# OBS_TRACK_JOBS sets its worker threads (default: all cores). Measured: 1301 s and 1663 s on
+# 2 cores shared with other jobs (load average 6-10); Table III's MPC is half of it.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OBS_TRACK_BUILD_DIR:-$root/build}/obs_track"
@@ -54,13 +55,15 @@ else
   started=$(date +%s)
   rm -rf "$out"
   mkdir -p "$out"
+  # Run a copy: a rebuild during the 20 minutes must not mix two programs in one baseline.
+  cp "$bin" "$out/obs_track"
   for t in table1 table2 table3 barriers; do
     mapfile -t cases < <(golden_scenarios "$t")
     claims=()
     [ "$t" = barriers ] || claims=(--claims "$out/${t}_claims.csv")
     echo "== $t: ${#cases[@]} scenarios, seeds $seeds"
     # Exit code 3: some runs failed; they are counted (runs_failed is a guard).
-    nice -n 10 "$bin" table "${cases[@]}" --seeds "$seeds" "${jobs[@]}" -o "$out/${t}_mc.csv" "${claims[@]}" \
+    nice -n 10 "$out/obs_track" table "${cases[@]}" --seeds "$seeds" "${jobs[@]}" -o "$out/${t}_mc.csv" "${claims[@]}" \
       > "$out/$t.log" 2>&1 || [ $? -eq 3 ] || { cat "$out/$t.log" >&2; exit 1; }
   done
   echo "$binary_sum" > "$out/BINARY"
@@ -87,6 +90,8 @@ if [ "$check" = 1 ]; then
 fi
 
 echo "== regenerating the seed-1 goldens"
+[ "$(sha256sum "$bin" | cut -d' ' -f1)" = "$binary_sum" ] ||
+  { echo "$0: $bin changed while the guards ran: run again" >&2; exit 2; }
 for t in table1 table2 table3 barriers; do
   mapfile -t cases < <(golden_scenarios "$t")
   nice -n 10 "$bin" table "${cases[@]}" --seeds 1 "${jobs[@]}" -o "$out/${t}_seed1.csv" > "$out/${t}_seed1.log" 2>&1 ||
