@@ -38,6 +38,7 @@ vehicle:
   cmy_beta: 5                 # m/rad, C_MY^beta: yaw moment per unit sideslip
   cmy_delta: -0.2             # m/rad, C_MY^delta: yaw moment per unit tail angle
   kq: [-0.1, -0.5, -0.1]      # m s/rad, [K_q1, K_q2, K_q3]: rate damping, multiplying omega_i inside q_S (...)
+  flow_scale: 0               # m/s, below this forward speed v1 the flow angles are regularised, smooth through stall, pure sideslip and reversed flow; 0: off, the plain atan2 model; 0.01 keeps every glider run integrable (>= 0)
   # Input box:
   m0_max: 0.1                 # kg, bound on |u1| = |m0|, the net buoyancy (positive: heavy, sinking) (> 0)
   rp1_max: 0.02               # m, bound on |u2| = |r_p1|, the movable mass's position along x1 from the centre of buoyancy (> 0)

@@ -104,6 +104,7 @@ void check_same_glider(const obs_track::GliderParams& a, const obs_track::Glider
   CHECK(a.cmr_beta == b.cmr_beta);
   CHECK(a.cmy_beta == b.cmy_beta);
   CHECK(a.cmy_delta == b.cmy_delta);
+  CHECK(a.flow_scale == b.flow_scale);
   CHECK(a.kq == b.kq);
   CHECK(a.m0_max == b.m0_max);
   CHECK(a.rp1_max == b.rp1_max);

@@ -159,6 +159,7 @@ void read_glider_coefficients(MapReader& vehicle, GliderParams& params) {
   vehicle.real("cmy_beta", params.cmy_beta);
   vehicle.real("cmy_delta", params.cmy_delta);
   vehicle.reals("kq", params.kq);
+  vehicle.real("flow_scale", params.flow_scale, Range::non_negative);
 }
 
 // Optional actuator dynamics (docs/model/glider.md, "Inputs and actuators"): x_a' = sat_{+-rate}(gain (c - x_a)).

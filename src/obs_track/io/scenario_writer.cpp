@@ -117,6 +117,7 @@ void write_glider(Writer& out, const GliderParams& p) {
   out.line("cmy_beta", real(p.cmy_beta));
   out.line("cmy_delta", real(p.cmy_delta));
   out.line("kq", reals(p.kq));
+  out.line("flow_scale", real(p.flow_scale));
   out.line("m0_max", real(p.m0_max));
   out.line("rp1_max", real(p.rp1_max));
   out.line("delta_max", real(p.delta_max));

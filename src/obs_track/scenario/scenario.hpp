@@ -45,6 +45,11 @@ struct GliderParams {
   double cm0 = 0.0076, cmp_alpha = 0.57;
   double cmr_beta = -0.3, cmy_beta = 5.0, cmy_delta = -0.2;
   std::array<double, 3> kq{-0.1, -0.5, -0.1};      // rate damping inside q_S, m s / rad
+  // m/s: below this forward speed v1 the flow angles are regularised, smooth through stall,
+  // pure sideslip and reversed flow (docs/model/glider.md, "Zero and reversed flow"); 0 = off,
+  // the plain atan2 model. Off by default: on, it changes the barrier cases' statistics beyond
+  // the golden policy (docs/results/glider-regularisation.md); 0.01 is the tested value.
+  double flow_scale = 0.0;
   // Input box: |m0| <= 0.1 kg, |r_p1| <= 0.02 m, |delta| <= 45 deg.
   double m0_max = 0.1, rp1_max = 0.02, delta_max = std::numbers::pi / 4.0;
 

@@ -29,6 +29,14 @@ Eigen::Matrix3d rotation_body_from_flow(double alpha, double beta) {
   return r;
 }
 
+// |x| with its corner rounded inside (-eps, eps): exactly |x| outside, inside the even quartic
+// that meets it with equal value, slope and curvature at |x| = eps (so C2), 3 eps / 8 at 0.
+double soft_abs(double x, double eps) {
+  if (std::abs(x) >= eps) return std::abs(x);
+  const double s = x * x / (eps * eps);
+  return eps * (3.0 / 8.0 + s * (3.0 / 4.0 - s / 8.0));
+}
+
 }  // namespace
 
 GliderState unpack_glider_state(const double* x) {
@@ -114,16 +122,47 @@ FlowAngles flow_angles(const Eigen::Vector3d& v) {
   return f;
 }
 
+FlowFrame regularised_flow(const Eigen::Vector3d& v, double scale) {
+  FlowFrame f;
+  if (scale <= 0.0 || v.x() >= scale) {
+    // Off, or forward flow: the plain angles, computed exactly as they always were (the
+    // regularised formulas below equal them for v1 >= scale, so forward glides do not move).
+    const FlowAngles a = flow_angles(v);
+    f.speed = a.speed;
+    f.alpha = a.alpha;
+    f.beta = a.beta;
+    f.body_from_flow = rotation_body_from_flow(a.alpha, a.beta);
+    return f;
+  }
+  // Stall, pure sideslip, reversed flow (docs/model/glider.md, "Zero and reversed flow"). The
+  // in-plane speed w = |(v1, v3)| and |v1| are rounded below `scale`, so that nothing divides
+  // by zero or jumps: alpha = atan2(v3, |v1|~) is the plain angle for v1 >= scale and its mirror
+  // image pi - alpha in reversed flow (the small-angle coefficients are evaluated where they
+  // were fitted, not at alpha ~ 180 deg); the frame's columns keep the flow's true direction.
+  const double w = std::hypot(v.x(), v.z());
+  const double w_r = soft_abs(w, scale);
+  const double speed_r = std::hypot(w_r, v.y());
+  const double ca = v.x() / w_r, sa = v.z() / w_r, cb = w_r / speed_r, sb = v.y() / speed_r;
+  f.speed = v.norm();
+  f.alpha = std::atan2(v.z(), soft_abs(v.x(), scale));
+  f.beta = std::atan2(v.y(), w_r);
+  // R_BV with (cos, sin) of the rounded angles: the first column is v / speed_r, along the flow.
+  f.body_from_flow << ca * cb, -ca * sb, -sa,  //
+      sb, cb, 0.0,                            //
+      sa * cb, -sa * sb, ca;
+  return f;
+}
+
 GliderAccelerations glider_accelerations(const GliderParams& p, const Eigen::Matrix3d& R, const Eigen::Vector3d& v,
                                          const Eigen::Vector3d& omega, const GliderInput& u) {
   const Eigen::Vector3d m(p.mass[0], p.mass[1], p.mass[2]);
   const Eigen::Vector3d J(p.inertia[0], p.inertia[1], p.inertia[2]);
   const Eigen::Vector3d dJ(p.rate_damping[0], p.rate_damping[1], p.rate_damping[2]);
 
-  const FlowAngles f = flow_angles(v);
+  const FlowFrame f = regularised_flow(v, p.flow_scale);
   const double a = f.alpha, b = f.beta, d = u.delta;
   const double qs = 0.5 * p.rho * f.speed * f.speed * p.area;
-  const Eigen::Matrix3d rbv = rotation_body_from_flow(a, b);
+  const Eigen::Matrix3d& rbv = f.body_from_flow;
 
   // Forces in the flow frame (docs/model/glider.md, "Hydrodynamics"): drag along -x_V, side force
   // along y_V, lift along -z_V

@@ -65,6 +65,16 @@ struct FlowAngles {
 };
 FlowAngles flow_angles(const Eigen::Vector3d& v);
 
+// The angles and flow-to-body rotation the hydrodynamics use: the plain ones of flow_angles and
+// R_BV for forward flow (v1 >= scale), and below that smooth through stall, pure sideslip
+// (v1 = v3 = 0) and reversed flow (docs/model/glider.md, "Zero and reversed flow"); `scale` is
+// GliderParams::flow_scale, m/s; 0 gives the plain ones everywhere.
+struct FlowFrame {
+  double speed = 0.0, alpha = 0.0, beta = 0.0;
+  Eigen::Matrix3d body_from_flow = Eigen::Matrix3d::Identity();
+};
+FlowFrame regularised_flow(const Eigen::Vector3d& v, double scale);
+
 // Body-frame accelerations: M v' = (M v) x w + m0 g R^T k + F_hyd and
 // J w' = (J w) x w + (M v) x v + T_hyd + m_w g r_w x R^T k + m_bar g r_p x R^T k - D_J w
 // (docs/model/glider.md, "Equations of motion", quasi-static tail, lift -L along z_V). The
