@@ -35,6 +35,11 @@ struct GliderParams {
   double cm0 = 0.0076, cmp_alpha = 0.57;
   double cmr_beta = -0.3, cmy_beta = 5.0, cmy_delta = -0.2;
   std::array<double, 3> kq{-0.1, -0.5, -0.1};      // rate damping inside q_S, m s / rad
+  // m/s: below this forward speed v1 the flow angles are regularised, smooth through stall,
+  // pure sideslip and reversed flow (docs/model/glider.md, "Zero and reversed flow"); 0 = off,
+  // the plain atan2 model. Off by default: on, it changes the barrier cases' statistics beyond
+  // the golden policy (docs/results/glider-regularisation.md); 0.01 is the tested value.
+  double flow_scale = 0.0;
   // Input box: |m0| <= 0.1 kg, |r_p1| <= 0.02 m, |delta| <= 45 deg.
   double m0_max = 0.1, rp1_max = 0.02, delta_max = std::numbers::pi / 4.0;
 
@@ -106,6 +111,8 @@ void declare_keys(Keys& keys, GliderParams& p) {
   keys.real("cmy_beta", p.cmy_beta, kCoefficient, "m/rad", "C_MY^beta: yaw moment per unit sideslip");
   keys.real("cmy_delta", p.cmy_delta, kCoefficient, "m/rad", "C_MY^delta: yaw moment per unit tail angle");
   keys.reals("kq", p.kq, kCoefficient, "m s/rad", "[K_q1, K_q2, K_q3]: rate damping, multiplying omega_i inside q_S");
+  keys.real("flow_scale", p.flow_scale, KeyRange::non_negative.at_most(10.0, "m/s: beyond the glider's speeds it regularises every flow"),
+            "m/s", "below this forward speed the flow angles are regularised, smooth through stall and reversed flow; 0: off");
   keys.real("m0_max", p.m0_max, KeyRange::positive.at_most(1e3, "kg: a tonne of net buoyancy"), "kg",
             "bound on |u1| = |m0|, the net buoyancy (positive: heavy, sinking)");
   keys.real("rp1_max", p.rp1_max, KeyRange::positive.at_most(10.0, "m: the movable mass moves inside the hull"), "m",
