@@ -1,0 +1,25 @@
+#include "obs_track/vehicles/auv/auv_parts.hpp"
+
+#include "obs_track/vehicles/auv/auv.hpp"
+#include "obs_track/vehicles/auv/auv_ekf.hpp"
+#include "obs_track/vehicles/auv/auv_one_step_mpc.hpp"
+
+namespace obs_track {
+
+void build_auv_parts(const AuvSpec& auv, const InitialConditions& initial, const OneStepMpcParams& horizontal,
+                     double dt, const TargetState& target0, LoopParts& parts) {
+  const Eigen::Vector2d rel0(initial.relative_position[0], initial.relative_position[1]);
+  parts.vehicle = std::make_unique<Auv>(auv.vehicle);
+  parts.initial_state.resize(5);
+  parts.initial_state << target0.position.x() + rel0.x(), target0.position.y() + rel0.y(), auv.initial.depth,
+      initial.heading, initial.speed;
+  const AuvNoiseParams& n = auv.noise;
+  parts.noise_std = Eigen::Vector4d(n.range_std, n.depth_std, n.heading_std, n.speed_std);
+  const Eigen::Vector2d guess = rel0 + Eigen::Vector2d(initial.estimate_offset[0], initial.estimate_offset[1]);
+  parts.estimator = std::make_unique<AuvEkf>(auv.ekf, auv.vehicle.speed_max,
+                                             Eigen::Vector4d(guess.x(), guess.y(), initial.heading, initial.speed),
+                                             target0.depth);
+  parts.nominal = std::make_unique<AuvOneStepMpc>(horizontal, auv.depth, dt);
+}
+
+}  // namespace obs_track
