@@ -319,7 +319,7 @@ TEST_CASE("an unknown key gets a 'did you mean' among the keys valid at its leve
   {
     const auto [path, message] =
         one_problem(dir, "schema_version: 1\ncontroller:\n  one_step_mpc: {turn_rate_grd: 11}\n");
-    CHECK(message == path + ":3:18: unknown key 'controller.one_step_mpc.turn_rate_grd' (did you mean 'turn_rate_grid'?)");
+    CHECK(message == path + ":3:18: unknown key 'controller.one_step_mpc.turn_rate_grd' for vehicle.type unicycle (did you mean 'turn_rate_grid'?)");
   }
   {
     const auto [path, message] =
@@ -472,7 +472,7 @@ TEST_CASE("values out of range say what range is expected", "[io]") {
       {"filter:\n  type: cbff\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'cbff' (did you mean 'cbf'?)"},
       {"filter:\n  type: CBF\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'CBF' (did you mean 'cbf'?)"},
       {"integrator:\n  method: rk4\n", "3:11: integrator.method: expected one of 'adams', 'bdf', got 'rk4'"},
-      {"vehicle:\n  type: boat\n  wing: 1\n", "3:9: vehicle.type: expected one of 'unicycle', 'glider', got 'boat'"},
+      {"vehicle:\n  type: boat\n  wing: 1\n", "3:9: vehicle.type: expected one of 'unicycle', 'glider', 'auv', got 'boat'"},
       {"initial:\n  speed: -0.5\n", "3:10: initial.speed: expected a speed within +-vehicle.speed_max = 0.3, got '-0.5'"},
       {"simulation:\n  duration: 250.1\n",
        "3:13: simulation.duration: expected a whole multiple of simulation.dt = 0.2 (1250.5 steps), got '250.1'"},
@@ -670,19 +670,19 @@ TEST_CASE("a key of the other vehicle is unknown, and the message says whose it 
   };
   const std::vector<Case> cases = {
       {"vehicle: {type: glider}\nnoise:\n  heading_std: 0.02\n",
-       "4:3: unknown key 'noise.heading_std' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "4:3: unknown key 'noise.heading_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv; "
        "valid here: seed, range_std, depth_std, attitude_std, velocity_std, rate_std)"},
       {"vehicle: {type: glider}\ninitial:\n  speed: 0.1\n",
-       "4:3: unknown key 'initial.speed' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "4:3: unknown key 'initial.speed' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv; "
        "valid here: relative_position, heading, depth, trim_m0, trim_rp1, estimate_offset)"},
       {"vehicle: {type: glider}\nekf:\n  measurement_std: [0.2, 0.02, 0.01]\n",
-       "4:3: unknown key 'ekf.measurement_std' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "4:3: unknown key 'ekf.measurement_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv; "
        "valid here: process_std, initial_std, range_std)"},
       {"vehicle: {type: glider}\ncontroller:\n  one_step_mpc: {turn_rate_grid: 3}\n",
-       "4:3: unknown key 'controller.one_step_mpc' for vehicle.type glider (it is for vehicle.type unicycle; "
+       "4:3: unknown key 'controller.one_step_mpc' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv; "
        "valid here: nominal, backstepping, observability_mpc)"},
       {"vehicle: {type: glider, accel_max: 1}\n", "2:25: unknown key 'vehicle.accel_max' for vehicle.type glider "
-                                                   "(it is for vehicle.type unicycle; valid here: type, g, rho, mass,"},
+                                                   "(it is for vehicle.type unicycle, vehicle.type auv; valid here: type, g, rho, mass,"},
       {"vehicle: {type: glider}\nnoise:\n  depht_std: 0.02\n",
        "4:3: unknown key 'noise.depht_std' for vehicle.type glider (did you mean 'depth_std'?)"},
       {"initial:\n  trim_m0: 0.03\n", "3:3: unknown key 'initial.trim_m0' for vehicle.type unicycle (it is for "
@@ -811,7 +811,7 @@ TEST_CASE("an unknown vehicle type is the only problem reported", "[io]") {
   TempDir dir;
   const auto [path, message] =
       one_problem(dir, "schema_version: 1\nvehicle: {type: glidr, wing: 1}\nnoise: {depth_std: 0.1}\ncolour: red\n");
-  CHECK(message == path + ":2:17: vehicle.type: expected one of 'unicycle', 'glider', got 'glidr' (did you mean 'glider'?)");
+  CHECK(message == path + ":2:17: vehicle.type: expected one of 'unicycle', 'glider', 'auv', got 'glidr' (did you mean 'glider'?)");
 }
 
 // --- defaults, bundled files, round trip ---------------------------------------------------

@@ -31,8 +31,9 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
   visit_vehicle(s.vehicle, [&]<class Part>(Part) {
     keys.section("vehicle", "the vehicle model and its parameters", [&](auto& k) {
       k.choice("type", s.vehicle, kVehicleKinds,
-               "vehicle model: unicycle (kinematic, states x, y, psi, v) or glider (the gliding robotic fish, a 3D "
-               "rigid body, docs/model/glider.md); the defaults of every other section depend on it");
+               "vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D "
+               "rigid body, docs/model/glider.md) or auv (a 3D kinematic AUV, docs/model/auv.md); the defaults of "
+               "every other section depend on it");
       Part::vehicle_keys(k, s);
     });
     keys.section("target", "the target's path", [&](auto& k) {

@@ -18,6 +18,7 @@
 #include "obs_track/estimation/glider_ekf.hpp"
 #include "obs_track/estimation/unicycle_ekf.hpp"
 #include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/vehicles/auv/auv_parts.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
 #include "obs_track/vehicles/settled_glide_cache.hpp"
@@ -158,6 +159,16 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
   }
 }
 
+// The AUV's parts come from its folder. Its CBF filter waits for the barriers written once on
+// the vehicle's relative motion (the schema refuses filter.type cbf for it until then).
+void build_auv(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
+  build_auv_parts(sc.auv, sc.initial, sc.one_step_mpc, sc.simulation.dt, target0, parts);
+  switch (sc.filter) {
+    case FilterKind::none: parts.filter = std::make_unique<NoFilter>(); return;
+    case FilterKind::cbf: throw std::logic_error("build_parts: no CBF filter for vehicle.type auv yet");
+  }
+}
+
 }  // namespace
 
 LoopParts build_parts(const Scenario& sc) {
@@ -167,6 +178,7 @@ LoopParts build_parts(const Scenario& sc) {
   switch (sc.vehicle) {
     case VehicleKind::unicycle: build_unicycle(sc, target0, parts); break;
     case VehicleKind::glider: build_glider(sc, target0, parts); break;
+    case VehicleKind::auv: build_auv(sc, target0, parts); break;
   }
   return parts;
 }
