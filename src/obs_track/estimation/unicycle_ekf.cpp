@@ -44,12 +44,12 @@ void UnicycleEkf::update(const Eigen::VectorXd& y) {
   joseph_update(belief_, innovation, H, R_);
 }
 
-void UnicycleEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
-                          const TargetState& next) {
+void predict_heading_speed_belief(Belief& belief, double accel, double turn_rate, double dt, double speed_max,
+                                  const Eigen::MatrixXd& Q, const TargetState& now, const TargetState& next) {
   using AD = Eigen::AutoDiffScalar<Eigen::Vector4d>;
   Vector4<AD> s;
-  for (int i = 0; i < 4; ++i) s[i] = AD(belief_.mean[i], 4, i);
-  const Vector4<AD> s1 = unicycle_step<AD>(s, u[0], u[1], dt, speed_max_);
+  for (int i = 0; i < 4; ++i) s[i] = AD(belief.mean[i], 4, i);
+  const Vector4<AD> s1 = unicycle_step<AD>(s, accel, turn_rate, dt, speed_max);
 
   Eigen::Vector4d mean;
   Eigen::MatrixXd F(4, 4);
@@ -59,8 +59,13 @@ void UnicycleEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState
   }
   // The relative position also moves by the target's (known) displacement.
   mean.head<2>() -= next.position - now.position;
-  belief_.mean = mean;
-  predict_covariance(belief_, F, Q_);
+  belief.mean = mean;
+  predict_covariance(belief, F, Q);
+}
+
+void UnicycleEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
+                          const TargetState& next) {
+  predict_heading_speed_belief(belief_, u[0], u[1], dt, speed_max_, Q_, now, next);
 }
 
 }  // namespace obs_track

@@ -7,6 +7,12 @@
 
 namespace obs_track {
 
+// The prediction of an EKF on [x_r, y_r, psi, v] (this one and the AUV's, whose heave rate does
+// not move that state): the exact unicycle step with the surge acceleration and the turn rate,
+// its Jacobian by AutoDiff, and the target's known displacement from `now` to `next`.
+void predict_heading_speed_belief(Belief& belief, double accel, double turn_rate, double dt, double speed_max,
+                                  const Eigen::MatrixXd& Q, const TargetState& now, const TargetState& next);
+
 class UnicycleEkf final : public Estimator {
  public:
   UnicycleEkf(const EkfParams& params, double speed_max, const Eigen::Vector4d& initial_mean);

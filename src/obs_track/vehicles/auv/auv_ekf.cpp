@@ -4,6 +4,7 @@
 #include <numbers>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "obs_track/estimation/unicycle_ekf.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 
 namespace obs_track {
@@ -49,21 +50,8 @@ void AuvEkf::update(const Eigen::VectorXd& y) {
 }
 
 void AuvEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) {
-  using AD = Eigen::AutoDiffScalar<Eigen::Vector4d>;
-  Vector4<AD> s;
-  for (int i = 0; i < 4; ++i) s[i] = AD(belief_.mean[i], 4, i);
-  const Vector4<AD> s1 = unicycle_step<AD>(s, u[0], u[1], dt, speed_max_);
-
-  Eigen::Vector4d mean;
-  Eigen::MatrixXd F(4, 4);
-  for (int i = 0; i < 4; ++i) {
-    mean[i] = s1[i].value();
-    F.row(i) = s1[i].derivatives().transpose();
-  }
-  // The relative position also moves by the target's (known) displacement.
-  mean.head<2>() -= next.position - now.position;
-  belief_.mean = mean;
-  predict_covariance(belief_, F, Q_);
+  // [a, r, w]: the heave rate does not move [x_r, y_r, psi, v].
+  predict_heading_speed_belief(belief_, u[0], u[1], dt, speed_max_, Q_, now, next);
   target_depth_ = next.depth;
 }
 
