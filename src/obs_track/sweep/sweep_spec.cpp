@@ -231,6 +231,10 @@ void read_spec(const YAML::Node& root, io::Diagnostics& diagnostics, SweepSpec& 
     reader.report(key, std::string(key) + ": expected text without line breaks or control characters");
     text->clear();
   }
+  // An empty base (`base: ""`, or a tag with no text) names no file: say so at the key, not later
+  // as a file without a name (found by the sweep fuzzer).
+  if (reader.has("base") && base.empty() && diagnostics.empty())
+    reader.report("base", "base: expected the path of the base scenario, got an empty text");
   if (!base.empty()) spec.base_path = (fs::path(spec.path).parent_path() / base).lexically_normal().string();
   reader.choice("seed_mode", spec.seed_mode, std::array{SeedMode::common, SeedMode::per_run});
   reader.boolean("timeseries", spec.timeseries);
