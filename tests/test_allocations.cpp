@@ -13,7 +13,9 @@
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
-#include "obs_track/control/multi_barrier_filter.hpp"
+#include "obs_track/control/cbf_filter.hpp"
+#include "obs_track/estimation/unicycle_ekf.hpp"
+#include "obs_track/vehicles/unicycle.hpp"
 #include "obs_track/math/small_qp.hpp"
 #include "test_support.hpp"
 
@@ -63,10 +65,11 @@ long count_allocations(F&& f) {
 
 BarrierList four_barriers() {
   BarrierList list;
-  list.push_back(std::make_unique<UnicycleDetOpBarrier>(0.1, 0.0, BarrierSoftness{false, 1e4}));
-  list.push_back(std::make_unique<UnicycleInverseConditionBarrier>(0.1, 0.1, BarrierSoftness{false, 1e4}));
-  list.push_back(std::make_unique<UnicycleCovarianceBarrier>(EkfParams{}, 0.2, 0.004, 2.0, BarrierSoftness{true, 1e4}));
-  list.push_back(std::make_unique<UnicycleMinRangeBarrier>(0.3, 0.03, 1.0, BarrierSoftness{false, 1e4}, 2.0));
+  const UnicycleEkf estimator(EkfParams{}, UnicycleParams{}.speed_max, Eigen::Vector4d::Zero());
+  list.push_back(std::make_unique<DetOpBarrier>(0.1, 0.0, BarrierSoftness{false, 1e4}));
+  list.push_back(std::make_unique<InverseConditionBarrier>(0.1, 0.1, BarrierSoftness{false, 1e4}));
+  list.push_back(std::make_unique<CovarianceBarrier>(estimator.covariance_model(0.2), 0.004, 2.0, BarrierSoftness{true, 1e4}));
+  list.push_back(std::make_unique<MinRangeBarrier>(0.3, 0.03, 1.0, BarrierSoftness{false, 1e4}, 2.0));
   return list;
 }
 
@@ -115,7 +118,8 @@ TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers]
   WARN("malloc is not counted under a sanitizer: the Release suite counts it");
   return;
 #endif
-  MultiBarrierFilter filter(four_barriers());
+  const Unicycle vehicle{UnicycleParams{}};
+  CbfFilter filter(four_barriers(), vehicle);
   const InputBox box{Eigen::Vector2d(-0.3, -0.785), Eigen::Vector2d(0.3, 0.785)};
   test::RandomPoints rng(8);
   long total = 0, worst = 0;
@@ -144,8 +148,9 @@ TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers]
               static_cast<double>(total) / calls, worst, 1e6 * seconds / calls, active, infeasible, calls);
   CHECK(active > 100);
   CHECK(infeasible > 20);
-  // What remains is what the interfaces return by value: a gain vector per barrier
-  // (BarrierCondition) and the result's input and reports (FilterResult), none in the solver.
-  constexpr long kFilterAllocationsPerStep = 4 + 2;  // four gains; the result's u and reports
+  // What remains is what the interfaces return by value: the relative motion's input gain
+  // (RelativeMotion, once per step), a gain vector per barrier (BarrierCondition) and the
+  // result's input and reports (FilterResult), none in the solver.
+  constexpr long kFilterAllocationsPerStep = 1 + 4 + 2;  // the motion's gain; four gains; u and reports
   CHECK(worst <= kFilterAllocationsPerStep);
 }

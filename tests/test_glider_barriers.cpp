@@ -10,13 +10,16 @@
 
 #include "obs_track/control/barriers/covariance_barrier.hpp"
 #include "obs_track/control/barriers/det_op_barrier.hpp"
-#include "obs_track/control/barriers/glider_relative_motion.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
-#include "obs_track/control/glider_cbf_filter.hpp"
+#include "obs_track/control/cbf_filter.hpp"
+#include "obs_track/estimation/glider_ekf.hpp"
+#include "obs_track/estimation/position_covariance_model.hpp"
+#include "obs_track/vehicles/glider_relative_motion.hpp"
 #include "obs_track/math/observability.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
+#include "barrier_test_support.hpp"
 #include "glider_test_support.hpp"
 
 using namespace obs_track;
@@ -62,6 +65,15 @@ GliderInput random_input(test::RandomPoints& rng) {
 
 Eigen::Vector3d as_vector(const GliderInput& u) { return Eigen::Vector3d(u.m0, u.rp1, u.delta); }
 
+BarrierCondition condition(const Barrier& b, const GliderParams& p, const Feedback& fb) {
+  return test::condition_at(b, Glider(p), fb);
+}
+
+std::shared_ptr<const PositionCovarianceModel> covariance_model(const GliderEkfParams& ekf, double dt) {
+  const GliderEkf estimator(ekf, Eigen::Vector2d::Zero(), 0.0);
+  return std::dynamic_pointer_cast<const PositionCovarianceModel>(estimator.covariance_model(dt));
+}
+
 }  // namespace
 
 TEST_CASE("glider relative acceleration: exact in m0 and delta, and the flow's", "[glider][barrier]") {
@@ -70,18 +82,18 @@ TEST_CASE("glider relative acceleration: exact in m0 and delta, and the flow's",
   for (int trial = 0; trial < 200; ++trial) {
     const test::RandomGliderCase c = test::random_glider_case(rng);
     const GliderInput u = random_input(rng);
-    const GliderRelativeMotion m = glider_relative_motion(p, test::glider_feedback(c));
+    const RelativeMotion m = glider_relative_motion(p, test::glider_feedback(c));
     // The same as the model's acceleration at this input: the decomposition is exact.
     const Eigen::Matrix3d& R = c.state.rotation;
     const Eigen::Vector3d v_dot = glider_accelerations(p, R, c.state.velocity, c.state.rate, u).v_dot;
     const Eigen::Vector3d direct =
         R * (c.state.rate.cross(c.state.velocity) + v_dot) -
         Eigen::Vector3d(c.target.acceleration.x(), c.target.acceleration.y(), 0.0);
-    REQUIRE((m.acceleration(u.m0, u.delta) - direct).norm() <= 1e-12 * (1.0 + direct.norm()));
+    REQUIRE((m.acceleration_at(as_vector(u)) - direct).norm() <= 1e-12 * (1.0 + direct.norm()));
     // And the rate of the relative velocity along the flow.
     const double e = 1e-4;
     const Eigen::Vector3d numeric = (flow(p, c, u, e).velocity - flow(p, c, u, -e).velocity) / (2 * e);
-    REQUIRE((m.acceleration(u.m0, u.delta) - numeric).norm() <= 1e-6 * (1.0 + numeric.norm()));
+    REQUIRE((m.acceleration_at(as_vector(u)) - numeric).norm() <= 1e-6 * (1.0 + numeric.norm()));
     REQUIRE((m.velocity - flow(p, c, u, 0.0).velocity).norm() <= 1e-12);
   }
 }
@@ -90,7 +102,7 @@ TEST_CASE("glider inverse_condition barrier: derivative against central differen
   const GliderParams p;
   test::RandomPoints rng(32);
   const double gamma = 0.5, threshold = 0.1;
-  const GliderInverseConditionBarrier barrier(p, gamma, threshold, BarrierSoftness{});
+  const InverseConditionBarrier barrier(gamma, threshold, BarrierSoftness{});
   auto c_at = [](const RelativeState& r) {
     return inverse_condition_number_2x2(r.position.x(), r.position.y(), r.velocity.x(), r.velocity.y());
   };
@@ -98,7 +110,7 @@ TEST_CASE("glider inverse_condition barrier: derivative against central differen
   for (int trial = 0; trial < 300; ++trial) {
     const test::RandomGliderCase c = test::random_glider_case(rng);
     const GliderInput u = random_input(rng);
-    const BarrierCondition k = barrier.condition(test::glider_feedback(c));
+    const BarrierCondition k = condition(barrier, p, test::glider_feedback(c));
     REQUIRE(k.gain[1] == 0.0);
     const double value = c_at(flow(p, c, u, 0.0));
     REQUIRE(k.value == Approx(value - threshold).margin(1e-12));
@@ -118,14 +130,14 @@ TEST_CASE("glider min_range barrier: second derivative of the 3D distance", "[gl
   test::RandomPoints rng(33);
   const double d = 0.3;
   // rate 0 and no buffer: the condition is h'' itself.
-  const GliderMinRangeBarrier barrier(p, d, 0.0, 0.0, BarrierSoftness{});
+  const MinRangeBarrier barrier(d, 0.0, 0.0, BarrierSoftness{});
   REQUIRE(barrier.safety());
   auto h_at = [&](const RelativeState& r) { return r.position.squaredNorm() - d * d; };
   for (int trial = 0; trial < 200; ++trial) {
     test::RandomGliderCase c = test::random_glider_case(rng);
     c.target.depth = rng.uniform(0.0, 4.0);
     const GliderInput u = random_input(rng);
-    const BarrierCondition k = barrier.condition(test::glider_feedback(c));
+    const BarrierCondition k = condition(barrier, p, test::glider_feedback(c));
     REQUIRE(k.value == Approx(h_at(flow(p, c, u, 0.0))).epsilon(1e-12));
     const double e = 1e-3;
     const double numeric = (h_at(flow(p, c, u, e)) - 2 * h_at(flow(p, c, u, 0.0)) + h_at(flow(p, c, u, -e))) / (e * e);
@@ -134,20 +146,20 @@ TEST_CASE("glider min_range barrier: second derivative of the 3D distance", "[gl
   // The buffer and the rate enter as the exponential CBF's lower-order terms.
   const test::RandomGliderCase c = test::random_glider_case(rng);
   const Feedback fb = test::glider_feedback(c);
-  const GliderMinRangeBarrier ecbf(p, d, 0.05, 2.0, BarrierSoftness{});
-  const GliderRelativeMotion m = glider_relative_motion(p, fb);
+  const MinRangeBarrier ecbf(d, 0.05, 2.0, BarrierSoftness{});
+  const RelativeMotion m = glider_relative_motion(p, fb);
   const double h_dot = 2.0 * m.position.dot(m.velocity);
   const double h_b = m.position.squaredNorm() - 0.35 * 0.35;
   const Eigen::Vector3d u(0.05, 0.0, 0.3);
-  REQUIRE(ecbf.condition(fb).at(u) == Approx(barrier.condition(fb).at(u) + 4.0 * h_dot + 4.0 * h_b).epsilon(1e-12));
-  REQUIRE(ecbf.condition(fb).value == Approx(barrier.condition(fb).value).epsilon(1e-15));
+  REQUIRE(condition(ecbf, p, fb).at(u) == Approx(condition(barrier, p, fb).at(u) + 4.0 * h_dot + 4.0 * h_b).epsilon(1e-12));
+  REQUIRE(condition(ecbf, p, fb).value == Approx(condition(barrier, p, fb).value).epsilon(1e-15));
 }
 
 TEST_CASE("glider covariance barrier: three derivatives through the Riccati equation", "[glider][barrier]") {
   const GliderParams p;
   GliderEkfParams ekf;
   const double dt = 0.2, trace_max = 0.02;
-  const GliderCovarianceBarrier barrier(p, ekf, dt, trace_max, 0.5, BarrierSoftness{});
+  const auto barrier = covariance_model(ekf, dt);
   test::RandomPoints rng(34);
   for (int trial = 0; trial < 100; ++trial) {
     // A relative trajectory with constant acceleration a, and P along the Riccati equation.
@@ -164,27 +176,28 @@ TEST_CASE("glider covariance barrier: three derivatives through the Riccati equa
       auto pos = [&](double t) { return Eigen::Vector3d(p0 + v0 * t + 0.5 * a * t * t); };
       for (int i = 0; i < n; ++i) {
         const double t = i * step;
-        const Eigen::Matrix2d k1 = barrier.covariance_rate(pos(t), P);
-        const Eigen::Matrix2d k2 = barrier.covariance_rate(pos(t + 0.5 * step), P + 0.5 * step * k1);
-        const Eigen::Matrix2d k3 = barrier.covariance_rate(pos(t + 0.5 * step), P + 0.5 * step * k2);
-        const Eigen::Matrix2d k4 = barrier.covariance_rate(pos(t + step), P + step * k3);
+        const Eigen::Matrix2d k1 = barrier->covariance_rate(pos(t), P);
+        const Eigen::Matrix2d k2 = barrier->covariance_rate(pos(t + 0.5 * step), P + 0.5 * step * k1);
+        const Eigen::Matrix2d k3 = barrier->covariance_rate(pos(t + 0.5 * step), P + 0.5 * step * k2);
+        const Eigen::Matrix2d k4 = barrier->covariance_rate(pos(t + step), P + step * k3);
         P += step / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
       }
       return trace_max - P.trace();
     };
-    const GliderCovarianceRates r = barrier.rates(p0, v0, P0);
-    REQUIRE(r.h == Approx(h_at(0.0)).epsilon(1e-14));
+    const TraceRates r = barrier->rates(p0, v0, P0);
+    REQUIRE(r.order == 3);
+    REQUIRE(trace_max + r.g[0] == Approx(h_at(0.0)).epsilon(1e-14));
     const double e = 2e-3;
     const double f2 = h_at(2 * e), f1 = h_at(e), f0 = h_at(0.0), m1 = h_at(-e), m2 = h_at(-2 * e);
     const double d1 = (-f2 + 8 * f1 - 8 * m1 + m2) / (12 * e);
     const double d2 = (-f2 + 16 * f1 - 30 * f0 + 16 * m1 - m2) / (12 * e * e);
     const double d3 = (f2 - 2 * f1 + 2 * m1 - m2) / (2 * e * e * e);
-    const double h3 = r.h_dddot_drift + r.h_dddot_weight.dot(a);
-    INFO("trial " << trial << " h' " << r.h_dot << " / " << d1 << ", h'' " << r.h_ddot << " / " << d2 << ", h''' " << h3
+    const double h3 = r.drift + r.acceleration_weight.dot(a);
+    INFO("trial " << trial << " h' " << r.g[1] << " / " << d1 << ", h'' " << r.g[2] << " / " << d2 << ", h''' " << h3
                   << " / " << d3);
-    REQUIRE(r.h_dot == Approx(d1).epsilon(1e-6).margin(1e-10));
-    REQUIRE(r.h_ddot == Approx(d2).epsilon(1e-4).margin(1e-8));
-    REQUIRE(h3 == Approx(d3).epsilon(2e-3).margin(1e-6 * (1.0 + std::abs(r.h_ddot))));
+    REQUIRE(r.g[1] == Approx(d1).epsilon(1e-6).margin(1e-10));
+    REQUIRE(r.g[2] == Approx(d2).epsilon(1e-4).margin(1e-8));
+    REQUIRE(h3 == Approx(d3).epsilon(2e-3).margin(1e-6 * (1.0 + std::abs(r.g[2]))));
   }
 }
 
@@ -193,20 +206,21 @@ TEST_CASE("glider covariance barrier: the condition is the triple-pole ECBF on t
   const GliderParams p;
   const GliderEkfParams ekf;
   const double lambda = 0.7;
-  const GliderCovarianceBarrier barrier(p, ekf, 0.2, 0.02, lambda, BarrierSoftness{true, 10.0});
+  const auto model = covariance_model(ekf, 0.2);
+  const CovarianceBarrier barrier(model, 0.02, lambda, BarrierSoftness{true, 10.0});
   test::RandomPoints rng(35);
   for (int trial = 0; trial < 50; ++trial) {
     const test::RandomGliderCase c = test::random_glider_case(rng);
     Feedback fb = test::glider_feedback(c);
     fb.covariance = Eigen::Matrix2d::Identity() * rng.uniform(0.001, 0.05);
-    const GliderRelativeMotion m = glider_relative_motion(p, fb);
-    const GliderCovarianceRates r = barrier.rates(m.position, m.velocity, fb.covariance);
+    const RelativeMotion m = glider_relative_motion(p, fb);
+    const TraceRates r = model->rates(m.position, m.velocity, fb.covariance);
     const GliderInput u = random_input(rng);
-    const BarrierCondition k = barrier.condition(fb);
-    const double expected = r.h_dddot_drift + r.h_dddot_weight.dot(m.acceleration(u.m0, u.delta)) +
-                            3 * lambda * r.h_ddot + 3 * lambda * lambda * r.h_dot + lambda * lambda * lambda * r.h;
+    const BarrierCondition k = condition(barrier, p, fb);
+    const double expected = r.drift + r.acceleration_weight.dot(m.acceleration_at(as_vector(u))) +
+                            3 * lambda * r.g[2] + 3 * lambda * lambda * r.g[1] + lambda * lambda * lambda * (0.02 + r.g[0]);
     REQUIRE(k.at(as_vector(u)) == Approx(expected).epsilon(1e-10).margin(1e-14));
-    REQUIRE(k.value == r.h);
+    REQUIRE(k.value == 0.02 + r.g[0]);
   }
 }
 
@@ -220,16 +234,18 @@ TEST_CASE("glider filter with several barriers: feasible, optimal against a grid
   for (int trial = 0; trial < 120; ++trial) {
     const bool soft_range = trial % 2 == 1;
     BarrierList list;
-    list.push_back(std::make_unique<GliderDetOpBarrier>(p, gamma, 0.0, BarrierSoftness{}));
-    list.push_back(std::make_unique<GliderMinRangeBarrier>(p, 1.0, 0.0, 1.0, BarrierSoftness{soft_range, 100.0}));
+    list.push_back(std::make_unique<DetOpBarrier>(gamma, 0.0, BarrierSoftness{}));
+    list.push_back(std::make_unique<MinRangeBarrier>(1.0, 0.0, 1.0, BarrierSoftness{soft_range, 100.0}));
     std::vector<BarrierCondition> conds;
     test::RandomGliderCase c = test::random_glider_case(rng);
     // Close to the target, so that min_range matters.
     c.state.position.head<2>() *= 0.3;
     c.target.depth = c.state.position.z() + rng.uniform(-0.5, 0.5);
     const Feedback fb = test::glider_feedback(c);
-    for (const auto& b : list) conds.push_back(b->condition(fb));
-    GliderCbfFilter filter(std::move(list));
+    for (const auto& b : list) conds.push_back(test::condition_at(*b, vehicle, fb));
+    CbfSolverParams settings;
+    settings.weighting = InputWeighting::box;
+    CbfFilter filter(std::move(list), vehicle, settings);
     REQUIRE(filter.barrier_names() == std::vector<std::string>{"det_op", "min_range"});
     const InputBox box = vehicle.input_box(fb, 0.2);
     const Eigen::Vector3d u_nom(rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.78, 0.78));
@@ -292,7 +308,7 @@ TEST_CASE("det_op with input turn_rate: D' of the steady turn the tail angle com
   // 2 D times that rate's effect on D', and the drift holds the target's acceleration and gamma B.
   const GliderParams model;
   const double gamma = 0.5, G = 1.9, h = 1e-6;
-  GliderDetOpBarrier barrier(model, gamma, 0.0, BarrierSoftness{}, DetOpInput::turn_rate, G);
+  const DetOpBarrier barrier(gamma, 0.0, BarrierSoftness{}, DetOpInput::turn_rate, G);
   test::RandomPoints rng(91);
   for (int trial = 0; trial < 20; ++trial) {
     const test::RandomGliderCase c = test::random_glider_case(rng);
@@ -310,7 +326,7 @@ TEST_CASE("det_op with input turn_rate: D' of the steady turn the tail angle com
     const Eigen::Vector2d vel = vh - c.target.velocity;
     const double D = rel.x() * vel.y() - rel.y() * vel.x();
     const double D_rate_0 = (D_after(0.0) - D) / h, D_rate_1 = (D_after(1.0) - D) / h;
-    const BarrierCondition k = barrier.condition(fb);
+    const BarrierCondition k = condition(barrier, model, fb);
     CHECK(k.value == Approx(D * D));
     CHECK(k.gain[0] == 0.0);
     CHECK(k.gain[1] == 0.0);

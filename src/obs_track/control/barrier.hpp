@@ -6,18 +6,22 @@
 //
 // where drift collects everything that does not depend on the input: the drift part of the
 // derivative and the class-K term (gamma h for a first-order barrier, Eq. 17; the lower-order
-// terms of an exponential CBF for a relative-degree-2 barrier). gain is the affine part of the
-// derivative in u, and remainder the non-affine part: zero (an empty curvature) for the
-// unicycle, whose barriers are all affine in u; for the glider the tail angle enters through
-// its drag, quadratically and exactly so (Eq. 22 with the model of docs/model/glider.md), so a quadratic form
-// states it without approximation. The filters know barriers only through this interface:
-// adding a barrier touches neither the loop nor the vehicles.
+// terms of an exponential CBF for a higher relative degree). gain is the affine part of the
+// derivative in u, and remainder the non-affine part, exact where the vehicle's relative motion
+// is not affine in u (vehicles/relative_motion.hpp): the glider's tail angle enters its
+// acceleration through drag, quadratically (Eq. 22 with the model of docs/model/glider.md); an
+// input that moves the relative velocity directly enters min_range's 2 ||v_r(u)||^2.
+//
+// A barrier is written once, against the relative motion every vehicle supplies (and the
+// estimator's covariance model for `covariance`); it names no vehicle. The filter
+// (control/cbf_filter.hpp) knows barriers only through this interface.
 
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "obs_track/vehicles/relative_motion.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
 namespace obs_track {
@@ -43,14 +47,23 @@ struct BarrierCondition {
   }
 };
 
+// What a barrier sees at a sample: the feedback (state, target, the estimator's covariance),
+// the vehicle's relative motion there (computed once per sample by the filter) and the vehicle
+// itself, for a second motion model a barrier may ask for (Vehicle::steady_turn_motion).
+struct BarrierContext {
+  const Feedback& feedback;
+  const RelativeMotion& motion;
+  const Vehicle& vehicle;
+};
+
 class Barrier {
  public:
   virtual ~Barrier() = default;
   // The barrier's name as it appears in column names: barrier_<name>_value, ...
   virtual const char* name() const = 0;
-  virtual BarrierCondition condition(const Feedback& feedback) const = 0;
+  virtual BarrierCondition condition(const BarrierContext& context) const = 0;
   // A safety barrier (min_range) outranks the observability ones: when the hard barriers
-  // cannot all hold, the filter gives up observability first (multi_barrier_filter.hpp).
+  // cannot all hold, the filter gives up observability first (cbf_filter.hpp).
   virtual bool safety() const { return false; }
   const BarrierSoftness& softness() const { return softness_; }
 

@@ -26,6 +26,7 @@ const char* to_string(SolverStatus);
 struct SolverReport {
   SolverStatus status = SolverStatus::none;
   int evaluations = 0;  // objective evaluations (each with its gradient)
+  int code = 0;         // NLopt's nlopt_result of the solve reported (negative: an error); 0 without one
 };
 
 class NominalController {
@@ -73,6 +74,10 @@ struct FilterResult {
   // soft): what the health check judges instead, since a soft barrier's residual is negative by
   // design whenever it uses its slack. Unset: residual / residual_scale.
   std::optional<double> hard_relative_residual;
+  // How the filter's iterative solve ended at this sample: none where every solve was exact
+  // (the QPs), else the worst of its SLSQP polishes (failed or roundoff: that point was not used,
+  // the filter fell back to a checked one), with NLopt's code and the evaluations summed.
+  SolverReport solve;
 };
 
 class SafetyFilter {

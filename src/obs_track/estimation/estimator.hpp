@@ -4,10 +4,12 @@
 
 #include <Eigen/Core>
 
+#include "obs_track/estimation/covariance_model.hpp"
 #include "obs_track/estimation/kalman.hpp"
 #include "obs_track/targets/target_path.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,9 @@ class Estimator {
   // The estimated relative position and velocity (for the observability score on the estimate).
   virtual RelativeKinematics relative_kinematics(const TargetState& target) const = 0;
   virtual std::vector<std::string> state_names() const = 0;
+  // How its covariance evolves between samples at sample time dt, for the `covariance`
+  // barrier (covariance_model.hpp); none by default (the barrier then refuses to be built).
+  virtual std::shared_ptr<const CovarianceModel> covariance_model(double /*dt*/) const { return nullptr; }
 };
 
 }  // namespace obs_track

@@ -1,5 +1,7 @@
 #include "obs_track/estimation/glider_ekf.hpp"
 
+#include "obs_track/estimation/position_covariance_model.hpp"
+
 #include <cmath>
 
 #include "obs_track/vehicles/glider.hpp"
@@ -51,6 +53,10 @@ void GliderEkf::update(const Eigen::VectorXd& y) {
 
 RelativeKinematics GliderEkf::relative_kinematics(const TargetState& target) const {
   return {belief_.mean.head<2>(), last_velocity_ - target.velocity};
+}
+
+std::shared_ptr<const CovarianceModel> GliderEkf::covariance_model(double dt) const {
+  return std::make_shared<PositionCovarianceModel>(process_var_, range_var_, dt);
 }
 
 }  // namespace obs_track

@@ -21,6 +21,8 @@ class GliderEkf final : public Estimator {
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"x_r", "y_r"}; }
+  // The position-only model (position_covariance_model.hpp).
+  std::shared_ptr<const CovarianceModel> covariance_model(double dt) const override;
 
   // Horizontal inertial velocity R(roll, pitch, yaw) v from a glider measurement vector.
   static Eigen::Vector2d measured_horizontal_velocity(const Eigen::VectorXd& measurement);

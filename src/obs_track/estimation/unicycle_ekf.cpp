@@ -1,5 +1,7 @@
 #include "obs_track/estimation/unicycle_ekf.hpp"
 
+#include "obs_track/estimation/heading_speed_covariance_model.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <unsupported/Eigen/AutoDiff>
@@ -61,6 +63,16 @@ void UnicycleEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState
   mean.head<2>() -= next.position - now.position;
   belief_.mean = mean;
   predict_covariance(belief_, F, Q_);
+}
+
+std::shared_ptr<const CovarianceModel> UnicycleEkf::covariance_model(double dt) const {
+  HeadingSpeedEkfModel m;
+  m.Q = Q_;
+  m.R = R_.diagonal();
+  m.input_map = Eigen::MatrixXd::Zero(2, 2);
+  m.input_map(0, 1) = 1.0;  // psi' = u2
+  m.input_map(1, 0) = 1.0;  // v' = u1
+  return std::make_shared<HeadingSpeedCovarianceModel>(m, dt);
 }
 
 }  // namespace obs_track

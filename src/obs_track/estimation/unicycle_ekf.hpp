@@ -18,6 +18,8 @@ class UnicycleEkf final : public Estimator {
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"x_r", "y_r", "psi", "v"}; }
+  // The heading-speed model with a 2D range; the unicycle's inputs set v' = u1 and psi' = u2.
+  std::shared_ptr<const CovarianceModel> covariance_model(double dt) const override;
 
  private:
   Belief belief_;

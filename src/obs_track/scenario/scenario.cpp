@@ -13,6 +13,7 @@ Scenario default_scenario(VehicleKind vehicle) {
     s.target.figure8.amplitude_y = 2.0;
     s.nominal = NominalKind::backstepping;
     s.cbf.gamma = 0.5;
+    s.cbf.solver.weighting = InputWeighting::box;
   }
   return s;
 }
@@ -46,6 +47,14 @@ const char* to_string(DepthReference reference) {
   switch (reference) {
     case DepthReference::current: return "current";
     case DepthReference::triangle: return "triangle";
+  }
+  return "?";
+}
+
+const char* to_string(InputWeighting weighting) {
+  switch (weighting) {
+    case InputWeighting::unit: return "unit";
+    case InputWeighting::box: return "box";
   }
   return "?";
 }

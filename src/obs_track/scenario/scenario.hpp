@@ -212,9 +212,27 @@ struct BarrierParams {
   MinRangeBarrierParams min_range;
 };
 
+// How the CBF filter's objective weighs a change of each input (control/cbf_filter.hpp).
+enum class InputWeighting {
+  unit,  // ||u - u_nom||^2 in the inputs' own units (the unicycle's default, paper Eq. 17)
+  box,   // sum_i ((u_i - u_nom_i) / max|bound_i|)^2 (the glider's default: its inputs differ in scale)
+};
+
+// The CBF filter's solver settings (control/cbf_filter.hpp). The grid and SLSQP apply only where
+// some condition is curved in the input; affine conditions are solved exactly.
+struct CbfSolverParams {
+  InputWeighting weighting = InputWeighting::unit;  // glider default: box
+  int grid = 48;                 // intervals of the grid over each curved input (grid + 1 points and the nominal)
+  int max_evaluations = 200;     // SLSQP's cap per polish
+  double tolerance = 1e-10;      // SLSQP's relative step tolerance, and its constraint tolerance per unit of the row
+  double fallback_penalty = 1e6; // penalty on a given-up hard barrier's slack (in units of its reach)
+  double met_tolerance = 1e-9;   // relative: a condition counts as met at residual >= -met_tolerance * its size
+};
+
 struct CbfParams {
   double gamma = 0.1;  // linear class-K gain alpha(B) = gamma B, 1/s (glider default 0.5)
   BarrierParams barriers;  // det_op alone by default: the paper's filter
+  CbfSolverParams solver;
 };
 
 struct SimulationParams {
@@ -290,5 +308,6 @@ const char* to_string(IntegratorMethod);
 const char* to_string(ObservabilityMetric);
 const char* to_string(DepthReference);
 const char* to_string(DetOpInput);
+const char* to_string(InputWeighting);
 
 }  // namespace obs_track

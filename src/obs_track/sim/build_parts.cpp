@@ -1,14 +1,13 @@
 // Builds a run's parts from a validated scenario. The only place that maps scenario choices
 // (vehicle type, controller, filter) to concrete classes.
 
-#include "obs_track/control/glider_backstepping.hpp"
-#include "obs_track/control/glider_cbf_filter.hpp"
-#include "obs_track/control/glider_observability_mpc.hpp"
 #include "obs_track/control/barriers/covariance_barrier.hpp"
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
-#include "obs_track/control/multi_barrier_filter.hpp"
+#include "obs_track/control/cbf_filter.hpp"
+#include "obs_track/control/glider_backstepping.hpp"
+#include "obs_track/control/glider_observability_mpc.hpp"
 #include "obs_track/control/unicycle_observability_mpc.hpp"
 #include "obs_track/control/unicycle_one_step_mpc.hpp"
 #include "obs_track/estimation/glider_ekf.hpp"
@@ -31,44 +30,31 @@ BarrierSoftness softness(const Params& p) {
 }
 
 // The enabled barriers, in a fixed order (the order of their columns): the observability
-// barriers, then the safety barrier.
-BarrierList unicycle_barriers(const Scenario& sc) {
+// barriers, then the safety barrier. The same list for every vehicle: each barrier is written
+// against the vehicle's relative motion (control/barriers/), `covariance` against the
+// estimator's covariance model.
+BarrierList barriers(const Scenario& sc, const Estimator& estimator) {
   const BarrierParams& b = sc.cbf.barriers;
   BarrierList list;
   if (b.det_op.enabled)
-    list.push_back(std::make_unique<UnicycleDetOpBarrier>(sc.cbf.gamma, b.det_op.margin, softness(b.det_op)));
+    list.push_back(std::make_unique<DetOpBarrier>(sc.cbf.gamma, b.det_op.margin, softness(b.det_op), b.det_op.input,
+                                                  sc.backstepping.turn_gain));
   if (b.inverse_condition.enabled)
-    list.push_back(std::make_unique<UnicycleInverseConditionBarrier>(sc.cbf.gamma, b.inverse_condition.threshold,
-                                                                     softness(b.inverse_condition)));
+    list.push_back(std::make_unique<InverseConditionBarrier>(sc.cbf.gamma, b.inverse_condition.threshold,
+                                                             softness(b.inverse_condition)));
   if (b.covariance.enabled)
-    list.push_back(std::make_unique<UnicycleCovarianceBarrier>(sc.ekf, sc.simulation.dt, b.covariance.trace_max,
-                                                               b.covariance.rate, softness(b.covariance)));
+    list.push_back(std::make_unique<CovarianceBarrier>(estimator.covariance_model(sc.simulation.dt),
+                                                       b.covariance.trace_max, b.covariance.rate, softness(b.covariance)));
   if (b.min_range.enabled)
-    list.push_back(std::make_unique<UnicycleMinRangeBarrier>(b.min_range.distance, b.min_range.buffer, b.min_range.rate,
-                                                             softness(b.min_range), b.min_range.estimate_sigmas));
+    list.push_back(std::make_unique<MinRangeBarrier>(b.min_range.distance, b.min_range.buffer, b.min_range.rate,
+                                                     softness(b.min_range), b.min_range.estimate_sigmas));
   return list;
 }
 
-// The glider's barriers, in the same order (control/barriers/: each has a glider version on
-// the relative acceleration of glider_relative_motion.hpp).
-BarrierList glider_barriers(const Scenario& sc) {
-  const BarrierParams& b = sc.cbf.barriers;
-  BarrierList list;
-  if (b.det_op.enabled)
-    list.push_back(std::make_unique<GliderDetOpBarrier>(sc.glider, sc.cbf.gamma, b.det_op.margin, softness(b.det_op),
-                                                        b.det_op.input, sc.backstepping.turn_gain));
-  if (b.inverse_condition.enabled)
-    list.push_back(std::make_unique<GliderInverseConditionBarrier>(sc.glider, sc.cbf.gamma, b.inverse_condition.threshold,
-                                                                   softness(b.inverse_condition)));
-  if (b.covariance.enabled)
-    list.push_back(std::make_unique<GliderCovarianceBarrier>(sc.glider, sc.glider_ekf, sc.simulation.dt,
-                                                             b.covariance.trace_max, b.covariance.rate,
-                                                             softness(b.covariance)));
-  if (b.min_range.enabled)
-    list.push_back(std::make_unique<GliderMinRangeBarrier>(sc.glider, b.min_range.distance, b.min_range.buffer,
-                                                           b.min_range.rate, softness(b.min_range),
-                                                           b.min_range.estimate_sigmas));
-  return list;
+// One filter for every vehicle.
+std::unique_ptr<SafetyFilter> filter(const Scenario& sc, const LoopParts& parts) {
+  if (sc.filter == FilterKind::none) return std::make_unique<NoFilter>();
+  return std::make_unique<CbfFilter>(barriers(sc, *parts.estimator), *parts.vehicle, sc.cbf.solver);
 }
 
 void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
@@ -84,11 +70,6 @@ void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& p
     parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.observability_mpc, sc.unicycle, sc.simulation.dt);
   } else {
     parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
-  }
-  if (sc.filter == FilterKind::cbf) {
-    parts.filter = std::make_unique<MultiBarrierFilter>(unicycle_barriers(sc));
-  } else {
-    parts.filter = std::make_unique<NoFilter>();
   }
 }
 
@@ -119,11 +100,6 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
     parts.nominal = std::make_unique<GliderBackstepping>(sc.glider, sc.backstepping, sc.simulation.dt,
                                                          sc.glider_initial.depth);
   }
-  if (sc.filter == FilterKind::cbf) {
-    parts.filter = std::make_unique<GliderCbfFilter>(glider_barriers(sc));
-  } else {
-    parts.filter = std::make_unique<NoFilter>();
-  }
 }
 
 }  // namespace
@@ -136,6 +112,7 @@ LoopParts build_parts(const Scenario& sc) {
     case VehicleKind::unicycle: build_unicycle(sc, target0, parts); break;
     case VehicleKind::glider: build_glider(sc, target0, parts); break;
   }
+  parts.filter = filter(sc, parts);
   return parts;
 }
 

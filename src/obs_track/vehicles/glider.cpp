@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "obs_track/math/observability.hpp"
+#include "obs_track/vehicles/glider_relative_motion.hpp"
 
 namespace obs_track {
 
@@ -109,6 +110,14 @@ double Glider::full_observability_inverse_condition(const Eigen::VectorXd& x, co
   // (the range gradient and that of its first Lie derivative, as for the unicycle, Eq. 15).
   const RelativeKinematics k = relative(x, target);
   return inverse_condition_number_2x2(k.position.x(), k.position.y(), k.velocity.x(), k.velocity.y());
+}
+
+RelativeMotion Glider::relative_motion(const Feedback& feedback) const {
+  return glider_relative_motion(params_, feedback);
+}
+
+std::optional<RelativeMotion> Glider::steady_turn_motion(const Feedback& feedback, double turn_gain) const {
+  return glider_steady_turn_motion(feedback, turn_gain);
 }
 
 }  // namespace obs_track

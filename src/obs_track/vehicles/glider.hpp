@@ -71,6 +71,10 @@ class Glider final : public Vehicle {
   // The fixed box |m0| <= m0_max, |r_p1| <= rp1_max, |delta| <= delta_max (docs/model/glider.md,
   // "Inputs and actuators").
   InputBox input_box(const Feedback& feedback, double dt) const override;
+  // Exact: linear in m0, quadratic in delta, free of r_p1 (vehicles/glider_relative_motion.hpp).
+  RelativeMotion relative_motion(const Feedback& feedback) const override;
+  // The quasi-steady turn of the tail angle (glider_steady_turn_motion).
+  std::optional<RelativeMotion> steady_turn_motion(const Feedback& feedback, double turn_gain) const override;
   // roll, pitch, yaw (rad, from R), speed V (m/s) and angle of attack alpha (rad) of the true state.
   std::vector<std::string> derived_names() const override { return {"roll", "pitch", "yaw", "speed", "alpha"}; }
   Eigen::VectorXd derived(const Eigen::VectorXd& x) const override;

@@ -27,13 +27,17 @@ namespace obs_track {
 struct RelativeMotion {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      // tracker minus target, m
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // v_r at u = 0, m/s
-  Eigen::MatrixXd velocity_gain;                           // 3 x m, dv_r/du
+  Eigen::MatrixXd velocity_gain;                           // 3 x m, dv_r/du; empty: 0 (no input moves v_r)
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  // a_r at u = 0, m/s^2
   Eigen::MatrixXd acceleration_gain;                       // 3 x m, linear part of a_r in u
   // m x m each, or empty where a_r's component is affine in u.
   std::array<Eigen::MatrixXd, 3> acceleration_curvature;
 
-  Eigen::Vector3d velocity_at(const Eigen::VectorXd& u) const { return velocity + velocity_gain * u; }
+  int inputs() const { return static_cast<int>(acceleration_gain.cols()); }
+  bool velocity_depends_on_input() const { return velocity_gain.size() != 0 && !velocity_gain.isZero(0.0); }
+  Eigen::Vector3d velocity_at(const Eigen::VectorXd& u) const {
+    return velocity_gain.size() == 0 ? velocity : Eigen::Vector3d(velocity + velocity_gain * u);
+  }
   Eigen::Vector3d acceleration_at(const Eigen::VectorXd& u) const {
     Eigen::Vector3d a = acceleration + acceleration_gain * u;
     for (int i = 0; i < 3; ++i)

@@ -115,6 +115,20 @@ InputBox Unicycle::input_box(const Feedback& feedback, double dt) const {
   return box;
 }
 
+RelativeMotion Unicycle::relative_motion(const Feedback& fb) const {
+  const double c = std::cos(fb.state[2]), sn = std::sin(fb.state[2]), v = fb.state[3];
+  RelativeMotion m;
+  m.position = Eigen::Vector3d(fb.state[0], fb.state[1], 0.0);
+  m.velocity = Eigen::Vector3d(v * c - fb.target.velocity.x(), v * sn - fb.target.velocity.y(), 0.0);
+  m.acceleration = Eigen::Vector3d(-fb.target.acceleration.x(), -fb.target.acceleration.y(), 0.0);
+  m.acceleration_gain = Eigen::MatrixXd::Zero(3, 2);
+  m.acceleration_gain(0, 0) = c;
+  m.acceleration_gain(1, 0) = sn;
+  m.acceleration_gain(0, 1) = -v * sn;
+  m.acceleration_gain(1, 1) = v * c;
+  return m;
+}
+
 double Unicycle::full_observability_inverse_condition(const Eigen::VectorXd& x,
                                                       const TargetState& target,
                                                       const Eigen::VectorXd&) const {

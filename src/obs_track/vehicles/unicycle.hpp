@@ -97,6 +97,9 @@ class Unicycle final : public Vehicle {
   Eigen::VectorXd feedback_state(const Eigen::Vector2d& relative_position,
                                  const Eigen::VectorXd& measurement) const override;
   InputBox input_box(const Feedback& feedback, double dt) const override;
+  // Planar (z = 0) and affine in u: v_r = v (cos psi, sin psi) - v_ta does not depend on u,
+  // a_r = u1 (cos psi, sin psi) + v u2 (-sin psi, cos psi) - a_ta.
+  RelativeMotion relative_motion(const Feedback& feedback) const override;
   double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
                                               const Eigen::VectorXd& u) const override;
 

@@ -5,11 +5,13 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "obs_track/sim/ode_system.hpp"
 #include "obs_track/targets/target_path.hpp"
+#include "obs_track/vehicles/relative_motion.hpp"
 
 namespace obs_track {
 
@@ -65,6 +67,17 @@ class Vehicle {
                                          const Eigen::VectorXd& measurement) const = 0;
   // Input limits at this sample (may depend on the state, e.g. speed rows).
   virtual InputBox input_box(const Feedback& feedback, double dt) const = 0;
+
+  // The relative motion at the feedback state, exact in the input held over the sample
+  // (relative_motion.hpp): what every barrier is written against.
+  virtual RelativeMotion relative_motion(const Feedback& feedback) const = 0;
+  // A second, quasi-steady model of the same motion that a vehicle may offer: the horizontal
+  // relative acceleration of the steady turn the input commands, psi' = turn_gain V_h (the
+  // vehicle's course law, 1/m), rather than the force of this instant. A model, not the plant's
+  // derivative; `det_op` with `input: turn_rate` asks for it. Default: none.
+  virtual std::optional<RelativeMotion> steady_turn_motion(const Feedback& /*feedback*/, double /*turn_gain*/) const {
+    return std::nullopt;
+  }
 
   // The inverse condition number of the vehicle's full observability matrix (unicycle: Eq. 19).
   // Quantities derived from the true state that a user wants in the timeseries but the state

@@ -1,0 +1,112 @@
+#include "obs_track/estimation/heading_speed_covariance_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <unsupported/Eigen/AutoDiff>
+
+namespace obs_track {
+
+namespace {
+
+template <class S>
+using Matrix4 = Eigen::Matrix<S, 4, 4>;
+
+// P' = A P + P A^T + Q_c - P H^T R_c^{-1} H P at the relative state s and depth e (the header).
+template <class S>
+Matrix4<S> riccati_rate(const Eigen::Matrix<S, 4, 1>& s, const S* e, const Matrix4<S>& P, const Eigen::Matrix4d& Qc,
+                        const Eigen::Vector3d& Rc_inv) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  Matrix4<S> A = Matrix4<S>::Zero();
+  A(0, 2) = -s[3] * sin(s[2]);
+  A(0, 3) = cos(s[2]);
+  A(1, 2) = s[3] * cos(s[2]);
+  A(1, 3) = sin(s[2]);
+  Eigen::Matrix<S, 3, 4> H = Eigen::Matrix<S, 3, 4>::Zero();
+  // The 2D range keeps its own expression: the unicycle's arithmetic stays as it was.
+  S r;
+  if (e) {
+    r = sqrt(s[0] * s[0] + s[1] * s[1] + (*e) * (*e));
+  } else {
+    r = sqrt(s[0] * s[0] + s[1] * s[1]);
+  }
+  if (r > 0.0) {
+    H(0, 0) = s[0] / r;
+    H(0, 1) = s[1] / r;
+  }
+  H(1, 2) = S(1.0);
+  H(2, 3) = S(1.0);
+  const Eigen::Matrix<S, 4, 3> PHt = P * H.transpose();
+  Matrix4<S> out = A * P + P * A.transpose() + Qc.cast<S>();
+  for (int i = 0; i < 3; ++i) out -= PHt.col(i) * (Rc_inv[i] * PHt.col(i).transpose());
+  return out;
+}
+
+// g = -trace(P_pos) and its rates with K = 1 + m AutoDiff directions (drift, then each input).
+template <int K>
+TraceRates rates_with(const HeadingSpeedEkfModel& model, const Eigen::Matrix4d& Qc, const Eigen::Vector3d& Rc_inv,
+                      const Feedback& fb, const RelativeMotion& motion) {
+  using D = Eigen::Matrix<double, K, 1>;
+  using AD = Eigen::AutoDiffScalar<D>;
+  const Eigen::Vector4d s(fb.state[0], fb.state[1], fb.state[model.heading_index], fb.state[model.speed_index]);
+  const Eigen::Matrix4d P = fb.covariance.topLeftCorner<4, 4>();
+  const double depth = motion.position.z();
+  const Eigen::Matrix4d P_dot = riccati_rate<double>(s, model.range_3d ? &depth : nullptr, P, Qc, Rc_inv);
+  // s' = f0 + g u: f0 = [v_r, 0, 0], g = [0; 0; E] (the input sets the heading and speed rates).
+  const Eigen::Vector4d f0(motion.velocity.x(), motion.velocity.y(), 0.0, 0.0);
+  Eigen::Matrix<AD, 4, 1> xs;
+  for (int i = 0; i < 4; ++i) {
+    D d = D::Zero();
+    d[0] = f0[i];
+    for (int j = 0; j + 1 < K; ++j) d[j + 1] = i >= 2 ? model.input_map(i - 2, j) : 0.0;
+    xs[i] = AD(s[i], d);
+  }
+  AD e;
+  if (model.range_3d) {
+    D d = D::Zero();
+    d[0] = motion.velocity.z();
+    if (motion.velocity_gain.size() != 0)
+      for (int j = 0; j + 1 < K; ++j) d[j + 1] = motion.velocity_gain(2, j);
+    e = AD(depth, d);
+  }
+  Matrix4<AD> Ps;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      D d = D::Zero();
+      d[0] = P_dot(i, j);
+      Ps(i, j) = AD(P(i, j), d);
+    }
+  const Matrix4<AD> Pd = riccati_rate<AD>(xs, model.range_3d ? &e : nullptr, Ps, Qc, Rc_inv);
+  const AD phi = Pd(0, 0) + Pd(1, 1);  // trace(P'_pos)
+
+  TraceRates out;
+  out.order = 2;
+  out.g[0] = -(P(0, 0) + P(1, 1));
+  out.g[1] = -phi.value();
+  out.drift = -phi.derivatives()[0];
+  out.gain = -phi.derivatives().template tail<K - 1>();
+  return out;
+}
+
+}  // namespace
+
+HeadingSpeedCovarianceModel::HeadingSpeedCovarianceModel(const HeadingSpeedEkfModel& model, double dt)
+    : model_(model) {
+  Qc_ = model.Q / dt;
+  for (int i = 0; i < 3; ++i) Rc_inv_[i] = 1.0 / (model.R[i] * dt);
+  if (model.input_map.rows() != 2 || (model.input_map.cols() != 2 && model.input_map.cols() != 3))
+    throw std::invalid_argument("heading-speed covariance model: the input map must be 2 x 2 or 2 x 3");
+}
+
+Eigen::Matrix4d HeadingSpeedCovarianceModel::covariance_rate(const Eigen::Vector4d& s, const Eigen::Matrix4d& P,
+                                                             double depth) const {
+  return riccati_rate<double>(s, model_.range_3d ? &depth : nullptr, P, Qc_, Rc_inv_);
+}
+
+TraceRates HeadingSpeedCovarianceModel::rates(const Feedback& fb, const RelativeMotion& motion) const {
+  if (model_.input_map.cols() == 2) return rates_with<3>(model_, Qc_, Rc_inv_, fb, motion);
+  return rates_with<4>(model_, Qc_, Rc_inv_, fb, motion);
+}
+
+}  // namespace obs_track
