@@ -146,6 +146,14 @@ filter:                       # safety filter on the nominal input
       rate: 1.0               # 1/s, double pole of the exponential CBF (> 0)
       soft: false             # true or false
       penalty: 1e4            # weight of the slack squared (> 0)
+  solver:                     # the CBF filter's solver: affine conditions are solved exactly (a QP); where a condition
+                              # is curved in an input (the glider's tail angle), a grid over that input then SLSQP
+    weighting: box            # the objective: unit, ||u - u_nom||^2, or box, each input's change divided by max|bound|
+    grid: 48                  # intervals of the grid over each curved input, exact QP at each point (integer >= 1)
+    max_evaluations: 200      # SLSQP's cap per polish (integer >= 1)
+    tolerance: 1e-10          # SLSQP's relative step tolerance and its constraint tolerance per unit of the row (> 0)
+    fallback_penalty: 1e6     # penalty on a given-up hard barrier's slack, in units of the row's size (> 0); on an
+                              # infeasible sample observability barriers are given up first, min_range last
 
 feedback: state               # horizontal position the controllers use: state (true) or output (the EKF's estimate);
                               # depth, attitude, velocities and rates are always the measured ones

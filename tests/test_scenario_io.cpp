@@ -336,7 +336,27 @@ TEST_CASE("an unknown key gets a 'did you mean' among the keys valid at its leve
 TEST_CASE("an unknown key with no close match lists the valid keys", "[io]") {
   TempDir dir;
   const auto [path, message] = one_problem(dir, "schema_version: 1\nfilter:\n  colour: blue\n");
-  CHECK(message == path + ":3:3: unknown key 'filter.colour' (valid here: type, gamma, barriers)");
+  CHECK(message == path + ":3:3: unknown key 'filter.colour' (valid here: type, gamma, barriers, solver)");
+}
+
+TEST_CASE("filter.solver: its keys are read, checked and written back", "[io]") {
+  TempDir dir;
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nfilter:\n  solver:\n    grid: 0\n");
+    CHECK(message.find("filter.solver.grid") != std::string::npos);
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nfilter:\n  solver:\n    weighting: diagonal\n");
+    CHECK(message.find("filter.solver.weighting") != std::string::npos);
+    CHECK(message.find("unit") != std::string::npos);
+  }
+  {
+    const auto [path, message] = one_problem(dir, "schema_version: 1\nfilter:\n  solver:\n    tolerance: -1\n");
+    CHECK(message.find("filter.solver.tolerance") != std::string::npos);
+  }
+  // The glider's default weighs each input by its bound, the unicycle's in its own units.
+  CHECK(obs_track::default_scenario(obs_track::VehicleKind::glider).cbf.solver.weighting == obs_track::InputWeighting::box);
+  CHECK(obs_track::default_scenario(obs_track::VehicleKind::unicycle).cbf.solver.weighting == obs_track::InputWeighting::unit);
 }
 
 TEST_CASE("the scores section takes gramian_window and gramian_perturbation only", "[io]") {

@@ -29,6 +29,7 @@ constexpr std::array kIntegratorMethods{IntegratorMethod::adams, IntegratorMetho
 constexpr std::array kObservabilityMetrics{ObservabilityMetric::barrier, ObservabilityMetric::inverse_condition};
 constexpr std::array kDepthReferences{DepthReference::current, DepthReference::triangle};
 constexpr std::array kDetOpInputs{DetOpInput::acceleration, DetOpInput::turn_rate};
+constexpr std::array kInputWeightings{InputWeighting::unit, InputWeighting::box};
 
 std::string short_number(double value) {
   char buffer[32];
@@ -550,11 +551,27 @@ bool any_barrier(const BarrierParams& b) {
   return b.det_op.enabled || b.inverse_condition.enabled || b.covariance.enabled || b.min_range.enabled;
 }
 
+// filter.solver: the CBF filter core's tunables (control/cbf_filter.hpp).
+void read_filter_solver(MapReader& solver, CbfSolverParams& params) {
+  solver.choice("weighting", params.weighting, kInputWeightings);
+  solver.integer("grid", params.grid, 1);
+  check_limit(solver, "grid", params.grid, limits::kMaxFilterGrid, std::to_string(params.grid) + " grid intervals",
+              "an exact QP is solved at each grid point of an active sample");
+  solver.integer("max_evaluations", params.max_evaluations, 1);
+  check_limit(solver, "max_evaluations", params.max_evaluations, limits::kMaxOptimizerEvaluations,
+              std::to_string(params.max_evaluations) + " evaluations", "per SLSQP polish");
+  solver.real("tolerance", params.tolerance, Range::positive);
+  check_resolvable(solver, "tolerance", params.tolerance, 1e-15,
+                   "relative: below double precision SLSQP cannot meet it and runs to max_evaluations");
+  solver.real("fallback_penalty", params.fallback_penalty, Range::positive);
+}
+
 void read_filter(MapReader& filter, Scenario& scenario) {
   filter.choice("type", scenario.filter, kFilterKinds);
   filter.real("gamma", scenario.cbf.gamma, Range::positive);
   read_section(filter, "barriers",
                [&](MapReader& barriers) { read_barriers(barriers, scenario.cbf.barriers, scenario.vehicle); });
+  read_section(filter, "solver", [&](MapReader& solver) { read_filter_solver(solver, scenario.cbf.solver); });
   if (scenario.filter == FilterKind::cbf && !any_barrier(scenario.cbf.barriers))
     filter.report("barriers", filter.path_of("barriers") +
                                   ": expected at least one barrier enabled with filter.type cbf, got none");

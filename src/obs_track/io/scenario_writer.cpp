@@ -317,6 +317,13 @@ void write_filter(Writer& out, const Scenario& s) {
   out.line("type", to_string(s.filter));
   out.line("gamma", real(s.cbf.gamma));
   write_barriers(out, s.cbf.barriers, s.vehicle);
+  out.open("solver");
+  out.line("weighting", to_string(s.cbf.solver.weighting));
+  out.line("grid", std::to_string(s.cbf.solver.grid));
+  out.line("max_evaluations", std::to_string(s.cbf.solver.max_evaluations));
+  out.line("tolerance", real(s.cbf.solver.tolerance));
+  out.line("fallback_penalty", real(s.cbf.solver.fallback_penalty));
+  out.close();
   out.close();
 }
 

@@ -44,6 +44,9 @@ inline constexpr int kMaxOptimizerEvaluations = 100000;
 
 // The one-step MPC evaluates the cost at every grid point at every sample; default 41.
 inline constexpr int kMaxTurnRateGrid = 100001;
+// filter.solver.grid: an exact QP per grid point (and per curved input, a product) at every
+// active sample.
+inline constexpr int kMaxFilterGrid = 10000;
 
 // The empirical Gramian score is computed after the run: at every sample it sums the samples
 // of its window (scores.gramian_window), samples x min(window, samples) terms in all, about

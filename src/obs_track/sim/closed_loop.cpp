@@ -127,6 +127,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     s.barrier_filter = filtered.barrier;
     s.filter_residual = filtered.residual;
     s.filter_status = filtered.status;
+    s.filter_solve = filtered.solve;
     s.inv_cond_true = inverse_condition(truth);
     s.inv_cond_estimate = inverse_condition(estimator.relative_kinematics(target));
     s.inv_cond_full = vehicle.full_observability_inverse_condition(x, target, filtered.u);

@@ -50,6 +50,7 @@ const std::vector<MetricColumn>& metric_columns() {
       {"barrier_min_range_slack_max", &RunMetrics::barrier_min_range_slack_max},
       {"barrier_min_range_unmet_steps", &RunMetrics::barrier_min_range_unmet_steps},
       {"range_min_m", &RunMetrics::range_min_m},
+      {"filter_solver_errors", &RunMetrics::filter_solver_errors},
       {"health_ok", &RunMetrics::health_ok, ColumnKind::diagnostic},
       {"health_covariance_failures", &RunMetrics::health_covariance_failures, ColumnKind::diagnostic},
       {"health_first_covariance_failure_step", &RunMetrics::health_first_covariance_failure_step, ColumnKind::diagnostic},
@@ -113,6 +114,8 @@ void MetricsAccumulator::add(const SampleRecord& s) {
   if (s.filter_status == FilterStatus::infeasible) m_.filter_infeasible_steps += 1;
   if (s.filter_status == FilterStatus::active) m_.filter_active_steps += 1;
   if (s.nominal_solve.status == SolverStatus::failed) m_.nominal_solver_failures += 1;
+  if (s.filter_solve.status == SolverStatus::failed || s.filter_solve.status == SolverStatus::roundoff)
+    m_.filter_solver_errors += 1;
   if (s.nominal_solve.status == SolverStatus::max_evaluations) m_.nominal_solver_capped += 1;
   m_.nominal_evaluations_mean += s.nominal_solve.evaluations;
   for (BarrierState* b : {&det_op_, &inverse_condition_, &covariance_, &min_range_}) {

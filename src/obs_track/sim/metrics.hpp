@@ -42,6 +42,9 @@ struct RunMetrics {
   // The least true distance to the target (the noise-free range: 3D for the glider, equal to
   // track_err_min_m for the unicycle): what min_range must keep.
   double range_min_m = 0;
+  // Samples where an SLSQP polish of the CBF filter ended in an NLopt error (roundoff-limited or
+  // a failure; FilterResult::solve): its point was not used, the filter fell back to a checked one.
+  double filter_solver_errors = 0;
   double barrier_det_op_min = 0, barrier_det_op_violated_steps = 0, barrier_det_op_left_set_steps = 0, barrier_det_op_slack_max = 0;
   double barrier_inverse_condition_min = 0, barrier_inverse_condition_violated_steps = 0, barrier_inverse_condition_left_set_steps = 0,
          barrier_inverse_condition_slack_max = 0;

@@ -29,6 +29,7 @@ struct SampleRecord {
   double barrier_filter = 0.0;     // B as the filter saw it (0 without a filter)
   double filter_residual = 0.0;
   FilterStatus filter_status = FilterStatus::off;
+  SolverReport filter_solve;       // how the filter's iterative solve ended (none: exact QPs only)
   double inv_cond_true = 0.0;      // C^{-1} of O_p (Eq. 15) on the true state
   double inv_cond_estimate = 0.0;  // the same on the estimated state
   double inv_cond_full = 0.0;      // C^{-1} of the vehicle's full observability matrix (Eq. 19)
