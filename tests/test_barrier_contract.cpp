@@ -1,0 +1,235 @@
+// The barrier contract, stamped out over every vehicle x barrier pair (issue 12): a barrier is
+// written once against the vehicle's relative motion, so each pair must hold
+// - the condition's input dependence (drift, gain, curvature) equals the derivative of h along
+//   the vehicle's true motion (its plant, the input held, the target moving with constant
+//   acceleration), by central finite differences at a small step;
+// - the filter's per-barrier report is the condition evaluated at the input it applied;
+// - a soft barrier's reported slack is what its condition lacks at that input (and a hard one
+//   reports none).
+// Adding a vehicle is one line: its fixture in vehicle_fixtures().
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "obs_track/control/barriers/covariance_barrier.hpp"
+#include "obs_track/control/barriers/det_op_barrier.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier.hpp"
+#include "obs_track/control/barriers/min_range_barrier.hpp"
+#include "obs_track/control/cbf_filter.hpp"
+#include "obs_track/estimation/glider_ekf.hpp"
+#include "obs_track/estimation/unicycle_ekf.hpp"
+#include "obs_track/vehicles/glider.hpp"
+#include "obs_track/vehicles/unicycle.hpp"
+#include "barrier_test_support.hpp"
+#include "glider_test_support.hpp"
+#include "test_support.hpp"
+
+using namespace obs_track;
+
+namespace {
+
+// A random sample of a vehicle: its true plant state, the target, an input in the box.
+struct Sample {
+  Eigen::VectorXd x;
+  TargetState target;
+  Eigen::VectorXd u;
+};
+
+struct VehicleFixture {
+  std::string name;
+  std::shared_ptr<const Vehicle> vehicle;
+  std::shared_ptr<const Estimator> estimator;   // supplies the covariance model
+  std::function<Sample(test::RandomPoints&)> draw;
+  Eigen::MatrixXd covariance;                    // the estimator's covariance at the samples
+  double step;                                   // s, the second difference's step (a tenth for the first)
+};
+
+std::vector<VehicleFixture> vehicle_fixtures() {
+  std::vector<VehicleFixture> out;
+  {
+    const UnicycleParams p;
+    VehicleFixture f;
+    f.name = "unicycle";
+    f.vehicle = std::make_shared<Unicycle>(p);
+    f.estimator = std::make_shared<UnicycleEkf>(EkfParams{}, p.speed_max, Eigen::Vector4d::Zero());
+    f.draw = [](test::RandomPoints& rng) {
+      Sample s;
+      s.x = Eigen::Vector4d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-3, 3), rng.uniform(0.05, 0.25));
+      s.target = {Eigen::Vector2d::Zero(), Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)),
+                  Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)), 0.0};
+      s.u = Eigen::Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.7, 0.7));
+      return s;
+    };
+    f.covariance = Eigen::Matrix4d::Identity() * 0.002;
+    f.step = 1e-4;
+    out.push_back(f);
+  }
+  {
+    const GliderParams p;
+    VehicleFixture f;
+    f.name = "glider";
+    f.vehicle = std::make_shared<Glider>(p);
+    f.estimator = std::make_shared<GliderEkf>(GliderEkfParams{}, Eigen::Vector2d::Zero(), 0.0);
+    f.draw = [](test::RandomPoints& rng) {
+      test::RandomGliderCase c = test::random_glider_case(rng);
+      c.target.depth = rng.uniform(0.0, 4.0);
+      Sample s;
+      s.x.resize(kGliderStateSize);
+      pack_glider_state(c.state, s.x.data());
+      s.target = c.target;
+      s.u = Eigen::Vector3d(rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.7, 0.7));
+      return s;
+    };
+    f.covariance = Eigen::Matrix2d::Identity() * 0.01;
+    f.step = 1e-3;
+    out.push_back(f);
+  }
+  return out;
+}
+
+// The barriers with their class-K terms off (gamma 0, no margin, buffer or rate), so that the
+// condition is h's derivative of its relative degree itself, and each one's relative degree.
+struct BarrierFixture {
+  std::string name;
+  std::function<std::unique_ptr<Barrier>(const VehicleFixture&, BarrierSoftness)> make;
+  int degree;  // 0: not checked against the plant's motion (covariance: P follows its model)
+};
+
+std::vector<BarrierFixture> barrier_fixtures() {
+  return {
+      {"det_op", [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<DetOpBarrier>(0.0, 0.0, s); }, 1},
+      {"inverse_condition",
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<InverseConditionBarrier>(0.0, 0.0, s); }, 1},
+      {"min_range",
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(0.3, 0.0, 0.0, s); }, 2},
+      {"covariance",
+       [](const VehicleFixture& v, BarrierSoftness s) {
+         return std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.02, 0.5, s);
+       },
+       0},
+  };
+}
+
+// The feedback a controller sees at true state x (noise-free measurements, state feedback).
+Feedback feedback_at(const VehicleFixture& v, const Eigen::VectorXd& x, const TargetState& target,
+                     const Eigen::MatrixXd& covariance) {
+  const RelativeKinematics rel = v.vehicle->relative(x, target);
+  Feedback fb{0.0, v.vehicle->feedback_state(rel.position, v.vehicle->measure(x, target)), target, covariance};
+  return fb;
+}
+
+// The true state and the target tau seconds on (or back), u held: RK4 on the plant.
+std::pair<Eigen::VectorXd, TargetState> moved(const VehicleFixture& v, const Sample& s, double tau) {
+  std::unique_ptr<Plant> plant = v.vehicle->make_plant();
+  plant->hold(s.u);
+  Eigen::VectorXd x = s.x;
+  plant->begin_segment(0.0, x.data());
+  const int n = 20;
+  const double h = tau / n;
+  const int m = static_cast<int>(x.size());
+  Eigen::VectorXd k1(m), k2(m), k3(m), k4(m), y(m);
+  for (int i = 0; i < n; ++i) {
+    const double t = i * h;
+    plant->rhs(t, x.data(), k1.data());
+    y = x + 0.5 * h * k1;
+    plant->rhs(t + 0.5 * h, y.data(), k2.data());
+    y = x + 0.5 * h * k2;
+    plant->rhs(t + 0.5 * h, y.data(), k3.data());
+    y = x + h * k3;
+    plant->rhs(t + h, y.data(), k4.data());
+    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  TargetState target = s.target;
+  target.position += tau * s.target.velocity + 0.5 * tau * tau * s.target.acceleration;
+  target.velocity += tau * s.target.acceleration;
+  return {x, target};
+}
+
+}  // namespace
+
+TEST_CASE("barrier contract: every vehicle x barrier pair", "[barriers][contract]") {
+  for (const VehicleFixture& v : vehicle_fixtures()) {
+    for (const BarrierFixture& b : barrier_fixtures()) {
+      INFO("vehicle " << v.name << ", barrier " << b.name);
+      const std::unique_ptr<Barrier> barrier = b.make(v, BarrierSoftness{});
+      REQUIRE(std::string(barrier->name()) == b.name);
+      test::RandomPoints rng(1234);
+      int checked = 0;
+      for (int trial = 0; trial < 40; ++trial) {
+        const Sample s = v.draw(rng);
+        const Feedback fb = feedback_at(v, s.x, s.target, v.covariance);
+        const BarrierCondition c = test::condition_at(*barrier, *v.vehicle, fb);
+        REQUIRE(c.gain.size() == s.u.size());
+        REQUIRE((c.affine() || (c.curvature.rows() == s.u.size() && c.curvature.cols() == s.u.size())));
+        REQUIRE(std::isfinite(c.at(s.u)));
+        if (b.degree == 0) continue;
+        // h along the true motion with u held.
+        auto h_at = [&](double tau) {
+          const auto [x, target] = moved(v, s, tau);
+          return test::condition_at(*barrier, *v.vehicle, feedback_at(v, x, target, v.covariance)).value;
+        };
+        // inverse_condition is not differentiable at D = 0 or c = 1: keep away from both.
+        if (b.name == "inverse_condition" && (c.value < 1e-2 || c.value > 0.98)) continue;
+        const double e = b.degree == 1 ? 0.1 * v.step : v.step;  // the second difference needs the larger step
+        const double numeric = b.degree == 1 ? (h_at(e) - h_at(-e)) / (2 * e)
+                                             : (h_at(e) - 2 * h_at(0.0) + h_at(-e)) / (e * e);
+        INFO("trial " << trial << " h " << c.value << " condition " << c.at(s.u) << " numeric " << numeric);
+        REQUIRE(c.value == Approx(h_at(0.0)).epsilon(1e-12).margin(1e-15));
+        REQUIRE(c.at(s.u) == Approx(numeric).epsilon(1e-4).margin(1e-6 * (1.0 + std::abs(c.value))));
+        ++checked;
+      }
+      if (b.degree != 0) CHECK(checked >= 20);
+    }
+  }
+}
+
+TEST_CASE("barrier contract: the report is the condition at the applied input, a soft one's slack what it lacks",
+          "[barriers][contract][filter]") {
+  for (const VehicleFixture& v : vehicle_fixtures()) {
+    for (const BarrierFixture& b : barrier_fixtures()) {
+      for (const bool soft : {false, true}) {
+        INFO("vehicle " << v.name << ", barrier " << b.name << (soft ? " (soft)" : " (hard)"));
+        // Class-K terms on, as in a run: a margin and rates that make the barrier bind.
+        BarrierList list;
+        const BarrierSoftness softness{soft, 10.0};
+        if (b.name == "det_op") list.push_back(std::make_unique<DetOpBarrier>(0.5, 0.05, softness));
+        if (b.name == "inverse_condition") list.push_back(std::make_unique<InverseConditionBarrier>(0.5, 0.3, softness));
+        if (b.name == "min_range") list.push_back(std::make_unique<MinRangeBarrier>(2.0, 0.05, 1.0, softness));
+        if (b.name == "covariance")
+          list.push_back(std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.001, 0.5, softness));
+        REQUIRE(list.size() == 1);
+        CbfSolverParams settings;
+        if (v.name == "glider") settings.weighting = InputWeighting::box;
+        CbfFilter filter(std::move(list), *v.vehicle, settings);
+        test::RandomPoints rng(77);
+        int changed = 0;
+        for (int trial = 0; trial < 30; ++trial) {
+          const Sample s = v.draw(rng);
+          const Feedback fb = feedback_at(v, s.x, s.target, v.covariance);
+          const InputBox box = v.vehicle->input_box(fb, 0.2);
+          const Eigen::VectorXd u_nom = s.u.cwiseMax(box.lower).cwiseMin(box.upper);
+          const FilterResult r = filter.filter(fb, box, u_nom);
+          const BarrierCondition& c = filter.last_conditions()[0];
+          REQUIRE(r.barriers.size() == 1);
+          REQUIRE((r.u.array() >= box.lower.array() - 1e-12).all());
+          REQUIRE((r.u.array() <= box.upper.array() + 1e-12).all());
+          REQUIRE(r.barriers[0].value == c.value);
+          const double size = std::abs(c.drift) + c.gain.cwiseAbs().sum() + 1e-12;
+          REQUIRE(r.barriers[0].residual == Approx(c.at(r.u)).epsilon(1e-9).margin(1e-12 * size));
+          if (soft) {
+            REQUIRE(r.barriers[0].slack == Approx(std::max(0.0, -r.barriers[0].residual)).margin(1e-15));
+          } else {
+            REQUIRE(r.barriers[0].slack == 0.0);
+            if (r.status != FilterStatus::infeasible) REQUIRE(r.barriers[0].residual >= -1e-8 * size);
+          }
+          changed += r.u != u_nom ? 1 : 0;
+        }
+        INFO("samples where the filter changed the input: " << changed);
+      }
+    }
+  }
+}
