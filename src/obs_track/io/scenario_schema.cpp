@@ -255,6 +255,11 @@ bool any_barrier(const BarrierParams& b) {
 void check_filter(const CrossKeyChecks& c, const Scenario& s) {
   if (s.filter == FilterKind::cbf && !any_barrier(s.cbf.barriers))
     c.report("filter", "barriers", "filter.barriers: expected at least one barrier enabled with filter.type cbf, got none");
+  const CbfSolverParams& solver = s.cbf.solver;
+  check_limit(c, "filter.solver", "grid", solver.grid, limits::kMaxFilterGrid,
+              std::to_string(solver.grid) + " grid intervals", "an exact QP is solved at each grid point of an active sample");
+  check_limit(c, "filter.solver", "max_evaluations", solver.max_evaluations, limits::kMaxOptimizerEvaluations,
+              std::to_string(solver.max_evaluations) + " evaluations", "per SLSQP polish");
 }
 
 // The run samples at t = 0, dt, ..., duration, so duration must be a whole number of steps.

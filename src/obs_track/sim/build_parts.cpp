@@ -5,14 +5,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "obs_track/control/glider_backstepping.hpp"
-#include "obs_track/control/glider_cbf_filter.hpp"
-#include "obs_track/control/glider_observability_mpc.hpp"
 #include "obs_track/control/barriers/covariance_barrier.hpp"
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
-#include "obs_track/control/multi_barrier_filter.hpp"
+#include "obs_track/control/cbf_filter.hpp"
+#include "obs_track/control/glider_backstepping.hpp"
+#include "obs_track/control/glider_observability_mpc.hpp"
 #include "obs_track/control/unicycle_observability_mpc.hpp"
 #include "obs_track/control/unicycle_one_step_mpc.hpp"
 #include "obs_track/estimation/glider_ekf.hpp"
@@ -37,60 +36,41 @@ Eigen::Vector2d vec2(const std::array<double, 2>& a) { return Eigen::Vector2d(a[
                               " has no nominal controller " + to_string(sc.nominal));
 }
 
-// Every FilterKind is one the vehicles' filter lines below handle (-Wswitch flags a new one
-// here, before it could silently run unfiltered).
-void require_known(FilterKind kind) {
-  switch (kind) {
-    case FilterKind::none:
-    case FilterKind::cbf: return;
-  }
-  throw std::logic_error("build_parts: unknown filter kind");
-}
-
 template <class Params>
 BarrierSoftness softness(const Params& p) {
   return {p.soft, p.penalty};
 }
 
 // The enabled barriers, in a fixed order (the order of their columns): the observability
-// barriers, then the safety barrier.
-BarrierList unicycle_barriers(const Scenario& sc) {
+// barriers, then the safety barrier. The same list for every vehicle: each barrier is written
+// against the vehicle's relative motion (control/barriers/), `covariance` against the
+// estimator's covariance model.
+BarrierList barriers(const Scenario& sc, const Estimator& estimator) {
   const BarrierParams& b = sc.cbf.barriers;
   BarrierList list;
   if (b.det_op.enabled)
-    list.push_back(std::make_unique<UnicycleDetOpBarrier>(sc.cbf.gamma, b.det_op.margin, softness(b.det_op)));
+    list.push_back(std::make_unique<DetOpBarrier>(sc.cbf.gamma, b.det_op.margin, softness(b.det_op), b.det_op.input,
+                                                  sc.backstepping.turn_gain));
   if (b.inverse_condition.enabled)
-    list.push_back(std::make_unique<UnicycleInverseConditionBarrier>(sc.cbf.gamma, b.inverse_condition.threshold,
-                                                                     softness(b.inverse_condition)));
+    list.push_back(std::make_unique<InverseConditionBarrier>(sc.cbf.gamma, b.inverse_condition.threshold,
+                                                             softness(b.inverse_condition)));
   if (b.covariance.enabled)
-    list.push_back(std::make_unique<UnicycleCovarianceBarrier>(sc.ekf, sc.simulation.dt, b.covariance.trace_max,
-                                                               b.covariance.rate, softness(b.covariance)));
+    list.push_back(std::make_unique<CovarianceBarrier>(estimator.covariance_model(sc.simulation.dt),
+                                                       b.covariance.trace_max, b.covariance.rate, softness(b.covariance)));
   if (b.min_range.enabled)
-    list.push_back(std::make_unique<UnicycleMinRangeBarrier>(b.min_range.distance, b.min_range.buffer, b.min_range.rate,
-                                                             softness(b.min_range), b.min_range.estimate_sigmas));
+    list.push_back(std::make_unique<MinRangeBarrier>(b.min_range.distance, b.min_range.buffer, b.min_range.rate,
+                                                     softness(b.min_range), b.min_range.estimate_sigmas));
   return list;
 }
 
-// The glider's barriers, in the same order (control/barriers/: each has a glider version on
-// the relative acceleration of glider_relative_motion.hpp).
-BarrierList glider_barriers(const Scenario& sc) {
-  const BarrierParams& b = sc.cbf.barriers;
-  BarrierList list;
-  if (b.det_op.enabled)
-    list.push_back(std::make_unique<GliderDetOpBarrier>(sc.glider, sc.cbf.gamma, b.det_op.margin, softness(b.det_op),
-                                                        b.det_op.input, sc.backstepping.turn_gain));
-  if (b.inverse_condition.enabled)
-    list.push_back(std::make_unique<GliderInverseConditionBarrier>(sc.glider, sc.cbf.gamma, b.inverse_condition.threshold,
-                                                                   softness(b.inverse_condition)));
-  if (b.covariance.enabled)
-    list.push_back(std::make_unique<GliderCovarianceBarrier>(sc.glider, sc.glider_ekf, sc.simulation.dt,
-                                                             b.covariance.trace_max, b.covariance.rate,
-                                                             softness(b.covariance)));
-  if (b.min_range.enabled)
-    list.push_back(std::make_unique<GliderMinRangeBarrier>(sc.glider, b.min_range.distance, b.min_range.buffer,
-                                                           b.min_range.rate, softness(b.min_range),
-                                                           b.min_range.estimate_sigmas));
-  return list;
+// One filter for every vehicle (-Wswitch flags a new FilterKind here, before it could silently
+// run unfiltered).
+std::unique_ptr<SafetyFilter> filter(const Scenario& sc, const LoopParts& parts) {
+  switch (sc.filter) {
+    case FilterKind::none: return std::make_unique<NoFilter>();
+    case FilterKind::cbf: return std::make_unique<CbfFilter>(barriers(sc, *parts.estimator), *parts.vehicle, sc.cbf.solver);
+  }
+  throw std::logic_error("build_parts: unknown filter kind");
 }
 
 void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
@@ -110,12 +90,6 @@ void build_unicycle(const Scenario& sc, const TargetState& target0, LoopParts& p
       parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
       break;
     case NominalKind::backstepping: unsupported(sc);
-  }
-  require_known(sc.filter);
-  if (sc.filter == FilterKind::cbf) {
-    parts.filter = std::make_unique<MultiBarrierFilter>(unicycle_barriers(sc));
-  } else {
-    parts.filter = std::make_unique<NoFilter>();
   }
 }
 
@@ -150,12 +124,6 @@ void build_glider(const Scenario& sc, const TargetState& target0, LoopParts& par
       break;
     case NominalKind::one_step_mpc: unsupported(sc);
   }
-  require_known(sc.filter);
-  if (sc.filter == FilterKind::cbf) {
-    parts.filter = std::make_unique<GliderCbfFilter>(glider_barriers(sc));
-  } else {
-    parts.filter = std::make_unique<NoFilter>();
-  }
 }
 
 }  // namespace
@@ -168,6 +136,7 @@ LoopParts build_parts(const Scenario& sc) {
     case VehicleKind::unicycle: build_unicycle(sc, target0, parts); break;
     case VehicleKind::glider: build_glider(sc, target0, parts); break;
   }
+  parts.filter = filter(sc, parts);
   return parts;
 }
 

@@ -7,6 +7,7 @@
 
 #include <array>
 
+#include "obs_track/control/cbf_solver_params.hpp"
 #include "obs_track/scenario/key_range.hpp"
 
 namespace obs_track {
@@ -122,6 +123,7 @@ void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
 struct CbfParams {
   double gamma = 0.1;  // linear class-K gain alpha(B) = gamma B, 1/s (glider default 0.5)
   BarrierParams barriers;  // det_op alone by default: the paper's filter
+  CbfSolverParams solver;
 };
 
 }  // namespace obs_track
