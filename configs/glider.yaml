@@ -33,6 +33,7 @@ vehicle:                      # the vehicle model and its parameters
   cmy_beta: 5.0               # m/rad, C_MY^beta: yaw moment per unit sideslip ([-1000, 1000])
   cmy_delta: -0.2             # m/rad, C_MY^delta: yaw moment per unit tail angle ([-1000, 1000])
   kq: [-0.1, -0.5, -0.1]      # m s/rad, [K_q1, K_q2, K_q3]: rate damping, multiplying omega_i inside q_S (each [-1000, 1000])
+  flow_scale: 0.0             # m/s, below this forward speed the flow angles are regularised, smooth through stall and reversed flow; 0: off ([0, 10])
   m0_max: 0.1                 # kg, bound on |u1| = |m0|, the net buoyancy (positive: heavy, sinking) ((0, 1000])
   rp1_max: 0.02               # m, bound on |u2| = |r_p1|, the movable mass's position along x1 from the centre of buoyancy ((0, 10])
   delta_max: 0.7853981633974483 # rad, bound on |u3| = |delta|, the tail angle; pi/4 = 45 deg ((0, 1.5708])
