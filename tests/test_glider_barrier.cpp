@@ -77,7 +77,7 @@ TEST_CASE("glider CBF filter: SLSQP against a brute-force search", "[glider][bar
   list.push_back(std::make_unique<DetOpBarrier>(0.5, 0.0, BarrierSoftness{}));
   CbfFilter filter(std::move(list), vehicle, box_weighted());
   test::RandomPoints rng(8);
-  int active = 0, infeasible = 0;
+  int active = 0, infeasible = 0, errors = 0;
   for (int trial = 0; trial < 400 && active < 40; ++trial) {
     const test::RandomGliderCase c = test::random_glider_case(rng);
     const Feedback fb = test::glider_feedback(c);
@@ -119,11 +119,26 @@ TEST_CASE("glider CBF filter: SLSQP against a brute-force search", "[glider][bar
       INFO("trial " << trial << " u " << r.u.transpose() << " nominal " << u_nom.transpose() << " solve "
                     << to_string(r.solve.status) << " code " << r.solve.code << " drift " << cond.drift << " gain "
                     << cond.gain.transpose() << " curvature " << cond.curvature(2, 2));
-      REQUIRE(cost(r.u[0], r.u[2]) <= best + 1e-6);
+      // After an SLSQP error the filter re-solves on the grid (grid_on_solver_error, the
+      // default); without it, it applies a checked point (the linearised solution or the box
+      // maximiser), feasible but not optimal.
+      if (r.solve.status == SolverStatus::failed || r.solve.status == SolverStatus::roundoff) {
+        ++errors;
+        REQUIRE(cost(r.u[0], r.u[2]) <= best + 1e-6);
+        CbfSolverParams plain = box_weighted();
+        plain.grid_on_solver_error = false;
+        BarrierList again;
+        again.push_back(std::make_unique<DetOpBarrier>(0.5, 0.0, BarrierSoftness{}));
+        CbfFilter second(std::move(again), vehicle, plain);
+        const FilterResult s = second.filter(fb, box, u_nom);
+        REQUIRE(value(s.u[0], s.u[2]) >= -1e-9 * scale);
+      } else {
+        REQUIRE(cost(r.u[0], r.u[2]) <= best + 1e-6);
+      }
     }
   }
   CHECK(active >= 20);
-  INFO("infeasible cases seen: " << infeasible);
+  INFO("infeasible cases seen: " << infeasible << ", SLSQP errors: " << errors);
 }
 
 TEST_CASE("glider det_op through the barrier interface: B = D^2 with its margin", "[glider][barrier]") {

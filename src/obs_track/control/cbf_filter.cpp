@@ -143,10 +143,10 @@ RowSpec relaxed(const BarrierCondition& c, double penalty) { return {true, penal
 
 // ---------------------------------------------------------------------------------------------
 // Curved conditions: rows over the inputs the conditions depend on (`solved`), some of which
-// carry a diagonal curvature (`curved`), the others linear (`linear`).
+// carry a diagonal curvature (`curved`), the others linear.
 
 struct Inputs {
-  std::vector<Eigen::Index> solved, curved, linear;
+  std::vector<Eigen::Index> solved, curved;
 };
 
 // One condition over the solved inputs: c0 + sum_i g_i x_i + sum_curved q_k x_k^2 (q = C_kk / 2).
@@ -159,9 +159,8 @@ struct Row {
   double unit = 1.0;  // soft rows: the slack is measured in these units (reach, for relaxed hard rows)
 };
 
-// The problem's shared data: inputs, rows, the clamped nominal and the scales (by position in solved).
+// The problem's shared data: rows, the clamped nominal and the scales (by position in solved).
 struct Curved {
-  const Inputs* inputs;
   std::vector<Row> rows;
   std::vector<bool> is_curved;  // by position in solved
   Eigen::VectorXd nominal, lower, upper, box_scale, scale;
@@ -574,7 +573,7 @@ FilterResult CbfFilter::affine(const Feedback& fb, const InputBox& box, const Ei
   return r;
 }
 
-FilterResult CbfFilter::curved(const Feedback&, const InputBox& box, const Eigen::VectorXd& u_nominal,
+FilterResult CbfFilter::curved(const Feedback& /*feedback*/, const InputBox& box, const Eigen::VectorXd& u_nominal,
                                const RelativeMotion& motion) const {
   const std::vector<BarrierCondition>& conds = conditions_;
   const Eigen::Index nu = u_nominal.size();
@@ -603,7 +602,6 @@ FilterResult CbfFilter::curved(const Feedback&, const InputBox& box, const Eigen
   FilterResult r;
   r.u = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);
   Curved p;
-  p.inputs = &in;
   p.met_tolerance = settings_.met_tolerance;
   const Eigen::Index n = static_cast<Eigen::Index>(in.solved.size());
   p.nominal.resize(n);
@@ -693,12 +691,12 @@ FilterResult CbfFilter::curved(const Feedback&, const InputBox& box, const Eigen
         const bool solved = run(opt, x, r.solve);
         Eigen::VectorXd xs = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
         // Accept SLSQP's answer only when it satisfies the constraint; otherwise use a checked
-        // point: the grid-then-polish solve of the general case (below) if it finds one, else the
-        // linearised solution if it is feasible, else the maximiser of c. (Before the one filter
-        // core, an SLSQP error went straight to the last two; the maximiser can be far from the
-        // nominal.)
+        // point: with grid_on_solver_error the grid-then-polish solve of the general case (below)
+        // if it finds one; else the linearised solution if it is feasible, else the maximiser of
+        // c, which can be far from the nominal (the default, as before the one filter core).
         if (!solved || value(p, row, xs) < -settings_.met_tolerance * c_scale) {
-          const std::optional<Eigen::VectorXd> rows = solve_curved_rows(p, settings_, r.solve);
+          const std::optional<Eigen::VectorXd> rows =
+              settings_.grid_on_solver_error ? solve_curved_rows(p, settings_, r.solve) : std::nullopt;
           if (rows) {
             xs = rows->cwiseMax(p.lower).cwiseMin(p.upper);
           } else {

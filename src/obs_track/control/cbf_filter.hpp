@@ -23,8 +23,9 @@
 // the exact solution of the problem linearised about the nominal; it applies the cheapest point
 // found that meets every hard condition. A single hard curved barrier keeps the earlier
 // one-constraint solve (SLSQP from the linearised solution, its answer kept only when it holds);
-// on an SLSQP error or a point that does not hold it falls back to the grid-then-polish solve,
-// else the linearised point if it holds, else the box point that maximises the condition.
+// on an SLSQP error or a point that does not hold it falls back to the linearised point if it
+// holds, else the box point that maximises the condition (with grid_on_solver_error, first to
+// the grid-then-polish solve).
 //
 // Infeasible (no box point found that meets every hard condition): observability is given up
 // first: every hard observability barrier becomes soft with `fallback_penalty` on its

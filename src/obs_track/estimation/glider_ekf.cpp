@@ -1,9 +1,8 @@
 #include "obs_track/estimation/glider_ekf.hpp"
 
-#include "obs_track/estimation/position_covariance_model.hpp"
-
 #include <cmath>
 
+#include "obs_track/estimation/position_covariance_model.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
 

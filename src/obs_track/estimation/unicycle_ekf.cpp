@@ -1,11 +1,10 @@
 #include "obs_track/estimation/unicycle_ekf.hpp"
 
-#include "obs_track/estimation/heading_speed_covariance_model.hpp"
-
 #include <cmath>
 #include <numbers>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "obs_track/estimation/heading_speed_covariance_model.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 
 namespace obs_track {

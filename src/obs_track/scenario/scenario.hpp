@@ -227,6 +227,11 @@ struct CbfSolverParams {
   double tolerance = 1e-10;      // SLSQP's relative step tolerance, and its constraint tolerance per unit of the row
   double fallback_penalty = 1e6; // penalty on a given-up hard barrier's slack (in units of its reach)
   double met_tolerance = 1e-9;   // relative: a condition counts as met at residual >= -met_tolerance * its size
+  // A single hard curved barrier whose SLSQP polish fails: try the grid-then-polish solve before
+  // the linearised point and the box maximiser (which can be far from the nominal). Off is the
+  // behaviour of the two filters this core replaced; on, Table II's claim G2 rose from 76 to 81
+  // of 100 seeds and every Table II test holds (docs/model/barriers.md). Not a scenario key.
+  bool grid_on_solver_error = true;
 };
 
 struct CbfParams {
