@@ -84,6 +84,7 @@ filter:                       # safety filter on the nominal input
     grid: 48                  # intervals, intervals of the grid over each input a condition is curved in, before SLSQP polishes the best point (integer >= 1)
     max_evaluations: 200      # most SLSQP evaluations per polish (integer >= 1)
     tolerance: 1e-10          # SLSQP's relative step tolerance, and its constraint tolerance per unit of the row ([1e-15, 0.01])
+    grid_on_solver_error: false # a single curved barrier whose SLSQP polish fails is re-solved on the grid before the box maximiser is applied; false keeps the original fallback (true or false)
     fallback_penalty: 1e+06   # penalty on the slack of a hard barrier given up on an infeasible step, in units of its reach ((0, 1e+12])
 feedback: state               # position the controllers use: state (true) or output (the EKF's estimate) (one of state, output)
 

@@ -26,6 +26,12 @@ struct CbfSolverParams {
   double tolerance = 1e-10;      // SLSQP's relative step tolerance, and its constraint tolerance per unit of the row
   double fallback_penalty = 1e6; // penalty on a given-up hard barrier's slack (in units of its reach)
   double met_tolerance = 1e-9;   // relative: a condition counts as met at residual >= -met_tolerance * its size
+  // A single hard curved barrier whose SLSQP polish fails: try the grid-then-polish solve before
+  // the linearised point and the box maximiser (which can be far from the nominal). Off (the
+  // default) is the fallback of the two filters this core replaced, so that the refactor stays
+  // within the golden policy; on, Table II's claim G2 rose from 76 to 81 of 100 seeds
+  // (docs/model/barriers.md): a behaviour change, measured, left for the user to choose.
+  bool grid_on_solver_error = false;
 };
 
 template <class Keys>
@@ -41,6 +47,9 @@ void declare_keys(Keys& keys, CbfSolverParams& p) {
                               "relative: below double precision SLSQP cannot meet it and runs to max_evaluations; "
                               "above 1 % it stops far from the optimum"),
             "-", "SLSQP's relative step tolerance, and its constraint tolerance per unit of the row");
+  keys.boolean("grid_on_solver_error", p.grid_on_solver_error,
+               "a single curved barrier whose SLSQP polish fails is re-solved on the grid before the box maximiser "
+               "is applied; false keeps the original fallback");
   keys.real("fallback_penalty", p.fallback_penalty,
             KeyRange::positive.at_most(1e12, "beyond it the QP's rows lose their digits to the slack's weight"), "-",
             "penalty on the slack of a hard barrier given up on an infeasible step, in units of its reach");
