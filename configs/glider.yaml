@@ -9,7 +9,7 @@ schema_version: 1             # format of this file; must be 1 (1)
 name: "glider"                # free text naming the run in the outputs; default: the file's stem (text)
 
 vehicle:                      # the vehicle model and its parameters
-  type: glider                # vehicle model: unicycle (kinematic, states x, y, psi, v) or glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md); the defaults of every other section depend on it (one of unicycle, glider)
+  type: glider                # vehicle model: unicycle (kinematic, states x, y, psi, v) or glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md); the defaults of every other section depend on it (one of unicycle, glider, auv)
   g: 9.8                      # m/s^2, gravitational acceleration ((0, 100])
   rho: 1000.0                 # kg/m^3, water density; fresh water ((0, 100000])
   mass: [3.88, 9.9, 5.32]     # kg, [m1, m2, m3]: rigid plus added mass along the body axes (each (0, 10000])

@@ -9,7 +9,7 @@ schema_version: 1             # format of this file; must be 1 (1)
 name: "unicycle"              # free text naming the run in the outputs; default: the file's stem (text)
 
 vehicle:                      # the vehicle model and its parameters
-  type: unicycle              # vehicle model: unicycle (kinematic, states x, y, psi, v) or glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md); the defaults of every other section depend on it (one of unicycle, glider)
+  type: unicycle              # vehicle model: unicycle (kinematic, states x, y, psi, v) or glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md); the defaults of every other section depend on it (one of unicycle, glider, auv)
   speed_max: 0.3              # m/s, bound on |v|; reversing is allowed ((0, 100])
   turn_rate_max: 0.7853981633974483 # rad/s, bound on |u2| = |dpsi/dt|; pi/4 ((0, 100])
   accel_max: 0.3              # m/s^2, bound on |u1| = |dv/dt| ((0, 1000])

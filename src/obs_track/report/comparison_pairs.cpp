@@ -27,6 +27,7 @@ double paper_run_time_ratio(VehicleKind vehicle) {
   switch (vehicle) {
     case VehicleKind::unicycle: return 0.75;
     case VehicleKind::glider: return 0.05;
+    case VehicleKind::auv: return 0.0;  // not in the paper
   }
   return 0.0;
 }

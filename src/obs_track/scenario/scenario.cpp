@@ -22,6 +22,7 @@ const char* to_string(VehicleKind kind) {
   switch (kind) {
     case VehicleKind::unicycle: return "unicycle";
     case VehicleKind::glider: return "glider";
+    case VehicleKind::auv: return "auv";
   }
   return "?";
 }

@@ -23,6 +23,7 @@
 #include "obs_track/sim/score_params.hpp"
 #include "obs_track/sim/simulation_params.hpp"
 #include "obs_track/targets/target_paths.hpp"
+#include "obs_track/vehicles/auv/auv_params.hpp"
 #include "obs_track/vehicles/glider_params.hpp"
 #include "obs_track/vehicles/unicycle_params.hpp"
 
@@ -30,11 +31,11 @@ namespace obs_track {
 
 inline constexpr int kScenarioSchemaVersion = 1;
 
-enum class VehicleKind { unicycle, glider };
+enum class VehicleKind { unicycle, glider, auv };
 enum class NominalKind { one_step_mpc, backstepping, observability_mpc };
 enum class FilterKind { none, cbf };
 enum class FeedbackKind { state, output };
-inline constexpr std::array kVehicleKinds{VehicleKind::unicycle, VehicleKind::glider};
+inline constexpr std::array kVehicleKinds{VehicleKind::unicycle, VehicleKind::glider, VehicleKind::auv};
 inline constexpr std::array kNominalKinds{NominalKind::one_step_mpc, NominalKind::backstepping,
                                           NominalKind::observability_mpc};
 inline constexpr std::array kFilterKinds{FilterKind::none, FilterKind::cbf};
@@ -52,6 +53,7 @@ struct Scenario {
   GliderNoiseParams glider_noise;
   GliderEkfParams glider_ekf;
   BacksteppingParams backstepping;
+  AuvSpec auv;  // vehicles/auv/
 
   TargetSpec target;
 

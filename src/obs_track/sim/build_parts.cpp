@@ -17,6 +17,7 @@
 #include "obs_track/estimation/glider_ekf.hpp"
 #include "obs_track/estimation/unicycle_ekf.hpp"
 #include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/vehicles/auv/auv_parts.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/glider_model.hpp"
 #include "obs_track/vehicles/settled_glide_cache.hpp"
@@ -135,6 +136,7 @@ LoopParts build_parts(const Scenario& sc) {
   switch (sc.vehicle) {
     case VehicleKind::unicycle: build_unicycle(sc, target0, parts); break;
     case VehicleKind::glider: build_glider(sc, target0, parts); break;
+    case VehicleKind::auv: build_auv_parts(sc.auv, sc.initial, sc.one_step_mpc, sc.simulation.dt, target0, parts); break;
   }
   parts.filter = filter(sc, parts);
   return parts;

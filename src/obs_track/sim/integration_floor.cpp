@@ -3,26 +3,14 @@
 #include <chrono>
 #include <memory>
 
-#include "obs_track/vehicles/glider.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/sim/closed_loop.hpp"
 
 namespace obs_track {
 
-namespace {
-
-std::unique_ptr<Vehicle> make_vehicle(const Scenario& sc) {
-  switch (sc.vehicle) {
-    case VehicleKind::unicycle: return std::make_unique<Unicycle>(sc.unicycle);
-    case VehicleKind::glider: return std::make_unique<Glider>(sc.glider);
-  }
-  return nullptr;
-}
-
-}  // namespace
-
 FloorResult integrate_recorded_inputs(const Scenario& sc, const Eigen::VectorXd& initial_state,
                                       const std::vector<Eigen::VectorXd>& inputs) {
-  const std::unique_ptr<Vehicle> vehicle = make_vehicle(sc);
+  // The vehicle exactly as the run builds it (sim/build_parts.cpp): no list of vehicles here.
+  const std::unique_ptr<Vehicle> vehicle = build_parts(sc).vehicle;
   const std::unique_ptr<Plant> plant = vehicle->make_plant();
   const double dt = sc.simulation.dt;
   FloorResult out;

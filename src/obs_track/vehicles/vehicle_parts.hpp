@@ -7,6 +7,7 @@
 
 #include <utility>
 
+#include "obs_track/vehicles/auv/auv_part.hpp"
 #include "obs_track/vehicles/glider_part.hpp"
 #include "obs_track/vehicles/unicycle_part.hpp"
 
@@ -18,6 +19,7 @@ decltype(auto) visit_vehicle(VehicleKind kind, F&& f) {
   switch (kind) {
     case VehicleKind::unicycle: return std::forward<F>(f)(UnicyclePart{});
     case VehicleKind::glider: return std::forward<F>(f)(GliderPart{});
+    case VehicleKind::auv: return std::forward<F>(f)(AuvPart{});
   }
   __builtin_unreachable();  // every VehicleKind has its case above (-Wswitch)
 }

@@ -62,7 +62,7 @@ class Auv final : public Vehicle {
   // The relative motion at the controller-side state (vehicles/relative_motion.hpp): horizontal
   // acceleration affine in (a, r), the depth difference's velocity w itself (velocity_gain), its
   // acceleration 0 while w is held. The target's depth rate is taken as 0 (TargetState has none).
-  RelativeMotion relative_motion(const Feedback& feedback) const;
+  RelativeMotion relative_motion(const Feedback& feedback) const override;
 
  private:
   AuvParams params_;

@@ -1,5 +1,7 @@
 #include "obs_track/vehicles/auv/auv_ekf.hpp"
 
+#include "obs_track/estimation/heading_speed_covariance_model.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <unsupported/Eigen/AutoDiff>
@@ -65,6 +67,17 @@ void AuvEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now
   belief_.mean = mean;
   predict_covariance(belief_, F, Q_);
   target_depth_ = next.depth;
+}
+
+std::shared_ptr<const CovarianceModel> AuvEkf::covariance_model(double dt) const {
+  HeadingSpeedEkfModel m;
+  m.Q = Q_;
+  m.R = range_heading_speed_var_;
+  m.input_map = Eigen::MatrixXd::Zero(2, 3);
+  m.input_map(0, 1) = 1.0;  // psi' = r
+  m.input_map(1, 0) = 1.0;  // v' = a
+  m.range_3d = true;
+  return std::make_shared<HeadingSpeedCovarianceModel>(m, dt);
 }
 
 }  // namespace obs_track

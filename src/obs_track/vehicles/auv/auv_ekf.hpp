@@ -29,6 +29,10 @@ class AuvEkf final : public Estimator {
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"x_r", "y_r", "psi", "v"}; }
+  // For the covariance barrier: an EKF on position, heading and speed with the 3D range (the
+  // relative depth from the vehicle's relative motion); the depth sensor's share of the range's
+  // variance, which changes with dz, is left out of the model's R (it is small beside range_std).
+  std::shared_ptr<const CovarianceModel> covariance_model(double dt) const override;
 
  private:
   Belief belief_;
