@@ -78,6 +78,13 @@ filter:                       # safety filter on the nominal input
       rate: 1.0               # 1/s, double pole of the exponential CBF ((0, 1000])
       soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
       penalty: 10000.0        # weight of the slack squared (> 0)
+  solver:                     # the CBF filter's solver: exact QP for affine conditions, grid then SLSQP for curved ones
+    weighting: unit           # how the objective weighs an input's change: unit (in its own units, paper Eq. 17) or box (divided by its largest bound; for inputs of different scales) (one of unit, box)
+    grid: 48                  # intervals, intervals of the grid over each input a condition is curved in, before SLSQP polishes the best point (integer >= 1)
+    max_evaluations: 200      # most SLSQP evaluations per polish (integer >= 1)
+    tolerance: 1e-10          # SLSQP's relative step tolerance, and its constraint tolerance per unit of the row ([1e-15, 0.01])
+    grid_on_solver_error: false # a single curved barrier whose SLSQP polish fails is re-solved on the grid before the box maximiser is applied; false keeps the original fallback (true or false)
+    fallback_penalty: 1e+06   # penalty on the slack of a hard barrier given up on an infeasible step, in units of its reach ((0, 1e+12])
 feedback: state               # position the controllers use: state (true) or output (the EKF's estimate) (one of state, output)
 
 simulation:                   # the run's length and sample period

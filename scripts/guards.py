@@ -7,7 +7,15 @@ it. What must not move is the statistics: over seeds 1-100, per table,
   - every claim's pass count ("N of 100 seeds") and every case's count of failed runs stays
     within 3 seeds of the baseline (the binomial spread at 75 % over 100 seeds is about 4);
   - every Monte Carlo mean of the tables' metrics stays within 2 % of the baseline's mean, or
-    inside the baseline's 95 % interval of that mean (mean +- 1.96 std / sqrt(n)).
+    inside the simultaneous 95 % interval of the difference of the two means:
+    |after - before| <= z_M sqrt(std_b^2 / n_b + std_a^2 / n_a), z_M the two-sided normal
+    quantile at 0.05 / M for the baseline's M mean guards (Bonferroni; 3.81 for M = 360).
+    Why not the baseline's own interval (mean +- 1.96 std / sqrt(n)): the closed loop is
+    chaotic in some metrics, so a change of one ulp re-draws them; the "after" mean is then a
+    second sample, not the baseline's, and with hundreds of guards some always fall outside
+    one-at-a-time intervals. Measured: one ulp added to the det_op barrier's drift on the
+    unchanged code failed 10 of 360 means that way (docs/guide/testing.md). The one-sample
+    verdict is still counted and printed, for information.
 
 Usage:
   guards.py compute DIR -o FILE --commit C --date D --seeds S
@@ -23,6 +31,7 @@ import csv
 import math
 import os
 import sys
+from statistics import NormalDist
 
 # The golden sets the guards stand behind: tests/golden/<name>_seed1.csv. The first three have
 # per-seed claims (`obs_track table --claims`); the barrier study has none.
@@ -136,15 +145,36 @@ def read_guards(path):
     return header, guards
 
 
-def check_guard(before, after):
-    """(passed, allowed) of one guard: after against before."""
+def simultaneous_z(guards):
+    """The two-sided normal quantile that makes the baseline's mean guards a simultaneous 95 %
+    family (Bonferroni over the M means that have a value)."""
+    m = sum(1 for g in guards if g["kind"] == "mean" and not math.isnan(g["value"]))
+    return NormalDist().inv_cdf(1.0 - 0.05 / (2 * max(m, 1)))
+
+
+def difference_half_width(before, after, z):
+    """z times the standard error of the difference of two independent means."""
+    if before["n"] <= 0 or after["n"] <= 0 or math.isnan(before["std"]) or math.isnan(after["std"]):
+        return float("inf")
+    return z * math.sqrt(before["std"] ** 2 / before["n"] + after["std"] ** 2 / after["n"])
+
+
+def inside_one_sample_interval(before, after):
+    """The baseline's own 95 % interval of its mean (informational only, see the module text)."""
+    b, a = before["value"], after["value"]
+    return abs(a - b) <= MEAN_RELATIVE * abs(b) or abs(a - b) <= before["half_width"]
+
+
+def check_guard(before, after, z):
+    """(passed, allowed) of one guard: after against before; z from simultaneous_z(baseline)."""
     if before["kind"] == "mean":
         b, a = before["value"], after["value"]
-        allowed = f"±2 % or ±{before['half_width']:.4g} (95 %)"
+        half = difference_half_width(before, after, z)
+        allowed = f"±2 % or ±{half:.4g} (simultaneous 95 %)"
         if math.isnan(b) or math.isnan(a):
             return math.isnan(b) and math.isnan(a), allowed
         diff = abs(a - b)
-        return diff <= MEAN_RELATIVE * abs(b) or diff <= before["half_width"], allowed
+        return diff <= MEAN_RELATIVE * abs(b) or diff <= half, allowed
     return abs(after["value"] - before["value"]) <= COUNT_TOLERANCE, f"±{COUNT_TOLERANCE} seeds"
 
 
@@ -160,13 +190,14 @@ def compare(before, after):
     """Rows (label, before, after, allowed, passed) for every guard of before; a guard that is gone
     fails. Guards only in after are new results and pass."""
     index = {guard_key(g): g for g in after}
+    z = simultaneous_z(before)
     rows = []
     for b in before:
         a = index.get(guard_key(b))
         if a is None:
             rows.append((guard_label(b), fmt(b), fmt(None), "present", False))
             continue
-        ok, allowed = check_guard(b, a)
+        ok, allowed = check_guard(b, a, z)
         rows.append((guard_label(b), fmt(b), fmt(a), allowed, ok))
     return rows
 
@@ -203,16 +234,18 @@ def markdown(before, after):
         a = index.get(guard_key(b))
         if b["kind"] == "failed" and (b["value"] or (a and a["value"])):
             lines.append(f"| {b['table']} {short_case(b['case'])} | {fmt(b)} | {fmt(a)} |")
-    lines += ["", "| mean moved by more than 2 % | before ± 95 % | after | change | guard |", "|---|---|---|---|---|"]
+    lines += ["", "| mean moved by more than 2 % | before | after | change | allowed (simultaneous 95 %) | guard |",
+              "|---|---|---|---|---|---|"]
+    z = simultaneous_z(before)
     for b in before:
         a = index.get(guard_key(b))
         if b["kind"] != "mean" or a is None or math.isnan(b["value"]) or math.isnan(a["value"]):
             continue
         if abs(a["value"] - b["value"]) > MEAN_RELATIVE * abs(b["value"]):
             rel = (a["value"] - b["value"]) / abs(b["value"]) * 100 if b["value"] else float("inf")
-            ok, _ = check_guard(b, a)
-            lines.append(f"| {guard_label(b)} | {b['value']:.4g} ± {b['half_width']:.2g} | {a['value']:.4g} | "
-                         f"{rel:+.1f} % | {'inside its interval' if ok else 'FAIL'} |")
+            ok, _ = check_guard(b, a, z)
+            lines.append(f"| {guard_label(b)} | {b['value']:.4g} | {a['value']:.4g} | {rel:+.1f} % | "
+                         f"±{difference_half_width(b, a, z):.2g} | {'inside' if ok else 'FAIL'} |")
     return lines
 
 
@@ -260,8 +293,15 @@ def main(argv):
         shown = rows if "--all" in argv[4:] else failed
         if shown:
             print_table(shown)
+        index = {guard_key(g): g for g in after}
+        outside = [b for b in before if b["kind"] == "mean" and guard_key(b) in index
+                   and not math.isnan(b["value"]) and not math.isnan(index[guard_key(b)]["value"])
+                   and not inside_one_sample_interval(b, index[guard_key(b)])]
         print(f"{len(rows) - len(failed)} of {len(rows)} guards hold"
               + (f"; {len(failed)} FAIL" if failed else "") + f" (baseline: {' '.join(hb[1:])})")
+        print(f"for information: {len(outside)} means outside the baseline's own 95 % interval "
+              f"({', '.join(guard_label(b) for b in outside) or 'none'}); "
+              f"the guard uses the simultaneous interval of the difference, z = {simultaneous_z(before):.3f}")
         return 1 if failed else 0
     except (GuardError, OSError, KeyError, ValueError) as e:
         print(f"guards.py: {e}", file=sys.stderr)

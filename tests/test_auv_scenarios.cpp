@@ -1,6 +1,6 @@
 // The AUV's scenarios (scenarios/auv/) through the schema and the executable: the CBF-off cases
-// load and run end to end, reproducibly; the CBF-on cases get a located error until the barriers
-// on the vehicle's relative motion exist; the AUV's keys are its own.
+// load and run end to end, reproducibly; the CBF-on cases run with the barriers written once
+// on the vehicle's relative motion; the AUV's keys are its own.
 
 #include <catch2/catch.hpp>
 
@@ -55,18 +55,17 @@ TEST_CASE("AUV: the CBF-off cases run end to end, byte-identical on repeat and f
   }
 }
 
-TEST_CASE("AUV: filter.type cbf is a located error, exit 2, nothing written, until its barriers exist",
-          "[auv][cli]") {
+TEST_CASE("AUV: the CBF cases run with the barriers written once, and the barrier acts", "[auv][cli]") {
   for (const char* stem : {"state_cbf", "output_cbf"}) {
     INFO(stem);
     const std::string scenario = std::string("scenarios/auv/") + stem + ".yaml";
-    const fs::path out = scratch("auv_cbf");
-    const CliResult r = cli("run " + scenario + " -o " + out.string());
-    CHECK(r.code == 2);
-    CHECK(r.err.find(scenario + ":10:") != std::string::npos);  // the line of `type: cbf`
-    CHECK(r.err.find("filter.type") != std::string::npos);
-    CHECK(r.err.find("vehicle.type auv") != std::string::npos);
-    CHECK(!fs::exists(out));
+    const fs::path a = scratch("auv_cbf");
+    REQUIRE(cli("run " + scenario + " -o " + a.string() + " --set simulation.duration=40").code == 0);
+    const std::string series = slurp(a / "timeseries.csv");
+    // The filter changes the nominal input on some samples (the det_op barrier binds).
+    CHECK(series.find(",active,") != std::string::npos);
+    CHECK(slurp(a / "summary.csv").find(",auv,one_step_mpc,cbf,") != std::string::npos);
+    fs::remove_all(a);
   }
 }
 

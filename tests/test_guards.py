@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The guard logic of scripts/guards.py (ctest: golden_guards) on small fabricated inputs:
-a claim count 4 seeds off fails and 3 passes, a mean 3 % off outside its 95 % interval fails,
-inside it passes, a guard that is gone fails, and the guards are read from `obs_track table`
+a claim count 4 seeds off fails and 3 passes, a mean 3 % off outside the simultaneous 95 %
+interval of the difference of the two means fails, inside it passes (and the interval widens
+with the after-run's spread), a guard that is gone fails, and the guards are read from `obs_track table`
 outputs as the script writes them."""
 import os
 import sys
@@ -17,9 +18,10 @@ def claim(value, name="C1"):
             "half_width": ""}
 
 
-def mean(value, half_width=0.0, name="obs_score_s"):
+def mean(value, half_width=0.0, name="obs_score_s", std=None):
     return {"kind": "mean", "table": "table1", "case": "scenarios/paper/table1/state_cbf.yaml", "name": name,
-            "value": value, "std": half_width * 10 / guards.Z95, "n": 100, "half_width": half_width}
+            "value": value, "std": half_width * 10 / guards.Z95 if std is None else std, "n": 100,
+            "half_width": half_width}
 
 
 class GuardLogic(unittest.TestCase):
@@ -40,6 +42,24 @@ class GuardLogic(unittest.TestCase):
         nan = float("nan")
         self.assertEqual(self.verdicts([mean(nan)], [mean(nan)]), [True])
         self.assertEqual(self.verdicts([mean(nan)], [mean(1.0)]), [False])
+
+    def test_mean_interval_is_of_the_difference_and_simultaneous(self):
+        # One mean guard: z = 1.96 (Bonferroni over 1). Before: std 5.102 over 100 seeds.
+        one = guards.simultaneous_z([mean(100.0, 1.0)])
+        self.assertAlmostEqual(one, guards.Z95, places=9)
+        # Both runs with that spread: allowed 1.96 * sqrt(2) * 0.5102 = 1.414; 1.9 % passes by the 2 %.
+        self.assertEqual(self.verdicts([mean(100.0, 1.0)], [mean(101.9, std=5.102)]), [True])
+        # 4 % off, inside +-1.414 * 3 only with three times the after-run's spread.
+        self.assertEqual(self.verdicts([mean(100.0, 1.0)], [mean(104.0, std=5.102)]), [False])
+        self.assertEqual(self.verdicts([mean(100.0, 1.0)], [mean(104.0, std=40.0)]), [True])
+        # 360 mean guards: z = 3.81, and the same 2.5 % move passes that failed alone.
+        many = [mean(100.0, 1.0, name=f"m{i}") for i in range(360)]
+        self.assertAlmostEqual(guards.simultaneous_z(many), 3.8099, places=3)
+        moved_one = [dict(g) for g in many]
+        moved_one[0] = mean(102.5, std=5.102, name="m0")
+        self.assertEqual(self.verdicts([mean(100.0, 1.0, name="m0")], [moved_one[0]]), [False])
+        self.assertTrue(all(self.verdicts(many, moved_one)))
+        self.assertFalse(guards.inside_one_sample_interval(many[0], moved_one[0]))
 
     def test_a_gone_guard_fails_and_a_new_one_passes(self):
         self.assertEqual(self.verdicts([claim(75), claim(50, "C2")], [claim(75)]), [True, False])

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "obs_track/estimation/heading_speed_covariance_model.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 
 namespace obs_track {
@@ -66,6 +67,16 @@ void predict_heading_speed_belief(Belief& belief, double accel, double turn_rate
 void UnicycleEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
                           const TargetState& next) {
   predict_heading_speed_belief(belief_, u[0], u[1], dt, speed_max_, Q_, now, next);
+}
+
+std::shared_ptr<const CovarianceModel> UnicycleEkf::covariance_model(double dt) const {
+  HeadingSpeedEkfModel m;
+  m.Q = Q_;
+  m.R = R_.diagonal();
+  m.input_map = Eigen::MatrixXd::Zero(2, 2);
+  m.input_map(0, 1) = 1.0;  // psi' = u2
+  m.input_map(1, 0) = 1.0;  // v' = u1
+  return std::make_shared<HeadingSpeedCovarianceModel>(m, dt);
 }
 
 }  // namespace obs_track

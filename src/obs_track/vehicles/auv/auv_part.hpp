@@ -1,10 +1,9 @@
 #pragma once
 // The 3D kinematic AUV as a registered vehicle (vehicles/vehicle_parts.hpp): the keys it adds to
 // each section of a scenario, declared once in vehicles/auv/auv_params.hpp, which of the shared
-// parts it takes, and how its run's parts are built (vehicles/auv/auv_parts.hpp). It has no
-// barrier or filter code of its own: its CBF cases wait for the barriers written once on the
-// vehicle's relative motion (Auv::relative_motion is ready for them), and until then
-// `filter.type: cbf` is a located error.
+// parts it takes, and how its run's parts are built (vehicles/auv/auv_parts.hpp). Everything
+// else of it (barriers, the CBF filter, the loop, the scores) it gets through the Vehicle
+// interface: it has no barrier or filter code of its own.
 
 #include "obs_track/scenario/scenario.hpp"
 
@@ -28,9 +27,6 @@ struct AuvPart {
   // true noise.
   template <class Checks>
   static void check(const Checks& c, Scenario& s) {
-    c.expect("filter", "type", 0.0, s.filter != FilterKind::cbf,
-             "none for vehicle.type auv (its CBF filter needs the barriers written once on the vehicle's relative "
-             "motion, which are not built yet)");
     const double limit = s.auv.vehicle.speed_max;
     c.expect("initial", "speed", s.initial.speed, s.initial.speed <= limit && s.initial.speed >= -limit,
              c.within_limit("a speed", "speed_max", limit));
