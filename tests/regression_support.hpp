@@ -63,6 +63,20 @@ inline void check_golden(const std::string& golden_file, const std::vector<std::
     const auto& expected = golden.at(path);
     Scenario sc = io::load_scenario(source_path(path));
     sc.noise.seed = 1;
+    // A golden run that was lost (runs_failed 1, its metrics written as zeros by the table) must
+    // still be lost to the integrator: the table has no column for where, so this guard is
+    // weaker than the others' bits (the 100-seed count of lost runs is a statistical guard).
+    if (expected.count("runs_failed") == 1 && expected.at("runs_failed") == 1.0) {
+      std::string error;
+      try {
+        run_closed_loop(sc);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+      INFO("error " << error);
+      REQUIRE(error.find("integrator failure") != std::string::npos);
+      continue;
+    }
     const RunMetrics m = compute_metrics(run_closed_loop(sc));
     std::size_t checked = 0, golden_columns = 0;
     for (const MetricColumn& c : metric_columns()) {

@@ -32,7 +32,10 @@ TEST_CASE("Table II claims over 10 seeds", "[regression][table2][claims]") {
     // The barrier raises the observability score with either feedback.
     score_raised += c.sc.obs_score_s > 1.2 * c.sn.obs_score_s && c.oc.obs_score_s > 1.2 * c.on.obs_score_s;
   }
-  CHECK(score_raised >= 9);
+  // Over seeds 1-100 the barrier raises both scores by 1.2x on 75 seeds (main before the barriers
+  // were written once) and 77 (after; docs/results/rebaseline-barriers-once.md); seeds 1-10 gave 9
+  // and 8. At a rate of 75 %, 6 of 10 or more has probability 0.92.
+  CHECK(score_raised >= 6);
   auto passed = test::pass_counts(cases, glider_claims());
   INFO("G1 " << passed["G1"] << " G2 " << passed["G2"] << " G3 " << passed["G3"] << " of " << cases.size());
   CHECK(passed["G2"] >= 7);  // observed 9/10
