@@ -272,7 +272,7 @@ def render(template_name):
 # the columns to keep of a large CSV or None for all).
 DATA_FILES = [
     (f"{t}{suffix}", f"{t}{suffix}", None)
-    for t in ("table1", "table2", "table2_brisk", "table2_current_depth", "table3")
+    for t in ("table1", "table2", "table2_brisk", "table2_current_depth", "table3", "auv")
     for suffix in (".csv", ".md", "_mc.csv", "_mc.md", "_claims.csv")
 ] + [
     ("barriers_mc.csv", "barriers_mc.csv", None),

@@ -6,6 +6,7 @@
 #   results/figure{1,2}.{png,svg}                 the four paths, estimates and the target's (seed 1)
 #   results/table2_brisk*                         the glider's "brisk tracker" variant (docs/model/settings.md)
 #   results/table3*, results/figure{3,4}.{png,svg}  the observability MPC against the CBF (unicycle, glider)
+#   results/auv*                                  the 3D kinematic AUV's four cases and claims A1-A5 (beyond the paper)
 #   results/beta_sweep_{unicycle,glider}*         the MPC's weight beta swept (scenarios/studies/)
 #   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)
 #   results/barriers_mc.*, results/figure5.{png,svg}  the barrier study (scenarios/studies/barriers/)
@@ -66,6 +67,8 @@ table table1 scenarios/paper/table1 "Unicycle tracking a figure-8 target"
 table table2 scenarios/paper/table2 "Gliding robotic fish tracking a figure-8 target, x-y projection"
 table table2_brisk scenarios/paper/table2_brisk "Glider, brisk tracker variant, x-y projection"
 table table2_current_depth scenarios/paper/table2_current_depth "Glider, the paper's depth reference z_d = z, x-y projection"
+# Beyond the paper: the 3D kinematic AUV's Table-I-style cases, with the claims carried to it (A1-A5).
+table auv scenarios/auv "AUV tracking a figure-8 target, x-y projection"
 echo "== table3: the observability MPC against the CBF (unicycle and glider, output feedback)"
 t3=(scenarios/paper/table3/unicycle_optimize.yaml scenarios/paper/table3/unicycle_cbf.yaml
     scenarios/paper/table3/glider_optimize.yaml scenarios/paper/table3/glider_cbf.yaml)
@@ -190,10 +193,11 @@ bench_at="$(date -u '+%Y-%m-%d %H:%M UTC')"
 if [ "${SEEDS:-1-100}" = "1-100" ]; then
   echo "== docs/results/: the pages regenerated from this run's data"
   python3 "$root/scripts/render-results.py" --collect "$res"
+  cp "$res/auv.png" "$root/docs/auv_table.png"
   for f in figure1 figure2 figure3 figure4 figure5 figure6 beta_sweep_unicycle beta_sweep_glider study_noise_gain; do
     cp "$res/$f.png" "$root/docs/$f.png"
   done
   cp "$res/glider_runaway_figure.png" "$root/docs/glider_runaway.png"
 fi
 
-echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, barriers_glider*_mc*, figure{5,6}.{png,svg}, table2_current_depth*, table2_runaway*, glider_runaway*"
+echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, auv*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, barriers_glider*_mc*, figure{5,6}.{png,svg}, table2_current_depth*, table2_runaway*, glider_runaway*"

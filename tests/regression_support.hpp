@@ -21,8 +21,11 @@ namespace obs_track::test {
 // The four cases in claim order: SN, ON, SC, OC.
 inline const std::vector<std::string> kTableCases = {"state_nocbf", "output_nocbf", "state_cbf", "output_cbf"};
 
+// A paper table's name ("table1": scenarios/paper/table1/) or a folder of the same four cases
+// ("scenarios/auv").
 inline std::string case_path(const std::string& table, const std::string& name) {
-  return "scenarios/paper/" + table + "/" + name + ".yaml";
+  const std::string dir = table.rfind("scenarios/", 0) == 0 ? table : "scenarios/paper/" + table;
+  return dir + "/" + name + ".yaml";
 }
 
 inline Scenario load_case(const std::string& table, const std::string& name) {

@@ -151,14 +151,12 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
   const VehicleKind vehicle = scenarios.front().vehicle;
   for (const Scenario& s : scenarios)
     if (s.vehicle != vehicle) return "";  // a mixed table has no claims
-  if (vehicle == VehicleKind::auv) return "";  // the paper makes no claims on the AUV
-  const bool glider = vehicle == VehicleKind::glider;
   if (const CaseIndex idx = find_cases(scenarios); idx.complete()) {
     auto cases_at = [&](std::size_t k) -> std::optional<TableCases> {
       if (!at(idx.sn, k) || !at(idx.on, k) || !at(idx.sc, k) || !at(idx.oc, k)) return std::nullopt;
       return TableCases{*at(idx.sn, k), *at(idx.on, k), *at(idx.sc, k), *at(idx.oc, k)};
     };
-    return evaluate_claims(glider ? glider_claims() : unicycle_claims(), seeds, cases_at, per_seed_csv);
+    return evaluate_claims(table_claims(vehicle), seeds, cases_at, per_seed_csv);
   }
   return "";
 }

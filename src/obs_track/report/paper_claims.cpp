@@ -101,6 +101,26 @@ const std::vector<ComparisonClaim>& comparison_claims() {
   return claims;
 }
 
+const std::vector<Claim>& auv_claims() {
+  static const std::vector<Claim> claims{{
+      {"A1", "ON fails: mean tracking and estimation errors >= 3x every other case, max estimation error >= sqrt(10) m", c1},
+      {"A2", "OC behaves like SC: mean errors within 1.5x of SC's, max tracking error <= 1.05 sqrt(10) m", c2},
+      {"A3", "observability score: min(SC, OC) > SN > ON", c3},
+      {"A4", "SN has the lowest mean tracking error", c4},
+      {"A5", "OC's mean estimation error <= SN's", c5},
+  }};
+  return claims;
+}
+
+const std::vector<Claim>& table_claims(VehicleKind vehicle) {
+  switch (vehicle) {
+    case VehicleKind::unicycle: return unicycle_claims();
+    case VehicleKind::glider: return glider_claims();
+    case VehicleKind::auv: return auv_claims();
+  }
+  __builtin_unreachable();  // every VehicleKind has its case above (-Wswitch)
+}
+
 const std::vector<Claim>& glider_claims() {
   static const std::vector<Claim> claims{{
       {"G1", "ON: lowest score, highest max tracking error and highest max estimation error", g1},

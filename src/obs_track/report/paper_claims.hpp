@@ -5,6 +5,7 @@
 #include <vector>
 #include <string>
 
+#include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/metrics.hpp"
 
 namespace obs_track {
@@ -24,6 +25,12 @@ const std::vector<Claim>& unicycle_claims();
 // G1-G3 for the glider (Table II), in order, then G3-est: the estimation ranking that is
 // reported beside G3 but is not one of the paper's claims.
 const std::vector<Claim>& glider_claims();
+// A1-A5 for the AUV's Table-I-style cases (scenarios/auv/): the unicycle's C1-C5 carried to a
+// vehicle the paper does not fly. The AUV is a unicycle with a depth channel, so the paper's
+// Table I argument applies to its horizontal motion unchanged (docs/model/claims.md).
+const std::vector<Claim>& auv_claims();
+// The claims a table of the four cases checks, by vehicle.
+const std::vector<Claim>& table_claims(VehicleKind vehicle);
 
 // Table III: the observability-optimising MPC against the CBF, both under output feedback.
 struct ComparisonCases {
