@@ -188,18 +188,14 @@ void load_recorded_track(const CrossKeyChecks& c, Scenario& scenario) {
 }
 
 void check_target(const CrossKeyChecks& c, Scenario& scenario) {
-  switch (scenario.target.type) {
-    case TargetKind::figure8:
-    case TargetKind::circle:
-    case TargetKind::line: break;
-    case TargetKind::waypoints:
-      if (const std::string problem = waypoints_problem(scenario.target.waypoints); !problem.empty()) {
-        if (std::optional<MapReader> target = c.section("target"))
-          target->report_expected("points", "waypoints making a path (" + problem + ")");
-      }
-      break;
-    case TargetKind::recorded: load_recorded_track(c, scenario); break;
+  if (scenario.target.type == TargetKind::recorded) {
+    load_recorded_track(c, scenario);  // the one path whose parameters name a file
+    return;
   }
+  const PathProblem problem =
+      visit_target_params(scenario.target, [](const auto& params) { return path_problem(params); });
+  if (problem.key.empty()) return;
+  if (std::optional<MapReader> target = c.section("target")) target->report_expected(problem.key, problem.expected);
 }
 
 // A recorded track must cover the run: from t <= 0 to t >= simulation.duration.

@@ -1,5 +1,7 @@
 #include "obs_track/targets/recorded_track.hpp"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -144,6 +146,11 @@ void RecordedTrack::eval(const Spline& s, double t, double& value, double& slope
   slope = (s.y[i + 1] - s.y[i]) / h + ((1.0 - 3.0 * a * a) * s.m[i] + (3.0 * b * b - 1.0) * s.m[i + 1]) * h / 6.0;
   curve = a * s.m[i] + b * s.m[i + 1];
 }
+
+RecordedTrack::RecordedTrack(const RecordedTrackParams& params)
+    : RecordedTrack(params.track ? params.track
+                                 : throw std::logic_error("RecordedTrack: the track file is not loaded"),
+                    params.depth) {}
 
 RecordedTrack::RecordedTrack(std::shared_ptr<const TrackData> track, double depth)
     : track_(std::move(track)), depth_(depth) {

@@ -51,6 +51,8 @@ std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, 
 class RecordedTrack : public TargetPath {
  public:
   RecordedTrack(std::shared_ptr<const TrackData> track, double depth);
+  // The loaded track of validated parameters (the scenario loader reads the file).
+  explicit RecordedTrack(const RecordedTrackParams& params);
   TargetState at(double t) const override;
 
  private:

@@ -1,31 +1,31 @@
 #include "obs_track/targets/target_paths.hpp"
 
-#include <stdexcept>
-
 namespace obs_track {
 
 const char* to_string(TargetKind kind) {
   switch (kind) {
-    case TargetKind::figure8: return "figure8";
-    case TargetKind::circle: return "circle";
-    case TargetKind::line: return "line";
-    case TargetKind::waypoints: return "waypoints";
-    case TargetKind::recorded: return "recorded";
+#define OBS_TRACK_TARGET_NAME(name, Params, Path) \
+  case TargetKind::name: return #name;
+    OBS_TRACK_TARGET_PATHS(OBS_TRACK_TARGET_NAME)
+#undef OBS_TRACK_TARGET_NAME
   }
   return "?";
 }
 
+PathProblem path_problem(const WaypointsParams& params) {
+  const std::string problem = waypoints_problem(params);
+  if (problem.empty()) return {};
+  return {"points", "waypoints making a path (" + problem + ")"};
+}
+
 std::unique_ptr<TargetPath> make_target_path(const TargetSpec& spec) {
   switch (spec.type) {
-    case TargetKind::figure8: return std::make_unique<FigureEight>(spec.figure8);
-    case TargetKind::circle: return std::make_unique<Circle>(spec.circle);
-    case TargetKind::line: return std::make_unique<StraightLine>(spec.line);
-    case TargetKind::waypoints: return std::make_unique<Waypoints>(spec.waypoints);
-    case TargetKind::recorded:
-      if (!spec.recorded.track) throw std::logic_error("make_target_path: recorded track not loaded");
-      return std::make_unique<RecordedTrack>(spec.recorded.track, spec.recorded.depth);
+#define OBS_TRACK_TARGET_MAKE(name, Params, Path) \
+  case TargetKind::name: return std::make_unique<Path>(spec.name);
+    OBS_TRACK_TARGET_PATHS(OBS_TRACK_TARGET_MAKE)
+#undef OBS_TRACK_TARGET_MAKE
   }
-  throw std::logic_error("make_target_path: unknown target kind");
+  __builtin_unreachable();
 }
 
 }  // namespace obs_track
