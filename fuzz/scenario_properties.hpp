@@ -1,6 +1,6 @@
 #pragma once
 // What must hold for ANY input to the scenario loader, checked by the fuzzer on every input and
-// by tests/test_fuzz_regressions.cpp on every input the fuzzer ever found a problem with:
+// by tests/regression/test_fuzz_regressions.cpp on every input the fuzzer ever found a problem with:
 //   1. it returns: no crash, no hang, no sanitizer report, no exception but ScenarioError;
 //   2. every problem is one line, located at the file ("NAME:...") or at a --set argument;
 //   3. a file that validates also loads, and its resolved form (scenario_to_yaml) loads back to

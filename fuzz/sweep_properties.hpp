@@ -1,6 +1,6 @@
 #pragma once
 // What must hold for ANY input to the sweep-file reader and the planner, checked by
-// sweep_file_fuzzer on every input and by tests/test_fuzz_regressions.cpp on every input it
+// sweep_file_fuzzer on every input and by tests/regression/test_fuzz_regressions.cpp on every input it
 // ever found a problem with (tests/fuzz_regressions_sweep/):
 //   1. it returns: no crash, no hang, no sanitizer report, no exception but ScenarioError;
 //   2. every problem is one line, located at the sweep file ("NAME...") or its base scenario;

@@ -53,7 +53,7 @@ for fuzzer in $fuzzers; do
   esac
 done
 
-# More of the property test over every numeric scenario key (tests/test_numeric_keys.cpp): the
+# More of the property test over every numeric scenario key (tests/io/test_numeric_keys.cpp): the
 # suite tries each end of each range and the special doubles; here NUMERIC_KEY_DRAWS (default
 # 20) log-uniform values inside each range are added, with the Release test binary of
 # scripts/build.sh when it is there.

@@ -94,7 +94,7 @@ echo "== regenerating the seed-1 goldens"
   { echo "$0: $bin changed while the guards ran: run again" >&2; exit 2; }
 for t in table1 table2 table3 barriers; do
   mapfile -t cases < <(golden_scenarios "$t")
-  # Exit code 3: a seed-1 run was lost; the golden keeps it as lost (tests/regression_support.hpp).
+  # Exit code 3: a seed-1 run was lost; the golden keeps it as lost (tests/support/regression_support.hpp).
   nice -n 10 "$bin" table "${cases[@]}" --seeds 1 "${jobs[@]}" -o "$out/${t}_seed1.csv" > "$out/${t}_seed1.log" 2>&1 ||
     [ $? -eq 3 ] || { cat "$out/${t}_seed1.log" >&2; exit 1; }
   grep -h "seed 1 failed" "$out/${t}_seed1.log" | sed 's/^/== lost in the golden: /' || true

@@ -1,9 +1,14 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
-file(GLOB OBS_TRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# tests/ mirrors src/: a part's tests sit in the folder of its source (tests/vehicles/auv/ for
+# src/obs_track/vehicles/auv/), the CLI's in cli/, the goldens' in regression/. Every test_*.cpp
+# anywhere below is part of the one test program, so a new test file needs no line here.
+file(GLOB_RECURSE OBS_TRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(obs_track_tests main.cpp ${OBS_TRACK_TEST_SOURCES})
 target_link_libraries(obs_track_tests PRIVATE obs_track_lib Catch2::Catch2)
+# The helpers shared by the tests (support/): `#include "test_support.hpp"` from any folder.
+target_include_directories(obs_track_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 # The fuzzer's properties, replayed on its past findings (test_fuzz_regressions.cpp).
 target_include_directories(obs_track_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 # Tests find bundled scenarios, golden files and the CLI through these paths.
@@ -39,4 +44,4 @@ set_tests_properties(docs_shell_blocks docs_reference_current install_staging PR
 
 # The re-baselining policy's guard logic (scripts/guards.py, docs/guide/testing.md "Golden values
 # and re-baselining") on fabricated inputs; the full guards run in scripts/rebaseline.sh.
-add_test(NAME golden_guards COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/test_guards.py)
+add_test(NAME golden_guards COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/regression/test_guards.py)

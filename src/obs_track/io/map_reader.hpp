@@ -27,7 +27,7 @@ namespace obs_track::io {
 using Range = KeyRange;
 
 // A numeric key as the schema declares it: its dotted path and the closed or open interval it
-// takes (for the property test of every numeric key, tests/test_numeric_keys.cpp).
+// takes (for the property test of every numeric key, tests/io/test_numeric_keys.cpp).
 struct NumericKey {
   std::string path;    // "noise.range_std"; a list's items are "ekf.process_std[0]"
   bool integer = false;

@@ -6,7 +6,7 @@ namespace obs_track::io {
 
 void append_number(std::string& out, double value) {
   // std::to_chars in general format with a precision is specified as printf's "%.*g" in the C
-  // locale, so this writes the very bytes of snprintf("%.12g") (tests/test_number_format.cpp
+  // locale, so this writes the very bytes of snprintf("%.12g") (tests/io/test_number_format.cpp
   // compares them) at a fraction of the cost: no format string to parse, no locale.
   char buf[32];
   const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 12);

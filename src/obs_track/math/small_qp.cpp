@@ -33,7 +33,7 @@ struct Candidate {
 // The equality-constrained optimum on `rows`: z = c + W^{-1} G_A^T lambda / 2 with
 // (G_A W^{-1} G_A^T) lambda = 2 (h_A - G_A c); rejected when G_A is rank-deficient. The same
 // operations, in the same order, as the solver's former dynamic-size version (the results
-// are bit-identical to it: tests/test_small_qp.cpp).
+// are bit-identical to it: tests/math/test_small_qp.cpp).
 void solve_on(const SmallQp& p, const SmallQpVector& winv, const Subset& rows, Candidate& out) {
   out.ok = false;
   const Eigen::Index n = p.target.size();

@@ -9,7 +9,7 @@ namespace {
 
 // One sample's term of W: dY^T dY dt with dY the outputs' differences of the +-epsilon
 // perturbations of the horizontal position. empirical_gramian() adds these up, so the online
-// score is bit-identical to its window sum (tests/test_empirical_gramian.cpp).
+// score is bit-identical to its window sum (tests/sim/test_empirical_gramian.cpp).
 Eigen::Matrix2d gramian_term(const Vehicle& vehicle, const TargetPath& target, const SampleRecord& s, double dt,
                              double epsilon) {
   const TargetState tg = target.at(s.t);

@@ -10,7 +10,7 @@
 // a 2x2 matrix. Re-simulation is exact without integrating: neither vehicle's dynamics depend
 // on its horizontal position (they are invariant to horizontal translation), so the perturbed
 // run under the same inputs is the recorded one shifted by the perturbation, and
-// y_j(delta) = measure(x_j + delta, target_j). (tests/test_empirical_gramian.cpp checks this
+// y_j(delta) = measure(x_j + delta, target_j). (tests/sim/test_empirical_gramian.cpp checks this
 // against an actual re-simulation of the unicycle.)
 //
 // The score is W's inverse condition number lambda_min / lambda_max (W is symmetric positive

@@ -182,7 +182,7 @@ TEST_CASE("small QP: the fixed-size solver matches the former dynamic-size one t
   // Random problems of every size the filters build (2 or 3 inputs, up to 4 barrier rows, hard
   // or soft, with penalties up to the fallback's 1e6, feasible and infeasible, box rows last):
   // the allocation-free solver must give the same z, multipliers, active set and effort as the
-  // solver it replaced (tests/reference_small_qp.hpp), or the filters' outputs would move.
+  // solver it replaced (tests/support/reference_small_qp.hpp), or the filters' outputs would move.
   test::RandomPoints rng(2026);
   int feasible = 0, infeasible = 0;
   for (int trial = 0; trial < 4000; ++trial) {

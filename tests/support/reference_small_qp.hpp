@@ -1,7 +1,7 @@
 #pragma once
 // The small QP solver as it was before its workspaces became fixed-size (math/small_qp.cpp at
 // the start of issue 15, with dynamic Eigen types), kept verbatim as the reference that the
-// allocation-free solver must match to the bit (tests/test_small_qp.cpp).
+// allocation-free solver must match to the bit (tests/math/test_small_qp.cpp).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
