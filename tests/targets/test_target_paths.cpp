@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -65,7 +66,8 @@ std::shared_ptr<const TrackData> track_of(const std::string& path) {
   return data;
 }
 
-// Every kind with parameters that exercise it (waypoints open and closed, both circle directions).
+// Every kind with parameters that exercise it (waypoints open and closed, both circle directions),
+// each named by its kind first (the coverage test below): a new path is one entry here.
 std::vector<std::pair<std::string, std::unique_ptr<TargetPath>>> every_path(const std::string& track_file) {
   std::vector<std::pair<std::string, std::unique_ptr<TargetPath>>> out;
   out.emplace_back("figure8", std::make_unique<FigureEight>(Figure8Params{}));
@@ -96,6 +98,17 @@ std::string without_comments(const std::string& yaml) {
 }
 
 }  // namespace
+
+TEST_CASE("the paths under test cover every registered target path", "[targets][contract]") {
+  // every_path() names each case by its kind's name first; a kind added to kTargetKinds without
+  // a case there fails here, before its derivatives go untested.
+  TrackDir dir;
+  std::set<std::string> tested, registered;
+  for (const auto& [name, path] : every_path(dir.write("track.csv", smooth_track_csv())))
+    tested.insert(name.substr(0, name.find(' ')));
+  for (const TargetKind kind : kTargetKinds) registered.insert(to_string(kind));
+  CHECK(tested == registered);
+}
 
 TEST_CASE("every target path's velocity and acceleration are the derivatives of its motion", "[targets]") {
   TrackDir dir;

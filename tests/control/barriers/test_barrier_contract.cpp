@@ -6,12 +6,15 @@
 // - the filter's per-barrier report is the condition evaluated at the input it applied;
 // - a soft barrier's reported slack is what its condition lacks at that input (and a hard one
 //   reports none).
-// Adding a vehicle is one line: its fixture in vehicle_fixtures().
+// Adding a vehicle is its fixture in vehicle_fixtures(), adding a barrier one entry in
+// barrier_fixtures(); the first test case fails until every registered vehicle (kVehicleKinds)
+// and every declared barrier (the filter.barriers sections, io::declared_keys) has its fixture.
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,6 +25,7 @@
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/estimation/glider_ekf.hpp"
 #include "obs_track/estimation/unicycle_ekf.hpp"
+#include "obs_track/io/declared_keys.hpp"
 #include "obs_track/vehicles/auv/auv.hpp"
 #include "obs_track/vehicles/auv/auv_ekf.hpp"
 #include "obs_track/vehicles/glider.hpp"
@@ -112,24 +116,33 @@ std::vector<VehicleFixture> vehicle_fixtures() {
   return out;
 }
 
-// The barriers with their class-K terms off (gamma 0, no margin, buffer or rate), so that the
-// condition is h's derivative of its relative degree itself, and each one's relative degree.
+// Each barrier twice: with its class-K terms off (gamma 0, no margin, buffer or rate), so that the
+// condition is h's derivative of its relative degree itself; and with them on, as in a run (a
+// margin and rates that make it bind). And its relative degree.
 struct BarrierFixture {
+  using Make = std::function<std::unique_ptr<Barrier>(const VehicleFixture&, BarrierSoftness)>;
   std::string name;
-  std::function<std::unique_ptr<Barrier>(const VehicleFixture&, BarrierSoftness)> make;
-  int degree;  // 0: not checked against the plant's motion (covariance: P follows its model)
+  Make make;     // class-K terms off
+  Make binding;  // class-K terms on
+  int degree;    // 0: not checked against the plant's motion (covariance: P follows its model)
 };
 
 std::vector<BarrierFixture> barrier_fixtures() {
   return {
-      {"det_op", [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<DetOpBarrier>(0.0, 0.0, s); }, 1},
+      {"det_op", [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<DetOpBarrier>(0.0, 0.0, s); },
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<DetOpBarrier>(0.5, 0.05, s); }, 1},
       {"inverse_condition",
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<InverseConditionBarrier>(0.0, 0.0, s); }, 1},
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<InverseConditionBarrier>(0.0, 0.0, s); },
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<InverseConditionBarrier>(0.5, 0.3, s); }, 1},
       {"min_range",
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(0.3, 0.0, 0.0, s); }, 2},
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(0.3, 0.0, 0.0, s); },
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(2.0, 0.05, 1.0, s); }, 2},
       {"covariance",
        [](const VehicleFixture& v, BarrierSoftness s) {
          return std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.02, 0.5, s);
+       },
+       [](const VehicleFixture& v, BarrierSoftness s) {
+         return std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.001, 0.5, s);
        },
        0},
   };
@@ -171,6 +184,29 @@ std::pair<Eigen::VectorXd, TargetState> moved(const VehicleFixture& v, const Sam
 }
 
 }  // namespace
+
+TEST_CASE("barrier contract: the fixtures cover every registered vehicle and every declared barrier",
+          "[barriers][contract]") {
+  std::set<std::string> vehicles, registered_vehicles;
+  for (const VehicleFixture& v : vehicle_fixtures()) {
+    vehicles.insert(v.name);
+    CHECK(std::string(v.vehicle->name()) == v.name);
+  }
+  for (const VehicleKind kind : kVehicleKinds) registered_vehicles.insert(to_string(kind));
+  CHECK(vehicles == registered_vehicles);
+  // A barrier is declared by its section filter.barriers.NAME (control/barriers/barrier_params.hpp).
+  std::set<std::string> barriers, declared_barriers;
+  for (const BarrierFixture& b : barrier_fixtures()) barriers.insert(b.name);
+  const std::string prefix = "filter.barriers.", suffix = ".enabled";
+  for (const io::DeclaredKey& key : io::declared_keys()) {
+    const std::string& k = key.key;
+    if (k.size() > prefix.size() + suffix.size() && k.rfind(prefix, 0) == 0 &&
+        k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0)
+      declared_barriers.insert(k.substr(prefix.size(), k.size() - prefix.size() - suffix.size()));
+  }
+  CHECK(declared_barriers.size() >= 4);
+  CHECK(barriers == declared_barriers);
+}
 
 TEST_CASE("barrier contract: every vehicle x barrier pair", "[barriers][contract]") {
   for (const VehicleFixture& v : vehicle_fixtures()) {
@@ -216,13 +252,7 @@ TEST_CASE("barrier contract: the report is the condition at the applied input, a
         INFO("vehicle " << v.name << ", barrier " << b.name << (soft ? " (soft)" : " (hard)"));
         // Class-K terms on, as in a run: a margin and rates that make the barrier bind.
         BarrierList list;
-        const BarrierSoftness softness{soft, 10.0};
-        if (b.name == "det_op") list.push_back(std::make_unique<DetOpBarrier>(0.5, 0.05, softness));
-        if (b.name == "inverse_condition") list.push_back(std::make_unique<InverseConditionBarrier>(0.5, 0.3, softness));
-        if (b.name == "min_range") list.push_back(std::make_unique<MinRangeBarrier>(2.0, 0.05, 1.0, softness));
-        if (b.name == "covariance")
-          list.push_back(std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.001, 0.5, softness));
-        REQUIRE(list.size() == 1);
+        list.push_back(b.binding(v, BarrierSoftness{soft, 10.0}));
         CbfSolverParams settings;
         if (v.name == "glider") settings.weighting = InputWeighting::box;
         CbfFilter filter(std::move(list), *v.vehicle, settings);

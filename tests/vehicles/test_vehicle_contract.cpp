@@ -1,0 +1,200 @@
+// The vehicle contract, stamped out over every registered vehicle (issue 12): each VehicleKind
+// of kVehicleKinds is built by the composition root (build_parts) from its default scenario, so a
+// new vehicle is under test the day it is registered, with no line here. What every barrier,
+// controller and the closed loop rely on, through the Vehicle interface alone:
+// - its layouts agree: plant size and state names, measurement and names, input box and names;
+// - relative() and relative_motion() describe the same relative position and velocity;
+// - its dynamics: the relative motion's velocity v_r(u) and acceleration a_r(u), stated exactly
+//   in the held input u (vehicles/relative_motion.hpp), are the first and second time derivatives
+//   of the relative position along the plant's own right-hand side with u held and the target on
+//   its path, by central finite differences;
+// - the full observability score is an inverse condition number, in [0, 1].
+// The states are those of a run: the plant integrated by CVODE from the scenario's initial state
+// under random inputs drawn in the vehicle's own input box, each held for a few samples.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/sim/cvode_integrator.hpp"
+#include "test_support.hpp"
+
+using namespace obs_track;
+
+namespace {
+
+// A state of a run, the time and target there, and an input in the box at that state.
+struct Sample {
+  double t;
+  Eigen::VectorXd x;
+  TargetState target;
+  Feedback feedback;
+  Eigen::VectorXd u;
+};
+
+// What a controller sees at true state x: noise-free measurements, the true relative position.
+Feedback feedback_at(const Vehicle& vehicle, double t, const Eigen::VectorXd& x, const TargetState& target) {
+  Feedback fb;
+  fb.t = t;
+  fb.target = target;
+  fb.state = vehicle.feedback_state(vehicle.relative(x, target).position, vehicle.measure(x, target));
+  return fb;
+}
+
+Eigen::VectorXd uniform_in(test::RandomPoints& rng, const InputBox& box) {
+  Eigen::VectorXd u(box.lower.size());
+  for (int i = 0; i < u.size(); ++i) u[i] = rng.uniform(box.lower[i], box.upper[i]);
+  return u;
+}
+
+// `count` states along a run of the scenario's vehicle under random held inputs, one every
+// `hold` samples, with a fresh random input in the box at each.
+std::vector<Sample> run_samples(const Scenario& sc, const LoopParts& parts, unsigned seed, int count, int hold) {
+  const Vehicle& vehicle = *parts.vehicle;
+  const double dt = sc.simulation.dt;
+  std::unique_ptr<Plant> plant = vehicle.make_plant();
+  CvodeIntegrator integrator(*plant, sc.integrator);
+  test::RandomPoints rng(seed);
+  std::vector<Sample> out;
+  Eigen::VectorXd x = parts.initial_state;
+  Eigen::VectorXd u;
+  double t = 0.0;
+  for (int k = 0; static_cast<int>(out.size()) < count; ++k) {
+    const TargetState target = parts.target->at(t);
+    const Feedback fb = feedback_at(vehicle, t, x, target);
+    const InputBox box = vehicle.input_box(fb, dt);
+    if (k % hold == 0) {
+      u = uniform_in(rng, box);
+      if (k > 0) out.push_back({t, x, target, fb, uniform_in(rng, box)});
+    }
+    plant->hold(u.cwiseMax(box.lower).cwiseMin(box.upper));
+    integrator.advance(t, t + dt, x);
+    t += dt;
+  }
+  return out;
+}
+
+// The plant's state tau seconds on (or back) with u held: RK4 on its right-hand side, from the
+// state its segment starts in. Empty when one of its events (a mode switch, such as a speed
+// reaching its bound) falls within the interval: the derivatives are one-sided there.
+std::optional<Eigen::VectorXd> moved(const Vehicle& vehicle, const Sample& s, double tau) {
+  std::unique_ptr<Plant> plant = vehicle.make_plant();
+  plant->hold(s.u);
+  Eigen::VectorXd x = s.x;
+  plant->begin_segment(s.t, x.data());
+  if (x != s.x) return std::nullopt;  // the segment starts in another mode
+  const int events = plant->event_count();
+  Eigen::VectorXd g0(events), g1(events);
+  plant->events(s.t, x.data(), g0.data());
+  const int n = 20;
+  const double h = tau / n;
+  const int m = static_cast<int>(x.size());
+  Eigen::VectorXd k1(m), k2(m), k3(m), k4(m), y(m);
+  for (int i = 0; i < n; ++i) {
+    const double t = s.t + i * h;
+    plant->rhs(t, x.data(), k1.data());
+    y = x + 0.5 * h * k1;
+    plant->rhs(t + 0.5 * h, y.data(), k2.data());
+    y = x + 0.5 * h * k2;
+    plant->rhs(t + 0.5 * h, y.data(), k3.data());
+    y = x + h * k3;
+    plant->rhs(t + h, y.data(), k4.data());
+    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  plant->events(s.t + tau, x.data(), g1.data());
+  for (int i = 0; i < events; ++i)
+    if ((g0[i] > 0.0) != (g1[i] > 0.0)) return std::nullopt;
+  return x;
+}
+
+// The relative position (3D: z the depth difference) of the relative motion at the true state.
+Eigen::Vector3d relative_position(const Vehicle& vehicle, const TargetPath& path, const Sample& s, double tau,
+                                  const Eigen::VectorXd& x) {
+  const TargetState target = path.at(s.t + tau);
+  return vehicle.relative_motion(feedback_at(vehicle, s.t + tau, x, target)).position;
+}
+
+}  // namespace
+
+TEST_CASE("vehicle contract: every registered vehicle's layouts and relative kinematics agree", "[vehicles][contract]") {
+  for (const VehicleKind kind : kVehicleKinds) {
+    INFO("vehicle " << to_string(kind));
+    const Scenario sc = default_scenario(kind);
+    const LoopParts parts = build_parts(sc);
+    const Vehicle& vehicle = *parts.vehicle;
+    REQUIRE(std::string(vehicle.name()) == to_string(kind));
+    const std::unique_ptr<Plant> plant = vehicle.make_plant();
+    REQUIRE(plant->size() == parts.initial_state.size());
+    REQUIRE(vehicle.state_names().size() == static_cast<std::size_t>(plant->size()));
+    REQUIRE(vehicle.derived_names().size() == static_cast<std::size_t>(vehicle.derived(parts.initial_state).size()));
+    for (const Sample& s : run_samples(sc, parts, 21, 30, 5)) {
+      INFO("t = " << s.t);
+      REQUIRE(s.x.allFinite());
+      REQUIRE(vehicle.measure(s.x, s.target).size() == static_cast<Eigen::Index>(vehicle.measurement_names().size()));
+      const InputBox box = vehicle.input_box(s.feedback, sc.simulation.dt);
+      REQUIRE(box.lower.size() == static_cast<Eigen::Index>(vehicle.input_names().size()));
+      REQUIRE(box.upper.size() == box.lower.size());
+      REQUIRE((box.lower.array() <= box.upper.array()).all());
+
+      const RelativeKinematics rel = vehicle.relative(s.x, s.target);
+      const RelativeMotion motion = vehicle.relative_motion(s.feedback);
+      REQUIRE(motion.inputs() == box.lower.size());
+      const double scale = 1.0 + rel.position.norm();
+      CHECK((motion.position.head<2>() - rel.position).norm() <= 1e-12 * scale);
+      CHECK((motion.velocity_at(s.u).head<2>() - rel.velocity).norm() <= 1e-12 * (1.0 + rel.velocity.norm()));
+
+      const double score = vehicle.full_observability_inverse_condition(s.x, s.target, s.u);
+      CHECK(score >= 0.0);
+      CHECK(score <= 1.0 + 1e-12);
+    }
+  }
+}
+
+TEST_CASE("vehicle contract: every registered vehicle's v_r(u) and a_r(u) are the derivatives of its plant's motion",
+          "[vehicles][contract]") {
+  for (const VehicleKind kind : kVehicleKinds) {
+    INFO("vehicle " << to_string(kind));
+    const Scenario sc = default_scenario(kind);
+    const LoopParts parts = build_parts(sc);
+    const Vehicle& vehicle = *parts.vehicle;
+    // The first difference at 0.1 ms (its error h^2/6 of the jerk, 1e-9 m/s at the glider's
+    // 1 m/s^3), the second at 0.5 ms (its roundoff about 1e-16 |p| / h^2, 4e-9 m/s^2 at 10 m):
+    // both far below the tolerances.
+    const double h1 = 1e-4, h2 = 5e-4;
+    int checked = 0;
+    double worst_velocity = 0.0, worst_acceleration = 0.0;
+    for (const Sample& s : run_samples(sc, parts, 22, 40, 5)) {
+      std::array<Eigen::Vector3d, 5> p;  // at -h2, -h1, 0, h1, h2
+      const std::array<double, 5> taus{-h2, -h1, 0.0, h1, h2};
+      bool smooth = true;
+      for (std::size_t i = 0; i < taus.size() && smooth; ++i) {
+        const auto x = taus[i] == 0.0 ? std::optional<Eigen::VectorXd>(s.x) : moved(vehicle, s, taus[i]);
+        if (x) p[i] = relative_position(vehicle, *parts.target, s, taus[i], *x);
+        smooth = x.has_value();
+      }
+      if (!smooth) continue;
+      const RelativeMotion motion = vehicle.relative_motion(s.feedback);
+      const Eigen::Vector3d v = motion.velocity_at(s.u), a = motion.acceleration_at(s.u);
+      const Eigen::Vector3d p0 = p[2];
+      const Eigen::Vector3d v_fd = (p[3] - p[1]) / (2 * h1), a_fd = (p[4] - 2 * p0 + p[0]) / (h2 * h2);
+      INFO("t = " << s.t << ", u = " << s.u.transpose() << "\nv_r " << v.transpose() << " numeric "
+                  << v_fd.transpose() << "\na_r " << a.transpose() << " numeric " << a_fd.transpose());
+      CHECK((p0 - motion.position).norm() == 0.0);
+      CHECK((v - v_fd).norm() <= 1e-7 * (1.0 + v.norm()));
+      CHECK((a - a_fd).norm() <= 1e-6 + 1e-4 * a.norm());
+      worst_velocity = std::max(worst_velocity, (v - v_fd).norm());
+      worst_acceleration = std::max(worst_acceleration, (a - a_fd).norm());
+      ++checked;
+    }
+    INFO("checked " << checked << ", worst |v_r - fd| " << worst_velocity << ", |a_r - fd| " << worst_acceleration);
+    CHECK(checked >= 30);
+  }
+}
