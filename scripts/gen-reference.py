@@ -11,6 +11,8 @@ fuzz/scenario.dict from obs_track itself.
   (short runs of both vehicles with every barrier), described by docs/reference/src/columns.txt;
   a written column without a description, or a description of a column no longer written, fails.
 - cli.md: `obs_track --help` and every subcommand's `--help`.
+- parts.md: the registered parts (vehicles, target paths, nominal controllers, filters, barriers)
+  and which vehicle takes which, read off the same declarations (`obs_track keys`).
 
 Usage: gen-reference.py OBS_TRACK_BINARY [--check]
 With --check nothing is written; the exit code is 1 when a file differs from what would be
@@ -223,6 +225,67 @@ def output_columns_page(binary, workdir):
     return "".join(out)
 
 
+# Each kind of part: the key that names it, where a new one is registered, and the test that
+# stamps its contract over every registered one (docs/guide/extending.md).
+PART_KINDS = [
+    ("vehicle", "vehicle.type", "`vehicles/vehicle_parts.hpp` (`visit_vehicle`), `sim/build_parts.cpp`",
+     "`tests/vehicles/test_vehicle_contract.cpp`, `tests/control/barriers/test_barrier_contract.cpp`"),
+    ("target path", "target.type", "`targets/target_paths.hpp`, `targets/target_paths.cpp`",
+     "`tests/targets/test_target_paths.cpp`"),
+    ("nominal controller", "controller.nominal", "`scenario/scenario.hpp`, each vehicle's `Part::drives`, "
+     "`sim/build_parts.cpp`", "the vehicle's own tests"),
+    ("safety filter", "filter.type", "`scenario/scenario.hpp`, `sim/build_parts.cpp` (`filter`)",
+     "`tests/control/barriers/test_barrier_contract.cpp`"),
+    ("barrier", "filter.barriers.NAME", "`control/barriers/barrier_params.hpp`, `sim/build_parts.cpp` (`barriers`)",
+     "`tests/control/barriers/test_barrier_contract.cpp`"),
+]
+
+
+def parts_page(binary):
+    """parts.md: every registered part, from the choices and sections `obs_track keys` lists."""
+    rows = declared_keys(binary)
+    vehicles = list(dict.fromkeys(r["vehicle"] for r in rows))
+
+    def choices(key):
+        r = next(r for r in rows if r["key"] == key)
+        return [v.strip() for v in r["range"][len("one of "):].split(",")]
+
+    def sections(vehicle, prefix):
+        """The sections directly below `prefix` that the vehicle has, in declaration order."""
+        return [r["key"][len(prefix):] for r in rows if r["vehicle"] == vehicle and r["range"] == "section"
+                and r["key"].startswith(prefix) and "." not in r["key"][len(prefix):]]
+
+    nominal = choices("controller.nominal")
+    registered = {
+        "vehicle.type": choices("vehicle.type"),
+        "target.type": choices("target.type"),
+        "controller.nominal": nominal,
+        "filter.type": choices("filter.type"),
+        "filter.barriers.NAME": list(dict.fromkeys(n for v in vehicles for n in sections(v, "filter.barriers."))),
+    }
+    out = [HEADER.format(src="`obs_track keys` (the parts' key declarations)"), "# Registered parts\n\n",
+           "Every part a scenario can name, as the program lists them: each kind of part, the key that\n"
+           "picks it, where a new one is registered (below `src/obs_track/`) and the test that checks\n"
+           "the contract of every registered one. How to add one:\n"
+           "[docs/guide/extending.md](../guide/extending.md); how they fit together:\n"
+           "[docs/model/architecture.md](../model/architecture.md).\n\n",
+           "| part | key | registered | registered in | contract test |\n|---|---|---|---|---|\n"]
+    for kind, key, where, test in PART_KINDS:
+        names = ", ".join(f"`{n}`" for n in registered[key])
+        out.append(f"| {kind} | `{key}` | {names} | {where} | {test} |\n")
+    out += ["\n## Per vehicle\n\n",
+            "The nominal controllers a vehicle drives (a scenario naming another is a located error) are the\n"
+            "controller sections it declares; every barrier is written once against the vehicle's relative\n"
+            "motion, so every vehicle has every barrier, and every target path.\n\n",
+            "| vehicle | nominal controllers | barriers | target paths |\n|---|---|---|---|\n"]
+    for v in vehicles:
+        drives = [n for n in nominal if n in sections(v, "controller.")]
+        barriers = sections(v, "filter.barriers.")
+        out.append(f"| `{v}` | " + ", ".join(f"`{n}`" for n in drives) + " | " + ", ".join(f"`{n}`" for n in barriers)
+                   + " | " + ", ".join(f"`{n}`" for n in registered["target.type"]) + " |\n")
+    return "".join(out)
+
+
 def cli_page(binary):
     def help_of(args):
         r = run([binary, *args, "--help"])
@@ -249,6 +312,7 @@ def main():
             os.path.join(REF, "scenario-keys.md"): scenario_keys_page(binary),
             os.path.join(REF, "output-columns.md"): output_columns_page(binary, work),
             os.path.join(REF, "cli.md"): cli_page(binary),
+            os.path.join(REF, "parts.md"): parts_page(binary),
             os.path.join(ROOT, "fuzz", "scenario.dict"): fuzz_dictionary(binary),
         }
         pages.update({os.path.join(ROOT, p): t for p, t in config_files(binary).items()})
