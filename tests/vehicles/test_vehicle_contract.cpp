@@ -8,7 +8,9 @@
 //   in the held input u (vehicles/relative_motion.hpp), are the first and second time derivatives
 //   of the relative position along the plant's own right-hand side with u held and the target on
 //   its path, by central finite differences;
-// - the full observability score is an inverse condition number, in [0, 1].
+// - the full observability score is an inverse condition number, in [0, 1];
+// - its estimator's model is its plant's: started on the truth, fed exact measurements, it stays
+//   on the truth.
 // The states are those of a run: the plant integrated by CVODE from the scenario's initial state
 // under random inputs drawn in the vehicle's own input box, each held for a few samples.
 
@@ -196,5 +198,48 @@ TEST_CASE("vehicle contract: every registered vehicle's v_r(u) and a_r(u) are th
     }
     INFO("checked " << checked << ", worst |v_r - fd| " << worst_velocity << ", |a_r - fd| " << worst_acceleration);
     CHECK(checked >= 30);
+  }
+}
+
+TEST_CASE("vehicle contract: every registered vehicle's estimator, started on the truth and fed exact measurements, "
+          "stays on it",
+          "[vehicles][contract][ekf]") {
+  // The estimator's prediction model is the plant's (the unicycle's and the AUV's exact step;
+  // the glider's trapezoid rule on its measured velocity, second order in dt): noise-free
+  // measurements and a true initial mean leave only that model's error, which the range
+  // updates keep from growing (60 s under random inputs: 3e-8 m for the unicycle and the AUV,
+  // CVODE's tolerance; 2.5 mm for the glider). A prediction that moved the target the wrong way
+  // walks off by 5 to 15 m.
+  for (const VehicleKind kind : kVehicleKinds) {
+    INFO("vehicle " << to_string(kind));
+    Scenario sc = default_scenario(kind);
+    sc.initial.estimate_offset = {0.0, 0.0};
+    const LoopParts parts = build_parts(sc);
+    const Vehicle& vehicle = *parts.vehicle;
+    Estimator& estimator = *parts.estimator;
+    const double dt = sc.simulation.dt;
+    std::unique_ptr<Plant> plant = vehicle.make_plant();
+    CvodeIntegrator integrator(*plant, sc.integrator);
+    test::RandomPoints rng(23);
+    Eigen::VectorXd x = parts.initial_state, u;
+    double worst_position = 0.0, worst_velocity = 0.0;
+    for (int k = 0; k <= 300; ++k) {  // 60 s
+      const double t = k * dt;
+      const TargetState target = parts.target->at(t);
+      estimator.update(vehicle.measure(x, target));
+      const RelativeKinematics truth = vehicle.relative(x, target);
+      worst_position = std::max(worst_position, (estimator.relative_position() - truth.position).norm());
+      worst_velocity = std::max(worst_velocity, (estimator.relative_kinematics(target).velocity - truth.velocity).norm());
+      REQUIRE(estimator.belief().mean.allFinite());
+      const InputBox box = vehicle.input_box(feedback_at(vehicle, t, x, target), dt);
+      if (k % 5 == 0) u = uniform_in(rng, box);
+      const Eigen::VectorXd applied = u.cwiseMax(box.lower).cwiseMin(box.upper);
+      plant->hold(applied);
+      integrator.advance(t, t + dt, x);
+      estimator.predict(applied, dt, target, parts.target->at(t + dt));
+    }
+    INFO("worst |estimate - truth|: position " << worst_position << " m, velocity " << worst_velocity << " m/s");
+    CHECK(worst_position <= 1e-2);
+    CHECK(worst_velocity <= 1e-3);
   }
 }
