@@ -230,7 +230,7 @@ def output_columns_page(binary, workdir):
 PART_KINDS = [
     ("vehicle", "vehicle.type", "`vehicles/vehicle_parts.hpp` (`visit_vehicle`), `sim/build_parts.cpp`",
      "`tests/vehicles/test_vehicle_contract.cpp`, `tests/control/barriers/test_barrier_contract.cpp`"),
-    ("target path", "target.type", "`targets/target_paths.hpp`, `targets/target_paths.cpp`",
+    ("target path", "target.type", "one line of `OBS_TRACK_TARGET_PATHS` in `targets/target_paths.hpp`",
      "`tests/targets/test_target_paths.cpp`"),
     ("nominal controller", "controller.nominal", "`scenario/scenario.hpp`, each vehicle's `Part::drives`, "
      "`sim/build_parts.cpp`", "the vehicle's own tests"),
