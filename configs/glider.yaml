@@ -45,7 +45,7 @@ vehicle:                      # the vehicle model and its parameters
     gain: 9.0                 # 1/s, servo gain of all three, a' = sat_{+-rate}(gain (c - a)); 9 is the tail servo's ((0, 10000])
 
 target:                       # the target's path
-  type: figure8               # target path: figure8 (the paper's), circle, line, waypoints or recorded (a CSV track) (one of figure8, circle, line, waypoints, recorded)
+  type: figure8               # target path (docs/model/targets.md; figure8 is the paper's) (one of figure8, circle, line, waypoints, recorded, lissajous)
   amplitude_x: 4.0            # m, ax ([0, 100000])
   amplitude_y: 2.0            # m, ay ([0, 100000])
   period: 250.0               # s, time of one figure-8, w = 2 pi / period ((0, 1e+07])

@@ -15,7 +15,7 @@ vehicle:                      # the vehicle model and its parameters
   accel_max: 0.3              # m/s^2, bound on |u1| = |dv/dt| ((0, 1000])
 
 target:                       # the target's path
-  type: figure8               # target path: figure8 (the paper's), circle, line, waypoints or recorded (a CSV track) (one of figure8, circle, line, waypoints, recorded)
+  type: figure8               # target path (docs/model/targets.md; figure8 is the paper's) (one of figure8, circle, line, waypoints, recorded, lissajous)
   amplitude_x: 7.0            # m, ax ([0, 100000])
   amplitude_y: 3.0            # m, ay ([0, 100000])
   period: 250.0               # s, time of one figure-8, w = 2 pi / period ((0, 1e+07])

@@ -85,6 +85,9 @@ std::vector<std::pair<std::string, std::unique_ptr<TargetPath>>> every_path(cons
   open.corner_radius = 2.0;
   out.emplace_back("waypoints open", std::make_unique<Waypoints>(open));
   out.emplace_back("recorded", std::make_unique<RecordedTrack>(track_of(track_file), 0.0));
+  LissajousParams lissajous;
+  lissajous.phase = 0.4;
+  out.emplace_back("lissajous 3:2", std::make_unique<Lissajous>(lissajous));
   return out;
 }
 
@@ -156,6 +159,22 @@ TEST_CASE("waypoints: the velocity is continuous through every rounded corner, a
   open.loop = false;
   const Waypoints path(open);
   CHECK((path.at(0.0).position - Eigen::Vector2d(-5, -5)).norm() < 1e-12);
+}
+
+TEST_CASE("lissajous: frequencies 1 and 2 with phase 0 are the paper's figure-8", "[targets]") {
+  LissajousParams l;
+  l.frequency_x = 1.0;
+  l.frequency_y = 2.0;
+  l.period = 250.0;
+  const Lissajous a(l);
+  const FigureEight b(Figure8Params{});
+  for (int i = 0; i <= 500; ++i) {
+    const double t = 0.5 * i;
+    const TargetState x = a.at(t), y = b.at(t);
+    CHECK((x.position - y.position).norm() <= 1e-12);
+    CHECK((x.velocity - y.velocity).norm() <= 1e-12);
+    CHECK((x.acceleration - y.acceleration).norm() <= 1e-12);
+  }
 }
 
 TEST_CASE("waypoints that make no path are refused", "[targets]") {
@@ -233,6 +252,7 @@ TEST_CASE("every target path loads, writes back to itself and runs in the closed
       "type: line\n  velocity: [0.03, -0.01]",
       "type: waypoints\n  points: [[0, 0], [6, 0], [6, 3]]\n  loop: false\n  speed: 0.05",
       "type: recorded\n  file: track.csv",
+      "type: lissajous\n  frequency_x: 3\n  frequency_y: 4\n  period: 900",
   };
   for (const std::string& vehicle : {"unicycle", "glider"}) {
     for (const std::string& target : targets) {

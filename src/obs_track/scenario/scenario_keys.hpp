@@ -38,7 +38,7 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
     });
     keys.section("target", "the target's path", [&](auto& k) {
       k.variant("type", s.target.type, kTargetKinds,
-                "target path: figure8 (the paper's), circle, line, waypoints or recorded (a CSV track)",
+                "target path (docs/model/targets.md; figure8 is the paper's)",
                 [&](auto& t) { declare_target_keys(t, s.target); });
     });
     keys.section("initial", "the true state at t = 0", [&](auto& k) {

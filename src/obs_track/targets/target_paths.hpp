@@ -10,6 +10,7 @@
 
 #include "obs_track/targets/circle.hpp"
 #include "obs_track/targets/figure_eight.hpp"
+#include "obs_track/targets/lissajous.hpp"
 #include "obs_track/targets/recorded_track.hpp"
 #include "obs_track/targets/straight_line.hpp"
 #include "obs_track/targets/target_path.hpp"
@@ -21,7 +22,8 @@
   X(circle, CircleParams, Circle)                \
   X(line, LineParams, StraightLine)              \
   X(waypoints, WaypointsParams, Waypoints)       \
-  X(recorded, RecordedTrackParams, RecordedTrack)
+  X(recorded, RecordedTrackParams, RecordedTrack) \
+  X(lissajous, LissajousParams, Lissajous)
 
 namespace obs_track {
 
