@@ -1,7 +1,7 @@
 # The AUV's Table-I-style case: CBF yes, feedback type output (docs/model/auv.md).
 # Every setting not written here takes its default: configs/auv.yaml lists them all with their units.
-# The paper's det_op barrier on the horizontal O_p. Until the barriers written once on the vehicle's
-# relative motion land, obs_track refuses filter.type cbf for the AUV (a located error, exit 2).
+# The paper's det_op barrier on the horizontal O_p (the barriers are written once over the
+# vehicle's relative motion; the AUV has none of its own).
 schema_version: 1
 name: auv/output_cbf
 vehicle:
