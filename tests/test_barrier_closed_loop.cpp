@@ -97,3 +97,30 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
   // are the ones that test the guarantee: they must not be rare.
   CHECK(always_met >= 8);
 }
+
+TEST_CASE("stopping_distance: under state feedback the true distance never falls below the bound",
+          "[barriers][closed_loop][stopping_distance]") {
+  // The unicycle and the AUV of the input-aware study (beside det_op): the condition is met at
+  // every sample, h stays >= 0 on the true state and the true range at or above d_min.
+  std::vector<Scenario> runs;
+  for (const char* stem : {"unicycle_stopping_state", "auv_stopping_state"}) {
+    const Scenario base = io::load_scenario(test::source_path(std::string("scenarios/studies/min_range/") + stem + ".yaml"));
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      runs.push_back(base);
+      runs.back().noise.seed = seed;
+    }
+  }
+  const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    INFO(runs[i].name << " seed " << runs[i].noise.seed);
+    REQUIRE(out[i].metrics.has_value());
+    const RunMetrics& m = *out[i].metrics;
+    CHECK(m.barrier_stopping_distance_unmet_steps == 0);
+    // On the truth, not on the filter's state: under state feedback that state still has the
+    // measured depth (the AUV's, 2 cm noise), heading and speed, and h charges the closing speed.
+    CHECK(m.safety_true_negative_steps == 0);
+    CHECK(m.range_below_bound_steps == 0);
+    CHECK(m.range_min_m >= runs[i].cbf.barriers.stopping_distance.distance);
+    CHECK(std::isnan(m.barrier_min_range_min));
+  }
+}

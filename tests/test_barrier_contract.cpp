@@ -19,6 +19,7 @@
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
+#include "obs_track/control/barriers/stopping_distance_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/estimation/glider_ekf.hpp"
 #include "obs_track/estimation/unicycle_ekf.hpp"
@@ -127,6 +128,9 @@ std::vector<BarrierFixture> barrier_fixtures() {
        [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<InverseConditionBarrier>(0.0, 0.0, s); }, 1},
       {"min_range",
        [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(0.3, 0.0, 0.0, s); }, 2},
+      {"stopping_distance",
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<StoppingDistanceBarrier>(0.3, 0.0, 0.0, s); },
+       1},
       {"covariance",
        [](const VehicleFixture& v, BarrierSoftness s) {
          return std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.02, 0.5, s);
@@ -220,6 +224,8 @@ TEST_CASE("barrier contract: the report is the condition at the applied input, a
         if (b.name == "det_op") list.push_back(std::make_unique<DetOpBarrier>(0.5, 0.05, softness));
         if (b.name == "inverse_condition") list.push_back(std::make_unique<InverseConditionBarrier>(0.5, 0.3, softness));
         if (b.name == "min_range") list.push_back(std::make_unique<MinRangeBarrier>(2.0, 0.05, 1.0, softness));
+        if (b.name == "stopping_distance")
+          list.push_back(std::make_unique<StoppingDistanceBarrier>(2.0, 0.05, 1.0, softness));
         if (b.name == "covariance")
           list.push_back(std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.001, 0.5, softness));
         REQUIRE(list.size() == 1);

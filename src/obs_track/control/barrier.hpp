@@ -17,6 +17,7 @@
 // (control/cbf_filter.hpp) knows barriers only through this interface.
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,6 +66,9 @@ class Barrier {
   // A safety barrier (min_range) outranks the observability ones: when the hard barriers
   // cannot all hold, the filter gives up observability first (cbf_filter.hpp).
   virtual bool safety() const { return false; }
+  // A safety barrier's bound on the true distance to the target, m (NaN for the others): what
+  // the run's statistics compare the true range with (range_below_bound_steps).
+  virtual double safety_distance() const { return std::numeric_limits<double>::quiet_NaN(); }
   const BarrierSoftness& softness() const { return softness_; }
 
  protected:

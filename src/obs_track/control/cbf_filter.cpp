@@ -490,6 +490,28 @@ CbfFilter::CbfFilter(BarrierList barriers, const Vehicle& vehicle, const CbfSolv
 
 std::vector<std::string> CbfFilter::barrier_names() const { return obs_track::barrier_names(barriers_); }
 
+double CbfFilter::safety_distance() const {
+  double d = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& b : barriers_)
+    if (b->safety()) d = std::isnan(d) ? b->safety_distance() : std::max(d, b->safety_distance());
+  return d;
+}
+
+double CbfFilter::safety_value(const Feedback& fb) const {
+  double h = std::numeric_limits<double>::quiet_NaN();
+  bool any = false;
+  for (const auto& b : barriers_) any = any || b->safety();
+  if (!any) return h;
+  const RelativeMotion motion = vehicle_->relative_motion(fb);
+  const BarrierContext context{fb, motion, *vehicle_};
+  for (const auto& b : barriers_)
+    if (b->safety()) {
+      const double v = b->condition(context).value;
+      h = std::isnan(h) ? v : std::min(h, v);
+    }
+  return h;
+}
+
 FilterResult CbfFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
   const RelativeMotion motion = vehicle_->relative_motion(fb);
   const BarrierContext context{fb, motion, *vehicle_};

@@ -52,6 +52,8 @@ class CbfFilter final : public SafetyFilter {
   const char* name() const override { return "cbf"; }
   FilterResult filter(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal) override;
   std::vector<std::string> barrier_names() const override;
+  double safety_distance() const override;
+  double safety_value(const Feedback& feedback) const override;
 
   // The conditions of the last filter() call (for tests).
   const std::vector<BarrierCondition>& last_conditions() const { return conditions_; }

@@ -3,6 +3,7 @@
 // command as little as needed (paper Eq. 17).
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -88,6 +89,11 @@ class SafetyFilter {
                               const Eigen::VectorXd& u_nominal) = 0;
   // The barriers it reports on, in FilterResult::barriers order (none by default).
   virtual std::vector<std::string> barrier_names() const { return {}; }
+  // Issue 17: the safety barriers' bound on the true distance (the largest of their distances;
+  // NaN without one), and the least of their values h at the given feedback (NaN without one).
+  // The closed loop evaluates the latter on the true state, for the run's statistics only.
+  virtual double safety_distance() const { return std::numeric_limits<double>::quiet_NaN(); }
+  virtual double safety_value(const Feedback& /*feedback*/) const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 // The pass-through filter for the "no CBF" cases; it still reports B for the record.

@@ -249,7 +249,8 @@ void check_controller(const CrossKeyChecks& c, const Scenario& s) {
 }
 
 bool any_barrier(const BarrierParams& b) {
-  return b.det_op.enabled || b.inverse_condition.enabled || b.covariance.enabled || b.min_range.enabled;
+  return b.det_op.enabled || b.inverse_condition.enabled || b.covariance.enabled || b.min_range.enabled ||
+         b.stopping_distance.enabled;
 }
 
 void check_filter(const CrossKeyChecks& c, const Scenario& s) {

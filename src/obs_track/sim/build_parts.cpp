@@ -9,6 +9,7 @@
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
+#include "obs_track/control/barriers/stopping_distance_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/control/glider_backstepping.hpp"
 #include "obs_track/control/glider_observability_mpc.hpp"
@@ -61,6 +62,11 @@ BarrierList barriers(const Scenario& sc, const Estimator& estimator) {
   if (b.min_range.enabled)
     list.push_back(std::make_unique<MinRangeBarrier>(b.min_range.distance, b.min_range.buffer, b.min_range.rate,
                                                      softness(b.min_range), b.min_range.estimate_sigmas));
+  if (b.stopping_distance.enabled) {
+    const StoppingDistanceBarrierParams& p = b.stopping_distance;
+    list.push_back(std::make_unique<StoppingDistanceBarrier>(p.distance, p.buffer, p.gain, softness(p), p.estimate_sigmas,
+                                                             p.braking_scale, p.speed_margin));
+  }
   return list;
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -62,7 +63,8 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   RunResult result;
   result.labels = {vehicle.name(), parts.nominal->name(), parts.filter->name(), to_string(sc.feedback),
                    vehicle.state_names(), vehicle.input_names(), vehicle.measurement_names(),
-                   parts.estimator->state_names(), vehicle.derived_names(), parts.filter->barrier_names()};
+                   parts.estimator->state_names(), vehicle.derived_names(), parts.filter->barrier_names(),
+                   parts.filter->safety_distance()};
   const RunLabels& labels = result.labels;
   // The sink's own time (formatting and writing the timeseries) is output, not the run's cost.
   double output_seconds = 0.0;
@@ -81,7 +83,8 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   // (sim/empirical_gramian.hpp) and the run's statistics. They change nothing in the run.
   const EmpiricalGramianSettings gramian_settings{sc.scores.gramian_window, sc.scores.gramian_perturbation};
   EmpiricalGramianWindow gramian(vehicle, *parts.target, dt, gramian_settings);
-  MetricsAccumulator metrics(labels.barrier_names);
+  MetricsAccumulator metrics(labels.barrier_names, labels.safety_distance);
+  const bool has_safety = !std::isnan(labels.safety_distance);
   // One row object for the whole run: its vectors keep their storage from sample to sample.
   SampleRecord s;
 
@@ -94,6 +97,8 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     // Draw every channel's noise every sample, whatever the controller: the noise sequence is
     // then identical across the cases of a table.
     Eigen::VectorXd y = vehicle.measure(x, target);
+    // The safety barriers on the true state (statistics only): the noise-free measurement.
+    const Eigen::VectorXd y_true = has_safety ? y : Eigen::VectorXd();
     const double true_range = y[0];  // both vehicles measure the range first
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += parts.noise_std[i] * noise.next();
 
@@ -143,6 +148,14 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     s.barriers = filtered.barriers;
     s.ekf_pos_var_max = largest_eigenvalue_2x2(estimator.belief().covariance.topLeftCorner<2, 2>());
     s.gramian_inv_cond = gramian.add(s);
+    if (has_safety) {
+      const Feedback true_feedback{t, vehicle.feedback_state(truth.position, y_true), target,
+                                   estimator.belief().covariance};
+      s.safety_true = parts.filter->safety_value(true_feedback);
+      s.safety_filter = parts.filter->safety_value(feedback);
+    } else {
+      s.safety_true = s.safety_filter = std::numeric_limits<double>::quiet_NaN();
+    }
     metrics.add(s);
     t0 = Clock::now();
     sink.add(s);

@@ -50,6 +50,15 @@ const std::vector<MetricColumn>& metric_columns() {
       {"barrier_min_range_slack_max", &RunMetrics::barrier_min_range_slack_max},
       {"barrier_min_range_unmet_steps", &RunMetrics::barrier_min_range_unmet_steps},
       {"range_min_m", &RunMetrics::range_min_m},
+      // Issue 17: the input-aware minimum range and the safety barriers' statistics.
+      {"barrier_stopping_distance_min", &RunMetrics::barrier_stopping_distance_min},
+      {"barrier_stopping_distance_violated_steps", &RunMetrics::barrier_stopping_distance_violated_steps},
+      {"barrier_stopping_distance_left_set_steps", &RunMetrics::barrier_stopping_distance_left_set_steps},
+      {"barrier_stopping_distance_slack_max", &RunMetrics::barrier_stopping_distance_slack_max},
+      {"barrier_stopping_distance_unmet_steps", &RunMetrics::barrier_stopping_distance_unmet_steps},
+      {"safety_true_negative_steps", &RunMetrics::safety_true_negative_steps},
+      {"safety_filter_negative_steps", &RunMetrics::safety_filter_negative_steps},
+      {"range_below_bound_steps", &RunMetrics::range_below_bound_steps},
       {"filter_solver_errors", &RunMetrics::filter_solver_errors},
       {"health_ok", &RunMetrics::health_ok, ColumnKind::diagnostic},
       {"health_covariance_failures", &RunMetrics::health_covariance_failures, ColumnKind::diagnostic},
@@ -78,7 +87,8 @@ void MetricsAccumulator::Stats::add(double x) {
 
 MetricsAccumulator::BarrierState::BarrierState() : min(std::numeric_limits<double>::infinity()) {}
 
-MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) {
+MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names, double safety_distance)
+    : safety_distance_(safety_distance) {
   auto find = [&](const char* name, BarrierState& b) {
     const auto it = std::find(names.begin(), names.end(), name);
     if (it != names.end()) b.index = static_cast<int>(it - names.begin());
@@ -87,6 +97,7 @@ MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names) {
   find("inverse_condition", inverse_condition_);
   find("covariance", covariance_);
   find("min_range", min_range_);
+  find("stopping_distance", stopping_distance_);
 }
 
 // The trapezoid rule, one point at a time: the same sum, in the same order, as trapezoid().
@@ -118,7 +129,12 @@ void MetricsAccumulator::add(const SampleRecord& s) {
     m_.filter_solver_errors += 1;
   if (s.nominal_solve.status == SolverStatus::max_evaluations) m_.nominal_solver_capped += 1;
   m_.nominal_evaluations_mean += s.nominal_solve.evaluations;
-  for (BarrierState* b : {&det_op_, &inverse_condition_, &covariance_, &min_range_}) {
+  if (!std::isnan(safety_distance_)) {
+    if (s.safety_true < 0.0) safety_true_negative_ += 1;
+    if (s.safety_filter < 0.0) safety_filter_negative_ += 1;
+    if (s.true_range < safety_distance_) range_below_bound_ += 1;
+  }
+  for (BarrierState* b : {&det_op_, &inverse_condition_, &covariance_, &min_range_, &stopping_distance_}) {
     if (b->index < 0) continue;
     const BarrierReport& r = s.barriers[static_cast<std::size_t>(b->index)];
     b->min = std::min(b->min, r.value);
@@ -175,6 +191,14 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
           m.barrier_covariance_left_set_steps, m.barrier_covariance_slack_max, m.barrier_covariance_unmet_steps);
   barrier(min_range_, m.barrier_min_range_min, m.barrier_min_range_violated_steps, m.barrier_min_range_left_set_steps,
           m.barrier_min_range_slack_max, m.barrier_min_range_unmet_steps);
+  barrier(stopping_distance_, m.barrier_stopping_distance_min, m.barrier_stopping_distance_violated_steps,
+          m.barrier_stopping_distance_left_set_steps, m.barrier_stopping_distance_slack_max,
+          m.barrier_stopping_distance_unmet_steps);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool safety = !std::isnan(safety_distance_);
+  m.safety_true_negative_steps = safety ? safety_true_negative_ : nan;
+  m.safety_filter_negative_steps = safety ? safety_filter_negative_ : nan;
+  m.range_below_bound_steps = safety ? range_below_bound_ : nan;
   m.health_ok = h.ok() ? 1.0 : 0.0;
   m.health_covariance_failures = static_cast<double>(h.covariance_failures);
   m.health_first_covariance_failure_step = static_cast<double>(h.first_covariance_failure_step);
@@ -185,15 +209,21 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
 }
 
 RunMetrics compute_metrics(const RunRecord& record) {
-  MetricsAccumulator acc(record.labels.barrier_names);
+  MetricsAccumulator acc(record.labels.barrier_names, record.labels.safety_distance);
   for (const SampleRecord& s : record.samples) acc.add(s);
   return acc.finish(record.timings, record.integrator, record.health);
 }
 
 std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std::vector<std::string>& present) {
   auto absent_barrier_column = [&](const std::string& column) {
+    if (column == "safety_true_negative_steps" || column == "safety_filter_negative_steps" ||
+        column == "range_below_bound_steps") {
+      for (const char* kind : {"min_range", "stopping_distance"})
+        if (std::find(present.begin(), present.end(), kind) != present.end()) return false;
+      return true;
+    }
     if (!column.starts_with("barrier_")) return false;
-    for (const char* kind : {"det_op", "inverse_condition", "covariance", "min_range"}) {
+    for (const char* kind : {"det_op", "inverse_condition", "covariance", "min_range", "stopping_distance"}) {
       if (!column.starts_with(std::string("barrier_") + kind + "_")) continue;
       return std::find(present.begin(), present.end(), kind) == present.end();
     }

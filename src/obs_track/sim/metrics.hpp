@@ -2,6 +2,7 @@
 // The statistics of paper Tables I-III over one run (docs/model/scores.md, "Error metrics",
 // "Observability score").
 
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -50,6 +51,13 @@ struct RunMetrics {
          barrier_inverse_condition_slack_max = 0;
   double barrier_covariance_min = 0, barrier_covariance_violated_steps = 0, barrier_covariance_left_set_steps = 0, barrier_covariance_slack_max = 0;
   double barrier_min_range_min = 0, barrier_min_range_violated_steps = 0, barrier_min_range_left_set_steps = 0, barrier_min_range_slack_max = 0;
+  double barrier_stopping_distance_min = 0, barrier_stopping_distance_violated_steps = 0,
+         barrier_stopping_distance_left_set_steps = 0, barrier_stopping_distance_slack_max = 0,
+         barrier_stopping_distance_unmet_steps = 0;
+  // Issue 17, over the safety barriers (min_range, stopping_distance; NaN without one): samples
+  // where the least of their h was negative on the true state and on the filter's state (the
+  // estimate under output feedback), and where the true range was below their bound.
+  double safety_true_negative_steps = 0, safety_filter_negative_steps = 0, range_below_bound_steps = 0;
   // Samples where the barrier's condition was not met at the applied input (given up on an
   // infeasible step, or a soft barrier's slack used).
   double barrier_det_op_unmet_steps = 0, barrier_inverse_condition_unmet_steps = 0, barrier_covariance_unmet_steps = 0,
@@ -83,7 +91,9 @@ const std::vector<MetricColumn>& metric_columns();
 // over a stored record, so the result is bit-identical to compute_metrics on the same rows.
 class MetricsAccumulator {
  public:
-  explicit MetricsAccumulator(const std::vector<std::string>& barrier_names);
+  // safety_distance: the safety barriers' bound on the true range (NaN: none).
+  explicit MetricsAccumulator(const std::vector<std::string>& barrier_names,
+                              double safety_distance = std::numeric_limits<double>::quiet_NaN());
   void add(const SampleRecord& sample);
   // The statistics of the samples so far, with the run's timings, solver and health figures.
   RunMetrics finish(const LoopTimings& timings, const IntegratorStats& integrator, const RunHealth& health) const;
@@ -111,7 +121,9 @@ class MetricsAccumulator {
   std::size_t count_ = 0;
   Stats est_, track_, range_;
   Trapezoid c_true_, c_est_, c_full_, c_gramian_, pos_var_max_;
-  BarrierState det_op_, inverse_condition_, covariance_, min_range_;
+  BarrierState det_op_, inverse_condition_, covariance_, min_range_, stopping_distance_;
+  double safety_distance_;
+  double safety_true_negative_ = 0, safety_filter_negative_ = 0, range_below_bound_ = 0;
 };
 
 // The statistics of a stored record (a MetricsAccumulator over its rows).

@@ -2,6 +2,7 @@
 // What one run produces: a row per sample and the cost of each part of the loop.
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct SampleRecord {
   std::vector<BarrierReport> barriers;
   double ekf_pos_var_max = 0.0;    // lambda_max of the EKF's position covariance, m^2
   double gramian_inv_cond = 0.0;   // lambda_min / lambda_max of the empirical Gramian (sim/empirical_gramian.hpp)
+  // Issue 17: the least safety barrier value h on the true state and on the filter's state
+  // (SafetyFilter::safety_value; NaN without a safety barrier).
+  double safety_true = 0.0;
+  double safety_filter = 0.0;
 };
 
 // Wall-clock seconds spent in each part of the loop, summed over the run.
@@ -55,6 +60,7 @@ struct RunLabels {
   std::string vehicle, controller, filter, feedback;
   std::vector<std::string> state_names, input_names, measurement_names, estimate_names, derived_names;
   std::vector<std::string> barrier_names;  // the filter's barriers (none without a filter)
+  double safety_distance = std::numeric_limits<double>::quiet_NaN();           // SafetyFilter::safety_distance (NaN: no safety barrier)
 };
 
 struct RunRecord {

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "obs_track/math/observability.hpp"
+#include "obs_track/vehicles/glider_braking.hpp"
 #include "obs_track/vehicles/glider_relative_motion.hpp"
 
 namespace obs_track {
@@ -118,6 +119,10 @@ RelativeMotion Glider::relative_motion(const Feedback& feedback) const {
 
 std::optional<RelativeMotion> Glider::steady_turn_motion(const Feedback& feedback, double turn_gain) const {
   return glider_steady_turn_motion(feedback, turn_gain);
+}
+
+std::optional<double> Glider::braking_deceleration(const Feedback&) const {
+  return glider_braking_deceleration(params_);
 }
 
 }  // namespace obs_track

@@ -75,6 +75,9 @@ class Glider final : public Vehicle {
   RelativeMotion relative_motion(const Feedback& feedback) const override;
   // The quasi-steady turn of the tail angle (glider_steady_turn_motion).
   std::optional<RelativeMotion> steady_turn_motion(const Feedback& feedback, double turn_gain) const override;
+  // Measured on the model at the input limits (vehicles/glider_braking.hpp), the same at every
+  // state: the worst steady glide's best braking deceleration.
+  std::optional<double> braking_deceleration(const Feedback& feedback) const override;
   // roll, pitch, yaw (rad, from R), speed V (m/s) and angle of attack alpha (rad) of the true state.
   std::vector<std::string> derived_names() const override { return {"roll", "pitch", "yaw", "speed", "alpha"}; }
   Eigen::VectorXd derived(const Eigen::VectorXd& x) const override;

@@ -100,6 +100,8 @@ class Unicycle final : public Vehicle {
   // Planar (z = 0) and affine in u: v_r = v (cos psi, sin psi) - v_ta does not depend on u,
   // a_r = u1 (cos psi, sin psi) + v u2 (-sin psi, cos psi) - a_ta.
   RelativeMotion relative_motion(const Feedback& feedback) const override;
+  // accel_max: braking on the speed, reversing allowed; turning away is not counted.
+  std::optional<double> braking_deceleration(const Feedback&) const override { return params_.accel_max; }
   double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
                                               const Eigen::VectorXd& u) const override;
 

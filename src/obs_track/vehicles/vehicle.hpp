@@ -79,6 +79,12 @@ class Vehicle {
     return std::nullopt;
   }
 
+  // a_b, m/s^2: the deceleration the vehicle can apply to its closing speed on the target at
+  // this feedback, what the stopping_distance barrier budgets (its stopping distance is
+  // v_c^2 / (2 a_b); docs/model/barriers.md, "Stopping distance"). Default: none (that barrier
+  // then refuses the vehicle with a clear error).
+  virtual std::optional<double> braking_deceleration(const Feedback& /*feedback*/) const { return std::nullopt; }
+
   // The inverse condition number of the vehicle's full observability matrix (unicycle: Eq. 19).
   // Quantities derived from the true state that a user wants in the timeseries but the state
   // does not show directly (the glider's Euler angles, speed, angle of attack). Default: none.

@@ -53,11 +53,25 @@ struct MinRangeBarrierParams {     // h = ||p_r||^2 - distance^2, exponential CB
   bool soft = false;
   double penalty = 1e4;
 };
+// Issue 17: h = range - distance - v_c^2 / (2 a_b), first order, a_b the vehicle's braking
+// deceleration (control/barriers/stopping_distance_barrier.hpp).
+struct StoppingDistanceBarrierParams {
+  bool enabled = false;
+  double distance = 0.3;           // m
+  double buffer = 0.03;            // m, added to distance in the condition (sampled-data margin)
+  double estimate_sigmas = 0.0;    // k: the buffer grows by k sqrt(lambda_max(P_pos)) of the EKF
+  double gain = 1.0;               // k_h, 1/s: h' + k_h h >= 0
+  double braking_scale = 1.0;      // the fraction of the vehicle's braking deceleration budgeted, (0, 1]
+  double speed_margin = 0.05;      // v_m, m/s: the closing speed budgeted is v_c + v_m
+  bool soft = false;
+  double penalty = 1e4;
+};
 struct BarrierParams {
   DetOpBarrierParams det_op;
   InverseConditionBarrierParams inverse_condition;
   CovarianceBarrierParams covariance;
   MinRangeBarrierParams min_range;
+  StoppingDistanceBarrierParams stopping_distance;
 };
 
 namespace barrier_bounds {
@@ -118,6 +132,27 @@ void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
     k.real("rate", b.min_range.rate, kRate, "1/s", "double pole of the exponential CBF");
     declare_softness(k, b.min_range);
   });
+  keys.section("stopping_distance",
+               "safety that sees the braking limit: h = range - distance - max(0, v_c)^2 / (2 a_b) >= 0, v_c the "
+               "closing speed, a_b the vehicle's braking deceleration; first order: h' + gain h >= 0",
+               [&](auto& k) {
+                 auto& p = b.stopping_distance;
+                 k.boolean("enabled", p.enabled, "enforce this barrier");
+                 k.real("distance", p.distance, kDistance, "m", "least distance to the target on the filter's position");
+                 k.real("buffer", p.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
+                        "added to distance in the condition only: the sampled-data margin");
+                 k.real("estimate_sigmas", p.estimate_sigmas,
+                        KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
+                        "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
+                 k.real("gain", p.gain, kRate, "1/s", "class-K gain of the first-order condition h' + gain h >= 0");
+                 k.real("braking_scale", p.braking_scale, KeyRange::positive.at_most(1.0, "the vehicle's own limit"), "-",
+                        "fraction of the vehicle's braking deceleration a_b the stopping distance budgets; below 1 "
+                        "leaves the rest for the line of sight turning and the target's own motion");
+                 k.real("speed_margin", p.speed_margin, KeyRange::non_negative.at_most(100.0, "m/s: beyond any vehicle's speed"),
+                        "m/s", "v_m: the stopping distance is that of the closing speed v_c + v_m, so that the input "
+                        "reaches h also at v_c = 0 (and down to -v_m) and the set can be re-entered; costs v_m^2 / (2 a_b) of range");
+                 declare_softness(k, p);
+               });
 }
 
 struct CbfParams {

@@ -8,10 +8,7 @@
 
 namespace obs_track {
 
-namespace {
-
-// The distance the condition keeps: d_min + buffer, widened by k estimator standard deviations.
-double buffered_reach(double distance, double buffer, double estimate_sigmas, const Eigen::MatrixXd& covariance) {
+double safety_reach(double distance, double buffer, double estimate_sigmas, const Eigen::MatrixXd& covariance) {
   double reach = distance + buffer;
   if (estimate_sigmas > 0.0 && covariance.rows() >= 2) {
     const double lambda_max = largest_eigenvalue_2x2(covariance.topLeftCorner<2, 2>());
@@ -20,11 +17,9 @@ double buffered_reach(double distance, double buffer, double estimate_sigmas, co
   return reach;
 }
 
-}  // namespace
-
 BarrierCondition MinRangeBarrier::condition(const BarrierContext& ctx) const {
   const RelativeMotion& m = ctx.motion;
-  const double reach = buffered_reach(distance_, buffer_, estimate_sigmas_, ctx.feedback.covariance);
+  const double reach = safety_reach(distance_, buffer_, estimate_sigmas_, ctx.feedback.covariance);
   const double r2 = m.position.squaredNorm();
   const double h_dot = 2.0 * m.position.dot(m.velocity);
   // h'' + 2 lambda h' + lambda^2 h_b at u = 0 but for a_r's part, 2 p_r . a_r(u).

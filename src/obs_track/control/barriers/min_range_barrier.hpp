@@ -30,6 +30,11 @@
 
 namespace obs_track {
 
+// The distance a safety barrier's condition keeps: d_min + buffer, widened by k standard
+// deviations of the estimator's position along its worst horizontal direction (shared by the
+// minimum-range barriers).
+double safety_reach(double distance, double buffer, double estimate_sigmas, const Eigen::MatrixXd& covariance);
+
 class MinRangeBarrier final : public Barrier {
  public:
   MinRangeBarrier(double distance, double buffer, double rate, BarrierSoftness softness, double estimate_sigmas = 0.0)
@@ -37,6 +42,7 @@ class MinRangeBarrier final : public Barrier {
   const char* name() const override { return "min_range"; }
   BarrierCondition condition(const BarrierContext& context) const override;
   bool safety() const override { return true; }
+  double safety_distance() const override { return distance_; }
 
  private:
   double distance_;

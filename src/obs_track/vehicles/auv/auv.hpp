@@ -63,6 +63,9 @@ class Auv final : public Vehicle {
   // acceleration affine in (a, r), the depth difference's velocity w itself (velocity_gain), its
   // acceleration 0 while w is held. The target's depth rate is taken as 0 (TargetState has none).
   RelativeMotion relative_motion(const Feedback& feedback) const override;
+  // accel_max: braking on the surge speed, reversing allowed; turning away is not counted, and
+  // the heave needs none (dz/dt is commanded directly).
+  std::optional<double> braking_deceleration(const Feedback&) const override { return params_.accel_max; }
 
  private:
   AuvParams params_;
