@@ -22,6 +22,7 @@
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
+#include "obs_track/control/barriers/stopping_distance_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/estimation/glider_ekf.hpp"
 #include "obs_track/estimation/unicycle_ekf.hpp"
@@ -137,6 +138,10 @@ std::vector<BarrierFixture> barrier_fixtures() {
       {"min_range",
        [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(0.3, 0.0, 0.0, s); },
        [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(2.0, 0.05, 1.0, s); }, 2},
+      {"stopping_distance",
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<StoppingDistanceBarrier>(0.3, 0.0, 0.0, s); },
+       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<StoppingDistanceBarrier>(2.0, 0.05, 1.0, s); },
+       1},
       {"covariance",
        [](const VehicleFixture& v, BarrierSoftness s) {
          return std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.02, 0.5, s);
