@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "obs_track/sim/rk4_step.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
@@ -99,17 +100,10 @@ std::optional<Eigen::VectorXd> moved(const Vehicle& vehicle, const Sample& s, do
   const int n = 20;
   const double h = tau / n;
   const int m = static_cast<int>(x.size());
-  Eigen::VectorXd k1(m), k2(m), k3(m), k4(m), y(m);
+  Rk4Workspace rk4(m);
   for (int i = 0; i < n; ++i) {
     const double t = s.t + i * h;
-    plant->rhs(t, x.data(), k1.data());
-    y = x + 0.5 * h * k1;
-    plant->rhs(t + 0.5 * h, y.data(), k2.data());
-    y = x + 0.5 * h * k2;
-    plant->rhs(t + 0.5 * h, y.data(), k3.data());
-    y = x + h * k3;
-    plant->rhs(t + h, y.data(), k4.data());
-    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    rk4_step(*plant, t, h, x, rk4);
   }
   plant->events(s.t + tau, x.data(), g1.data());
   for (int i = 0; i < events; ++i)

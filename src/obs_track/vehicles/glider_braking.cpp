@@ -7,6 +7,7 @@
 #include <mutex>
 #include <utility>
 
+#include "obs_track/sim/rk4_step.hpp"
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/settled_glide_cache.hpp"
 
@@ -32,19 +33,12 @@ GliderBrakingRun simulate_glider_braking(const GliderParams& p, const GliderInpu
   const Eigen::Vector3d e = v0 / run.speed;
 
   const double h = 0.01;
-  Eigen::VectorXd k1(n), k2(n), k3(n), k4(n), y(n);
+  Rk4Workspace rk4(n);
   double along = run.speed;  // e . (R v)
   const long steps = std::lround(horizon / h);
   for (long i = 0; i < steps; ++i) {
     const double t = static_cast<double>(i) * h;
-    plant->rhs(t, x.data(), k1.data());
-    y = x + 0.5 * h * k1;
-    plant->rhs(t + 0.5 * h, y.data(), k2.data());
-    y = x + 0.5 * h * k2;
-    plant->rhs(t + 0.5 * h, y.data(), k3.data());
-    y = x + h * k3;
-    plant->rhs(t + h, y.data(), k4.data());
-    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    rk4_step(*plant, t, h, x, rk4);
     const double next = e.dot(inertial_velocity(x));
     if (next <= 0.0) {
       // The zero crossing inside the step, by linear interpolation of the speed along e.

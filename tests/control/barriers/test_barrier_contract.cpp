@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "obs_track/sim/rk4_step.hpp"
 #include "obs_track/control/barriers/covariance_barrier.hpp"
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
@@ -170,17 +171,10 @@ std::pair<Eigen::VectorXd, TargetState> moved(const VehicleFixture& v, const Sam
   const int n = 20;
   const double h = tau / n;
   const int m = static_cast<int>(x.size());
-  Eigen::VectorXd k1(m), k2(m), k3(m), k4(m), y(m);
+  Rk4Workspace rk4(m);
   for (int i = 0; i < n; ++i) {
     const double t = i * h;
-    plant->rhs(t, x.data(), k1.data());
-    y = x + 0.5 * h * k1;
-    plant->rhs(t + 0.5 * h, y.data(), k2.data());
-    y = x + 0.5 * h * k2;
-    plant->rhs(t + 0.5 * h, y.data(), k3.data());
-    y = x + h * k3;
-    plant->rhs(t + h, y.data(), k4.data());
-    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    rk4_step(*plant, t, h, x, rk4);
   }
   TargetState target = s.target;
   target.position += tau * s.target.velocity + 0.5 * tau * tau * s.target.acceleration;
