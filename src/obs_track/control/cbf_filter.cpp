@@ -512,6 +512,13 @@ double CbfFilter::safety_value(const Feedback& fb) const {
   return h;
 }
 
+double CbfFilter::last_safety_value() const {
+  double h = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t j = 0; j < barriers_.size() && j < conditions_.size(); ++j)
+    if (barriers_[j]->safety()) h = std::isnan(h) ? conditions_[j].value : std::min(h, conditions_[j].value);
+  return h;
+}
+
 FilterResult CbfFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
   const RelativeMotion motion = vehicle_->relative_motion(fb);
   const BarrierContext context{fb, motion, *vehicle_};

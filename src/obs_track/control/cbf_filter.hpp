@@ -54,6 +54,7 @@ class CbfFilter final : public SafetyFilter {
   std::vector<std::string> barrier_names() const override;
   double safety_distance() const override;
   double safety_value(const Feedback& feedback) const override;
+  double last_safety_value() const override;
 
   // The conditions of the last filter() call (for tests).
   const std::vector<BarrierCondition>& last_conditions() const { return conditions_; }

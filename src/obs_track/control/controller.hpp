@@ -94,6 +94,9 @@ class SafetyFilter {
   // The closed loop evaluates the latter on the true state, for the run's statistics only.
   virtual double safety_distance() const { return std::numeric_limits<double>::quiet_NaN(); }
   virtual double safety_value(const Feedback& /*feedback*/) const { return std::numeric_limits<double>::quiet_NaN(); }
+  // safety_value at the feedback of the last filter() call, from the conditions that call
+  // already evaluated (no second evaluation in the loop).
+  virtual double last_safety_value() const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 // The pass-through filter for the "no CBF" cases; it still reports B for the record.

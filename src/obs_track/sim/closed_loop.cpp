@@ -152,7 +152,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
       const Feedback true_feedback{t, vehicle.feedback_state(truth.position, y_true), target,
                                    estimator.belief().covariance};
       s.safety_true = parts.filter->safety_value(true_feedback);
-      s.safety_filter = parts.filter->safety_value(feedback);
+      s.safety_filter = parts.filter->last_safety_value();  // the conditions filter() evaluated
     } else {
       s.safety_true = s.safety_filter = std::numeric_limits<double>::quiet_NaN();
     }
