@@ -228,12 +228,12 @@ def output_columns_page(binary, workdir):
 # Each kind of part: the key that names it, where a new one is registered, and the test that
 # stamps its contract over every registered one (docs/guide/extending.md).
 PART_KINDS = [
-    ("vehicle", "vehicle.type", "`vehicles/vehicle_parts.hpp` (`visit_vehicle`), `sim/build_parts.cpp`",
+    ("vehicle", "vehicle.type", "one line of `OBS_TRACK_VEHICLES` in `vehicles/vehicle_registry.hpp`",
      "`tests/vehicles/test_vehicle_contract.cpp`, `tests/control/barriers/test_barrier_contract.cpp`"),
     ("target path", "target.type", "one line of `OBS_TRACK_TARGET_PATHS` in `targets/target_paths.hpp`",
      "`tests/targets/test_target_paths.cpp`"),
-    ("nominal controller", "controller.nominal", "`scenario/scenario.hpp`, each vehicle's `Part::drives`, "
-     "`sim/build_parts.cpp`", "the vehicle's own tests"),
+    ("nominal controller", "controller.nominal", "`control/nominal_kind.hpp`, each vehicle's `Part::drives` "
+     "and `Part::build`", "the vehicle's own tests"),
     ("safety filter", "filter.type", "`scenario/scenario.hpp`, `sim/build_parts.cpp` (`filter`)",
      "`tests/control/barriers/test_barrier_contract.cpp`"),
     ("barrier", "filter.barriers.NAME", "`control/barriers/barrier_params.hpp`, `sim/build_parts.cpp` (`barriers`)",

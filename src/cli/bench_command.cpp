@@ -115,10 +115,10 @@ int run(const BenchOptions& o) {
   for (const ComparisonPair& p : find_comparison_pairs(scenarios)) {
     const auto m = static_cast<std::size_t>(p.optimize), c = static_cast<std::size_t>(p.cbf);
     std::printf("T3 %s, CBF / MPC: run time %.4f (%.3f ms / %.3f ms), controller per step %.4f (%.2f us / %.2f us); "
-                "paper (run time): %.2f\n",
+                "paper (run time): %s\n",
                 to_string(p.vehicle), run_median[c] / run_median[m], run_median[c], run_median[m],
                 control_median[c] / control_median[m], control_median[c], control_median[m],
-                paper_run_time_ratio(p.vehicle));
+                paper_run_time_text(p.vehicle).c_str());
   }
   return kExitOk;
 }

@@ -106,13 +106,13 @@ std::string time_ratio_line(VehicleKind vehicle, const std::vector<std::pair<con
     cbf_ctrl += cbf->controller_time_s;
   }
   const double n = static_cast<double>(std::max<std::size_t>(1, runs.size()));
+  const std::string paper = paper_run_time_text(vehicle);
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "  T3 %s, CBF / MPC: run time %.4f (%.4f s / %.4f s per run), controller time %.4f "
-                "(%.4f s / %.4f s per run); paper (run time): %.2f\n",
+                "(%.4f s / %.4f s per run); paper (run time): %s\n",
                 to_string(vehicle), mpc_run > 0 ? cbf_run / mpc_run : 0.0, cbf_run / n, mpc_run / n,
-                mpc_ctrl > 0 ? cbf_ctrl / mpc_ctrl : 0.0, cbf_ctrl / n, mpc_ctrl / n,
-                paper_run_time_ratio(vehicle));
+                mpc_ctrl > 0 ? cbf_ctrl / mpc_ctrl : 0.0, cbf_ctrl / n, mpc_ctrl / n, paper.c_str());
   return buf;
 }
 
@@ -141,7 +141,8 @@ std::string claims_report(const std::vector<Scenario>& scenarios, const std::vec
         timed.emplace_back(&*at(p.optimize, k), &*at(p.cbf, k));
         return ComparisonCases{*at(p.optimize, k), *at(p.cbf, k)};
       };
-      out += "\n" + std::string(vehicle) + (p.vehicle == VehicleKind::glider ? " (T2)" : " (T1)") + ":";
+      const char* table = comparison_table(p.vehicle);
+      out += "\n" + std::string(vehicle) + (table ? std::string(" (") + table + ")" : std::string()) + ":";
       out += evaluate_claims(comparison_claims(), seeds, cases_at, per_seed_csv, vehicle);
       out += time_ratio_line(p.vehicle, timed);
     }

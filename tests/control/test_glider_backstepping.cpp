@@ -24,7 +24,7 @@ Scenario straight_line(double c) {
   sc.target.figure8.period = 2.0 * std::numbers::pi * 1000.0 / 0.17;
   sc.initial.relative_position = {0.0, 2.0};
   sc.simulation.duration = 300.0;
-  sc.backstepping.c = c;
+  sc.glider.backstepping.c = c;
   return sc;
 }
 
@@ -100,7 +100,7 @@ TEST_CASE("depth_reference current: the depth cycle comes from the pitch switch"
   // Closed loop on the default figure-8 under state feedback: the depth swings between the
   // switch depths (1 m and 5 m) and the pitch reference flips, as with the triangle wave.
   Scenario sc = default_scenario(VehicleKind::glider);
-  sc.backstepping.depth_reference = DepthReference::current;
+  sc.glider.backstepping.depth_reference = DepthReference::current;
   const RunRecord r = run_closed_loop(sc);
   double depth_min = 1e9, depth_max = -1e9;
   int reversals = 0;

@@ -140,22 +140,22 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.schema_version == b.schema_version);
   CHECK(a.name == b.name);
   CHECK(a.vehicle == b.vehicle);
-  CHECK(a.unicycle.speed_max == b.unicycle.speed_max);
-  CHECK(a.unicycle.turn_rate_max == b.unicycle.turn_rate_max);
-  CHECK(a.unicycle.accel_max == b.unicycle.accel_max);
-  check_same_glider(a.glider, b.glider);
-  CHECK(a.glider_initial.depth == b.glider_initial.depth);
-  CHECK(a.glider_initial.trim_m0 == b.glider_initial.trim_m0);
-  CHECK(a.glider_initial.trim_rp1 == b.glider_initial.trim_rp1);
-  CHECK(a.glider_noise.range_std == b.glider_noise.range_std);
-  CHECK(a.glider_noise.depth_std == b.glider_noise.depth_std);
-  CHECK(a.glider_noise.attitude_std == b.glider_noise.attitude_std);
-  CHECK(a.glider_noise.velocity_std == b.glider_noise.velocity_std);
-  CHECK(a.glider_noise.rate_std == b.glider_noise.rate_std);
-  CHECK(a.glider_ekf.process_std == b.glider_ekf.process_std);
-  CHECK(a.glider_ekf.initial_std == b.glider_ekf.initial_std);
-  CHECK(a.glider_ekf.range_std == b.glider_ekf.range_std);
-  check_same_backstepping(a.backstepping, b.backstepping);
+  CHECK(a.unicycle.vehicle.speed_max == b.unicycle.vehicle.speed_max);
+  CHECK(a.unicycle.vehicle.turn_rate_max == b.unicycle.vehicle.turn_rate_max);
+  CHECK(a.unicycle.vehicle.accel_max == b.unicycle.vehicle.accel_max);
+  check_same_glider(a.glider.vehicle, b.glider.vehicle);
+  CHECK(a.glider.initial.depth == b.glider.initial.depth);
+  CHECK(a.glider.initial.trim_m0 == b.glider.initial.trim_m0);
+  CHECK(a.glider.initial.trim_rp1 == b.glider.initial.trim_rp1);
+  CHECK(a.glider.noise.range_std == b.glider.noise.range_std);
+  CHECK(a.glider.noise.depth_std == b.glider.noise.depth_std);
+  CHECK(a.glider.noise.attitude_std == b.glider.noise.attitude_std);
+  CHECK(a.glider.noise.velocity_std == b.glider.noise.velocity_std);
+  CHECK(a.glider.noise.rate_std == b.glider.noise.rate_std);
+  CHECK(a.glider.ekf.process_std == b.glider.ekf.process_std);
+  CHECK(a.glider.ekf.initial_std == b.glider.ekf.initial_std);
+  CHECK(a.glider.ekf.range_std == b.glider.ekf.range_std);
+  check_same_backstepping(a.glider.backstepping, b.glider.backstepping);
   CHECK(a.target.type == b.target.type);
   CHECK(a.target.figure8.amplitude_x == b.target.figure8.amplitude_x);
   CHECK(a.target.figure8.amplitude_y == b.target.figure8.amplitude_y);
@@ -168,12 +168,12 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.initial.speed == b.initial.speed);
   CHECK(a.initial.estimate_offset == b.initial.estimate_offset);
   CHECK(a.noise.seed == b.noise.seed);
-  CHECK(a.noise.range_std == b.noise.range_std);
-  CHECK(a.noise.heading_std == b.noise.heading_std);
-  CHECK(a.noise.speed_std == b.noise.speed_std);
-  CHECK(a.ekf.process_std == b.ekf.process_std);
-  CHECK(a.ekf.initial_std == b.ekf.initial_std);
-  CHECK(a.ekf.measurement_std == b.ekf.measurement_std);
+  CHECK(a.unicycle.noise.range_std == b.unicycle.noise.range_std);
+  CHECK(a.unicycle.noise.heading_std == b.unicycle.noise.heading_std);
+  CHECK(a.unicycle.noise.speed_std == b.unicycle.noise.speed_std);
+  CHECK(a.unicycle.ekf.process_std == b.unicycle.ekf.process_std);
+  CHECK(a.unicycle.ekf.initial_std == b.unicycle.ekf.initial_std);
+  CHECK(a.unicycle.ekf.measurement_std == b.unicycle.ekf.measurement_std);
   CHECK(a.nominal == b.nominal);
   CHECK(a.one_step_mpc.turn_rate_grid == b.one_step_mpc.turn_rate_grid);
   CHECK(a.one_step_mpc.turn_rate_tolerance == b.one_step_mpc.turn_rate_tolerance);
@@ -548,9 +548,9 @@ TEST_CASE("a zero noise std needs an explicit ekf.measurement_std", "[io]") {
   }
   const std::string given =
       dir.write("given.yaml", "schema_version: 1\nnoise: {range_std: 0}\nekf: {measurement_std: [0.1, 0.02, 0.01]}\n");
-  CHECK(load_scenario(given).ekf.measurement_std == std::array{0.1, 0.02, 0.01});
+  CHECK(load_scenario(given).unicycle.ekf.measurement_std == std::array{0.1, 0.02, 0.01});
   const std::string derived = dir.write("derived.yaml", "schema_version: 1\nnoise: {range_std: 0.5, speed_std: 0.03}\n");
-  CHECK(load_scenario(derived).ekf.measurement_std == std::array{0.5, 0.02, 0.03});
+  CHECK(load_scenario(derived).unicycle.ekf.measurement_std == std::array{0.5, 0.02, 0.03});
 }
 
 TEST_CASE("all the problems of a file are reported, in file order, not just the first", "[io]") {
@@ -592,7 +592,7 @@ TEST_CASE("overrides set values, create missing sections, and later ones win", "
                                           "feedback=output", "name=with override"});
   CHECK(s.cbf.gamma == 0.2);
   CHECK(s.noise.seed == 7);
-  CHECK(s.ekf.process_std == std::array{0.01, 0.01, 0.01, 0.01});
+  CHECK(s.unicycle.ekf.process_std == std::array{0.01, 0.01, 0.01, 0.01});
   CHECK(s.one_step_mpc.turn_rate_grid == 11);
   CHECK(s.feedback == obs_track::FeedbackKind::output);
   CHECK(s.name == "with override");
@@ -659,7 +659,7 @@ TEST_CASE("a minimal glider file gives the glider's defaults", "[io]") {
   CHECK(loaded.cbf.gamma == 0.5);
   CHECK(loaded.target.figure8.amplitude_x == 4.0);
   CHECK(loaded.target.figure8.amplitude_y == 2.0);
-  CHECK(loaded.glider.delta_max == std::numbers::pi / 4.0);
+  CHECK(loaded.glider.vehicle.delta_max == std::numbers::pi / 4.0);
 
   // The type decides the defaults wherever it stands in the file, and an override can set it.
   const std::string late = dir.write("late.yaml", "schema_version: 1\nfilter: {type: cbf}\nvehicle: {type: glider}\n");
@@ -672,14 +672,14 @@ TEST_CASE("the glider's EKF range std defaults to its noise range std", "[io]") 
   TempDir dir;
   const std::string derived =
       dir.write("derived.yaml", "schema_version: 1\nvehicle: {type: glider}\nnoise: {range_std: 0.4}\n");
-  CHECK(load_scenario(derived).glider_ekf.range_std == 0.4);
+  CHECK(load_scenario(derived).glider.ekf.range_std == 0.4);
   const auto [path, message] =
       one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\nnoise:\n  range_std: 0\n");
   CHECK(message == path + ":4:14: ekf.range_std: must be given when noise.range_std is 0 "
                           "(it defaults to noise.range_std, and a zero std makes the EKF's R singular)");
   const std::string given =
       dir.write("given.yaml", "schema_version: 1\nvehicle: {type: glider}\nnoise: {range_std: 0}\nekf: {range_std: 0.1}\n");
-  CHECK(load_scenario(given).glider_ekf.range_std == 0.1);
+  CHECK(load_scenario(given).glider.ekf.range_std == 0.1);
 }
 
 TEST_CASE("a key of the other vehicle is unknown, and the message says whose it is", "[io]") {
@@ -818,8 +818,8 @@ TEST_CASE("booleans are YAML 1.2's true and false only", "[io]") {
   TempDir dir;
   const std::string path = dir.write("bool.yaml", kMinimalGlider);
   const auto set_lift = [](const std::string& value) { return std::vector<std::string>{"vehicle.lift_cos_alpha=" + value}; };
-  for (const char* yes : {"true", "True", "TRUE"}) CHECK(load_scenario(path, set_lift(yes)).glider.lift_cos_alpha);
-  CHECK_FALSE(load_scenario(path, set_lift("false")).glider.lift_cos_alpha);
+  for (const char* yes : {"true", "True", "TRUE"}) CHECK(load_scenario(path, set_lift(yes)).glider.vehicle.lift_cos_alpha);
+  CHECK_FALSE(load_scenario(path, set_lift("false")).glider.vehicle.lift_cos_alpha);
   for (const char* other : {"yes", "on", "1", "y", "tru"}) {
     INFO(other);
     CHECK(validate_scenario(path, set_lift(other)).size() == 1);
@@ -842,7 +842,7 @@ TEST_CASE("a minimal file gives the built-in defaults, named after the file", "[
   const Scenario loaded = load_scenario(path);
   check_same_fields(loaded, defaults_named("minimal_case"));
   CHECK(loaded.source_path == path);
-  CHECK(loaded.unicycle.turn_rate_max == std::numbers::pi / 4.0);
+  CHECK(loaded.unicycle.vehicle.turn_rate_max == std::numbers::pi / 4.0);
   CHECK(loaded.nominal == obs_track::NominalKind::one_step_mpc);
   CHECK(loaded.observability_mpc.horizon == 5);
   CHECK(loaded.observability_mpc.beta == 0.3);
@@ -1001,11 +1001,11 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(changed_barriers.cbf.barriers.min_range.estimate_sigmas == 2.5);
   CHECK(changed_barriers.cbf.barriers.inverse_condition.threshold == 0.30000000000000004);
   const Scenario& changed_glider = originals[originals.size() - 8];
-  CHECK(changed_glider.glider.lift_cos_alpha);
-  CHECK(changed_glider.glider.mass == std::array{4.1, 10.000000000000002, 5.0});
-  CHECK(changed_glider.glider_ekf.range_std == 0.3);
-  CHECK(changed_glider.glider.actuators.slew_limits);
-  CHECK(changed_glider.glider.actuators.tail_rate == std::numbers::pi / 4.0);
+  CHECK(changed_glider.glider.vehicle.lift_cos_alpha);
+  CHECK(changed_glider.glider.vehicle.mass == std::array{4.1, 10.000000000000002, 5.0});
+  CHECK(changed_glider.glider.ekf.range_std == 0.3);
+  CHECK(changed_glider.glider.vehicle.actuators.slew_limits);
+  CHECK(changed_glider.glider.vehicle.actuators.tail_rate == std::numbers::pi / 4.0);
   const Scenario& tricky = originals[originals.size() - 7];
   CHECK(tricky.name == "yes: \"quoted\" \\ # not a comment");
   CHECK(tricky.integrator.atol == std::numeric_limits<double>::denorm_min());

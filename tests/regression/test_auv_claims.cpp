@@ -18,7 +18,7 @@ TEST_CASE("AUV: the Table-I claims carried to it hold at their rates over 20 see
     REQUIRE(c.sc.obs_score_s > 2.0 * c.sn.obs_score_s);
     REQUIRE(c.sc.track_err_max_m <= 1.05 * std::sqrt(10.0));
   }
-  auto passed = test::pass_counts(cases, auv_claims());
+  auto passed = test::pass_counts(cases, table_claims(VehicleKind::auv));
   INFO("A1 " << passed["A1"] << " A2 " << passed["A2"] << " A3 " << passed["A3"] << " A4 " << passed["A4"]
              << " A5 " << passed["A5"] << " of " << cases.size());
   // Over seeds 1-100: A1 46, A2 70, A3 55, A4 100, A5 80. Floors at about the 5th percentile of

@@ -56,7 +56,7 @@ TEST_CASE("axes are crossed in order, zipped keys vary together, seeds fastest",
   REQUIRE(plan.groups.size() == 6);
   CHECK(plan.keys == std::vector<std::string>{"noise.range_std", "filter.type", "filter.gamma"});
   CHECK(plan.group_values[3] == std::vector<std::string>{"0.2", "cbf", "0.3"});
-  CHECK(plan.groups[3].noise.range_std == 0.2);
+  CHECK(plan.groups[3].unicycle.noise.range_std == 0.2);
   CHECK(plan.groups[3].filter == FilterKind::cbf);
   CHECK(plan.groups[3].cbf.gamma == 0.3);
   CHECK(plan.runs[7].name == "0007_range_std=0.2_type=cbf_gamma=0.3_seed=4");

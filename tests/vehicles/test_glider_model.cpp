@@ -639,12 +639,12 @@ TEST_CASE("pump and mass slew limits: a buoyancy step moves m0 at exactly 0.008 
 
 TEST_CASE("closed loop with actuator slew limits: default glider scenario, 60 s", "[glider]") {
   Scenario sc = default_scenario(VehicleKind::glider);
-  sc.glider.actuators.slew_limits = true;
+  sc.glider.vehicle.actuators.slew_limits = true;
   sc.simulation.duration = 60.0;
   const LoopParts parts = build_parts(sc);
   REQUIRE(parts.initial_state.size() == kGliderStateSizeWithActuators);
-  CHECK(parts.initial_state[18] == sc.glider_initial.trim_m0);
-  CHECK(parts.initial_state[19] == sc.glider_initial.trim_rp1);
+  CHECK(parts.initial_state[18] == sc.glider.initial.trim_m0);
+  CHECK(parts.initial_state[19] == sc.glider.initial.trim_rp1);
   CHECK(parts.initial_state[20] == 0.0);
 
   RunRecord record;
@@ -652,7 +652,7 @@ TEST_CASE("closed loop with actuator slew limits: default glider scenario, 60 s"
   REQUIRE(record.samples.size() == 301);
   REQUIRE(record.labels.state_names.size() == static_cast<std::size_t>(kGliderStateSizeWithActuators));
   CHECK(record.labels.state_names.back() == "delta_act");
-  const GliderParams& g = sc.glider;
+  const GliderParams& g = sc.glider.vehicle;
   const Eigen::Vector3d box(g.m0_max, g.rp1_max, g.delta_max);
   const Eigen::Vector3d rates(g.actuators.pump_rate, g.actuators.mass_rate, g.actuators.tail_rate);
   for (std::size_t k = 0; k < record.samples.size(); ++k) {

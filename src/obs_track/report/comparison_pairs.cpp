@@ -1,6 +1,7 @@
 #include "obs_track/report/comparison_pairs.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace obs_track {
 
@@ -24,12 +25,18 @@ std::vector<ComparisonPair> find_comparison_pairs(const std::vector<Scenario>& s
 }
 
 double paper_run_time_ratio(VehicleKind vehicle) {
-  switch (vehicle) {
-    case VehicleKind::unicycle: return 0.75;
-    case VehicleKind::glider: return 0.05;
-    case VehicleKind::auv: return 0.0;  // not in the paper
-  }
-  return 0.0;
+  return visit_vehicle(vehicle, []<class Part>(Part) { return Part::paper_run_time_ratio; });
+}
+
+std::string paper_run_time_text(VehicleKind vehicle) {
+  if (comparison_table(vehicle) == nullptr) return "none (not in the paper)";
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.2f", paper_run_time_ratio(vehicle));
+  return ratio;
+}
+
+const char* comparison_table(VehicleKind vehicle) {
+  return visit_vehicle(vehicle, []<class Part>(Part) -> const char* { return Part::comparison_table; });
 }
 
 }  // namespace obs_track

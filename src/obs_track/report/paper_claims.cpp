@@ -13,7 +13,11 @@ bool within_factor(double value, double reference, double factor) {
   return value <= factor * reference && value * factor >= reference;
 }
 
-bool c1(const TableCases& c) {
+}  // namespace
+
+namespace table1_checks {
+
+bool on_fails(const TableCases& c) {
   for (const RunMetrics* other : {&c.sn, &c.sc, &c.oc}) {
     if (c.on.track_err_mean_m < 3.0 * other->track_err_mean_m) return false;
     if (c.on.est_err_mean_m < 3.0 * other->est_err_mean_m) return false;
@@ -21,21 +25,25 @@ bool c1(const TableCases& c) {
   return c.on.est_err_max_m >= kInitialTrackingError;
 }
 
-bool c2(const TableCases& c) {
+bool oc_like_sc(const TableCases& c) {
   return within_factor(c.oc.track_err_mean_m, c.sc.track_err_mean_m, 1.5) &&
          within_factor(c.oc.est_err_mean_m, c.sc.est_err_mean_m, 1.5) &&
          c.oc.track_err_max_m <= 1.05 * kInitialTrackingError;
 }
 
-bool c3(const TableCases& c) {
+bool score_order(const TableCases& c) {
   return std::min(c.sc.obs_score_s, c.oc.obs_score_s) > c.sn.obs_score_s && c.sn.obs_score_s > c.on.obs_score_s;
 }
 
-bool c4(const TableCases& c) {
+bool sn_tracks_best(const TableCases& c) {
   return c.sn.track_err_mean_m < std::min({c.on.track_err_mean_m, c.sc.track_err_mean_m, c.oc.track_err_mean_m});
 }
 
-bool c5(const TableCases& c) { return c.oc.est_err_mean_m <= c.sn.est_err_mean_m; }
+bool oc_estimates_as_sn(const TableCases& c) { return c.oc.est_err_mean_m <= c.sn.est_err_mean_m; }
+
+}  // namespace table1_checks
+
+namespace {
 
 bool g1(const TableCases& c) {
   for (const RunMetrics* other : {&c.sn, &c.sc, &c.oc}) {
@@ -80,11 +88,11 @@ bool t_all(const ComparisonCases& c) {
 
 const std::vector<Claim>& unicycle_claims() {
   static const std::vector<Claim> claims{{
-      {"C1", "ON fails: mean tracking and estimation errors >= 3x every other case, max estimation error >= sqrt(10) m", c1},
-      {"C2", "OC behaves like SC: mean errors within 1.5x of SC's, max tracking error <= 1.05 sqrt(10) m", c2},
-      {"C3", "observability score: min(SC, OC) > SN > ON", c3},
-      {"C4", "SN has the lowest mean tracking error", c4},
-      {"C5", "OC's mean estimation error <= SN's", c5},
+      {"C1", table1_checks::kOnFails, table1_checks::on_fails},
+      {"C2", table1_checks::kOcLikeSc, table1_checks::oc_like_sc},
+      {"C3", table1_checks::kScoreOrder, table1_checks::score_order},
+      {"C4", table1_checks::kSnTracksBest, table1_checks::sn_tracks_best},
+      {"C5", table1_checks::kOcEstimatesAsSn, table1_checks::oc_estimates_as_sn},
   }};
   return claims;
 }
@@ -101,25 +109,12 @@ const std::vector<ComparisonClaim>& comparison_claims() {
   return claims;
 }
 
-const std::vector<Claim>& auv_claims() {
-  static const std::vector<Claim> claims{{
-      {"A1", "ON fails: mean tracking and estimation errors >= 3x every other case, max estimation error >= sqrt(10) m", c1},
-      {"A2", "OC behaves like SC: mean errors within 1.5x of SC's, max tracking error <= 1.05 sqrt(10) m", c2},
-      {"A3", "observability score: min(SC, OC) > SN > ON", c3},
-      {"A4", "SN has the lowest mean tracking error", c4},
-      {"A5", "OC's mean estimation error <= SN's", c5},
-  }};
-  return claims;
+const std::vector<Claim>& table_claims(VehicleKind vehicle) {
+  return visit_vehicle(vehicle, [&]<class Part>(Part) -> const std::vector<Claim>& { return Part::table_claims(); });
 }
 
-const std::vector<Claim>& table_claims(VehicleKind vehicle) {
-  switch (vehicle) {
-    case VehicleKind::unicycle: return unicycle_claims();
-    case VehicleKind::glider: return glider_claims();
-    case VehicleKind::auv: return auv_claims();
-  }
-  __builtin_unreachable();  // every VehicleKind has its case above (-Wswitch)
-}
+const std::vector<Claim>& UnicyclePart::table_claims() { return unicycle_claims(); }
+const std::vector<Claim>& GliderPart::table_claims() { return glider_claims(); }
 
 const std::vector<Claim>& glider_claims() {
   static const std::vector<Claim> claims{{

@@ -25,12 +25,25 @@ const std::vector<Claim>& unicycle_claims();
 // G1-G3 for the glider (Table II), in order, then G3-est: the estimation ranking that is
 // reported beside G3 but is not one of the paper's claims.
 const std::vector<Claim>& glider_claims();
-// A1-A5 for the AUV's Table-I-style cases (scenarios/auv/): the unicycle's C1-C5 carried to a
-// vehicle the paper does not fly. The AUV is a unicycle with a depth channel, so the paper's
-// Table I argument applies to its horizontal motion unchanged (docs/model/claims.md).
-const std::vector<Claim>& auv_claims();
-// The claims a table of the four cases checks, by vehicle.
+// The claims a table of the four cases checks, by vehicle: its part's (Part::table_claims).
 const std::vector<Claim>& table_claims(VehicleKind vehicle);
+
+// The checks of C1-C5, for a vehicle that carries Table I's claims to its own table under its
+// own ids (the AUV's A1-A5, vehicles/auv/auv_claims.cpp), with their statements.
+namespace table1_checks {
+inline constexpr const char* kOnFails =
+    "ON fails: mean tracking and estimation errors >= 3x every other case, max estimation error >= sqrt(10) m";
+inline constexpr const char* kOcLikeSc =
+    "OC behaves like SC: mean errors within 1.5x of SC's, max tracking error <= 1.05 sqrt(10) m";
+inline constexpr const char* kScoreOrder = "observability score: min(SC, OC) > SN > ON";
+inline constexpr const char* kSnTracksBest = "SN has the lowest mean tracking error";
+inline constexpr const char* kOcEstimatesAsSn = "OC's mean estimation error <= SN's";
+bool on_fails(const TableCases& c);
+bool oc_like_sc(const TableCases& c);
+bool score_order(const TableCases& c);
+bool sn_tracks_best(const TableCases& c);
+bool oc_estimates_as_sn(const TableCases& c);
+}  // namespace table1_checks
 
 // Table III: the observability-optimising MPC against the CBF, both under output feedback.
 struct ComparisonCases {

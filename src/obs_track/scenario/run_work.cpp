@@ -23,7 +23,9 @@ RunWork run_work(const Scenario& s) {
   if (s.nominal == NominalKind::observability_mpc) {
     const ObservabilityMpcParams& mpc = s.observability_mpc;
     const double evaluations = mpc.max_evaluations, horizon = mpc.horizon;
-    if (s.vehicle == VehicleKind::glider) {
+    // A vehicle whose MPC integrates its model over the horizon pays per RK4 substep.
+    const bool integrated = visit_vehicle(s.vehicle, []<class Part>(Part) { return Part::integrated_prediction; });
+    if (integrated) {
       const double substeps = std::max(1.0, std::ceil(s.simulation.dt / mpc.prediction_step));
       w.per_sample += evaluations * horizon * substeps * kGliderPredictionSubstepWork;
       w.optimiser = "max_evaluations " + number(evaluations) + " x horizon " + number(horizon) + " x " +

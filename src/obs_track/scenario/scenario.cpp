@@ -8,23 +8,8 @@ namespace obs_track {
 Scenario default_scenario(VehicleKind vehicle) {
   Scenario s;
   s.vehicle = vehicle;
-  if (vehicle == VehicleKind::glider) {
-    s.target.figure8.amplitude_x = 4.0;
-    s.target.figure8.amplitude_y = 2.0;
-    s.nominal = NominalKind::backstepping;
-    s.cbf.gamma = 0.5;
-    s.cbf.solver.weighting = InputWeighting::box;
-  }
+  visit_vehicle(vehicle, [&]<class Part>(Part) { Part::defaults(s); });
   return s;
-}
-
-const char* to_string(VehicleKind kind) {
-  switch (kind) {
-    case VehicleKind::unicycle: return "unicycle";
-    case VehicleKind::glider: return "glider";
-    case VehicleKind::auv: return "auv";
-  }
-  return "?";
 }
 
 const char* to_string(NominalKind kind) {

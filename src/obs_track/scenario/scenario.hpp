@@ -12,32 +12,23 @@
 #include <string>
 
 #include "obs_track/control/barriers/barrier_params.hpp"
-#include "obs_track/control/glider_backstepping_params.hpp"
+#include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/control/unicycle_one_step_mpc_params.hpp"
-#include "obs_track/estimation/glider_ekf_params.hpp"
-#include "obs_track/estimation/unicycle_ekf_params.hpp"
 #include "obs_track/scenario/initial_conditions.hpp"
 #include "obs_track/sim/fault_injection_params.hpp"
 #include "obs_track/sim/integrator_params.hpp"
 #include "obs_track/sim/score_params.hpp"
 #include "obs_track/sim/simulation_params.hpp"
 #include "obs_track/targets/target_paths.hpp"
-#include "obs_track/vehicles/auv/auv_params.hpp"
-#include "obs_track/vehicles/glider_params.hpp"
-#include "obs_track/vehicles/unicycle_params.hpp"
+#include "obs_track/vehicles/vehicle_registry.hpp"
 
 namespace obs_track {
 
 inline constexpr int kScenarioSchemaVersion = 1;
 
-enum class VehicleKind { unicycle, glider, auv };
-enum class NominalKind { one_step_mpc, backstepping, observability_mpc };
 enum class FilterKind { none, cbf };
 enum class FeedbackKind { state, output };
-inline constexpr std::array kVehicleKinds{VehicleKind::unicycle, VehicleKind::glider, VehicleKind::auv};
-inline constexpr std::array kNominalKinds{NominalKind::one_step_mpc, NominalKind::backstepping,
-                                          NominalKind::observability_mpc};
 inline constexpr std::array kFilterKinds{FilterKind::none, FilterKind::cbf};
 inline constexpr std::array kFeedbackKinds{FeedbackKind::state, FeedbackKind::output};
 
@@ -47,19 +38,16 @@ struct Scenario {
   std::string source_path;  // the path as given on the command line (not written back)
 
   VehicleKind vehicle = VehicleKind::unicycle;
-  UnicycleParams unicycle;
-  GliderParams glider;
-  GliderInitial glider_initial;
-  GliderNoiseParams glider_noise;
-  GliderEkfParams glider_ekf;
-  BacksteppingParams backstepping;
-  AuvSpec auv;  // vehicles/auv/
+  // One member per registered vehicle (vehicles/vehicle_registry.hpp): `unicycle`, `glider`,
+  // `auv`, each its part's Spec; only the chosen vehicle's is read, written and used.
+#define OBS_TRACK_VEHICLE_MEMBER(name, Part) Part::Spec name;
+  OBS_TRACK_VEHICLES(OBS_TRACK_VEHICLE_MEMBER)
+#undef OBS_TRACK_VEHICLE_MEMBER
 
   TargetSpec target;
 
-  InitialConditions initial;
-  NoiseParams noise;
-  EkfParams ekf;
+  InitialConditions initial;  // the horizontal start every vehicle shares
+  NoiseParams noise;          // the seed; each vehicle's stds are in its Spec
 
   NominalKind nominal = NominalKind::one_step_mpc;
   OneStepMpcParams one_step_mpc;
@@ -76,12 +64,10 @@ struct Scenario {
   FaultInjection fault;
 };
 
-// The defaults of a vehicle's scenarios: docs/model/settings.md, "Unicycle" and "Glider"
-// (target amplitudes 4 m x 2 m, gamma 0.5, backstepping nominal controller).
+// The defaults of a vehicle's scenarios: the Scenario's own, then its part's `defaults`
+// (docs/model/settings.md, "Unicycle" and "Glider").
 Scenario default_scenario(VehicleKind vehicle);
 
-const char* to_string(VehicleKind);
-const char* to_string(NominalKind);
 const char* to_string(FilterKind);
 const char* to_string(FeedbackKind);
 

@@ -1,7 +1,7 @@
 #pragma once
 // The scenario file's layout (schema version 1), declared once: every section in its order,
 // the keys every vehicle shares, and where each part's own declarations go (the vehicle's
-// through vehicles/vehicle_parts.hpp, a target path's through targets/target_paths.hpp). The
+// through vehicles/vehicle_registry.hpp, a target path's through targets/target_paths.hpp). The
 // reader (io/key_reader.hpp, io/scenario_schema.cpp), the writer of the resolved scenario.yaml,
 // `obs_track keys` and configs/*.yaml are all derived from it.
 //
@@ -18,10 +18,43 @@
 // inside the input box) and the work limits are not declarations: the schema runs them after
 // reading (io/scenario_schema.cpp).
 
+#include <string>
+
 #include "obs_track/scenario/scenario.hpp"
-#include "obs_track/vehicles/vehicle_parts.hpp"
 
 namespace obs_track {
+
+// vehicle.type's meaning, from the registered vehicles' descriptions.
+inline const char* vehicle_type_meaning() {
+  static const std::string text = [] {
+    std::string t = "vehicle model: ";
+    for (std::size_t i = 0; i < kVehicleKinds.size(); ++i) {
+      if (i > 0) t += i + 1 == kVehicleKinds.size() ? " or " : ", ";
+      t += std::string(to_string(kVehicleKinds[i])) + " (" +
+           visit_vehicle(kVehicleKinds[i], []<class Part>(Part) { return Part::description; }) + ")";
+    }
+    return t + "; the defaults of every other section depend on it";
+  }();
+  return text.c_str();
+}
+
+// controller.nominal's meaning: each controller with the vehicles that it drives (Part::drives).
+inline const char* nominal_meaning() {
+  static const std::string text = [] {
+    std::string t = "nominal tracking controller, one of the vehicle's: ";
+    for (std::size_t i = 0; i < kNominalKinds.size(); ++i) {
+      if (i > 0) t += i + 1 == kNominalKinds.size() ? " or " : ", ";
+      std::string driven;
+      for (VehicleKind v : kVehicleKinds)
+        if (visit_vehicle(v, [&]<class Part>(Part) { return Part::drives(kNominalKinds[i]); }))
+          driven += (driven.empty() ? "" : ", ") + std::string(to_string(v));
+      t += std::string(to_string(kNominalKinds[i])) + " (" + driven +
+           (kNominalKinds[i] == NominalKind::observability_mpc ? "; the paper's Eq. 23" : "") + ")";
+    }
+    return t;
+  }();
+  return text.c_str();
+}
 
 template <class Keys>
 void declare_scenario_keys(Keys& keys, Scenario& s) {
@@ -30,10 +63,7 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
   keys.text("name", s.name, "free text naming the run in the outputs; default: the file's stem");
   visit_vehicle(s.vehicle, [&]<class Part>(Part) {
     keys.section("vehicle", "the vehicle model and its parameters", [&](auto& k) {
-      k.choice("type", s.vehicle, kVehicleKinds,
-               "vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D "
-               "rigid body, docs/model/glider.md) or auv (a 3D kinematic AUV, docs/model/auv.md); the defaults of "
-               "every other section depend on it");
+      k.choice("type", s.vehicle, kVehicleKinds, vehicle_type_meaning());
       Part::vehicle_keys(k, s);
     });
     keys.section("target", "the target's path", [&](auto& k) {
@@ -58,9 +88,7 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
     });
     keys.section("ekf", "the vehicle's EKF", [&](auto& k) { Part::ekf_keys(k, s); });
     keys.section("controller", "the nominal tracking controller", [&](auto& k) {
-      k.choice("nominal", s.nominal, kNominalKinds,
-               "nominal tracking controller, one of the vehicle's: one_step_mpc (unicycle), backstepping (glider) or "
-               "observability_mpc (both; the paper's Eq. 23)");
+      k.choice("nominal", s.nominal, kNominalKinds, nominal_meaning());
       Part::controller_keys(k, s);
     });
     keys.section("filter", "safety filter on the nominal input", [&](auto& k) {

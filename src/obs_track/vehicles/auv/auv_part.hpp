@@ -1,16 +1,30 @@
 #pragma once
-// The 3D kinematic AUV as a registered vehicle (vehicles/vehicle_parts.hpp): the keys it adds to
-// each section of a scenario, declared once in vehicles/auv/auv_params.hpp, which of the shared
-// parts it takes, and how its run's parts are built (vehicles/auv/auv_parts.hpp). Everything
-// else of it (barriers, the CBF filter, the loop, the scores) it gets through the Vehicle
-// interface: it has no barrier or filter code of its own.
+// The 3D kinematic AUV as a registered vehicle (vehicles/vehicle_registry.hpp): what it adds to a
+// scenario (AuvSpec, the Scenario member `auv`), its keys per section, declared once in
+// vehicles/auv/auv_params.hpp, which of the shared parts it takes, how its run's parts are
+// built (vehicles/auv/auv_parts.cpp) and the claims its tables check
+// (vehicles/auv/auv_claims.cpp). Everything else of it (barriers, the CBF filter, the loop, the
+// scores) it gets through the Vehicle interface: it has no barrier or filter code of its own.
+// Templates on the scenario type S, as in vehicles/unicycle_part.hpp.
 
-#include "obs_track/scenario/scenario.hpp"
+#include <cstddef>
+#include <vector>
+
+#include "obs_track/control/nominal_kind.hpp"
+#include "obs_track/control/unicycle_one_step_mpc_params.hpp"
+#include "obs_track/vehicles/auv/auv_params.hpp"
 
 namespace obs_track {
 
+struct Scenario;
+struct TargetState;
+struct LoopParts;
+struct Claim;
+
 struct AuvPart {
-  static constexpr VehicleKind kind = VehicleKind::auv;
+  using Spec = AuvSpec;
+  // What vehicle.type names, in the key reference.
+  static constexpr const char* description = "a 3D kinematic AUV, docs/model/auv.md";
   // The one-step MPC with its depth channel; no observability MPC of its own yet.
   static constexpr bool drives(NominalKind nominal) {
     switch (nominal) {
@@ -25,8 +39,18 @@ struct AuvPart {
 
   // The shared start speed within its bound; the EKF's measurement stds left out default to the
   // true noise.
-  template <class Checks>
-  static void check(const Checks& c, Scenario& s) {
+  template <class S>
+  static void defaults(S&) {}
+
+  static void build(const Scenario& sc, const TargetState& target0, LoopParts& parts);
+
+  // A1-A5, Table I's claims carried to the AUV; no Table III of the paper's.
+  static const std::vector<Claim>& table_claims();
+  static constexpr const char* comparison_table = nullptr;
+  static constexpr double paper_run_time_ratio = 0.0;
+
+  template <class Checks, class S>
+  static void check(const Checks& c, S& s) {
     const double limit = s.auv.vehicle.speed_max;
     c.expect("initial", "speed", s.initial.speed, s.initial.speed <= limit && s.initial.speed >= -limit,
              c.within_limit("a speed", "speed_max", limit));
@@ -40,26 +64,26 @@ struct AuvPart {
     }
   }
 
-  template <class Keys>
-  static void vehicle_keys(Keys& keys, Scenario& s) {
+  template <class Keys, class S>
+  static void vehicle_keys(Keys& keys, S& s) {
     declare_keys(keys, s.auv.vehicle);
   }
-  template <class Keys>
-  static void initial_keys(Keys& keys, Scenario& s) {
+  template <class Keys, class S>
+  static void initial_keys(Keys& keys, S& s) {
     keys.real("speed", s.initial.speed, KeyRange::within(100.0, "m/s: as vehicle.speed_max"), "m/s",
               "v, the surge speed (|speed| <= vehicle.speed_max)");
     declare_keys(keys, s.auv.initial);
   }
-  template <class Keys>
-  static void noise_keys(Keys& keys, Scenario& s) {
+  template <class Keys, class S>
+  static void noise_keys(Keys& keys, S& s) {
     declare_keys(keys, s.auv.noise);
   }
-  template <class Keys>
-  static void ekf_keys(Keys& keys, Scenario& s) {
+  template <class Keys, class S>
+  static void ekf_keys(Keys& keys, S& s) {
     declare_keys(keys, s.auv.ekf);
   }
-  template <class Keys>
-  static void controller_keys(Keys& keys, Scenario& s) {
+  template <class Keys, class S>
+  static void controller_keys(Keys& keys, S& s) {
     keys.section("one_step_mpc",
                  "min ||tau_e(t + dt)||^2 over the turn rate, with a depth channel beside it (docs/model/auv.md)",
                  [&](auto& k) {

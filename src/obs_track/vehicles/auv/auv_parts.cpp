@@ -1,13 +1,18 @@
-#include "obs_track/vehicles/auv/auv_parts.hpp"
+// The AUV's parts of a run (AuvPart::build): the vehicle, its start, the noise of its four
+// measurements, its EKF and its nominal tracker. The composition root (sim/build_parts.cpp)
+// adds the target and the safety filter.
 
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/vehicles/auv/auv.hpp"
 #include "obs_track/vehicles/auv/auv_ekf.hpp"
 #include "obs_track/vehicles/auv/auv_one_step_mpc.hpp"
 
 namespace obs_track {
 
-void build_auv_parts(const AuvSpec& auv, const InitialConditions& initial, const OneStepMpcParams& horizontal,
-                     double dt, const TargetState& target0, LoopParts& parts) {
+void AuvPart::build(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
+  const AuvSpec& auv = sc.auv;
+  const InitialConditions& initial = sc.initial;
   const Eigen::Vector2d rel0(initial.relative_position[0], initial.relative_position[1]);
   parts.vehicle = std::make_unique<Auv>(auv.vehicle);
   parts.initial_state.resize(5);
@@ -19,7 +24,7 @@ void build_auv_parts(const AuvSpec& auv, const InitialConditions& initial, const
   parts.estimator = std::make_unique<AuvEkf>(auv.ekf, auv.vehicle.speed_max,
                                              Eigen::Vector4d(guess.x(), guess.y(), initial.heading, initial.speed),
                                              target0.depth);
-  parts.nominal = std::make_unique<AuvOneStepMpc>(horizontal, auv.depth, dt);
+  parts.nominal = std::make_unique<AuvOneStepMpc>(sc.one_step_mpc, auv.depth, sc.simulation.dt);
 }
 
 }  // namespace obs_track

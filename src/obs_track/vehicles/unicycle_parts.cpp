@@ -1,0 +1,34 @@
+// The unicycle's parts of a run (UnicyclePart::build): the kinematic unicycle (Eq. 18), its start
+// beside the target, the noise of its three measurements, its EKF and its nominal controller.
+
+#include "obs_track/control/unicycle_observability_mpc.hpp"
+#include "obs_track/control/unicycle_one_step_mpc.hpp"
+#include "obs_track/estimation/unicycle_ekf.hpp"
+#include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/sim/unsupported_nominal.hpp"
+#include "obs_track/vehicles/unicycle.hpp"
+
+namespace obs_track {
+
+void UnicyclePart::build(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
+  const Eigen::Vector2d rel0(sc.initial.relative_position[0], sc.initial.relative_position[1]);
+  parts.vehicle = std::make_unique<Unicycle>(sc.unicycle.vehicle);
+  parts.initial_state = Eigen::Vector4d(target0.position.x() + rel0.x(), target0.position.y() + rel0.y(),
+                                        sc.initial.heading, sc.initial.speed);
+  const UnicycleNoiseParams& n = sc.unicycle.noise;
+  parts.noise_std = Eigen::Vector3d(n.range_std, n.heading_std, n.speed_std);
+  const Eigen::Vector2d guess = rel0 + Eigen::Vector2d(sc.initial.estimate_offset[0], sc.initial.estimate_offset[1]);
+  parts.estimator = std::make_unique<UnicycleEkf>(sc.unicycle.ekf, sc.unicycle.vehicle.speed_max,
+                                                  Eigen::Vector4d(guess.x(), guess.y(), sc.initial.heading, sc.initial.speed));
+  switch (sc.nominal) {
+    case NominalKind::observability_mpc:
+      parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.observability_mpc, sc.unicycle.vehicle, sc.simulation.dt);
+      break;
+    case NominalKind::one_step_mpc:
+      parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
+      break;
+    case NominalKind::backstepping: throw_unsupported_nominal(sc);
+  }
+}
+
+}  // namespace obs_track
