@@ -3,8 +3,10 @@ include(Catch)
 
 # tests/ mirrors src/: a part's tests sit in the folder of its source (tests/vehicles/auv/ for
 # src/obs_track/vehicles/auv/), the CLI's in cli/, the goldens' in regression/. Every test_*.cpp
-# anywhere below is part of the one test program, so a new test file needs no line here.
-file(GLOB_RECURSE OBS_TRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# anywhere below is part of the one test program, and every *_fixture.cpp (a part registering its
+# fixture for the contracts stamped over every part), so a new test file needs no line here.
+file(GLOB_RECURSE OBS_TRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*_fixture.cpp)
 add_executable(obs_track_tests main.cpp ${OBS_TRACK_TEST_SOURCES})
 target_link_libraries(obs_track_tests PRIVATE obs_track_lib Catch2::Catch2)
 # The helpers shared by the tests (support/): `#include "test_support.hpp"` from any folder.

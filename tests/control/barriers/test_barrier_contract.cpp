@@ -6,8 +6,8 @@
 // - the filter's per-barrier report is the condition evaluated at the input it applied;
 // - a soft barrier's reported slack is what its condition lacks at that input (and a hard one
 //   reports none).
-// Adding a vehicle is its fixture in vehicle_fixtures(), adding a barrier one entry in
-// barrier_fixtures(); the first test case fails until every registered vehicle (kVehicleKinds)
+// Adding a vehicle is its fixture, registered beside its own tests (test::VehicleFixtureRegistration,
+// tests/vehicles/<name>/), adding a barrier one entry in barrier_fixtures(); the first test case fails until every registered vehicle (kVehicleKinds)
 // and every declared barrier (the filter.barriers sections, io::declared_keys) has its fixture.
 
 #include <catch2/catch.hpp>
@@ -25,98 +25,20 @@
 #include "obs_track/control/barriers/min_range_barrier.hpp"
 #include "obs_track/control/barriers/stopping_distance_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
-#include "obs_track/estimation/glider_ekf.hpp"
-#include "obs_track/estimation/unicycle_ekf.hpp"
 #include "obs_track/io/declared_keys.hpp"
-#include "obs_track/vehicles/auv/auv.hpp"
-#include "obs_track/vehicles/auv/auv_ekf.hpp"
-#include "obs_track/vehicles/glider.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
 #include "barrier_test_support.hpp"
-#include "glider_test_support.hpp"
 #include "test_support.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
 namespace {
 
-// A random sample of a vehicle: its true plant state, the target, an input in the box.
-struct Sample {
-  Eigen::VectorXd x;
-  TargetState target;
-  Eigen::VectorXd u;
-};
+using test::Sample;
+using test::VehicleFixture;
 
-struct VehicleFixture {
-  std::string name;
-  std::shared_ptr<const Vehicle> vehicle;
-  std::shared_ptr<const Estimator> estimator;   // supplies the covariance model
-  std::function<Sample(test::RandomPoints&)> draw;
-  Eigen::MatrixXd covariance;                    // the estimator's covariance at the samples
-  double step;                                   // s, the second difference's step (a tenth for the first)
-};
-
-std::vector<VehicleFixture> vehicle_fixtures() {
-  std::vector<VehicleFixture> out;
-  {
-    const UnicycleParams p;
-    VehicleFixture f;
-    f.name = "unicycle";
-    f.vehicle = std::make_shared<Unicycle>(p);
-    f.estimator = std::make_shared<UnicycleEkf>(EkfParams{}, p.speed_max, Eigen::Vector4d::Zero());
-    f.draw = [](test::RandomPoints& rng) {
-      Sample s;
-      s.x = Eigen::Vector4d(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-3, 3), rng.uniform(0.05, 0.25));
-      s.target = {Eigen::Vector2d::Zero(), Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)),
-                  Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)), 0.0};
-      s.u = Eigen::Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.7, 0.7));
-      return s;
-    };
-    f.covariance = Eigen::Matrix4d::Identity() * 0.002;
-    f.step = 1e-4;
-    out.push_back(f);
-  }
-  {
-    const GliderParams p;
-    VehicleFixture f;
-    f.name = "glider";
-    f.vehicle = std::make_shared<Glider>(p);
-    f.estimator = std::make_shared<GliderEkf>(GliderEkfParams{}, Eigen::Vector2d::Zero(), 0.0);
-    f.draw = [](test::RandomPoints& rng) {
-      test::RandomGliderCase c = test::random_glider_case(rng);
-      c.target.depth = rng.uniform(0.0, 4.0);
-      Sample s;
-      s.x.resize(kGliderStateSize);
-      pack_glider_state(c.state, s.x.data());
-      s.target = c.target;
-      s.u = Eigen::Vector3d(rng.uniform(-0.1, 0.1), rng.uniform(-0.02, 0.02), rng.uniform(-0.7, 0.7));
-      return s;
-    };
-    f.covariance = Eigen::Matrix2d::Identity() * 0.01;
-    f.step = 1e-3;
-    out.push_back(f);
-  }
-  {
-    const AuvParams p;
-    VehicleFixture f;
-    f.name = "auv";
-    f.vehicle = std::make_shared<Auv>(p);
-    f.estimator = std::make_shared<AuvEkf>(AuvEkfParams{}, p.speed_max, Eigen::Vector4d::Zero(), 1.0);
-    f.draw = [](test::RandomPoints& rng) {
-      Sample s;
-      s.x.resize(5);
-      s.x << rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(0.5, 4.0), rng.uniform(-3, 3), rng.uniform(0.05, 0.4);
-      s.target = {Eigen::Vector2d::Zero(), Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)),
-                  Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)), rng.uniform(0.0, 3.0)};
-      s.u = Eigen::Vector3d(rng.uniform(-0.3, 0.3), rng.uniform(-0.7, 0.7), rng.uniform(-0.3, 0.3));
-      return s;
-    };
-    f.covariance = Eigen::Matrix4d::Identity() * 0.002;
-    f.step = 1e-4;
-    out.push_back(f);
-  }
-  return out;
-}
+// Every vehicle's fixture, registered beside its own tests (tests/support/vehicle_fixture.hpp).
+const std::vector<VehicleFixture>& vehicle_fixtures() { return test::registered_vehicle_fixtures(); }
 
 // Each barrier twice: with its class-K terms off (gamma 0, no margin, buffer or rate), so that the
 // condition is h's derivative of its relative degree itself; and with them on, as in a run (a
@@ -253,7 +175,7 @@ TEST_CASE("barrier contract: the report is the condition at the applied input, a
         BarrierList list;
         list.push_back(b.binding(v, BarrierSoftness{soft, 10.0}));
         CbfSolverParams settings;
-        if (v.name == "glider") settings.weighting = InputWeighting::box;
+        settings.weighting = v.weighting;
         CbfFilter filter(std::move(list), *v.vehicle, settings);
         test::RandomPoints rng(77);
         int changed = 0;
