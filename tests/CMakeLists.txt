@@ -47,3 +47,8 @@ set_tests_properties(docs_shell_blocks docs_reference_current install_staging PR
 # The re-baselining policy's guard logic (scripts/guards.py, docs/guide/testing.md "Golden values
 # and re-baselining") on fabricated inputs; the full guards run in scripts/rebaseline.sh.
 add_test(NAME golden_guards COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/regression/test_guards.py)
+
+# A vehicle with its own folder is named in code only there and in its registration line
+# (docs/guide/extending.md, "A new vehicle").
+add_test(NAME vehicle_registry_isolation
+         COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/vehicles/test_registry_isolation.py)
