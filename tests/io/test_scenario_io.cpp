@@ -82,6 +82,15 @@ OneProblem one_problem(const TempDir& dir, const std::string& contents,
 
 std::string source_file(const std::string& relative) { return std::string(OBS_TRACK_SOURCE_DIR) + "/" + relative; }
 
+// "'unicycle', 'glider', 'auv'": the registered vehicles as vehicle.type's refusal lists them,
+// so that the message tests hold for any set of registered vehicles.
+std::string quoted_vehicle_kinds() {
+  std::string out;
+  for (const obs_track::VehicleKind kind : obs_track::kVehicleKinds)
+    out += (out.empty() ? "'" : ", '") + std::string(obs_track::to_string(kind)) + "'";
+  return out;
+}
+
 void check_same_glider(const obs_track::GliderParams& a, const obs_track::GliderParams& b) {
   CHECK(a.g == b.g);
   CHECK(a.rho == b.rho);
@@ -492,7 +501,7 @@ TEST_CASE("values out of range say what range is expected", "[io]") {
       {"filter:\n  type: cbff\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'cbff' (did you mean 'cbf'?)"},
       {"filter:\n  type: CBF\n", "3:9: filter.type: expected one of 'none', 'cbf', got 'CBF' (did you mean 'cbf'?)"},
       {"integrator:\n  method: rk4\n", "3:11: integrator.method: expected one of 'adams', 'bdf', got 'rk4'"},
-      {"vehicle:\n  type: boat\n  wing: 1\n", "3:9: vehicle.type: expected one of 'unicycle', 'glider', 'auv', got 'boat'"},
+      {"vehicle:\n  type: boat\n  wing: 1\n", "3:9: vehicle.type: expected one of " + quoted_vehicle_kinds() + ", got 'boat'"},
       {"initial:\n  speed: -0.5\n", "3:10: initial.speed: expected a speed within +-vehicle.speed_max = 0.3, got '-0.5'"},
       {"simulation:\n  duration: 250.1\n",
        "3:13: simulation.duration: expected a whole multiple of simulation.dt = 0.2 (1250.5 steps), got '250.1'"},
@@ -831,7 +840,8 @@ TEST_CASE("an unknown vehicle type is the only problem reported", "[io]") {
   TempDir dir;
   const auto [path, message] =
       one_problem(dir, "schema_version: 1\nvehicle: {type: glidr, wing: 1}\nnoise: {depth_std: 0.1}\ncolour: red\n");
-  CHECK(message == path + ":2:17: vehicle.type: expected one of 'unicycle', 'glider', 'auv', got 'glidr' (did you mean 'glider'?)");
+  CHECK(message == path + ":2:17: vehicle.type: expected one of " + quoted_vehicle_kinds() +
+                       ", got 'glidr' (did you mean 'glider'?)");
 }
 
 // --- defaults, bundled files, round trip ---------------------------------------------------
@@ -856,10 +866,10 @@ TEST_CASE("sections left empty read as all defaults", "[io]") {
   check_same_fields(load_scenario(path), defaults_named("empty_sections"));
 }
 
-TEST_CASE("configs/unicycle.yaml and configs/glider.yaml are exactly the built-in defaults, with every key written",
+TEST_CASE("every vehicle's configs/<vehicle>.yaml is exactly the built-in defaults, with every key written",
           "[io]") {
   using obs_track::VehicleKind;
-  for (const VehicleKind vehicle : {VehicleKind::unicycle, VehicleKind::glider}) {
+  for (const VehicleKind vehicle : obs_track::kVehicleKinds) {
     const std::string stem = obs_track::to_string(vehicle);
     INFO(stem);
     const std::string path = source_file("configs/" + stem + ".yaml");
