@@ -1,6 +1,7 @@
 // Heap allocations per control step of the several-barrier filter (issue 15): the QP solver
 // must allocate nothing (its workspaces are fixed-size), whatever the active set or the
-// fallback; the filter around it allocates only what its interfaces return by value. Counted
+// fallback, and neither must the filter around it after its first step (filter_into with a
+// result kept from step to step, as the closed loop does). Counted
 // by interposing malloc in this test program (every operator new and every Eigen allocation
 // goes through it); not under AddressSanitizer, which owns malloc itself.
 
@@ -125,6 +126,7 @@ TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers]
   long total = 0, worst = 0;
   int calls = 0, infeasible = 0, active = 0;
   double seconds = 0.0;
+  FilterResult r;  // kept from step to step, as the closed loop keeps it
   for (int trial = 0; trial < 2000; ++trial) {
     Feedback fb;
     fb.state = Eigen::Vector4d(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-0.3, 0.3));
@@ -133,9 +135,8 @@ TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers]
     fb.target.acceleration = Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
     fb.covariance = Eigen::Matrix4d::Identity() * rng.uniform(0.0005, 0.003);
     const Eigen::VectorXd u_nom = Eigen::Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.785, 0.785));
-    FilterResult r;
     const auto t0 = std::chrono::steady_clock::now();
-    const long n = count_allocations([&] { r = filter.filter(fb, box, u_nom); });
+    const long n = count_allocations([&] { filter.filter_into(fb, box, u_nom, r); });
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (trial == 0) continue;  // the filter's workspaces grow once, at its first step
     total += n;
@@ -148,9 +149,7 @@ TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers]
               static_cast<double>(total) / calls, worst, 1e6 * seconds / calls, active, infeasible, calls);
   CHECK(active > 100);
   CHECK(infeasible > 20);
-  // What remains is what the interfaces return by value: the relative motion's input gain
-  // (RelativeMotion, once per step), a gain vector per barrier (BarrierCondition) and the
-  // result's input and reports (FilterResult), none in the solver.
-  constexpr long kFilterAllocationsPerStep = 1 + 4 + 2;  // the motion's gain; four gains; u and reports
-  CHECK(worst <= kFilterAllocationsPerStep);
+  // The relative motion's and the conditions' gains have their storage inside, and the result
+  // keeps its own: after the first step, nothing.
+  CHECK(worst == 0);
 }

@@ -2,6 +2,9 @@
 // by the independent exact unicycle step (not the MPC's own affine prediction).
 
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "obs_track/control/unicycle_one_step_mpc.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
@@ -59,4 +62,87 @@ TEST_CASE("one-step MPC drives straight at a target ahead", "[mpc]") {
   const Eigen::VectorXd u = mpc.command(fb, vehicle.input_box(fb, 0.2));
   CHECK(u[0] == Approx(0.3));
   CHECK(std::abs(u[1]) < 1e-6);
+}
+
+namespace {
+
+// The search as it was before issue 15's speed-up: every grid point in turn, each cost through
+// predict_one_step and best_acceleration. The solver must choose the same input to the bit.
+OneStepChoice reference_solve(const OneStepMpcParams& params, double dt, const Feedback& fb, const InputBox& box) {
+  const Eigen::Vector2d r0 = fb.state.head<2>();
+  const double psi = fb.state[2], v = fb.state[3];
+  const double lo = box.lower[0], hi = box.upper[0];
+  auto at = [&](double w) { return best_acceleration(predict_one_step(r0, psi, v, w, dt, fb.target.velocity), w, lo, hi); };
+  const int n = std::max(3, params.turn_rate_grid);
+  const double wlo = box.lower[1], whi = box.upper[1];
+  const double step = (whi - wlo) / (n - 1);
+  int best = 0;
+  OneStepChoice best_choice = at(wlo);
+  for (int i = 1; i < n; ++i) {
+    OneStepChoice c = at(wlo + i * step);
+    if (c.cost < best_choice.cost) {
+      best = i;
+      best_choice = c;
+    }
+  }
+  double a = wlo + std::max(0, best - 1) * step;
+  double b = wlo + std::min(n - 1, best + 1) * step;
+  constexpr double kInvPhi = 0.6180339887498949;
+  double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
+  OneStepChoice c1 = at(x1), c2 = at(x2);
+  const double resolution = 8.0 * std::numeric_limits<double>::epsilon() * std::max({std::abs(a), std::abs(b), 1e-300});
+  const double tolerance = std::max(params.turn_rate_tolerance, resolution);
+  for (int iteration = 0; b - a > tolerance && iteration < 2000; ++iteration) {
+    if (c1.cost <= c2.cost) {
+      b = x2;
+      x2 = x1;
+      c2 = c1;
+      x1 = b - kInvPhi * (b - a);
+      c1 = at(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      c1 = c2;
+      x2 = a + kInvPhi * (b - a);
+      c2 = at(x2);
+    }
+  }
+  for (const OneStepChoice& c : {c1, c2})
+    if (c.cost < best_choice.cost) best_choice = c;
+  return best_choice;
+}
+
+}  // namespace
+
+TEST_CASE("one-step MPC: the faster search chooses the former search's input to the bit", "[mpc]") {
+  // Random states near and far from the target (down to on it), every speed including 0 and the
+  // bound, saturated acceleration boxes, several grids (the coarse-first search, and the plain
+  // loop beyond its largest grid) and dt: the same u and cost, bit for bit.
+  test::RandomPoints rng(15);
+  Unicycle vehicle{UnicycleParams{}};
+  int differing_turns = 0;
+  for (int trial = 0; trial < 12000; ++trial) {
+    OneStepMpcParams params;
+    const int grids[] = {3, 4, 5, 41, 41, 41, 100, 600};
+    params.turn_rate_grid = grids[trial % 8];
+    const double dt = trial % 5 == 0 ? 0.05 : 0.2;
+    Feedback fb;
+    const double range = trial % 7 == 0 ? 0.0 : std::pow(10.0, rng.uniform(-4, 1));
+    const double bearing = rng.uniform(-3.14, 3.14);
+    const double speeds[] = {0.0, 0.3, -0.3, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
+    fb.state = Eigen::Vector4d(range * std::cos(bearing), range * std::sin(bearing), rng.uniform(-40, 40),
+                               speeds[trial % 5]);
+    fb.target.velocity = trial % 11 == 0 ? Eigen::Vector2d::Zero()
+                                         : Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+    const InputBox box = vehicle.input_box(fb, dt);
+    UnicycleOneStepMpc mpc(params, dt);
+    const OneStepChoice got = mpc.solve(fb, box);
+    const OneStepChoice want = reference_solve(params, dt, fb, box);
+    INFO("trial " << trial);
+    REQUIRE(got.u[0] == want.u[0]);
+    REQUIRE(got.u[1] == want.u[1]);
+    REQUIRE(got.cost == want.cost);
+    differing_turns += want.u[1] != 0.0 ? 1 : 0;
+  }
+  CHECK(differing_turns > 6000);
 }

@@ -3,10 +3,12 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "obs_track/math/halfspace_box_qp.hpp"
 #include "obs_track/math/small_qp.hpp"
+#include "obs_track/math/small_qp_infeasibility.hpp"
 #include "reference_small_qp.hpp"
 #include "test_support.hpp"
 
@@ -234,4 +236,90 @@ TEST_CASE("small QP: the fixed-size solver matches the former dynamic-size one t
   }
   CHECK(feasible > 500);
   CHECK(infeasible > 200);
+}
+
+TEST_CASE("small QP: the infeasibility certificate agrees with the enumeration, near-degenerate problems included",
+          "[small_qp]") {
+  // The certificate (math/small_qp_infeasibility.hpp) must only ever say "infeasible" where the
+  // enumeration it skips would: problems built on the edge, rows whose best value over the box
+  // misses or meets zero by 10^-15 to 10^0 of their size, alone or as a pair crossing near a
+  // corner, 2 or 3 inputs, hard and soft rows, the fallback's penalties. Each is solved with the
+  // certificate and by the former solver (which has none), and must match to the bit.
+  test::RandomPoints rng(77);
+  int certified = 0, infeasible = 0, feasible = 0;
+  for (int trial = 0; trial < 30000; ++trial) {
+    const int nu = 2 + trial % 2;
+    const int barriers = 1 + (trial / 2) % 4;
+    int soft = 0;
+    std::vector<bool> is_soft(static_cast<std::size_t>(barriers));
+    for (int j = 0; j < barriers; ++j) soft += (is_soft[static_cast<std::size_t>(j)] = rng.uniform(0, 1) < 0.3) ? 1 : 0;
+    const int n = nu + soft, m = barriers + 2 * nu;
+    reference::ReferenceQp ref;
+    ref.weights = Eigen::VectorXd::Ones(n);
+    for (int i = 0; i < nu; ++i) ref.weights[i] = trial % 3 == 0 ? 1.0 : std::pow(10.0, rng.uniform(-1, 1));
+    ref.target = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < nu; ++i) ref.target[i] = rng.uniform(-1.5, 1.5);
+    ref.G = Eigen::MatrixXd::Zero(m, n);
+    ref.h = Eigen::VectorXd::Zero(m);
+    Eigen::VectorXd lo(nu), hi(nu);
+    for (int i = 0; i < nu; ++i) {
+      lo[i] = -rng.uniform(0.1, 1);
+      hi[i] = rng.uniform(0.1, 1);
+    }
+    int slack = nu;
+    for (int j = 0; j < barriers; ++j) {
+      const double scale = std::pow(10.0, rng.uniform(-3, 3));
+      for (int i = 0; i < nu; ++i) ref.G(j, i) = scale * rng.uniform(-1, 1);
+      if (rng.uniform(0, 1) < 0.2) ref.G(j, static_cast<int>(rng.uniform(0, nu - 1e-9))) = 0.0;  // parallel to a face
+      // The row's best value over the box, then h just above or below it.
+      double best = 0.0, size = 0.0;
+      for (int i = 0; i < nu; ++i) {
+        best += std::max(ref.G(j, i) * lo[i], ref.G(j, i) * hi[i]);
+        size += std::abs(ref.G(j, i));
+      }
+      const double miss = (rng.uniform(0, 1) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, rng.uniform(-15, 0)) * size;
+      ref.h[j] = rng.uniform(0, 1) < 0.7 ? best + miss : scale * rng.uniform(-1, 1.5);
+      if (j == 1 && rng.uniform(0, 1) < 0.5) {
+        // A pair that meets only near a corner: the second row the negation of the first,
+        // shifted by the miss.
+        ref.G.row(j).head(nu) = -ref.G.row(0).head(nu) * rng.uniform(0.1, 10);
+        ref.h[j] = -ref.h[0] * (ref.G(j, 0) / (ref.G(0, 0) != 0.0 ? -ref.G(0, 0) : 1.0)) + miss;
+      }
+      if (is_soft[static_cast<std::size_t>(j)]) {
+        ref.G(j, slack) = 1.0;
+        ref.weights[slack] = std::pow(10.0, rng.uniform(0, 6));
+        ++slack;
+      }
+    }
+    for (int i = 0; i < nu; ++i) {
+      ref.G(barriers + 2 * i, i) = 1.0;
+      ref.h[barriers + 2 * i] = lo[i];
+      ref.G(barriers + 2 * i + 1, i) = -1.0;
+      ref.h[barriers + 2 * i + 1] = -hi[i];
+    }
+    SmallQp qp;
+    qp.weights = ref.weights;
+    qp.target = ref.target;
+    qp.G = ref.G;
+    qp.h = ref.h;
+    const bool says_infeasible = certainly_infeasible(qp);
+    const reference::ReferenceSolution want = reference::solve(ref);
+    const SmallQpSolution got = solve(qp);
+    INFO("trial " << trial);
+    if (says_infeasible) REQUIRE(!want.feasible);
+    certified += says_infeasible ? 1 : 0;
+    (want.feasible ? feasible : infeasible) += 1;
+    REQUIRE(got.feasible == want.feasible);
+    REQUIRE(got.active_sets_tried == want.active_sets_tried);
+    REQUIRE(got.z.size() == want.z.size());
+    for (Eigen::Index i = 0; i < want.z.size(); ++i) REQUIRE(got.z[i] == want.z[i]);
+    REQUIRE(got.multipliers.size() == want.multipliers.size());
+    for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
+    for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
+  }
+  std::printf("infeasibility certificate: %d of %d infeasible problems certified (%d feasible)\n", certified, infeasible,
+              feasible);
+  CHECK(feasible > 5000);
+  CHECK(infeasible > 5000);
+  CHECK(certified > infeasible / 2);
 }

@@ -35,10 +35,15 @@ struct BarrierSoftness {
   double penalty = 1e4;
 };
 
+// A vector over the inputs with its storage inside (no vehicle has more than 8 inputs): a
+// condition is made at every control step for every barrier, and copying or returning it then
+// allocates nothing (issue 15).
+using InputGain = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
+
 struct BarrierCondition {
   double value = 0.0;  // h at the filter's state (the barrier holds when >= 0)
   double drift = 0.0;
-  Eigen::VectorXd gain;
+  InputGain gain;
   Eigen::MatrixXd curvature;  // empty: the condition is affine in u
 
   bool affine() const { return curvature.size() == 0; }

@@ -520,6 +520,13 @@ double CbfFilter::last_safety_value() const {
 }
 
 FilterResult CbfFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
+  FilterResult r;
+  filter_into(fb, box, u_nominal, r);
+  return r;
+}
+
+void CbfFilter::filter_into(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                            FilterResult& out) {
   const RelativeMotion motion = vehicle_->relative_motion(fb);
   const BarrierContext context{fb, motion, *vehicle_};
   bool affine_only = true;
@@ -527,13 +534,22 @@ FilterResult CbfFilter::filter(const Feedback& fb, const InputBox& box, const Ei
     conditions_[j] = barriers_[j]->condition(context);
     affine_only = affine_only && conditions_[j].affine();
   }
-  if (affine_only) return affine(fb, box, u_nominal);
-  return curved(fb, box, u_nominal, motion);
+  if (affine_only) {
+    affine(fb, box, u_nominal, out);
+    return;
+  }
+  out = curved(fb, box, u_nominal, motion);
 }
 
-FilterResult CbfFilter::affine(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {
+void CbfFilter::affine(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal, FilterResult& r) {
   std::vector<BarrierCondition>& conds = conditions_;
-  FilterResult r;
+  // Every field as a fresh FilterResult has it; u and the reports keep their storage.
+  r.status = FilterStatus::off;
+  r.barrier = 0.0;
+  r.residual = 0.0;
+  r.residual_scale = 1.0;
+  r.hard_relative_residual.reset();
+  r.solve = SolverReport{};
   r.barriers.resize(conds.size());
 
   if (conds.size() == 1 && !barriers_[0]->softness().soft) {
@@ -556,7 +572,7 @@ FilterResult CbfFilter::affine(const Feedback& fb, const InputBox& box, const Ei
       case QpStatus::active: r.status = FilterStatus::active; break;
       case QpStatus::infeasible: r.status = FilterStatus::infeasible; break;
     }
-    return r;
+    return;
   }
 
   std::vector<RowSpec>& specs = specs_;
@@ -599,7 +615,7 @@ FilterResult CbfFilter::affine(const Feedback& fb, const InputBox& box, const Ei
     if (!barriers_[j]->softness().soft)
       hard = std::min(hard, r.barriers[j].residual / std::max(residual_scale(conds[j], r.u), 1e-300));
   r.hard_relative_residual = hard;
-  return r;
+  return;
 }
 
 FilterResult CbfFilter::curved(const Feedback& /*feedback*/, const InputBox& box, const Eigen::VectorXd& u_nominal,

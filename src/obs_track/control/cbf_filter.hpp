@@ -51,6 +51,8 @@ class CbfFilter final : public SafetyFilter {
   CbfFilter(BarrierList barriers, const Vehicle& vehicle, const CbfSolverParams& settings = {});
   const char* name() const override { return "cbf"; }
   FilterResult filter(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal) override;
+  void filter_into(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                   FilterResult& out) override;
   std::vector<std::string> barrier_names() const override;
   double safety_distance() const override;
   double safety_value(const Feedback& feedback) const override;
@@ -67,15 +69,15 @@ class CbfFilter final : public SafetyFilter {
   };
 
  private:
-  FilterResult affine(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal);
+  void affine(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal, FilterResult& r);
   FilterResult curved(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal,
                       const RelativeMotion& motion) const;
 
   BarrierList barriers_;
   const Vehicle* vehicle_;
   CbfSolverParams settings_;
-  // Workspaces kept from step to step, so that a step allocates only what the barriers' and
-  // the filter's interfaces return by value.
+  // Workspaces kept from step to step: with affine conditions (the unicycle) a step through
+  // filter_into() allocates nothing.
   std::vector<BarrierCondition> conditions_;
   std::vector<RowSpec> specs_;
 };

@@ -87,6 +87,13 @@ class SafetyFilter {
   virtual const char* name() const = 0;
   virtual FilterResult filter(const Feedback& feedback, const InputBox& box,
                               const Eigen::VectorXd& u_nominal) = 0;
+  // filter() into a result the caller keeps from step to step: its vectors keep their storage,
+  // so a filter that overrides this (the CBF filter's affine QPs) allocates nothing per step.
+  // Every field of `out` is set as filter() would set a fresh result.
+  virtual void filter_into(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                           FilterResult& out) {
+    out = filter(feedback, box, u_nominal);
+  }
   // The barriers it reports on, in FilterResult::barriers order (none by default).
   virtual std::vector<std::string> barrier_names() const { return {}; }
   // Issue 17: the safety barriers' bound on the true distance (the largest of their distances;

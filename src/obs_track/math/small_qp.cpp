@@ -1,5 +1,7 @@
 #include "obs_track/math/small_qp.hpp"
 
+#include "obs_track/math/small_qp_infeasibility.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cassert>
@@ -106,6 +108,20 @@ SmallQpSolution solve(const SmallQp& p) {
   SmallQpSolution out;
   const int m = static_cast<int>(p.G.rows());
   const int n = static_cast<int>(p.target.size());
+  // An infeasible problem has no passing active set: the enumeration below would try them all
+  // (its count is reported all the same) and end as this does.
+  if (certainly_infeasible(p)) {
+    long sets = 0, binomial = 1;
+    for (int k = 0; k <= std::min(m, n); ++k) {
+      sets += binomial;
+      binomial = binomial * (m - k) / (k + 1);
+    }
+    out.active_sets_tried = static_cast<int>(sets);
+    out.z = p.target;
+    out.multipliers = SmallQpRowVector::Zero(m);
+    out.active.fill(false);
+    return out;
+  }
   const SmallQpVector winv = p.weights.cwiseInverse();
   Candidate c;
   for (int k = 0; k <= std::min(m, n); ++k) {

@@ -87,6 +87,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   const bool has_safety = !std::isnan(labels.safety_distance);
   // One row object for the whole run: its vectors keep their storage from sample to sample.
   SampleRecord s;
+  FilterResult filtered;  // filled by the filter at every sample, its storage reused
 
   Eigen::VectorXd x = parts.initial_state;
   for (long k = 0; k <= samples; ++k) {
@@ -116,7 +117,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     const Eigen::VectorXd u_nominal = parts.nominal->command(feedback, box);
     timing.nominal += seconds_since(t0);
     t0 = Clock::now();
-    const FilterResult filtered = parts.filter->filter(feedback, box, u_nominal);
+    parts.filter->filter_into(feedback, box, u_nominal, filtered);  // kept from step to step
     timing.filter += seconds_since(t0);
     health.check_barrier(filtered);
     if (!filtered.u.allFinite() || !u_nominal.allFinite()) {

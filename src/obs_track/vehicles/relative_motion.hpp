@@ -24,12 +24,16 @@
 
 namespace obs_track {
 
+// 3 x m with its storage inside (m <= 8 inputs): the motion is computed at every control step,
+// and so allocates nothing (issue 15).
+using MotionGain = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 8>;
+
 struct RelativeMotion {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      // tracker minus target, m
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // v_r at u = 0, m/s
-  Eigen::MatrixXd velocity_gain;                           // 3 x m, dv_r/du; empty: 0 (no input moves v_r)
+  MotionGain velocity_gain;                                // 3 x m, dv_r/du; empty: 0 (no input moves v_r)
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  // a_r at u = 0, m/s^2
-  Eigen::MatrixXd acceleration_gain;                       // 3 x m, linear part of a_r in u
+  MotionGain acceleration_gain;                            // 3 x m, linear part of a_r in u
   // m x m each, or empty where a_r's component is affine in u.
   std::array<Eigen::MatrixXd, 3> acceleration_curvature;
 

@@ -1,0 +1,182 @@
+#include "obs_track/math/small_qp_infeasibility.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace obs_track {
+
+namespace {
+
+// The enumeration's row tolerance (math/small_qp.cpp's kFeasibilityTolerance) and the margin
+// the certificate asks for, relative to the same sizes (the header).
+constexpr double kTau = 1e-10;
+constexpr double kMargin = 1e-6;
+// Data beyond these magnitudes could overflow inside the enumeration (an infinite or NaN
+// candidate passes its checks vacuously); the certificate then abstains.
+constexpr double kLargest = 1e30;
+
+// The widened interval of one variable (Z) and the bound R on |z_i| of accepted points.
+struct Interval {
+  bool lower = false, upper = false;
+  double lo = 0.0, hi = 0.0;  // the tightest box rows: z_i >= lo, z_i <= hi
+  double zlo = 0.0, zhi = 0.0, reach = 0.0;
+};
+
+// The box row's variable and sign (+1: z_i >= h, -1: -z_i >= -h), or -1 for another row.
+int box_variable(const SmallQp& p, Eigen::Index j, int& sign) {
+  int variable = -1;
+  for (Eigen::Index i = 0; i < p.G.cols(); ++i) {
+    const double g = p.G(j, i);
+    if (g == 0.0) continue;
+    if (variable >= 0 || (g != 1.0 && g != -1.0)) return -1;
+    variable = static_cast<int>(i);
+    sign = g > 0.0 ? 1 : -1;
+  }
+  return variable;
+}
+
+// U + kMargin T for the weighted sum of rows (weights y on `rows`): negative certifies.
+double certificate(const SmallQp& p, const std::array<Interval, kSmallQpMaxVariables>& box, const int* rows,
+                   const double* y, int count) {
+  const Eigen::Index n = p.G.cols();
+  double u = 0.0, t = 0.0;
+  for (int r = 0; r < count; ++r) {
+    const Eigen::Index j = rows[r];
+    u -= y[r] * p.h[j];
+    t += y[r] * (1.0 + std::abs(p.h[j]));
+    for (Eigen::Index i = 0; i < n; ++i) t += y[r] * std::abs(p.G(j, i)) * box[static_cast<std::size_t>(i)].reach;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double a = 0.0;
+    for (int r = 0; r < count; ++r) a += y[r] * p.G(rows[r], i);
+    if (a == 0.0) continue;
+    const Interval& b = box[static_cast<std::size_t>(i)];
+    u += std::max(a * b.zlo, a * b.zhi);
+  }
+  return u + kMargin * t;
+}
+
+}  // namespace
+
+bool certainly_infeasible(const SmallQp& p) {
+  const Eigen::Index n = p.G.cols(), m = p.G.rows();
+  if (n == 0 || m == 0) return false;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (!(std::abs(p.h[j]) < kLargest)) return false;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!(std::abs(p.G(j, i)) < kLargest)) return false;
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(std::abs(p.target[i]) < kLargest && p.weights[i] > 1.0 / kLargest && p.weights[i] < kLargest)) return false;
+
+  // The variables the box rows bound, and their widened intervals Z: an accepted point has
+  // z_i >= lo - tau (1 + |lo| + |z_i|) and z_i <= hi + tau (1 + |hi| + |z_i|), so
+  // |z_i| <= R = (A (1 + tau) + tau) / (1 - tau) with A = max(|lo|, |hi|), and z_i lies in
+  // [lo - tau (1 + A + R), hi + tau (1 + A + R)].
+  std::array<Interval, kSmallQpMaxVariables> box{};
+  std::array<bool, kSmallQpMaxRows> is_box{};
+  for (Eigen::Index j = 0; j < m; ++j) {
+    int sign = 0;
+    const int i = box_variable(p, j, sign);
+    if (i < 0) continue;
+    is_box[static_cast<std::size_t>(j)] = true;
+    Interval& b = box[static_cast<std::size_t>(i)];
+    if (sign > 0) {
+      b.lo = b.lower ? std::max(b.lo, p.h[j]) : p.h[j];
+      b.lower = true;
+    } else {
+      b.hi = b.upper ? std::min(b.hi, -p.h[j]) : -p.h[j];
+      b.upper = true;
+    }
+  }
+  int bounded = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Interval& b = box[static_cast<std::size_t>(i)];
+    if (!b.lower || !b.upper || !(b.lo <= b.hi)) continue;
+    const double a = std::max(std::abs(b.lo), std::abs(b.hi));
+    // Rounded up generously (2x): R and the widening only need to be upper bounds.
+    b.reach = 2.0 * (a * (1.0 + kTau) + kTau) / (1.0 - kTau);
+    const double widen = 2.0 * kTau * (1.0 + a + b.reach);
+    b.zlo = b.lo - widen;
+    b.zhi = b.hi + widen;
+    ++bounded;
+  }
+
+  // The rows the certificate may weigh: not box rows, and only on bounded variables.
+  std::array<int, kSmallQpMaxRows> rows{};
+  int count = 0;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (is_box[static_cast<std::size_t>(j)]) continue;
+    bool usable = true;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (p.G(j, i) != 0.0 && !(box[static_cast<std::size_t>(i)].lower && box[static_cast<std::size_t>(i)].upper &&
+                                box[static_cast<std::size_t>(i)].lo <= box[static_cast<std::size_t>(i)].hi))
+        usable = false;
+    if (usable) rows[static_cast<std::size_t>(count++)] = static_cast<int>(j);
+  }
+  if (count == 0) return false;
+
+  // One row that cannot hold anywhere in Z.
+  const double one = 1.0;
+  for (int r = 0; r < count; ++r)
+    if (certificate(p, box, &rows[static_cast<std::size_t>(r)], &one, 1) < 0.0) return true;
+  if (count < 2 || bounded > 3) return false;
+
+  // Two rows: y = (theta, 1 - theta) minimising max over Z's corners v of
+  // theta A_v + (1 - theta) B_v (A, B the rows' residuals at v), a convex piecewise-linear
+  // function of theta whose minimum is at 0, 1 or where two corners' lines cross.
+  std::array<int, kSmallQpMaxVariables> dims{};
+  int d = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (box[static_cast<std::size_t>(i)].lower && box[static_cast<std::size_t>(i)].upper &&
+        box[static_cast<std::size_t>(i)].lo <= box[static_cast<std::size_t>(i)].hi)
+      dims[static_cast<std::size_t>(d++)] = static_cast<int>(i);
+  const int corners = 1 << d;
+  for (int r1 = 0; r1 < count; ++r1)
+    for (int r2 = r1 + 1; r2 < count; ++r2) {
+      const int j1 = rows[static_cast<std::size_t>(r1)], j2 = rows[static_cast<std::size_t>(r2)];
+      std::array<double, 8> A{}, B{};
+      for (int v = 0; v < corners; ++v) {
+        double a = -p.h[j1], b = -p.h[j2];
+        for (int k = 0; k < d; ++k) {
+          const Interval& iv = box[static_cast<std::size_t>(dims[static_cast<std::size_t>(k)])];
+          const double z = (v >> k) & 1 ? iv.zhi : iv.zlo;
+          a += p.G(j1, dims[static_cast<std::size_t>(k)]) * z;
+          b += p.G(j2, dims[static_cast<std::size_t>(k)]) * z;
+        }
+        A[static_cast<std::size_t>(v)] = a;
+        B[static_cast<std::size_t>(v)] = b;
+      }
+      auto worst = [&](double theta) {
+        double w = -std::numeric_limits<double>::infinity();
+        for (int v = 0; v < corners; ++v)
+          w = std::max(w, theta * A[static_cast<std::size_t>(v)] + (1.0 - theta) * B[static_cast<std::size_t>(v)]);
+        return w;
+      };
+      double best_theta = 0.0, best = worst(0.0);
+      auto consider = [&](double theta) {
+        if (!(theta > 0.0 && theta <= 1.0)) return;
+        const double w = worst(theta);
+        if (w < best) {
+          best = w;
+          best_theta = theta;
+        }
+      };
+      consider(1.0);
+      for (int v = 0; v < corners; ++v)
+        for (int w = v + 1; w < corners; ++w) {
+          const double slope = (A[static_cast<std::size_t>(v)] - B[static_cast<std::size_t>(v)]) -
+                               (A[static_cast<std::size_t>(w)] - B[static_cast<std::size_t>(w)]);
+          if (slope != 0.0) consider((B[static_cast<std::size_t>(w)] - B[static_cast<std::size_t>(v)]) / slope);
+        }
+      if (!(best < 0.0)) continue;
+      const int pair[2] = {j1, j2};
+      const double y[2] = {best_theta, 1.0 - best_theta};
+      if (certificate(p, box, pair, y, 2) < 0.0) return true;
+    }
+  return false;
+}
+
+}  // namespace obs_track
