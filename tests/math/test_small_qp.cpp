@@ -8,7 +8,7 @@
 
 #include "obs_track/math/halfspace_box_qp.hpp"
 #include "obs_track/math/small_qp.hpp"
-#include "obs_track/math/small_qp_infeasibility.hpp"
+#include "obs_track/math/small_qp_screen.hpp"
 #include "reference_small_qp.hpp"
 #include "test_support.hpp"
 
@@ -238,15 +238,16 @@ TEST_CASE("small QP: the fixed-size solver matches the former dynamic-size one t
   CHECK(infeasible > 200);
 }
 
-TEST_CASE("small QP: the infeasibility certificate agrees with the enumeration, near-degenerate problems included",
+TEST_CASE("small QP: the screen agrees with the enumeration, near-degenerate problems included",
           "[small_qp]") {
-  // The certificate (math/small_qp_infeasibility.hpp) must only ever say "infeasible" where the
-  // enumeration it skips would: problems built on the edge, rows whose best value over the box
+  // The screen (math/small_qp_screen.hpp) must only ever say "infeasible" where the
+  // enumeration it skips would, and the sets it skips (never-active rows, both bounds of one
+  // input) must be sets the enumeration would reject: problems built on the edge, rows whose best value over the box
   // misses or meets zero by 10^-15 to 10^0 of their size, alone or as a pair crossing near a
   // corner, 2 or 3 inputs, hard and soft rows, the fallback's penalties. Each is solved with the
   // certificate and by the former solver (which has none), and must match to the bit.
   test::RandomPoints rng(77);
-  int certified = 0, infeasible = 0, feasible = 0;
+  int certified = 0, infeasible = 0, feasible = 0, screened_rows = 0;
   for (int trial = 0; trial < 30000; ++trial) {
     const int nu = 2 + trial % 2;
     const int barriers = 1 + (trial / 2) % 4;
@@ -302,7 +303,9 @@ TEST_CASE("small QP: the infeasibility certificate agrees with the enumeration, 
     qp.target = ref.target;
     qp.G = ref.G;
     qp.h = ref.h;
-    const bool says_infeasible = certainly_infeasible(qp);
+    const SmallQpScreen sieve = screen(qp);
+    const bool says_infeasible = sieve.infeasible;
+    for (int j = 0; j < m; ++j) screened_rows += sieve.never_active[static_cast<std::size_t>(j)] ? 1 : 0;
     const reference::ReferenceSolution want = reference::solve(ref);
     const SmallQpSolution got = solve(qp);
     INFO("trial " << trial);
@@ -317,9 +320,10 @@ TEST_CASE("small QP: the infeasibility certificate agrees with the enumeration, 
     for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
     for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
   }
-  std::printf("infeasibility certificate: %d of %d infeasible problems certified (%d feasible)\n", certified, infeasible,
-              feasible);
+  std::printf("small QP screen: %d of %d infeasible problems certified (%d feasible); %d never-active rows\n", certified,
+              infeasible, feasible, screened_rows);
   CHECK(feasible > 5000);
   CHECK(infeasible > 5000);
   CHECK(certified > infeasible / 2);
+  CHECK(screened_rows > 1000);
 }

@@ -1,6 +1,6 @@
 #include "obs_track/math/small_qp.hpp"
 
-#include "obs_track/math/small_qp_infeasibility.hpp"
+#include "obs_track/math/small_qp_screen.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -100,6 +100,20 @@ bool for_each_subset(int m, int k, Visit visit) {
   }
 }
 
+// A set holding a never-active row, or both bounds of one variable: the screen's sets whose
+// candidate cannot pass (math/small_qp_screen.hpp).
+bool cannot_pass(const SmallQpScreen& sieve, const Subset& rows) {
+  unsigned held = 0;
+  for (int r = 0; r < rows.size; ++r) held |= 1u << rows.rows[static_cast<std::size_t>(r)];
+  for (int r = 0; r < rows.size; ++r) {
+    const int j = rows.rows[static_cast<std::size_t>(r)];
+    if (sieve.never_active[static_cast<std::size_t>(j)]) return true;
+    const int o = sieve.opposite[static_cast<std::size_t>(j)];
+    if (o >= 0 && (held >> o) & 1u) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 SmallQpSolution solve(const SmallQp& p) {
@@ -108,9 +122,11 @@ SmallQpSolution solve(const SmallQp& p) {
   SmallQpSolution out;
   const int m = static_cast<int>(p.G.rows());
   const int n = static_cast<int>(p.target.size());
-  // An infeasible problem has no passing active set: the enumeration below would try them all
-  // (its count is reported all the same) and end as this does.
-  if (certainly_infeasible(p)) {
+  // What the screen decides before the enumeration (math/small_qp_screen.hpp): an infeasible
+  // problem has no passing active set, so the enumeration below would try them all (its count
+  // is reported all the same) and end as this does; and sets that cannot pass are skipped.
+  const SmallQpScreen sieve = screen(p);
+  if (sieve.infeasible) {
     long sets = 0, binomial = 1;
     for (int k = 0; k <= std::min(m, n); ++k) {
       sets += binomial;
@@ -127,6 +143,7 @@ SmallQpSolution solve(const SmallQp& p) {
   for (int k = 0; k <= std::min(m, n); ++k) {
     const bool found = for_each_subset(m, k, [&](const Subset& rows) {
       ++out.active_sets_tried;
+      if (cannot_pass(sieve, rows)) return false;
       solve_on(p, winv, rows, c);
       if (!c.ok || !satisfies_kkt(p, c)) return false;
       out.feasible = true;

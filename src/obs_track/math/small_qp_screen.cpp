@@ -1,4 +1,4 @@
-#include "obs_track/math/small_qp_infeasibility.hpp"
+#include "obs_track/math/small_qp_screen.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,6 +13,7 @@ namespace {
 // the certificate asks for, relative to the same sizes (the header).
 constexpr double kTau = 1e-10;
 constexpr double kMargin = 1e-6;
+constexpr double kNeverActiveMargin = 1e-3;
 // Data beyond these magnitudes could overflow inside the enumeration (an infinite or NaN
 // candidate passes its checks vacuously); the certificate then abstains.
 constexpr double kLargest = 1e30;
@@ -58,18 +59,35 @@ double certificate(const SmallQp& p, const std::array<Interval, kSmallQpMaxVaria
   return u + kMargin * t;
 }
 
+// The least value of row j over Z less kNeverActiveMargin of its size: positive when the row
+// holds everywhere in Z by that margin.
+double least_over_box(const SmallQp& p, const std::array<Interval, kSmallQpMaxVariables>& box, Eigen::Index j) {
+  const Eigen::Index n = p.G.cols();
+  double least = -p.h[j], size = 1.0 + std::abs(p.h[j]);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double g = p.G(j, i);
+    if (g == 0.0) continue;
+    const Interval& b = box[static_cast<std::size_t>(i)];
+    least += std::min(g * b.zlo, g * b.zhi);
+    size += std::abs(g) * b.reach;
+  }
+  return least - kNeverActiveMargin * size;
+}
+
 }  // namespace
 
-bool certainly_infeasible(const SmallQp& p) {
+SmallQpScreen screen(const SmallQp& p) {
+  SmallQpScreen out;
+  out.opposite.fill(-1);
   const Eigen::Index n = p.G.cols(), m = p.G.rows();
-  if (n == 0 || m == 0) return false;
+  if (n == 0 || m == 0) return out;
   for (Eigen::Index j = 0; j < m; ++j) {
-    if (!(std::abs(p.h[j]) < kLargest)) return false;
+    if (!(std::abs(p.h[j]) < kLargest)) return out;
     for (Eigen::Index i = 0; i < n; ++i)
-      if (!(std::abs(p.G(j, i)) < kLargest)) return false;
+      if (!(std::abs(p.G(j, i)) < kLargest)) return out;
   }
   for (Eigen::Index i = 0; i < n; ++i)
-    if (!(std::abs(p.target[i]) < kLargest && p.weights[i] > 1.0 / kLargest && p.weights[i] < kLargest)) return false;
+    if (!(std::abs(p.target[i]) < kLargest && p.weights[i] > 1.0 / kLargest && p.weights[i] < kLargest)) return out;
 
   // The variables the box rows bound, and their widened intervals Z: an accepted point has
   // z_i >= lo - tau (1 + |lo| + |z_i|) and z_i <= hi + tau (1 + |hi| + |z_i|), so
@@ -77,9 +95,11 @@ bool certainly_infeasible(const SmallQp& p) {
   // [lo - tau (1 + A + R), hi + tau (1 + A + R)].
   std::array<Interval, kSmallQpMaxVariables> box{};
   std::array<bool, kSmallQpMaxRows> is_box{};
+  std::array<int, kSmallQpMaxRows> box_of{};
   for (Eigen::Index j = 0; j < m; ++j) {
     int sign = 0;
     const int i = box_variable(p, j, sign);
+    box_of[static_cast<std::size_t>(j)] = i < 0 ? 0 : (i + 1) * sign;  // 0: not a box row
     if (i < 0) continue;
     is_box[static_cast<std::size_t>(j)] = true;
     Interval& b = box[static_cast<std::size_t>(i)];
@@ -116,13 +136,26 @@ bool certainly_infeasible(const SmallQp& p) {
         usable = false;
     if (usable) rows[static_cast<std::size_t>(count++)] = static_cast<int>(j);
   }
-  if (count == 0) return false;
+  // The opposite box rows: +e_i and -e_i.
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index k = 0; k < m; ++k)
+      if (k != j && box_of[static_cast<std::size_t>(j)] != 0 &&
+          box_of[static_cast<std::size_t>(k)] == -box_of[static_cast<std::size_t>(j)])
+        out.opposite[static_cast<std::size_t>(j)] = static_cast<int>(k);
+  if (count == 0) return out;
 
-  // One row that cannot hold anywhere in Z.
+  // One row that cannot hold anywhere in Z; or one that holds everywhere in Z by a margin, and
+  // so is never active if it has no slack (it involves only bounded variables, so it has none).
   const double one = 1.0;
-  for (int r = 0; r < count; ++r)
-    if (certificate(p, box, &rows[static_cast<std::size_t>(r)], &one, 1) < 0.0) return true;
-  if (count < 2 || bounded > 3) return false;
+  for (int r = 0; r < count; ++r) {
+    const int j = rows[static_cast<std::size_t>(r)];
+    if (certificate(p, box, &j, &one, 1) < 0.0) {
+      out.infeasible = true;
+      return out;
+    }
+    if (least_over_box(p, box, j) > 0.0) out.never_active[static_cast<std::size_t>(j)] = true;
+  }
+  if (count < 2 || bounded > 3) return out;
 
   // Two rows: y = (theta, 1 - theta) minimising max over Z's corners v of
   // theta A_v + (1 - theta) B_v (A, B the rows' residuals at v), a convex piecewise-linear
@@ -174,9 +207,15 @@ bool certainly_infeasible(const SmallQp& p) {
       if (!(best < 0.0)) continue;
       const int pair[2] = {j1, j2};
       const double y[2] = {best_theta, 1.0 - best_theta};
-      if (certificate(p, box, pair, y, 2) < 0.0) return true;
+      if (certificate(p, box, pair, y, 2) < 0.0) {
+        out.infeasible = true;
+        out.never_active.fill(false);
+        return out;
+      }
     }
-  return false;
+  return out;
 }
+
+bool certainly_infeasible(const SmallQp& p) { return screen(p).infeasible; }
 
 }  // namespace obs_track
