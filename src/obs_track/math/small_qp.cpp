@@ -32,6 +32,42 @@ struct Candidate {
   SmallQpRowVector lambda;
 };
 
+// GA x and GA^T y with the arithmetic of Eigen 3.4's matrix-vector kernels, which `GA * x` and
+// `GA.transpose() * y` call for these dynamic sizes (Eigen/src/Core/products/GeneralMatrixVector.h,
+// SSE2 packets of two doubles, no FMA), without their dispatch, which cost more than the sums at
+// these sizes (issue 15). Column-major GA x: each row's sum from 0, column by column, added to the
+// zeroed result; a single row is an inner product from its first term, which gives the same
+// number. Row-major GA^T y: per output, the even and the odd terms summed apart from 0 (the two
+// lanes), the lanes added, then the last term of an odd count, added to the zeroed result.
+// tests/math/test_small_qp.cpp checks the solver against the former one to the bit.
+ActiveVector times(const ActiveRows& GA, const SmallQpVector& x) {
+  const Eigen::Index k = GA.rows(), n = GA.cols();
+  ActiveVector r(k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    double c = 0.0;
+    for (Eigen::Index l = 0; l < n; ++l) c += GA(i, l) * x[l];
+    r[i] = c * 1.0 + 0.0;
+  }
+  return r;
+}
+
+SmallQpVector transpose_times(const ActiveRows& GA, const ActiveVector& y) {
+  const Eigen::Index k = GA.rows(), n = GA.cols();
+  SmallQpVector r(n);
+  for (Eigen::Index l = 0; l < n; ++l) {
+    double even = 0.0, odd = 0.0;
+    Eigen::Index j = 0;
+    for (; j + 2 <= k; j += 2) {
+      even = GA(j, l) * y[j] + even;
+      odd = GA(j + 1, l) * y[j + 1] + odd;
+    }
+    double c = even + odd;
+    for (; j < k; ++j) c += GA(j, l) * y[j];
+    r[l] = 1.0 * c + 0.0;
+  }
+  return r;
+}
+
 // The equality-constrained optimum on `rows`: z = c + W^{-1} G_A^T lambda / 2 with
 // (G_A W^{-1} G_A^T) lambda = 2 (h_A - G_A c); rejected when G_A is rank-deficient. The same
 // operations, in the same order, as the solver's former dynamic-size version (the results
@@ -58,15 +94,15 @@ void solve_on(const SmallQp& p, const SmallQpVector& winv, const Subset& rows, C
   const ActiveVector d = ldlt.vectorD();
   const double scale = std::max(1.0, M.diagonal().cwiseAbs().maxCoeff());
   if (ldlt.info() != Eigen::Success || (d.array() <= 1e-12 * scale).any()) return;
-  ActiveVector lam = ldlt.solve(2.0 * (hA - GA * p.target));
-  out.z = p.target + 0.5 * winv.cwiseProduct(GA.transpose() * lam);
+  ActiveVector lam = ldlt.solve(2.0 * (hA - times(GA, p.target)));
+  out.z = p.target + 0.5 * winv.cwiseProduct(transpose_times(GA, lam));
   // Iterative refinement: with large multipliers (a relaxed barrier far out of reach, paid for
   // at a high penalty) z is a small difference of large terms, and rounding alone can leave an
   // active bound violated by more than the KKT check's tolerance. Two corrections on the active
   // rows' residual bring it back to rounding of z's own size.
   for (int pass = 0; pass < 2; ++pass) {
-    const ActiveVector dlam = ldlt.solve(2.0 * (hA - GA * out.z));
-    out.z += 0.5 * winv.cwiseProduct(GA.transpose() * dlam);
+    const ActiveVector dlam = ldlt.solve(2.0 * (hA - times(GA, out.z)));
+    out.z += 0.5 * winv.cwiseProduct(transpose_times(GA, dlam));
     lam += dlam;
   }
   for (Eigen::Index r = 0; r < k; ++r) out.lambda[rows.rows[static_cast<std::size_t>(r)]] = lam[r];
