@@ -242,10 +242,11 @@ TEST_CASE("small QP: the screen agrees with the enumeration, near-degenerate pro
           "[small_qp]") {
   // The screen (math/small_qp_screen.hpp) must only ever say "infeasible" where the
   // enumeration it skips would, and the sets it skips (never-active rows, both bounds of one
-  // input) must be sets the enumeration would reject: problems built on the edge, rows whose best value over the box
-  // misses or meets zero by 10^-15 to 10^0 of their size, alone or as a pair crossing near a
-  // corner, 2 or 3 inputs, hard and soft rows, the fallback's penalties. Each is solved with the
-  // certificate and by the former solver (which has none), and must match to the bit.
+  // input) must be sets the enumeration would reject: problems built on the edge, rows whose
+  // best value over the box misses or meets zero by 10^-15 to 10^0 of their size, alone or as
+  // a pair crossing near a corner, 2 or 3 inputs, hard and soft rows, the fallback's penalties.
+  // Each is solved with the screen and by the former solver (which has none), and must match
+  // to the bit.
   test::RandomPoints rng(77);
   int certified = 0, infeasible = 0, feasible = 0, screened_rows = 0;
   for (int trial = 0; trial < 30000; ++trial) {

@@ -113,8 +113,12 @@ bool satisfies_kkt(const SmallQp& p, const Candidate& c) {
   const double lambda_scale = std::max(1.0, c.lambda.cwiseAbs().maxCoeff());
   if ((c.lambda.array() < -kMultiplierTolerance * lambda_scale).any()) return false;
   for (Eigen::Index j = 0; j < p.G.rows(); ++j) {
+    const double residual = p.G.row(j).dot(c.z) - p.h[j];
+    // A row met outright passes whatever its size (the tolerance is negative): its size is
+    // needed only for a row missed.
+    if (residual >= 0.0) continue;
     const double size = 1.0 + std::abs(p.h[j]) + p.G.row(j).cwiseAbs().dot(c.z.cwiseAbs());
-    if (p.G.row(j).dot(c.z) - p.h[j] < -kFeasibilityTolerance * size) return false;
+    if (residual < -kFeasibilityTolerance * size) return false;
   }
   return true;
 }
