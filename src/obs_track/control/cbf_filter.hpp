@@ -76,8 +76,9 @@ class CbfFilter final : public SafetyFilter {
   BarrierList barriers_;
   const Vehicle* vehicle_;
   CbfSolverParams settings_;
-  // Workspaces kept from step to step: with affine conditions (the unicycle) a step through
-  // filter_into() allocates nothing.
+  // Workspaces kept from step to step: with several affine conditions (the unicycle's
+  // several-barrier QP) a step through filter_into() allocates nothing. (One hard barrier goes
+  // through HalfspaceBoxQp, whose dynamic vectors still allocate.)
   std::vector<BarrierCondition> conditions_;
   std::vector<RowSpec> specs_;
 };
