@@ -12,7 +12,7 @@ data="$root/docs/results/data"
 mkdir -p "$data"
 for vehicle in unicycle auv glider; do
   files=()
-  for form in none exponential stopping; do
+  for form in none exponential stopping backup; do
     for fb in state output; do files+=("$dir/${vehicle}_${form}_${fb}.yaml"); done
   done
   if [ "$vehicle" = glider ]; then

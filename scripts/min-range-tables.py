@@ -9,8 +9,9 @@ import math
 import os
 import sys
 
-FORMS = {"none": "no safety barrier", "exponential": "`min_range` (exponential)", "stopping": "`stopping_distance`"}
-KIND = {"none": None, "exponential": "min_range", "stopping": "stopping_distance"}
+FORMS = {"none": "no safety barrier", "exponential": "`min_range` (exponential)", "stopping": "`stopping_distance`",
+         "backup": "`backup_set`"}
+KIND = {"none": None, "exponential": "min_range", "stopping": "stopping_distance", "backup": "backup_set"}
 
 
 def f(x, digits=3):
@@ -31,8 +32,8 @@ def table(path):
     rows = list(csv.DictReader(open(path)))
     out = ["| formulation | feedback | runs lost | unmet samples / run (worst run) | h < 0 on truth / run (worst) "
            "| h < 0 on estimate / run (worst) | true range < bound / run (worst) | least true distance (m), mean / worst "
-           "| mean ‖τ_e‖ (m) | score O_p (s) | controller time / step (µs) |",
-           "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| mean ‖τ_e‖ (m) | score O_p (s) | controller time / step (µs) | filter time / step (µs) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         name = os.path.basename(r["scenario"])
         name = name[:-5] if name.endswith(".yaml") else name
@@ -52,7 +53,8 @@ def table(path):
             f"| {label} | {fb} | {lost} of {seeds} | {unmet} | {pair('safety_true_negative_steps')} | "
             f"{pair('safety_filter_negative_steps')} | {pair('range_below_bound_steps')} | "
             f"{f(num(r, 'range_min_m_mean'))} / {f(num(r, 'range_min_m_min'))} | {f(num(r, 'track_err_mean_m_mean'))} | "
-            f"{f(num(r, 'obs_score_s_mean'), 1)} | {f(num(r, 'controller_time_per_step_us_mean'), 1)} |")
+            f"{f(num(r, 'obs_score_s_mean'), 1)} | {f(num(r, 'controller_time_per_step_us_mean'), 1)} | "
+            f"{f(num(r, 'filter_time_per_step_us_mean'), 1)} |")
     return "\n".join(out)
 
 

@@ -246,12 +246,19 @@ void check_controller(const CrossKeyChecks& c, const Scenario& s) {
 
 bool any_barrier(const BarrierParams& b) {
   return b.det_op.enabled || b.inverse_condition.enabled || b.covariance.enabled || b.min_range.enabled ||
-         b.stopping_distance.enabled;
+         b.stopping_distance.enabled || b.backup_set.enabled;
 }
 
 void check_filter(const CrossKeyChecks& c, const Scenario& s) {
   if (s.filter == FilterKind::cbf && !any_barrier(s.cbf.barriers))
     c.report("filter", "barriers", "filter.barriers: expected at least one barrier enabled with filter.type cbf, got none");
+  // The backup_set rollout: a step within the horizon and at most 10000 steps per rollout (it
+  // runs 7 to 11 times per sample).
+  const BackupSetBarrierParams& backup = s.cbf.barriers.backup_set;
+  c.expect("filter.barriers.backup_set", "step", backup.step, backup.step <= backup.horizon,
+           "a rollout step at most filter.barriers.backup_set.horizon = " + CrossKeyChecks::number(backup.horizon));
+  c.expect("filter.barriers.backup_set", "horizon", backup.horizon, backup.horizon / backup.step <= 10000.0,
+           "at most 10000 rollout steps of filter.barriers.backup_set.step = " + CrossKeyChecks::number(backup.step));
   const CbfSolverParams& solver = s.cbf.solver;
   check_limit(c, "filter.solver", "grid", solver.grid, limits::kMaxFilterGrid,
               std::to_string(solver.grid) + " grid intervals", "an exact QP is solved at each grid point of an active sample");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "obs_track/control/barriers/backup_set_barrier.hpp"
 #include "obs_track/control/barriers/covariance_barrier.hpp"
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
@@ -66,6 +67,11 @@ BarrierList barriers(const Scenario& sc, const Estimator& estimator) {
     const StoppingDistanceBarrierParams& p = b.stopping_distance;
     list.push_back(std::make_unique<StoppingDistanceBarrier>(p.distance, p.buffer, p.gain, softness(p), p.estimate_sigmas,
                                                              p.braking_scale, p.speed_margin));
+  }
+  if (b.backup_set.enabled) {
+    const BackupSetBarrierParams& p = b.backup_set;
+    list.push_back(std::make_unique<BackupSetBarrier>(
+        BackupSetSettings{p.distance, p.buffer, p.estimate_sigmas, p.gain, p.horizon, p.step, p.law}, softness(p)));
   }
   return list;
 }

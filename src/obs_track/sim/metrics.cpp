@@ -56,9 +56,15 @@ const std::vector<MetricColumn>& metric_columns() {
       {"barrier_stopping_distance_left_set_steps", &RunMetrics::barrier_stopping_distance_left_set_steps},
       {"barrier_stopping_distance_slack_max", &RunMetrics::barrier_stopping_distance_slack_max},
       {"barrier_stopping_distance_unmet_steps", &RunMetrics::barrier_stopping_distance_unmet_steps},
+      {"barrier_backup_set_min", &RunMetrics::barrier_backup_set_min},
+      {"barrier_backup_set_violated_steps", &RunMetrics::barrier_backup_set_violated_steps},
+      {"barrier_backup_set_left_set_steps", &RunMetrics::barrier_backup_set_left_set_steps},
+      {"barrier_backup_set_slack_max", &RunMetrics::barrier_backup_set_slack_max},
+      {"barrier_backup_set_unmet_steps", &RunMetrics::barrier_backup_set_unmet_steps},
       {"safety_true_negative_steps", &RunMetrics::safety_true_negative_steps},
       {"safety_filter_negative_steps", &RunMetrics::safety_filter_negative_steps},
       {"range_below_bound_steps", &RunMetrics::range_below_bound_steps},
+      {"filter_time_per_step_us", &RunMetrics::filter_time_per_step_us, ColumnKind::clock},
       {"filter_solver_errors", &RunMetrics::filter_solver_errors},
       {"health_ok", &RunMetrics::health_ok, ColumnKind::diagnostic},
       {"health_covariance_failures", &RunMetrics::health_covariance_failures, ColumnKind::diagnostic},
@@ -98,6 +104,7 @@ MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names, do
   find("covariance", covariance_);
   find("min_range", min_range_);
   find("stopping_distance", stopping_distance_);
+  find("backup_set", backup_set_);
 }
 
 // The trapezoid rule, one point at a time: the same sum, in the same order, as trapezoid().
@@ -134,7 +141,7 @@ void MetricsAccumulator::add(const SampleRecord& s) {
     if (s.safety_filter < 0.0) safety_filter_negative_ += 1;
     if (s.true_range < safety_distance_) range_below_bound_ += 1;
   }
-  for (BarrierState* b : {&det_op_, &inverse_condition_, &covariance_, &min_range_, &stopping_distance_}) {
+  for (BarrierState* b : {&det_op_, &inverse_condition_, &covariance_, &min_range_, &stopping_distance_, &backup_set_}) {
     if (b->index < 0) continue;
     const BarrierReport& r = s.barriers[static_cast<std::size_t>(b->index)];
     b->min = std::min(b->min, r.value);
@@ -166,6 +173,7 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
   m.wall_time_s = timings.total;
   m.controller_time_s = timings.nominal + timings.filter;
   m.controller_time_per_step_us = 1e6 * m.controller_time_s / n;
+  m.filter_time_per_step_us = 1e6 * timings.filter / n;
   m.integrator_steps = static_cast<double>(integrator.steps);
   m.obs_score_gramian_s = c_gramian_.sum;
   m.ekf_pos_var_max_integral_m2s = pos_var_max_.sum;
@@ -194,6 +202,8 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
   barrier(stopping_distance_, m.barrier_stopping_distance_min, m.barrier_stopping_distance_violated_steps,
           m.barrier_stopping_distance_left_set_steps, m.barrier_stopping_distance_slack_max,
           m.barrier_stopping_distance_unmet_steps);
+  barrier(backup_set_, m.barrier_backup_set_min, m.barrier_backup_set_violated_steps, m.barrier_backup_set_left_set_steps,
+          m.barrier_backup_set_slack_max, m.barrier_backup_set_unmet_steps);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const bool safety = !std::isnan(safety_distance_);
   m.safety_true_negative_steps = safety ? safety_true_negative_ : nan;
@@ -218,12 +228,12 @@ std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std
   auto absent_barrier_column = [&](const std::string& column) {
     if (column == "safety_true_negative_steps" || column == "safety_filter_negative_steps" ||
         column == "range_below_bound_steps") {
-      for (const char* kind : {"min_range", "stopping_distance"})
+      for (const char* kind : {"min_range", "stopping_distance", "backup_set"})
         if (std::find(present.begin(), present.end(), kind) != present.end()) return false;
       return true;
     }
     if (!column.starts_with("barrier_")) return false;
-    for (const char* kind : {"det_op", "inverse_condition", "covariance", "min_range", "stopping_distance"}) {
+    for (const char* kind : {"det_op", "inverse_condition", "covariance", "min_range", "stopping_distance", "backup_set"}) {
       if (!column.starts_with(std::string("barrier_") + kind + "_")) continue;
       return std::find(present.begin(), present.end(), kind) == present.end();
     }

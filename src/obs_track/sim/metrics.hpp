@@ -54,10 +54,14 @@ struct RunMetrics {
   double barrier_stopping_distance_min = 0, barrier_stopping_distance_violated_steps = 0,
          barrier_stopping_distance_left_set_steps = 0, barrier_stopping_distance_slack_max = 0,
          barrier_stopping_distance_unmet_steps = 0;
-  // Issue 17, over the safety barriers (min_range, stopping_distance; NaN without one): samples
+  double barrier_backup_set_min = 0, barrier_backup_set_violated_steps = 0, barrier_backup_set_left_set_steps = 0,
+         barrier_backup_set_slack_max = 0, barrier_backup_set_unmet_steps = 0;
+  // Issue 17, over the safety barriers (min_range, stopping_distance, backup_set; NaN without one): samples
   // where the least of their h was negative on the true state and on the filter's state (the
   // estimate under output feedback), and where the true range was below their bound.
   double safety_true_negative_steps = 0, safety_filter_negative_steps = 0, range_below_bound_steps = 0;
+  // The safety filter's share of controller_time_per_step_us (wall clock, us per sample).
+  double filter_time_per_step_us = 0;
   // Samples where the barrier's condition was not met at the applied input (given up on an
   // infeasible step, or a soft barrier's slack used).
   double barrier_det_op_unmet_steps = 0, barrier_inverse_condition_unmet_steps = 0, barrier_covariance_unmet_steps = 0,
@@ -121,7 +125,7 @@ class MetricsAccumulator {
   std::size_t count_ = 0;
   Stats est_, track_, range_;
   Trapezoid c_true_, c_est_, c_full_, c_gramian_, pos_var_max_;
-  BarrierState det_op_, inverse_condition_, covariance_, min_range_, stopping_distance_;
+  BarrierState det_op_, inverse_condition_, covariance_, min_range_, stopping_distance_, backup_set_;
   double safety_distance_;
   double safety_true_negative_ = 0, safety_filter_negative_ = 0, range_below_bound_ = 0;
 };

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "obs_track/math/observability.hpp"
+#include "obs_track/vehicles/glider_backup.hpp"
 #include "obs_track/vehicles/glider_braking.hpp"
 #include "obs_track/vehicles/glider_relative_motion.hpp"
 
@@ -123,6 +124,10 @@ std::optional<RelativeMotion> Glider::steady_turn_motion(const Feedback& feedbac
 
 std::optional<double> Glider::braking_deceleration(const Feedback&) const {
   return glider_braking_deceleration(params_);
+}
+
+std::unique_ptr<BackupModel> Glider::backup_model(const Feedback& feedback, BackupLaw law) const {
+  return glider_backup_model(params_, feedback, law);
 }
 
 }  // namespace obs_track

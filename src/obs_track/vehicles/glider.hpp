@@ -78,6 +78,8 @@ class Glider final : public Vehicle {
   // Measured on the model at the input limits (vehicles/glider_braking.hpp), the same at every
   // state: the worst steady glide's best braking deceleration.
   std::optional<double> braking_deceleration(const Feedback& feedback) const override;
+  // vehicles/glider_backup.hpp.
+  std::unique_ptr<BackupModel> backup_model(const Feedback& feedback, BackupLaw law) const override;
   // roll, pitch, yaw (rad, from R), speed V (m/s) and angle of attack alpha (rad) of the true state.
   std::vector<std::string> derived_names() const override { return {"roll", "pitch", "yaw", "speed", "alpha"}; }
   Eigen::VectorXd derived(const Eigen::VectorXd& x) const override;

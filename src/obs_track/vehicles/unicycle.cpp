@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "obs_track/math/observability.hpp"
+#include "obs_track/vehicles/unicycle_backup.hpp"
 
 namespace obs_track {
 
@@ -127,6 +128,10 @@ RelativeMotion Unicycle::relative_motion(const Feedback& fb) const {
   m.acceleration_gain(0, 1) = -v * sn;
   m.acceleration_gain(1, 1) = v * c;
   return m;
+}
+
+std::unique_ptr<BackupModel> Unicycle::backup_model(const Feedback& feedback, BackupLaw law) const {
+  return unicycle_backup_model(params_, feedback, law);
 }
 
 double Unicycle::full_observability_inverse_condition(const Eigen::VectorXd& x,

@@ -102,6 +102,8 @@ class Unicycle final : public Vehicle {
   RelativeMotion relative_motion(const Feedback& feedback) const override;
   // accel_max: braking on the speed, reversing allowed; turning away is not counted.
   std::optional<double> braking_deceleration(const Feedback&) const override { return params_.accel_max; }
+  // vehicles/unicycle_backup.hpp.
+  std::unique_ptr<BackupModel> backup_model(const Feedback& feedback, BackupLaw law) const override;
   double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
                                               const Eigen::VectorXd& u) const override;
 

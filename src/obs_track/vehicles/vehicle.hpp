@@ -11,6 +11,7 @@
 
 #include "obs_track/sim/ode_system.hpp"
 #include "obs_track/targets/target_path.hpp"
+#include "obs_track/vehicles/backup_model.hpp"
 #include "obs_track/vehicles/relative_motion.hpp"
 
 namespace obs_track {
@@ -84,6 +85,12 @@ class Vehicle {
   // v_c^2 / (2 a_b); docs/model/barriers.md, "Stopping distance"). Default: none (that barrier
   // then refuses the vehicle with a clear error).
   virtual std::optional<double> braking_deceleration(const Feedback& /*feedback*/) const { return std::nullopt; }
+  // The vehicle's own model with the backup law at this feedback, for the backup_set barrier's
+  // rollouts (vehicles/backup_model.hpp). Default: none (that barrier then refuses the vehicle
+  // with a clear error).
+  virtual std::unique_ptr<BackupModel> backup_model(const Feedback& /*feedback*/, BackupLaw /*law*/) const {
+    return nullptr;
+  }
 
   // The inverse condition number of the vehicle's full observability matrix (unicycle: Eq. 19).
   // Quantities derived from the true state that a user wants in the timeseries but the state

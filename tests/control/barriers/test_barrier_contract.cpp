@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "obs_track/sim/rk4_step.hpp"
+#include "obs_track/control/barriers/backup_set_barrier.hpp"
 #include "obs_track/control/barriers/covariance_barrier.hpp"
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
@@ -142,6 +143,24 @@ std::vector<BarrierFixture> barrier_fixtures() {
       {"stopping_distance",
        [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<StoppingDistanceBarrier>(0.3, 0.0, 0.0, s); },
        [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<StoppingDistanceBarrier>(2.0, 0.05, 1.0, s); },
+       1},
+      // The rollout's minimum differentiated by central differences of rollouts: with the law
+      // each law once in each variant.
+      {"backup_set",
+       [](const VehicleFixture&, BarrierSoftness s) {
+         return std::make_unique<BackupSetBarrier>(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 3.0, 0.1, BackupLaw::brake}, s);
+       },
+       [](const VehicleFixture&, BarrierSoftness s) {
+         return std::make_unique<BackupSetBarrier>(BackupSetSettings{2.0, 0.05, 0.0, 1.0, 3.0, 0.1, BackupLaw::turn_away}, s);
+       },
+       1},
+      {"backup_set",
+       [](const VehicleFixture&, BarrierSoftness s) {
+         return std::make_unique<BackupSetBarrier>(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 3.0, 0.1, BackupLaw::turn_away}, s);
+       },
+       [](const VehicleFixture&, BarrierSoftness s) {
+         return std::make_unique<BackupSetBarrier>(BackupSetSettings{2.0, 0.05, 0.0, 1.0, 3.0, 0.1, BackupLaw::brake}, s);
+       },
        1},
       {"covariance",
        [](const VehicleFixture& v, BarrierSoftness s) {

@@ -9,6 +9,7 @@
 
 #include "obs_track/control/cbf_solver_params.hpp"
 #include "obs_track/scenario/key_range.hpp"
+#include "obs_track/vehicles/backup_model.hpp"
 
 namespace obs_track {
 
@@ -66,12 +67,27 @@ struct StoppingDistanceBarrierParams {
   bool soft = false;
   double penalty = 1e4;
 };
+// Issue 17: h_b = least range of a rollout of the vehicle's backup law minus distance, first
+// order (control/barriers/backup_set_barrier.hpp).
+struct BackupSetBarrierParams {
+  bool enabled = false;
+  double distance = 0.3;           // m
+  double buffer = 0.03;            // m, added to distance in the condition (sampled-data margin)
+  double estimate_sigmas = 0.0;    // k: the buffer grows by k sqrt(lambda_max(P_pos)) of the EKF
+  double gain = 1.0;               // 1/s: h_b' + gain h_b >= 0
+  double horizon = 4.0;            // s, the rollout's length
+  double step = 0.1;               // s, the rollout's RK4 step
+  BackupLaw law = BackupLaw::brake;
+  bool soft = false;
+  double penalty = 1e4;
+};
 struct BarrierParams {
   DetOpBarrierParams det_op;
   InverseConditionBarrierParams inverse_condition;
   CovarianceBarrierParams covariance;
   MinRangeBarrierParams min_range;
   StoppingDistanceBarrierParams stopping_distance;
+  BackupSetBarrierParams backup_set;
 };
 
 namespace barrier_bounds {
@@ -151,6 +167,34 @@ void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
                  k.real("speed_margin", p.speed_margin, KeyRange::non_negative.at_most(100.0, "m/s: beyond any vehicle's speed"),
                         "m/s", "v_m: the stopping distance is that of the closing speed v_c + v_m, so that the input "
                         "reaches h also at v_c = 0 (and down to -v_m) and the set can be re-entered; costs v_m^2 / (2 a_b) of range");
+                 declare_softness(k, p);
+               });
+  keys.section("backup_set",
+               "safety kept by a backup controller: h_b = least range of a rollout of the vehicle's backup law "
+               "(and of its straight-line tail beyond the horizon) - distance >= 0; first order: h_b' + gain h_b >= 0, "
+               "h_b' by central differences of rollouts",
+               [&](auto& k) {
+                 auto& p = b.backup_set;
+                 k.boolean("enabled", p.enabled, "enforce this barrier");
+                 k.real("distance", p.distance, kDistance, "m", "least distance to the target on the filter's position");
+                 k.real("buffer", p.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
+                        "added to distance in the condition only: the sampled-data margin");
+                 k.real("estimate_sigmas", p.estimate_sigmas,
+                        KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
+                        "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
+                 k.real("gain", p.gain, kRate, "1/s", "class-K gain of the first-order condition h_b' + gain h_b >= 0");
+                 k.real("horizon", p.horizon, KeyRange::positive.at_most(600.0, "s: ten minutes of rollout per sample"), "s",
+                        "length of the backup rollout; at least the vehicle's time to come to rest under the law");
+                 k.real("step", p.step, KeyRange::positive.at_most(10.0, "s: far beyond any vehicle's time scale"), "s",
+                        "RK4 step of the rollout, the backup law held over each; at most horizon, "
+                        "horizon / step at most 10000");
+                 k.choice("law", p.law, kBackupLaws,
+                          "the backup law: brake (shed the speed at the deceleration limit and stay at rest; the glider: "
+                          "buoyancy and moving mass reversed against its vertical motion) or turn_away (brake and turn "
+                          "away from the target at the turn limit, the AUV's heave away from the target's depth; the "
+                          "glider: buoyancy away from the target's depth, tail at its limit turning away) or match (take up the "
+                          "target's velocity, relative rest; the glider: buoyancy away from its depth, tail turning onto "
+                          "its course)");
                  declare_softness(k, p);
                });
 }

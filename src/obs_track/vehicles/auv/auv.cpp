@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "obs_track/math/observability.hpp"
+#include "obs_track/vehicles/auv/auv_backup.hpp"
 
 namespace obs_track {
 
@@ -125,6 +126,10 @@ RelativeMotion Auv::relative_motion(const Feedback& fb) const {
   m.acceleration_gain(1, 0) = sn;
   m.acceleration_gain(1, 1) = v * c;
   return m;
+}
+
+std::unique_ptr<BackupModel> Auv::backup_model(const Feedback& feedback, BackupLaw law) const {
+  return auv_backup_model(params_, feedback, law);
 }
 
 }  // namespace obs_track

@@ -66,6 +66,8 @@ class Auv final : public Vehicle {
   // accel_max: braking on the surge speed, reversing allowed; turning away is not counted, and
   // the heave needs none (dz/dt is commanded directly).
   std::optional<double> braking_deceleration(const Feedback&) const override { return params_.accel_max; }
+  // vehicles/auv/auv_backup.hpp.
+  std::unique_ptr<BackupModel> backup_model(const Feedback& feedback, BackupLaw law) const override;
 
  private:
   AuvParams params_;

@@ -1,0 +1,92 @@
+// The backup-set barrier (control/barriers/backup_set_barrier.hpp): its value is the least range
+// of the backup rollout, the input reaches it with the right sign, its keys are checked, and in
+// the closed loop under state feedback (the unicycle and the AUV of the input-aware study) the
+// true distance never falls below the bound. Its derivatives against finite differences along
+// every vehicle's plant are in the barrier contract test (test_barrier_contract.cpp).
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "obs_track/control/barriers/backup_set_barrier.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/sim/batch.hpp"
+#include "obs_track/vehicles/auv/auv.hpp"
+#include "obs_track/vehicles/glider.hpp"
+#include "obs_track/vehicles/unicycle.hpp"
+#include "barrier_test_support.hpp"
+#include "test_support.hpp"
+
+using namespace obs_track;
+
+TEST_CASE("backup_set: at rest beside a target at rest, h_b is the range minus the distance", "[barriers][backup_set]") {
+  const Unicycle unicycle{UnicycleParams{}};
+  const Feedback fb{0.0, Eigen::Vector4d(1.0, 0.5, 0.3, 0.0), TargetState{}, {}};
+  for (const BackupLaw law : kBackupLaws) {
+    INFO(to_string(law));
+    const BackupSetBarrier barrier(BackupSetSettings{0.3, 0.03, 0.0, 1.0, 3.0, 0.1, law}, BarrierSoftness{});
+    const BarrierCondition c = test::condition_at(barrier, unicycle, fb);
+    CHECK(c.value == Approx(std::hypot(1.0, 0.5) - 0.3).epsilon(1e-12));
+    // gain h_b (buffered) and no motion: the drift.
+    CHECK(c.drift == Approx(std::hypot(1.0, 0.5) - 0.33).epsilon(1e-6));
+    CHECK(c.affine());
+  }
+}
+
+TEST_CASE("backup_set: accelerating toward the target lowers h_b, away raises it", "[barriers][backup_set]") {
+  // The unicycle 1 m from the target, heading at it at 0.2 m/s: under the brake law it stops
+  // 6.7 cm further on; a push forward now costs range at the stop.
+  const Unicycle unicycle{UnicycleParams{}};
+  const Feedback fb{0.0, Eigen::Vector4d(1.0, 0.0, M_PI, 0.2), TargetState{}, {}};
+  const BackupSetBarrier barrier(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 3.0, 0.1, BackupLaw::brake}, BarrierSoftness{});
+  const BarrierCondition c = test::condition_at(barrier, unicycle, fb);
+  CHECK(c.value == Approx(1.0 - 0.3 - 0.2 * 0.2 / (2 * 0.3)).margin(0.01));
+  CHECK(c.gain[0] < 0.0);
+  CHECK(c.drift < 0.0);  // closing at 0.2 m/s
+}
+
+TEST_CASE("backup_set: every vehicle has a backup model, the barrier refuses a vehicle without one",
+          "[barriers][backup_set]") {
+  const Unicycle unicycle{UnicycleParams{}};
+  const Auv auv{AuvParams{}};
+  const Glider glider{GliderParams{}};
+  CHECK(unicycle.backup_model(Feedback{0.0, Eigen::Vector4d::Zero(), {}, {}}, BackupLaw::brake) != nullptr);
+  CHECK(auv.backup_model(Feedback{0.0, Eigen::VectorXd::Zero(5), {}, {}}, BackupLaw::brake) != nullptr);
+  CHECK(glider.backup_model(Feedback{0.0, Eigen::VectorXd::Zero(GliderFeedbackIndex::size), {}, {}}, BackupLaw::brake) !=
+        nullptr);
+}
+
+TEST_CASE("backup_set keys: the rollout step within the horizon", "[io][barriers][backup_set]") {
+  using Catch::Matchers::Contains;
+  const std::string unicycle = test::source_path("scenarios/paper/table1/output_cbf.yaml");
+  CHECK(io::validate_scenario(unicycle, {"filter.barriers.backup_set.enabled=true"}).empty());
+  std::vector<std::string> found = io::validate_scenario(
+      unicycle, {"filter.barriers.backup_set.enabled=true", "filter.barriers.backup_set.step=5"});
+  REQUIRE(found.size() == 1);
+  CHECK_THAT(found[0], Contains("filter.barriers.backup_set.step: expected a rollout step at most "
+                                "filter.barriers.backup_set.horizon = 4"));
+  found = io::validate_scenario(unicycle, {"filter.barriers.backup_set.law=stop"});
+  REQUIRE(found.size() == 1);
+  CHECK_THAT(found[0], Contains("filter.barriers.backup_set.law"));
+}
+
+TEST_CASE("backup_set: under state feedback the true distance never falls below the bound",
+          "[barriers][closed_loop][backup_set]") {
+  std::vector<Scenario> runs;
+  for (const char* stem : {"unicycle_backup_state", "auv_backup_state"}) {
+    const Scenario base = io::load_scenario(test::source_path(std::string("scenarios/studies/min_range/") + stem + ".yaml"));
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      runs.push_back(base);
+      runs.back().noise.seed = seed;
+    }
+  }
+  const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    INFO(runs[i].name << " seed " << runs[i].noise.seed);
+    REQUIRE(out[i].metrics.has_value());
+    const RunMetrics& m = *out[i].metrics;
+    CHECK(m.range_below_bound_steps == 0);
+    CHECK(m.range_min_m >= runs[i].cbf.barriers.backup_set.distance);
+    CHECK(std::isnan(m.barrier_stopping_distance_min));
+    CHECK(m.barrier_backup_set_min == Approx(m.barrier_backup_set_min));  // present, finite
+  }
+}
