@@ -88,6 +88,17 @@ filter:                       # safety filter on the nominal input
       speed_margin: 0.05      # m/s, v_m: the stopping distance is that of the closing speed v_c + v_m, so that the input reaches h also at v_c = 0 (and down to -v_m) and the set can be re-entered; costs v_m^2 / (2 a_b) of range ([0, 100])
       soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
       penalty: 10000.0        # weight of the slack squared (> 0)
+    backup_set:               # safety kept by a backup controller: h_b = least range of a rollout of the vehicle's backup law (and of its straight-line tail beyond the horizon) - distance >= 0; first order: h_b' + gain h_b >= 0, h_b' by central differences of rollouts
+      enabled: false          # enforce this barrier (true or false)
+      distance: 0.3           # m, least distance to the target on the filter's position ((0, 10000])
+      buffer: 0.03            # m, added to distance in the condition only: the sampled-data margin ([0, 10000])
+      estimate_sigmas: 0.0    # k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos)) ([0, 100])
+      gain: 1.0               # 1/s, class-K gain of the first-order condition h_b' + gain h_b >= 0 ((0, 1000])
+      horizon: 4.0            # s, length of the backup rollout; at least the vehicle's time to come to rest under the law ((0, 600])
+      step: 0.1               # s, RK4 step of the rollout, the backup law held over each; at most horizon, horizon / step at most 10000 ((0, 10])
+      law: brake              # the backup law: brake (shed the speed at the deceleration limit and stay at rest; the glider: buoyancy and moving mass reversed against its vertical motion) or turn_away (brake and turn away from the target at the turn limit, the AUV's heave away from the target's depth; the glider: buoyancy away from the target's depth, tail at its limit turning away) or match (take up the target's velocity, relative rest; the glider: buoyancy away from its depth, tail turning onto its course) (one of brake, turn_away, match)
+      soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
+      penalty: 10000.0        # weight of the slack squared (> 0)
   solver:                     # the CBF filter's solver: exact QP for affine conditions, grid then SLSQP for curved ones
     weighting: unit           # how the objective weighs an input's change: unit (in its own units, paper Eq. 17) or box (divided by its largest bound; for inputs of different scales) (one of unit, box)
     grid: 48                  # intervals, intervals of the grid over each input a condition is curved in, before SLSQP polishes the best point (integer >= 1)
