@@ -2,7 +2,8 @@
 """The tables of docs/results/min-range-input-aware.md from the study's CSVs.
 
 Usage: min-range-tables.py DATA_DIR   (reads min_range_{unicycle,auv,glider}.csv written by
-scripts/min-range-study.sh; prints markdown). Every number comes from those files: the mean over
+scripts/min-range-study.sh, and min_range_<vehicle>_backup.csv where the backup_set rows were run
+on their own; prints markdown). Every number comes from those files: the mean over
 the completed runs, or the worst seed (max or min) where the column says so."""
 import csv
 import math
@@ -30,6 +31,11 @@ def num(row, key):
 
 def table(path):
     rows = list(csv.DictReader(open(path)))
+    # The backup_set rows when the study ran them on their own (min-range-study.sh ... backup).
+    extra = path[:-4] + "_backup.csv"
+    if os.path.exists(extra):
+        rows = [r for r in rows if "_backup_" not in os.path.basename(r["scenario"])]
+        rows += list(csv.DictReader(open(extra)))
     out = ["| formulation | feedback | runs lost | unmet samples / run (worst run) | h < 0 on truth / run (worst) "
            "| h < 0 on estimate / run (worst) | true range < bound / run (worst) | least true distance (m), mean / worst "
            "| mean ‖τ_e‖ (m) | score O_p (s) | controller time / step (µs) | filter time / step (µs) |",

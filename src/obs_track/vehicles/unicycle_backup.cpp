@@ -20,10 +20,12 @@ Eigen::Vector2d match_input(double psi, double v, const Eigen::Vector3d& target_
   const double c = std::cos(psi), s = std::sin(psi);
   const double along = c * target_velocity.x() + s * target_velocity.y();
   const double across = c * target_velocity.y() - s * target_velocity.x();
-  // The heading error onto v_t's line, in (-pi/2, pi/2]: atan(across / along), 0 at rest.
-  const double error = along == 0.0 && across == 0.0 ? 0.0 : std::atan(across / (along == 0.0 ? 1e-300 : along));
+  // sin(2 e), e the angle from the heading to v_t: continuous in the state (a law that jumps
+  // makes h_b jump), zero on v_t's line forward and reversing, of the sign that turns onto the
+  // nearer of the two. (0.01 m/s)^2 keeps it finite for a target at rest.
+  const double turn = 2.0 * along * across / (along * along + across * across + 1e-4);
   return Eigen::Vector2d(std::clamp((along - v) / step, -accel_max, accel_max),
-                         std::clamp(2.0 * error, -turn_rate_max, turn_rate_max));
+                         std::clamp(2.0 * turn, -turn_rate_max, turn_rate_max));
 }
 
 namespace {

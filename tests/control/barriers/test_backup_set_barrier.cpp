@@ -55,6 +55,42 @@ TEST_CASE("backup_set: every vehicle has a backup model, the barrier refuses a v
         nullptr);
 }
 
+TEST_CASE("backup_set: where h_b >= 0 the backup input itself meets the condition", "[barriers][backup_set]") {
+  // Along the backup law the rollout from the next state is the tail of this one, so h_b does
+  // not decrease: the filter's problem has a box point that meets the condition (up to the
+  // rollout's step). Random unicycle and AUV states near a target at constant velocity, the law
+  // brake and match (their terminal sets are invariant under that prediction).
+  const Unicycle unicycle{UnicycleParams{}};
+  const Auv auv{AuvParams{}};
+  test::RandomPoints rng(5);
+  double worst = 0.0;
+  int checked = 0;
+  for (const BackupLaw law : {BackupLaw::brake, BackupLaw::match}) {
+    const BackupSetBarrier barrier(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 4.0, 0.1, law}, BarrierSoftness{});
+    for (int trial = 0; trial < 200; ++trial) {
+      const bool planar = trial % 2 == 0;
+      const Vehicle& vehicle = planar ? static_cast<const Vehicle&>(unicycle) : static_cast<const Vehicle&>(auv);
+      TargetState target{Eigen::Vector2d::Zero(), Eigen::Vector2d(rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15)),
+                         Eigen::Vector2d::Zero(), 2.0};
+      Eigen::VectorXd state(planar ? 4 : 5);
+      state.head<4>() << rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-3, 3), rng.uniform(-0.25, 0.25);
+      if (!planar) state[4] = 2.0 + rng.uniform(-0.5, 0.5);
+      const Feedback fb{0.0, state, target, {}};
+      const BarrierCondition c = test::condition_at(barrier, vehicle, fb);
+      if (c.value < 0.02) continue;
+      const std::unique_ptr<BackupModel> model = vehicle.backup_model(fb, law);
+      const Eigen::VectorXd x0 = model->initial_state();
+      Eigen::VectorXd u;
+      model->backup_input(x0, x0.head<3>(), Eigen::Vector3d(target.velocity.x(), target.velocity.y(), 0.0), 0.1, u);
+      worst = std::min(worst, c.at(u));
+      ++checked;
+    }
+  }
+  INFO("states checked " << checked << ", least condition at the backup input " << worst << " m/s");
+  CHECK(checked >= 100);
+  CHECK(worst >= -0.02);
+}
+
 TEST_CASE("backup_set keys: the rollout step within the horizon", "[io][barriers][backup_set]") {
   using Catch::Matchers::Contains;
   const std::string unicycle = test::source_path("scenarios/paper/table1/output_cbf.yaml");

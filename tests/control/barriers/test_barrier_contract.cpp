@@ -162,6 +162,14 @@ std::vector<BarrierFixture> barrier_fixtures() {
          return std::make_unique<BackupSetBarrier>(BackupSetSettings{2.0, 0.05, 0.0, 1.0, 3.0, 0.1, BackupLaw::brake}, s);
        },
        1},
+      {"backup_set",
+       [](const VehicleFixture&, BarrierSoftness s) {
+         return std::make_unique<BackupSetBarrier>(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 3.0, 0.1, BackupLaw::match}, s);
+       },
+       [](const VehicleFixture&, BarrierSoftness s) {
+         return std::make_unique<BackupSetBarrier>(BackupSetSettings{2.0, 0.05, 0.0, 1.0, 3.0, 0.1, BackupLaw::match}, s);
+       },
+       1},
       {"covariance",
        [](const VehicleFixture& v, BarrierSoftness s) {
          return std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.02, 0.5, s);
