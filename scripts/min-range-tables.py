@@ -38,8 +38,15 @@ def table(path):
         rows += list(csv.DictReader(open(extra)))
     out = ["| formulation | feedback | runs lost | unmet samples / run (worst run) | h < 0 on truth / run (worst) "
            "| h < 0 on estimate / run (worst) | true range < bound / run (worst) | least true distance (m), mean / worst "
-           "| mean ‖τ_e‖ (m) | score O_p (s) | controller time / step (µs) | filter time / step (µs) |",
+           "| mean ‖τ_e‖ (m) | score O_p (s) | controller time / step (µs) | safety barrier's time / step (µs) |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    # The safety barrier's share of the controller's time: the row's time minus that of the row
+    # without a safety barrier (nominal and det_op) under the same feedback.
+    reference = {}
+    for r in rows:
+        base = os.path.basename(r["scenario"])
+        if "_none_" in base:
+            reference["output" if "_output" in base else "state"] = num(r, "controller_time_per_step_us_mean")
     for r in rows:
         name = os.path.basename(r["scenario"])
         name = name[:-5] if name.endswith(".yaml") else name
@@ -60,7 +67,7 @@ def table(path):
             f"{pair('safety_filter_negative_steps')} | {pair('range_below_bound_steps')} | "
             f"{f(num(r, 'range_min_m_mean'))} / {f(num(r, 'range_min_m_min'))} | {f(num(r, 'track_err_mean_m_mean'))} | "
             f"{f(num(r, 'obs_score_s_mean'), 1)} | {f(num(r, 'controller_time_per_step_us_mean'), 1)} | "
-            f"{f(num(r, 'filter_time_per_step_us_mean'), 1)} |")
+            f"{f(num(r, 'controller_time_per_step_us_mean') - reference.get(fb, float('nan')), 1) if kind else '-'} |")
     return "\n".join(out)
 
 

@@ -64,7 +64,6 @@ const std::vector<MetricColumn>& metric_columns() {
       {"safety_true_negative_steps", &RunMetrics::safety_true_negative_steps},
       {"safety_filter_negative_steps", &RunMetrics::safety_filter_negative_steps},
       {"range_below_bound_steps", &RunMetrics::range_below_bound_steps},
-      {"filter_time_per_step_us", &RunMetrics::filter_time_per_step_us, ColumnKind::clock},
       {"filter_solver_errors", &RunMetrics::filter_solver_errors},
       {"health_ok", &RunMetrics::health_ok, ColumnKind::diagnostic},
       {"health_covariance_failures", &RunMetrics::health_covariance_failures, ColumnKind::diagnostic},
@@ -173,7 +172,6 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
   m.wall_time_s = timings.total;
   m.controller_time_s = timings.nominal + timings.filter;
   m.controller_time_per_step_us = 1e6 * m.controller_time_s / n;
-  m.filter_time_per_step_us = 1e6 * timings.filter / n;
   m.integrator_steps = static_cast<double>(integrator.steps);
   m.obs_score_gramian_s = c_gramian_.sum;
   m.ekf_pos_var_max_integral_m2s = pos_var_max_.sum;

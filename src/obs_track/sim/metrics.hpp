@@ -60,8 +60,6 @@ struct RunMetrics {
   // where the least of their h was negative on the true state and on the filter's state (the
   // estimate under output feedback), and where the true range was below their bound.
   double safety_true_negative_steps = 0, safety_filter_negative_steps = 0, range_below_bound_steps = 0;
-  // The safety filter's share of controller_time_per_step_us (wall clock, us per sample).
-  double filter_time_per_step_us = 0;
   // Samples where the barrier's condition was not met at the applied input (given up on an
   // infeasible step, or a soft barrier's slack used).
   double barrier_det_op_unmet_steps = 0, barrier_inverse_condition_unmet_steps = 0, barrier_covariance_unmet_steps = 0,

@@ -8,7 +8,8 @@
 //
 // r_k the 3D range at the rollout's nodes t + k step (k = 0..N, N = horizon / step; node 0 is
 // the range now), the target predicted with its known velocity and acceleration held over the
-// horizon. r_tail is the terminal set: beyond the horizon the relative velocity is held (the
+// horizon; at an interior least node, the vertex of the parabola through it and its neighbours
+// (the closest approach between nodes). r_tail is the terminal set: beyond the horizon the relative velocity is held (the
 // vehicle at rest under `brake`, the target at its velocity at the horizon), so the least range
 // over the infinite tail is closed-form, the closest approach of a straight line. A vehicle at
 // rest with a target at constant velocity stays on that line: the set is invariant, and h_b >= 0
