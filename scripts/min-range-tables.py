@@ -2,15 +2,17 @@
 """The tables of docs/results/min-range-input-aware.md from the study's CSVs.
 
 Usage: min-range-tables.py DATA_DIR   (reads min_range_{unicycle,auv,glider}.csv written by
-scripts/min-range-study.sh; prints markdown). Every number comes from those files: the mean over
+scripts/min-range-study.sh, and min_range_<vehicle>_backup.csv where the backup_set rows were run
+on their own; prints markdown). Every number comes from those files: the mean over
 the completed runs, or the worst seed (max or min) where the column says so."""
 import csv
 import math
 import os
 import sys
 
-FORMS = {"none": "no safety barrier", "exponential": "`min_range` (exponential)", "stopping": "`stopping_distance`"}
-KIND = {"none": None, "exponential": "min_range", "stopping": "stopping_distance"}
+FORMS = {"none": "no safety barrier", "exponential": "`min_range` (exponential)", "stopping": "`stopping_distance`",
+         "backup": "`backup_set`"}
+KIND = {"none": None, "exponential": "min_range", "stopping": "stopping_distance", "backup": "backup_set"}
 
 
 def f(x, digits=3):
@@ -29,10 +31,22 @@ def num(row, key):
 
 def table(path):
     rows = list(csv.DictReader(open(path)))
+    # The backup_set rows when the study ran them on their own (min-range-study.sh ... backup).
+    extra = path[:-4] + "_backup.csv"
+    if os.path.exists(extra):
+        rows = [r for r in rows if "_backup_" not in os.path.basename(r["scenario"])]
+        rows += list(csv.DictReader(open(extra)))
     out = ["| formulation | feedback | runs lost | unmet samples / run (worst run) | h < 0 on truth / run (worst) "
            "| h < 0 on estimate / run (worst) | true range < bound / run (worst) | least true distance (m), mean / worst "
-           "| mean ‖τ_e‖ (m) | score O_p (s) | controller time / step (µs) |",
-           "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| mean ‖τ_e‖ (m) | score O_p (s) | controller time / step (µs) | safety barrier's time / step (µs) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    # The safety barrier's share of the controller's time: the row's time minus that of the row
+    # without a safety barrier (nominal and det_op) under the same feedback.
+    reference = {}
+    for r in rows:
+        base = os.path.basename(r["scenario"])
+        if "_none_" in base:
+            reference["output" if "_output" in base else "state"] = num(r, "controller_time_per_step_us_mean")
     for r in rows:
         name = os.path.basename(r["scenario"])
         name = name[:-5] if name.endswith(".yaml") else name
@@ -52,7 +66,8 @@ def table(path):
             f"| {label} | {fb} | {lost} of {seeds} | {unmet} | {pair('safety_true_negative_steps')} | "
             f"{pair('safety_filter_negative_steps')} | {pair('range_below_bound_steps')} | "
             f"{f(num(r, 'range_min_m_mean'))} / {f(num(r, 'range_min_m_min'))} | {f(num(r, 'track_err_mean_m_mean'))} | "
-            f"{f(num(r, 'obs_score_s_mean'), 1)} | {f(num(r, 'controller_time_per_step_us_mean'), 1)} |")
+            f"{f(num(r, 'obs_score_s_mean'), 1)} | {f(num(r, 'controller_time_per_step_us_mean'), 1)} | "
+            f"{f(num(r, 'controller_time_per_step_us_mean') - reference.get(fb, float('nan')), 1) if kind else '-'} |")
     return "\n".join(out)
 
 
