@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -217,7 +219,7 @@ TEST_CASE("a bad track file is a located error naming the file, the line and wha
     const char* expected;
   };
   const std::vector<Case> cases{
-      {"missing", "", "no such file"},
+      {"missing", "", "cannot read the track file (No such file or directory)"},
       {"unknown column", "t,x,y,speed\n0,0,0,1\n20,1,1,1\n", "unknown column 'speed'"},
       {"non-increasing time", "t,x,y\n0,0,0\n5,1,1\n5,2,2\n20,3,3\n", "track.csv:4: t must increase"},
       {"NaN", "t,x,y\n0,0,0\n5,nan,1\n20,3,3\n", "track.csv:3: x: expected a finite number, got 'nan'"},
@@ -226,6 +228,14 @@ TEST_CASE("a bad track file is a located error naming the file, the line and wha
       {"starts late", "t,x,y\n1,0,0\n50,1,1\n", "the track covers t = 1 to 50 s"},
       {"wrong count", "t,x,y\n0,0,0\n5,1\n20,1,1\n", "track.csv:3: expected 3 values, got 2"},
       {"no header", "0,0,0\n5,1,1\n", "unknown column '0'"},
+      // Values within the keyed paths' ranges only (issue 13, class 3): each of these passed
+      // validation and failed the run after it started (exit 3), or ran with a target 1e9 m deep.
+      {"far", "t,x,y\n0,0,0\n5,1e300,1\n20,3,3\n", "track.csv:3: x: expected a number in [-1e+06, 1e+06]"},
+      {"too deep", "t,x,y,z\n0,0,0,1\n20,1,1,1e9\n", "track.csv:3: z: expected a number in [0, 11000]"},
+      {"late", "t,x,y\n0,0,0\n1e300,1,1\n", "track.csv:3: t: expected a number in [-1e+07, 1e+07]"},
+      {"too fast", "t,x,y\n0,0,0\n1e-300,1,0\n20,3,3\n", "track.csv:3: the horizontal distance from the previous fix is 1 m"},
+      {"dives too fast", "t,x,y,z\n0,0,0,0\n1,0,0,500\n20,3,3,500\n", "track.csv:3: the change of depth from the previous fix is 500 m"},
+      {"empty", "t", "expected the header 't,x,y' or 't,x,y,z', got 't'"},
   };
   for (const Case& c : cases) {
     INFO(c.what);
@@ -236,6 +246,27 @@ TEST_CASE("a bad track file is a located error naming the file, the line and wha
     CHECK_THAT(problems[0], Contains("s.yaml:6:9: target.file: "));
     CHECK_THAT(problems[0], Contains(c.expected));
   }
+  // Not a regular file: a FIFO (no writer: reading it would block), a directory, a device;
+  // refused on the opened descriptor, before reading.
+  fs::remove(dir.path() / "track.csv");
+  REQUIRE(::mkfifo((dir.path() / "track.csv").c_str(), 0600) == 0);
+  for (const auto& [file, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"track.csv", "it is a FIFO or pipe, not a regular file"},
+           {".", "it is a directory"},
+           {"/dev/zero", "it is a character device, not a regular file"}}) {
+    INFO(file);
+    const std::string special = dir.write("special.yaml", "schema_version: 1\nvehicle:\n  type: unicycle\ntarget:\n"
+                                                          "  type: recorded\n  file: '" + file + "'\n");
+    const std::vector<std::string> problems = obs_track::io::validate_scenario(special);
+    REQUIRE(problems.size() == 1);
+    CHECK_THAT(problems[0], Contains("special.yaml:6:9: target.file: "));
+    CHECK_THAT(problems[0], Contains("cannot read the track file (" + expected + ")"));
+  }
+  fs::remove(dir.path() / "track.csv");
+  // A UTF-8 byte-order mark before the header (spreadsheet programs write one) is read past;
+  // CRLF line ends and blanks around the cells too.
+  dir.write("track.csv", "\xEF\xBB\xBFt, x ,y\r\n0,0,0\r\n20,1,1\r\n");
+  CHECK(obs_track::io::validate_scenario(scenario).empty());
   // No file key at all.
   const std::string without = dir.write("w.yaml", "schema_version: 1\nvehicle:\n  type: unicycle\ntarget:\n  type: recorded\n");
   const std::vector<std::string> problems = obs_track::io::validate_scenario(without);

@@ -1,14 +1,13 @@
 #include "obs_track/targets/recorded_track.hpp"
 
-#include <stdexcept>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <system_error>
+#include <stdexcept>
+#include <variant>
+
+#include "obs_track/io/input_file.hpp"
 
 namespace obs_track {
 namespace {
@@ -34,24 +33,45 @@ std::optional<double> parse_number(const std::string& text) {
   return value;
 }
 
+// The ranges of a fix: those of the keyed paths' keys (target_bounds.hpp), so that a file can
+// no more break the numerics than a key can (a fix at 1e300 m, or two fixes 1 m apart in 1e-300
+// s, made the spline's slopes overflow and failed the run only after it started); and t within
+// simulation.duration's bound.
+constexpr KeyRange kTime = KeyRange::within(1e7, "s: as simulation.duration");
+
+std::string range_problem(const std::string& column, double value, const KeyRange& range) {
+  std::ostringstream m;
+  m << column << ": expected a number" << range.text() << " (" << range.why << "), got " << value;
+  return m.str();
+}
+
+// The speed between two fixes (the chord's), against the keyed paths' speed bound.
+std::optional<std::string> chord_problem(const char* what, double distance, double dt) {
+  const double limit = target_bounds::kSpeed.max;
+  if (!(distance > limit * dt)) return std::nullopt;
+  std::ostringstream m;
+  m << "the " << what << " from the previous fix is " << distance << " m in " << dt
+    << " s, faster than the limit of " << limit << " m/s (" << target_bounds::kSpeed.why << ")";
+  return m.str();
+}
+
 }  // namespace
 
 std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, std::size_t max_bytes) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) return TrackProblem{0, "no such file"};
-  if (!fs::is_regular_file(status)) return TrackProblem{0, "not a regular file"};
-  if (fs::file_size(path, ec) > max_bytes) {
-    return TrackProblem{0, "larger than " + std::to_string(max_bytes >> 20) + " MiB"};
+  // The descriptor's type and size, checked before reading (io/input_file.hpp): a FIFO, a device
+  // or a file swapped in after a check of the path is refused, never read forever.
+  std::variant<std::string, io::InputFileProblem> file = io::read_input_file(path, max_bytes);
+  if (const auto* problem = std::get_if<io::InputFileProblem>(&file)) {
+    return TrackProblem{0, "cannot read the track file (" + problem->reason + ")"};
   }
-  std::ifstream in(path);
-  if (!in) return TrackProblem{0, "cannot be read"};
+  std::istringstream in(std::get<std::string>(file));
   std::string line;
   std::size_t number = 0;
   // Header: t, x, y and optionally z, in that order.
   while (std::getline(in, line)) {
     ++number;
+    // A UTF-8 byte-order mark, which spreadsheet programs write before the first header.
+    if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.find_first_not_of(" \t\r") != std::string::npos) break;
   }
   const std::vector<std::string> header = split(line);
@@ -65,6 +85,7 @@ std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, 
       return TrackProblem{number, "unknown column '" + header[i] + "' (expected the header 't,x,y' or 't,x,y,z')"};
     }
   }
+  const KeyRange* ranges[4] = {&kTime, &target_bounds::kPlace, &target_bounds::kPlace, &target_bounds::kDepth};
   TrackData data;
   while (std::getline(in, line)) {
     ++number;
@@ -78,14 +99,21 @@ std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, 
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::optional<double> value = parse_number(cells[i]);
       if (!value) return TrackProblem{number, header[i] + ": expected a finite number, got '" + cells[i] + "'"};
+      if (!ranges[i]->contains(*value)) return TrackProblem{number, range_problem(header[i], *value, *ranges[i])};
       v[i] = *value;
     }
-    if (!data.t.empty() && !(v[0] > data.t.back())) {
-      std::ostringstream m;
-      m << "t must increase from row to row, got " << v[0] << " after " << data.t.back();
-      return TrackProblem{number, m.str()};
+    if (!data.t.empty()) {
+      if (!(v[0] > data.t.back())) {
+        std::ostringstream m;
+        m << "t must increase from row to row, got " << v[0] << " after " << data.t.back();
+        return TrackProblem{number, m.str()};
+      }
+      const double dt = v[0] - data.t.back();
+      if (auto p = chord_problem("horizontal distance", std::hypot(v[1] - data.x.back(), v[2] - data.y.back()), dt))
+        return TrackProblem{number, *p};
+      if (with_z)
+        if (auto p = chord_problem("change of depth", std::abs(v[3] - data.z.back()), dt)) return TrackProblem{number, *p};
     }
-    if (with_z && v[3] < 0.0) return TrackProblem{number, "z: expected a depth >= 0 (positive down)"};
     data.t.push_back(v[0]);
     data.x.push_back(v[1]);
     data.y.push_back(v[2]);

@@ -44,8 +44,10 @@ struct TrackProblem {
   std::string message;
 };
 
-// Reads and checks a track file: a header of known columns, at least two rows, finite numbers,
-// t strictly increasing. The file must be a regular file of at most `max_bytes`.
+// Reads and checks a track file: a header of known columns, at least two rows, finite numbers
+// within the keyed paths' ranges (x, y within 1e6 m, z a depth of at most 1.1e4 m, t within
+// 1e7 s), t strictly increasing, and at most 100 m/s between fixes (the keyed paths' speed
+// bound). The file must be a regular file of at most `max_bytes` (checked on the descriptor).
 std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, std::size_t max_bytes = 64u << 20);
 
 class RecordedTrack : public TargetPath {
