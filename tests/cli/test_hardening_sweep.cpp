@@ -113,6 +113,30 @@ TEST_CASE("hardening 6: a deleted plan.csv or an edited result.csv cannot pass o
   fs::remove_all(dir);
 }
 
+TEST_CASE("hardening 6: an edited track file of a recorded target cannot pass old results as new", "[sweep_cli][hardening]") {
+  // The run's scenario names the track by its path only; its hash must still see the fixes.
+  const fs::path dir = scratch("h6track");
+  fs::create_directories(dir);
+  const auto write_track = [&](double x_end) {
+    std::ofstream(dir / "track.csv", std::ios::trunc) << "t,x,y\n0,0,0\n20," << x_end << ",0\n";
+  };
+  write_track(1.0);
+  std::ofstream(dir / "base.yaml") << "schema_version: 1\nvehicle:\n  type: unicycle\ntarget:\n  type: recorded\n"
+                                      "  file: track.csv\n";
+  std::ofstream(dir / "s.yaml") << "sweep_version: 1\nbase: base.yaml\ntimeseries: false\nseeds: 1-2\n"
+                                   "set: {simulation.duration: 1}\naxes:\n  - filter.type: [none, cbf]\n";
+  const fs::path out = dir / "out";
+  REQUIRE(cli(sweep(dir / "s.yaml", out)).code == 0);
+  CHECK_THAT(cli(sweep(dir / "s.yaml", out, " --dry-run")).out, Contains("4 already finished"));
+  write_track(2.0);
+  const CliResult dry = cli(sweep(dir / "s.yaml", out, " --dry-run")), real = cli(sweep(dir / "s.yaml", out));
+  INFO(dry.out << dry.err);
+  CHECK_THAT(dry.out + dry.err, !Contains("4 already finished"));
+  CHECK(dry.code == real.code);
+  CHECK(dry.err == real.err);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("hardening 6: axis values with a line break are refused, and commas, quotes and slashes are quoted", "[sweep_cli][hardening]") {
   const fs::path dir = scratch("h6values");
   for (const char* value : {"\"a\\nb\"", "\"a\\rb\"", "\"tab\\there\"", "\"nul\\0\""}) {

@@ -83,6 +83,18 @@ std::string relocate(const std::string& message, const std::map<std::string, std
 
 std::string key_of(const std::string& argument) { return argument.substr(0, argument.find('=')); }
 
+// What a run's hash covers beyond its resolved YAML: a recorded track's fixes. The YAML names
+// the track's file only, so without them an edited track file would let the results of the old
+// track pass a resume as the new one's. "" for every other target path.
+std::string track_text(const Scenario& s) {
+  if (s.target.type != TargetKind::recorded || !s.target.recorded.track) return "";
+  std::string bytes;
+  const TrackData& d = *s.target.recorded.track;
+  for (const std::vector<double>* column : {&d.t, &d.x, &d.y, &d.z})
+    bytes.append(reinterpret_cast<const char*>(column->data()), column->size() * sizeof(double)).push_back(';');
+  return "\n# track " + hex(fnv1a(bytes)) + "\n";
+}
+
 }  // namespace
 
 std::uint64_t fnv1a(std::string_view text) {
@@ -201,6 +213,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
   const std::vector<std::string> short_keys = short_names(plan.keys);
   const std::size_t total = points * replicates;
   for (std::size_t g = 0; g < points; ++g) {
+    const std::string track = track_text(plan.groups[g]);
     for (std::size_t r = 0; r < replicates; ++r) {
       PlannedRun run;
       run.index = plan.runs.size();
@@ -212,7 +225,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
       Scenario s = plan.groups[g];
       s.noise.seed = run.seed;
       s.source_path.clear();  // the hash must not depend on where the sweep was started
-      run.scenario_hash = fnv1a(io::scenario_to_yaml(s));
+      run.scenario_hash = fnv1a(io::scenario_to_yaml(s) + track);
       plan.runs.push_back(std::move(run));
     }
   }
