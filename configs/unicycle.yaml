@@ -85,7 +85,7 @@ filter:                       # safety filter on the nominal input
       buffer: 0.03            # m, added to distance in the condition only: the sampled-data margin ([0, 10000])
       estimate_sigmas: 0.0    # k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos)) ([0, 100])
       gain: 1.0               # 1/s, class-K gain of the first-order condition h' + gain h >= 0 ((0, 1000])
-      braking_scale: 1.0      # fraction of the vehicle's braking deceleration a_b the stopping distance budgets; below 1 leaves the rest for the line of sight turning and the target's own motion ((0, 1])
+      braking_scale: 1.0      # fraction of the vehicle's braking deceleration a_b the stopping distance budgets; below 1 leaves the rest for the line of sight turning and the target's own motion ([1e-06, 1])
       speed_margin: 0.05      # m/s, v_m: the stopping distance is that of the closing speed v_c + v_m, so that the input reaches h also at v_c = 0 (and down to -v_m) and the set can be re-entered; costs v_m^2 / (2 a_b) of range ([0, 100])
       soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
       penalty: 10000.0        # weight of the slack squared (> 0)

@@ -145,7 +145,13 @@ void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
                         KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
                         "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
                  k.real("gain", p.gain, kRate, "1/s", "class-K gain of the first-order condition h' + gain h >= 0");
-                 k.real("braking_scale", p.braking_scale, KeyRange::positive.at_most(1.0, "the vehicle's own limit"), "-",
+                 // Floor (issue 13, class 3): at 1e-200 the stopping term v_c^2 / (2 a_b) swamped the range
+                 // by 1e198 and the condition lost it, a run closing to 3 cm of a 0.3 m distance with
+                 // exit 0; at 5e-324 it overflowed (exit 3). Down to 1e-12 the runs are unchanged.
+                 k.real("braking_scale", p.braking_scale,
+                        KeyRange::between(1e-6, 1.0, "a millionth of the vehicle's limit, below which v_c^2 / (2 a_b) "
+                                                     "swamps the range; at most the vehicle's own limit"),
+                        "-",
                         "fraction of the vehicle's braking deceleration a_b the stopping distance budgets; below 1 "
                         "leaves the rest for the line of sight turning and the target's own motion");
                  k.real("speed_margin", p.speed_margin, KeyRange::non_negative.at_most(100.0, "m/s: beyond any vehicle's speed"),
