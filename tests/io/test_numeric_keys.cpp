@@ -185,18 +185,43 @@ TEST_CASE("every numeric key at and past the ends of its range, and the special 
   int cases = 0;
   // One scenario per vehicle with every key, and per vehicle its observability MPC with the
   // MPC's own keys, so that each key is tried where the code that uses it runs (the MPC's runs
-  // cost 50 times more a sample: only its section is tried there).
-  const std::vector<std::pair<const char*, const char*>> files{
-      {"scenarios/paper/table1/output_cbf.yaml", ""},
-      {"scenarios/paper/table2/output_cbf.yaml", ""},
-      {"scenarios/paper/table3/unicycle_optimize.yaml", "controller.observability_mpc."},
-      {"scenarios/paper/table3/glider_optimize.yaml", "controller.observability_mpc."}};
-  for (const auto& [file, prefix] : files) {
-    const std::string text = read_all(obs_track::test::source_path(file));
+  // cost 50 times more a sample: only its section is tried there). The target paths other than
+  // the default figure-8, and the barriers the paper's cases leave off (stopping_distance),
+  // are tried on their own section: their keys are read only where they are chosen.
+  struct Case {
+    std::string label, text, prefix;
+  };
+  const auto file_text = [](const char* file) { return read_all(obs_track::test::source_path(file)); };
+  const std::string unicycle = file_text("scenarios/paper/table1/output_cbf.yaml");
+  const std::string track = obs_track::test::source_path("scenarios/examples/tracks/survey_boat.csv");
+  std::vector<Case> cases_to_try{
+      {"scenarios/paper/table1/output_cbf.yaml", unicycle, ""},
+      {"scenarios/paper/table2/output_cbf.yaml", file_text("scenarios/paper/table2/output_cbf.yaml"), ""},
+      {"scenarios/auv/output_cbf.yaml", file_text("scenarios/auv/output_cbf.yaml"), ""},
+      {"scenarios/paper/table3/unicycle_optimize.yaml", file_text("scenarios/paper/table3/unicycle_optimize.yaml"),
+       "controller.observability_mpc."},
+      {"scenarios/paper/table3/glider_optimize.yaml", file_text("scenarios/paper/table3/glider_optimize.yaml"),
+       "controller.observability_mpc."}};
+  for (const char* stopping : {"scenarios/studies/min_range/unicycle_stopping_output.yaml",
+                               "scenarios/studies/min_range/glider_stopping_state.yaml",
+                               "scenarios/studies/min_range/auv_stopping_output.yaml"})
+    cases_to_try.push_back({stopping, file_text(stopping), "filter.barriers.stopping_distance."});
+  // table1 with each other target path (the scenario has no target section of its own).
+  REQUIRE(unicycle.find("\ntarget:") == std::string::npos);
+  for (const std::string target : {"circle", "line", "waypoints", "lissajous", "recorded"}) {
+    const std::string section = "\ntarget:\n  type: " + target + (target == "recorded" ? "\n  file: '" + track + "'" : "") + "\n";
+    cases_to_try.push_back({"table1 with target " + target, unicycle + section, "target."});
+  }
+  for (const Case& c : cases_to_try) {
+    const std::string& text = c.text;
+    const std::string& prefix = c.prefix;
+    const std::string& file = c.label;
     const obs_track::Scenario base = obs_track::io::load_scenario_text(text, "base.yaml");
     const std::string short_run = "simulation.duration=" + real_text(2 * base.simulation.dt);
     const std::vector<NumericKey> keys = numeric_keys(text);
     REQUIRE(keys.size() > 40);  // the schema's keys for this vehicle, items of lists one each
+    // The keys of the section under test are read: a renamed section would otherwise test nothing.
+    REQUIRE(std::any_of(keys.begin(), keys.end(), [&](const NumericKey& k) { return k.path.starts_with(prefix); }));
     std::map<std::string, int> list_sizes;
     for (const NumericKey& k : keys)
       if (const std::size_t b = k.path.find('['); b != std::string::npos) ++list_sizes[k.path.substr(0, b)];
@@ -214,11 +239,24 @@ TEST_CASE("every numeric key at and past the ends of its range, and the special 
         ++cases;
       }
     }
+    // The waypoints' points are a list of pairs, which the schema does not list among the
+    // numeric keys: the special doubles and the ends of their magnitude bound in one coordinate.
+    if (text.find("type: waypoints") != std::string::npos) {
+      const std::vector<std::pair<std::string, bool>> coordinates{
+          {".nan", true}, {".inf", true}, {"-.inf", true}, {"1e308", true}, {"-0", false}, {"5e-324", false},
+          {real_text(obs_track::kMaxMagnitude), false}, {real_text(-obs_track::kMaxMagnitude), false},
+          {real_text(std::nextafter(obs_track::kMaxMagnitude, INFINITY)), true}};
+      for (const auto& [v, outside] : coordinates) {
+        check_case(text, "base.yaml", {short_run, "target.points=[[0, 0], [" + v + ", 1], [2, 2]]"}, tally,
+                   outside ? "target.points" : "");
+        ++cases;
+      }
+    }
     INFO(file);
     CHECK(tally.rejected > 0);
     CHECK(tally.ok > 0);
-    std::printf("numeric keys of %s: %zu keys, %d refused (exit 2), %d failed runs (exit 3), %d finite runs (exit 0)\n",
-                file, done.size(), tally.rejected, tally.failed, tally.ok);
+    std::printf("numeric keys of %s%s: %zu keys, %d refused (exit 2), %d failed runs (exit 3), %d finite runs (exit 0)\n",
+                file.c_str(), prefix.empty() ? "" : (" (" + prefix + "*)").c_str(), done.size(), tally.rejected, tally.failed, tally.ok);
   }
   CHECK(cases > 300);
 }
