@@ -55,6 +55,37 @@ printf "sweep_version: 1\nbase: $root/$S\ntimeseries: false\nseeds: 1-2\nset: {s
 sed 's/duration: 1}/duration: 2}/' $T/a.yaml > $T/b.yaml
 $B sweep $T/a.yaml -o $T/ab > /dev/null 2>&1; rm -f $T/ab/plan.csv
 ex "$B sweep $T/b.yaml -o $T/ab --dry-run"
+# Classes 2 and 3 on a recorded target's track file: a bad file is one located line, exit 2,
+# nothing written; a FIFO or a device is refused before it is read; a path with spaces and quotes
+# is read as it is.
+mkdir -p "$T/rt"
+track() { printf "schema_version: 1\nname: rt\nvehicle: {type: unicycle}\ntarget:\n  type: recorded\n  file: %s\nsimulation: {duration: 10}\n" "$1" > $T/rt/rt.yaml; }
+bad_track() {  # bad_track NAME CSV: the file NAME holding CSV (printf's format), then a run on it
+  printf "$2" > "$T/rt/$1"; track "$1"
+  ex "$B run $T/rt/rt.yaml -o $T/rt/out" "cat $T/rt/$1 | tr '\\n' '|'; echo; ls $T/rt/out"
+}
+track missing.csv; ex "$B run $T/rt/rt.yaml -o $T/rt/out" "ls $T/rt/out"
+bad_track decreasing.csv 't,x,y\n0,0,0\n5,1,0\n5,2,0\n20,3,0\n'
+bad_track nan.csv 't,x,y\n0,0,0\n5,nan,0\n20,3,0\n'
+bad_track one_row.csv 't,x,y\n0,0,0\n'
+bad_track short.csv 't,x,y\n0,0,0\n5,1,0\n'
+bad_track unknown_column.csv 't,x,y,speed\n0,0,0,1\n20,1,0,1\n'
+bad_track far.csv 't,x,y\n0,0,0\n5,1e300,0\n20,3,0\n'
+bad_track fast.csv 't,x,y\n0,0,0\n1e-300,1,0\n20,3,0\n'
+bad_track deep.csv 't,x,y,z\n0,0,0,1\n20,1,0,1e9\n'
+mkfifo $T/rt/fifo.csv; track fifo.csv; ex "$B run $T/rt/rt.yaml -o $T/rt/out" "ls $T/rt/out"
+track /dev/zero; ex "$B run $T/rt/rt.yaml -o $T/rt/out" "ls $T/rt/out"
+printf 't,x,y\n0,0,0\n20,1,0\n' > "$T/rt/a track 'q' \$(x).csv"
+track "\"a track 'q' \$(x).csv\""; ex "$B run $T/rt/rt.yaml -o $T/rt/out" "ls $T/rt/out"
+# Class 6 with a recorded target: the track file edited after a sweep; its runs are not finished.
+printf "sweep_version: 1\nbase: rt.yaml\ntimeseries: false\nseeds: 1-2\nset: {simulation.duration: 1}\naxes:\n  - filter.type: [none, cbf]\n" > $T/rt/sweep.yaml
+$B sweep $T/rt/sweep.yaml -o $T/rt/sw > /dev/null 2>&1; printf 't,x,y\n0,0,0\n20,2,0\n' > "$T/rt/a track 'q' \$(x).csv"
+ex "$B sweep $T/rt/sweep.yaml -o $T/rt/sw --dry-run"
+# Class 3 on the stopping_distance barrier: a braking budget of 1e-200 of the vehicle's limit.
+ex "$B run scenarios/studies/min_range/unicycle_stopping_output.yaml -o $T/sd --set simulation.duration=20 --set filter.barriers.stopping_distance.braking_scale=1e-200" "ls $T/sd"
+# Class 3 on the auv: a value past a key's end, and the special doubles, as for the other vehicles.
+ex "$B run scenarios/auv/output_cbf.yaml -o $T/auv --set initial.relative_position=[1e200,0]"
+ex "$B run scenarios/auv/output_cbf.yaml -o $T/auv --set noise.range_std=.nan"
 # Class 8: sweep-slurm.sh (of the executable's source tree) with a fake sbatch that runs --wrap
 # with sh, a fake obs_track that records its arguments, and a DIR holding a quote and $(...).
 mkdir -p "$T/bin" "$T/slurm"
