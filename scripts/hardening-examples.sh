@@ -59,7 +59,8 @@ ex "$B sweep $T/b.yaml -o $T/ab --dry-run"
 # nothing written; a FIFO or a device is refused before it is read; a path with spaces and quotes
 # is read as it is.
 mkdir -p "$T/rt"
-track() { printf "schema_version: 1\nname: rt\nvehicle: {type: unicycle}\ntarget:\n  type: recorded\n  file: %s\nsimulation: {duration: 10}\n" "$1" > $T/rt/rt.yaml; }
+# track FILE: rt.yaml naming FILE as its track, and no output left from an earlier example.
+track() { rm -rf "$T/rt/out"; printf "schema_version: 1\nname: rt\nvehicle: {type: unicycle}\ntarget:\n  type: recorded\n  file: %s\nsimulation: {duration: 10}\n" "$1" > $T/rt/rt.yaml; }
 bad_track() {  # bad_track NAME CSV: the file NAME holding CSV (printf's format), then a run on it
   printf "$2" > "$T/rt/$1"; track "$1"
   ex "$B run $T/rt/rt.yaml -o $T/rt/out" "cat $T/rt/$1 | tr '\\n' '|'; echo; ls $T/rt/out"
