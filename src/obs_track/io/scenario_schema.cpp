@@ -285,7 +285,7 @@ void check_simulation(const CrossKeyChecks& c, const SimulationParams& params) {
               limits::kMaxSamplesPerRun,
               short_number(samples) + " samples (duration " + short_number(params.duration) + " s / dt " +
                   short_number(params.dt) + " s)",
-              "samples per run: a run keeps every sample in memory");
+              "samples per run: about 0.4 GB of timeseries per million samples");
 }
 
 void check_integrator(const CrossKeyChecks& c, const IntegratorParams& params) {

@@ -15,8 +15,8 @@ enum class LimitPolicy {
 
 namespace limits {
 
-// A run keeps every sample in memory (about 0.7 kB each with the glider's 18 states) and then
-// renders the timeseries (about 0.4 kB a row): 1e6 samples are about 1 GB and a minute or two of
+// A run streams its rows to the timeseries as it goes (its memory is flat in its length), but each
+// row is about 0.4 kB of file: 1e6 samples are about 0.4 GB of timeseries and a minute or two of
 // compute (25 us per unicycle sample, 80 us per glider sample). At 5 Hz that is 55 hours of
 // simulated time.
 inline constexpr double kMaxSamplesPerRun = 1e6;
