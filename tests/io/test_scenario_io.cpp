@@ -1124,3 +1124,29 @@ TEST_CASE("a stray ',' is a located syntax error, not a hang (yaml-cpp 0.7's Loa
   const auto [path, message] = one_problem(dir, "# comment\n, x\n");
   CHECK(message == path + ":2:1: YAML syntax error: unexpected ','");
 }
+
+TEST_CASE("one problem per key: a value the reader refused gets no second line from the checks after reading", "[io]") {
+  TempDir dir;
+  const std::string head = "schema_version: 1\ntarget:\n  type: recorded\n";
+  {
+    const auto [path, message] = one_problem(dir, head + "  file:\n");
+    CHECK(message == path + ":4:3: target.file: expected text, got nothing");
+  }
+  {
+    const auto [path, message] = one_problem(dir, head + "  file: [a, b]\n");
+    CHECK(message == path + ":4:9: target.file: expected text, got a list of 2 items");
+  }
+  {
+    const auto [path, message] = one_problem(dir, head + "  file: ''\n");
+    CHECK(message == path + ":4:9: target.file: expected the path of a track file, a CSV of t,x,y[,z], got an empty value");
+  }
+  {
+    const auto [path, message] = one_problem(dir, head);
+    CHECK(message == path + ":2:1: target.file: missing (a recorded target needs its track file, a CSV of t,x,y[,z])");
+  }
+  {
+    // Through --set too: the reader's refusal is the one line.
+    const auto [path, message] = one_problem(dir, head + "  file: x.csv\n", {"target.file=[a, b]"});
+    CHECK(message.find("target.file: expected text") != std::string::npos);
+  }
+}

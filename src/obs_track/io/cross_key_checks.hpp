@@ -1,7 +1,9 @@
 #pragma once
 // The checks that span several keys, run after every key is read (io/scenario_schema.cpp):
-// each names the section and key it blames, so that the problem is located at that key's value
-// in the file, or at its section when the file leaves the key out ("got the default"). The
+// one problem per key, so a check says nothing of a key whose value the reader already refused
+// (it would only judge the default left in its place). Each names the section and key it
+// blames, so that the problem is located at that key's value in the file, or at its section
+// when the file leaves the key out ("got the default"). The
 // vehicles' parts (vehicles/*_part.hpp) write their own checks against this interface, without
 // seeing YAML.
 
@@ -50,13 +52,13 @@ class CrossKeyChecks {
   void expect(std::string_view name, std::string_view key, double value, bool ok, const std::string& expectation) const {
     if (ok) return;
     std::optional<MapReader> map = section(name);
-    if (!map) return;
+    if (!map || map->refused(key)) return;
     if (map->has(key)) return map->report_expected(key, expectation);
     map->report(key, map->path_of(key) + ": expected " + expectation + ", got the default " + number(value));
   }
   // "MESSAGE" located at `key` of `name` (or at the section when the key is absent).
   void report(std::string_view name, std::string_view key, std::string_view message) const {
-    if (std::optional<MapReader> map = section(name)) map->report(key, message);
+    if (std::optional<MapReader> map = section(name); map && !map->refused(key)) map->report(key, message);
   }
 
   // "a speed within +-vehicle.speed_max = 0.3".

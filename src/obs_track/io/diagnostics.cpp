@@ -69,7 +69,10 @@ void Diagnostics::add_override(std::string key_path, std::string argument) {
   overrides_.push_back({std::move(key_path), std::move(argument)});
 }
 
+bool Diagnostics::has_problem_at(std::string_view key_path) const { return problem_paths_.count(key_path) != 0; }
+
 void Diagnostics::report(std::string_view key_path, const YAML::Mark& mark, std::string_view message) {
+  problem_paths_.emplace(key_path);
   if (const OverrideOrigin* origin = override_at(key_path)) {
     report_override(origin->argument, message);
   } else {

@@ -3,6 +3,7 @@
 // offending text came from: "FILE:LINE:COL: ..." for the file, "--set ARG: ..." for a value
 // given on the command line (its position inside the argument would mean nothing).
 
+#include <set>
 #include <string>
 #include <utility>
 #include <string_view>
@@ -35,6 +36,8 @@ class Diagnostics {
   void report_override(std::string_view argument, std::string_view message);
 
   bool empty() const { return problems_.empty(); }
+  // Whether a problem was reported at `key_path` itself (by the reader, say, refusing its value).
+  bool has_problem_at(std::string_view key_path) const;
   // The messages in reading order for the user: problems with the whole file first, then those
   // at a position in it by line and column, then those of --set arguments as reported.
   std::vector<std::string> messages() const;
@@ -56,6 +59,7 @@ class Diagnostics {
   std::string file_;
   std::vector<OverrideOrigin> overrides_;
   std::vector<Problem> problems_;
+  std::set<std::string, std::less<>> problem_paths_;
 };
 
 }  // namespace obs_track::io

@@ -240,6 +240,8 @@ void MapReader::report_expected(std::string_view key, std::string_view expectati
     if (entry.key == key) return fail(path_of(key), mark_of(entry), expectation, entry.value);
 }
 
+bool MapReader::refused(std::string_view key) const { return diagnostics_->has_problem_at(path_of(key)); }
+
 void MapReader::report(std::string_view key, std::string_view message) {
   for (const Entry& entry : entries_)
     if (entry.key == key) return diagnostics_->report(path_of(key), mark_of(entry), message);

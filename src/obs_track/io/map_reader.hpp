@@ -73,6 +73,8 @@ class MapReader {
   void report_expected(std::string_view key, std::string_view expectation);
   // "MESSAGE", located at `key`'s value, or at this map when `key` is absent.
   void report(std::string_view key, std::string_view message);
+  // Whether `key`'s value was already refused (a problem reported at it).
+  bool refused(std::string_view key) const;
 
   // Whether the limits of scenario_limits.hpp apply here or --force lifted them. A section
   // inherits its parent's policy.

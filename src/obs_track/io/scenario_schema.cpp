@@ -173,7 +173,9 @@ void load_recorded_track(const CrossKeyChecks& c, Scenario& scenario) {
   RecordedTrackParams& p = scenario.target.recorded;
   if (!c.readable("target")) return;
   if (p.file.empty()) {
-    c.report("target", "file", "target.file: missing (a recorded target needs its track file, a CSV of t,x,y[,z])");
+    c.report("target", "file",
+             c.has("target", "file") ? "target.file: expected the path of a track file, a CSV of t,x,y[,z], got an empty value"
+                                     : "target.file: missing (a recorded target needs its track file, a CSV of t,x,y[,z])");
     return;
   }
   const std::filesystem::path file(p.file);
