@@ -103,6 +103,20 @@ void declare_softness(Keys& keys, Params& p) {
   keys.real("penalty", p.penalty, KeyRange::positive, "-", "weight of the slack squared");
 }
 
+// The keys every safety barrier on a least distance shares (min_range, stopping_distance,
+// backup_set): on or off, the distance, the sampled-data buffer and the estimate's sigmas.
+template <class Keys, class Params>
+void declare_safety_distance(Keys& keys, Params& p) {
+  using namespace barrier_bounds;
+  keys.boolean("enabled", p.enabled, "enforce this barrier");
+  keys.real("distance", p.distance, kDistance, "m", "least distance to the target on the filter's position");
+  keys.real("buffer", p.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
+            "added to distance in the condition only: the sampled-data margin");
+  keys.real("estimate_sigmas", p.estimate_sigmas,
+            KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
+            "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
+}
+
 // `det_op_input`: the vehicle's det_op barrier can see its input in two ways (the glider).
 template <class Keys>
 void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
@@ -138,13 +152,7 @@ void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
                  declare_softness(k, b.covariance);
                });
   keys.section("min_range", "safety: h = range^2 - distance^2 >= 0, exponential CBF (relative degree 2)", [&](auto& k) {
-    k.boolean("enabled", b.min_range.enabled, "enforce this barrier");
-    k.real("distance", b.min_range.distance, kDistance, "m", "least distance to the target on the filter's position");
-    k.real("buffer", b.min_range.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
-           "added to distance in the condition only: the sampled-data margin");
-    k.real("estimate_sigmas", b.min_range.estimate_sigmas,
-           KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
-           "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
+    declare_safety_distance(k, b.min_range);
     k.real("rate", b.min_range.rate, kRate, "1/s", "double pole of the exponential CBF");
     declare_softness(k, b.min_range);
   });
@@ -153,13 +161,7 @@ void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
                "closing speed, a_b the vehicle's braking deceleration; first order: h' + gain h >= 0",
                [&](auto& k) {
                  auto& p = b.stopping_distance;
-                 k.boolean("enabled", p.enabled, "enforce this barrier");
-                 k.real("distance", p.distance, kDistance, "m", "least distance to the target on the filter's position");
-                 k.real("buffer", p.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
-                        "added to distance in the condition only: the sampled-data margin");
-                 k.real("estimate_sigmas", p.estimate_sigmas,
-                        KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
-                        "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
+                 declare_safety_distance(k, p);
                  k.real("gain", p.gain, kRate, "1/s", "class-K gain of the first-order condition h' + gain h >= 0");
                  // Floor (issue 13, class 3): at 1e-200 the stopping term v_c^2 / (2 a_b) swamped the range
                  // by 1e198 and the condition lost it, a run closing to 3 cm of a 0.3 m distance with
@@ -181,13 +183,7 @@ void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
                "h_b' by central differences of rollouts",
                [&](auto& k) {
                  auto& p = b.backup_set;
-                 k.boolean("enabled", p.enabled, "enforce this barrier");
-                 k.real("distance", p.distance, kDistance, "m", "least distance to the target on the filter's position");
-                 k.real("buffer", p.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
-                        "added to distance in the condition only: the sampled-data margin");
-                 k.real("estimate_sigmas", p.estimate_sigmas,
-                        KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
-                        "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
+                 declare_safety_distance(k, p);
                  k.real("gain", p.gain, kRate, "1/s", "class-K gain of the first-order condition h_b' + gain h_b >= 0");
                  k.real("horizon", p.horizon, KeyRange::positive.at_most(600.0, "s: ten minutes of rollout per sample"), "s",
                         "length of the backup rollout; at least the vehicle's time to come to rest under the law");
