@@ -14,6 +14,7 @@
 #include "obs_track/vehicles/glider.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 #include "barrier_test_support.hpp"
+#include "min_range_study_runs.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -112,15 +113,7 @@ TEST_CASE("backup_set keys: the rollout step within the horizon", "[io][barriers
 
 TEST_CASE("backup_set: under state feedback the true distance never falls below the bound",
           "[barriers][closed_loop][backup_set]") {
-  std::vector<Scenario> runs;
-  for (const char* stem : {"unicycle_backup_state", "auv_backup_state"}) {
-    const Scenario base = io::load_scenario(test::source_path(std::string("scenarios/studies/min_range/") + stem + ".yaml"));
-    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      runs.push_back(base);
-      runs.back().noise.seed = seed;
-    }
-  }
-  const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  const auto [runs, out] = test::min_range_study_runs({"unicycle_backup_state", "auv_backup_state"}, 2);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     INFO(runs[i].name << " seed " << runs[i].noise.seed);
     REQUIRE(out[i].metrics.has_value());

@@ -8,6 +8,7 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"
+#include "min_range_study_runs.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -102,15 +103,7 @@ TEST_CASE("stopping_distance: under state feedback the true distance never falls
           "[barriers][closed_loop][stopping_distance]") {
   // The unicycle and the AUV of the input-aware study (beside det_op): the condition is met at
   // every sample, h stays >= 0 on the true state and the true range at or above d_min.
-  std::vector<Scenario> runs;
-  for (const char* stem : {"unicycle_stopping_state", "auv_stopping_state"}) {
-    const Scenario base = io::load_scenario(test::source_path(std::string("scenarios/studies/min_range/") + stem + ".yaml"));
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      runs.push_back(base);
-      runs.back().noise.seed = seed;
-    }
-  }
-  const std::vector<BatchOutcome> out = run_batch(runs, 0);
+  const auto [runs, out] = test::min_range_study_runs({"unicycle_stopping_state", "auv_stopping_state"}, 3);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     INFO(runs[i].name << " seed " << runs[i].noise.seed);
     REQUIRE(out[i].metrics.has_value());
