@@ -24,7 +24,10 @@ double step_cost(const Feedback& fb, const Eigen::Vector2d& u, double dt) {
 TEST_CASE("one-step MPC finds the optimum of a dense brute-force search", "[mpc]") {
   const double dt = 0.2;
   Unicycle vehicle{UnicycleParams{}};
-  UnicycleOneStepMpc mpc(OneStepMpcParams{}, dt);
+  OneStepMpcParams params;
+  params.turn_rate_search = GENERATE(TurnRateSearch::golden_section, TurnRateSearch::brent);
+  INFO("search " << to_string(params.turn_rate_search));
+  UnicycleOneStepMpc mpc(params, dt);
   test::RandomPoints rng(5);
   for (int trial = 0; trial < 60; ++trial) {
     Feedback fb;
@@ -145,4 +148,49 @@ TEST_CASE("one-step MPC: the faster search chooses the former search's input to 
     differing_turns += want.u[1] != 0.0 ? 1 : 0;
   }
   CHECK(differing_turns > 6000);
+}
+
+TEST_CASE("one-step MPC: Brent's refinement reaches the golden-section search's cost", "[mpc]") {
+  // The two refinements of the same grid bracket, to the same width: on random states (on the
+  // target to 10 m, every speed, both dt, several grids) Brent's least cost is the golden
+  // section's to the rounding of the costs, and its turn rate lies within the bracket width of
+  // the golden section's wherever the minimum is a sharp one.
+  test::RandomPoints rng(16);
+  Unicycle vehicle{UnicycleParams{}};
+  int close_turns = 0, strictly_better = 0, worse_than_rounding = 0;
+  for (int trial = 0; trial < 12000; ++trial) {
+    OneStepMpcParams golden;
+    const int grids[] = {3, 5, 41, 41, 41, 100};
+    golden.turn_rate_grid = grids[trial % 6];
+    OneStepMpcParams brent = golden;
+    brent.turn_rate_search = TurnRateSearch::brent;
+    const double dt = trial % 5 == 0 ? 0.05 : 0.2;
+    Feedback fb;
+    const double range = trial % 7 == 0 ? 0.0 : std::pow(10.0, rng.uniform(-4, 1));
+    const double bearing = rng.uniform(-3.14, 3.14);
+    const double speeds[] = {0.0, 0.3, -0.3, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
+    fb.state = Eigen::Vector4d(range * std::cos(bearing), range * std::sin(bearing), rng.uniform(-40, 40),
+                               speeds[trial % 5]);
+    fb.target.velocity = trial % 11 == 0 ? Eigen::Vector2d::Zero()
+                                         : Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+    const InputBox box = vehicle.input_box(fb, dt);
+    const OneStepChoice g = UnicycleOneStepMpc(golden, dt).solve(fb, box);
+    const OneStepChoice b = UnicycleOneStepMpc(brent, dt).solve(fb, box);
+    INFO("trial " << trial << " golden " << g.cost << " at " << g.u[1] << ", brent " << b.cost << " at " << b.u[1]
+                  << ", difference " << b.cost - g.cost << ", range " << range << ", speed " << fb.state[3]);
+    REQUIRE((b.u.array() >= box.lower.array()).all());
+    REQUIRE((b.u.array() <= box.upper.array()).all());
+    // Equal to nine digits everywhere; beyond the costs' rounding only where the cost hardly
+    // depends on the turn rate (at rest beside the target, where a wiggle of 1e-13 in a flat
+    // cost can hold one search's point and not the other's).
+    REQUIRE(b.cost <= g.cost * (1.0 + 1e-9) + 1e-15);
+    strictly_better += b.cost < g.cost ? 1 : 0;
+    worse_than_rounding += b.cost > g.cost * (1.0 + 1e-13) + 1e-18 ? 1 : 0;
+    close_turns += std::abs(b.u[1] - g.u[1]) <= 1e-8 ? 1 : 0;
+  }
+  CHECK(close_turns > 11000);
+  CHECK(strictly_better > 0);
+  CHECK(worse_than_rounding < 60);  // of 12,000
+  WARN("Brent below the golden section on " << strictly_better << ", above it beyond rounding on "
+                                            << worse_than_rounding << " of 12000 states");
 }

@@ -1,5 +1,5 @@
-// The CSV number format (io::append_number, std::to_chars) against the snprintf("%.12g") it
-// replaced: every output file must keep its bytes, so the two must agree on every double,
+// The CSV number format (io::append_number: io::format_general12's exact integer path, and
+// std::to_chars outside its range) against the snprintf("%.12g") it replaced: every output file must keep its bytes, so the two must agree on every double,
 // edge cases included. A difference in one digit, an exponent's form or a sign of zero or NaN
 // would change every timeseries.
 
@@ -57,6 +57,46 @@ TEST_CASE("append_number writes exactly what snprintf(\"%.12g\") writes", "[io][
     REQUIRE(with_append(v) == with_printf(v));
     const double u = uniform(rng);
     REQUIRE(with_append(u) == with_printf(u));
+  }
+}
+
+TEST_CASE("append_number agrees with snprintf(\"%.12g\") across its exact integer path", "[io][format]") {
+  // format_general12 computes the 12 digits itself for 2^-36 <= |v| < 2^39: every binary
+  // exponent of that range with random mantissas, the values next to every power of ten and to
+  // the carries (9.99999999999|5), and exact halfway cases at the 12th digit (ties to even).
+  std::mt19937_64 rng(15);
+  std::uniform_int_distribution<std::uint64_t> mantissa(0, (std::uint64_t{1} << 52) - 1);
+  std::vector<double> values;
+  for (int e = -40; e <= 42; ++e)
+    for (int i = 0; i < 6000; ++i) {
+      const std::uint64_t b = (static_cast<std::uint64_t>(e + 1023) << 52) | mantissa(rng);
+      double v;
+      std::memcpy(&v, &b, sizeof v);
+      values.push_back(v);
+      values.push_back(-v);
+    }
+  for (int e = -13; e <= 13; ++e) {
+    const double p = std::pow(10.0, e);
+    double up = p, down = p;
+    for (int k = 0; k < 40; ++k) {
+      values.push_back(up);
+      values.push_back(down);
+      up = std::nextafter(up, 1e300);
+      down = std::nextafter(down, 0.0);
+    }
+    for (int k = 1; k <= 60; ++k) values.push_back(p * (1.0 - k * 1e-13));  // 9.99999999999|5 carries
+  }
+  for (std::int64_t k = 0; k < 4000; ++k) {
+    // k + 1/2 at the 12th digit, exact in binary: 123456789012.5, and halves of halves further down.
+    values.push_back(static_cast<double>(100000000000LL + 7919 * k) + 0.5);
+    values.push_back((static_cast<double>(100000000000LL + 7919 * k) + 0.5) / 1024.0);
+    values.push_back(static_cast<double>(100000000000LL + 7919 * k) * 0.25 + 0.125);
+  }
+  std::uniform_real_distribution<double> run_range(-50.0, 50.0);
+  for (int i = 0; i < 100000; ++i) values.push_back(run_range(rng));
+  for (double v : values) {
+    INFO("value " << with_printf(v));
+    REQUIRE(with_append(v) == with_printf(v));
   }
 }
 

@@ -9,6 +9,14 @@
 
 namespace obs_track {
 
+const char* to_string(TurnRateSearch search) {
+  switch (search) {
+    case TurnRateSearch::golden_section: return "golden_section";
+    case TurnRateSearch::brent: return "brent";
+  }
+  return "?";
+}
+
 OneStepPrediction predict_one_step(const Eigen::Vector2d& r0, double psi, double v, double w,
                                    double dt, const Eigen::Vector2d& target_velocity) {
   // I0 = int_0^dt e(psi + w t) dt, I1 = int_0^dt t e(psi + w t) dt, e(a) = (cos a, sin a),
@@ -75,6 +83,108 @@ struct TurnRateCost {
   }
 };
 
+constexpr double kInvPhi = 0.6180339887498949;  // (sqrt 5 - 1) / 2
+
+// Golden-section search on [a, b]; the least of its last two points and the grid's best.
+template <class Cost>
+OneStepChoice refine_by_golden_section(const Cost& at, double a, double b, OneStepChoice best, double tolerance) {
+  double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
+  OneStepChoice c1 = at(x1), c2 = at(x2);
+  for (int iteration = 0; b - a > tolerance && iteration < 2000; ++iteration) {
+    if (c1.cost <= c2.cost) {
+      b = x2;
+      x2 = x1;
+      c2 = c1;
+      x1 = b - kInvPhi * (b - a);
+      c1 = at(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      c1 = c2;
+      x2 = a + kInvPhi * (b - a);
+      c2 = at(x2);
+    }
+  }
+  for (const OneStepChoice& c : {c1, c2})
+    if (c.cost < best.cost) best = c;
+  return best;
+}
+
+// Brent's minimiser on [a, b] from the grid's best point x (cost known), to a bracket of
+// width about tolerance. It keeps the three best points (x best, w second, v third); a step is
+// the minimum of the parabola through them when that falls inside the bracket and moves less
+// than half the step before last (so the steps shrink), else a golden-section step into the
+// larger part of the bracket. Never closer than tol1 to a point already evaluated, where the
+// rounding of the costs would decide. Returns the least cost evaluated, so never worse than
+// the grid's best. Like the golden section it finds the bracket's one minimum (a cost that
+// fell, rose and fell again within one grid step would be searched for one of its minima).
+template <class Cost>
+OneStepChoice refine_by_brent(const Cost& at, double a, double b, double x, OneStepChoice best, double tolerance) {
+  constexpr double kGolden = 1.0 - kInvPhi;  // 0.382: the golden-section step's fraction
+  const double tol1 = tolerance / 4.0, tol2 = 2.0 * tol1;
+  double w = x, v = x, fx = best.cost, fw = fx, fv = fx;
+  double d = 0.0, e = 0.0;  // the last step and the one before
+  // Takes the cost at u into the bracket and the three best points.
+  auto take = [&](double u, const OneStepChoice& cu) {
+    if (cu.cost <= fx) {
+      if (u < x) b = x; else a = x;
+      v = w;
+      fv = fw;
+      w = x;
+      fw = fx;
+      x = u;
+      fx = cu.cost;
+      if (cu.cost < best.cost) best = cu;
+    } else {
+      if (u < x) a = u; else b = u;
+      if (cu.cost <= fw || w == x) {
+        v = w;
+        fv = fw;
+        w = u;
+        fw = cu.cost;
+      } else if (cu.cost <= fv || v == x || v == w) {
+        v = u;
+        fv = cu.cost;
+      }
+    }
+  };
+  if ((x == a || x == b) && b - a > tol2) {
+    // The grid's best at a bound of the turn rate (most steps of a tracking run, where the
+    // turn saturates): one probe tol2 inside tells whether the cost rises into the box, and then
+    // the bound is the bracket's minimum and nothing is left to refine.
+    const double u = x == a ? x + tol2 : x - tol2;
+    const OneStepChoice cu = at(u);
+    if (cu.cost >= fx) return best;
+    take(u, cu);
+  }
+  for (int iteration = 0; iteration < 2000; ++iteration) {
+    const double m = 0.5 * (a + b);
+    if (std::abs(x - m) <= tol2 - 0.5 * (b - a)) break;  // bracket no wider than about 4 tol1
+    bool parabolic = false;
+    if (std::abs(e) > tol1) {
+      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw);
+      double p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      if (std::abs(p) < std::abs(0.5 * q * e) && p > q * (a - x) && p < q * (b - x)) {
+        e = d;
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = x < m ? tol1 : -tol1;
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      e = (x < m ? b : a) - x;
+      d = kGolden * e;
+    }
+    const double u = std::abs(d) >= tol1 ? x + d : x + (d > 0.0 ? tol1 : -tol1);
+    take(u, at(u));
+  }
+  return best;
+}
+
 // Grids up to this size are searched coarse points first (below); larger ones point by point.
 constexpr int kLargestSkippingGrid = 513;
 constexpr int kCoarseStride = 4;
@@ -139,35 +249,16 @@ OneStepChoice UnicycleOneStepMpc::solve(const Feedback& fb, const InputBox& box)
     }
   }
 
-  // Golden-section search on the bracket around the best grid point.
   double a = wlo + std::max(0, best - 1) * step;
   double b = wlo + std::min(n - 1, best + 1) * step;
-  constexpr double kInvPhi = 0.6180339887498949;
-  double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
-  OneStepChoice c1 = at(x1), c2 = at(x2);
   // The bracket cannot shrink below the spacing of doubles near it: a tolerance finer than
   // that (1e-300, say) would loop forever, so the search also stops at a few ulps, and after
   // the iterations that shrink any bracket of doubles to that (0.618^k below 2^-1074 / range).
   const double resolution = 8.0 * std::numeric_limits<double>::epsilon() * std::max({std::abs(a), std::abs(b), 1e-300});
   const double tolerance = std::max(params_.turn_rate_tolerance, resolution);
-  for (int iteration = 0; b - a > tolerance && iteration < 2000; ++iteration) {
-    if (c1.cost <= c2.cost) {
-      b = x2;
-      x2 = x1;
-      c2 = c1;
-      x1 = b - kInvPhi * (b - a);
-      c1 = at(x1);
-    } else {
-      a = x1;
-      x1 = x2;
-      c1 = c2;
-      x2 = a + kInvPhi * (b - a);
-      c2 = at(x2);
-    }
-  }
-  for (const OneStepChoice& c : {c1, c2})
-    if (c.cost < best_choice.cost) best_choice = c;
-  return best_choice;
+  if (params_.turn_rate_search == TurnRateSearch::brent)
+    return refine_by_brent(at, a, b, wlo + best * step, best_choice, tolerance);
+  return refine_by_golden_section(at, a, b, best_choice, tolerance);
 }
 
 Eigen::VectorXd UnicycleOneStepMpc::command(const Feedback& fb, const InputBox& box) {

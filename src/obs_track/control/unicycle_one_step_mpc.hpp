@@ -6,7 +6,8 @@
 //
 // For a fixed turn rate w the next position is affine in u1 (p1 = p0 + v I0(w) + u1 I1(w)), so
 // the cost is quadratic in u1 and its box-constrained minimiser is a clamp. The remaining
-// 1-D problem in w is solved by a grid and golden-section refinement of the best bracket.
+// 1-D problem in w is solved by a grid and a refinement of the best bracket (golden-section or
+// Brent, controller.one_step_mpc.turn_rate_search).
 
 #include "obs_track/control/controller.hpp"
 #include "obs_track/scenario/scenario.hpp"

@@ -2,15 +2,13 @@
 
 #include <charconv>
 
+#include "obs_track/io/general12.hpp"
+
 namespace obs_track::io {
 
 void append_number(std::string& out, double value) {
-  // std::to_chars in general format with a precision is specified as printf's "%.*g" in the C
-  // locale, so this writes the very bytes of snprintf("%.12g") (tests/io/test_number_format.cpp
-  // compares them) at a fraction of the cost: no format string to parse, no locale.
-  char buf[32];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 12);
-  out.append(buf, static_cast<std::size_t>(r.ptr - buf));
+  char buf[kGeneral12BufferChars];
+  out.append(buf, static_cast<std::size_t>(format_general12(buf, value) - buf));
 }
 
 std::string csv_field(const std::string& text) {
