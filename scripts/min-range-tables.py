@@ -2,8 +2,9 @@
 """The tables of docs/results/min-range-input-aware.md from the study's CSVs.
 
 Usage: min-range-tables.py DATA_DIR   (reads min_range_{unicycle,auv,glider}.csv written by
-scripts/min-range-study.sh, and min_range_<vehicle>_backup.csv where the backup_set rows were run
-on their own; prints markdown). Every number comes from those files: the mean over
+scripts/min-range-study.sh, min_range_<vehicle>_backup.csv where the backup_set rows were run
+on their own, and min_range_<vehicle>_sampled.csv, the backup_set rows with the sampled condition;
+prints markdown). Every number comes from those files: the mean over
 the completed runs, or the worst seed (max or min) where the column says so."""
 import csv
 import math
@@ -11,8 +12,9 @@ import os
 import sys
 
 FORMS = {"none": "no safety barrier", "exponential": "`min_range` (exponential)", "stopping": "`stopping_distance`",
-         "backup": "`backup_set`"}
-KIND = {"none": None, "exponential": "min_range", "stopping": "stopping_distance", "backup": "backup_set"}
+         "backup": "`backup_set`", "backup_sampled": "`backup_set`, `condition: sampled`"}
+KIND = {"none": None, "exponential": "min_range", "stopping": "stopping_distance", "backup": "backup_set",
+        "backup_sampled": "backup_set"}
 
 
 def f(x, digits=3):
@@ -36,6 +38,10 @@ def table(path):
     if os.path.exists(extra):
         rows = [r for r in rows if "_backup_" not in os.path.basename(r["scenario"])]
         rows += list(csv.DictReader(open(extra)))
+    sampled = path[:-4] + "_sampled.csv"
+    if os.path.exists(sampled):
+        rows = [r for r in rows if "_backup_sampled_" not in os.path.basename(r["scenario"])]
+        rows += list(csv.DictReader(open(sampled)))
     out = ["| formulation | feedback | runs lost | unmet samples / run (worst run) | h < 0 on truth / run (worst) "
            "| h < 0 on estimate / run (worst) | true range < bound / run (worst) | least true distance (m), mean / worst "
            "| mean ‖τ_e‖ (m) | score O_p (s) | controller time / step (µs) | safety barrier's time / step (µs) |",
@@ -51,6 +57,8 @@ def table(path):
         name = os.path.basename(r["scenario"])
         name = name[:-5] if name.endswith(".yaml") else name
         parts = name.split("_")
+        if parts[1:3] == ["backup", "sampled"]:
+            parts = [parts[0], "backup_sampled"] + parts[3:]
         form, fb = parts[1], parts[2]
         label = FORMS[form] + (" (flow_scale 0)" if name.endswith("no_flow_scale") else "")
         kind = KIND[form]

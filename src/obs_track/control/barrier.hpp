@@ -60,6 +60,17 @@ struct BarrierContext {
   const Feedback& feedback;
   const RelativeMotion& motion;
   const Vehicle& vehicle;
+  // Inside the filter: the sample's input box and the input a linearised condition is taken
+  // about (the clamped nominal; see Barrier::linearised). Null elsewhere (safety_value).
+  const InputBox* box = nullptr;
+  const Eigen::VectorXd* input = nullptr;
+};
+
+// A linearised condition checked at an input: its exact left-hand side there and whether that
+// counts as met (the barrier's own tolerance).
+struct ExactCheck {
+  double residual = 0.0;
+  bool met = true;
 };
 
 class Barrier {
@@ -75,6 +86,21 @@ class Barrier {
   // the run's statistics compare the true range with (range_below_bound_steps).
   virtual double safety_distance() const { return std::numeric_limits<double>::quiet_NaN(); }
   const BarrierSoftness& softness() const { return softness_; }
+  // h at the context's state alone (what BarrierCondition::value holds), for the statistics on
+  // the true state; a barrier whose condition costs more than its value overrides it.
+  virtual double value(const BarrierContext& context) const { return condition(context).value; }
+
+  // A barrier whose condition is a linearisation of one that is not affine (nor quadratic) in u
+  // (backup_set's sampled condition: h_b after holding u for a sample) says so; the filter then
+  // checks the input it chose against exact(), re-linearises about it (condition_about) and, if
+  // that does not meet it either, applies fallback_input() where that does better.
+  virtual bool linearised() const { return false; }
+  virtual ExactCheck exact(const BarrierContext& /*context*/, const Eigen::VectorXd& /*u*/) const { return {}; }
+  virtual BarrierCondition condition_about(const BarrierContext& context, const Eigen::VectorXd& /*u*/) const {
+    return condition(context);
+  }
+  // An input in the box that meets the exact condition wherever h >= 0 (the backup law's own).
+  virtual Eigen::VectorXd fallback_input(const BarrierContext& /*context*/) const { return {}; }
 
  protected:
   explicit Barrier(BarrierSoftness softness) : softness_(softness) {}

@@ -486,6 +486,8 @@ CbfFilter::CbfFilter(BarrierList barriers, const Vehicle& vehicle, const CbfSolv
   if (settings_.grid < 1) throw std::invalid_argument("CBF filter: the grid needs at least one interval");
   conditions_.resize(barriers_.size());
   specs_.reserve(barriers_.size());
+  for (std::size_t j = 0; j < barriers_.size(); ++j)
+    if (barriers_[j]->linearised()) linearised_.push_back(j);
 }
 
 std::vector<std::string> CbfFilter::barrier_names() const { return obs_track::barrier_names(barriers_); }
@@ -506,7 +508,7 @@ double CbfFilter::safety_value(const Feedback& fb) const {
   const BarrierContext context{fb, motion, *vehicle_};
   for (const auto& b : barriers_)
     if (b->safety()) {
-      const double v = b->condition(context).value;
+      const double v = b->value(context);
       h = std::isnan(h) ? v : std::min(h, v);
     }
   return h;
@@ -528,17 +530,134 @@ FilterResult CbfFilter::filter(const Feedback& fb, const InputBox& box, const Ei
 void CbfFilter::filter_into(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal,
                             FilterResult& out) {
   const RelativeMotion motion = vehicle_->relative_motion(fb);
-  const BarrierContext context{fb, motion, *vehicle_};
+  const bool checked = !linearised_.empty();
+  if (checked) clamped_nominal_ = u_nominal.cwiseMax(box.lower).cwiseMin(box.upper);
+  const BarrierContext context{fb, motion, *vehicle_, checked ? &box : nullptr, checked ? &clamped_nominal_ : nullptr};
+  for (std::size_t j = 0; j < barriers_.size(); ++j) conditions_[j] = barriers_[j]->condition(context);
+  solve_conditions(fb, box, u_nominal, motion, out);
+  if (checked) check_linearised(context, box, u_nominal, motion, out);
+}
+
+void CbfFilter::solve_conditions(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                                 const RelativeMotion& motion, FilterResult& out) {
   bool affine_only = true;
-  for (std::size_t j = 0; j < barriers_.size(); ++j) {
-    conditions_[j] = barriers_[j]->condition(context);
-    affine_only = affine_only && conditions_[j].affine();
-  }
+  for (const BarrierCondition& c : conditions_) affine_only = affine_only && c.affine();
   if (affine_only) {
     affine(fb, box, u_nominal, out);
     return;
   }
   out = curved(fb, box, u_nominal, motion);
+}
+
+void CbfFilter::check_linearised(const BarrierContext& context, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                                 const RelativeMotion& motion, FilterResult& out) {
+  // Newton-like passes: re-linearise each failing condition about the input found and solve
+  // again, at most kRelinearisations times.
+  constexpr int kRelinearisations = 2;
+  auto all_met = [&](const Eigen::VectorXd& u, double& worst) {
+    bool met = true;
+    worst = std::numeric_limits<double>::infinity();
+    for (const std::size_t j : linearised_) {
+      const ExactCheck e = barriers_[j]->exact(context, u);
+      met = met && e.met;
+      worst = std::min(worst, e.residual);
+    }
+    return met;
+  };
+  double worst = 0.0;
+  bool met = all_met(out.u, worst);
+  for (int pass = 0; pass < kRelinearisations && !met; ++pass) {
+    const Eigen::VectorXd about = out.u;
+    for (const std::size_t j : linearised_) conditions_[j] = barriers_[j]->condition_about(context, about);
+    solve_conditions(context.feedback, box, u_nominal, motion, out);
+    met = all_met(out.u, worst);
+  }
+  if (!met) {
+    // The fallback: each barrier's own input (the backup law's), which meets its exact condition
+    // wherever its h >= 0, and on the segment from the input found to it the point nearest the
+    // input found that meets every checked condition (bisection: the fallback itself, then
+    // kBisections halvings of the distance to it). Of the segments the one nearest the nominal; if
+    // no candidate meets them, the one with the largest least residual.
+    constexpr int kBisections = 4;
+    const Eigen::VectorXd found = out.u;
+    Eigen::VectorXd best = out.u;
+    double best_worst = worst;
+    bool best_met = false;
+    double best_cost = std::numeric_limits<double>::infinity();
+    auto cost_of = [&](const Eigen::VectorXd& u) {
+      double cost = 0.0;
+      for (Eigen::Index i = 0; i < u.size(); ++i) {
+        const double a = (u[i] - u_nominal[i]) / objective_scale(settings_, box, i);
+        cost += a * a;
+      }
+      return cost;
+    };
+    auto consider = [&](const Eigen::VectorXd& u, bool m, double w) {
+      const double cost = cost_of(u);
+      if ((m && (!best_met || cost < best_cost)) || (!m && !best_met && w > best_worst)) {
+        best = u;
+        best_worst = w;
+        best_met = m;
+        best_cost = cost;
+      }
+    };
+    for (const std::size_t j : linearised_) {
+      const Eigen::VectorXd fallback = barriers_[j]->fallback_input(context);
+      if (fallback.size() != found.size()) continue;
+      double w = 0.0;
+      if (!all_met(fallback, w)) {
+        consider(fallback, false, w);
+        continue;
+      }
+      double lo = 0.0, hi = 1.0, hi_worst = w;
+      for (int k = 0; k < kBisections; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        const Eigen::VectorXd u = found + mid * (fallback - found);
+        if (all_met(u, w)) {
+          hi = mid;
+          hi_worst = w;
+        } else {
+          lo = mid;
+        }
+      }
+      consider(found + hi * (fallback - found), true, hi_worst);
+    }
+    out.u = best;
+  }
+  // The reports at the applied input: the checked conditions' exact residuals, the others' rows.
+  double hard = 0.0;
+  bool hard_unmet = false;
+  for (std::size_t j = 0; j < barriers_.size(); ++j) {
+    const BarrierCondition& c = conditions_[j];
+    BarrierReport& rep = out.barriers[j];
+    const bool soft = barriers_[j]->softness().soft;
+    double scale = residual_scale(c, out.u);
+    if (barriers_[j]->linearised()) {
+      const ExactCheck e = barriers_[j]->exact(context, out.u);
+      rep.residual = e.residual;
+      rep.met = e.met;
+      // met within the barrier's own tolerance: never a violation for the run's health check
+      scale = std::max(scale, std::abs(e.residual));
+    } else {
+      rep.residual = c.at(out.u);
+      rep.met = rep.residual >= -settings_.met_tolerance * std::max(scale, 1e-300);
+    }
+    rep.value = c.value;
+    rep.slack = soft ? std::max(0.0, -rep.residual) : 0.0;
+    if (!soft) {
+      hard_unmet = hard_unmet || !rep.met;
+      if (rep.met) continue;
+      hard = std::min(hard, rep.residual / std::max(scale, 1e-300));
+    }
+  }
+  if (hard_unmet) out.status = FilterStatus::infeasible;
+  else if (out.status == FilterStatus::infeasible) out.status = FilterStatus::active;
+  out.hard_relative_residual = hard;
+  if (!out.barriers.empty()) {
+    out.barrier = out.barriers[0].value;
+    out.residual = out.barriers[0].residual;
+    out.residual_scale = std::max(residual_scale(conditions_[0], out.u), 1e-300);
+  }
 }
 
 void CbfFilter::affine(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal, FilterResult& r) {

@@ -69,6 +69,13 @@ class CbfFilter final : public SafetyFilter {
   };
 
  private:
+  // The conditions_ solved (the affine QP or the curved solve).
+  void solve_conditions(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                        const RelativeMotion& motion, FilterResult& out);
+  // Barriers whose row is a linearisation (Barrier::linearised): the input checked against the
+  // exact condition, re-linearised about, and replaced by the barrier's fallback where it fails.
+  void check_linearised(const BarrierContext& context, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                        const RelativeMotion& motion, FilterResult& out);
   void affine(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal, FilterResult& r);
   FilterResult curved(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal,
                       const RelativeMotion& motion) const;
@@ -81,6 +88,8 @@ class CbfFilter final : public SafetyFilter {
   // through HalfspaceBoxQp, whose dynamic vectors still allocate.)
   std::vector<BarrierCondition> conditions_;
   std::vector<RowSpec> specs_;
+  std::vector<std::size_t> linearised_;  // the barriers with Barrier::linearised()
+  Eigen::VectorXd clamped_nominal_;
 };
 
 }  // namespace obs_track

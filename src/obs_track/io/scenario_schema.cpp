@@ -261,6 +261,13 @@ void check_filter(const CrossKeyChecks& c, const Scenario& s) {
            "a rollout step at most filter.barriers.backup_set.horizon = " + CrossKeyChecks::number(backup.horizon));
   c.expect("filter.barriers.backup_set", "horizon", backup.horizon, backup.horizon / backup.step <= 10000.0,
            "at most 10000 rollout steps of filter.barriers.backup_set.step = " + CrossKeyChecks::number(backup.step));
+  // The sampled condition holds the law over each sample: a whole number of rollout steps.
+  if (backup.condition == BackupCondition::sampled) {
+    const double steps = s.simulation.dt / backup.step;
+    c.expect("filter.barriers.backup_set", "step", backup.step,
+             std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps) && std::round(steps) >= 1.0,
+             "with condition sampled, a whole fraction of simulation.dt = " + CrossKeyChecks::number(s.simulation.dt));
+  }
   const CbfSolverParams& solver = s.cbf.solver;
   check_limit(c, "filter.solver", "grid", solver.grid, limits::kMaxFilterGrid,
               std::to_string(solver.grid) + " grid intervals", "an exact QP is solved at each grid point of an active sample");

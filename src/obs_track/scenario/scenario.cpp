@@ -53,6 +53,14 @@ const char* to_string(DetOpInput input) {
   return "?";
 }
 
+const char* to_string(BackupCondition condition) {
+  switch (condition) {
+    case BackupCondition::continuous: return "continuous";
+    case BackupCondition::sampled: return "sampled";
+  }
+  return "?";
+}
+
 const char* to_string(FilterKind kind) {
   switch (kind) {
     case FilterKind::none: return "none";

@@ -64,7 +64,8 @@ BarrierList barriers(const Scenario& sc, const Estimator& estimator) {
   if (b.backup_set.enabled) {
     const BackupSetBarrierParams& p = b.backup_set;
     list.push_back(std::make_unique<BackupSetBarrier>(
-        BackupSetSettings{p.distance, p.buffer, p.estimate_sigmas, p.gain, p.horizon, p.step, p.law}, softness(p)));
+        BackupSetSettings{p.distance, p.buffer, p.estimate_sigmas, p.gain, p.horizon, p.step, p.law, p.condition,
+                          sc.simulation.dt}, softness(p)));
   }
   return list;
 }

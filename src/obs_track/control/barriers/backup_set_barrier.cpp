@@ -32,7 +32,169 @@ double least_near(const std::vector<double>& r, std::size_t j) {
 }  // namespace
 
 BackupSetBarrier::BackupSetBarrier(const BackupSetSettings& settings, BarrierSoftness softness)
-    : Barrier(softness), s_(settings), steps_(std::max(1, static_cast<int>(std::lround(settings.horizon / settings.step)))) {}
+    : Barrier(softness),
+      s_(settings),
+      steps_(std::max(1, static_cast<int>(std::lround(settings.horizon / settings.step)))),
+      hold_(std::max(1, static_cast<int>(std::lround(settings.sample / settings.step)))) {}
+
+// The sampled condition's rollouts from one feedback (the header, "Sampled"): the law held over
+// each sample, the first sample's input optionally given; the target's acceleration held up to
+// the horizon from now (`until`) and its velocity after.
+struct BackupSetBarrier::Sampled {
+  const BackupSetBarrier& barrier;
+  std::unique_ptr<BackupModel> model;
+  Eigen::VectorXd x0;
+  Eigen::Vector3d v_ta, a_ta;
+  double until = 0.0, reach = 0.0;
+  double g_now = 0.0;    // least - reach of the rollout now
+  double g_ref = 0.0;     // the least g after the sample the condition accepts (the header)
+  double least_now = 0.0;
+  double dt = 0.0, rate = 0.0;  // the hold's length and gain' = min(gain, 1 / dt)
+
+  Sampled(const BackupSetBarrier& b, const BarrierContext& ctx) : barrier(b) {
+    model = ctx.vehicle.backup_model(ctx.feedback, b.s_.law);
+    if (!model)
+      throw std::runtime_error(std::string("barrier backup_set: vehicle ") + ctx.vehicle.name() +
+                               " has no backup model");
+    const TargetState& target = ctx.feedback.target;
+    v_ta = Eigen::Vector3d(target.velocity.x(), target.velocity.y(), 0.0);
+    a_ta = Eigen::Vector3d(target.acceleration.x(), target.acceleration.y(), 0.0);
+    x0 = model->initial_state();
+    until = b.steps_ * b.s_.step;
+    reach = safety_reach(b.s_.distance, b.s_.buffer, b.s_.estimate_sigmas, ctx.feedback.covariance);
+    dt = b.hold_ * b.s_.step;
+    rate = std::min(b.s_.gain, 1.0 / dt);
+    std::vector<double> r;
+    ranges(nullptr, b.steps_, r);
+    const std::size_t j = static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin());
+    least_now = least_near(r, j);
+    g_now = least_now - reach;
+    g_ref = (1.0 - rate * dt) * g_now;
+  }
+  Eigen::Vector3d target_position(double t) const {
+    const double s = std::min(t, until);
+    return s * v_ta + 0.5 * s * s * a_ta + (t - s) * (v_ta + s * a_ta);
+  }
+  Eigen::Vector3d target_velocity(double t) const { return v_ta + std::min(t, until) * a_ta; }
+
+  // Ranges at the nodes 0..steps and (last) the straight-line tail, `first` held over the first
+  // sample (the law's input when null).
+  void ranges(const Eigen::VectorXd* first, int steps, std::vector<double>& out) const {
+    const double h = barrier.s_.step;
+    const Eigen::Index n = x0.size();
+    Eigen::VectorXd x = x0, y(n), k1(n), k2(n), k3(n), k4(n), u;
+    out.resize(static_cast<std::size_t>(steps) + 2);
+    for (int k = 0; k < steps; ++k) {
+      const double t = k * h;
+      const Eigen::Vector3d p = x.head<3>() - target_position(t);
+      out[static_cast<std::size_t>(k)] = p.norm();
+      if (k % barrier.hold_ == 0) {
+        if (k == 0 && first) u = *first;
+        else model->backup_input(x, p, target_velocity(t), dt, u);
+      }
+      model->derivative(x, u, k1);
+      y = x + 0.5 * h * k1;
+      model->derivative(y, u, k2);
+      y = x + 0.5 * h * k2;
+      model->derivative(y, u, k3);
+      y = x + h * k3;
+      model->derivative(y, u, k4);
+      x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    const double T = steps * h;
+    const Eigen::Vector3d p = x.head<3>() - target_position(T);
+    out[static_cast<std::size_t>(steps)] = p.norm();
+    model->backup_input(x, p, target_velocity(T), dt, u);
+    model->derivative(x, u, k1);
+    const Eigen::Vector3d w = k1.head<3>() - target_velocity(T);
+    const double pw = p.dot(w), ww = w.squaredNorm();
+    out.back() = pw < 0.0 && ww > 0.0 ? std::sqrt(std::max(0.0, p.squaredNorm() - pw * pw / ww)) : p.norm();
+  }
+  // The least range after now (node 0 excluded; it is a neighbour of node 1's parabola) of the
+  // rollout holding u for the first sample, and its node.
+  double next(const Eigen::VectorXd& u, std::vector<double>& r, std::size_t& j) const {
+    ranges(&u, barrier.steps_ + barrier.hold_, r);
+    j = static_cast<std::size_t>(std::min_element(r.begin() + 1, r.end()) - r.begin());
+    return least_after_now(r, j);
+  }
+  // least_near at a node after now: node 1 is a least node of the whole path only where the
+  // range does not rise from node 0 to it; where it does, the parabola's vertex lies before node
+  // 1 (now or in the past), so the least range after now is node 1's own.
+  static double least_after_now(const std::vector<double>& r, std::size_t j) {
+    return j == 1 && r[0] < r[1] ? r[1] : least_near(r, j);
+  }
+  double lhs(double least_next) const { return (least_next - reach - g_ref) / dt; }
+  Eigen::VectorXd backup_input() const {
+    Eigen::VectorXd u;
+    model->backup_input(x0, x0.head<3>(), v_ta, dt, u);
+    return u;
+  }
+};
+
+double BackupSetBarrier::value(const BarrierContext& ctx) const {
+  if (s_.condition == BackupCondition::sampled) return Sampled(*this, ctx).least_now - s_.distance;
+  const std::unique_ptr<BackupModel> model = ctx.vehicle.backup_model(ctx.feedback, s_.law);
+  if (!model)
+    throw std::runtime_error(std::string("barrier backup_set: vehicle ") + ctx.vehicle.name() +
+                             " has no backup model");
+  const TargetState& target = ctx.feedback.target;
+  std::vector<double> r;
+  ranges(*model, model->initial_state(), Eigen::Vector3d(target.velocity.x(), target.velocity.y(), 0.0),
+         Eigen::Vector3d(target.acceleration.x(), target.acceleration.y(), 0.0), r);
+  const std::size_t j = static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin());
+  return least_near(r, j) - s_.distance;
+}
+
+BarrierCondition BackupSetBarrier::sampled_condition(const BarrierContext& ctx, const Eigen::VectorXd* about) const {
+  const Sampled z(*this, ctx);
+  const Eigen::Index nu = z.model->inputs();
+  const Eigen::VectorXd u0 = about ? *about : z.backup_input();
+  std::vector<double> r;
+  std::size_t j = 0;
+  const double c0 = z.lhs(z.next(u0, r, j));
+  BarrierCondition c;
+  c.value = z.least_now - s_.distance;
+  c.gain.resize(nu);
+  // Central differences of the composed rollout along each input, at the least node of u0's
+  // (the branch of the minimum the linearisation follows), 1e-3 of the input's box size.
+  Eigen::VectorXd u = u0;
+  for (Eigen::Index i = 0; i < nu; ++i) {
+    double size = 1.0;
+    if (ctx.box) size = std::max(std::abs(ctx.box->lower[i]), std::abs(ctx.box->upper[i]));
+    const double e = 1e-3 * (size > 0.0 ? size : 1.0);
+    u[i] = u0[i] + e;
+    z.ranges(&u, steps_ + hold_, r);
+    const double plus = Sampled::least_after_now(r, j);
+    u[i] = u0[i] - e;
+    z.ranges(&u, steps_ + hold_, r);
+    const double minus = Sampled::least_after_now(r, j);
+    u[i] = u0[i];
+    c.gain[i] = (plus - minus) / (2.0 * e * z.dt);
+  }
+  // The row aims kSampledTolerance inside the exact condition: its solution, on the row's
+  // boundary, then meets the exact one wherever the curvature in u costs less than that.
+  c.drift = c0 - kSampledTolerance - c.gain.dot(u0);
+  return c;
+}
+
+ExactCheck BackupSetBarrier::exact(const BarrierContext& ctx, const Eigen::VectorXd& u) const {
+  const Sampled z(*this, ctx);
+  std::vector<double> r;
+  std::size_t j = 0;
+  const double c = z.lhs(z.next(u, r, j));
+  return {c, c >= -kSampledTolerance};
+}
+
+BarrierCondition BackupSetBarrier::condition_about(const BarrierContext& ctx, const Eigen::VectorXd& u) const {
+  if (s_.condition != BackupCondition::sampled) return condition(ctx);
+  return sampled_condition(ctx, &u);
+}
+
+Eigen::VectorXd BackupSetBarrier::fallback_input(const BarrierContext& ctx) const {
+  Eigen::VectorXd u = Sampled(*this, ctx).backup_input();
+  if (ctx.box) u = u.cwiseMax(ctx.box->lower).cwiseMin(ctx.box->upper);
+  return u;
+}
 
 void BackupSetBarrier::ranges(const BackupModel& model, const Eigen::VectorXd& x0, const Eigen::Vector3d& v_ta,
                               const Eigen::Vector3d& a_ta, std::vector<double>& out) const {
@@ -70,6 +232,7 @@ void BackupSetBarrier::ranges(const BackupModel& model, const Eigen::VectorXd& x
 }
 
 BarrierCondition BackupSetBarrier::condition(const BarrierContext& ctx) const {
+  if (s_.condition == BackupCondition::sampled) return sampled_condition(ctx, ctx.input);
   const std::unique_ptr<BackupModel> model = ctx.vehicle.backup_model(ctx.feedback, s_.law);
   if (!model)
     throw std::runtime_error(std::string("barrier backup_set: vehicle ") + ctx.vehicle.name() +

@@ -31,10 +31,37 @@
 // step and the prediction's error): where h_b >= 0, the backup input meets the condition, and
 // the QP is feasible.
 //
+// Sampled (condition: sampled). The input is held for one sample (dt = simulation.dt, the
+// zero-order hold) and the first-order condition does not see what that hold does (the
+// unicycle's heading turns 0.16 rad in it; at rest under `brake` the input has no first-order
+// effect on h_b at all). The sampled condition is on the rollout that holds u for dt and then
+// runs the backup law: with g = least - (d + buffer + k sigma),
+//
+//   c(u) = (g_next(u) - g_now) / dt + gain' g_now >= 0,   gain' = min(gain, 1/dt),
+//
+// i.e. g_next(u) >= (1 - gain' dt) g_now (the discrete-time CBF condition), g_next(u) the least
+// range (minus the buffered distance) over the nodes after now of the rollout {u held over
+// [0, dt], the law from then on, for the horizon from t + dt}. In this
+// mode the law itself is sampled at dt (held over each dt, the RK4 step `step` within), the
+// target's acceleration is held up to the horizon from now and its velocity after, in both
+// rollouts. Then the rollout with u = u_b (the law's input now) is the rollout of g_now
+// continued by one sample: g_next(u_b) >= g_now (exactly for `brake` at rest by the horizon,
+// whose terminal set is invariant), so c(u_b) >= gain' g_now >= 0 wherever g_now >= 0: there
+// the backup input meets the condition. (Where g_now < 0, inside the buffer, recovery at the
+// rate gain' may be out of reach: the sample is then reported unmet and the filter applies the
+// candidate that comes closest. Relaxing the condition there to "no worse than the backup
+// input" was tried and is worse: the unicycle's brake law at rest does not recover from a target
+// that drives at it, and 8 seeds went to 0.068 m.) c is not affine in u: the row handed to the
+// filter is its linearisation about an input (the clamped nominal first), by central differences
+// of the composed rollout; the filter checks its answer with exact() (one more rollout),
+// re-linearises about it, and where that still fails applies the point nearest it on the segment
+// to fallback_input() = u_b that meets the condition (u_b itself at worst; cbf_filter.cpp).
+//
 // As min_range: the condition keeps d + buffer (+ k sigma of the EKF's position under output
 // feedback); the reported value is the unbuffered h_b, in metres.
 
 #include "obs_track/control/barrier.hpp"
+#include "obs_track/control/barriers/barrier_params.hpp"
 #include "obs_track/vehicles/backup_model.hpp"
 
 namespace obs_track {
@@ -47,6 +74,8 @@ struct BackupSetSettings {
   double horizon = 4.0;          // s
   double step = 0.1;             // s, the rollout's RK4 step (the backup law held over each)
   BackupLaw law = BackupLaw::brake;
+  BackupCondition condition = BackupCondition::continuous;
+  double sample = 0.2;  // s, the zero-order hold's period (simulation.dt), for the sampled condition
 };
 
 class BackupSetBarrier final : public Barrier {
@@ -56,6 +85,15 @@ class BackupSetBarrier final : public Barrier {
   BarrierCondition condition(const BarrierContext& context) const override;
   bool safety() const override { return true; }
   double safety_distance() const override { return s_.distance; }
+  double value(const BarrierContext& context) const override;
+  bool linearised() const override { return s_.condition == BackupCondition::sampled; }
+  ExactCheck exact(const BarrierContext& context, const Eigen::VectorXd& u) const override;
+  BarrierCondition condition_about(const BarrierContext& context, const Eigen::VectorXd& u) const override;
+  Eigen::VectorXd fallback_input(const BarrierContext& context) const override;
+  // The sampled condition's tolerance, m/s: exact() counts c(u) >= -kSampledTolerance as met (a
+  // linearisation's solution lands on c = 0 up to its curvature); g then settles at worst
+  // kSampledTolerance / gain' below its buffered bound, 1 mm at 1 /s.
+  static constexpr double kSampledTolerance = 1e-3;
 
   // The least range (m) of the rollout from the vehicle's model state x with the target's
   // velocity v_ta and acceleration a_ta (3D, z = 0), at its nodes 0..N and (last) the tail.
@@ -64,8 +102,12 @@ class BackupSetBarrier final : public Barrier {
   int nodes() const { return steps_; }
 
  private:
+  struct Sampled;  // the sampled condition's rollouts at one feedback
+  BarrierCondition sampled_condition(const BarrierContext& context, const Eigen::VectorXd* about) const;
+
   BackupSetSettings s_;
   int steps_;
+  int hold_;  // rollout steps per sample (sampled: the law is held over each)
 };
 
 }  // namespace obs_track

@@ -25,6 +25,14 @@ enum class DetOpInput {
 inline constexpr std::array kDetOpInputs{DetOpInput::acceleration, DetOpInput::turn_rate};
 const char* to_string(DetOpInput);
 
+// How the backup_set barrier's condition sees the input (control/barriers/backup_set_barrier.hpp).
+enum class BackupCondition {
+  continuous,  // h_b' + gain h_b >= 0, h_b' the rollout's first-order sensitivity to u at this instant
+  sampled,     // h_b after holding u for one sample (the ZOH period) >= (1 - gain dt) h_b now, checked by rollout
+};
+inline constexpr std::array kBackupConditions{BackupCondition::continuous, BackupCondition::sampled};
+const char* to_string(BackupCondition);
+
 struct DetOpBarrierParams {        // the paper's B = det(O_p)^2 (Eq. 16), h = B - margin
   bool enabled = true;
   double margin = 0.0;             // B_min >= 0, (m^2/s)^2
@@ -78,6 +86,7 @@ struct BackupSetBarrierParams {
   double horizon = 4.0;            // s, the rollout's length
   double step = 0.1;               // s, the rollout's RK4 step
   BackupLaw law = BackupLaw::brake;
+  BackupCondition condition = BackupCondition::continuous;
   bool soft = false;
   double penalty = 1e4;
 };
@@ -197,6 +206,12 @@ void declare_keys(Keys& keys, BarrierParams& b, bool det_op_input) {
                           "glider: buoyancy away from the target's depth, tail at its limit turning away) or match (take up the "
                           "target's velocity, relative rest; the glider: buoyancy away from its depth, tail turning onto "
                           "its course)");
+                 k.choice("condition", p.condition, kBackupConditions,
+                          "how the condition sees the input: continuous (h_b' + gain h_b >= 0, the rollout's "
+                          "sensitivity to u at this instant) or sampled (the input held for one sample, "
+                          "simulation.dt, then the backup law: h_b after the hold >= (1 - gain dt) h_b now, "
+                          "linearised by differences of that rollout, the chosen input checked by one more rollout "
+                          "and replaced by the backup law's own input where it fails)");
                  declare_softness(k, p);
                });
 }
