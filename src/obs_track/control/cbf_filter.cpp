@@ -601,8 +601,19 @@ void CbfFilter::check_linearised(const BarrierContext& context, const InputBox& 
         best_cost = cost;
       }
     };
+    // The candidates: each checked barrier's fallback input, and the box point that maximises
+    // its last linearised row (the corner its gains point to: where recovery is asked for inside
+    // the buffer, the QP's relaxed answer trades the row against the nominal instead).
+    std::vector<Eigen::VectorXd> candidates;
     for (const std::size_t j : linearised_) {
-      const Eigen::VectorXd fallback = barriers_[j]->fallback_input(context);
+      candidates.push_back(barriers_[j]->fallback_input(context));
+      const BarrierCondition& c = conditions_[j];
+      Eigen::VectorXd corner = found;
+      for (Eigen::Index i = 0; i < corner.size() && i < c.gain.size(); ++i)
+        if (c.gain[i] != 0.0) corner[i] = c.gain[i] > 0.0 ? box.upper[i] : box.lower[i];
+      candidates.push_back(corner);
+    }
+    for (const Eigen::VectorXd& fallback : candidates) {
       if (fallback.size() != found.size()) continue;
       double w = 0.0;
       if (!all_met(fallback, w)) {
