@@ -35,6 +35,16 @@
 // each barrier's residual says which conditions were not met. (A single hard barrier: the box
 // point that maximises its condition is applied.)
 //
+// Checked conditions (a barrier whose row is a linearisation, Barrier::linearised: backup_set's
+// sampled condition): after the solve the applied input is checked against the barrier's exact
+// condition (one more rollout); where it fails, the row is re-linearised about that input and the
+// problem solved again (twice at most); where it still fails, the input becomes the point nearest
+// it, on the segment to each candidate (the barrier's fallback input, the backup law's, and the
+// box corner maximising its last row), that meets the check (bisection), the nearest the nominal
+// of those, or, if no candidate meets it, the candidate with the largest exact residual. The
+// reports then carry the exact residual; a hard row unmet at the applied input makes the step
+// infeasible.
+//
 // No solver error is swallowed: FilterResult::solve records how the SLSQP polishes ended.
 
 #include <vector>
