@@ -11,6 +11,7 @@
 
 #include "obs_track/control/barriers/backup_set_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
+#include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/vehicles/auv/auv.hpp"
 #include "obs_track/vehicles/unicycle.hpp"
 #include "barrier_test_support.hpp"
@@ -138,4 +139,21 @@ TEST_CASE("backup_set sampled: under state feedback the unicycle's true distance
     // reach (the header).
     CHECK(m.barrier_backup_set_unmet_steps < 100);
   }
+}
+
+TEST_CASE("backup_set sampled keys: the rollout step divides the sample period", "[io][barriers][backup_set][sampled]") {
+  using Catch::Matchers::Contains;
+  const std::string unicycle = test::source_path("scenarios/paper/table1/output_cbf.yaml");
+  CHECK(io::validate_scenario(unicycle, {"filter.barriers.backup_set.enabled=true",
+                                         "filter.barriers.backup_set.condition=sampled"})
+            .empty());
+  const std::vector<std::string> found =
+      io::validate_scenario(unicycle, {"filter.barriers.backup_set.enabled=true", "filter.barriers.backup_set.condition=sampled",
+                                       "filter.barriers.backup_set.step=0.15"});
+  REQUIRE(found.size() == 1);
+  CHECK_THAT(found[0], Contains("filter.barriers.backup_set.step: expected with condition sampled, a whole fraction of "
+                                "simulation.dt = 0.2"));
+  // The continuous condition takes any step within the horizon.
+  CHECK(io::validate_scenario(unicycle, {"filter.barriers.backup_set.enabled=true", "filter.barriers.backup_set.step=0.15"})
+            .empty());
 }
