@@ -1,5 +1,6 @@
 #include "obs_track/math/small_qp.hpp"
 
+#include "obs_track/math/small_ldlt.hpp"
 #include "obs_track/math/small_qp_screen.hpp"
 
 #include <Eigen/Cholesky>
@@ -72,7 +73,7 @@ SmallQpVector transpose_times(const ActiveRows& GA, const ActiveVector& y) {
 // (G_A W^{-1} G_A^T) lambda = 2 (h_A - G_A c); rejected when G_A is rank-deficient. The same
 // operations, in the same order, as the solver's former dynamic-size version (the results
 // are bit-identical to it: tests/math/test_small_qp.cpp).
-void solve_on(const SmallQp& p, const SmallQpVector& winv, const Subset& rows, Candidate& out) {
+void solve_on_eigen(const SmallQp& p, const SmallQpVector& winv, const Subset& rows, Candidate& out) {
   out.ok = false;
   const Eigen::Index n = p.target.size();
   const Eigen::Index k = rows.size;
@@ -109,7 +110,7 @@ void solve_on(const SmallQp& p, const SmallQpVector& winv, const Subset& rows, C
   out.ok = true;
 }
 
-bool satisfies_kkt(const SmallQp& p, const Candidate& c) {
+bool satisfies_kkt_eigen(const SmallQp& p, const Candidate& c) {
   const double lambda_scale = std::max(1.0, c.lambda.cwiseAbs().maxCoeff());
   if ((c.lambda.array() < -kMultiplierTolerance * lambda_scale).any()) return false;
   for (Eigen::Index j = 0; j < p.G.rows(); ++j) {
@@ -119,6 +120,179 @@ bool satisfies_kkt(const SmallQp& p, const Candidate& c) {
     if (residual >= 0.0) continue;
     const double size = 1.0 + std::abs(p.h[j]) + p.G.row(j).cwiseAbs().dot(c.z.cwiseAbs());
     if (residual < -kFeasibilityTolerance * size) return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The same candidate and the same KKT verdict on plain arrays (issue 15): solve_on_eigen and
+// satisfies_kkt_eigen above, operation for operation (math/small_ldlt.hpp says which Eigen kernels
+// do what), without Eigen's dynamic-size dispatch, which cost more than the arithmetic at these
+// sizes, and with what every active set shares computed once per problem: each row scaled by
+// W^{-1}, each row's product with the target, and the Gram matrix's entries as sets need them.
+// Where the Eigen code would take another kernel (the Gram product at n + 2k >= 20 is a GEMM) or
+// a value is not a finite number (where the two could differ in a NaN's fate), the set goes to
+// the Eigen code itself.
+
+constexpr int kMaxN = kSmallQpMaxVariables, kMaxM = kSmallQpMaxRows;
+
+struct Workspace {
+  int n = 0, m = 0;
+  double winv[kMaxN];
+  double c[kMaxN];
+  double g[kMaxM][kMaxN];   // the rows
+  double gw[kMaxM][kMaxN];  // g_j W^{-1}
+  double h[kMaxM];
+  double gc[kMaxM];         // g_j . c, as `times` sums it
+  double gram[kMaxM][kMaxM];  // [r][s], r >= s: sum_l (g_r W^{-1})_l g_s,l, from its first term
+  unsigned known[kMaxM] = {};  // bit s of known[r]: gram[r][s] computed
+};
+
+// False when a value is not a finite number: the problem then goes to the Eigen code whole.
+bool load(Workspace& w, const SmallQp& p, const SmallQpVector& winv) {
+  w.n = static_cast<int>(p.target.size());
+  w.m = static_cast<int>(p.G.rows());
+  for (int l = 0; l < w.n; ++l) {
+    w.winv[l] = winv[l];
+    w.c[l] = p.target[l];
+    if (!std::isfinite(w.winv[l]) || !std::isfinite(w.c[l])) return false;
+  }
+  for (int j = 0; j < w.m; ++j) {
+    w.h[j] = p.h[j];
+    if (!std::isfinite(w.h[j])) return false;
+    double s = 0.0;
+    for (int l = 0; l < w.n; ++l) {
+      const double gjl = p.G(j, l);
+      if (!std::isfinite(gjl)) return false;
+      w.g[j][l] = gjl;
+      w.gw[j][l] = gjl * w.winv[l];
+      s = s + gjl * w.c[l];
+    }
+    w.gc[j] = s * 1.0 + 0.0;
+  }
+  return true;
+}
+
+double gram(Workspace& w, int r, int s) {
+  if (!((w.known[r] >> s) & 1u)) {
+    double v = w.gw[r][0] * w.g[s][0];
+    for (int l = 1; l < w.n; ++l) v = v + w.gw[r][l] * w.g[s][l];
+    w.gram[r][s] = v;
+    w.known[r] |= 1u << s;
+  }
+  return w.gram[r][s];
+}
+
+// transpose_times with the result scaled into z: z_l = base_l + 0.5 (w_l^{-1} (G_A^T y)_l).
+template <int K>
+void add_step(const Workspace& w, const double (&ga)[K][kMaxN], const double* y, const double* base, double* z) {
+  for (int l = 0; l < w.n; ++l) {
+    double even = 0.0, odd = 0.0;
+    int j = 0;
+    for (; j + 2 <= K; j += 2) {
+      even = ga[j][l] * y[j] + even;
+      odd = ga[j + 1][l] * y[j + 1] + odd;
+    }
+    double s = even + odd;
+    for (; j < K; ++j) s += ga[j][l] * y[j];
+    const double t = 1.0 * s + 0.0;
+    z[l] = base[l] + 0.5 * (w.winv[l] * t);
+  }
+}
+
+enum class Fast { rejected, candidate, eigen };
+
+// solve_on_eigen's candidate into z and lam (lam[r] for the set's r-th row), K rows.
+template <int K>
+Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
+  const int n = w.n;
+  if (n + 2 * K >= 20) return Fast::eigen;
+  double ga[K][kMaxN], hA[K];
+  int r[K];
+  for (int a = 0; a < K; ++a) {
+    r[a] = rows.rows[static_cast<std::size_t>(a)];
+    for (int l = 0; l < n; ++l) ga[a][l] = w.g[r[a]][l];
+    hA[a] = w.h[r[a]];
+  }
+  SmallLdlt f;
+  f.size = K;
+  // The Gram matrix's lower triangle as Eigen's lazy product writes it: column by column, pairs
+  // of rows as packets summed from 0 (which adds +0 to the coefficient's own sum), the rows
+  // before and after them as coefficients (Core/AssignEvaluator.h, SliceVectorizedTraversal).
+  constexpr int step = K % 2;
+  int start = 0;
+  double largest = 0.0;
+  for (int b = 0; b < K; ++b) {
+    const int end = start + ((K - start) & ~1);
+    for (int a = b; a < K; ++a) {
+      double v = gram(w, r[a], r[b]);
+      if (start <= a && a < end) v = 0.0 + v;
+      if (!std::isfinite(v)) return Fast::eigen;
+      f.a[a][b] = v;
+    }
+    const double d = std::abs(f.a[b][b]);
+    largest = b == 0 ? d : std::max(largest, d);
+    start = std::min((start + step) % 2, K);
+  }
+  const double scale = std::max(1.0, largest);
+  switch (factorise<K>(f, 1e-12 * scale)) {
+    case LdltOutcome::not_finite: return Fast::eigen;
+    case LdltOutcome::small_pivot: return Fast::rejected;
+    case LdltOutcome::factorised: break;
+  }
+  for (int a = 0; a < K; ++a) lam[a] = 2.0 * (hA[a] - w.gc[r[a]]);
+  solve_in_place<K>(f, lam);
+  add_step<K>(w, ga, lam, w.c, z);
+  double dlam[K];
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int a = 0; a < K; ++a) {
+      double s = 0.0;
+      for (int l = 0; l < n; ++l) s += ga[a][l] * z[l];
+      dlam[a] = 2.0 * (hA[a] - (s * 1.0 + 0.0));
+    }
+    solve_in_place<K>(f, dlam);
+    add_step<K>(w, ga, dlam, z, z);
+    for (int a = 0; a < K; ++a) lam[a] += dlam[a];
+  }
+  for (int l = 0; l < n; ++l)
+    if (!std::isfinite(z[l])) return Fast::eigen;
+  for (int a = 0; a < K; ++a)
+    if (!std::isfinite(lam[a])) return Fast::eigen;
+  return Fast::candidate;
+}
+
+Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
+  switch (rows.size) {
+    case 0:
+      for (int l = 0; l < w.n; ++l) z[l] = w.c[l];
+      return Fast::candidate;
+    case 1: return solve_on_fast<1>(w, rows, z, lam);
+    case 2: return solve_on_fast<2>(w, rows, z, lam);
+    case 3: return solve_on_fast<3>(w, rows, z, lam);
+    case 4: return solve_on_fast<4>(w, rows, z, lam);
+    case 5: return solve_on_fast<5>(w, rows, z, lam);
+    case 6: return solve_on_fast<6>(w, rows, z, lam);
+    case 7: return solve_on_fast<7>(w, rows, z, lam);
+    case 8: return solve_on_fast<8>(w, rows, z, lam);
+    default: return Fast::eigen;
+  }
+}
+
+// satisfies_kkt_eigen on a finite candidate.
+bool satisfies_kkt_fast(const Workspace& w, const Subset& rows, const double* z, const double* lam) {
+  double largest = 0.0;
+  for (int a = 0; a < rows.size; ++a) largest = std::max(largest, std::abs(lam[a]));
+  const double lambda_scale = std::max(1.0, largest);
+  for (int a = 0; a < rows.size; ++a)
+    if (lam[a] < -kMultiplierTolerance * lambda_scale) return false;
+  for (int j = 0; j < w.m; ++j) {
+    double dot = w.g[j][0] * z[0];
+    for (int l = 1; l < w.n; ++l) dot = dot + w.g[j][l] * z[l];
+    const double residual = dot - w.h[j];
+    if (residual >= 0.0) continue;
+    double size = std::abs(w.g[j][0]) * std::abs(z[0]);
+    for (int l = 1; l < w.n; ++l) size = size + std::abs(w.g[j][l]) * std::abs(z[l]);
+    if (residual < -kFeasibilityTolerance * (1.0 + std::abs(w.h[j]) + size)) return false;
   }
   return true;
 }
@@ -179,16 +353,30 @@ SmallQpSolution solve(const SmallQp& p) {
     return out;
   }
   const SmallQpVector winv = p.weights.cwiseInverse();
+  Workspace w;
+  const bool fast = load(w, p, winv);
   Candidate c;
+  double z[kMaxN], lam[kMaxN];
   for (int k = 0; k <= std::min(m, n); ++k) {
     const bool found = for_each_subset(m, k, [&](const Subset& rows) {
       ++out.active_sets_tried;
       if (cannot_pass(sieve, rows)) return false;
-      solve_on(p, winv, rows, c);
-      if (!c.ok || !satisfies_kkt(p, c)) return false;
-      out.feasible = true;
-      out.z = c.z;
-      out.multipliers = c.lambda;
+      const Fast f = fast ? solve_on_fast(w, rows, z, lam) : Fast::eigen;
+      if (f == Fast::rejected) return false;
+      if (f == Fast::candidate) {
+        if (!satisfies_kkt_fast(w, rows, z, lam)) return false;
+        out.feasible = true;
+        out.z.resize(n);
+        for (int l = 0; l < n; ++l) out.z[l] = z[l];
+        out.multipliers.setZero(m);
+        for (int r = 0; r < rows.size; ++r) out.multipliers[rows.rows[static_cast<std::size_t>(r)]] = lam[r];
+      } else {
+        solve_on_eigen(p, winv, rows, c);
+        if (!c.ok || !satisfies_kkt_eigen(p, c)) return false;
+        out.feasible = true;
+        out.z = c.z;
+        out.multipliers = c.lambda;
+      }
       out.active.fill(false);
       for (int r = 0; r < rows.size; ++r) out.active[static_cast<std::size_t>(rows.rows[static_cast<std::size_t>(r)])] = true;
       return true;
