@@ -182,6 +182,12 @@ SmallQpScreen screen(const SmallQp& p) {
         A[static_cast<std::size_t>(v)] = a;
         B[static_cast<std::size_t>(v)] = b;
       }
+      // A corner where both rows hold makes every mix non-negative there, so the search below
+      // could not find best < 0: skip it (the same verdict, at a fraction of the cost).
+      bool both_hold = false;
+      for (int v = 0; v < corners; ++v)
+        both_hold = both_hold || (A[static_cast<std::size_t>(v)] >= 0.0 && B[static_cast<std::size_t>(v)] >= 0.0);
+      if (both_hold) continue;
       auto worst = [&](double theta) {
         double w = -std::numeric_limits<double>::infinity();
         for (int v = 0; v < corners; ++v)
