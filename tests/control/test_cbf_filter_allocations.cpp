@@ -1,4 +1,4 @@
-// Heap allocations per control step of the several-barrier filter (issue 15): the QP solver
+// Heap allocations per control step of the CBF filter (issue 15): the several-barrier QP solver
 // must allocate nothing (its workspaces are fixed-size), whatever the active set or the
 // fallback, and neither must the filter around it after its first step (filter_into with a
 // result kept from step to step, as the closed loop does). Counted
@@ -151,5 +151,45 @@ TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers]
   CHECK(infeasible > 20);
   // The relative motion's and the conditions' gains have their storage inside, and the result
   // keeps its own: after the first step, nothing.
+  CHECK(worst == 0);
+}
+
+TEST_CASE("the one-barrier filter (the paper's) allocates nothing per step", "[barriers][filter][allocations]") {
+#ifdef OBS_TRACK_NO_MALLOC_COUNT
+  WARN("malloc is not counted under a sanitizer: the Release suite counts it");
+  return;
+#endif
+  // Table I's output_cbf: det_op alone, hard, through the one-halfspace breakpoint solver.
+  const Unicycle vehicle{UnicycleParams{}};
+  BarrierList list;
+  list.push_back(std::make_unique<DetOpBarrier>(0.1, 0.0, BarrierSoftness{false, 1e4}));
+  CbfFilter filter(std::move(list), vehicle);
+  const InputBox box{Eigen::Vector2d(-0.3, -0.785), Eigen::Vector2d(0.3, 0.785)};
+  test::RandomPoints rng(9);
+  long total = 0, worst = 0;
+  int calls = 0, active = 0, infeasible = 0;
+  double seconds = 0.0;
+  FilterResult r;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Feedback fb;
+    fb.state = Eigen::Vector4d(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-0.3, 0.3));
+    fb.target.position.setZero();
+    fb.target.velocity = Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+    fb.target.acceleration = Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
+    fb.covariance = Eigen::Matrix4d::Identity() * 0.001;
+    const Eigen::VectorXd u_nom = Eigen::Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.785, 0.785));
+    const auto t0 = std::chrono::steady_clock::now();
+    const long n = count_allocations([&] { filter.filter_into(fb, box, u_nom, r); });
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (trial == 0) continue;  // the result's storage grows once
+    total += n;
+    worst = std::max(worst, n);
+    ++calls;
+    active += r.status == FilterStatus::active ? 1 : 0;
+    infeasible += r.status == FilterStatus::infeasible ? 1 : 0;
+  }
+  std::printf("one-barrier filter: %.1f allocations per call (worst %ld), %.2f us per call; %d active, %d infeasible of %d\n",
+              static_cast<double>(total) / calls, worst, 1e6 * seconds / calls, active, infeasible, calls);
+  CHECK(active > 100);
   CHECK(worst == 0);
 }

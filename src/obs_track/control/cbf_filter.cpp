@@ -745,7 +745,7 @@ FilterResult CbfFilter::curved(const Feedback& /*feedback*/, const InputBox& box
           if (rows) {
             xs = rows->cwiseMax(p.lower).cwiseMin(p.upper);
           } else {
-            xs = value(p, row, start.u) >= 0.0 ? start.u : best;
+            xs = value(p, row, start.u) >= 0.0 ? Eigen::VectorXd(start.u) : best;
           }
         }
         for (Eigen::Index k = 0; k < n; ++k) r.u[in.solved[static_cast<std::size_t>(k)]] = xs[k];

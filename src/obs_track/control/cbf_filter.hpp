@@ -76,9 +76,9 @@ class CbfFilter final : public SafetyFilter {
   BarrierList barriers_;
   const Vehicle* vehicle_;
   CbfSolverParams settings_;
-  // Workspaces kept from step to step: with several affine conditions (the unicycle's
-  // several-barrier QP) a step through filter_into() allocates nothing. (One hard barrier goes
-  // through HalfspaceBoxQp, whose dynamic vectors still allocate.)
+  // Workspaces kept from step to step: with affine conditions (the unicycle's one-barrier
+  // HalfspaceBoxQp and several-barrier QP, both with fixed-size storage) a step through
+  // filter_into() allocates nothing. (The glider's curved path still allocates.)
   std::vector<BarrierCondition> conditions_;
   std::vector<RowSpec> specs_;
 };

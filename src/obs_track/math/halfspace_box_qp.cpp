@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
-#include <vector>
+#include <array>
 
 namespace obs_track {
 
@@ -17,18 +17,18 @@ const char* to_string(QpStatus status) {
 
 namespace {
 
-Eigen::VectorXd clip(const Eigen::VectorXd& u, const HalfspaceBoxQp& p) {
+HalfspaceBoxVector clip(const HalfspaceBoxVector& u, const HalfspaceBoxQp& p) {
   return u.cwiseMax(p.lower).cwiseMin(p.upper);
 }
 
-Eigen::VectorXd point_at(double lambda, const HalfspaceBoxQp& p) {
+HalfspaceBoxVector point_at(double lambda, const HalfspaceBoxQp& p) {
   return clip(p.nominal + lambda * p.a.cwiseQuotient(p.weights), p);
 }
 
 // The box corner (or face) that maximises a . u; free coordinates stay at the projection of
 // the nominal so that the fallback changes no more than it must.
-Eigen::VectorXd box_maximiser(const HalfspaceBoxQp& p) {
-  Eigen::VectorXd u = clip(p.nominal, p);
+HalfspaceBoxVector box_maximiser(const HalfspaceBoxQp& p) {
+  HalfspaceBoxVector u = clip(p.nominal, p);
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     if (p.a[i] > 0.0) u[i] = p.upper[i];
     if (p.a[i] < 0.0) u[i] = p.lower[i];
@@ -47,7 +47,7 @@ HalfspaceBoxQpSolution solve(const HalfspaceBoxQp& p) {
   out.residual = p.a.dot(out.u) - p.b;
   if (out.residual >= 0.0) return out;
 
-  const Eigen::VectorXd best = box_maximiser(p);
+  const HalfspaceBoxVector best = box_maximiser(p);
   if (p.a.dot(best) < p.b) {
     out.u = best;
     out.status = QpStatus::infeasible;
@@ -57,16 +57,25 @@ HalfspaceBoxQpSolution solve(const HalfspaceBoxQp& p) {
 
   // Breakpoints of the piecewise-linear g(lambda) = a . u(lambda): where a coordinate enters or
   // leaves its bounds. Between breakpoints g is linear, so the root is found exactly.
-  std::vector<double> breaks{0.0};
+  // (At most two per input and 0: fixed storage.)
+  std::array<double, 2 * 8 + 1> breaks_store{};
+  std::size_t count = 0;
+  breaks_store[count++] = 0.0;
   for (Eigen::Index i = 0; i < p.a.size(); ++i) {
     if (p.a[i] == 0.0) continue;
     const double slope = p.a[i] / p.weights[i];
     for (double bound : {p.lower[i], p.upper[i]}) {
       const double lambda = (bound - p.nominal[i]) / slope;
-      if (lambda > 0.0) breaks.push_back(lambda);
+      if (lambda > 0.0) breaks_store[count++] = lambda;
     }
   }
-  std::sort(breaks.begin(), breaks.end());
+  std::sort(breaks_store.begin(), breaks_store.begin() + static_cast<std::ptrdiff_t>(count));
+  struct Breaks {
+    const double* data;
+    std::size_t n;
+    std::size_t size() const { return n; }
+    double operator[](std::size_t k) const { return data[k]; }
+  } breaks{breaks_store.data(), count};
 
   double lambda_lo = 0.0;
   double g_lo = p.a.dot(point_at(0.0, p));

@@ -13,6 +13,11 @@
 
 namespace obs_track {
 
+// Vectors with their storage inside (at most 8 inputs): building and solving the problem
+// allocates nothing, as the one-barrier filter does it at every control step (issue 15). The
+// arithmetic is that of dynamic vectors (the same element-wise operations and dot products).
+using HalfspaceBoxVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
+
 enum class QpStatus {
   inactive,    // the box projection of u_nom already satisfies a . u >= b
   active,      // the constraint binds: a . u = b at the optimum
@@ -22,16 +27,16 @@ enum class QpStatus {
 const char* to_string(QpStatus);
 
 struct HalfspaceBoxQp {
-  Eigen::VectorXd nominal;  // u_nom
-  Eigen::VectorXd weights;  // w_i > 0
-  Eigen::VectorXd a;
+  HalfspaceBoxVector nominal;  // u_nom
+  HalfspaceBoxVector weights;  // w_i > 0
+  HalfspaceBoxVector a;
   double b = 0.0;
-  Eigen::VectorXd lower;  // lo <= hi, componentwise
-  Eigen::VectorXd upper;
+  HalfspaceBoxVector lower;  // lo <= hi, componentwise
+  HalfspaceBoxVector upper;
 };
 
 struct HalfspaceBoxQpSolution {
-  Eigen::VectorXd u;
+  HalfspaceBoxVector u;
   QpStatus status = QpStatus::inactive;
   double multiplier = 0.0;  // lambda of the linear constraint
   double residual = 0.0;    // a . u - b (negative only when infeasible)
