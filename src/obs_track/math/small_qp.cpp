@@ -173,10 +173,11 @@ bool load(Workspace& w, const SmallQp& p, const SmallQpVector& winv) {
   return true;
 }
 
+template <int N>
 double gram(Workspace& w, int r, int s) {
   if (!((w.known[r] >> s) & 1u)) {
     double v = w.gw[r][0] * w.g[s][0];
-    for (int l = 1; l < w.n; ++l) v = v + w.gw[r][l] * w.g[s][l];
+    for (int l = 1; l < N; ++l) v = v + w.gw[r][l] * w.g[s][l];
     w.gram[r][s] = v;
     w.known[r] |= 1u << s;
   }
@@ -184,9 +185,9 @@ double gram(Workspace& w, int r, int s) {
 }
 
 // transpose_times with the result scaled into z: z_l = base_l + 0.5 (w_l^{-1} (G_A^T y)_l).
-template <int K>
+template <int K, int N>
 void add_step(const Workspace& w, const double (&ga)[K][kMaxN], const double* y, const double* base, double* z) {
-  for (int l = 0; l < w.n; ++l) {
+  for (int l = 0; l < N; ++l) {
     double even = 0.0, odd = 0.0;
     int j = 0;
     for (; j + 2 <= K; j += 2) {
@@ -203,10 +204,10 @@ void add_step(const Workspace& w, const double (&ga)[K][kMaxN], const double* y,
 enum class Fast { rejected, candidate, eigen };
 
 // solve_on_eigen's candidate into z and lam (lam[r] for the set's r-th row), K rows.
-template <int K>
+template <int K, int N>
 Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
-  const int n = w.n;
-  if (n + 2 * K >= 20) return Fast::eigen;
+  constexpr int n = N;
+  if constexpr (n + 2 * K >= 20) return Fast::eigen;
   double ga[K][kMaxN], hA[K];
   int r[K];
   for (int a = 0; a < K; ++a) {
@@ -225,7 +226,7 @@ Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
   for (int b = 0; b < K; ++b) {
     const int end = start + ((K - start) & ~1);
     for (int a = b; a < K; ++a) {
-      double v = gram(w, r[a], r[b]);
+      double v = gram<N>(w, r[a], r[b]);
       if (start <= a && a < end) v = 0.0 + v;
       if (!std::isfinite(v)) return Fast::eigen;
       f.a[a][b] = v;
@@ -242,7 +243,7 @@ Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
   }
   for (int a = 0; a < K; ++a) lam[a] = 2.0 * (hA[a] - w.gc[r[a]]);
   solve_in_place<K>(f, lam);
-  add_step<K>(w, ga, lam, w.c, z);
+  add_step<K, N>(w, ga, lam, w.c, z);
   double dlam[K];
   for (int pass = 0; pass < 2; ++pass) {
     for (int a = 0; a < K; ++a) {
@@ -251,7 +252,7 @@ Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
       dlam[a] = 2.0 * (hA[a] - (s * 1.0 + 0.0));
     }
     solve_in_place<K>(f, dlam);
-    add_step<K>(w, ga, dlam, z, z);
+    add_step<K, N>(w, ga, dlam, z, z);
     for (int a = 0; a < K; ++a) lam[a] += dlam[a];
   }
   for (int l = 0; l < n; ++l)
@@ -261,11 +262,27 @@ Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
   return Fast::candidate;
 }
 
+template <int N>
 Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
   switch (rows.size) {
     case 0:
-      for (int l = 0; l < w.n; ++l) z[l] = w.c[l];
+      for (int l = 0; l < N; ++l) z[l] = w.c[l];
       return Fast::candidate;
+    case 1: return solve_on_fast<1, N>(w, rows, z, lam);
+    case 2: return solve_on_fast<2, N>(w, rows, z, lam);
+    case 3: return solve_on_fast<3, N>(w, rows, z, lam);
+    case 4: return solve_on_fast<4, N>(w, rows, z, lam);
+    case 5: return solve_on_fast<5, N>(w, rows, z, lam);
+    case 6: return solve_on_fast<6, N>(w, rows, z, lam);
+    case 7: return solve_on_fast<7, N>(w, rows, z, lam);
+    case 8: return solve_on_fast<8, N>(w, rows, z, lam);
+    default: return Fast::eigen;
+  }
+}
+
+// With the number of variables fixed at compile time (the loops over it unroll).
+Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
+  switch (w.n) {
     case 1: return solve_on_fast<1>(w, rows, z, lam);
     case 2: return solve_on_fast<2>(w, rows, z, lam);
     case 3: return solve_on_fast<3>(w, rows, z, lam);
