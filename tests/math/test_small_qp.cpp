@@ -248,7 +248,7 @@ TEST_CASE("small QP: the screen agrees with the enumeration, near-degenerate pro
   // Each is solved with the screen and by the former solver (which has none), and must match
   // to the bit.
   test::RandomPoints rng(77);
-  int certified = 0, infeasible = 0, feasible = 0, screened_rows = 0;
+  int certified = 0, infeasible = 0, feasible = 0, screened_rows = 0, must_rows = 0;
   for (int trial = 0; trial < 30000; ++trial) {
     const int nu = 2 + trial % 2;
     const int barriers = 1 + (trial / 2) % 4;
@@ -307,6 +307,7 @@ TEST_CASE("small QP: the screen agrees with the enumeration, near-degenerate pro
     const SmallQpScreen sieve = screen(qp);
     const bool says_infeasible = sieve.infeasible;
     for (int j = 0; j < m; ++j) screened_rows += sieve.never_active[static_cast<std::size_t>(j)] ? 1 : 0;
+    for (int j = 0; j < m; ++j) must_rows += sieve.must_be_active[static_cast<std::size_t>(j)] && !sieve.infeasible ? 1 : 0;
     const reference::ReferenceSolution want = reference::solve(ref);
     const SmallQpSolution got = solve(qp);
     INFO("trial " << trial);
@@ -321,10 +322,11 @@ TEST_CASE("small QP: the screen agrees with the enumeration, near-degenerate pro
     for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
     for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
   }
-  std::printf("small QP screen: %d of %d infeasible problems certified (%d feasible); %d never-active rows\n", certified,
-              infeasible, feasible, screened_rows);
+  std::printf("small QP screen: %d of %d infeasible problems certified (%d feasible); %d never-active rows, %d soft rows that must be active\n",
+              certified, infeasible, feasible, screened_rows, must_rows);
   CHECK(feasible > 5000);
   CHECK(infeasible > 5000);
   CHECK(certified > infeasible / 2);
   CHECK(screened_rows > 1000);
+  CHECK(must_rows > 500);
 }

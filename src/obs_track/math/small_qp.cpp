@@ -331,11 +331,12 @@ bool for_each_subset(int m, int k, Visit visit) {
   }
 }
 
-// A set holding a never-active row, or both bounds of one variable: the screen's sets whose
-// candidate cannot pass (math/small_qp_screen.hpp).
-bool cannot_pass(const SmallQpScreen& sieve, const Subset& rows) {
+// A set holding a never-active row, or both bounds of one variable, or lacking a row that must be
+// active: the screen's sets whose candidate cannot pass (math/small_qp_screen.hpp).
+bool cannot_pass(const SmallQpScreen& sieve, unsigned must, const Subset& rows) {
   unsigned held = 0;
   for (int r = 0; r < rows.size; ++r) held |= 1u << rows.rows[static_cast<std::size_t>(r)];
+  if ((held & must) != must) return true;
   for (int r = 0; r < rows.size; ++r) {
     const int j = rows.rows[static_cast<std::size_t>(r)];
     if (sieve.never_active[static_cast<std::size_t>(j)]) return true;
@@ -369,6 +370,8 @@ SmallQpSolution solve(const SmallQp& p) {
     out.active.fill(false);
     return out;
   }
+  unsigned must = 0;
+  for (int j = 0; j < m; ++j) must |= sieve.must_be_active[static_cast<std::size_t>(j)] ? 1u << j : 0u;
   const SmallQpVector winv = p.weights.cwiseInverse();
   Workspace w;
   const bool fast = load(w, p, winv);
@@ -377,7 +380,7 @@ SmallQpSolution solve(const SmallQp& p) {
   for (int k = 0; k <= std::min(m, n); ++k) {
     const bool found = for_each_subset(m, k, [&](const Subset& rows) {
       ++out.active_sets_tried;
-      if (cannot_pass(sieve, rows)) return false;
+      if (cannot_pass(sieve, must, rows)) return false;
       const Fast f = fast ? solve_on_fast(w, rows, z, lam) : Fast::eigen;
       if (f == Fast::rejected) return false;
       if (f == Fast::candidate) {

@@ -142,6 +142,31 @@ SmallQpScreen screen(const SmallQp& p) {
       if (k != j && box_of[static_cast<std::size_t>(j)] != 0 &&
           box_of[static_cast<std::size_t>(k)] == -box_of[static_cast<std::size_t>(j)])
         out.opposite[static_cast<std::size_t>(j)] = static_cast<int>(k);
+  // Soft rows out of reach of the box with their slack at 0 (the header): every passing set
+  // holds them.
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (is_box[static_cast<std::size_t>(j)]) continue;
+    int slack = -1;
+    bool usable = true;
+    for (Eigen::Index i = 0; i < n && usable; ++i) {
+      if (p.G(j, i) == 0.0) continue;
+      const Interval& b = box[static_cast<std::size_t>(i)];
+      if (b.lower && b.upper && b.lo <= b.hi) continue;
+      // An unbounded column: it must be this row's own slack, at target 0, and the only one.
+      bool own = slack < 0 && p.target[i] == 0.0 && !b.lower && !b.upper;
+      for (Eigen::Index k = 0; k < m && own; ++k)
+        if (k != j && p.G(k, i) != 0.0) own = false;
+      if (own)
+        slack = static_cast<int>(i);
+      else
+        usable = false;
+    }
+    if (!usable || slack < 0) continue;
+    // The certificate with the slack's column at 0: its interval is [0, 0] and its reach 0.
+    const int row = static_cast<int>(j);
+    const double one_weight = 1.0;
+    if (certificate(p, box, &row, &one_weight, 1) < 0.0) out.must_be_active[static_cast<std::size_t>(j)] = true;
+  }
   if (count == 0) return out;
 
   // One row that cannot hold anywhere in Z; or one that holds everywhere in Z by a margin, and

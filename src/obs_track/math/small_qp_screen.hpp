@@ -22,6 +22,13 @@
 //   equality (to the rounding the solver's refinement leaves), and an accepted point lies in Z.
 //   The enumeration may skip such sets.
 //
+// - Must be active. A soft row j (bounded variables and a slack column of its own, whose target is
+//   0) that cannot hold anywhere in Z with its slack at 0, by the certificate's margin: a set
+//   without j leaves the slack at exactly 0 (its column is zero in every row of the set, so the
+//   candidate keeps the target there), so its candidate misses row j and cannot pass. The
+//   enumeration may skip every set that lacks such a row (the relaxed problems of the
+//   several-barrier filter, whose relaxed rows are out of reach of the box).
+//
 // And one fact about the box itself: a set holding both bounds of one variable (rows +e_i and
 // -e_i) has a singular Gram matrix whose two rows are exact negatives of each other, which the
 // solver's rank test always rejects; the enumeration may skip those sets too.
@@ -40,6 +47,7 @@ struct SmallQpScreen {
   bool infeasible = false;                          // certainly: no active set can pass
   std::array<bool, kSmallQpMaxRows> never_active{};  // rows no passing set can hold
   std::array<int, kSmallQpMaxRows> opposite{};       // the row that is this box row's exact negation, or -1
+  std::array<bool, kSmallQpMaxRows> must_be_active{};  // rows every passing set holds (below)
 };
 
 SmallQpScreen screen(const SmallQp& problem);
