@@ -115,6 +115,20 @@ OneStepChoice reference_solve(const OneStepMpcParams& params, double dt, const F
   return best_choice;
 }
 
+// A state for the search tests: on the target (every 7th) or 1e-4 to 10 m from it, any
+// heading, the speed 0, at either bound or random, the target at rest (every 11th) or moving.
+Feedback random_search_case(test::RandomPoints& rng, int trial) {
+  Feedback fb;
+  const double range = trial % 7 == 0 ? 0.0 : std::pow(10.0, rng.uniform(-4, 1));
+  const double bearing = rng.uniform(-3.14, 3.14);
+  const double speeds[] = {0.0, 0.3, -0.3, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
+  const double heading = rng.uniform(-40, 40);
+  fb.state = Eigen::Vector4d(range * std::cos(bearing), range * std::sin(bearing), heading, speeds[trial % 5]);
+  fb.target.velocity = trial % 11 == 0 ? Eigen::Vector2d::Zero()
+                                       : Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+  return fb;
+}
+
 }  // namespace
 
 TEST_CASE("one-step MPC: the faster search chooses the former search's input to the bit", "[mpc]") {
@@ -129,14 +143,7 @@ TEST_CASE("one-step MPC: the faster search chooses the former search's input to 
     const int grids[] = {3, 4, 5, 41, 41, 41, 100, 600};
     params.turn_rate_grid = grids[trial % 8];
     const double dt = trial % 5 == 0 ? 0.05 : 0.2;
-    Feedback fb;
-    const double range = trial % 7 == 0 ? 0.0 : std::pow(10.0, rng.uniform(-4, 1));
-    const double bearing = rng.uniform(-3.14, 3.14);
-    const double speeds[] = {0.0, 0.3, -0.3, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
-    fb.state = Eigen::Vector4d(range * std::cos(bearing), range * std::sin(bearing), rng.uniform(-40, 40),
-                               speeds[trial % 5]);
-    fb.target.velocity = trial % 11 == 0 ? Eigen::Vector2d::Zero()
-                                         : Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+    const Feedback fb = random_search_case(rng, trial);
     const InputBox box = vehicle.input_box(fb, dt);
     UnicycleOneStepMpc mpc(params, dt);
     const OneStepChoice got = mpc.solve(fb, box);
@@ -165,19 +172,13 @@ TEST_CASE("one-step MPC: Brent's refinement reaches the golden-section search's 
     OneStepMpcParams brent = golden;
     brent.turn_rate_search = TurnRateSearch::brent;
     const double dt = trial % 5 == 0 ? 0.05 : 0.2;
-    Feedback fb;
-    const double range = trial % 7 == 0 ? 0.0 : std::pow(10.0, rng.uniform(-4, 1));
-    const double bearing = rng.uniform(-3.14, 3.14);
-    const double speeds[] = {0.0, 0.3, -0.3, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
-    fb.state = Eigen::Vector4d(range * std::cos(bearing), range * std::sin(bearing), rng.uniform(-40, 40),
-                               speeds[trial % 5]);
-    fb.target.velocity = trial % 11 == 0 ? Eigen::Vector2d::Zero()
-                                         : Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+    const Feedback fb = random_search_case(rng, trial);
     const InputBox box = vehicle.input_box(fb, dt);
     const OneStepChoice g = UnicycleOneStepMpc(golden, dt).solve(fb, box);
     const OneStepChoice b = UnicycleOneStepMpc(brent, dt).solve(fb, box);
     INFO("trial " << trial << " golden " << g.cost << " at " << g.u[1] << ", brent " << b.cost << " at " << b.u[1]
-                  << ", difference " << b.cost - g.cost << ", range " << range << ", speed " << fb.state[3]);
+                  << ", difference " << b.cost - g.cost << ", range " << fb.state.head<2>().norm() << ", speed "
+                  << fb.state[3]);
     REQUIRE((b.u.array() >= box.lower.array()).all());
     REQUIRE((b.u.array() <= box.upper.array()).all());
     // Equal to nine digits everywhere; beyond the costs' rounding only where the cost hardly
