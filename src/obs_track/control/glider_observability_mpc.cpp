@@ -151,8 +151,9 @@ Eigen::VectorXd GliderObservabilityMpc::command(const Feedback& fb, const InputB
   }
   for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
 
-  Horizon h = make_horizon(model_, params_, fb, dt_, backstepping[GliderInputIndex::m0],
-                           backstepping[GliderInputIndex::rp1]);
+  held_m0_ = backstepping[GliderInputIndex::m0];
+  held_rp1_ = backstepping[GliderInputIndex::rp1];
+  Horizon h = make_horizon(model_, params_, fb, dt_, held_m0_, held_rp1_);
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);

@@ -44,6 +44,10 @@ class GliderObservabilityMpc final : public NominalController {
 
   // The optimised tail angles of the last call (for tests).
   const std::vector<double>& plan() const { return plan_; }
+  // The buoyancy m0 and mass position r_p1 held over the last call's horizon (for tests: with
+  // plan(), the arguments of glider_observability_mpc_cost).
+  double held_m0() const { return held_m0_; }
+  double held_rp1() const { return held_rp1_; }
 
  private:
   GliderParams model_;
@@ -51,6 +55,7 @@ class GliderObservabilityMpc final : public NominalController {
   double dt_;
   GliderBackstepping vertical_;  // the depth and pitch channels (its tail law only warm-starts)
   std::vector<double> plan_;
+  double held_m0_ = 0.0, held_rp1_ = 0.0;
   SolverReport report_;
 };
 

@@ -22,6 +22,15 @@ enum class ObservabilityMetric {
 inline constexpr std::array kObservabilityMetrics{ObservabilityMetric::barrier, ObservabilityMetric::inverse_condition};
 const char* to_string(ObservabilityMetric);
 
+// How the horizon problem is solved (both reach the reference's optimum or a lower cost at every
+// sample; docs/results/observability-mpc.md measures it).
+enum class ObservabilityMpcMethod {
+  reference,  // SLSQP on the raw cost (the results of Table III as first published)
+  fast,       // unicycle: SLSQP on the cost divided by its magnitude at the warm start (fewer evaluations)
+};
+inline constexpr std::array kObservabilityMpcMethods{ObservabilityMpcMethod::reference, ObservabilityMpcMethod::fast};
+const char* to_string(ObservabilityMpcMethod);
+
 struct ObservabilityMpcParams {
   int horizon = 5;             // N steps of dt
   double beta = 0.3;           // weight of the tracking term, in [0, 1]
@@ -29,6 +38,7 @@ struct ObservabilityMpcParams {
   int max_evaluations = 200;   // SLSQP objective evaluations per sample, at most (NLopt maxeval)
   double tolerance = 1e-8;     // relative tolerance on the decision variables
   double prediction_step = 0.05;  // glider only: RK4 step of the horizon's prediction, s
+  ObservabilityMpcMethod method = ObservabilityMpcMethod::reference;
 };
 
 // `integrated_prediction`: the vehicle predicts the horizon by integrating its model (the
@@ -47,6 +57,9 @@ void declare_keys(Keys& keys, ObservabilityMpcParams& p, bool integrated_predict
                               "relative: below double precision SLSQP cannot meet it and runs to max_evaluations; "
                               "1 is the whole input"),
             "-", "SLSQP's relative tolerance on the inputs, which ends the search");
+  keys.choice("method", p.method, kObservabilityMpcMethods,
+              "how the horizon problem is solved: reference (SLSQP on the raw cost, Table III's published results) or "
+              "fast (the same optimum in less time: the unicycle's cost divided by its magnitude at the warm start)");
   if (integrated_prediction) {
     keys.real("prediction_step", p.prediction_step,
               KeyRange::positive.at_most(100.0, "s: the step used is at most simulation.dt"), "s",

@@ -1,6 +1,7 @@
 #include "obs_track/control/unicycle_observability_mpc.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <nlopt.hpp>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -55,6 +56,7 @@ struct SolverData {
   const ObservabilityMpcParams* params;
   const Feedback* feedback;
   double dt;
+  double scale = 1.0;  // SLSQP minimises scale * cost (method fast); 1 keeps the reference bit for bit
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
@@ -62,8 +64,21 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   std::vector<double> z(x, x + n);
   std::vector<double> g;
   const double f = observability_mpc_cost(*d->params, *d->feedback, d->dt, z, grad ? &g : nullptr);
-  if (grad) std::copy(g.begin(), g.end(), grad);
-  return f;
+  if (d->scale == 1.0) {
+    if (grad) std::copy(g.begin(), g.end(), grad);
+    return f;
+  }
+  if (grad) std::transform(g.begin(), g.end(), grad, [&](double gi) { return d->scale * gi; });
+  return d->scale * f;
+}
+
+// The factor of method `fast`: 1 / |cost| at the warm start. SLSQP's quasi-Newton model starts
+// from the identity, so its first steps are the gradient's size; the closed loop keeps the
+// tracker near the target, where the cost is ~1e-8 m^2 s and those steps are ~1e-7 of the box:
+// the raw problem spends ~130 evaluations growing them. Scaling moves no minimiser.
+double cost_scale(const ObservabilityMpcParams& p, const Feedback& fb, double dt, const std::vector<double>& x) {
+  const double f = std::abs(observability_mpc_cost(p, fb, dt, x, nullptr));
+  return f > 1e-300 && std::isfinite(f) ? 1.0 / f : 1.0;
 }
 
 // Speed rows for predicted steps 2..N (step 1 is in the box): for j = 1..N-1,
@@ -144,6 +159,7 @@ Eigen::VectorXd UnicycleObservabilityMpc::command(const Feedback& fb, const Inpu
   for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
 
   SolverData data{&params_, &fb, dt_};
+  if (params_.method == ObservabilityMpcMethod::fast) data.scale = cost_scale(params_, fb, dt_, x);
   SpeedRows rows{fb.state[3], dt_, limits_.speed_max};
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
   opt.set_lower_bounds(lower);

@@ -29,6 +29,8 @@ class UnicycleObservabilityMpc final : public NominalController {
   // The start of the next solve, instead of the shifted previous plan (2 N inputs; tests).
   void warm_start(std::vector<double> plan) { warm_start_ = std::move(plan); }
 
+  const ObservabilityMpcParams& params() const { return params_; }
+
   // The whole optimised input sequence of the last call (for tests).
   const std::vector<double>& plan() const { return plan_; }
 

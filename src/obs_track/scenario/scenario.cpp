@@ -29,6 +29,14 @@ const char* to_string(ObservabilityMetric metric) {
   return "?";
 }
 
+const char* to_string(ObservabilityMpcMethod method) {
+  switch (method) {
+    case ObservabilityMpcMethod::reference: return "reference";
+    case ObservabilityMpcMethod::fast: return "fast";
+  }
+  return "?";
+}
+
 const char* to_string(DepthReference reference) {
   switch (reference) {
     case DepthReference::current: return "current";
