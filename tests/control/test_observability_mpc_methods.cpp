@@ -1,7 +1,7 @@
-// The observability MPC's faster method against the reference at the same states: at every
-// sample of recorded closed-loop runs (unicycle and glider, Table III's scenarios), and at random
-// cold-start states, the faster method's cost is no worse than the reference's
-// (support/mpc_method_comparison.hpp states the tolerance); a crippled method is caught.
+// The observability MPC's method fast against the reference at the same states: at every sample
+// of recorded closed-loop runs (unicycle and glider, Table III's scenarios, seed 1), the fast
+// method's cost is no worse than the reference's (support/mpc_method_comparison.hpp states the
+// tolerance), and a crippled method (three evaluations per sample) is caught.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -57,7 +57,7 @@ void check_method(const std::string& stem, double duration) {
   // The test can fail: three evaluations per sample end short of the reference's optimum.
   ObservabilityMpcParams crippled = test::with_method(sc.observability_mpc, ObservabilityMpcMethod::fast);
   crippled.max_evaluations = 3;
-  CHECK(count_worse(test::compare_unicycle(sc, test::recorded_samples(sc, run_closed_loop(sc)), crippled)) > 0);
+  CHECK(count_worse(compare(sc, crippled)) > 0);
 }
 
 }  // namespace
@@ -65,6 +65,11 @@ void check_method(const std::string& stem, double duration) {
 TEST_CASE("observability MPC, method fast: no worse than the reference at every sample of a unicycle run",
           "[observability_mpc][mpc_methods]") {
   check_method("unicycle_optimize", 40.0);
+}
+
+TEST_CASE("observability MPC, method fast: no worse than the reference at every sample of a glider run",
+          "[glider][observability_mpc][mpc_methods]") {
+  check_method("glider_optimize", 20.0);
 }
 
 // The study behind docs/results/observability-mpc.md (hidden: whole Table III runs, ~10 s per

@@ -89,6 +89,19 @@ double horizon_cost(const Horizon& h, const std::vector<double>& deltas, std::ve
     constexpr double kStep = 1e-6;
     gradient->assign(n, 0.0);
     std::vector<double> perturbed = deltas;
+    if (h.params->method == ObservabilityMpcMethod::fast) {
+      // Method fast: forward differences from the nominal tail (its cost is prefix[n] - prefix[k]),
+      // one re-simulation per tail angle instead of two. The step 1e-7 rad gave the lowest costs
+      // of 1e-8 and 1e-7 (docs/results/observability-mpc.md).
+      constexpr double step = 1e-7;
+      for (std::size_t k = 0; k < n; ++k) {
+        perturbed[k] = deltas[k] + step;
+        const double up = tail_cost(h, states[k], perturbed, k);
+        perturbed[k] = deltas[k];
+        (*gradient)[k] = (up - (prefix[n] - prefix[k])) / step;
+      }
+      return prefix[n];
+    }
     for (std::size_t k = 0; k < n; ++k) {
       perturbed[k] = deltas[k] + kStep;
       const double up = tail_cost(h, states[k], perturbed, k);

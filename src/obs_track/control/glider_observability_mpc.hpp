@@ -17,8 +17,8 @@
 // feedback state (relative position, measured depth, attitude, velocities and rates), by
 // classical RK4 with steps of dt / ceil(dt / prediction_step), the inputs held over each
 // sample; R is not re-orthonormalised inside the 1 s horizon (its drift there is ~1e-12).
-// Gradients by central differences (step 1e-6 rad), re-simulating only the part of the
-// horizon each tail angle affects. NLopt SLSQP, warm-started from the shifted previous plan.
+// Gradients by central differences (step 1e-6 rad; method fast: forward differences, step
+// 1e-7 rad), re-simulating only the part of the horizon each tail angle affects. NLopt SLSQP, warm-started from the shifted previous plan.
 
 #include <vector>
 

@@ -26,7 +26,8 @@ const char* to_string(ObservabilityMetric);
 // sample; docs/results/observability-mpc.md measures it).
 enum class ObservabilityMpcMethod {
   reference,  // SLSQP on the raw cost (the results of Table III as first published)
-  fast,       // unicycle: SLSQP on the cost divided by its magnitude at the warm start (fewer evaluations)
+  fast,       // unicycle: SLSQP on the cost divided by its magnitude at the warm start (fewer evaluations);
+              // glider: forward instead of central differences (one tail re-simulation per input, not two)
 };
 inline constexpr std::array kObservabilityMpcMethods{ObservabilityMpcMethod::reference, ObservabilityMpcMethod::fast};
 const char* to_string(ObservabilityMpcMethod);
@@ -59,7 +60,8 @@ void declare_keys(Keys& keys, ObservabilityMpcParams& p, bool integrated_predict
             "-", "SLSQP's relative tolerance on the inputs, which ends the search");
   keys.choice("method", p.method, kObservabilityMpcMethods,
               "how the horizon problem is solved: reference (SLSQP on the raw cost, Table III's published results) or "
-              "fast (the same optimum in less time: the unicycle's cost divided by its magnitude at the warm start)");
+              "fast (the same optimum in less time: the unicycle's cost divided by its magnitude at the warm start, "
+              "the glider's gradient by forward differences)");
   if (integrated_prediction) {
     keys.real("prediction_step", p.prediction_step,
               KeyRange::positive.at_most(100.0, "s: the step used is at most simulation.dt"), "s",
