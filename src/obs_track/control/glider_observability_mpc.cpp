@@ -89,6 +89,19 @@ double horizon_cost(const Horizon& h, const std::vector<double>& deltas, std::ve
     constexpr double kStep = 1e-6;
     gradient->assign(n, 0.0);
     std::vector<double> perturbed = deltas;
+    if (h.params->method == ObservabilityMpcMethod::fast) {
+      // Method fast: forward differences from the nominal tail (its cost is prefix[n] - prefix[k]),
+      // one re-simulation per tail angle instead of two. The step 1e-7 rad gave the lowest costs
+      // of 1e-8 and 1e-7 (docs/results/observability-mpc.md).
+      constexpr double step = 1e-7;
+      for (std::size_t k = 0; k < n; ++k) {
+        perturbed[k] = deltas[k] + step;
+        const double up = tail_cost(h, states[k], perturbed, k);
+        perturbed[k] = deltas[k];
+        (*gradient)[k] = (up - (prefix[n] - prefix[k])) / step;
+      }
+      return prefix[n];
+    }
     for (std::size_t k = 0; k < n; ++k) {
       perturbed[k] = deltas[k] + kStep;
       const double up = tail_cost(h, states[k], perturbed, k);
@@ -151,8 +164,9 @@ Eigen::VectorXd GliderObservabilityMpc::command(const Feedback& fb, const InputB
   }
   for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
 
-  Horizon h = make_horizon(model_, params_, fb, dt_, backstepping[GliderInputIndex::m0],
-                           backstepping[GliderInputIndex::rp1]);
+  held_m0_ = backstepping[GliderInputIndex::m0];
+  held_rp1_ = backstepping[GliderInputIndex::rp1];
+  Horizon h = make_horizon(model_, params_, fb, dt_, held_m0_, held_rp1_);
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);

@@ -17,8 +17,8 @@
 // feedback state (relative position, measured depth, attitude, velocities and rates), by
 // classical RK4 with steps of dt / ceil(dt / prediction_step), the inputs held over each
 // sample; R is not re-orthonormalised inside the 1 s horizon (its drift there is ~1e-12).
-// Gradients by central differences (step 1e-6 rad), re-simulating only the part of the
-// horizon each tail angle affects. NLopt SLSQP, warm-started from the shifted previous plan.
+// Gradients by central differences (step 1e-6 rad; method fast: forward differences, step
+// 1e-7 rad), re-simulating only the part of the horizon each tail angle affects. NLopt SLSQP, warm-started from the shifted previous plan.
 
 #include <vector>
 
@@ -44,6 +44,10 @@ class GliderObservabilityMpc final : public NominalController {
 
   // The optimised tail angles of the last call (for tests).
   const std::vector<double>& plan() const { return plan_; }
+  // The buoyancy m0 and mass position r_p1 held over the last call's horizon (for tests: with
+  // plan(), the arguments of glider_observability_mpc_cost).
+  double held_m0() const { return held_m0_; }
+  double held_rp1() const { return held_rp1_; }
 
  private:
   GliderParams model_;
@@ -51,6 +55,7 @@ class GliderObservabilityMpc final : public NominalController {
   double dt_;
   GliderBackstepping vertical_;  // the depth and pitch channels (its tail law only warm-starts)
   std::vector<double> plan_;
+  double held_m0_ = 0.0, held_rp1_ = 0.0;
   SolverReport report_;
 };
 
