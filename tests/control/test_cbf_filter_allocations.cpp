@@ -114,6 +114,49 @@ TEST_CASE("the small QP allocates nothing, infeasible problems and the fallback 
   CHECK(infeasible > 20);
 }
 
+namespace {
+
+// The filter stepped over random unicycle states 1-4 m around the target, with random target
+// motion and nominal inputs (covariance_scale(rng) the EKF covariance's diagonal): allocations
+// and time per call, after the first (where the workspaces and the result's storage grow).
+struct FilterSteps {
+  long total = 0, worst = 0;
+  int calls = 0, active = 0, infeasible = 0;
+  double seconds = 0.0;
+};
+
+template <class CovarianceScale>
+FilterSteps step_filter(CbfFilter& filter, const InputBox& box, test::RandomPoints& rng, CovarianceScale covariance_scale) {
+  FilterSteps out;
+  FilterResult r;  // kept from step to step, as the closed loop keeps it
+  for (int trial = 0; trial < 2000; ++trial) {
+    Feedback fb;
+    fb.state = Eigen::Vector4d(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-0.3, 0.3));
+    fb.target.position.setZero();
+    fb.target.velocity = Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+    fb.target.acceleration = Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
+    fb.covariance = Eigen::Matrix4d::Identity() * covariance_scale(rng);
+    const Eigen::VectorXd u_nom = Eigen::Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.785, 0.785));
+    const auto t0 = std::chrono::steady_clock::now();
+    const long n = count_allocations([&] { filter.filter_into(fb, box, u_nom, r); });
+    out.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (trial == 0) continue;
+    out.total += n;
+    out.worst = std::max(out.worst, n);
+    ++out.calls;
+    out.infeasible += r.status == FilterStatus::infeasible ? 1 : 0;
+    out.active += r.status == FilterStatus::active ? 1 : 0;
+  }
+  return out;
+}
+
+void print_steps(const char* what, const FilterSteps& s) {
+  std::printf("%s: %.1f allocations per call (worst %ld), %.2f us per call; %d active, %d infeasible of %d\n", what,
+              static_cast<double>(s.total) / s.calls, s.worst, 1e6 * s.seconds / s.calls, s.active, s.infeasible, s.calls);
+}
+
+}  // namespace
+
 TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers][filter][allocations]") {
 #ifdef OBS_TRACK_NO_MALLOC_COUNT
   WARN("malloc is not counted under a sanitizer: the Release suite counts it");
@@ -123,35 +166,13 @@ TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers]
   CbfFilter filter(four_barriers(), vehicle);
   const InputBox box{Eigen::Vector2d(-0.3, -0.785), Eigen::Vector2d(0.3, 0.785)};
   test::RandomPoints rng(8);
-  long total = 0, worst = 0;
-  int calls = 0, infeasible = 0, active = 0;
-  double seconds = 0.0;
-  FilterResult r;  // kept from step to step, as the closed loop keeps it
-  for (int trial = 0; trial < 2000; ++trial) {
-    Feedback fb;
-    fb.state = Eigen::Vector4d(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-0.3, 0.3));
-    fb.target.position.setZero();
-    fb.target.velocity = Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
-    fb.target.acceleration = Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
-    fb.covariance = Eigen::Matrix4d::Identity() * rng.uniform(0.0005, 0.003);
-    const Eigen::VectorXd u_nom = Eigen::Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.785, 0.785));
-    const auto t0 = std::chrono::steady_clock::now();
-    const long n = count_allocations([&] { filter.filter_into(fb, box, u_nom, r); });
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (trial == 0) continue;  // the filter's workspaces grow once, at its first step
-    total += n;
-    worst = std::max(worst, n);
-    ++calls;
-    infeasible += r.status == FilterStatus::infeasible ? 1 : 0;
-    active += r.status == FilterStatus::active ? 1 : 0;
-  }
-  std::printf("four-barrier filter: %.1f allocations per call (worst %ld), %.2f us per call; %d active, %d infeasible of %d\n",
-              static_cast<double>(total) / calls, worst, 1e6 * seconds / calls, active, infeasible, calls);
-  CHECK(active > 100);
-  CHECK(infeasible > 20);
+  const FilterSteps s = step_filter(filter, box, rng, [](test::RandomPoints& g) { return g.uniform(0.0005, 0.003); });
+  print_steps("four-barrier filter", s);
+  CHECK(s.active > 100);
+  CHECK(s.infeasible > 20);
   // The relative motion's and the conditions' gains have their storage inside, and the result
   // keeps its own: after the first step, nothing.
-  CHECK(worst == 0);
+  CHECK(s.worst == 0);
 }
 
 TEST_CASE("the one-barrier filter (the paper's) allocates nothing per step", "[barriers][filter][allocations]") {
@@ -166,30 +187,8 @@ TEST_CASE("the one-barrier filter (the paper's) allocates nothing per step", "[b
   CbfFilter filter(std::move(list), vehicle);
   const InputBox box{Eigen::Vector2d(-0.3, -0.785), Eigen::Vector2d(0.3, 0.785)};
   test::RandomPoints rng(9);
-  long total = 0, worst = 0;
-  int calls = 0, active = 0, infeasible = 0;
-  double seconds = 0.0;
-  FilterResult r;
-  for (int trial = 0; trial < 2000; ++trial) {
-    Feedback fb;
-    fb.state = Eigen::Vector4d(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-0.3, 0.3));
-    fb.target.position.setZero();
-    fb.target.velocity = Eigen::Vector2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
-    fb.target.acceleration = Eigen::Vector2d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
-    fb.covariance = Eigen::Matrix4d::Identity() * 0.001;
-    const Eigen::VectorXd u_nom = Eigen::Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.785, 0.785));
-    const auto t0 = std::chrono::steady_clock::now();
-    const long n = count_allocations([&] { filter.filter_into(fb, box, u_nom, r); });
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (trial == 0) continue;  // the result's storage grows once
-    total += n;
-    worst = std::max(worst, n);
-    ++calls;
-    active += r.status == FilterStatus::active ? 1 : 0;
-    infeasible += r.status == FilterStatus::infeasible ? 1 : 0;
-  }
-  std::printf("one-barrier filter: %.1f allocations per call (worst %ld), %.2f us per call; %d active, %d infeasible of %d\n",
-              static_cast<double>(total) / calls, worst, 1e6 * seconds / calls, active, infeasible, calls);
-  CHECK(active > 100);
-  CHECK(worst == 0);
+  const FilterSteps s = step_filter(filter, box, rng, [](test::RandomPoints&) { return 0.001; });
+  print_steps("one-barrier filter", s);
+  CHECK(s.active > 100);
+  CHECK(s.worst == 0);
 }
