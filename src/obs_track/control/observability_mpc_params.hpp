@@ -22,8 +22,9 @@ enum class ObservabilityMetric {
 inline constexpr std::array kObservabilityMetrics{ObservabilityMetric::barrier, ObservabilityMetric::inverse_condition};
 const char* to_string(ObservabilityMetric);
 
-// How the horizon problem is solved (both reach the reference's optimum or a lower cost at every
-// sample; docs/results/observability-mpc.md measures it).
+// How the horizon problem is solved. fast reaches the reference's cost or a lower one on all but
+// 2 of the 7,506 unicycle samples measured, where it stops at a worse local optimum; that is
+// why it is not the default (docs/results/observability-mpc.md).
 enum class ObservabilityMpcMethod {
   reference,  // SLSQP on the raw cost (the results of Table III as first published)
   fast,       // unicycle: SLSQP on the cost divided by its magnitude at the warm start (fewer evaluations);
@@ -60,8 +61,8 @@ void declare_keys(Keys& keys, ObservabilityMpcParams& p, bool integrated_predict
             "-", "SLSQP's relative tolerance on the inputs, which ends the search");
   keys.choice("method", p.method, kObservabilityMpcMethods,
               "how the horizon problem is solved: reference (SLSQP on the raw cost, Table III's published results) or "
-              "fast (the same optimum in less time: the unicycle's cost divided by its magnitude at the warm start, "
-              "the glider's gradient by forward differences)");
+              "fast (less time, the same optimum on nearly every sample: the unicycle's cost divided by its magnitude at "
+              "the warm start, the glider's gradient by forward differences)");
   if (integrated_prediction) {
     keys.real("prediction_step", p.prediction_step,
               KeyRange::positive.at_most(100.0, "s: the step used is at most simulation.dt"), "s",

@@ -45,8 +45,8 @@ Matrix4<S> riccati_rate(const Eigen::Matrix<S, 4, 1>& s, const S* e, const Matri
 
 // g = -trace(P_pos) and its rates with K = 1 + m AutoDiff directions (drift, then each input).
 template <int K>
-TraceRates rates_autodiff_with(const HeadingSpeedEkfModel& model, const Eigen::Matrix4d& Qc, const Eigen::Vector3d& Rc_inv,
-                      const Feedback& fb, const RelativeMotion& motion) {
+TraceRates rates_autodiff_with(const HeadingSpeedEkfModel& model, const Eigen::Matrix4d& Qc,
+                               const Eigen::Vector3d& Rc_inv, const Feedback& fb, const RelativeMotion& motion) {
   using D = Eigen::Matrix<double, K, 1>;
   using AD = Eigen::AutoDiffScalar<D>;
   const Eigen::Vector4d s(fb.state[0], fb.state[1], fb.state[model.heading_index], fb.state[model.speed_index]);
@@ -88,7 +88,6 @@ TraceRates rates_autodiff_with(const HeadingSpeedEkfModel& model, const Eigen::M
   out.gain = -phi.derivatives().template tail<K - 1>();
   return out;
 }
-
 
 // ---------------------------------------------------------------------------------------------
 // The same rates without Eigen's AutoDiff (issue 15): phi needs only P'(0,0) and P'(1,1), but

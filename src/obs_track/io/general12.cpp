@@ -75,7 +75,8 @@ char* format_general12(char* out, double value) {
     ++x;
     digits = scaled_rounded(m, s, 11 - x);
   }
-  if (x >= 12) return general12_by_library(out, value);  // printf's exponent form above 10^12
+  // Here x <= 11: |value| < 2^39 < 10^12 - 1/2, so no carry reaches 10^12, where "%g" would
+  // switch to the exponent form.
 
   // The 12 digits, two at a time; d has room for the fixed-size copies below.
   char d[32];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <array>
+#include <span>
 
 namespace obs_track {
 
@@ -58,7 +59,7 @@ HalfspaceBoxQpSolution solve(const HalfspaceBoxQp& p) {
   // Breakpoints of the piecewise-linear g(lambda) = a . u(lambda): where a coordinate enters or
   // leaves its bounds. Between breakpoints g is linear, so the root is found exactly.
   // (At most two per input and 0: fixed storage.)
-  std::array<double, 2 * 8 + 1> breaks_store{};
+  std::array<double, 2 * HalfspaceBoxVector::MaxRowsAtCompileTime + 1> breaks_store{};
   std::size_t count = 0;
   breaks_store[count++] = 0.0;
   for (Eigen::Index i = 0; i < p.a.size(); ++i) {
@@ -70,12 +71,7 @@ HalfspaceBoxQpSolution solve(const HalfspaceBoxQp& p) {
     }
   }
   std::sort(breaks_store.begin(), breaks_store.begin() + static_cast<std::ptrdiff_t>(count));
-  struct Breaks {
-    const double* data;
-    std::size_t n;
-    std::size_t size() const { return n; }
-    double operator[](std::size_t k) const { return data[k]; }
-  } breaks{breaks_store.data(), count};
+  const std::span<const double> breaks(breaks_store.data(), count);
 
   double lambda_lo = 0.0;
   double g_lo = p.a.dot(point_at(0.0, p));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +30,46 @@ double least_near(const std::vector<double>& r, std::size_t j) {
   return b - (c - a) * (c - a) / (8.0 * curvature);
 }
 
+// The vehicle's backup model at the feedback; a vehicle without one cannot carry the barrier.
+std::unique_ptr<BackupModel> backup_model_of(const BarrierContext& ctx, BackupLaw law) {
+  std::unique_ptr<BackupModel> model = ctx.vehicle.backup_model(ctx.feedback, law);
+  if (!model)
+    throw std::runtime_error(std::string("barrier backup_set: vehicle ") + ctx.vehicle.name() +
+                             " has no backup model");
+  return model;
+}
+
+// Scratch of the rollouts' RK4 steps, of the model's state size.
+struct RolloutScratch {
+  explicit RolloutScratch(Eigen::Index n) : y(n), k1(n), k2(n), k3(n), k4(n) {}
+  Eigen::VectorXd y, k1, k2, k3, k4;
+};
+
+// One RK4 step of h with the input u held (the model is target-free: the target moves only in
+// the relative position the callers form).
+void rk4_step_held(const BackupModel& model, const Eigen::VectorXd& u, double h, Eigen::VectorXd& x, RolloutScratch& w) {
+  model.derivative(x, u, w.k1);
+  w.y = x + 0.5 * h * w.k1;
+  model.derivative(w.y, u, w.k2);
+  w.y = x + 0.5 * h * w.k2;
+  model.derivative(w.y, u, w.k3);
+  w.y = x + h * w.k3;
+  model.derivative(w.y, u, w.k4);
+  x += h / 6.0 * (w.k1 + 2.0 * w.k2 + 2.0 * w.k3 + w.k4);
+}
+
+// The terminal set at the horizon: the relative velocity there (the law's input at x, relative
+// position p, target velocity v_target) held, a straight line whose least range is |p| when it
+// opens (p . w >= 0), its closest approach otherwise.
+double terminal_least_range(const BackupModel& model, const Eigen::VectorXd& x, const Eigen::Vector3d& p,
+                            const Eigen::Vector3d& v_target, double law_dt, Eigen::VectorXd& u, RolloutScratch& w) {
+  model.backup_input(x, p, v_target, law_dt, u);
+  model.derivative(x, u, w.k1);
+  const Eigen::Vector3d rel = w.k1.head<3>() - v_target;
+  const double pw = p.dot(rel), ww = rel.squaredNorm();
+  return pw < 0.0 && ww > 0.0 ? std::sqrt(std::max(0.0, p.squaredNorm() - pw * pw / ww)) : p.norm();
+}
+
 }  // namespace
 
 BackupSetBarrier::BackupSetBarrier(const BackupSetSettings& settings, BarrierSoftness softness)
@@ -52,10 +93,7 @@ struct BackupSetBarrier::Sampled {
   double dt = 0.0, rate = 0.0;  // the hold's length and gain' = min(gain, 1 / dt)
 
   Sampled(const BackupSetBarrier& b, const BarrierContext& ctx) : barrier(b) {
-    model = ctx.vehicle.backup_model(ctx.feedback, b.s_.law);
-    if (!model)
-      throw std::runtime_error(std::string("barrier backup_set: vehicle ") + ctx.vehicle.name() +
-                               " has no backup model");
+    model = backup_model_of(ctx, b.s_.law);
     const TargetState& target = ctx.feedback.target;
     v_ta = Eigen::Vector3d(target.velocity.x(), target.velocity.y(), 0.0);
     a_ta = Eigen::Vector3d(target.acceleration.x(), target.acceleration.y(), 0.0);
@@ -81,8 +119,8 @@ struct BackupSetBarrier::Sampled {
   // sample (the law's input when null).
   void ranges(const Eigen::VectorXd* first, int steps, std::vector<double>& out) const {
     const double h = barrier.s_.step;
-    const Eigen::Index n = x0.size();
-    Eigen::VectorXd x = x0, y(n), k1(n), k2(n), k3(n), k4(n), u;
+    Eigen::VectorXd x = x0, u;
+    RolloutScratch w(x0.size());
     out.resize(static_cast<std::size_t>(steps) + 2);
     for (int k = 0; k < steps; ++k) {
       const double t = k * h;
@@ -92,23 +130,12 @@ struct BackupSetBarrier::Sampled {
         if (k == 0 && first) u = *first;
         else model->backup_input(x, p, target_velocity(t), dt, u);
       }
-      model->derivative(x, u, k1);
-      y = x + 0.5 * h * k1;
-      model->derivative(y, u, k2);
-      y = x + 0.5 * h * k2;
-      model->derivative(y, u, k3);
-      y = x + h * k3;
-      model->derivative(y, u, k4);
-      x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      rk4_step_held(*model, u, h, x, w);
     }
     const double T = steps * h;
     const Eigen::Vector3d p = x.head<3>() - target_position(T);
     out[static_cast<std::size_t>(steps)] = p.norm();
-    model->backup_input(x, p, target_velocity(T), dt, u);
-    model->derivative(x, u, k1);
-    const Eigen::Vector3d w = k1.head<3>() - target_velocity(T);
-    const double pw = p.dot(w), ww = w.squaredNorm();
-    out.back() = pw < 0.0 && ww > 0.0 ? std::sqrt(std::max(0.0, p.squaredNorm() - pw * pw / ww)) : p.norm();
+    out.back() = terminal_least_range(*model, x, p, target_velocity(T), dt, u, w);
   }
   // The least range after now (node 0 excluded; it is a neighbour of node 1's parabola) of the
   // rollout holding u for the first sample, and its node.
@@ -133,10 +160,7 @@ struct BackupSetBarrier::Sampled {
 
 double BackupSetBarrier::value(const BarrierContext& ctx) const {
   if (s_.condition == BackupCondition::sampled) return Sampled(*this, ctx).least_now - s_.distance;
-  const std::unique_ptr<BackupModel> model = ctx.vehicle.backup_model(ctx.feedback, s_.law);
-  if (!model)
-    throw std::runtime_error(std::string("barrier backup_set: vehicle ") + ctx.vehicle.name() +
-                             " has no backup model");
+  const std::unique_ptr<BackupModel> model = backup_model_of(ctx, s_.law);
   const TargetState& target = ctx.feedback.target;
   std::vector<double> r;
   ranges(*model, model->initial_state(), Eigen::Vector3d(target.velocity.x(), target.velocity.y(), 0.0),
@@ -199,8 +223,8 @@ Eigen::VectorXd BackupSetBarrier::fallback_input(const BarrierContext& ctx) cons
 void BackupSetBarrier::ranges(const BackupModel& model, const Eigen::VectorXd& x0, const Eigen::Vector3d& v_ta,
                               const Eigen::Vector3d& a_ta, std::vector<double>& out) const {
   const double h = s_.step;
-  const Eigen::Index n = x0.size();
-  Eigen::VectorXd x = x0, y(n), k1(n), k2(n), k3(n), k4(n), u;
+  Eigen::VectorXd x = x0, u;
+  RolloutScratch w(x0.size());
   out.resize(static_cast<std::size_t>(steps_) + 2);
   auto relative = [&](double t) -> Eigen::Vector3d { return x.head<3>() - (t * v_ta + 0.5 * t * t * a_ta); };
   for (int k = 0; k < steps_; ++k) {
@@ -208,35 +232,17 @@ void BackupSetBarrier::ranges(const BackupModel& model, const Eigen::VectorXd& x
     const Eigen::Vector3d p = relative(t);
     out[static_cast<std::size_t>(k)] = p.norm();
     model.backup_input(x, p, v_ta + t * a_ta, h, u);
-    // One RK4 step with the backup input held (the model is target-free: the target moves only
-    // in `relative`).
-    model.derivative(x, u, k1);
-    y = x + 0.5 * h * k1;
-    model.derivative(y, u, k2);
-    y = x + 0.5 * h * k2;
-    model.derivative(y, u, k3);
-    y = x + h * k3;
-    model.derivative(y, u, k4);
-    x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    rk4_step_held(model, u, h, x, w);
   }
   const double T = steps_ * h;
   const Eigen::Vector3d p = relative(T);
   out[static_cast<std::size_t>(steps_)] = p.norm();
-  // The terminal set: the relative velocity at the horizon held, a straight line whose least
-  // range is |p| when it opens (p . w >= 0), its closest approach otherwise.
-  model.backup_input(x, p, v_ta + T * a_ta, h, u);
-  model.derivative(x, u, k1);
-  const Eigen::Vector3d w = k1.head<3>() - (v_ta + T * a_ta);
-  const double pw = p.dot(w), ww = w.squaredNorm();
-  out.back() = pw < 0.0 && ww > 0.0 ? std::sqrt(std::max(0.0, p.squaredNorm() - pw * pw / ww)) : p.norm();
+  out.back() = terminal_least_range(model, x, p, v_ta + T * a_ta, h, u, w);
 }
 
 BarrierCondition BackupSetBarrier::condition(const BarrierContext& ctx) const {
   if (s_.condition == BackupCondition::sampled) return sampled_condition(ctx, ctx.input);
-  const std::unique_ptr<BackupModel> model = ctx.vehicle.backup_model(ctx.feedback, s_.law);
-  if (!model)
-    throw std::runtime_error(std::string("barrier backup_set: vehicle ") + ctx.vehicle.name() +
-                             " has no backup model");
+  const std::unique_ptr<BackupModel> model = backup_model_of(ctx, s_.law);
   const double reach = safety_reach(s_.distance, s_.buffer, s_.estimate_sigmas, ctx.feedback.covariance);
   const TargetState& target = ctx.feedback.target;
   const Eigen::Vector3d v_ta(target.velocity.x(), target.velocity.y(), 0.0);
