@@ -2,8 +2,12 @@
 // reaches the summary's health_* columns; the paper's runs are healthy.
 
 #include <catch2/catch.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
@@ -47,6 +51,34 @@ TEST_CASE("symmetric positive definite: finite, symmetric and with a Cholesky fa
   nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
   CHECK_FALSE(symmetric_positive_definite(nan));
   CHECK_FALSE(symmetric_positive_definite(Eigen::Matrix2d::Zero()));  // semi-definite is a failure too
+}
+
+TEST_CASE("symmetric positive definite at 2 and 4 rows: Eigen's LLT verdict, near the boundary too", "[health]") {
+  // The fast check decides only where every pivot is clearly positive; compare it with Eigen's
+  // verdict on matrices whose least eigenvalue is spread from clearly negative to clearly
+  // positive through 0 (about half of each kind, many within rounding of 0).
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int disagreeing = 0, positive = 0, cases = 0;
+  for (int n : {2, 4})
+    for (int c = 0; c < 20000; ++c) {
+      Eigen::MatrixXd A(n, n);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) A(i, j) = unit(rng);
+      Eigen::MatrixXd P = A * A.transpose();
+      const double least = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P).eigenvalues()[0];
+      const double shift = std::pow(10.0, -16.0 + 14.0 * std::abs(unit(rng))) * (unit(rng) > 0 ? 1.0 : -1.0);
+      P -= (least - shift) * Eigen::MatrixXd::Identity(n, n);
+      P *= std::pow(10.0, 6.0 * unit(rng));
+      P = 0.5 * (P + P.transpose()).eval();
+      const bool eigen = Eigen::LLT<Eigen::MatrixXd>(P).info() == Eigen::Success;
+      if (symmetric_positive_definite(P) != eigen) ++disagreeing;
+      positive += eigen ? 1 : 0;
+      ++cases;
+    }
+  CHECK(disagreeing == 0);
+  CHECK(positive > cases / 4);
+  CHECK(positive < 3 * cases / 4);
 }
 
 TEST_CASE("a covariance failure is counted once per sample, with the first step", "[health]") {

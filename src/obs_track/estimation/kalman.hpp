@@ -19,4 +19,13 @@ void predict_covariance(Belief& belief, const Eigen::MatrixXd& F, const Eigen::M
 void joseph_update(Belief& belief, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& H,
                    const Eigen::MatrixXd& R);
 
+// Both steps as Eigen's dynamic-size expressions, for any size. The functions above compute the
+// estimators' sizes (4 states and 3 measurements, 2 and 1) on fixed-size arrays with the same
+// arithmetic, bit for bit, and everything else here; tests compare the two.
+namespace kalman_reference {
+void predict_covariance(Belief& belief, const Eigen::MatrixXd& F, const Eigen::MatrixXd& Q);
+void joseph_update(Belief& belief, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& H,
+                   const Eigen::MatrixXd& R);
+}  // namespace kalman_reference
+
 }  // namespace obs_track

@@ -52,8 +52,13 @@ char* format_general12(char* out, double value) {
   std::memcpy(&bits, &value, sizeof bits);
   const int biased = static_cast<int>((bits >> 52) & 0x7ff);
   // |value| = m 2^e with 2^(e + 52) <= |value| < 2^(e + 53). The exact integer path below takes
-  // 2^-36 <= |value| < 2^39 (1.5e-11 to 5.5e11, where a run's numbers are); zeros, subnormals,
+  // 2^-36 <= |value| < 2^39 (1.5e-11 to 5.5e11, where a run's numbers are); subnormals,
   // infinities, NaNs and the rest go to the library.
+  if ((bits << 1) == 0) {  // +-0, frequent in a timeseries (an idle barrier's slack): "0", "-0"
+    if ((bits >> 63) != 0) *out++ = '-';
+    *out++ = '0';
+    return out;
+  }
   const int e2 = biased - 1075 + 52;
   if (biased == 0 || biased == 0x7ff || e2 < -36 || e2 >= 39) return general12_by_library(out, value);
   const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);

@@ -1,6 +1,7 @@
 #include "obs_track/io/results_csv.hpp"
 
 #include <charconv>
+#include <cstring>
 
 #include "obs_track/io/general12.hpp"
 
@@ -21,24 +22,6 @@ std::string csv_field(const std::string& text) {
   return out + '"';
 }
 
-namespace {
-
-void append_row(std::string& out, std::initializer_list<double> values) {
-  for (double v : values) {
-    out += ',';
-    append_number(out, v);
-  }
-}
-
-void append_vector(std::string& out, const Eigen::VectorXd& v) {
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    out += ',';
-    append_number(out, v[i]);
-  }
-}
-
-}  // namespace
-
 std::string timeseries_header(const RunLabels& l) {
   std::string out = "t";
   for (const auto& n : l.state_names) out += "," + n;
@@ -56,32 +39,77 @@ std::string timeseries_header(const RunLabels& l) {
   return out;
 }
 
-void append_timeseries_row(std::string& out, const SampleRecord& s) {
-  append_number(out, s.t);
-  append_vector(out, s.true_state);
-  append_vector(out, s.derived);
-  append_row(out, {s.target_position.x(), s.target_position.y(), s.true_relative.x(), s.true_relative.y(),
-                   s.true_relative_velocity.x(), s.true_relative_velocity.y()});
-  append_vector(out, s.estimate);
-  append_vector(out, s.measurement);
-  append_vector(out, s.u_nominal);
-  append_vector(out, s.u);
-  append_row(out, {s.true_relative.norm(), (s.estimated_relative - s.true_relative).norm(), s.barrier_true,
-                   s.barrier_filter, s.filter_residual, s.inv_cond_true, s.inv_cond_estimate, s.inv_cond_full});
-  out += ',';
-  out += to_string(s.filter_status);
-  out += ',';
-  out += to_string(s.nominal_solve.status);
-  out += ',';
-  char buf[16];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, s.nominal_solve.evaluations);
-  out.append(buf, static_cast<std::size_t>(r.ptr - buf));
-  append_row(out, {s.ekf_pos_var_max, s.gramian_inv_cond});
-  for (const BarrierReport& b : s.barriers) {
-    append_row(out, {b.value, b.residual, b.slack});
-    out += b.active ? ",1" : ",0";
+namespace {
+
+// A timeseries row is written in place: room for every field is made once (a number takes at
+// most kGeneral12BufferChars bytes with format_general12's fixed-size copies), the fields are
+// written at a pointer, and the string is cut to what was written. Appending field by field
+// cost as much as formatting the numbers (issue 15).
+class RowWriter {
+ public:
+  explicit RowWriter(char* at) : p_(at) {}
+  void number(double v) {
+    *p_++ = ',';
+    p_ = format_general12(p_, v);
   }
-  out += '\n';
+  void numbers(const Eigen::VectorXd& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) number(v[i]);
+  }
+  void text(const char* t, std::size_t n) {
+    *p_++ = ',';
+    std::memcpy(p_, t, n);
+    p_ += n;
+  }
+  void integer(long v) {
+    *p_++ = ',';
+    p_ = std::to_chars(p_, p_ + 24, v).ptr;
+  }
+  void byte(char c) { *p_++ = c; }
+  char* end() const { return p_; }
+
+ private:
+  char* p_;
+};
+
+}  // namespace
+
+void append_timeseries_row(std::string& out, const SampleRecord& s) {
+  const char* filter_status = to_string(s.filter_status);
+  const char* nominal_status = to_string(s.nominal_solve.status);
+  const std::size_t filter_chars = std::strlen(filter_status), nominal_chars = std::strlen(nominal_status);
+  const std::size_t numbers = 1 + 6 + 8 + 2 + 3 * s.barriers.size() +
+                              static_cast<std::size_t>(s.true_state.size() + s.derived.size() + s.estimate.size() +
+                                                       s.measurement.size() + s.u_nominal.size() + s.u.size());
+  const std::size_t room = numbers * (1 + kGeneral12BufferChars) + filter_chars + nominal_chars + 2 + (1 + 24) +
+                           2 * s.barriers.size() + 1;
+  const std::size_t start = out.size();
+  out.resize(start + room);
+  RowWriter w(format_general12(out.data() + start, s.t));  // the first field, with no comma before it
+  w.numbers(s.true_state);
+  w.numbers(s.derived);
+  for (double v : {s.target_position.x(), s.target_position.y(), s.true_relative.x(), s.true_relative.y(),
+                   s.true_relative_velocity.x(), s.true_relative_velocity.y()})
+    w.number(v);
+  w.numbers(s.estimate);
+  w.numbers(s.measurement);
+  w.numbers(s.u_nominal);
+  w.numbers(s.u);
+  for (double v : {s.true_relative.norm(), (s.estimated_relative - s.true_relative).norm(), s.barrier_true,
+                   s.barrier_filter, s.filter_residual, s.inv_cond_true, s.inv_cond_estimate, s.inv_cond_full})
+    w.number(v);
+  w.text(filter_status, filter_chars);
+  w.text(nominal_status, nominal_chars);
+  w.integer(s.nominal_solve.evaluations);
+  w.number(s.ekf_pos_var_max);
+  w.number(s.gramian_inv_cond);
+  for (const BarrierReport& b : s.barriers) {
+    w.number(b.value);
+    w.number(b.residual);
+    w.number(b.slack);
+    w.text(b.active ? "1" : "0", 1);
+  }
+  w.byte('\n');
+  out.resize(static_cast<std::size_t>(w.end() - out.data()));
 }
 
 std::string timeseries_csv(const RunRecord& r) {
