@@ -227,7 +227,9 @@ OneStepChoice UnicycleOneStepMpc::solve(const Feedback& fb, const InputBox& box)
     const double terms = std::abs(r0.x()) + std::abs(r0.y()) + std::abs(v) * dt + std::abs(cost.stepx) +
                          std::abs(cost.stepy) + std::max(std::abs(lo), std::abs(hi)) * dt * dt;
     const double delta = 1e-9 * terms + 1e-300;
-    std::array<double, kLargestSkippingGrid> root{};
+    // Left uninitialised: a point's root is read only at coarse points, all written first (zeroing
+    // its 513 entries cost some 520 instructions a solve).
+    std::array<double, kLargestSkippingGrid> root;
     auto consider = [&](int i) {
       const OneStepChoice c = at(wlo + i * step);
       root[static_cast<std::size_t>(i)] = std::sqrt(c.cost);
