@@ -42,6 +42,12 @@ Eigen::Matrix2d empirical_gramian(const Vehicle& vehicle, const TargetPath& targ
                                   const std::vector<SampleRecord>& samples, std::size_t first, std::size_t last,
                                   double dt, double epsilon);
 
+// Room for one sample's term (the perturbed states, dY), kept from sample to sample.
+struct GramianScratch {
+  Eigen::VectorXd plus, minus;
+  Eigen::MatrixXd dY;
+};
+
 // The score as the run goes: add() takes each sample in order and returns lambda_min /
 // lambda_max of W for the window ending at it. Each sample's term dY^T dY dt is computed once
 // (the window used to recompute all of its terms at every sample) and kept in a ring of the
@@ -62,6 +68,7 @@ class EmpiricalGramianWindow {
   // (allowed, up to the work limit) must not allocate for samples that never come.
   std::vector<Eigen::Matrix2d> terms_;
   std::size_t count_ = 0;
+  GramianScratch scratch_;
 };
 
 // lambda_min / lambda_max of W for the window ending at each sample.
