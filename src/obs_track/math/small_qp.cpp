@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 
@@ -148,23 +149,30 @@ struct Workspace {
   unsigned known[kMaxM] = {};  // bit s of known[r]: gram[r][s] computed
 };
 
-// False when a value is not a finite number: the problem then goes to the Eigen code whole.
-bool load(Workspace& w, const SmallQp& p, const SmallQpVector& winv) {
+// The problem's values, copied as they are (the screen reads them too).
+void copy(Workspace& w, const SmallQp& p) {
   w.n = static_cast<int>(p.target.size());
   w.m = static_cast<int>(p.G.rows());
+  for (int l = 0; l < w.n; ++l) w.c[l] = p.target[l];
+  for (int j = 0; j < w.m; ++j) {
+    w.h[j] = p.h[j];
+    for (int l = 0; l < w.n; ++l) w.g[j][l] = p.G(j, l);
+  }
+}
+
+// What every set shares; false when a value is not a finite number: the problem then goes to the
+// Eigen code whole.
+bool load(Workspace& w, const SmallQpVector& winv) {
   for (int l = 0; l < w.n; ++l) {
     w.winv[l] = winv[l];
-    w.c[l] = p.target[l];
     if (!std::isfinite(w.winv[l]) || !std::isfinite(w.c[l])) return false;
   }
   for (int j = 0; j < w.m; ++j) {
-    w.h[j] = p.h[j];
     if (!std::isfinite(w.h[j])) return false;
     double s = 0.0;
     for (int l = 0; l < w.n; ++l) {
-      const double gjl = p.G(j, l);
+      const double gjl = w.g[j][l];
       if (!std::isfinite(gjl)) return false;
-      w.g[j][l] = gjl;
       w.gw[j][l] = gjl * w.winv[l];
       s = s + gjl * w.c[l];
     }
@@ -186,7 +194,7 @@ double gram(Workspace& w, int r, int s) {
 
 // transpose_times with the result scaled into z: z_l = base_l + 0.5 (w_l^{-1} (G_A^T y)_l).
 template <int K, int N>
-void add_step(const Workspace& w, const double (&ga)[K][kMaxN], const double* y, const double* base, double* z) {
+void add_step(const Workspace& w, const double* const (&ga)[K], const double* y, const double* base, double* z) {
   for (int l = 0; l < N; ++l) {
     double even = 0.0, odd = 0.0;
     int j = 0;
@@ -207,12 +215,14 @@ enum class Fast { rejected, candidate, eigen };
 template <int K, int N>
 Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
   constexpr int n = N;
-  if constexpr (n + 2 * K >= 20) return Fast::eigen;
-  double ga[K][kMaxN], hA[K];
+  // (The enumeration's sets have at most n rows.)
+  if constexpr (n + 2 * K >= 20 || K > N) return Fast::eigen;
+  const double* ga[K];  // the set's rows of G
+  double hA[K];
   int r[K];
   for (int a = 0; a < K; ++a) {
     r[a] = rows.rows[static_cast<std::size_t>(a)];
-    for (int l = 0; l < n; ++l) ga[a][l] = w.g[r[a]][l];
+    ga[a] = w.g[r[a]];
     hA[a] = w.h[r[a]];
   }
   SmallLdlt f;
@@ -280,22 +290,8 @@ Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
   }
 }
 
-// With the number of variables fixed at compile time (the loops over it unroll).
-Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
-  switch (w.n) {
-    case 1: return solve_on_fast<1>(w, rows, z, lam);
-    case 2: return solve_on_fast<2>(w, rows, z, lam);
-    case 3: return solve_on_fast<3>(w, rows, z, lam);
-    case 4: return solve_on_fast<4>(w, rows, z, lam);
-    case 5: return solve_on_fast<5>(w, rows, z, lam);
-    case 6: return solve_on_fast<6>(w, rows, z, lam);
-    case 7: return solve_on_fast<7>(w, rows, z, lam);
-    case 8: return solve_on_fast<8>(w, rows, z, lam);
-    default: return Fast::eigen;
-  }
-}
-
-// satisfies_kkt_eigen on a finite candidate.
+// satisfies_kkt_eigen on a finite candidate, N variables.
+template <int N>
 bool satisfies_kkt_fast(const Workspace& w, const Subset& rows, const double* z, const double* lam) {
   double largest = 0.0;
   for (int a = 0; a < rows.size; ++a) largest = std::max(largest, std::abs(lam[a]));
@@ -304,44 +300,141 @@ bool satisfies_kkt_fast(const Workspace& w, const Subset& rows, const double* z,
     if (lam[a] < -kMultiplierTolerance * lambda_scale) return false;
   for (int j = 0; j < w.m; ++j) {
     double dot = w.g[j][0] * z[0];
-    for (int l = 1; l < w.n; ++l) dot = dot + w.g[j][l] * z[l];
+    for (int l = 1; l < N; ++l) dot = dot + w.g[j][l] * z[l];
     const double residual = dot - w.h[j];
     if (residual >= 0.0) continue;
     double size = std::abs(w.g[j][0]) * std::abs(z[0]);
-    for (int l = 1; l < w.n; ++l) size = size + std::abs(w.g[j][l]) * std::abs(z[l]);
+    for (int l = 1; l < N; ++l) size = size + std::abs(w.g[j][l]) * std::abs(z[l]);
     if (residual < -kFeasibilityTolerance * (1.0 + std::abs(w.h[j]) + size)) return false;
   }
   return true;
 }
 
-// Calls visit(rows) for every k-subset of {0..m-1} in lexicographic order until it returns true.
+// Binomial coefficients C(a, b) for a, b <= kMaxM.
+struct Binomials {
+  int c[kMaxM + 1][kMaxM + 1] = {};
+  constexpr Binomials() {
+    for (int a = 0; a <= kMaxM; ++a) {
+      c[a][0] = 1;
+      for (int b = 1; b <= a; ++b) c[a][b] = c[a - 1][b - 1] + (b <= a - 1 ? c[a - 1][b] : 0);
+    }
+  }
+};
+constexpr Binomials kBinomials{};
+
+// The enumeration visits the sets of each size k in lexicographic order of their sorted rows,
+// after every smaller set, counting each (SmallQpSolution::active_sets_tried is the position of
+// the set that passes, from 1). This is that position of `rows` (k of them, sorted) among m rows.
+int position(const Subset& rows, int m) {
+  int before = 0;
+  for (int k = 0; k < rows.size; ++k) before += kBinomials.c[m][k];
+  const int k = rows.size;
+  int previous = -1;
+  for (int a = 0; a < k; ++a) {
+    const int row = rows.rows[static_cast<std::size_t>(a)];
+    for (int x = previous + 1; x < row; ++x) before += kBinomials.c[m - 1 - x][k - 1 - a];
+    previous = row;
+  }
+  return before + 1;
+}
+
+// The sets that can pass, in the enumeration's order: the screen (math/small_qp_screen.hpp) says
+// which cannot: those holding a never-active row, or both bounds of one variable, or lacking a
+// row that must be active. The others are the sets that hold every row of `must` and k - |must|
+// of the rows `free` (neither never-active nor in must), and among those the enumeration's
+// (lexicographic) order is the order of the free part alone: of two such sets the one holding
+// the smallest row they do not share comes first, and that row is a free one. Calls visit(rows)
+// for each such set of size k, rows sorted, until it returns true.
+struct SetRule {
+  int free[kMaxM];  // the rows a set may hold besides `must`, sorted
+  int free_count = 0;
+  unsigned must = 0;  // rows every set holds
+  int must_count = 0;
+  unsigned next_excluded = 0;  // bit q: free[q] and free[q + 1] are opposite box rows
+  unsigned pairs[kMaxM];       // the other opposite pairs, as row masks
+  int pair_count = 0;
+};
+
 template <class Visit>
-bool for_each_subset(int m, int k, Visit visit) {
+bool for_each_set(const SetRule& rule, int k, Visit visit) {
+  const int t = k - rule.must_count, count = rule.free_count;
+  if (t < 0 || t > count) return false;
+  int pick[kMaxN];
+  for (int i = 0; i < t; ++i) pick[i] = i;
   Subset s;
   s.size = k;
-  auto& rows = s.rows;
-  for (int i = 0; i < k; ++i) rows[static_cast<std::size_t>(i)] = i;
   while (true) {
-    if (visit(s)) return true;
-    int i = k - 1;
-    while (i >= 0 && rows[static_cast<std::size_t>(i)] == m - k + i) --i;
+    unsigned held = rule.must, picked = 0;  // picked: bit q for free[q]
+    for (int i = 0; i < t; ++i) {
+      held |= 1u << rule.free[pick[i]];
+      picked |= 1u << pick[i];
+    }
+    bool opposite = ((picked & rule.next_excluded) << 1) & picked;
+    for (int q = 0; q < rule.pair_count; ++q) opposite = opposite || (held & rule.pairs[q]) == rule.pairs[q];
+    if (!opposite) {
+      int r = 0;
+      for (unsigned bits = held; bits != 0; bits &= bits - 1) s.rows[static_cast<std::size_t>(r++)] = std::countr_zero(bits);
+      if (visit(s)) return true;
+    }
+    int i = t - 1;
+    while (i >= 0 && pick[i] == count - t + i) --i;
     if (i < 0) return false;
-    ++rows[static_cast<std::size_t>(i)];
-    for (int j = i + 1; j < k; ++j) rows[static_cast<std::size_t>(j)] = rows[static_cast<std::size_t>(j - 1)] + 1;
+    ++pick[i];
+    for (int j = i + 1; j < t; ++j) pick[j] = pick[j - 1] + 1;
   }
 }
 
-// A set holding a never-active row, or both bounds of one variable, or lacking a row that must be
-// active: the screen's sets whose candidate cannot pass (math/small_qp_screen.hpp).
-bool cannot_pass(const SmallQpScreen& sieve, unsigned must, const Subset& rows) {
-  unsigned held = 0;
-  for (int r = 0; r < rows.size; ++r) held |= 1u << rows.rows[static_cast<std::size_t>(r)];
-  if ((held & must) != must) return true;
-  for (int r = 0; r < rows.size; ++r) {
-    const int j = rows.rows[static_cast<std::size_t>(r)];
-    if (sieve.never_active[static_cast<std::size_t>(j)]) return true;
-    const int o = sieve.opposite[static_cast<std::size_t>(j)];
-    if (o >= 0 && (held >> o) & 1u) return true;
+// The enumeration with N variables (N = 0: on the Eigen code only): the first set whose
+// candidate passes the KKT check, into out; false when none does.
+template <int N>
+bool enumerate(const SmallQp& p, const SmallQpVector& winv, Workspace& w, const SetRule& rule, SmallQpSolution& out) {
+  const int m = w.m, n = w.n;
+  Candidate c;
+  double z[kMaxN] = {}, lam[kMaxN] = {};
+  for (int k = 0; k <= std::min(m, n); ++k) {
+    const bool found = for_each_set(rule, k, [&](const Subset& rows) {
+      Fast f = Fast::eigen;
+      if constexpr (N > 0) {
+        switch (rows.size) {
+          case 0:
+            for (int l = 0; l < N; ++l) z[l] = w.c[l];
+            f = Fast::candidate;
+            break;
+          case 1: f = solve_on_fast<1, N>(w, rows, z, lam); break;
+          case 2: f = solve_on_fast<2, N>(w, rows, z, lam); break;
+          case 3: f = solve_on_fast<3, N>(w, rows, z, lam); break;
+          case 4: f = solve_on_fast<4, N>(w, rows, z, lam); break;
+          case 5: f = solve_on_fast<5, N>(w, rows, z, lam); break;
+          case 6: f = solve_on_fast<6, N>(w, rows, z, lam); break;
+          case 7: f = solve_on_fast<7, N>(w, rows, z, lam); break;
+          case 8: f = solve_on_fast<8, N>(w, rows, z, lam); break;
+          default: break;
+        }
+      }
+      if (f == Fast::rejected) return false;
+      if constexpr (N > 0) {
+        if (f == Fast::candidate) {
+          if (!satisfies_kkt_fast<N>(w, rows, z, lam)) return false;
+          out.feasible = true;
+          out.z.resize(n);
+          for (int l = 0; l < n; ++l) out.z[l] = z[l];
+          out.multipliers.setZero(m);
+          for (int r = 0; r < rows.size; ++r) out.multipliers[rows.rows[static_cast<std::size_t>(r)]] = lam[r];
+        }
+      }
+      if (f == Fast::eigen) {
+        solve_on_eigen(p, winv, rows, c);
+        if (!c.ok || !satisfies_kkt_eigen(p, c)) return false;
+        out.feasible = true;
+        out.z = c.z;
+        out.multipliers = c.lambda;
+      }
+      out.active.fill(false);
+      for (int r = 0; r < rows.size; ++r) out.active[static_cast<std::size_t>(rows.rows[static_cast<std::size_t>(r)])] = true;
+      out.active_sets_tried = position(rows, m);
+      return true;
+    });
+    if (found) return true;
   }
   return false;
 }
@@ -354,55 +447,59 @@ SmallQpSolution solve(const SmallQp& p) {
   SmallQpSolution out;
   const int m = static_cast<int>(p.G.rows());
   const int n = static_cast<int>(p.target.size());
+  const int largest_set = std::min(m, n);
+  int all_sets = 0;
+  for (int k = 0; k <= largest_set; ++k) all_sets += kBinomials.c[m][k];
+  Workspace w;
+  copy(w, p);
   // What the screen decides before the enumeration (math/small_qp_screen.hpp): an infeasible
   // problem has no passing active set, so the enumeration below would try them all (its count
   // is reported all the same) and end as this does; and sets that cannot pass are skipped.
-  const SmallQpScreen sieve = screen(p);
+  const SmallQpScreen sieve = screen(SmallQpRows{n, m, p.weights.data(), w.c, w.g, w.h});
   if (sieve.infeasible) {
-    long sets = 0, binomial = 1;
-    for (int k = 0; k <= std::min(m, n); ++k) {
-      sets += binomial;
-      binomial = binomial * (m - k) / (k + 1);
-    }
-    out.active_sets_tried = static_cast<int>(sets);
+    out.active_sets_tried = all_sets;
     out.z = p.target;
     out.multipliers = SmallQpRowVector::Zero(m);
     out.active.fill(false);
     return out;
   }
-  unsigned must = 0;
-  for (int j = 0; j < m; ++j) must |= sieve.must_be_active[static_cast<std::size_t>(j)] ? 1u << j : 0u;
-  const SmallQpVector winv = p.weights.cwiseInverse();
-  Workspace w;
-  const bool fast = load(w, p, winv);
-  Candidate c;
-  double z[kMaxN], lam[kMaxN];
-  for (int k = 0; k <= std::min(m, n); ++k) {
-    const bool found = for_each_subset(m, k, [&](const Subset& rows) {
-      ++out.active_sets_tried;
-      if (cannot_pass(sieve, must, rows)) return false;
-      const Fast f = fast ? solve_on_fast(w, rows, z, lam) : Fast::eigen;
-      if (f == Fast::rejected) return false;
-      if (f == Fast::candidate) {
-        if (!satisfies_kkt_fast(w, rows, z, lam)) return false;
-        out.feasible = true;
-        out.z.resize(n);
-        for (int l = 0; l < n; ++l) out.z[l] = z[l];
-        out.multipliers.setZero(m);
-        for (int r = 0; r < rows.size; ++r) out.multipliers[rows.rows[static_cast<std::size_t>(r)]] = lam[r];
-      } else {
-        solve_on_eigen(p, winv, rows, c);
-        if (!c.ok || !satisfies_kkt_eigen(p, c)) return false;
-        out.feasible = true;
-        out.z = c.z;
-        out.multipliers = c.lambda;
-      }
-      out.active.fill(false);
-      for (int r = 0; r < rows.size; ++r) out.active[static_cast<std::size_t>(rows.rows[static_cast<std::size_t>(r)])] = true;
-      return true;
-    });
-    if (found) return out;
+  SetRule rule;
+  int free_position[kMaxM];
+  for (int j = 0; j < m; ++j) {
+    const std::size_t jj = static_cast<std::size_t>(j);
+    free_position[j] = -1;
+    if (sieve.must_be_active[jj]) {
+      rule.must |= 1u << j;
+      ++rule.must_count;
+    } else if (!sieve.never_active[jj]) {
+      free_position[j] = rule.free_count;
+      rule.free[rule.free_count++] = j;
+    }
   }
+  for (int j = 0; j < m; ++j) {
+    const int o = sieve.opposite[static_cast<std::size_t>(j)];
+    if (o < 0) continue;
+    if (free_position[j] >= 0 && free_position[o] == free_position[j] + 1)
+      rule.next_excluded |= 1u << free_position[j];
+    else if (!(free_position[o] >= 0 && free_position[j] == free_position[o] + 1))
+      rule.pairs[rule.pair_count++] = (1u << j) | (1u << o);
+  }
+  const SmallQpVector winv = p.weights.cwiseInverse();
+  const bool fast = load(w, winv);
+  bool found = false;
+  switch (fast ? n : 0) {
+    case 1: found = enumerate<1>(p, winv, w, rule, out); break;
+    case 2: found = enumerate<2>(p, winv, w, rule, out); break;
+    case 3: found = enumerate<3>(p, winv, w, rule, out); break;
+    case 4: found = enumerate<4>(p, winv, w, rule, out); break;
+    case 5: found = enumerate<5>(p, winv, w, rule, out); break;
+    case 6: found = enumerate<6>(p, winv, w, rule, out); break;
+    case 7: found = enumerate<7>(p, winv, w, rule, out); break;
+    case 8: found = enumerate<8>(p, winv, w, rule, out); break;
+    default: found = enumerate<0>(p, winv, w, rule, out); break;
+  }
+  if (found) return out;
+  out.active_sets_tried = all_sets;
   out.z = p.target;
   out.multipliers = SmallQpRowVector::Zero(m);
   out.active.fill(false);

@@ -25,33 +25,20 @@ struct Interval {
   double zlo = 0.0, zhi = 0.0, reach = 0.0;
 };
 
-// The box row's variable and sign (+1: z_i >= h, -1: -z_i >= -h), or -1 for another row.
-int box_variable(const SmallQp& p, Eigen::Index j, int& sign) {
-  int variable = -1;
-  for (Eigen::Index i = 0; i < p.G.cols(); ++i) {
-    const double g = p.G(j, i);
-    if (g == 0.0) continue;
-    if (variable >= 0 || (g != 1.0 && g != -1.0)) return -1;
-    variable = static_cast<int>(i);
-    sign = g > 0.0 ? 1 : -1;
-  }
-  return variable;
-}
-
 // U + kMargin T for the weighted sum of rows (weights y on `rows`): negative certifies.
-double certificate(const SmallQp& p, const std::array<Interval, kSmallQpMaxVariables>& box, const int* rows,
+double certificate(const SmallQpRows& p, const std::array<Interval, kSmallQpMaxVariables>& box, const int* rows,
                    const double* y, int count) {
-  const Eigen::Index n = p.G.cols();
+  const int n = p.n;
   double u = 0.0, t = 0.0;
   for (int r = 0; r < count; ++r) {
-    const Eigen::Index j = rows[r];
+    const int j = rows[r];
     u -= y[r] * p.h[j];
     t += y[r] * (1.0 + std::abs(p.h[j]));
-    for (Eigen::Index i = 0; i < n; ++i) t += y[r] * std::abs(p.G(j, i)) * box[static_cast<std::size_t>(i)].reach;
+    for (int i = 0; i < n; ++i) t += y[r] * std::abs(p.G[j][i]) * box[static_cast<std::size_t>(i)].reach;
   }
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (int i = 0; i < n; ++i) {
     double a = 0.0;
-    for (int r = 0; r < count; ++r) a += y[r] * p.G(rows[r], i);
+    for (int r = 0; r < count; ++r) a += y[r] * p.G[rows[r]][i];
     if (a == 0.0) continue;
     const Interval& b = box[static_cast<std::size_t>(i)];
     u += std::max(a * b.zlo, a * b.zhi);
@@ -61,11 +48,11 @@ double certificate(const SmallQp& p, const std::array<Interval, kSmallQpMaxVaria
 
 // The least value of row j over Z less kNeverActiveMargin of its size: positive when the row
 // holds everywhere in Z by that margin.
-double least_over_box(const SmallQp& p, const std::array<Interval, kSmallQpMaxVariables>& box, Eigen::Index j) {
-  const Eigen::Index n = p.G.cols();
+double least_over_box(const SmallQpRows& p, const std::array<Interval, kSmallQpMaxVariables>& box, int j) {
+  const int n = p.n;
   double least = -p.h[j], size = 1.0 + std::abs(p.h[j]);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double g = p.G(j, i);
+  for (int i = 0; i < n; ++i) {
+    const double g = p.G[j][i];
     if (g == 0.0) continue;
     const Interval& b = box[static_cast<std::size_t>(i)];
     least += std::min(g * b.zlo, g * b.zhi);
@@ -77,42 +64,75 @@ double least_over_box(const SmallQp& p, const std::array<Interval, kSmallQpMaxVa
 }  // namespace
 
 SmallQpScreen screen(const SmallQp& p) {
+  const int n = static_cast<int>(p.G.cols()), m = static_cast<int>(p.G.rows());
+  double G[kSmallQpMaxRows][kSmallQpMaxVariables];
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) G[j][i] = p.G(j, i);
+  return screen(SmallQpRows{n, m, p.weights.data(), p.target.data(), G, p.h.data()});
+}
+
+SmallQpScreen screen(const SmallQpRows& p) {
   SmallQpScreen out;
   out.opposite.fill(-1);
-  const Eigen::Index n = p.G.cols(), m = p.G.rows();
+  const int n = p.n, m = p.m;
   if (n == 0 || m == 0) return out;
-  for (Eigen::Index j = 0; j < m; ++j) {
+
+  // One pass over the rows: finite and not too large (else no conclusion at all), which
+  // variables each row involves, and which rows are box rows, the tightest of them per variable
+  // and the last of each sign (the opposite rows below).
+  std::array<Interval, kSmallQpMaxVariables> box{};
+  std::array<unsigned, kSmallQpMaxRows> involves{};  // bit i: G[j][i] != 0
+  std::array<int, kSmallQpMaxVariables> column_rows{};  // rows with G[j][i] != 0
+  std::array<int, kSmallQpMaxVariables> last_lower{}, last_upper{};  // the last +e_i and -e_i rows, or -1
+  unsigned box_rows = 0;  // bit j: row j is a box row
+  last_lower.fill(-1);
+  last_upper.fill(-1);
+  std::array<int, kSmallQpMaxRows> box_of{};  // (i + 1) sign for a box row of variable i, 0 for another
+  for (int j = 0; j < m; ++j) {
     if (!(std::abs(p.h[j]) < kLargest)) return out;
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (!(std::abs(p.G(j, i)) < kLargest)) return out;
+    int variable = -1, sign = 0;
+    bool single_unit = true;  // so far at most one non-zero, and it is +-1
+    unsigned nz = 0;
+    for (int i = 0; i < n; ++i) {
+      const double g = p.G[j][i];
+      if (!(std::abs(g) < kLargest)) return out;
+      if (g == 0.0) continue;
+      nz |= 1u << i;
+      ++column_rows[static_cast<std::size_t>(i)];
+      if (variable >= 0 || (g != 1.0 && g != -1.0)) single_unit = false;
+      variable = i;
+      sign = g > 0.0 ? 1 : -1;
+    }
+    involves[static_cast<std::size_t>(j)] = nz;
+    box_of[static_cast<std::size_t>(j)] = single_unit && variable >= 0 ? (variable + 1) * sign : 0;
   }
-  for (Eigen::Index i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i)
     if (!(std::abs(p.target[i]) < kLargest && p.weights[i] > 1.0 / kLargest && p.weights[i] < kLargest)) return out;
+  for (int j = 0; j < m; ++j) {
+    const int code = box_of[static_cast<std::size_t>(j)];
+    if (code == 0) continue;
+    box_rows |= 1u << j;
+    const int i = (code > 0 ? code : -code) - 1;
+    Interval& b = box[static_cast<std::size_t>(i)];
+    if (code > 0) {
+      b.lo = b.lower ? std::max(b.lo, p.h[j]) : p.h[j];
+      b.lower = true;
+      last_lower[static_cast<std::size_t>(i)] = j;
+    } else {
+      b.hi = b.upper ? std::min(b.hi, -p.h[j]) : -p.h[j];
+      b.upper = true;
+      last_upper[static_cast<std::size_t>(i)] = j;
+    }
+  }
 
   // The variables the box rows bound, and their widened intervals Z: an accepted point has
   // z_i >= lo - tau (1 + |lo| + |z_i|) and z_i <= hi + tau (1 + |hi| + |z_i|), so
   // |z_i| <= R = (A (1 + tau) + tau) / (1 - tau) with A = max(|lo|, |hi|), and z_i lies in
   // [lo - tau (1 + A + R), hi + tau (1 + A + R)].
-  std::array<Interval, kSmallQpMaxVariables> box{};
-  std::array<bool, kSmallQpMaxRows> is_box{};
-  std::array<int, kSmallQpMaxRows> box_of{};
-  for (Eigen::Index j = 0; j < m; ++j) {
-    int sign = 0;
-    const int i = box_variable(p, j, sign);
-    box_of[static_cast<std::size_t>(j)] = i < 0 ? 0 : (i + 1) * sign;  // 0: not a box row
-    if (i < 0) continue;
-    is_box[static_cast<std::size_t>(j)] = true;
-    Interval& b = box[static_cast<std::size_t>(i)];
-    if (sign > 0) {
-      b.lo = b.lower ? std::max(b.lo, p.h[j]) : p.h[j];
-      b.lower = true;
-    } else {
-      b.hi = b.upper ? std::min(b.hi, -p.h[j]) : -p.h[j];
-      b.upper = true;
-    }
-  }
   int bounded = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
+  unsigned bounded_mask = 0;
+  std::array<int, kSmallQpMaxVariables> dims{};  // the bounded variables, in order
+  for (int i = 0; i < n; ++i) {
     Interval& b = box[static_cast<std::size_t>(i)];
     if (!b.lower || !b.upper || !(b.lo <= b.hi)) continue;
     const double a = std::max(std::abs(b.lo), std::abs(b.hi));
@@ -121,51 +141,37 @@ SmallQpScreen screen(const SmallQp& p) {
     const double widen = 2.0 * kTau * (1.0 + a + b.reach);
     b.zlo = b.lo - widen;
     b.zhi = b.hi + widen;
-    ++bounded;
+    bounded_mask |= 1u << i;
+    dims[static_cast<std::size_t>(bounded++)] = i;
   }
 
   // The rows the certificate may weigh: not box rows, and only on bounded variables.
   std::array<int, kSmallQpMaxRows> rows{};
   int count = 0;
-  for (Eigen::Index j = 0; j < m; ++j) {
-    if (is_box[static_cast<std::size_t>(j)]) continue;
-    bool usable = true;
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (p.G(j, i) != 0.0 && !(box[static_cast<std::size_t>(i)].lower && box[static_cast<std::size_t>(i)].upper &&
-                                box[static_cast<std::size_t>(i)].lo <= box[static_cast<std::size_t>(i)].hi))
-        usable = false;
-    if (usable) rows[static_cast<std::size_t>(count++)] = static_cast<int>(j);
+  for (int j = 0; j < m; ++j)
+    if (!((box_rows >> j) & 1u) && (involves[static_cast<std::size_t>(j)] & ~bounded_mask) == 0)
+      rows[static_cast<std::size_t>(count++)] = j;
+  // The opposite box rows: +e_i and -e_i (the last row of the other sign).
+  for (int j = 0; j < m; ++j) {
+    const int code = box_of[static_cast<std::size_t>(j)];
+    if (code != 0)
+      out.opposite[static_cast<std::size_t>(j)] =
+          code > 0 ? last_upper[static_cast<std::size_t>(code - 1)] : last_lower[static_cast<std::size_t>(-code - 1)];
   }
-  // The opposite box rows: +e_i and -e_i.
-  for (Eigen::Index j = 0; j < m; ++j)
-    for (Eigen::Index k = 0; k < m; ++k)
-      if (k != j && box_of[static_cast<std::size_t>(j)] != 0 &&
-          box_of[static_cast<std::size_t>(k)] == -box_of[static_cast<std::size_t>(j)])
-        out.opposite[static_cast<std::size_t>(j)] = static_cast<int>(k);
   // Soft rows out of reach of the box with their slack at 0 (the header): every passing set
-  // holds them.
-  for (Eigen::Index j = 0; j < m; ++j) {
-    if (is_box[static_cast<std::size_t>(j)]) continue;
-    int slack = -1;
-    bool usable = true;
-    for (Eigen::Index i = 0; i < n && usable; ++i) {
-      if (p.G(j, i) == 0.0) continue;
-      const Interval& b = box[static_cast<std::size_t>(i)];
-      if (b.lower && b.upper && b.lo <= b.hi) continue;
-      // An unbounded column: it must be this row's own slack, at target 0, and the only one.
-      bool own = slack < 0 && p.target[i] == 0.0 && !b.lower && !b.upper;
-      for (Eigen::Index k = 0; k < m && own; ++k)
-        if (k != j && p.G(k, i) != 0.0) own = false;
-      if (own)
-        slack = static_cast<int>(i);
-      else
-        usable = false;
-    }
-    if (!usable || slack < 0) continue;
+  // holds them. The slack: the row's one unbounded column, at target 0, without box rows, and
+  // zero in every other row.
+  for (int j = 0; j < m; ++j) {
+    if ((box_rows >> j) & 1u) continue;
+    const unsigned unbounded = involves[static_cast<std::size_t>(j)] & ~bounded_mask;
+    if (unbounded == 0 || (unbounded & (unbounded - 1)) != 0) continue;
+    int slack = 0;
+    while (!((unbounded >> slack) & 1u)) ++slack;
+    const Interval& b = box[static_cast<std::size_t>(slack)];
+    if (!(p.target[slack] == 0.0 && !b.lower && !b.upper && column_rows[static_cast<std::size_t>(slack)] == 1)) continue;
     // The certificate with the slack's column at 0: its interval is [0, 0] and its reach 0.
-    const int row = static_cast<int>(j);
     const double one_weight = 1.0;
-    if (certificate(p, box, &row, &one_weight, 1) < 0.0) out.must_be_active[static_cast<std::size_t>(j)] = true;
+    if (certificate(p, box, &j, &one_weight, 1) < 0.0) out.must_be_active[static_cast<std::size_t>(j)] = true;
   }
   if (count == 0) return out;
 
@@ -185,12 +191,7 @@ SmallQpScreen screen(const SmallQp& p) {
   // Two rows: y = (theta, 1 - theta) minimising max over Z's corners v of
   // theta A_v + (1 - theta) B_v (A, B the rows' residuals at v), a convex piecewise-linear
   // function of theta whose minimum is at 0, 1 or where two corners' lines cross.
-  std::array<int, kSmallQpMaxVariables> dims{};
-  int d = 0;
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (box[static_cast<std::size_t>(i)].lower && box[static_cast<std::size_t>(i)].upper &&
-        box[static_cast<std::size_t>(i)].lo <= box[static_cast<std::size_t>(i)].hi)
-      dims[static_cast<std::size_t>(d++)] = static_cast<int>(i);
+  const int d = bounded;
   const int corners = 1 << d;
   for (int r1 = 0; r1 < count; ++r1)
     for (int r2 = r1 + 1; r2 < count; ++r2) {
@@ -201,8 +202,8 @@ SmallQpScreen screen(const SmallQp& p) {
         for (int k = 0; k < d; ++k) {
           const Interval& iv = box[static_cast<std::size_t>(dims[static_cast<std::size_t>(k)])];
           const double z = (v >> k) & 1 ? iv.zhi : iv.zlo;
-          a += p.G(j1, dims[static_cast<std::size_t>(k)]) * z;
-          b += p.G(j2, dims[static_cast<std::size_t>(k)]) * z;
+          a += p.G[j1][dims[static_cast<std::size_t>(k)]] * z;
+          b += p.G[j2][dims[static_cast<std::size_t>(k)]] * z;
         }
         A[static_cast<std::size_t>(v)] = a;
         B[static_cast<std::size_t>(v)] = b;

@@ -52,6 +52,19 @@ struct SmallQpScreen {
 
 SmallQpScreen screen(const SmallQp& problem);
 
+// The same problem on plain arrays (row-major G, as the solver holds it): screen(problem) is
+// screen(rows) of its values; the solver screens its own copy without reading the Eigen storage
+// again.
+struct SmallQpRows {
+  int n = 0, m = 0;  // variables, rows
+  const double* weights = nullptr;
+  const double* target = nullptr;
+  const double (*G)[kSmallQpMaxVariables] = nullptr;  // G[j][i]
+  const double* h = nullptr;
+};
+
+SmallQpScreen screen(const SmallQpRows& problem);
+
 // screen(problem).infeasible.
 bool certainly_infeasible(const SmallQp& problem);
 
