@@ -55,6 +55,11 @@ struct SmallLdlt {
   int size = 0;
   double a[kSmallLdltMax][kSmallLdltMax];  // a[i][j], i >= j: L below the diagonal, D on it
   int transpositions[kSmallLdltMax];
+  // Set by factorise: a transposition is not the identity; every pivot is above DBL_MIN (the
+  // threshold was, so the solve's pseudo-inverse of D is its inverse). The solve then skips what
+  // cannot change a value.
+  bool permuted = false;
+  bool invertible = false;
 };
 
 // Factorises the lower triangle already in f.a (N = f.size rows). Returns false, leaving f partly
@@ -70,12 +75,15 @@ template <int N>
 inline LdltOutcome factorise(SmallLdlt& f, double threshold) {
   constexpr int n = N;
   auto& a = f.a;
+  f.permuted = false;
+  f.invertible = false;
   if constexpr (n <= 1) {
     f.transpositions[0] = 0;
     if (n == 1) {
       if (!std::isfinite(a[0][0])) return LdltOutcome::not_finite;
       if (a[0][0] <= threshold) return LdltOutcome::small_pivot;
     }
+    f.invertible = threshold >= std::numeric_limits<double>::min();
     return LdltOutcome::factorised;
   }
   double temp[kSmallLdltMax];
@@ -92,6 +100,7 @@ inline LdltOutcome factorise(SmallLdlt& f, double threshold) {
     }
     f.transpositions[k] = biggest;
     if (biggest != k) {
+      f.permuted = true;
       for (int j = 0; j < k; ++j) std::swap(a[k][j], a[biggest][j]);
       for (int i = biggest + 1; i < n; ++i) std::swap(a[i][k], a[i][biggest]);
       std::swap(a[k][k], a[biggest][biggest]);
@@ -121,6 +130,7 @@ inline LdltOutcome factorise(SmallLdlt& f, double threshold) {
     if (pivot <= threshold) return LdltOutcome::small_pivot;
     for (int i = k + 1; i < n; ++i) a[i][k] = a[i][k] / pivot;
   }
+  f.invertible = threshold >= std::numeric_limits<double>::min();
   return LdltOutcome::factorised;
 }
 
@@ -128,8 +138,9 @@ template <int N>
 inline void solve_in_place(const SmallLdlt& f, double* b) {
   constexpr int n = N;
   const auto& a = f.a;
-  for (int k = 0; k < n; ++k)
-    if (f.transpositions[k] != k) std::swap(b[k], b[f.transpositions[k]]);
+  if (f.permuted)
+    for (int k = 0; k < n; ++k)
+      if (f.transpositions[k] != k) std::swap(b[k], b[f.transpositions[k]]);
   // L (unit lower), column by column; Eigen skips a zero right-hand side entry.
   for (int i = 0; i < n; ++i) {
     const double bi = b[i];
@@ -137,11 +148,15 @@ inline void solve_in_place(const SmallLdlt& f, double* b) {
       for (int r = i + 1; r < n; ++r) b[r] = b[r] - bi * a[r][i];
   }
   // D's pseudo-inverse.
-  for (int i = 0; i < n; ++i) {
-    if (std::abs(a[i][i]) > std::numeric_limits<double>::min())
-      b[i] = b[i] / a[i][i];
-    else
-      b[i] = 0.0;
+  if (f.invertible) {
+    for (int i = 0; i < n; ++i) b[i] = b[i] / a[i][i];
+  } else {
+    for (int i = 0; i < n; ++i) {
+      if (std::abs(a[i][i]) > std::numeric_limits<double>::min())
+        b[i] = b[i] / a[i][i];
+      else
+        b[i] = 0.0;
+    }
   }
   // L^T (unit upper), from the last row up; each row's dot product as Eigen's vectorised sum.
   double t[kSmallLdltMax];
@@ -150,8 +165,9 @@ inline void solve_in_place(const SmallLdlt& f, double* b) {
     for (int j = 0; j < k; ++j) t[j] = a[s + j][i] * b[s + j];
     b[i] = b[i] - lane_sum(t, k);
   }
-  for (int k = n - 1; k >= 0; --k)
-    if (f.transpositions[k] != k) std::swap(b[k], b[f.transpositions[k]]);
+  if (f.permuted)
+    for (int k = n - 1; k >= 0; --k)
+      if (f.transpositions[k] != k) std::swap(b[k], b[f.transpositions[k]]);
 }
 
 

@@ -193,8 +193,9 @@ double gram(Workspace& w, int r, int s) {
 }
 
 // transpose_times with the result scaled into z: z_l = base_l + 0.5 (w_l^{-1} (G_A^T y)_l).
+// (On the caller's local arrays: the compiler then knows that no store to z changes G.)
 template <int K, int N>
-void add_step(const Workspace& w, const double* const (&ga)[K], const double* y, const double* base, double* z) {
+void add_step(const double (&ga)[K][N], const double (&winv)[N], const double* y, const double* base, double* z) {
   for (int l = 0; l < N; ++l) {
     double even = 0.0, odd = 0.0;
     int j = 0;
@@ -205,7 +206,7 @@ void add_step(const Workspace& w, const double* const (&ga)[K], const double* y,
     double s = even + odd;
     for (; j < K; ++j) s += ga[j][l] * y[j];
     const double t = 1.0 * s + 0.0;
-    z[l] = base[l] + 0.5 * (w.winv[l] * t);
+    z[l] = base[l] + 0.5 * (winv[l] * t);
   }
 }
 
@@ -217,14 +218,14 @@ Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
   constexpr int n = N;
   // (The enumeration's sets have at most n rows.)
   if constexpr (n + 2 * K >= 20 || K > N) return Fast::eigen;
-  const double* ga[K];  // the set's rows of G
-  double hA[K];
+  double ga[K][N], hA[K], winv[N];  // the set's rows of G and h, and W^{-1}
   int r[K];
   for (int a = 0; a < K; ++a) {
     r[a] = rows.rows[static_cast<std::size_t>(a)];
-    ga[a] = w.g[r[a]];
+    for (int l = 0; l < n; ++l) ga[a][l] = w.g[r[a]][l];
     hA[a] = w.h[r[a]];
   }
+  for (int l = 0; l < n; ++l) winv[l] = w.winv[l];
   SmallLdlt f;
   f.size = K;
   // The Gram matrix's lower triangle as Eigen's lazy product writes it: column by column, pairs
@@ -251,24 +252,26 @@ Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
     case LdltOutcome::small_pivot: return Fast::rejected;
     case LdltOutcome::factorised: break;
   }
-  for (int a = 0; a < K; ++a) lam[a] = 2.0 * (hA[a] - w.gc[r[a]]);
-  solve_in_place<K>(f, lam);
-  add_step<K, N>(w, ga, lam, w.c, z);
-  double dlam[K];
+  double zs[N], ls[K], dlam[K];
+  for (int a = 0; a < K; ++a) ls[a] = 2.0 * (hA[a] - w.gc[r[a]]);
+  solve_in_place<K>(f, ls);
+  add_step<K, N>(ga, winv, ls, w.c, zs);
   for (int pass = 0; pass < 2; ++pass) {
     for (int a = 0; a < K; ++a) {
       double s = 0.0;
-      for (int l = 0; l < n; ++l) s += ga[a][l] * z[l];
+      for (int l = 0; l < n; ++l) s += ga[a][l] * zs[l];
       dlam[a] = 2.0 * (hA[a] - (s * 1.0 + 0.0));
     }
     solve_in_place<K>(f, dlam);
-    add_step<K, N>(w, ga, dlam, z, z);
-    for (int a = 0; a < K; ++a) lam[a] += dlam[a];
+    add_step<K, N>(ga, winv, dlam, zs, zs);
+    for (int a = 0; a < K; ++a) ls[a] += dlam[a];
   }
   for (int l = 0; l < n; ++l)
-    if (!std::isfinite(z[l])) return Fast::eigen;
+    if (!std::isfinite(zs[l])) return Fast::eigen;
   for (int a = 0; a < K; ++a)
-    if (!std::isfinite(lam[a])) return Fast::eigen;
+    if (!std::isfinite(ls[a])) return Fast::eigen;
+  for (int l = 0; l < n; ++l) z[l] = zs[l];
+  for (int a = 0; a < K; ++a) lam[a] = ls[a];
   return Fast::candidate;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -25,10 +26,18 @@ struct Interval {
   double zlo = 0.0, zhi = 0.0, reach = 0.0;
 };
 
+// The functions below take the number of variables as N, or at run time (N = 0): the loops over
+// them unroll for the sizes the filters build.
+template <int N>
+int variables(const SmallQpRows& p) {
+  return N > 0 ? N : p.n;
+}
+
 // U + kMargin T for the weighted sum of rows (weights y on `rows`): negative certifies.
+template <int N>
 double certificate(const SmallQpRows& p, const std::array<Interval, kSmallQpMaxVariables>& box, const int* rows,
                    const double* y, int count) {
-  const int n = p.n;
+  const int n = variables<N>(p);
   double u = 0.0, t = 0.0;
   for (int r = 0; r < count; ++r) {
     const int j = rows[r];
@@ -48,8 +57,9 @@ double certificate(const SmallQpRows& p, const std::array<Interval, kSmallQpMaxV
 
 // The least value of row j over Z less kNeverActiveMargin of its size: positive when the row
 // holds everywhere in Z by that margin.
+template <int N>
 double least_over_box(const SmallQpRows& p, const std::array<Interval, kSmallQpMaxVariables>& box, int j) {
-  const int n = p.n;
+  const int n = variables<N>(p);
   double least = -p.h[j], size = 1.0 + std::abs(p.h[j]);
   for (int i = 0; i < n; ++i) {
     const double g = p.G[j][i];
@@ -60,6 +70,9 @@ double least_over_box(const SmallQpRows& p, const std::array<Interval, kSmallQpM
   }
   return least - kNeverActiveMargin * size;
 }
+
+template <int N>
+SmallQpScreen screen_with(const SmallQpRows& p);
 
 }  // namespace
 
@@ -72,9 +85,23 @@ SmallQpScreen screen(const SmallQp& p) {
 }
 
 SmallQpScreen screen(const SmallQpRows& p) {
+  switch (p.n) {
+    case 2: return screen_with<2>(p);
+    case 3: return screen_with<3>(p);
+    case 4: return screen_with<4>(p);
+    case 5: return screen_with<5>(p);
+    case 6: return screen_with<6>(p);
+    default: return screen_with<0>(p);
+  }
+}
+
+namespace {
+
+template <int N>
+SmallQpScreen screen_with(const SmallQpRows& p) {
   SmallQpScreen out;
   out.opposite.fill(-1);
-  const int n = p.n, m = p.m;
+  const int n = variables<N>(p), m = p.m;
   if (n == 0 || m == 0) return out;
 
   // One pass over the rows: finite and not too large (else no conclusion at all), which
@@ -82,7 +109,6 @@ SmallQpScreen screen(const SmallQpRows& p) {
   // and the last of each sign (the opposite rows below).
   std::array<Interval, kSmallQpMaxVariables> box{};
   std::array<unsigned, kSmallQpMaxRows> involves{};  // bit i: G[j][i] != 0
-  std::array<int, kSmallQpMaxVariables> column_rows{};  // rows with G[j][i] != 0
   std::array<int, kSmallQpMaxVariables> last_lower{}, last_upper{};  // the last +e_i and -e_i rows, or -1
   unsigned box_rows = 0;  // bit j: row j is a box row
   last_lower.fill(-1);
@@ -90,21 +116,19 @@ SmallQpScreen screen(const SmallQpRows& p) {
   std::array<int, kSmallQpMaxRows> box_of{};  // (i + 1) sign for a box row of variable i, 0 for another
   for (int j = 0; j < m; ++j) {
     if (!(std::abs(p.h[j]) < kLargest)) return out;
-    int variable = -1, sign = 0;
-    bool single_unit = true;  // so far at most one non-zero, and it is +-1
     unsigned nz = 0;
     for (int i = 0; i < n; ++i) {
       const double g = p.G[j][i];
       if (!(std::abs(g) < kLargest)) return out;
-      if (g == 0.0) continue;
-      nz |= 1u << i;
-      ++column_rows[static_cast<std::size_t>(i)];
-      if (variable >= 0 || (g != 1.0 && g != -1.0)) single_unit = false;
-      variable = i;
-      sign = g > 0.0 ? 1 : -1;
+      nz |= (g != 0.0 ? 1u : 0u) << i;
     }
     involves[static_cast<std::size_t>(j)] = nz;
-    box_of[static_cast<std::size_t>(j)] = single_unit && variable >= 0 ? (variable + 1) * sign : 0;
+    // A box row: a single non-zero, +-1.
+    if (nz != 0 && (nz & (nz - 1)) == 0) {
+      const int i = std::countr_zero(nz);
+      const double g = p.G[j][i];
+      if (g == 1.0 || g == -1.0) box_of[static_cast<std::size_t>(j)] = (i + 1) * (g > 0.0 ? 1 : -1);
+    }
   }
   for (int i = 0; i < n; ++i)
     if (!(std::abs(p.target[i]) < kLargest && p.weights[i] > 1.0 / kLargest && p.weights[i] < kLargest)) return out;
@@ -168,10 +192,13 @@ SmallQpScreen screen(const SmallQpRows& p) {
     int slack = 0;
     while (!((unbounded >> slack) & 1u)) ++slack;
     const Interval& b = box[static_cast<std::size_t>(slack)];
-    if (!(p.target[slack] == 0.0 && !b.lower && !b.upper && column_rows[static_cast<std::size_t>(slack)] == 1)) continue;
+    if (!(p.target[slack] == 0.0 && !b.lower && !b.upper)) continue;
+    bool own = true;  // no other row has this column
+    for (int k = 0; k < m && own; ++k) own = k == j || !((involves[static_cast<std::size_t>(k)] >> slack) & 1u);
+    if (!own) continue;
     // The certificate with the slack's column at 0: its interval is [0, 0] and its reach 0.
     const double one_weight = 1.0;
-    if (certificate(p, box, &j, &one_weight, 1) < 0.0) out.must_be_active[static_cast<std::size_t>(j)] = true;
+    if (certificate<N>(p, box, &j, &one_weight, 1) < 0.0) out.must_be_active[static_cast<std::size_t>(j)] = true;
   }
   if (count == 0) return out;
 
@@ -180,11 +207,11 @@ SmallQpScreen screen(const SmallQpRows& p) {
   const double one = 1.0;
   for (int r = 0; r < count; ++r) {
     const int j = rows[static_cast<std::size_t>(r)];
-    if (certificate(p, box, &j, &one, 1) < 0.0) {
+    if (certificate<N>(p, box, &j, &one, 1) < 0.0) {
       out.infeasible = true;
       return out;
     }
-    if (least_over_box(p, box, j) > 0.0) out.never_active[static_cast<std::size_t>(j)] = true;
+    if (least_over_box<N>(p, box, j) > 0.0) out.never_active[static_cast<std::size_t>(j)] = true;
   }
   if (count < 2 || bounded > 3) return out;
 
@@ -193,31 +220,33 @@ SmallQpScreen screen(const SmallQpRows& p) {
   // function of theta whose minimum is at 0, 1 or where two corners' lines cross.
   const int d = bounded;
   const int corners = 1 << d;
+  // Each usable row's residual at each corner of Z (the pairs below share them).
+  double at_corner[kSmallQpMaxRows][8];
+  for (int r = 0; r < count; ++r) {
+    const int j = rows[static_cast<std::size_t>(r)];
+    for (int v = 0; v < corners; ++v) {
+      double a = -p.h[j];
+      for (int k = 0; k < d; ++k) {
+        const Interval& iv = box[static_cast<std::size_t>(dims[static_cast<std::size_t>(k)])];
+        const double z = (v >> k) & 1 ? iv.zhi : iv.zlo;
+        a += p.G[j][dims[static_cast<std::size_t>(k)]] * z;
+      }
+      at_corner[r][v] = a;
+    }
+  }
   for (int r1 = 0; r1 < count; ++r1)
     for (int r2 = r1 + 1; r2 < count; ++r2) {
       const int j1 = rows[static_cast<std::size_t>(r1)], j2 = rows[static_cast<std::size_t>(r2)];
-      std::array<double, 8> A{}, B{};
-      for (int v = 0; v < corners; ++v) {
-        double a = -p.h[j1], b = -p.h[j2];
-        for (int k = 0; k < d; ++k) {
-          const Interval& iv = box[static_cast<std::size_t>(dims[static_cast<std::size_t>(k)])];
-          const double z = (v >> k) & 1 ? iv.zhi : iv.zlo;
-          a += p.G[j1][dims[static_cast<std::size_t>(k)]] * z;
-          b += p.G[j2][dims[static_cast<std::size_t>(k)]] * z;
-        }
-        A[static_cast<std::size_t>(v)] = a;
-        B[static_cast<std::size_t>(v)] = b;
-      }
+      const double* A = at_corner[r1];
+      const double* B = at_corner[r2];
       // A corner where both rows hold makes every mix non-negative there, so the search below
       // could not find best < 0: skip it (the same verdict, at a fraction of the cost).
       bool both_hold = false;
-      for (int v = 0; v < corners; ++v)
-        both_hold = both_hold || (A[static_cast<std::size_t>(v)] >= 0.0 && B[static_cast<std::size_t>(v)] >= 0.0);
+      for (int v = 0; v < corners; ++v) both_hold = both_hold || (A[v] >= 0.0 && B[v] >= 0.0);
       if (both_hold) continue;
       auto worst = [&](double theta) {
         double w = -std::numeric_limits<double>::infinity();
-        for (int v = 0; v < corners; ++v)
-          w = std::max(w, theta * A[static_cast<std::size_t>(v)] + (1.0 - theta) * B[static_cast<std::size_t>(v)]);
+        for (int v = 0; v < corners; ++v) w = std::max(w, theta * A[v] + (1.0 - theta) * B[v]);
         return w;
       };
       double best_theta = 0.0, best = worst(0.0);
@@ -232,14 +261,13 @@ SmallQpScreen screen(const SmallQpRows& p) {
       consider(1.0);
       for (int v = 0; v < corners; ++v)
         for (int w = v + 1; w < corners; ++w) {
-          const double slope = (A[static_cast<std::size_t>(v)] - B[static_cast<std::size_t>(v)]) -
-                               (A[static_cast<std::size_t>(w)] - B[static_cast<std::size_t>(w)]);
-          if (slope != 0.0) consider((B[static_cast<std::size_t>(w)] - B[static_cast<std::size_t>(v)]) / slope);
+          const double slope = (A[v] - B[v]) - (A[w] - B[w]);
+          if (slope != 0.0) consider((B[w] - B[v]) / slope);
         }
       if (!(best < 0.0)) continue;
       const int pair[2] = {j1, j2};
       const double y[2] = {best_theta, 1.0 - best_theta};
-      if (certificate(p, box, pair, y, 2) < 0.0) {
+      if (certificate<N>(p, box, pair, y, 2) < 0.0) {
         out.infeasible = true;
         out.never_active.fill(false);
         return out;
@@ -247,6 +275,8 @@ SmallQpScreen screen(const SmallQpRows& p) {
     }
   return out;
 }
+
+}  // namespace
 
 bool certainly_infeasible(const SmallQp& p) { return screen(p).infeasible; }
 
