@@ -1,6 +1,7 @@
 // The exact active-set QP of the multi-barrier filter (math/small_qp.hpp) against the
 // one-halfspace breakpoint solver and against brute force over a fine grid.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -329,4 +330,101 @@ TEST_CASE("small QP: the screen agrees with the enumeration, near-degenerate pro
   CHECK(certified > infeasible / 2);
   CHECK(screened_rows > 1000);
   CHECK(must_rows > 500);
+}
+
+TEST_CASE("small QP: rows in any order, box rows apart, match the former solver to the bit", "[small_qp]") {
+  // The enumeration visits only the sets the screen allows (math/small_qp.cpp: every row that
+  // must be active, none that is never active, not both bounds of one input) and reports the
+  // passing set's position in the full enumeration from its rank. The filters put the box rows
+  // last, each input's two bounds next to each other; here the rows are shuffled, so that rows
+  // that must or cannot be active fall anywhere, and opposite bounds apart (the solver's second
+  // way of excluding them), and every answer must still be the former solver's, effort included.
+  test::RandomPoints rng(4242);
+  int apart = 0, must_rows = 0, never_rows = 0, feasible = 0;
+  for (int trial = 0; trial < 6000; ++trial) {
+    const int nu = 2 + trial % 2;
+    const int barriers = 1 + (trial / 2) % 4;
+    int soft = 0;
+    std::vector<bool> is_soft(static_cast<std::size_t>(barriers));
+    for (int j = 0; j < barriers; ++j) soft += (is_soft[static_cast<std::size_t>(j)] = rng.uniform(0, 1) < 0.4) ? 1 : 0;
+    const int n = nu + soft, m = barriers + 2 * nu;
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(m, n);
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(m), weights = Eigen::VectorXd::Ones(n), target = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < nu; ++i) target[i] = rng.uniform(-1.5, 1.5);
+    Eigen::VectorXd lo(nu), hi(nu);
+    for (int i = 0; i < nu; ++i) {
+      lo[i] = -rng.uniform(0.1, 1);
+      hi[i] = rng.uniform(0.1, 1);
+    }
+    int slack = nu;
+    for (int j = 0; j < barriers; ++j) {
+      const double scale = std::pow(10.0, rng.uniform(-3, 3));
+      double best = 0.0, worst = 0.0;
+      for (int i = 0; i < nu; ++i) {
+        G(j, i) = scale * rng.uniform(-1, 1);
+        best += std::max(G(j, i) * lo[i], G(j, i) * hi[i]);
+        worst += std::min(G(j, i) * lo[i], G(j, i) * hi[i]);
+      }
+      // Out of reach of the box (a soft row then must be active), holding all over it (a hard
+      // row is then never active), or anywhere.
+      const double pick = rng.uniform(0, 1);
+      h[j] = pick < 0.3 ? best + scale * rng.uniform(0.01, 1) : pick < 0.5 ? worst - scale * rng.uniform(0.01, 1)
+                                                                           : scale * rng.uniform(-1, 1.5);
+      if (is_soft[static_cast<std::size_t>(j)]) {
+        G(j, slack) = 1.0;
+        weights[slack] = std::pow(10.0, rng.uniform(0, 6));
+        ++slack;
+      }
+    }
+    for (int i = 0; i < nu; ++i) {
+      G(barriers + 2 * i, i) = 1.0;
+      h[barriers + 2 * i] = lo[i];
+      G(barriers + 2 * i + 1, i) = -1.0;
+      h[barriers + 2 * i + 1] = -hi[i];
+    }
+    std::vector<int> order(static_cast<std::size_t>(m));
+    for (int j = 0; j < m; ++j) order[static_cast<std::size_t>(j)] = j;
+    for (int j = m - 1; j > 0; --j)
+      std::swap(order[static_cast<std::size_t>(j)], order[static_cast<std::size_t>(std::min(j, static_cast<int>(rng.uniform(0, j + 1))))]);
+    reference::ReferenceQp ref;
+    ref.weights = weights;
+    ref.target = target;
+    ref.G = Eigen::MatrixXd(m, n);
+    ref.h = Eigen::VectorXd(m);
+    std::vector<int> row_of(static_cast<std::size_t>(m));
+    for (int j = 0; j < m; ++j) {
+      ref.G.row(j) = G.row(order[static_cast<std::size_t>(j)]);
+      ref.h[j] = h[order[static_cast<std::size_t>(j)]];
+      row_of[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])] = j;
+    }
+    for (int i = 0; i < nu; ++i)
+      apart += std::abs(row_of[static_cast<std::size_t>(barriers + 2 * i)] - row_of[static_cast<std::size_t>(barriers + 2 * i + 1)]) > 1 ? 1 : 0;
+    SmallQp qp;
+    qp.weights = ref.weights;
+    qp.target = ref.target;
+    qp.G = ref.G;
+    qp.h = ref.h;
+    const SmallQpScreen sieve = screen(qp);
+    for (int j = 0; j < m && !sieve.infeasible; ++j) {
+      must_rows += sieve.must_be_active[static_cast<std::size_t>(j)] ? 1 : 0;
+      never_rows += sieve.never_active[static_cast<std::size_t>(j)] ? 1 : 0;
+    }
+    const reference::ReferenceSolution want = reference::solve(ref);
+    const SmallQpSolution got = solve(qp);
+    INFO("trial " << trial);
+    REQUIRE(got.feasible == want.feasible);
+    REQUIRE(got.active_sets_tried == want.active_sets_tried);
+    feasible += want.feasible ? 1 : 0;
+    REQUIRE(got.z.size() == want.z.size());
+    for (Eigen::Index i = 0; i < want.z.size(); ++i) REQUIRE(got.z[i] == want.z[i]);
+    REQUIRE(got.multipliers.size() == want.multipliers.size());
+    for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
+    for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
+  }
+  std::printf("small QP, shuffled rows: %d feasible of 6000; %d input bounds apart, %d rows that must be active, %d never active\n",
+              feasible, apart, must_rows, never_rows);
+  CHECK(feasible > 1000);
+  CHECK(apart > 3000);
+  CHECK(must_rows > 500);
+  CHECK(never_rows > 1000);
 }

@@ -728,22 +728,24 @@ void CbfFilter::affine(const Feedback& fb, const InputBox& box, const Eigen::Vec
     throw std::runtime_error("CBF filter: the QP with every barrier relaxed found no solution at t = " +
                              std::to_string(fb.t) + " s (a solver failure)");
   r.u = s.z.head(u_nominal.size());
+  // Each condition's gain . u once: its residual and its residual_scale share it.
+  double hard = 0.0;
   for (std::size_t j = 0; j < conds.size(); ++j) {
     BarrierReport& rep = r.barriers[j];
+    const double gain_u = conds[j].gain.dot(r.u);
+    const double scale = std::abs(conds[j].drift) + std::abs(gain_u);  // residual_scale(conds[j], r.u)
     rep.value = conds[j].value;
-    rep.residual = conds[j].drift + conds[j].gain.dot(r.u);
-    rep.slack = barriers_[j]->softness().soft ? std::max(0.0, -rep.residual) : 0.0;
+    rep.residual = conds[j].drift + gain_u;
+    const bool soft = barriers_[j]->softness().soft;
+    rep.slack = soft ? std::max(0.0, -rep.residual) : 0.0;
     rep.active = s.active[j] && s.multipliers[static_cast<Eigen::Index>(j)] > 0.0;
-    rep.met = rep.residual >= -settings_.met_tolerance * residual_scale(conds[j], r.u);
+    rep.met = rep.residual >= -settings_.met_tolerance * scale;
     if (rep.active && r.status == FilterStatus::inactive) r.status = FilterStatus::active;
+    if (j == 0) r.residual_scale = scale;
+    if (!soft) hard = std::min(hard, rep.residual / std::max(scale, 1e-300));
   }
   r.barrier = r.barriers.empty() ? 0.0 : r.barriers[0].value;
   r.residual = r.barriers.empty() ? 0.0 : r.barriers[0].residual;
-  if (!conds.empty()) r.residual_scale = residual_scale(conds[0], r.u);
-  double hard = 0.0;
-  for (std::size_t j = 0; j < conds.size(); ++j)
-    if (!barriers_[j]->softness().soft)
-      hard = std::min(hard, r.barriers[j].residual / std::max(residual_scale(conds[j], r.u), 1e-300));
   r.hard_relative_residual = hard;
   return;
 }
