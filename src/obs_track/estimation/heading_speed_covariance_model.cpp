@@ -11,18 +11,17 @@ namespace {
 template <class S>
 using Matrix4 = Eigen::Matrix<S, 4, 4>;
 
-// P' = A P + P A^T + Q_c - P H^T R_c^{-1} H P at the relative state s and depth e (the header).
-template <class S>
+// P' = A P + P A^T + Q_c - P H^T R_c^{-1} H P at the relative state s and depth e (the header),
+// with the sine and cosine of the heading s[2] given (rates_with has them already).
+template <class S, class Trig>
 Matrix4<S> riccati_rate(const Eigen::Matrix<S, 4, 1>& s, const S* e, const Matrix4<S>& P, const Eigen::Matrix4d& Qc,
-                        const Eigen::Vector3d& Rc_inv) {
-  using std::cos;
-  using std::sin;
+                        const Eigen::Vector3d& Rc_inv, const Trig& sin_heading, const Trig& cos_heading) {
   using std::sqrt;
   Matrix4<S> A = Matrix4<S>::Zero();
-  A(0, 2) = -s[3] * sin(s[2]);
-  A(0, 3) = cos(s[2]);
-  A(1, 2) = s[3] * cos(s[2]);
-  A(1, 3) = sin(s[2]);
+  A(0, 2) = -s[3] * sin_heading;
+  A(0, 3) = cos_heading;
+  A(1, 2) = s[3] * cos_heading;
+  A(1, 3) = sin_heading;
   Eigen::Matrix<S, 3, 4> H = Eigen::Matrix<S, 3, 4>::Zero();
   // The 2D range keeps its own expression: the unicycle's arithmetic stays as it was.
   S r;
@@ -41,6 +40,14 @@ Matrix4<S> riccati_rate(const Eigen::Matrix<S, 4, 1>& s, const S* e, const Matri
   Matrix4<S> out = A * P + P * A.transpose() + Qc.cast<S>();
   for (int i = 0; i < 3; ++i) out -= PHt.col(i) * (Rc_inv[i] * PHt.col(i).transpose());
   return out;
+}
+
+template <class S>
+Matrix4<S> riccati_rate(const Eigen::Matrix<S, 4, 1>& s, const S* e, const Matrix4<S>& P, const Eigen::Matrix4d& Qc,
+                        const Eigen::Vector3d& Rc_inv) {
+  using std::cos;
+  using std::sin;
+  return riccati_rate(s, e, P, Qc, Rc_inv, sin(s[2]), cos(s[2]));
 }
 
 // g = -trace(P_pos) and its rates with K = 1 + m AutoDiff directions (drift, then each input).
@@ -175,7 +182,8 @@ TraceRates rates_with(const HeadingSpeedEkfModel& model, const Eigen::Matrix4d& 
   const Eigen::Vector4d s(fb.state[0], fb.state[1], fb.state[model.heading_index], fb.state[model.speed_index]);
   const Eigen::Matrix4d P = fb.covariance.topLeftCorner<4, 4>();
   const double depth = motion.position.z();
-  const Eigen::Matrix4d P_dot = riccati_rate<double>(s, model.range_3d ? &depth : nullptr, P, Qc, Rc_inv);
+  const double sn = std::sin(s[2]), cs = std::cos(s[2]);  // for P' and for A's rows below
+  const Eigen::Matrix4d P_dot = riccati_rate<double>(s, model.range_3d ? &depth : nullptr, P, Qc, Rc_inv, sn, cs);
   const Eigen::Vector4d f0(motion.velocity.x(), motion.velocity.y(), 0.0, 0.0);
   D xs[4];
   for (int i = 0; i < 4; ++i) {
@@ -191,7 +199,6 @@ TraceRates rates_with(const HeadingSpeedEkfModel& model, const Eigen::Matrix4d& 
       Ps[i][j].d[0] = P_dot(i, j);
     }
   // Rows 0 and 1 of A; the rest is zero.
-  const double sn = std::sin(s[2]), cs = std::cos(s[2]);
   D sin2, cos2;
   sin2.v = sn;
   cos2.v = cs;
