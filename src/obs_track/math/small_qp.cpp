@@ -275,24 +275,6 @@ Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
   return Fast::candidate;
 }
 
-template <int N>
-Fast solve_on_fast(Workspace& w, const Subset& rows, double* z, double* lam) {
-  switch (rows.size) {
-    case 0:
-      for (int l = 0; l < N; ++l) z[l] = w.c[l];
-      return Fast::candidate;
-    case 1: return solve_on_fast<1, N>(w, rows, z, lam);
-    case 2: return solve_on_fast<2, N>(w, rows, z, lam);
-    case 3: return solve_on_fast<3, N>(w, rows, z, lam);
-    case 4: return solve_on_fast<4, N>(w, rows, z, lam);
-    case 5: return solve_on_fast<5, N>(w, rows, z, lam);
-    case 6: return solve_on_fast<6, N>(w, rows, z, lam);
-    case 7: return solve_on_fast<7, N>(w, rows, z, lam);
-    case 8: return solve_on_fast<8, N>(w, rows, z, lam);
-    default: return Fast::eigen;
-  }
-}
-
 // satisfies_kkt_eigen on a finite candidate, N variables.
 template <int N>
 bool satisfies_kkt_fast(const Workspace& w, const Subset& rows, const double* z, const double* lam) {
