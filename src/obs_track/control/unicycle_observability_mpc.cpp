@@ -81,6 +81,14 @@ double cost_scale(const ObservabilityMpcParams& p, const Feedback& fb, double dt
   return f > 1e-300 && std::isfinite(f) ? 1.0 / f : 1.0;
 }
 
+// Method fast's probe from the mirrored warm start: its evaluations, and how much above the
+// first solve's cost it may be after them to be continued (relative to that cost's magnitude).
+// Measured (docs/results/observability-mpc.md): 10 and 1 end no worse than the reference on all
+// 7,506 samples of seeds 1-3; 5 evaluations, or a margin of 0 (continue only if already lower),
+// miss one to three of them.
+constexpr int kMirrorProbeEvaluations = 10;
+constexpr double kMirrorProbeMargin = 1.0;
+
 // Speed rows for predicted steps 2..N (step 1 is in the box): for j = 1..N-1,
 // v0 + dt (u1_0 + ... + u1_{j}) within +-vmax, written as 2 (N - 1) constraints c(x) <= 0.
 struct SpeedRows {
@@ -158,17 +166,54 @@ Eigen::VectorXd UnicycleObservabilityMpc::command(const Feedback& fb, const Inpu
   }
   for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
 
-  SolverData data{&params_, &fb, dt_};
-  if (params_.method == ObservabilityMpcMethod::fast) data.scale = cost_scale(params_, fb, dt_, x);
   SpeedRows rows{fb.state[3], dt_, limits_.speed_max};
-  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
-  opt.set_lower_bounds(lower);
-  opt.set_upper_bounds(upper);
-  opt.set_min_objective(objective, &data);
-  if (N > 1) opt.add_inequality_mconstraint(speed_rows, &rows, std::vector<double>(static_cast<std::size_t>(2 * (N - 1)), 1e-9));
-  opt.set_xtol_rel(params_.tolerance);
-  opt.set_maxeval(params_.max_evaluations);
-  report_ = solve_keeping_admissible(opt, x, lower, upper);
+  // One SLSQP solve from xs of scale * cost with at most `evaluations` evaluations.
+  auto solve = [&](std::vector<double>& xs, double scale, int evaluations) {
+    SolverData data{&params_, &fb, dt_, scale};
+    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    opt.set_min_objective(objective, &data);
+    if (N > 1) opt.add_inequality_mconstraint(speed_rows, &rows, std::vector<double>(static_cast<std::size_t>(2 * (N - 1)), 1e-9));
+    opt.set_xtol_rel(params_.tolerance);
+    opt.set_maxeval(evaluations);
+    return solve_keeping_admissible(opt, xs, lower, upper);
+  };
+  if (params_.method != ObservabilityMpcMethod::fast) {
+    report_ = solve(x, 1.0, params_.max_evaluations);
+  } else {
+    // Method fast. The solve of the scaled cost from the warm start, as the reference's but with
+    // steps of the box's scale from the first (cost_scale)...
+    const std::vector<double> start = x;
+    report_ = solve(x, cost_scale(params_, fb, dt_, x), params_.max_evaluations);
+    // ...then a short probe from the mirrored warm start (every turn rate negated). Near the
+    // target the horizon problem is nearly symmetric about the tracker's heading (turning round
+    // the target left or right), and its minima come in near-mirror pairs of close cost; the
+    // scaled solve's long first steps can end in the other one than the reference's short steps
+    // would from the same history. The probe is continued to convergence only if after
+    // kMirrorProbeEvaluations its cost is within kMirrorProbeMargin of the first solve's
+    // (docs/results/observability-mpc.md, measured over 8 seeds); the lower end point is kept.
+    int budget = params_.max_evaluations - report_.evaluations;
+    if (budget > 0) {
+      std::vector<double> y = start;
+      for (std::size_t i = 1; i < n; i += 2) y[i] = std::clamp(-y[i], lower[i], upper[i]);
+      SolverReport probe = solve(y, cost_scale(params_, fb, dt_, y), std::min(budget, kMirrorProbeEvaluations));
+      budget -= probe.evaluations;
+      const double first = observability_mpc_cost(params_, fb, dt_, x, nullptr);
+      if (probe.status == SolverStatus::max_evaluations && budget > 0 &&
+          observability_mpc_cost(params_, fb, dt_, y, nullptr) <= first + kMirrorProbeMargin * std::abs(first)) {
+        const SolverReport rest = solve(y, cost_scale(params_, fb, dt_, y), budget);
+        probe.status = rest.status;
+        probe.evaluations += rest.evaluations;
+      }
+      const int evaluations = report_.evaluations + probe.evaluations;
+      if (observability_mpc_cost(params_, fb, dt_, y, nullptr) < first) {
+        x = y;
+        report_ = probe;
+      }
+      report_.evaluations = evaluations;
+    }
+  }
   plan_ = x;
   return Eigen::Vector2d(x[0], x[1]);
 }
