@@ -1,5 +1,5 @@
 // The observability MPC's method fast against the reference at the same states: at every sample
-// of recorded closed-loop runs (unicycle and glider, Table III's scenarios, seed 1), the fast
+// of recorded closed-loop runs (unicycle and glider, Table III's scenarios, seeds 1 and 3), the fast
 // method's cost is no worse than the reference's (support/mpc_method_comparison.hpp states the
 // tolerance), and a crippled method (three evaluations per sample) is caught.
 
@@ -45,8 +45,8 @@ double mean_evaluations(const std::vector<test::MethodStep>& steps, bool candida
   return sum / static_cast<double>(steps.size());
 }
 
-void check_method(const std::string& stem, double duration) {
-  const Scenario sc = table3(stem, duration, 1, ObservabilityMpcMethod::reference);
+void check_method(const std::string& stem, double duration, std::uint64_t seed = 1) {
+  const Scenario sc = table3(stem, duration, seed, ObservabilityMpcMethod::reference);
   const std::vector<test::MethodStep> steps =
       compare(sc, test::with_method(sc.observability_mpc, ObservabilityMpcMethod::fast));
   // The rebuilt feedback is the loop's: the reference reproduces the run's inputs bit for bit.
@@ -65,6 +65,13 @@ void check_method(const std::string& stem, double duration) {
 TEST_CASE("observability MPC, method fast: no worse than the reference at every sample of a unicycle run",
           "[observability_mpc][mpc_methods]") {
   check_method("unicycle_optimize", 40.0);
+}
+
+// Seed 3's first 40 s hold sample 155 (t = 31 s), where the scaled solve alone ended at the other
+// of a near-mirror pair of minima, 8.8e-4 above the reference's; the mirrored probe finds it.
+TEST_CASE("observability MPC, method fast: no worse than the reference where the scaled solve alone was (seed 3)",
+          "[observability_mpc][mpc_methods]") {
+  check_method("unicycle_optimize", 40.0, 3);
 }
 
 TEST_CASE("observability MPC, method fast: no worse than the reference at every sample of a glider run",
