@@ -22,11 +22,12 @@ enum class ObservabilityMetric {
 inline constexpr std::array kObservabilityMetrics{ObservabilityMetric::barrier, ObservabilityMetric::inverse_condition};
 const char* to_string(ObservabilityMetric);
 
-// How the horizon problem is solved. fast reaches the reference's cost or a lower one on all
-// 7,506 samples of seeds 1-3 measured (both vehicles), with a 10-evaluation probe from the mirrored
-// warm start guarding the unicycle against the other of a near-mirror pair of minima; the problem
-// is not convex, so this is measured, not proven (1 sample of 12,510 of seeds 4-8 is worse). It
-// is not the default because it moves Table III's unicycle results (docs/results/observability-mpc.md).
+// How the horizon problem is solved. fast reaches the reference's cost or a lower one at every
+// one of the 7,506 samples per vehicle of seeds 1-3, a 10-evaluation probe from the mirrored
+// warm start guarding the unicycle against the other of a near-mirror pair of minima. The
+// problem is not convex, so this is measured, not proven: 1 unicycle sample of 12,510 of seeds
+// 4-8 ends higher. It is not the default because it moves Table III's unicycle results
+// (docs/results/observability-mpc.md).
 enum class ObservabilityMpcMethod {
   reference,  // SLSQP on the raw cost (the results of Table III as first published)
   fast,       // unicycle: SLSQP on the cost divided by its magnitude at the warm start (fewer evaluations), then
@@ -64,7 +65,7 @@ void declare_keys(Keys& keys, ObservabilityMpcParams& p, bool integrated_predict
             "-", "SLSQP's relative tolerance on the inputs, which ends the search");
   keys.choice("method", p.method, kObservabilityMpcMethods,
               "how the horizon problem is solved: reference (SLSQP on the raw cost, Table III's published results) or "
-              "fast (less time, a cost no higher on every sample measured: the unicycle's cost divided by its magnitude "
+              "fast (less time, a cost no higher on nearly every sample: the unicycle's cost divided by its magnitude "
               "at the warm start, then a short probe from the mirrored warm start, the lower end kept; the glider's "
               "gradient by forward differences)");
   if (integrated_prediction) {
