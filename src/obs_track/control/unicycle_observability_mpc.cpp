@@ -85,7 +85,7 @@ double cost_scale(const ObservabilityMpcParams& p, const Feedback& fb, double dt
 // first solve's cost it may be after them to be continued (relative to that cost's magnitude).
 // Measured (docs/results/observability-mpc.md): 10 and 1 end no worse than the reference on all
 // 7,506 samples of seeds 1-3; 5 evaluations, or a margin of 0 (continue only if already lower),
-// miss one to three of them.
+// miss one to four of them.
 constexpr int kMirrorProbeEvaluations = 10;
 constexpr double kMirrorProbeMargin = 1.0;
 
