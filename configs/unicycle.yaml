@@ -51,7 +51,7 @@ controller:                   # the nominal tracking controller
     metric: barrier           # O: barrier (O = -B, B = det(O_p)^2 as for the CBF, the paper's) or inverse_condition (O = -sigma_min/sigma_max of O_p) (one of barrier, inverse_condition)
     max_evaluations: 200      # most SLSQP evaluations per sample (integer >= 1)
     tolerance: 1e-08          # SLSQP's relative tolerance on the inputs, which ends the search ([1e-15, 1])
-    method: reference         # how the horizon problem is solved: reference (SLSQP on the raw cost, Table III's published results) or fast (less time, a cost no higher on nearly every sample: the unicycle's cost divided by its magnitude at the warm start, then a short probe from the mirrored warm start, the lower end kept; the glider's gradient by forward differences) (one of reference, fast)
+    method: fast              # how the horizon problem is solved: fast (the default since 2026-12-17: the unicycle's cost divided by its magnitude at the warm start, then a short probe from the mirrored warm start, the lower end kept; the glider's gradient by forward differences; a cost no higher than reference's on nearly every sample, in less time) or reference (SLSQP on the raw cost, Table III's results before that date) (one of reference, fast)
 
 filter:                       # safety filter on the nominal input
   type: none                  # none, or cbf: the observability CBF-QP (paper Eq. 17, 22) (one of none, cbf)

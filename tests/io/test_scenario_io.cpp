@@ -1032,7 +1032,7 @@ TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[
   CHECK_THAT(glider, Contains("  process_std: 0.003\n  initial_std: 0.5\n  range_std: 0.2\n"));
   CHECK_THAT(glider, Contains("  gamma: 0.5\n"));
   CHECK_THAT(glider, Contains("  observability_mpc:\n    horizon: 5\n    beta: 0.3\n    metric: barrier\n"
-                              "    max_evaluations: 200\n    tolerance: 1e-08\n    method: reference\n"
+                              "    max_evaluations: 200\n    tolerance: 1e-08\n    method: fast\n"
                               "    prediction_step: 0.05\n"));
   for (const char* key : {"speed_max", "speed:", "heading_std", "measurement_std", "one_step_mpc"}) {
     CHECK_THAT(glider, !Contains(key));

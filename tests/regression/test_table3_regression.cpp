@@ -5,14 +5,17 @@
 //    --seeds 1 -o tests/golden/table3_seed1.csv`), relative tolerance 1e-6.
 //  - The paper's claims T1 and T2 (docs/model/claims.md), asserted per seed on the metrics where they
 //    hold on (nearly) every seed of the Monte Carlo in the README: unicycle mean estimation error
-//    and score; glider max and mean tracking error and score. The metrics where they fail
-//    (unicycle max tracking error: both start at sqrt(10) m; glider mean estimation error: the
-//    MPC circles wide, where range is informative) are asserted to fail, so a change in either
-//    direction shows here.
+//    and score; glider max and mean tracking error and score. Where they do not hold on most
+//    seeds, what does hold is asserted: the unicycle's max tracking error is the CBF's start,
+//    sqrt(10) m, and the MPC's that or more (the claim holds on 19 of 100 seeds); the glider's
+//    mean estimation error is asserted to fail (the MPC circles wide, where range is
+//    informative), so a change in either direction shows here.
 //  - T3: the CBF's controller is cheaper per step than the MPC's (measured on the same runs,
 //    a ratio far from 1 on any machine: about 0.01 in the README; asserted < 0.5).
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
 
 #include "regression_support.hpp"
 
@@ -63,7 +66,10 @@ TEST_CASE("Table III unicycle: the CBF's advantage (T1) and its cost (T3)", "[re
     const RunMetrics& c = r.cbf[k];
     CHECK(c.obs_score_s > o.obs_score_s);
     CHECK(c.est_err_mean_m < o.est_err_mean_m);
-    CHECK_FALSE(c.track_err_max_m < o.track_err_max_m);  // both start at sqrt(10) m
+    // Both start sqrt(10) m from the target: the CBF's largest tracking error is that start, the
+    // MPC's the start or more (the paper's 4.20 m against 3.16 m; here on some seeds, seed 2 among them).
+    CHECK(c.track_err_max_m == Approx(std::sqrt(10.0)).epsilon(1e-9));
+    CHECK(o.track_err_max_m >= c.track_err_max_m - 1e-9);
     CHECK(c.controller_time_s < 0.5 * o.controller_time_s);
     CHECK(o.nominal_solver_failures == 0);
     CHECK(o.nominal_evaluations_mean >= 1);

@@ -26,10 +26,10 @@ const char* to_string(ObservabilityMetric);
 // one of the 7,506 samples per vehicle of seeds 1-3, a 10-evaluation probe from the mirrored
 // warm start guarding the unicycle against the other of a near-mirror pair of minima. The
 // problem is not convex, so this is measured, not proven: 1 unicycle sample of 12,510 of seeds
-// 4-8 ends higher. It is not the default because it moves Table III's unicycle results
-// (docs/results/observability-mpc.md).
+// 4-8 ends higher. It is the default since 2026-12-17, through the re-baselining script with
+// every statistical guard held (docs/results/observability-mpc.md).
 enum class ObservabilityMpcMethod {
-  reference,  // SLSQP on the raw cost (the results of Table III as first published)
+  reference,  // SLSQP on the raw cost (Table III's results until 2026-12-17)
   fast,       // unicycle: SLSQP on the cost divided by its magnitude at the warm start (fewer evaluations), then
               // a short probe from the mirrored warm start, continued if close, the lower end point kept;
               // glider: forward instead of central differences (one tail re-simulation per input, not two)
@@ -44,7 +44,7 @@ struct ObservabilityMpcParams {
   int max_evaluations = 200;   // SLSQP objective evaluations per sample, at most (NLopt maxeval)
   double tolerance = 1e-8;     // relative tolerance on the decision variables
   double prediction_step = 0.05;  // glider only: RK4 step of the horizon's prediction, s
-  ObservabilityMpcMethod method = ObservabilityMpcMethod::reference;
+  ObservabilityMpcMethod method = ObservabilityMpcMethod::fast;
 };
 
 // `integrated_prediction`: the vehicle predicts the horizon by integrating its model (the
@@ -64,10 +64,10 @@ void declare_keys(Keys& keys, ObservabilityMpcParams& p, bool integrated_predict
                               "1 is the whole input"),
             "-", "SLSQP's relative tolerance on the inputs, which ends the search");
   keys.choice("method", p.method, kObservabilityMpcMethods,
-              "how the horizon problem is solved: reference (SLSQP on the raw cost, Table III's published results) or "
-              "fast (less time, a cost no higher on nearly every sample: the unicycle's cost divided by its magnitude "
-              "at the warm start, then a short probe from the mirrored warm start, the lower end kept; the glider's "
-              "gradient by forward differences)");
+              "how the horizon problem is solved: fast (the default since 2026-12-17: the unicycle's cost divided by "
+              "its magnitude at the warm start, then a short probe from the mirrored warm start, the lower end kept; "
+              "the glider's gradient by forward differences; a cost no higher than reference's on nearly every "
+              "sample, in less time) or reference (SLSQP on the raw cost, Table III's results before that date)");
   if (integrated_prediction) {
     keys.real("prediction_step", p.prediction_step,
               KeyRange::positive.at_most(100.0, "s: the step used is at most simulation.dt"), "s",

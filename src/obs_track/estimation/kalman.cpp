@@ -81,7 +81,7 @@ constexpr bool written_in_packet(int i, int j) {
   return partner / R == j;
 }
 
-// dst = A * B as Eigen's lazy product (see above); B_T selects B's transpose.
+// A * B as Eigen's lazy product (see above), or A * B^T where Transposed.
 template <int R, int K, int C, bool Transposed, int BR, int BC>
 Small<R, C> product(const Small<R, K>& A, const Small<BR, BC>& B) {
   auto b = [&](int k, int j) { return Transposed ? B(j, k) : B(k, j); };
