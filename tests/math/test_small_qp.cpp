@@ -37,6 +37,25 @@ double cost(const SmallQp& qp, const Eigen::VectorXd& z) {
   return qp.weights.dot((z - qp.target).cwiseAbs2());
 }
 
+// The solver under test on the former solver's problem.
+SmallQp as_small_qp(const reference::ReferenceQp& ref) {
+  SmallQp qp;
+  qp.weights = ref.weights;
+  qp.target = ref.target;
+  qp.G = ref.G;
+  qp.h = ref.h;
+  return qp;
+}
+
+// The solver's z, multipliers and active set (of m rows) equal the former solver's to the bit.
+void require_same_solution(const SmallQpSolution& got, const reference::ReferenceSolution& want, int m) {
+  REQUIRE(got.z.size() == want.z.size());
+  for (Eigen::Index i = 0; i < want.z.size(); ++i) REQUIRE(got.z[i] == want.z[i]);
+  REQUIRE(got.multipliers.size() == want.multipliers.size());
+  for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
+  for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
+}
+
 }  // namespace
 
 TEST_CASE("small QP: no constraint active returns the target", "[small_qp]") {
@@ -218,22 +237,14 @@ TEST_CASE("small QP: the fixed-size solver matches the former dynamic-size one t
       ref.G(barriers + 2 * i + 1, i) = -1.0;
       ref.h[barriers + 2 * i + 1] = -rng.uniform(0.1, 1);
     }
-    SmallQp qp;
-    qp.weights = ref.weights;
-    qp.target = ref.target;
-    qp.G = ref.G;
-    qp.h = ref.h;
+    const SmallQp qp = as_small_qp(ref);
     const reference::ReferenceSolution want = reference::solve(ref);
     const SmallQpSolution got = solve(qp);
     INFO("trial " << trial);
     REQUIRE(got.feasible == want.feasible);
     REQUIRE(got.active_sets_tried == want.active_sets_tried);
     (want.feasible ? feasible : infeasible) += 1;
-    REQUIRE(got.z.size() == want.z.size());
-    for (Eigen::Index i = 0; i < want.z.size(); ++i) REQUIRE(got.z[i] == want.z[i]);
-    REQUIRE(got.multipliers.size() == want.multipliers.size());
-    for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
-    for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
+    require_same_solution(got, want, m);
   }
   CHECK(feasible > 500);
   CHECK(infeasible > 200);
@@ -300,11 +311,7 @@ TEST_CASE("small QP: the screen agrees with the enumeration, near-degenerate pro
       ref.G(barriers + 2 * i + 1, i) = -1.0;
       ref.h[barriers + 2 * i + 1] = -hi[i];
     }
-    SmallQp qp;
-    qp.weights = ref.weights;
-    qp.target = ref.target;
-    qp.G = ref.G;
-    qp.h = ref.h;
+    const SmallQp qp = as_small_qp(ref);
     const SmallQpScreen sieve = screen(qp);
     const bool says_infeasible = sieve.infeasible;
     for (int j = 0; j < m; ++j) screened_rows += sieve.never_active[static_cast<std::size_t>(j)] ? 1 : 0;
@@ -317,11 +324,7 @@ TEST_CASE("small QP: the screen agrees with the enumeration, near-degenerate pro
     (want.feasible ? feasible : infeasible) += 1;
     REQUIRE(got.feasible == want.feasible);
     REQUIRE(got.active_sets_tried == want.active_sets_tried);
-    REQUIRE(got.z.size() == want.z.size());
-    for (Eigen::Index i = 0; i < want.z.size(); ++i) REQUIRE(got.z[i] == want.z[i]);
-    REQUIRE(got.multipliers.size() == want.multipliers.size());
-    for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
-    for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
+    require_same_solution(got, want, m);
   }
   std::printf("small QP screen: %d of %d infeasible problems certified (%d feasible); %d never-active rows, %d soft rows that must be active\n",
               certified, infeasible, feasible, screened_rows, must_rows);
@@ -399,11 +402,7 @@ TEST_CASE("small QP: rows in any order, box rows apart, match the former solver 
     }
     for (int i = 0; i < nu; ++i)
       apart += std::abs(row_of[static_cast<std::size_t>(barriers + 2 * i)] - row_of[static_cast<std::size_t>(barriers + 2 * i + 1)]) > 1 ? 1 : 0;
-    SmallQp qp;
-    qp.weights = ref.weights;
-    qp.target = ref.target;
-    qp.G = ref.G;
-    qp.h = ref.h;
+    const SmallQp qp = as_small_qp(ref);
     const SmallQpScreen sieve = screen(qp);
     for (int j = 0; j < m && !sieve.infeasible; ++j) {
       must_rows += sieve.must_be_active[static_cast<std::size_t>(j)] ? 1 : 0;
@@ -415,11 +414,7 @@ TEST_CASE("small QP: rows in any order, box rows apart, match the former solver 
     REQUIRE(got.feasible == want.feasible);
     REQUIRE(got.active_sets_tried == want.active_sets_tried);
     feasible += want.feasible ? 1 : 0;
-    REQUIRE(got.z.size() == want.z.size());
-    for (Eigen::Index i = 0; i < want.z.size(); ++i) REQUIRE(got.z[i] == want.z[i]);
-    REQUIRE(got.multipliers.size() == want.multipliers.size());
-    for (Eigen::Index j = 0; j < want.multipliers.size(); ++j) REQUIRE(got.multipliers[j] == want.multipliers[j]);
-    for (int j = 0; j < m; ++j) REQUIRE(got.active[static_cast<std::size_t>(j)] == want.active[static_cast<std::size_t>(j)]);
+    require_same_solution(got, want, m);
   }
   std::printf("small QP, shuffled rows: %d feasible of 6000; %d input bounds apart, %d rows that must be active, %d never active\n",
               feasible, apart, must_rows, never_rows);
