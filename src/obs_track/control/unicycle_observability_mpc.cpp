@@ -200,14 +200,16 @@ Eigen::VectorXd UnicycleObservabilityMpc::command(const Feedback& fb, const Inpu
       SolverReport probe = solve(y, cost_scale(params_, fb, dt_, y), std::min(budget, kMirrorProbeEvaluations));
       budget -= probe.evaluations;
       const double first = observability_mpc_cost(params_, fb, dt_, x, nullptr);
+      double probe_cost = observability_mpc_cost(params_, fb, dt_, y, nullptr);
       if (probe.status == SolverStatus::max_evaluations && budget > 0 &&
-          observability_mpc_cost(params_, fb, dt_, y, nullptr) <= first + kMirrorProbeMargin * std::abs(first)) {
+          probe_cost <= first + kMirrorProbeMargin * std::abs(first)) {
         const SolverReport rest = solve(y, cost_scale(params_, fb, dt_, y), budget);
         probe.status = rest.status;
         probe.evaluations += rest.evaluations;
+        probe_cost = observability_mpc_cost(params_, fb, dt_, y, nullptr);
       }
       const int evaluations = report_.evaluations + probe.evaluations;
-      if (observability_mpc_cost(params_, fb, dt_, y, nullptr) < first) {
+      if (probe_cost < first) {
         x = y;
         report_ = probe;
       }

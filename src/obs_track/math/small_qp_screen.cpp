@@ -189,8 +189,7 @@ SmallQpScreen screen_with(const SmallQpRows& p) {
     if ((box_rows >> j) & 1u) continue;
     const unsigned unbounded = involves[static_cast<std::size_t>(j)] & ~bounded_mask;
     if (unbounded == 0 || (unbounded & (unbounded - 1)) != 0) continue;
-    int slack = 0;
-    while (!((unbounded >> slack) & 1u)) ++slack;
+    const int slack = std::countr_zero(unbounded);
     const Interval& b = box[static_cast<std::size_t>(slack)];
     if (!(p.target[slack] == 0.0 && !b.lower && !b.upper)) continue;
     bool own = true;  // no other row has this column
