@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The example inputs of docs/results/hardening.md, one or more per class of issue 13, run
+# The example inputs of docs/results/hardening.md, one or more per class of the second hardening round, run
 # against an obs_track executable: prints each command, its output (cut at 400 characters a
 # line), its exit code, and what it left behind where that is the point. Each command gets 20 s
 # (exit 124: killed, a hang). Scratch files go to a temporary directory, removed at the end.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The input-aware minimum-range study (issue 17, docs/results/min-range-input-aware.md): every
+# The input-aware minimum-range study (docs/results/min-range-input-aware.md): every
 # scenario of scenarios/studies/min_range/ over seeds 1-100, one table per vehicle, then the
 # page's tables (scripts/min-range-tables.py) and its figure (scripts/plot-min-range.sh).
 # Usage: min-range-study.sh OBS_TRACK [SEEDS] [backup|sampled]   (SEEDS default 1-100; writes

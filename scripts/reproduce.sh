@@ -12,8 +12,8 @@
 #   results/barriers_mc.*, results/figure5.{png,svg}  the barrier study (scenarios/studies/barriers/)
 #   results/barriers_glider*_mc.*, results/figure6.{png,svg}  the glider's barrier study
 #   results/table2_current_depth*, results/table2_runaway*  Table II with the paper's depth reference, and in the
-#                                                 runaway setting with both barrier inputs (issue 16)
-#   results/glider_runaway*, results/glider_runaway_figure.png  the glider runaway study and its figure (issue 16)
+#                                                 runaway setting with both barrier inputs
+#   results/glider_runaway*, results/glider_runaway_figure.png  the glider runaway study and its figure
 #   results/bench_{paper,table3}.txt              obs_track bench of the paper's cases (medians of 5 runs)
 # Then it copies the data the results pages use into docs/results/data/, regenerates every page
 # of docs/results/ from it (scripts/render-results.py) and copies the figures into docs/.
@@ -107,7 +107,7 @@ sweep scenarios/studies/unicycle_noise_gain.yaml "$res/study_noise_gain"
 "$root/scripts/plot-sweep.sh" -o "$res/study_noise_gain" -l -x noise.range_std -f 'track_err_max_m>5' \
   -m track_err_mean_m,est_err_mean_m,obs_score_s -k "$study_lines" \
   -t "Unicycle, output feedback: range noise x barrier gain, 50 seeds per point" "$res/study_noise_gain"
-echo "== barriers: each observability barrier alone and with min_range (unicycle, output feedback, issue 7)"
+echo "== barriers: each observability barrier alone and with min_range (unicycle, output feedback)"
 barriers=(scenarios/paper/table1/output_nocbf.yaml)
 for b in det_op det_op_min_range det_op_margin det_op_margin_min_range inverse_condition inverse_condition_min_range \
          covariance covariance_min_range covariance_soft_min_range min_range; do
@@ -117,7 +117,7 @@ done
 "$bin" table scenarios/paper/table2/output_nocbf.yaml scenarios/paper/table2/output_cbf.yaml \
   scenarios/studies/barriers/glider_det_op_margin.yaml --seeds "${SEEDS:-1-100}" -o "$res/barriers_glider_mc.csv" \
   --markdown "$res/barriers_glider_mc.md" || [ $? -eq 3 ]
-echo "== barriers, glider: the same with the target at 3 m depth, inside the glide band (issue 7)"
+echo "== barriers, glider: the same with the target at 3 m depth, inside the glide band"
 gbarriers=()
 for b in none det_op det_op_min_range inverse_condition inverse_condition_min_range inverse_condition_high \
          covariance covariance_min_range covariance_soft_min_range min_range; do
@@ -149,7 +149,7 @@ for b in det_op det_op_min_range covariance min_range; do
 done
 "$root/scripts/plot-paths.sh" -o "$res/figure6" -t "Glider, output feedback, target at 3 m depth: barriers (seed 1, x-y)" "${specs[@]}"
 
-echo "== the glider against the paper's text (issue 16): Table II in the runaway setting, both depth references and barrier inputs"
+echo "== the glider against the paper's text: Table II in the runaway setting, both depth references and barrier inputs"
 runaway=(scenarios/paper/table2_runaway/{state_nocbf,output_nocbf,state_cbf,output_cbf}.yaml)
 for depth in triangle current; do
   for input in acceleration turn_rate; do

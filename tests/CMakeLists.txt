@@ -28,7 +28,7 @@ add_test(NAME slurm_job_array
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-slurm.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# The documentation (issue 14): the shell blocks of the README and the guides run as written;
+# The documentation: the shell blocks of the README and the guides run as written;
 # the generated reference and the results pages match the program and their data; every link
 # stays inside the repository; the installed program and the Debian package run a scenario.
 find_program(OBS_TRACK_PYTHON3 python3 REQUIRED)

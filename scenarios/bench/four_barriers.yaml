@@ -1,4 +1,4 @@
-# Benchmark of the several-barrier filter (issue 15): Table I's output-feedback case with all
+# Benchmark of the several-barrier filter: Table I's output-feedback case with all
 # four barriers in one QP: det_op (the paper's, Eq. 17), inverse_condition (C^{-1} >= 0.1),
 # covariance (trace(P_pos) <= 0.004 m^2, soft) and the min_range safety barrier (0.3 m). Not a
 # study: it exists to time the filter at its largest (`obs_track bench`); see

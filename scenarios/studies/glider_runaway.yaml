@@ -1,4 +1,4 @@
-# Study (issue 16): when does the glider under output feedback run away, as in the paper's
+# Study: when does the glider under output feedback run away, as in the paper's
 # failed column of Table II, and does the barrier prevent it? The initial estimation error
 # grows from 0.5 to 3 m along (0.6, -0.8), across the initial line of sight (the glider
 # starts at (3, 1) m from the target), at two range noise levels, with and without the

@@ -266,7 +266,7 @@ int run(const TableOptions& o) {
     csv += io::csv_field(o.scenarios[i]) + "," + o.seeds;
     for (const MetricColumn& c : metric_columns()) {
       std::vector<double> values;
-      for (const RunMetrics* m : ok) values.push_back(m->*(c.member));
+      for (const RunMetrics* m : ok) values.push_back(c.of(*m));
       const ColumnStats s = column_stats(values);
       col.stats[c.name] = s;
       for (double v : {s.mean, s.std, s.min, s.max}) {

@@ -1,4 +1,4 @@
-// Hardening, second round (issue 13), against the obs_track executable: every input ends in a
+// Hardening, second round, against the obs_track executable: every input ends in a
 // clear refusal or a correct result. One test case per class of input:
 //   1. integers at and beyond their range (seeds near 2^64, -j, grid products);
 //   2. inputs that are not regular files (devices, FIFOs, pipes, huge files);

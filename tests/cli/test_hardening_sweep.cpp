@@ -1,4 +1,4 @@
-// Hardening, second round (issue 13), class 6 (sweeps) and class 4 (work limits on the
+// Hardening, second round, class 6 (sweeps) and class 4 (work limits on the
 // product), against the obs_track executable and the planner:
 //   --dry-run gives the real sweep's verdict; a result counts only for the run whose scenario
 //   hash it carries; axis values a file name or CSV line cannot carry are refused, the rest are

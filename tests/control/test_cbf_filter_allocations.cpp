@@ -1,4 +1,4 @@
-// Heap allocations per control step of the CBF filter (issue 15): the several-barrier QP solver
+// Heap allocations per control step of the CBF filter: the several-barrier QP solver
 // must allocate nothing (its workspaces are fixed-size), whatever the active set or the
 // fallback, and neither must the filter around it after its first step (filter_into with a
 // result kept from step to step, as the closed loop does). Counted

@@ -70,7 +70,7 @@ TEST_CASE("observability MPC keeps every predicted speed in bounds", "[mpc][obse
 
 TEST_CASE("with beta = 1 and one step the observability MPC is the one-step MPC", "[mpc][observability_mpc]") {
   // Cost dt ||tau_e(t + dt)||^2: the one-step MPC's, which that controller minimises globally.
-  // Started from the one-step MPC's answer, SLSQP must stay there (issue 4: "started from the
+  // Started from the one-step MPC's answer, SLSQP must stay there ("started from the
   // one-step nominal controller's answer, the MPC returns the same input").
   test::RandomPoints rng(33);
   Unicycle vehicle{UnicycleParams{}};

@@ -69,7 +69,7 @@ TEST_CASE("one-step MPC drives straight at a target ahead", "[mpc]") {
 
 namespace {
 
-// The search as it was before issue 15's speed-up: every grid point in turn, each cost through
+// The search as it was before its speed-up: every grid point in turn, each cost through
 // predict_one_step and best_acceleration. The solver must choose the same input to the bit.
 OneStepChoice reference_solve(const OneStepMpcParams& params, double dt, const Feedback& fb, const InputBox& box) {
   const Eigen::Vector2d r0 = fb.state.head<2>();

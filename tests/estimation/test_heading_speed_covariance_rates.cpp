@@ -1,6 +1,6 @@
 // The covariance barrier's rates (estimation/heading_speed_covariance_model.hpp) by the
 // hand-written forward mode against Eigen's AutoDiff through the whole Riccati rate, which they
-// replaced (issue 15): the same g', drift and gains to the bit, for the unicycle's 2-D range
+// replaced: the same g', drift and gains to the bit, for the unicycle's 2-D range
 // with 2 inputs and the AUV's 3-D range with 3, on random states, covariances and motions
 // (zeros, a zero range and negative entries included), or the barrier's rows would move.
 

@@ -1,4 +1,4 @@
-// Hardening, second round (issue 13), class 7: a property test over every numeric scenario key.
+// Hardening, second round, class 7: a property test over every numeric scenario key.
 // The keys and their declared ranges come from the schema itself (io::read_scenario with a
 // MapReader that records each numeric key it reads), not from a list kept here, so a new key is
 // tested the day it is declared. For each key of each vehicle, the values at and just past each

@@ -59,7 +59,7 @@ TEST_CASE("a streamed timeseries is the stored run's timeseries, byte for byte",
     for (const MetricColumn& c : metric_columns()) {
       if (c.kind == ColumnKind::clock) continue;
       INFO(c.name);
-      const double a = streamed.metrics.*(c.member), b = m.*(c.member);
+      const double a = c.of(streamed.metrics), b = c.of(m);
       CHECK(((std::isnan(a) && std::isnan(b)) || a == b));
     }
     fs::remove_all(dir);

@@ -1,4 +1,4 @@
-// Regression of the barrier studies (issue 7, scenarios/studies/barriers/, README "Beyond the
+// Regression of the barrier studies (scenarios/studies/barriers/, README "Beyond the
 // paper"):
 // 1. Golden numbers for seed 1 of every study scenario, unicycle and glider
 //    (tests/golden/barriers_seed1.csv, written by `obs_track table <the 21 files> --seeds 1
@@ -74,10 +74,10 @@ TEST_CASE("barrier studies: the README's readings over 5 seeds", "[regression][b
     CHECK(r["glider_det_op"][s].obs_score_s > r["glider_none"][s].obs_score_s);
     CHECK(r["glider_det_op"][s].obs_score_gramian_s > r["glider_none"][s].obs_score_gramian_s);
     // ... and never leaves its set.
-    CHECK(r["glider_det_op"][s].barrier_det_op_left_set_steps == 0);
+    CHECK(r["glider_det_op"][s].barrier(BarrierKind::det_op).left_set_steps == 0);
     // min_range alone keeps the true 3D distance (0.8 m) under output feedback.
     CHECK(r["glider_min_range"][s].range_min_m >= 0.8);
-    CHECK(r["glider_min_range"][s].barrier_min_range_left_set_steps == 0);
+    CHECK(r["glider_min_range"][s].barrier(BarrierKind::min_range).left_set_steps == 0);
     // inverse_condition at the unicycle's 0.1 is infeasible almost throughout and the glider
     // ends on a wide orbit.
     CHECK(r["glider_inverse_condition_high"][s].filter_infeasible_steps > 1000);

@@ -5,7 +5,7 @@
 //    -o tests/golden/table2_seed1.csv`), relative tolerance 1e-6.
 // 2. The claims G1-G3 (docs/model/claims.md) over seeds 1-10, as pass rates. Observed when this was
 //    written: G1 0/10, G2 9/10, G3 0/10 (seeds 1-100: G1 0, G2 75, G3 0; G3 is the tracking
-//    half alone since issue 16, and on seeds 1-100 output feedback tracks slightly better than
+//    half alone since the runaway setting was split off, and on seeds 1-100 output feedback tracks slightly better than
 //    state feedback, mean 1.27 m against 1.31 m, so it still fails). The independent
 //    implementation (docs/model/settings.md, "Reference values") found G1 0/10, G2 8/10, G3 0/10 with these defaults.
 //    G1 and G3 fail by the physics of the glider, not by a bug: a glider cannot stop on the

@@ -30,7 +30,7 @@ FilterResult solved(double residual, double scale, FilterStatus status = FilterS
 
 double column(const RunMetrics& m, const std::string& name) {
   for (const MetricColumn& c : metric_columns())
-    if (name == c.name) return m.*(c.member);
+    if (name == c.name) return c.of(m);
   FAIL("no column " << name);
   return 0.0;
 }

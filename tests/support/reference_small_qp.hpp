@@ -1,6 +1,6 @@
 #pragma once
 // The small QP solver as it was before its workspaces became fixed-size (math/small_qp.cpp at
-// the start of issue 15, with dynamic Eigen types), kept verbatim as the reference that the
+// before the solver was rewritten on plain arrays, with dynamic Eigen types), kept verbatim as the reference that the
 // allocation-free solver must match to the bit (tests/math/test_small_qp.cpp).
 
 #include <Eigen/Cholesky>

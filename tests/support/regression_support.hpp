@@ -90,9 +90,9 @@ inline void check_golden(const std::string& golden_file, const std::vector<std::
       INFO("metric " << column);
       const double want = expected.at(column + "_mean");
       if (std::isnan(want)) {
-        REQUIRE(std::isnan(m.*(c.member)));  // a barrier the scenario does not have
+        REQUIRE(std::isnan(c.of(m)));  // a barrier the scenario does not have
       } else {
-        REQUIRE(m.*(c.member) == Approx(want).epsilon(1e-6).margin(1e-9));
+        REQUIRE(c.of(m) == Approx(want).epsilon(1e-6).margin(1e-9));
       }
       ++checked;
     }

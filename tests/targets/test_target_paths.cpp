@@ -228,7 +228,7 @@ TEST_CASE("a bad track file is a located error naming the file, the line and wha
       {"starts late", "t,x,y\n1,0,0\n50,1,1\n", "the track covers t = 1 to 50 s"},
       {"wrong count", "t,x,y\n0,0,0\n5,1\n20,1,1\n", "track.csv:3: expected 3 values, got 2"},
       {"no header", "0,0,0\n5,1,1\n", "unknown column '0'"},
-      // Values within the keyed paths' ranges only (issue 13, class 3): each of these passed
+      // Values within the keyed paths' ranges only (the second hardening round, its class 3): each of these passed
       // validation and failed the run after it started (exit 3), or ran with a target 1e9 m deep.
       {"far", "t,x,y\n0,0,0\n5,1e300,1\n20,3,3\n", "track.csv:3: x: expected a number in [-1e+06, 1e+06]"},
       {"too deep", "t,x,y,z\n0,0,0,1\n20,1,1,1e9\n", "track.csv:3: z: expected a number in [0, 11000]"},

@@ -1,5 +1,5 @@
 // The glider's flow angles at zero and reversed flow (docs/model/glider.md, "Zero and reversed
-// flow"; issue 17 item 3): off by default (the plain model); on, the regularised angles equal
+// flow"): off by default (the plain model); on, the regularised angles equal
 // the plain ones in forward flow, the
 // hydrodynamic accelerations and their derivatives are continuous through pure sideslip
 // (v1 = v3 = 0), the reversed-flow cut (v1 < 0, v3 = 0) and the edge of the regularised zone,

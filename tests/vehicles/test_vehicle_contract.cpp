@@ -1,4 +1,4 @@
-// The vehicle contract, stamped out over every registered vehicle (issue 12): each VehicleKind
+// The vehicle contract, stamped out over every registered vehicle: each VehicleKind
 // of kVehicleKinds is built by the composition root (build_parts) from its default scenario, so a
 // new vehicle is under test the day it is registered, with no line here. What every barrier,
 // controller and the closed loop rely on, through the Vehicle interface alone:

@@ -1,4 +1,4 @@
-# Barrier study (issue 7): Table I's output-feedback case with the paper's barrier B = det(O_p)^2 (Eq. 16), no margin: Table I's output_cbf.
+# Barrier study: Table I's output-feedback case with the paper's barrier B = det(O_p)^2 (Eq. 16), no margin: Table I's output_cbf.
 # Run with the others: see README, "Beyond the paper" (the study). Unset keys take their defaults (configs/unicycle.yaml).
 schema_version: 1
 name: barriers/det_op

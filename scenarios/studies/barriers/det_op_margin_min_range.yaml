@@ -1,4 +1,4 @@
-# Barrier study (issue 7): Table I's output-feedback case with the paper's barrier with a margin, B - 1e-4 >= 0 (|D| >= 0.01 m^2/s), and the min_range safety barrier (0.3 m, buffer 0.03 m + 2 EKF standard deviations).
+# Barrier study: Table I's output-feedback case with the paper's barrier with a margin, B - 1e-4 >= 0 (|D| >= 0.01 m^2/s), and the min_range safety barrier (0.3 m, buffer 0.03 m + 2 EKF standard deviations).
 # Run with the others: see README, "Beyond the paper" (the study). Unset keys take their defaults (configs/unicycle.yaml).
 schema_version: 1
 name: barriers/det_op_margin_min_range

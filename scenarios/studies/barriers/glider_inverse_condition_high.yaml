@@ -1,4 +1,4 @@
-# Barrier study (issue 7), glider: Table II's output-feedback case, but with the target at
+# Barrier study, glider: Table II's output-feedback case, but with the target at
 # 3 m depth, inside the glider's 1-5 m glide band, so that the glider passes its depth and a
 # 3D min_range can bind (at Table II's surface target the range never falls below 1 m).
 # sigma_min/sigma_max of the horizontal O_p >= 0.1 (the unicycle study's threshold): too high for the glider.

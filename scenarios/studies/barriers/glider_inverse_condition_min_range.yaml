@@ -1,4 +1,4 @@
-# Barrier study (issue 7), glider: Table II's output-feedback case, but with the target at
+# Barrier study, glider: Table II's output-feedback case, but with the target at
 # 3 m depth, inside the glider's 1-5 m glide band, so that the glider passes its depth and a
 # 3D min_range can bind (at Table II's surface target the range never falls below 1 m).
 # inverse_condition (0.02) and min_range (0.8 m, buffer 0.03 m + 2 EKF standard deviations).

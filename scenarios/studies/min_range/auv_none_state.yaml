@@ -1,4 +1,4 @@
-# Input-aware minimum range (issue 17): the AUV's output case with the target at 2 m depth and the nominal's depth reference at the target's depth (so that the 3D range can close), and the paper's det_op barrier, state feedback; no safety barrier (the cost reference).
+# Input-aware minimum range: the AUV's output case with the target at 2 m depth and the nominal's depth reference at the target's depth (so that the 3D range can close), and the paper's det_op barrier, state feedback; no safety barrier (the cost reference).
 # Run: see docs/results/min-range-input-aware.md. Unset keys take their defaults (configs/auv.yaml).
 schema_version: 1
 name: min_range/auv_none_state

@@ -1,4 +1,4 @@
-# Input-aware minimum range (issue 17): Table II's case with the target at 3 m depth (inside the 1-5 m glide band, as the glider barrier study) and the paper's det_op barrier, output feedback; today's exponential min_range keeping 0.8 m in 3D (buffer 3 cm, + 2 EKF standard deviations).
+# Input-aware minimum range: Table II's case with the target at 3 m depth (inside the 1-5 m glide band, as the glider barrier study) and the paper's det_op barrier, output feedback; today's exponential min_range keeping 0.8 m in 3D (buffer 3 cm, + 2 EKF standard deviations).
 # flow_scale 0.01 m/s: the regularised flow angles, smooth through stall and pure sideslip.
 # Run: see docs/results/min-range-input-aware.md. Unset keys take their defaults (configs/glider.yaml).
 schema_version: 1

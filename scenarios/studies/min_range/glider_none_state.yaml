@@ -1,4 +1,4 @@
-# Input-aware minimum range (issue 17): Table II's case with the target at 3 m depth (inside the 1-5 m glide band, as the glider barrier study) and the paper's det_op barrier, state feedback; no safety barrier (the cost reference).
+# Input-aware minimum range: Table II's case with the target at 3 m depth (inside the 1-5 m glide band, as the glider barrier study) and the paper's det_op barrier, state feedback; no safety barrier (the cost reference).
 # flow_scale 0.01 m/s: the regularised flow angles, smooth through stall and pure sideslip.
 # Run: see docs/results/min-range-input-aware.md. Unset keys take their defaults (configs/glider.yaml).
 schema_version: 1

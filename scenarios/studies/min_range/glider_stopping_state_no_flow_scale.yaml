@@ -1,4 +1,4 @@
-# Input-aware minimum range (issue 17): Table II's case with the target at 3 m depth (inside the 1-5 m glide band, as the glider barrier study) and the paper's det_op barrier, state feedback; the stopping-distance barrier (half the measured braking deceleration, gain 0.5 /s: the glider's line-of-sight deceleration is below its along-path one) keeping 0.8 m in 3D (buffer 3 cm).
+# Input-aware minimum range: Table II's case with the target at 3 m depth (inside the 1-5 m glide band, as the glider barrier study) and the paper's det_op barrier, state feedback; the stopping-distance barrier (half the measured braking deceleration, gain 0.5 /s: the glider's line-of-sight deceleration is below its along-path one) keeping 0.8 m in 3D (buffer 3 cm).
 # Without the regularised flow angles (flow_scale 0): to count the runs lost without it.
 # Run: see docs/results/min-range-input-aware.md. Unset keys take their defaults (configs/glider.yaml).
 schema_version: 1

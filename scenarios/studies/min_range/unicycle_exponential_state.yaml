@@ -1,4 +1,4 @@
-# Input-aware minimum range (issue 17): Table I's case (one-step MPC nominal) with the paper's det_op barrier, state feedback; today's exponential min_range keeping 0.3 m in 3D (buffer 3 cm).
+# Input-aware minimum range: Table I's case (one-step MPC nominal) with the paper's det_op barrier, state feedback; today's exponential min_range keeping 0.3 m in 3D (buffer 3 cm).
 # Run: see docs/results/min-range-input-aware.md. Unset keys take their defaults (configs/unicycle.yaml).
 schema_version: 1
 name: min_range/unicycle_exponential_state

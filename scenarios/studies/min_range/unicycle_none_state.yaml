@@ -1,4 +1,4 @@
-# Input-aware minimum range (issue 17): Table I's case (one-step MPC nominal) with the paper's det_op barrier, state feedback; no safety barrier (the cost reference).
+# Input-aware minimum range: Table I's case (one-step MPC nominal) with the paper's det_op barrier, state feedback; no safety barrier (the cost reference).
 # Run: see docs/results/min-range-input-aware.md. Unset keys take their defaults (configs/unicycle.yaml).
 schema_version: 1
 name: min_range/unicycle_none_state

@@ -22,22 +22,16 @@
 #include <string>
 #include <vector>
 
+#include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/vehicles/relative_motion.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
 namespace obs_track {
 
-// Hard barriers are constraints of the QP; a soft one gets a slack s >= 0 on its condition,
-// drift + gain . u + s >= 0, paid for with penalty s^2 in the QP's objective (whose other
-// term is ||u - u_nom||^2, in the inputs' units squared).
-struct BarrierSoftness {
-  bool soft = false;
-  double penalty = 1e4;
-};
 
 // A vector over the inputs with its storage inside (no vehicle has more than 8 inputs): a
 // condition is made at every control step for every barrier, and copying or returning it then
-// allocates nothing (issue 15).
+// allocates nothing.
 using InputGain = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
 
 struct BarrierCondition {

@@ -484,6 +484,14 @@ double single_constraint(unsigned n, const double* x, double* grad, void* data) 
 CbfFilter::CbfFilter(BarrierList barriers, const Vehicle& vehicle, const CbfSolverParams& settings)
     : barriers_(std::move(barriers)), vehicle_(&vehicle), settings_(settings) {
   if (settings_.grid < 1) throw std::invalid_argument("CBF filter: the grid needs at least one interval");
+  // The QP's capacity (math/small_qp.hpp): a variable per input and a slack per barrier, a row
+  // per barrier and two per input bound. The registries fit by construction (a compile-time
+  // check in sim/build_parts.cpp); a filter built by hand beyond it is refused here.
+  const int nu = static_cast<int>(vehicle.input_names().size()), nb = static_cast<int>(barriers_.size());
+  if (nu + nb > kSmallQpMaxVariables || nb + 2 * nu > kSmallQpMaxRows)
+    throw std::invalid_argument("CBF filter: " + std::to_string(nb) + " barriers on " + std::to_string(nu) +
+                                " inputs exceed its QP's capacity (" + std::to_string(kSmallQpMaxVariables) +
+                                " variables, " + std::to_string(kSmallQpMaxRows) + " rows)");
   conditions_.resize(barriers_.size());
   specs_.reserve(barriers_.size());
   for (std::size_t j = 0; j < barriers_.size(); ++j)

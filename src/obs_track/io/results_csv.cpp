@@ -130,7 +130,7 @@ std::string summary_csv_line(const SummaryRow& row) {
                     row.labels.filter + ',' + row.labels.feedback + ',' + std::to_string(row.seed);
   for (const MetricColumn& c : metric_columns()) {
     out += ',';
-    append_number(out, row.metrics.*(c.member));
+    append_number(out, c.of(row.metrics));
   }
   return out + '\n';
 }

@@ -246,13 +246,22 @@ void check_controller(const CrossKeyChecks& c, const Scenario& s) {
   }
 }
 
-bool any_barrier(const BarrierParams& b) {
-  return b.det_op.enabled || b.inverse_condition.enabled || b.covariance.enabled || b.min_range.enabled ||
-         b.stopping_distance.enabled || b.backup_set.enabled;
+// A barrier that needs what the vehicle (or its estimator) does not offer is refused at its
+// `enabled` key, before a run could start and fail on its first sample.
+template <class Part>
+void check_barrier_needs(const CrossKeyChecks& c, const Scenario& s) {
+  if (s.filter != FilterKind::cbf) return;
+  for_each_barrier(s.cbf.barriers, [&]<class Barrier>(Barrier, BarrierKind kind, const typename Barrier::Params& p) {
+    if (!p.enabled || has(Part::capabilities, Barrier::needs)) return;
+    const std::string section = std::string("filter.barriers.") + to_string(kind);
+    c.report(section, "enabled",
+             section + ".enabled: vehicle " + to_string(s.vehicle) + " has no " + describe(Barrier::needs) +
+                 ", which barrier " + to_string(kind) + " needs: expected false");
+  });
 }
 
 void check_filter(const CrossKeyChecks& c, const Scenario& s) {
-  if (s.filter == FilterKind::cbf && !any_barrier(s.cbf.barriers))
+  if (s.filter == FilterKind::cbf && !any_enabled(s.cbf.barriers))
     c.report("filter", "barriers", "filter.barriers: expected at least one barrier enabled with filter.type cbf, got none");
   // The backup_set rollout: a step within the horizon and at most 10000 steps per rollout (it
   // runs 7 to 11 times per sample).
@@ -324,6 +333,7 @@ void check_scenario(MapReader& root, Scenario& scenario) {
   Part::check(c, scenario);
   check_controller<Part>(c, scenario);
   check_filter(c, scenario);
+  check_barrier_needs<Part>(c, scenario);
   check_simulation(c, scenario.simulation);
   check_integrator(c, scenario.integrator);
   check_scores(c, scenario);

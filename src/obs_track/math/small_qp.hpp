@@ -22,10 +22,15 @@
 
 namespace obs_track {
 
-// The largest problem: 3 inputs and a slack for each of 4 barriers; a row per barrier and two
-// per input bound.
-inline constexpr int kSmallQpMaxVariables = 8;
-inline constexpr int kSmallQpMaxRows = 12;
+// The largest problem the CBF filter builds: a variable per input and a slack per barrier (the
+// fallback relaxes every hard observability barrier, so every barrier can have one), a row per
+// barrier and two per input bound. The composition root (sim/build_parts.cpp) checks at compile
+// time that the registered vehicles and barriers fit: the most inputs of a vehicle plus the
+// number of barriers variables, the barriers plus twice the inputs rows; the filter refuses a
+// list that does not (never a write past the end). Rows are held in 32-bit masks.
+inline constexpr int kSmallQpMaxVariables = 12;
+inline constexpr int kSmallQpMaxRows = 16;
+static_assert(kSmallQpMaxRows <= 32, "the enumeration holds sets of rows in unsigned masks");
 
 using SmallQpVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallQpMaxVariables, 1>;
 using SmallQpRowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallQpMaxRows, 1>;

@@ -99,7 +99,7 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
       k.section("barriers",
                 "the barriers the CBF filter enforces together; at least one enabled with type cbf. Soft ones get a "
                 "slack s >= 0 at cost penalty s^2; infeasible steps give up observability before min_range",
-                [&](auto& b) { declare_keys(b, s.cbf.barriers, Part::det_op_input); });
+                [&](auto& b) { declare_keys(b, s.cbf.barriers, BarrierKeyOptions{Part::det_op_input}); });
       k.section("solver", "the CBF filter's solver: exact QP for affine conditions, grid then SLSQP for curved ones",
                 [&](auto& v) { declare_keys(v, s.cbf.solver); });
     });

@@ -26,41 +26,12 @@ const std::vector<MetricColumn>& metric_columns() {
       {"nominal_solver_failures", &RunMetrics::nominal_solver_failures},
       {"nominal_solver_capped", &RunMetrics::nominal_solver_capped},
       {"nominal_evaluations_mean", &RunMetrics::nominal_evaluations_mean},
-      // Issue 7: second scores and barriers.
       {"obs_score_gramian_s", &RunMetrics::obs_score_gramian_s},
       {"ekf_pos_var_max_integral_m2s", &RunMetrics::ekf_pos_var_max_integral_m2s},
-      {"barrier_det_op_min", &RunMetrics::barrier_det_op_min},
-      {"barrier_det_op_violated_steps", &RunMetrics::barrier_det_op_violated_steps},
-      {"barrier_det_op_left_set_steps", &RunMetrics::barrier_det_op_left_set_steps},
-      {"barrier_det_op_slack_max", &RunMetrics::barrier_det_op_slack_max},
-      {"barrier_det_op_unmet_steps", &RunMetrics::barrier_det_op_unmet_steps},
-      {"barrier_inverse_condition_min", &RunMetrics::barrier_inverse_condition_min},
-      {"barrier_inverse_condition_violated_steps", &RunMetrics::barrier_inverse_condition_violated_steps},
-      {"barrier_inverse_condition_left_set_steps", &RunMetrics::barrier_inverse_condition_left_set_steps},
-      {"barrier_inverse_condition_slack_max", &RunMetrics::barrier_inverse_condition_slack_max},
-      {"barrier_inverse_condition_unmet_steps", &RunMetrics::barrier_inverse_condition_unmet_steps},
-      {"barrier_covariance_min", &RunMetrics::barrier_covariance_min},
-      {"barrier_covariance_violated_steps", &RunMetrics::barrier_covariance_violated_steps},
-      {"barrier_covariance_left_set_steps", &RunMetrics::barrier_covariance_left_set_steps},
-      {"barrier_covariance_slack_max", &RunMetrics::barrier_covariance_slack_max},
-      {"barrier_covariance_unmet_steps", &RunMetrics::barrier_covariance_unmet_steps},
-      {"barrier_min_range_min", &RunMetrics::barrier_min_range_min},
-      {"barrier_min_range_violated_steps", &RunMetrics::barrier_min_range_violated_steps},
-      {"barrier_min_range_left_set_steps", &RunMetrics::barrier_min_range_left_set_steps},
-      {"barrier_min_range_slack_max", &RunMetrics::barrier_min_range_slack_max},
-      {"barrier_min_range_unmet_steps", &RunMetrics::barrier_min_range_unmet_steps},
       {"range_min_m", &RunMetrics::range_min_m},
-      // Issue 17: the input-aware minimum range and the safety barriers' statistics.
-      {"barrier_stopping_distance_min", &RunMetrics::barrier_stopping_distance_min},
-      {"barrier_stopping_distance_violated_steps", &RunMetrics::barrier_stopping_distance_violated_steps},
-      {"barrier_stopping_distance_left_set_steps", &RunMetrics::barrier_stopping_distance_left_set_steps},
-      {"barrier_stopping_distance_slack_max", &RunMetrics::barrier_stopping_distance_slack_max},
-      {"barrier_stopping_distance_unmet_steps", &RunMetrics::barrier_stopping_distance_unmet_steps},
-      {"barrier_backup_set_min", &RunMetrics::barrier_backup_set_min},
-      {"barrier_backup_set_violated_steps", &RunMetrics::barrier_backup_set_violated_steps},
-      {"barrier_backup_set_left_set_steps", &RunMetrics::barrier_backup_set_left_set_steps},
-      {"barrier_backup_set_slack_max", &RunMetrics::barrier_backup_set_slack_max},
-      {"barrier_backup_set_unmet_steps", &RunMetrics::barrier_backup_set_unmet_steps},
+  };
+  // Five columns per registered barrier, in the registry's order (BarrierStatistics).
+  static const std::vector<MetricColumn> after_barriers{
       {"safety_true_negative_steps", &RunMetrics::safety_true_negative_steps},
       {"safety_filter_negative_steps", &RunMetrics::safety_filter_negative_steps},
       {"range_below_bound_steps", &RunMetrics::range_below_bound_steps},
@@ -72,7 +43,27 @@ const std::vector<MetricColumn>& metric_columns() {
       {"health_barrier_residual_min", &RunMetrics::health_barrier_residual_min, ColumnKind::diagnostic},
       {"health_rotation_drift_max", &RunMetrics::health_rotation_drift_max, ColumnKind::diagnostic},
   };
-  return columns;
+  static const std::vector<MetricColumn> all = [] {
+    std::vector<MetricColumn> out = columns;
+    const std::pair<const char*, double BarrierStatistics::*> statistics[] = {
+        {"min", &BarrierStatistics::min},
+        {"violated_steps", &BarrierStatistics::violated_steps},
+        {"left_set_steps", &BarrierStatistics::left_set_steps},
+        {"slack_max", &BarrierStatistics::slack_max},
+        {"unmet_steps", &BarrierStatistics::unmet_steps},
+    };
+    for (const BarrierKind kind : kBarrierKinds)
+      for (const auto& [suffix, statistic] : statistics) {
+        MetricColumn c;
+        c.name = std::string("barrier_") + to_string(kind) + "_" + suffix;
+        c.barrier = static_cast<int>(index_of(kind));
+        c.statistic = statistic;
+        out.push_back(c);
+      }
+    out.insert(out.end(), after_barriers.begin(), after_barriers.end());
+    return out;
+  }();
+  return all;
 }
 
 double trapezoid(const std::vector<double>& t, const std::vector<double>& y) {
@@ -94,16 +85,10 @@ MetricsAccumulator::BarrierState::BarrierState() : min(std::numeric_limits<doubl
 
 MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names, double safety_distance)
     : safety_distance_(safety_distance) {
-  auto find = [&](const char* name, BarrierState& b) {
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (it != names.end()) b.index = static_cast<int>(it - names.begin());
-  };
-  find("det_op", det_op_);
-  find("inverse_condition", inverse_condition_);
-  find("covariance", covariance_);
-  find("min_range", min_range_);
-  find("stopping_distance", stopping_distance_);
-  find("backup_set", backup_set_);
+  for (const BarrierKind kind : kBarrierKinds) {
+    const auto it = std::find(names.begin(), names.end(), to_string(kind));
+    if (it != names.end()) barriers_[index_of(kind)].index = static_cast<int>(it - names.begin());
+  }
 }
 
 // The trapezoid rule, one point at a time: the same sum, in the same order, as trapezoid().
@@ -140,7 +125,8 @@ void MetricsAccumulator::add(const SampleRecord& s) {
     if (s.safety_filter < 0.0) safety_filter_negative_ += 1;
     if (s.true_range < safety_distance_) range_below_bound_ += 1;
   }
-  for (BarrierState* b : {&det_op_, &inverse_condition_, &covariance_, &min_range_, &stopping_distance_, &backup_set_}) {
+  for (BarrierState& state : barriers_) {
+    BarrierState* b = &state;
     if (b->index < 0) continue;
     const BarrierReport& r = s.barriers[static_cast<std::size_t>(b->index)];
     b->min = std::min(b->min, r.value);
@@ -176,32 +162,16 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
   m.obs_score_gramian_s = c_gramian_.sum;
   m.ekf_pos_var_max_integral_m2s = pos_var_max_.sum;
   // NaN in all of a kind's columns when the run has no such barrier.
-  auto barrier = [](const BarrierState& b, double& min, double& violated, double& left_set, double& slack_max,
-                    double& unmet) {
+  for (std::size_t k = 0; k < kBarrierCount; ++k) {
+    const BarrierState& b = barriers_[k];
+    BarrierStatistics& out = m.barriers[k];
     if (b.index < 0) {
-      min = violated = left_set = slack_max = unmet = std::numeric_limits<double>::quiet_NaN();
-      return;
+      out.min = out.violated_steps = out.left_set_steps = out.slack_max = out.unmet_steps =
+          std::numeric_limits<double>::quiet_NaN();
+      continue;
     }
-    min = b.min;
-    violated = b.violated;
-    left_set = b.left_set;
-    slack_max = b.slack_max;
-    unmet = b.unmet;
-  };
-  barrier(det_op_, m.barrier_det_op_min, m.barrier_det_op_violated_steps, m.barrier_det_op_left_set_steps,
-          m.barrier_det_op_slack_max, m.barrier_det_op_unmet_steps);
-  barrier(inverse_condition_, m.barrier_inverse_condition_min, m.barrier_inverse_condition_violated_steps,
-          m.barrier_inverse_condition_left_set_steps, m.barrier_inverse_condition_slack_max,
-          m.barrier_inverse_condition_unmet_steps);
-  barrier(covariance_, m.barrier_covariance_min, m.barrier_covariance_violated_steps,
-          m.barrier_covariance_left_set_steps, m.barrier_covariance_slack_max, m.barrier_covariance_unmet_steps);
-  barrier(min_range_, m.barrier_min_range_min, m.barrier_min_range_violated_steps, m.barrier_min_range_left_set_steps,
-          m.barrier_min_range_slack_max, m.barrier_min_range_unmet_steps);
-  barrier(stopping_distance_, m.barrier_stopping_distance_min, m.barrier_stopping_distance_violated_steps,
-          m.barrier_stopping_distance_left_set_steps, m.barrier_stopping_distance_slack_max,
-          m.barrier_stopping_distance_unmet_steps);
-  barrier(backup_set_, m.barrier_backup_set_min, m.barrier_backup_set_violated_steps, m.barrier_backup_set_left_set_steps,
-          m.barrier_backup_set_slack_max, m.barrier_backup_set_unmet_steps);
+    out = {b.min, b.violated, b.left_set, b.slack_max, b.unmet};
+  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const bool safety = !std::isnan(safety_distance_);
   m.safety_true_negative_steps = safety ? safety_true_negative_ : nan;
@@ -223,24 +193,25 @@ RunMetrics compute_metrics(const RunRecord& record) {
 }
 
 std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std::vector<std::string>& present) {
-  auto absent_barrier_column = [&](const std::string& column) {
-    if (column == "safety_true_negative_steps" || column == "safety_filter_negative_steps" ||
-        column == "range_below_bound_steps") {
-      for (const char* kind : {"min_range", "stopping_distance", "backup_set"})
-        if (std::find(present.begin(), present.end(), kind) != present.end()) return false;
+  auto present_kind = [&](BarrierKind kind) {
+    return std::find(present.begin(), present.end(), to_string(kind)) != present.end();
+  };
+  // The safety columns are NaN by design when the run has no safety barrier, a barrier's columns
+  // when the run does not have it.
+  auto absent_barrier_column = [&](const MetricColumn& column) {
+    if (column.barrier >= 0) return !present_kind(kBarrierKinds[static_cast<std::size_t>(column.barrier)]);
+    if (column.name == "safety_true_negative_steps" || column.name == "safety_filter_negative_steps" ||
+        column.name == "range_below_bound_steps") {
+      for (const BarrierKind kind : kBarrierKinds)
+        if (is_safety(kind) && present_kind(kind)) return false;
       return true;
-    }
-    if (!column.starts_with("barrier_")) return false;
-    for (const char* kind : {"det_op", "inverse_condition", "covariance", "min_range", "stopping_distance", "backup_set"}) {
-      if (!column.starts_with(std::string("barrier_") + kind + "_")) continue;
-      return std::find(present.begin(), present.end(), kind) == present.end();
     }
     return false;
   };
   for (const MetricColumn& c : metric_columns()) {
-    const double v = metrics.*(c.member);
-    if (std::isfinite(v) || (std::isnan(v) && absent_barrier_column(c.name))) continue;
-    return std::string(c.name) + " is " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+    const double v = c.of(metrics);
+    if (std::isfinite(v) || (std::isnan(v) && absent_barrier_column(c))) continue;
+    return c.name + " is " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
   }
   return std::nullopt;
 }

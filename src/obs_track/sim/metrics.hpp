@@ -2,15 +2,29 @@
 // The statistics of paper Tables I-III over one run (docs/model/scores.md, "Error metrics",
 // "Observability score").
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/sim/run_record.hpp"
 
 namespace obs_track {
+
+// One barrier's statistics over a run: the minimum of its value h, the steps where h < 0
+// although the filter reported the step feasible, the steps where h became negative right after
+// a sample with h >= 0 where the barrier's own condition was met (the set was left: a failure of
+// forward invariance, unlike a slow return into a set the run started outside of or was pushed
+// out of while the condition could not be met), the largest slack a soft barrier used, and the
+// samples where its condition was not met at the applied input (given up on an infeasible step,
+// or a soft barrier's slack used). Columns barrier_<name>_{min, violated_steps, left_set_steps,
+// slack_max, unmet_steps}.
+struct BarrierStatistics {
+  double min = 0, violated_steps = 0, left_set_steps = 0, slack_max = 0, unmet_steps = 0;
+};
 
 struct RunMetrics {
   double est_err_max_m = 0, est_err_mean_m = 0, est_err_min_m = 0;        // ||kappa_e||, posterior
@@ -31,13 +45,7 @@ struct RunMetrics {
   double nominal_solver_failures = 0;      // samples where NLopt failed (the warm start was used)
   double nominal_solver_capped = 0;        // samples stopped at max_evaluations
   double nominal_evaluations_mean = 0;     // objective evaluations per sample
-  // Issue 7 (kept together): the second observability score, the EKF's own measure, and per
-  // barrier kind the minimum of its value h over the run, the steps where h < 0 although the
-  // filter reported the step feasible, the steps where h became negative right after a
-  // sample with h >= 0 where the barrier's own condition was met (the set was left: a failure
-  // of forward invariance, unlike a slow return into a set the run started outside of or was
-  // pushed out of while the condition could not be met), and the largest slack a soft barrier
-  // used. NaN for a barrier the run's filter does not have.
+  // The second observability score and the EKF's own measure.
   double obs_score_gramian_s = 0;          // trapezoid of lambda_min/lambda_max of the empirical Gramian, s
   double ekf_pos_var_max_integral_m2s = 0; // trapezoid of lambda_max(P_pos), m^2 s
   // The least true distance to the target (the noise-free range: 3D for the glider, equal to
@@ -46,29 +54,22 @@ struct RunMetrics {
   // Samples where an SLSQP polish of the CBF filter ended in an NLopt error (roundoff-limited or
   // a failure; FilterResult::solve): its point was not used, the filter fell back to a checked one.
   double filter_solver_errors = 0;
-  double barrier_det_op_min = 0, barrier_det_op_violated_steps = 0, barrier_det_op_left_set_steps = 0, barrier_det_op_slack_max = 0;
-  double barrier_inverse_condition_min = 0, barrier_inverse_condition_violated_steps = 0, barrier_inverse_condition_left_set_steps = 0,
-         barrier_inverse_condition_slack_max = 0;
-  double barrier_covariance_min = 0, barrier_covariance_violated_steps = 0, barrier_covariance_left_set_steps = 0, barrier_covariance_slack_max = 0;
-  double barrier_min_range_min = 0, barrier_min_range_violated_steps = 0, barrier_min_range_left_set_steps = 0, barrier_min_range_slack_max = 0;
-  double barrier_stopping_distance_min = 0, barrier_stopping_distance_violated_steps = 0,
-         barrier_stopping_distance_left_set_steps = 0, barrier_stopping_distance_slack_max = 0,
-         barrier_stopping_distance_unmet_steps = 0;
-  double barrier_backup_set_min = 0, barrier_backup_set_violated_steps = 0, barrier_backup_set_left_set_steps = 0,
-         barrier_backup_set_slack_max = 0, barrier_backup_set_unmet_steps = 0;
-  // Issue 17, over the safety barriers (min_range, stopping_distance, backup_set; NaN without one): samples
+  // Per registered barrier (control/barriers/barrier_registry.hpp, indexed by BarrierKind):
+  // the statistics of its value h over the run (BarrierStatistics); NaN for a barrier the run's
+  // filter does not have.
+  std::array<BarrierStatistics, kBarrierCount> barriers{};
+  // Over the safety barriers (min_range, stopping_distance, backup_set; NaN without one): samples
   // where the least of their h was negative on the true state and on the filter's state (the
   // estimate under output feedback), and where the true range was below their bound.
   double safety_true_negative_steps = 0, safety_filter_negative_steps = 0, range_below_bound_steps = 0;
-  // Samples where the barrier's condition was not met at the applied input (given up on an
-  // infeasible step, or a soft barrier's slack used).
-  double barrier_det_op_unmet_steps = 0, barrier_inverse_condition_unmet_steps = 0, barrier_covariance_unmet_steps = 0,
-         barrier_min_range_unmet_steps = 0;
   // Numerical health (sim/run_health.hpp); a healthy run has 1, 0, -1, 0, 0 and a drift near 1e-10.
   double health_ok = 1;
   double health_covariance_failures = 0, health_first_covariance_failure_step = -1;
   double health_barrier_violations = 0, health_barrier_residual_min = 0;
   double health_rotation_drift_max = 0;
+
+  const BarrierStatistics& barrier(BarrierKind kind) const { return barriers[index_of(kind)]; }
+  BarrierStatistics& barrier(BarrierKind kind) { return barriers[index_of(kind)]; }
 };
 
 // What a summary column is. Only clock columns differ between runs of the same scenario;
@@ -79,12 +80,21 @@ enum class ColumnKind {
   diagnostic,  // how the run was computed (solver steps, health checks): asserted where it matters
 };
 
-// Name and member of every numeric summary column, in output order.
+// Name and place of every numeric summary column, in output order: a member of RunMetrics, or
+// one statistic of one registered barrier (barrier >= 0).
 struct MetricColumn {
-  const char* name;
-  double RunMetrics::*member;
+  std::string name;
+  double RunMetrics::*member = nullptr;
   ColumnKind kind = ColumnKind::result;
+  int barrier = -1;                             // index_of(BarrierKind), or -1
+  double BarrierStatistics::*statistic = nullptr;
   bool clock_dependent() const { return kind == ColumnKind::clock; }
+  double of(const RunMetrics& m) const {
+    return barrier >= 0 ? m.barriers[static_cast<std::size_t>(barrier)].*statistic : m.*member;
+  }
+  double& of(RunMetrics& m) const {
+    return barrier >= 0 ? m.barriers[static_cast<std::size_t>(barrier)].*statistic : m.*member;
+  }
 };
 const std::vector<MetricColumn>& metric_columns();
 
@@ -109,7 +119,7 @@ class MetricsAccumulator {
   struct Trapezoid {
     double sum = 0.0, t = 0.0, y = 0.0;
   };
-  // One barrier kind's summary (see summarise in metrics.cpp); index < 0: the run has none.
+  // One barrier kind's summary (see add in metrics.cpp); index < 0: the run has none.
   struct BarrierState {
     int index = -1;
     double min, violated = 0, left_set = 0, slack_max = 0, unmet = 0;
@@ -123,7 +133,7 @@ class MetricsAccumulator {
   std::size_t count_ = 0;
   Stats est_, track_, range_;
   Trapezoid c_true_, c_est_, c_full_, c_gramian_, pos_var_max_;
-  BarrierState det_op_, inverse_condition_, covariance_, min_range_, stopping_distance_, backup_set_;
+  std::array<BarrierState, kBarrierCount> barriers_;  // by index_of(BarrierKind)
   double safety_distance_;
   double safety_true_negative_ = 0, safety_filter_negative_ = 0, range_below_bound_ = 0;
 };

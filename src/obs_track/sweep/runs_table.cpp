@@ -66,7 +66,7 @@ std::string runs_csv_row(const SweepPlan& plan, const PlannedRun& run, const Sce
          std::to_string(run.seed);
   for (const MetricColumn& c : metric_columns()) {
     out += ',';
-    if (outcome.metrics) io::append_number(out, (*outcome.metrics).*(c.member));
+    if (outcome.metrics) io::append_number(out, c.of(*outcome.metrics));
   }
   return out + "\n";
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "obs_track/control/glider_backstepping_params.hpp"
+#include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/estimation/glider_ekf_params.hpp"
 #include "obs_track/vehicles/glider_params.hpp"
@@ -46,6 +47,13 @@ struct GliderPart {
   // det_op barrier can see the tail in two ways (det_op.input).
   static constexpr bool integrated_prediction = true;
   static constexpr bool det_op_input = true;
+  // Its number of inputs (Vehicle::input_names), which sizes the filter's QP (sim/build_parts.cpp).
+  static constexpr int input_count = 3;
+  // What it offers beyond the interface every vehicle implements (control/barriers/barrier_part.hpp):
+  // its braking deceleration (stopping_distance), its backup model (backup_set) and its EKF's
+  // covariance model (covariance). The contract tests check each flag against the vehicle.
+  static constexpr VehicleCapabilities capabilities{.braking_deceleration = true, .backup_model = true,
+                                                    .covariance_model = true};
 
   // The checks spanning several of its keys (io/cross_key_checks.hpp), after reading: the start's
   // trim inputs lie in the input box (a zero net buoyancy gives no glide at all), the pitch

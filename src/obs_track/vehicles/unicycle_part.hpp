@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/estimation/unicycle_ekf_params.hpp"
 #include "obs_track/scenario/key_range.hpp"
@@ -62,6 +63,13 @@ struct UnicyclePart {
   // barrier sees the turn rate directly (no det_op.input key).
   static constexpr bool integrated_prediction = false;
   static constexpr bool det_op_input = false;
+  // Its number of inputs (Vehicle::input_names), which sizes the filter's QP (sim/build_parts.cpp).
+  static constexpr int input_count = 2;
+  // What it offers beyond the interface every vehicle implements (control/barriers/barrier_part.hpp):
+  // its braking deceleration (stopping_distance), its backup model (backup_set) and its EKF's
+  // covariance model (covariance). The contract tests check each flag against the vehicle.
+  static constexpr VehicleCapabilities capabilities{.braking_deceleration = true, .backup_model = true,
+                                                    .covariance_model = true};
 
   // The checks spanning several of its keys (io/cross_key_checks.hpp), after reading, and the
   // EKF's measurement stds left out, which default to the true noise.

@@ -7,6 +7,7 @@
 // (sim/build_parts.cpp), the work limits and the reports reach it. Nothing else names a vehicle.
 // docs/guide/extending.md, "A vehicle", walks through a new one.
 
+#include <algorithm>
 #include <array>
 #include <utility>
 
@@ -41,6 +42,12 @@ constexpr const char* to_string(VehicleKind kind) {
   }
   return "?";
 }
+
+// The most inputs any registered vehicle has: with kBarrierCount, what the CBF filter's QP must
+// hold (checked at compile time in sim/build_parts.cpp).
+#define OBS_TRACK_VEHICLE_INPUTS(name, Part) Part::input_count,
+inline constexpr int kMaxVehicleInputs = std::max({OBS_TRACK_VEHICLES(OBS_TRACK_VEHICLE_INPUTS)});
+#undef OBS_TRACK_VEHICLE_INPUTS
 
 // Calls f(Part{}) with the part of `kind`.
 template <class F>

@@ -120,7 +120,7 @@ TEST_CASE("backup_set: under state feedback the true distance never falls below 
     const RunMetrics& m = *out[i].metrics;
     CHECK(m.range_below_bound_steps == 0);
     CHECK(m.range_min_m >= runs[i].cbf.barriers.backup_set.distance);
-    CHECK(std::isnan(m.barrier_stopping_distance_min));
-    CHECK(m.barrier_backup_set_min == Approx(m.barrier_backup_set_min));  // present, finite
+    CHECK(std::isnan(m.barrier(BarrierKind::stopping_distance).min));
+    CHECK(m.barrier(BarrierKind::backup_set).min == Approx(m.barrier(BarrierKind::backup_set).min));  // present, finite
   }
 }

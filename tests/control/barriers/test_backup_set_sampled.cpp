@@ -137,7 +137,7 @@ TEST_CASE("backup_set sampled: under state feedback the unicycle's true distance
     CHECK(m.range_min_m >= runs[i].cbf.barriers.backup_set.distance);
     // Unmet samples are those inside the buffer where recovery at the gain's rate was out of
     // reach (the header).
-    CHECK(m.barrier_backup_set_unmet_steps < 100);
+    CHECK(m.barrier(BarrierKind::backup_set).unmet_steps < 100);
   }
 }
 

@@ -1,14 +1,15 @@
-// The barrier contract, stamped out over every vehicle x barrier pair (issue 12): a barrier is
-// written once against the vehicle's relative motion, so each pair must hold
+// The barrier contract, stamped out over every vehicle x barrier pair: a barrier is written once
+// against the vehicle's relative motion, so each pair must hold
 // - the condition's input dependence (drift, gain, curvature) equals the derivative of h along
 //   the vehicle's true motion (its plant, the input held, the target moving with constant
 //   acceleration), by central finite differences at a small step;
 // - the filter's per-barrier report is the condition evaluated at the input it applied;
 // - a soft barrier's reported slack is what its condition lacks at that input (and a hard one
 //   reports none).
-// Adding a vehicle is its fixture, registered beside its own tests (test::VehicleFixtureRegistration,
-// tests/vehicles/<name>/), adding a barrier one entry in barrier_fixtures(); the first test case fails until every registered vehicle (kVehicleKinds)
-// and every declared barrier (the filter.barriers sections, io::declared_keys) has its fixture.
+// Each vehicle registers its fixture beside its own tests (test::VehicleFixtureRegistration,
+// tests/vehicles/<name>/), each barrier its fixture beside its own (test::BarrierFixtureRegistration,
+// tests/control/barriers/<name>_fixture.cpp); the first test case fails until every registered
+// vehicle (kVehicleKinds) and every registered barrier (kBarrierKinds) has its fixture.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -19,14 +20,9 @@
 #include <vector>
 
 #include "obs_track/sim/rk4_step.hpp"
-#include "obs_track/control/barriers/backup_set_barrier.hpp"
-#include "obs_track/control/barriers/covariance_barrier.hpp"
-#include "obs_track/control/barriers/det_op_barrier.hpp"
-#include "obs_track/control/barriers/inverse_condition_barrier.hpp"
-#include "obs_track/control/barriers/min_range_barrier.hpp"
-#include "obs_track/control/barriers/stopping_distance_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/io/declared_keys.hpp"
+#include "barrier_fixture.hpp"
 #include "barrier_test_support.hpp"
 #include "test_support.hpp"
 #include "vehicle_fixture.hpp"
@@ -41,67 +37,10 @@ using test::VehicleFixture;
 // Every vehicle's fixture, registered beside its own tests (tests/support/vehicle_fixture.hpp).
 const std::vector<VehicleFixture>& vehicle_fixtures() { return test::registered_vehicle_fixtures(); }
 
-// Each barrier twice: with its class-K terms off (gamma 0, no margin, buffer or rate), so that the
-// condition is h's derivative of its relative degree itself; and with them on, as in a run (a
-// margin and rates that make it bind). And its relative degree.
-struct BarrierFixture {
-  using Make = std::function<std::unique_ptr<Barrier>(const VehicleFixture&, BarrierSoftness)>;
-  std::string name;
-  Make make;     // class-K terms off
-  Make binding;  // class-K terms on
-  int degree;    // 0: not checked against the plant's motion (covariance: P follows its model)
-};
+using test::BarrierFixture;
 
-std::vector<BarrierFixture> barrier_fixtures() {
-  return {
-      {"det_op", [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<DetOpBarrier>(0.0, 0.0, s); },
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<DetOpBarrier>(0.5, 0.05, s); }, 1},
-      {"inverse_condition",
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<InverseConditionBarrier>(0.0, 0.0, s); },
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<InverseConditionBarrier>(0.5, 0.3, s); }, 1},
-      {"min_range",
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(0.3, 0.0, 0.0, s); },
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<MinRangeBarrier>(2.0, 0.05, 1.0, s); }, 2},
-      {"stopping_distance",
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<StoppingDistanceBarrier>(0.3, 0.0, 0.0, s); },
-       [](const VehicleFixture&, BarrierSoftness s) { return std::make_unique<StoppingDistanceBarrier>(2.0, 0.05, 1.0, s); },
-       1},
-      // The rollout's minimum differentiated by central differences of rollouts: with the law
-      // each law once in each variant.
-      {"backup_set",
-       [](const VehicleFixture&, BarrierSoftness s) {
-         return std::make_unique<BackupSetBarrier>(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 3.0, 0.1, BackupLaw::brake}, s);
-       },
-       [](const VehicleFixture&, BarrierSoftness s) {
-         return std::make_unique<BackupSetBarrier>(BackupSetSettings{2.0, 0.05, 0.0, 1.0, 3.0, 0.1, BackupLaw::turn_away}, s);
-       },
-       1},
-      {"backup_set",
-       [](const VehicleFixture&, BarrierSoftness s) {
-         return std::make_unique<BackupSetBarrier>(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 3.0, 0.1, BackupLaw::turn_away}, s);
-       },
-       [](const VehicleFixture&, BarrierSoftness s) {
-         return std::make_unique<BackupSetBarrier>(BackupSetSettings{2.0, 0.05, 0.0, 1.0, 3.0, 0.1, BackupLaw::brake}, s);
-       },
-       1},
-      {"backup_set",
-       [](const VehicleFixture&, BarrierSoftness s) {
-         return std::make_unique<BackupSetBarrier>(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 3.0, 0.1, BackupLaw::match}, s);
-       },
-       [](const VehicleFixture&, BarrierSoftness s) {
-         return std::make_unique<BackupSetBarrier>(BackupSetSettings{2.0, 0.05, 0.0, 1.0, 3.0, 0.1, BackupLaw::match}, s);
-       },
-       1},
-      {"covariance",
-       [](const VehicleFixture& v, BarrierSoftness s) {
-         return std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.02, 0.5, s);
-       },
-       [](const VehicleFixture& v, BarrierSoftness s) {
-         return std::make_unique<CovarianceBarrier>(v.estimator->covariance_model(0.2), 0.001, 0.5, s);
-       },
-       0},
-  };
-}
+// Every barrier's fixture, registered beside its own tests (tests/support/barrier_fixture.hpp).
+const std::vector<BarrierFixture>& barrier_fixtures() { return test::registered_barrier_fixtures(); }
 
 // The feedback a controller sees at true state x (noise-free measurements, state feedback).
 Feedback feedback_at(const VehicleFixture& v, const Eigen::VectorXd& x, const TargetState& target,
@@ -142,9 +81,11 @@ TEST_CASE("barrier contract: the fixtures cover every registered vehicle and eve
   }
   for (const VehicleKind kind : kVehicleKinds) registered_vehicles.insert(to_string(kind));
   CHECK(vehicles == registered_vehicles);
-  // A barrier is declared by its section filter.barriers.NAME (control/barriers/barrier_params.hpp).
-  std::set<std::string> barriers, declared_barriers;
+  // Every registered barrier (control/barriers/barrier_registry.hpp), and the same names as the
+  // filter.barriers sections the schema declares.
+  std::set<std::string> barriers, registered_barriers, declared_barriers;
   for (const BarrierFixture& b : barrier_fixtures()) barriers.insert(b.name);
+  for (const BarrierKind kind : kBarrierKinds) registered_barriers.insert(to_string(kind));
   const std::string prefix = "filter.barriers.", suffix = ".enabled";
   for (const io::DeclaredKey& key : io::declared_keys()) {
     const std::string& k = key.key;
@@ -152,82 +93,88 @@ TEST_CASE("barrier contract: the fixtures cover every registered vehicle and eve
         k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0)
       declared_barriers.insert(k.substr(prefix.size(), k.size() - prefix.size() - suffix.size()));
   }
-  CHECK(declared_barriers.size() >= 4);
-  CHECK(barriers == declared_barriers);
+  CHECK(registered_barriers.size() >= 4);
+  CHECK(barriers == registered_barriers);
+  CHECK(declared_barriers == registered_barriers);
 }
 
+// Each pair in its own section, so that every failing pair is reported, not the first only.
 TEST_CASE("barrier contract: every vehicle x barrier pair", "[barriers][contract]") {
+  int pair = 0;
   for (const VehicleFixture& v : vehicle_fixtures()) {
     for (const BarrierFixture& b : barrier_fixtures()) {
-      INFO("vehicle " << v.name << ", barrier " << b.name);
-      const std::unique_ptr<Barrier> barrier = b.make(v, BarrierSoftness{});
-      REQUIRE(std::string(barrier->name()) == b.name);
-      test::RandomPoints rng(1234);
-      int checked = 0;
-      for (int trial = 0; trial < 40; ++trial) {
-        const Sample s = v.draw(rng);
-        const Feedback fb = feedback_at(v, s.x, s.target, v.covariance);
-        const BarrierCondition c = test::condition_at(*barrier, *v.vehicle, fb);
-        REQUIRE(c.gain.size() == s.u.size());
-        REQUIRE((c.affine() || (c.curvature.rows() == s.u.size() && c.curvature.cols() == s.u.size())));
-        REQUIRE(std::isfinite(c.at(s.u)));
-        if (b.degree == 0) continue;
-        // h along the true motion with u held.
-        auto h_at = [&](double tau) {
-          const auto [x, target] = moved(v, s, tau);
-          return test::condition_at(*barrier, *v.vehicle, feedback_at(v, x, target, v.covariance)).value;
-        };
-        // inverse_condition is not differentiable at D = 0 or c = 1: keep away from both.
-        if (b.name == "inverse_condition" && (c.value < 1e-2 || c.value > 0.98)) continue;
-        const double e = b.degree == 1 ? 0.1 * v.step : v.step;  // the second difference needs the larger step
-        const double numeric = b.degree == 1 ? (h_at(e) - h_at(-e)) / (2 * e)
-                                             : (h_at(e) - 2 * h_at(0.0) + h_at(-e)) / (e * e);
-        INFO("trial " << trial << " h " << c.value << " condition " << c.at(s.u) << " numeric " << numeric);
-        REQUIRE(c.value == Approx(h_at(0.0)).epsilon(1e-12).margin(1e-15));
-        REQUIRE(c.at(s.u) == Approx(numeric).epsilon(1e-4).margin(1e-6 * (1.0 + std::abs(c.value))));
-        ++checked;
+      DYNAMIC_SECTION("vehicle " << v.name << ", barrier " << b.name << " #" << ++pair) {
+        const std::unique_ptr<Barrier> barrier = b.make(v, BarrierSoftness{});
+        REQUIRE(std::string(barrier->name()) == b.name);
+        test::RandomPoints rng(1234);
+        int checked = 0;
+        for (int trial = 0; trial < 40; ++trial) {
+          const Sample s = v.draw(rng);
+          const Feedback fb = feedback_at(v, s.x, s.target, v.covariance);
+          const BarrierCondition c = test::condition_at(*barrier, *v.vehicle, fb);
+          REQUIRE(c.gain.size() == s.u.size());
+          REQUIRE((c.affine() || (c.curvature.rows() == s.u.size() && c.curvature.cols() == s.u.size())));
+          REQUIRE(std::isfinite(c.at(s.u)));
+          if (b.degree == 0) continue;
+          // h along the true motion with u held.
+          auto h_at = [&](double tau) {
+            const auto [x, target] = moved(v, s, tau);
+            return test::condition_at(*barrier, *v.vehicle, feedback_at(v, x, target, v.covariance)).value;
+          };
+          // inverse_condition is not differentiable at D = 0 or c = 1: keep away from both.
+          if (b.name == "inverse_condition" && (c.value < 1e-2 || c.value > 0.98)) continue;
+          const double e = b.degree == 1 ? 0.1 * v.step : v.step;  // the second difference needs the larger step
+          const double numeric = b.degree == 1 ? (h_at(e) - h_at(-e)) / (2 * e)
+                                               : (h_at(e) - 2 * h_at(0.0) + h_at(-e)) / (e * e);
+          INFO("trial " << trial << " h " << c.value << " condition " << c.at(s.u) << " numeric " << numeric);
+          REQUIRE(c.value == Approx(h_at(0.0)).epsilon(1e-12).margin(1e-15));
+          REQUIRE(c.at(s.u) == Approx(numeric).epsilon(1e-4).margin(1e-6 * (1.0 + std::abs(c.value))));
+          ++checked;
+        }
+        if (b.degree != 0) CHECK(checked >= 20);
       }
-      if (b.degree != 0) CHECK(checked >= 20);
     }
   }
 }
 
 TEST_CASE("barrier contract: the report is the condition at the applied input, a soft one's slack what it lacks",
           "[barriers][contract][filter]") {
+  int pair = 0;
   for (const VehicleFixture& v : vehicle_fixtures()) {
     for (const BarrierFixture& b : barrier_fixtures()) {
       for (const bool soft : {false, true}) {
-        INFO("vehicle " << v.name << ", barrier " << b.name << (soft ? " (soft)" : " (hard)"));
-        // Class-K terms on, as in a run: a margin and rates that make the barrier bind.
-        BarrierList list;
-        list.push_back(b.binding(v, BarrierSoftness{soft, 10.0}));
-        CbfSolverParams settings;
-        settings.weighting = v.weighting;
-        CbfFilter filter(std::move(list), *v.vehicle, settings);
-        test::RandomPoints rng(77);
-        int changed = 0;
-        for (int trial = 0; trial < 30; ++trial) {
-          const Sample s = v.draw(rng);
-          const Feedback fb = feedback_at(v, s.x, s.target, v.covariance);
-          const InputBox box = v.vehicle->input_box(fb, 0.2);
-          const Eigen::VectorXd u_nom = s.u.cwiseMax(box.lower).cwiseMin(box.upper);
-          const FilterResult r = filter.filter(fb, box, u_nom);
-          const BarrierCondition& c = filter.last_conditions()[0];
-          REQUIRE(r.barriers.size() == 1);
-          REQUIRE((r.u.array() >= box.lower.array() - 1e-12).all());
-          REQUIRE((r.u.array() <= box.upper.array() + 1e-12).all());
-          REQUIRE(r.barriers[0].value == c.value);
-          const double size = std::abs(c.drift) + c.gain.cwiseAbs().sum() + 1e-12;
-          REQUIRE(r.barriers[0].residual == Approx(c.at(r.u)).epsilon(1e-9).margin(1e-12 * size));
-          if (soft) {
-            REQUIRE(r.barriers[0].slack == Approx(std::max(0.0, -r.barriers[0].residual)).margin(1e-15));
-          } else {
-            REQUIRE(r.barriers[0].slack == 0.0);
-            if (r.status != FilterStatus::infeasible) REQUIRE(r.barriers[0].residual >= -1e-8 * size);
+        DYNAMIC_SECTION("vehicle " << v.name << ", barrier " << b.name << (soft ? " (soft)" : " (hard)") << " #" << ++pair) {
+          // Class-K terms on, as in a run: a margin and rates that make the barrier bind.
+          BarrierList list;
+          list.push_back(b.binding(v, BarrierSoftness{soft, 10.0}));
+          CbfSolverParams settings;
+          settings.weighting = v.weighting;
+          CbfFilter filter(std::move(list), *v.vehicle, settings);
+          test::RandomPoints rng(77);
+          int changed = 0;
+          for (int trial = 0; trial < 30; ++trial) {
+            const Sample s = v.draw(rng);
+            const Feedback fb = feedback_at(v, s.x, s.target, v.covariance);
+            const InputBox box = v.vehicle->input_box(fb, 0.2);
+            const Eigen::VectorXd u_nom = s.u.cwiseMax(box.lower).cwiseMin(box.upper);
+            const FilterResult r = filter.filter(fb, box, u_nom);
+            const BarrierCondition& c = filter.last_conditions()[0];
+            REQUIRE(r.barriers.size() == 1);
+            REQUIRE((r.u.array() >= box.lower.array() - 1e-12).all());
+            REQUIRE((r.u.array() <= box.upper.array() + 1e-12).all());
+            REQUIRE(r.barriers[0].value == c.value);
+            const double size = std::abs(c.drift) + c.gain.cwiseAbs().sum() + 1e-12;
+            REQUIRE(r.barriers[0].residual == Approx(c.at(r.u)).epsilon(1e-9).margin(1e-12 * size));
+            if (soft) {
+              REQUIRE(r.barriers[0].slack == Approx(std::max(0.0, -r.barriers[0].residual)).margin(1e-15));
+            } else {
+              REQUIRE(r.barriers[0].slack == 0.0);
+              if (r.status != FilterStatus::infeasible) REQUIRE(r.barriers[0].residual >= -1e-8 * size);
+            }
+            changed += r.u != u_nom ? 1 : 0;
           }
-          changed += r.u != u_nom ? 1 : 0;
+          INFO("samples where the filter changed the input: " << changed);
         }
-        INFO("samples where the filter changed the input: " << changed);
       }
     }
   }

@@ -1,4 +1,4 @@
-// The barriers in the closed loop (issue 7's "done when"): min_range holds at every sample of
+// The barriers in the closed loop : min_range holds at every sample of
 // every run on the filter's state, beside each observability barrier; with state feedback
 // that state is the truth, so the minimum distance to the target is at least d_min.
 
@@ -33,13 +33,13 @@ TEST_CASE("min_range holds at every sample beside each observability barrier", "
     INFO(runs[i].name << " feedback " << to_string(runs[i].feedback) << " seed " << runs[i].noise.seed);
     REQUIRE(out[i].metrics.has_value());
     const RunMetrics& m = *out[i].metrics;
-    CHECK(m.barrier_min_range_violated_steps == 0);
-    CHECK(m.barrier_min_range_left_set_steps == 0);
-    CHECK(m.barrier_min_range_min >= 0.0);
+    CHECK(m.barrier(BarrierKind::min_range).violated_steps == 0);
+    CHECK(m.barrier(BarrierKind::min_range).left_set_steps == 0);
+    CHECK(m.barrier(BarrierKind::min_range).min >= 0.0);
     if (runs[i].feedback == FeedbackKind::state) CHECK(m.track_err_min_m >= runs[i].cbf.barriers.min_range.distance);
     // A soft barrier that starts violated reports the slack it used.
     if (runs[i].cbf.barriers.covariance.enabled && runs[i].cbf.barriers.covariance.soft)
-      CHECK(m.barrier_covariance_slack_max > 0.0);
+      CHECK(m.barrier(BarrierKind::covariance).slack_max > 0.0);
   }
 }
 
@@ -49,9 +49,9 @@ TEST_CASE("the paper's barrier never leaves its set, and reports a column per ba
   REQUIRE(record.labels.barrier_names == std::vector<std::string>{"det_op", "min_range"});
   for (const SampleRecord& s : record.samples) REQUIRE(s.barriers.size() == 2);
   const RunMetrics m = compute_metrics(record);
-  CHECK(m.barrier_det_op_violated_steps == 0);
-  CHECK(std::isnan(m.barrier_inverse_condition_min));
-  CHECK(std::isnan(m.barrier_covariance_violated_steps));
+  CHECK(m.barrier(BarrierKind::det_op).violated_steps == 0);
+  CHECK(std::isnan(m.barrier(BarrierKind::inverse_condition).min));
+  CHECK(std::isnan(m.barrier(BarrierKind::covariance).violated_steps));
   CHECK(m.obs_score_gramian_s > 0.0);
   CHECK(m.ekf_pos_var_max_integral_m2s > 0.0);
 }
@@ -81,18 +81,18 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
     // Forward invariance: h never turns negative after a sample inside the set where
     // min_range's condition was met. Where the filter had to give min_range up (the glider
     // cannot always brake: unmet steps), h may dip and then return.
-    CHECK(m.barrier_min_range_left_set_steps == 0);
+    CHECK(m.barrier(BarrierKind::min_range).left_set_steps == 0);
     const double d = runs[i].cbf.barriers.min_range.distance;
-    if (m.barrier_min_range_unmet_steps == 0) {
+    if (m.barrier(BarrierKind::min_range).unmet_steps == 0) {
       ++always_met;
-      CHECK(m.barrier_min_range_violated_steps == 0);
-      CHECK(m.barrier_min_range_min >= 0.0);
+      CHECK(m.barrier(BarrierKind::min_range).violated_steps == 0);
+      CHECK(m.barrier(BarrierKind::min_range).min >= 0.0);
       // On the truth: with state feedback the filter's position is the true one (the depth is
       // measured with 1 cm noise, well inside the 3 cm buffer).
       if (runs[i].feedback == FeedbackKind::state) CHECK(m.range_min_m >= d);
     }
     if (runs[i].cbf.barriers.covariance.enabled && runs[i].feedback == FeedbackKind::output)
-      CHECK(m.barrier_covariance_slack_max > 0.0);
+      CHECK(m.barrier(BarrierKind::covariance).slack_max > 0.0);
   }
   // The runs where min_range's condition could be met throughout (11 of these 16 when written)
   // are the ones that test the guarantee: they must not be rare.
@@ -108,12 +108,12 @@ TEST_CASE("stopping_distance: under state feedback the true distance never falls
     INFO(runs[i].name << " seed " << runs[i].noise.seed);
     REQUIRE(out[i].metrics.has_value());
     const RunMetrics& m = *out[i].metrics;
-    CHECK(m.barrier_stopping_distance_unmet_steps == 0);
+    CHECK(m.barrier(BarrierKind::stopping_distance).unmet_steps == 0);
     // On the truth, not on the filter's state: under state feedback that state still has the
     // measured depth (the AUV's, 2 cm noise), heading and speed, and h charges the closing speed.
     CHECK(m.safety_true_negative_steps == 0);
     CHECK(m.range_below_bound_steps == 0);
     CHECK(m.range_min_m >= runs[i].cbf.barriers.stopping_distance.distance);
-    CHECK(std::isnan(m.barrier_min_range_min));
+    CHECK(std::isnan(m.barrier(BarrierKind::min_range).min));
   }
 }

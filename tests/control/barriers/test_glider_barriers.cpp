@@ -1,4 +1,4 @@
-// The glider's barriers beyond the paper's (issue 7): the relative acceleration they all rest
+// The glider's barriers beyond the paper's: the relative acceleration they all rest
 // on against the model, each derivative against finite differences along the model's flow
 // (or, for the covariance, along the Riccati equation), and the several-barrier filter against
 // a brute-force search, with soft barriers reporting their slack.

@@ -1,4 +1,4 @@
-// The barriers of issue 7 (control/barriers/): their derivatives against central finite
+// The barriers of their derivatives against central finite
 // differences at random states, and the CBF filter: it keeps every hard barrier's
 // condition when the QP is feasible, reports the slack of soft ones, and gives up observability
 // before safety when the hard barriers conflict.

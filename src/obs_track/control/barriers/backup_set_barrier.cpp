@@ -296,4 +296,10 @@ BarrierCondition BackupSetBarrier::condition(const BarrierContext& ctx) const {
   return c;
 }
 
+std::unique_ptr<Barrier> BackupSetBarrierPart::build(const Params& p, const BarrierBuildContext& c) {
+  return std::make_unique<BackupSetBarrier>(
+      BackupSetSettings{p.distance, p.buffer, p.estimate_sigmas, p.gain, p.horizon, p.step, p.law, p.condition, c.dt},
+      softness_of(p));
+}
+
 }  // namespace obs_track

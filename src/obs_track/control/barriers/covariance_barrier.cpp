@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "obs_track/control/barriers/motion_condition.hpp"
+#include "obs_track/estimation/estimator.hpp"
 
 namespace obs_track {
 
@@ -26,6 +27,11 @@ BarrierCondition CovarianceBarrier::condition(const BarrierContext& ctx) const {
   BarrierCondition c = motion_condition(ctx.motion, h, drift, r.acceleration_weight);
   if (r.gain.size() != 0) c.gain += r.gain;
   return c;
+}
+
+std::unique_ptr<Barrier> CovarianceBarrierPart::build(const Params& p, const BarrierBuildContext& c) {
+  return std::make_unique<CovarianceBarrier>(c.estimator ? c.estimator->covariance_model(c.dt) : nullptr, p.trace_max,
+                                             p.rate, softness_of(p));
 }
 
 }  // namespace obs_track

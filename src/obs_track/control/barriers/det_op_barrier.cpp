@@ -23,4 +23,8 @@ BarrierCondition DetOpBarrier::condition(const BarrierContext& ctx) const {
   return motion_condition(m, value, gamma_ * value, 2.0 * D * Eigen::Vector3d(-y, x, 0.0));
 }
 
+std::unique_ptr<Barrier> DetOpBarrierPart::build(const Params& p, const BarrierBuildContext& c) {
+  return std::make_unique<DetOpBarrier>(c.gamma, p.margin, softness_of(p), p.input, c.det_op_turn_gain);
+}
+
 }  // namespace obs_track

@@ -28,4 +28,8 @@ BarrierCondition InverseConditionBarrier::condition(const BarrierContext& ctx) c
   return motion_condition(m, value, drift, Eigen::Vector3d(w.x(), w.y(), 0.0));
 }
 
+std::unique_ptr<Barrier> InverseConditionBarrierPart::build(const Params& p, const BarrierBuildContext& c) {
+  return std::make_unique<InverseConditionBarrier>(c.gamma, p.threshold, softness_of(p));
+}
+
 }  // namespace obs_track

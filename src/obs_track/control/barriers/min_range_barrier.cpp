@@ -30,4 +30,8 @@ BarrierCondition MinRangeBarrier::condition(const BarrierContext& ctx) const {
   return motion_condition(m, r2 - distance_ * distance_, drift, 2.0 * m.position, velocity);
 }
 
+std::unique_ptr<Barrier> MinRangeBarrierPart::build(const Params& p, const BarrierBuildContext&) {
+  return std::make_unique<MinRangeBarrier>(p.distance, p.buffer, p.rate, softness_of(p), p.estimate_sigmas);
+}
+
 }  // namespace obs_track

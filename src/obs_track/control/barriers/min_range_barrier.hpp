@@ -27,6 +27,7 @@
 // EKF has converged).
 
 #include "obs_track/control/barrier.hpp"
+#include "obs_track/control/barriers/min_range_barrier_part.hpp"
 
 namespace obs_track {
 

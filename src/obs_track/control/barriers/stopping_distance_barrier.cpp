@@ -29,4 +29,9 @@ BarrierCondition StoppingDistanceBarrier::condition(const BarrierContext& ctx) c
   return motion_condition(m, r - distance_ - stopping, drift, (s / a_b) * n, velocity);
 }
 
+std::unique_ptr<Barrier> StoppingDistanceBarrierPart::build(const Params& p, const BarrierBuildContext&) {
+  return std::make_unique<StoppingDistanceBarrier>(p.distance, p.buffer, p.gain, softness_of(p), p.estimate_sigmas,
+                                                   p.braking_scale, p.speed_margin);
+}
+
 }  // namespace obs_track

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/control/unicycle_one_step_mpc_params.hpp"
 #include "obs_track/vehicles/auv/auv_params.hpp"
@@ -36,6 +37,13 @@ struct AuvPart {
   }
   static constexpr bool integrated_prediction = false;
   static constexpr bool det_op_input = false;
+  // Its number of inputs (Vehicle::input_names), which sizes the filter's QP (sim/build_parts.cpp).
+  static constexpr int input_count = 3;
+  // What it offers beyond the interface every vehicle implements (control/barriers/barrier_part.hpp):
+  // its braking deceleration (stopping_distance), its backup model (backup_set) and its EKF's
+  // covariance model (covariance). The contract tests check each flag against the vehicle.
+  static constexpr VehicleCapabilities capabilities{.braking_deceleration = true, .backup_model = true,
+                                                    .covariance_model = true};
 
   // The shared start speed within its bound; the EKF's measurement stds left out default to the
   // true noise.

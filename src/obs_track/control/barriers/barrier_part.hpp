@@ -1,0 +1,102 @@
+#pragma once
+// What every registered barrier part (control/barriers/barrier_registry.hpp) shares: how it is
+// built, the vehicle capabilities it may need, and the key helpers its declarations use. A part
+// header holds its parameters and keys; this header and those stay free of the filter, the
+// vehicles and the estimators, so that the scenario type (which holds every part's parameters)
+// pulls in nothing else.
+
+#include <memory>
+
+#include "obs_track/scenario/key_range.hpp"
+
+namespace obs_track {
+
+class Barrier;
+class Estimator;
+
+// A soft barrier's slack s >= 0 on its condition, paid for with penalty s^2 in the QP's
+// objective beside ||u - u_nom||^2 (control/barrier.hpp); a hard one is a constraint.
+struct BarrierSoftness {
+  bool soft = false;
+  double penalty = 1e4;
+};
+
+template <class Params>
+BarrierSoftness softness_of(const Params& p) {
+  return {p.soft, p.penalty};
+}
+
+// What a vehicle (or its estimator) may offer beyond the interface every vehicle implements; a
+// barrier that needs one names it (Part::needs) and a scenario enabling it on a vehicle without
+// it is refused at the key (io/scenario_schema.cpp), before a run starts.
+struct VehicleCapabilities {
+  bool braking_deceleration = false;  // Vehicle::braking_deceleration: stopping_distance
+  bool backup_model = false;          // Vehicle::backup_model: backup_set
+  bool covariance_model = false;      // Estimator::covariance_model: covariance
+};
+
+enum class VehicleCapability { none, braking_deceleration, backup_model, covariance_model };
+
+constexpr bool has(const VehicleCapabilities& c, VehicleCapability need) {
+  switch (need) {
+    case VehicleCapability::none: return true;
+    case VehicleCapability::braking_deceleration: return c.braking_deceleration;
+    case VehicleCapability::backup_model: return c.backup_model;
+    case VehicleCapability::covariance_model: return c.covariance_model;
+  }
+  return false;
+}
+
+// What the capability is, in an error message: "vehicle auv has no <what>".
+constexpr const char* describe(VehicleCapability need) {
+  switch (need) {
+    case VehicleCapability::none: return "requirement";
+    case VehicleCapability::braking_deceleration: return "braking deceleration model (Vehicle::braking_deceleration)";
+    case VehicleCapability::backup_model: return "backup model (Vehicle::backup_model)";
+    case VehicleCapability::covariance_model: return "estimator covariance model (Estimator::covariance_model)";
+  }
+  return "requirement";
+}
+
+// Everything of a run a barrier's builder may need besides its own parameters.
+struct BarrierBuildContext {
+  double gamma = 0.1;          // filter.gamma, the first-order barriers' class-K gain
+  double dt = 0.2;             // simulation.dt, the sample period
+  const Estimator* estimator = nullptr;
+  double det_op_turn_gain = 0.0;  // the vehicle's turn gain (Part::det_op_input vehicles), else 0
+};
+
+// Which keys apply to the vehicle at hand (its Part's flags).
+struct BarrierKeyOptions {
+  bool det_op_input = false;  // the vehicle's det_op barrier can see its input in two ways
+};
+
+namespace barrier_bounds {
+// A pole of 1e3/s is a time constant of 1 ms, 200 times shorter than the sample period: the
+// sampled condition cannot follow it.
+inline constexpr KeyRange kRate = KeyRange::positive.at_most(1e3, "1/s: a time constant far below the sample period");
+inline constexpr KeyRange kDistance = KeyRange::positive.at_most(1e4, "m: ten kilometres, beyond any run's distances");
+}  // namespace barrier_bounds
+
+template <class Keys, class Params>
+void declare_softness(Keys& keys, Params& p) {
+  keys.boolean("soft", p.soft, "true: a slack with the penalty below; false: a hard constraint");
+  keys.real("penalty", p.penalty, KeyRange::positive, "-", "weight of the slack squared");
+}
+
+// The keys every safety barrier on a distance bound shares (min_range, stopping_distance,
+// backup_set, max_range): on or off, the distance, the sampled-data buffer and the estimate's
+// sigmas.
+template <class Keys, class Params>
+void declare_safety_distance(Keys& keys, Params& p, const char* meaning = "least distance to the target on the filter's position") {
+  using namespace barrier_bounds;
+  keys.boolean("enabled", p.enabled, "enforce this barrier");
+  keys.real("distance", p.distance, kDistance, "m", meaning);
+  keys.real("buffer", p.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
+            "added to distance in the condition only: the sampled-data margin");
+  keys.real("estimate_sigmas", p.estimate_sigmas,
+            KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
+            "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");
+}
+
+}  // namespace obs_track

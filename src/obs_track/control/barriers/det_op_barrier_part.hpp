@@ -1,0 +1,54 @@
+#pragma once
+// The paper's observability barrier as a registered part (barrier_registry.hpp): its
+// parameters, keys and builder (det_op_barrier.cpp). The barrier itself: det_op_barrier.hpp.
+
+#include <array>
+
+#include "obs_track/control/barriers/barrier_part.hpp"
+
+namespace obs_track {
+
+// How the glider's det_op barrier sees the tail (glider only). The paper's Eq. 22 derivative
+// takes the relative acceleration from the body acceleration v', where the tail enters only
+// through its instantaneous side force (and drag). The tail steers mainly through the steady
+// turn it sets up (psi' ~ G V_h delta, the steady spirals of the model), which v' at the current sample does not
+// contain; turn_rate models the glider's horizontal acceleration as that steady turn instead.
+enum class DetOpInput {
+  acceleration,  // the paper's: D' from v'(u) of the model at the current state (exact, relative degree 1)
+  turn_rate,     // D' from a_h = V_h (G V_h delta) n, the steady turn at the commanded tail angle
+};
+inline constexpr std::array kDetOpInputs{DetOpInput::acceleration, DetOpInput::turn_rate};
+const char* to_string(DetOpInput);
+
+struct DetOpBarrierParams {        // the paper's B = det(O_p)^2 (Eq. 16), h = B - margin
+  bool enabled = true;
+  double margin = 0.0;             // B_min >= 0, (m^2/s)^2
+  bool soft = false;
+  double penalty = 1e4;
+  DetOpInput input = DetOpInput::acceleration;  // glider only
+};
+
+struct DetOpBarrierPart {
+  using Params = DetOpBarrierParams;
+  static constexpr const char* description =
+      "the paper's h = B - margin, B = det(O_p)^2 (Eq. 16), first order: dh/dt + gamma h >= 0";
+  static constexpr bool safety = false;
+  static constexpr VehicleCapability needs = VehicleCapability::none;
+
+  template <class Keys>
+  static void declare(Keys& k, Params& p, const BarrierKeyOptions& options) {
+    k.boolean("enabled", p.enabled, "enforce this barrier");
+    k.real("margin", p.margin, KeyRange::non_negative, "(m^2/s)^2",
+           "B_min: 0 is the paper's barrier; > 0 excludes a band around D = 0");
+    declare_softness(k, p);
+    if (options.det_op_input) {
+      k.choice("input", p.input, kDetOpInputs,
+               "how D' sees the tail: acceleration (the paper's, from the model's body acceleration at "
+               "this sample: the tail's instantaneous side force) or turn_rate (the horizontal "
+               "acceleration as the steady turn V_h (G V_h delta), G = controller.backstepping.turn_gain)");
+    }
+  }
+  static std::unique_ptr<Barrier> build(const Params& p, const BarrierBuildContext& context);
+};
+
+}  // namespace obs_track

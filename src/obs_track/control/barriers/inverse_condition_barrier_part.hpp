@@ -1,0 +1,33 @@
+#pragma once
+// The inverse-condition-number barrier as a registered part (barrier_registry.hpp): its
+// parameters, keys and builder (inverse_condition_barrier.cpp).
+
+#include "obs_track/control/barriers/barrier_part.hpp"
+
+namespace obs_track {
+
+struct InverseConditionBarrierParams {  // h = sigma_min / sigma_max of O_p - threshold
+  bool enabled = false;
+  double threshold = 0.1;          // in [0, 1)
+  bool soft = false;
+  double penalty = 1e4;
+};
+
+struct InverseConditionBarrierPart {
+  using Params = InverseConditionBarrierParams;
+  static constexpr const char* description =
+      "h = sigma_min/sigma_max of O_p - threshold (paper Sec. IV-E), first order with gamma";
+  static constexpr bool safety = false;
+  static constexpr VehicleCapability needs = VehicleCapability::none;
+
+  template <class Keys>
+  static void declare(Keys& k, Params& p, const BarrierKeyOptions&) {
+    k.boolean("enabled", p.enabled, "enforce this barrier");
+    k.real("threshold", p.threshold, KeyRange::unit_interval.below(1.0, "sigma_min / sigma_max is at most 1"), "-",
+           "lowest inverse condition number kept");
+    declare_softness(k, p);
+  }
+  static std::unique_ptr<Barrier> build(const Params& p, const BarrierBuildContext& context);
+};
+
+}  // namespace obs_track

@@ -1,0 +1,35 @@
+#pragma once
+// The minimum-range safety barrier as a registered part (barrier_registry.hpp): its
+// parameters, keys and builder (min_range_barrier.cpp).
+
+#include "obs_track/control/barriers/barrier_part.hpp"
+
+namespace obs_track {
+
+struct MinRangeBarrierParams {     // h = ||p_r||^2 - distance^2, exponential CBF
+  bool enabled = false;
+  double distance = 0.3;           // m
+  double buffer = 0.03;            // m, added to distance in the condition (sampled-data margin)
+  double estimate_sigmas = 0.0;    // k: the buffer grows by k sqrt(lambda_max(P_pos)) of the EKF
+  double rate = 1.0;               // lambda, 1/s
+  bool soft = false;
+  double penalty = 1e4;
+};
+
+struct MinRangeBarrierPart {
+  using Params = MinRangeBarrierParams;
+  static constexpr const char* description =
+      "safety: h = range^2 - distance^2 >= 0, exponential CBF (relative degree 2)";
+  static constexpr bool safety = true;
+  static constexpr VehicleCapability needs = VehicleCapability::none;
+
+  template <class Keys>
+  static void declare(Keys& k, Params& p, const BarrierKeyOptions&) {
+    declare_safety_distance(k, p);
+    k.real("rate", p.rate, barrier_bounds::kRate, "1/s", "double pole of the exponential CBF");
+    declare_softness(k, p);
+  }
+  static std::unique_ptr<Barrier> build(const Params& p, const BarrierBuildContext& context);
+};
+
+}  // namespace obs_track
