@@ -28,6 +28,7 @@
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
+#include "obs_track/vehicles/vehicle_registry.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -119,6 +120,41 @@ Eigen::Vector3d relative_position(const Vehicle& vehicle, const TargetPath& path
 }
 
 }  // namespace
+
+// What a vehicle's Part declares (vehicles/vehicle_registry.hpp) is what the vehicle does: its
+// input count (which sizes the filter's QP), which measurement is the range, and each optional
+// capability a barrier may need (control/barriers/barrier_part.hpp). A capability declared
+// absent is reported as skipped, so the contract's reach is visible in the test's output.
+TEST_CASE("vehicle contract: every registered vehicle's declared part matches the vehicle", "[vehicles][contract]") {
+  for (const VehicleKind kind : kVehicleKinds) {
+    DYNAMIC_SECTION("vehicle " << to_string(kind)) {
+      const Scenario sc = default_scenario(kind);
+      const LoopParts parts = build_parts(sc);
+      const Vehicle& vehicle = *parts.vehicle;
+      visit_vehicle(kind, [&]<class Part>(Part) {
+        CHECK(vehicle.input_names().size() == static_cast<std::size_t>(Part::input_count));
+        CHECK(Part::input_count <= kMaxVehicleInputs);
+        const Eigen::Index range = vehicle.range_measurement();
+        REQUIRE(range >= 0);
+        REQUIRE(static_cast<std::size_t>(range) < vehicle.measurement_names().size());
+        CHECK(vehicle.measurement_names()[static_cast<std::size_t>(range)] == "range");
+        const std::vector<Sample> samples = run_samples(sc, parts, 5, 3, 5);
+        REQUIRE(!samples.empty());
+        const Sample& s = samples.back();
+        // The true range is the measurement at range_measurement() (noise-free).
+        const Eigen::Vector3d p = vehicle.relative_motion(s.feedback).position;
+        CHECK(vehicle.measure(s.x, s.target)[range] == Approx(p.norm()).epsilon(1e-12));
+        const VehicleCapabilities& c = Part::capabilities;
+        CHECK(c.braking_deceleration == vehicle.braking_deceleration(s.feedback).has_value());
+        CHECK(c.backup_model == (vehicle.backup_model(s.feedback, BackupLaw::brake) != nullptr));
+        CHECK(c.covariance_model == (parts.estimator->covariance_model(sc.simulation.dt) != nullptr));
+        if (!c.braking_deceleration) WARN("skipped: vehicle " << to_string(kind) << " has no braking deceleration");
+        if (!c.backup_model) WARN("skipped: vehicle " << to_string(kind) << " has no backup model");
+        if (!c.covariance_model) WARN("skipped: vehicle " << to_string(kind) << " has no estimator covariance model");
+      });
+    }
+  }
+}
 
 TEST_CASE("vehicle contract: every registered vehicle's layouts and relative kinematics agree", "[vehicles][contract]") {
   for (const VehicleKind kind : kVehicleKinds) {

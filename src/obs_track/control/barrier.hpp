@@ -73,11 +73,14 @@ class Barrier {
   // The barrier's name as it appears in column names: barrier_<name>_value, ...
   virtual const char* name() const = 0;
   virtual BarrierCondition condition(const BarrierContext& context) const = 0;
-  // A safety barrier (min_range) outranks the observability ones: when the hard barriers
-  // cannot all hold, the filter gives up observability first (cbf_filter.hpp).
-  virtual bool safety() const { return false; }
+  // A safety barrier (min_range, max_range) bounds the distance to the target from below or
+  // above, and outranks the observability ones: when the hard barriers cannot all hold, the
+  // filter gives up observability first (cbf_filter.hpp).
+  virtual RangeBound range_bound() const { return RangeBound::none; }
+  bool safety() const { return range_bound() != RangeBound::none; }
   // A safety barrier's bound on the true distance to the target, m (NaN for the others): what
-  // the run's statistics compare the true range with (range_below_bound_steps).
+  // the run's statistics compare the true range with (range_below_bound_steps for a lower bound,
+  // range_above_bound_steps for an upper one).
   virtual double safety_distance() const { return std::numeric_limits<double>::quiet_NaN(); }
   const BarrierSoftness& softness() const { return softness_; }
   // h at the context's state alone (what BarrierCondition::value holds), for the statistics on

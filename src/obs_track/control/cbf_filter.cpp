@@ -503,7 +503,14 @@ std::vector<std::string> CbfFilter::barrier_names() const { return obs_track::ba
 double CbfFilter::safety_distance() const {
   double d = std::numeric_limits<double>::quiet_NaN();
   for (const auto& b : barriers_)
-    if (b->safety()) d = std::isnan(d) ? b->safety_distance() : std::max(d, b->safety_distance());
+    if (b->range_bound() == RangeBound::lower) d = std::isnan(d) ? b->safety_distance() : std::max(d, b->safety_distance());
+  return d;
+}
+
+double CbfFilter::safety_max_distance() const {
+  double d = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& b : barriers_)
+    if (b->range_bound() == RangeBound::upper) d = std::isnan(d) ? b->safety_distance() : std::min(d, b->safety_distance());
   return d;
 }
 

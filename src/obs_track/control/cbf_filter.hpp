@@ -65,6 +65,7 @@ class CbfFilter final : public SafetyFilter {
                    FilterResult& out) override;
   std::vector<std::string> barrier_names() const override;
   double safety_distance() const override;
+  double safety_max_distance() const override;
   double safety_value(const Feedback& feedback) const override;
   double last_safety_value() const override;
 

@@ -96,10 +96,12 @@ class SafetyFilter {
   }
   // The barriers it reports on, in FilterResult::barriers order (none by default).
   virtual std::vector<std::string> barrier_names() const { return {}; }
-  // Issue 17: the safety barriers' bound on the true distance (the largest of their distances;
-  // NaN without one), and the least of their values h at the given feedback (NaN without one).
-  // The closed loop evaluates the latter on the true state, for the run's statistics only.
+  // The safety barriers' bounds on the true distance: the largest of the lower bounds
+  // (safety_distance) and the least of the upper ones (safety_max_distance), NaN without one;
+  // and the least of their values h at the given feedback (NaN without a safety barrier). The
+  // closed loop evaluates the latter on the true state, for the run's statistics only.
   virtual double safety_distance() const { return std::numeric_limits<double>::quiet_NaN(); }
+  virtual double safety_max_distance() const { return std::numeric_limits<double>::quiet_NaN(); }
   virtual double safety_value(const Feedback& /*feedback*/) const { return std::numeric_limits<double>::quiet_NaN(); }
   // safety_value at the feedback of the last filter() call, from the conditions that call
   // already evaluated (no second evaluation in the loop).

@@ -260,6 +260,39 @@ void check_barrier_needs(const CrossKeyChecks& c, const Scenario& s) {
   });
 }
 
+// The safety barriers' bounds must leave a band to be in: an upper bound's buffer inside its
+// distance, and every enabled lower bound (distance + buffer) below every enabled upper bound
+// (distance - buffer). An empty band would make every sample infeasible.
+void check_range_bounds(const CrossKeyChecks& c, const Scenario& s) {
+  if (s.filter != FilterKind::cbf) return;
+  double lower = 0.0, upper = std::numeric_limits<double>::infinity();
+  std::string lower_name, upper_name;
+  for_each_barrier(s.cbf.barriers, [&]<class Part>(Part, BarrierKind kind, const typename Part::Params& p) {
+    if constexpr (Part::range_bound != RangeBound::none) {
+      if (!p.enabled) return;
+      const std::string section = std::string("filter.barriers.") + to_string(kind);
+      if constexpr (Part::range_bound == RangeBound::lower) {
+        if (p.distance + p.buffer > lower) {
+          lower = p.distance + p.buffer;
+          lower_name = section;
+        }
+      } else {
+        c.expect(section, "buffer", p.buffer, p.buffer < p.distance,
+                 "a buffer below " + section + ".distance = " + CrossKeyChecks::number(p.distance));
+        if (p.distance - p.buffer < upper) {
+          upper = p.distance - p.buffer;
+          upper_name = section;
+        }
+      }
+    }
+  });
+  if (!lower_name.empty() && !upper_name.empty() && !(lower < upper))
+    c.report(upper_name, "distance",
+             upper_name + ".distance: expected its distance - buffer = " + CrossKeyChecks::number(upper) + " above " +
+                 lower_name + "'s distance + buffer = " + CrossKeyChecks::number(lower) +
+                 " (no range could satisfy both bounds)");
+}
+
 void check_filter(const CrossKeyChecks& c, const Scenario& s) {
   if (s.filter == FilterKind::cbf && !any_enabled(s.cbf.barriers))
     c.report("filter", "barriers", "filter.barriers: expected at least one barrier enabled with filter.type cbf, got none");
@@ -334,6 +367,7 @@ void check_scenario(MapReader& root, Scenario& scenario) {
   check_controller<Part>(c, scenario);
   check_filter(c, scenario);
   check_barrier_needs<Part>(c, scenario);
+  check_range_bounds(c, scenario);
   check_simulation(c, scenario.simulation);
   check_integrator(c, scenario.integrator);
   check_scores(c, scenario);

@@ -64,7 +64,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   result.labels = {vehicle.name(), parts.nominal->name(), parts.filter->name(), to_string(sc.feedback),
                    vehicle.state_names(), vehicle.input_names(), vehicle.measurement_names(),
                    parts.estimator->state_names(), vehicle.derived_names(), parts.filter->barrier_names(),
-                   parts.filter->safety_distance()};
+                   parts.filter->safety_distance(), parts.filter->safety_max_distance()};
   const RunLabels& labels = result.labels;
   // The sink's own time (formatting and writing the timeseries) is output, not the run's cost.
   double output_seconds = 0.0;
@@ -83,8 +83,8 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   // (sim/empirical_gramian.hpp) and the run's statistics. They change nothing in the run.
   const EmpiricalGramianSettings gramian_settings{sc.scores.gramian_window, sc.scores.gramian_perturbation};
   EmpiricalGramianWindow gramian(vehicle, *parts.target, dt, gramian_settings);
-  MetricsAccumulator metrics(labels.barrier_names, labels.safety_distance);
-  const bool has_safety = !std::isnan(labels.safety_distance);
+  MetricsAccumulator metrics(labels.barrier_names, labels.safety_distance, labels.safety_max_distance);
+  const bool has_safety = labels.has_safety();
   // One row object for the whole run: its vectors keep their storage from sample to sample.
   SampleRecord s;
   FilterResult filtered;  // filled by the filter at every sample, its storage reused
@@ -100,7 +100,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     Eigen::VectorXd y = vehicle.measure(x, target);
     // The safety barriers on the true state (statistics only): the noise-free measurement.
     const Eigen::VectorXd y_true = has_safety ? y : Eigen::VectorXd();
-    const double true_range = y[0];  // both vehicles measure the range first
+    const double true_range = y[vehicle.range_measurement()];
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += parts.noise_std[i] * noise.next();
 
     t0 = Clock::now();

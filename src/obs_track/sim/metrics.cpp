@@ -35,6 +35,7 @@ const std::vector<MetricColumn>& metric_columns() {
       {"safety_true_negative_steps", &RunMetrics::safety_true_negative_steps},
       {"safety_filter_negative_steps", &RunMetrics::safety_filter_negative_steps},
       {"range_below_bound_steps", &RunMetrics::range_below_bound_steps},
+      {"range_above_bound_steps", &RunMetrics::range_above_bound_steps},
       {"filter_solver_errors", &RunMetrics::filter_solver_errors},
       {"health_ok", &RunMetrics::health_ok, ColumnKind::diagnostic},
       {"health_covariance_failures", &RunMetrics::health_covariance_failures, ColumnKind::diagnostic},
@@ -83,8 +84,9 @@ void MetricsAccumulator::Stats::add(double x) {
 
 MetricsAccumulator::BarrierState::BarrierState() : min(std::numeric_limits<double>::infinity()) {}
 
-MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names, double safety_distance)
-    : safety_distance_(safety_distance) {
+MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names, double safety_distance,
+                                       double safety_max_distance)
+    : safety_distance_(safety_distance), safety_max_distance_(safety_max_distance) {
   for (const BarrierKind kind : kBarrierKinds) {
     const auto it = std::find(names.begin(), names.end(), to_string(kind));
     if (it != names.end()) barriers_[index_of(kind)].index = static_cast<int>(it - names.begin());
@@ -120,10 +122,11 @@ void MetricsAccumulator::add(const SampleRecord& s) {
     m_.filter_solver_errors += 1;
   if (s.nominal_solve.status == SolverStatus::max_evaluations) m_.nominal_solver_capped += 1;
   m_.nominal_evaluations_mean += s.nominal_solve.evaluations;
-  if (!std::isnan(safety_distance_)) {
+  if (!std::isnan(safety_distance_) || !std::isnan(safety_max_distance_)) {
     if (s.safety_true < 0.0) safety_true_negative_ += 1;
     if (s.safety_filter < 0.0) safety_filter_negative_ += 1;
-    if (s.true_range < safety_distance_) range_below_bound_ += 1;
+    if (s.true_range < safety_distance_) range_below_bound_ += 1;      // false when NaN
+    if (s.true_range > safety_max_distance_) range_above_bound_ += 1;  // false when NaN
   }
   for (BarrierState& state : barriers_) {
     BarrierState* b = &state;
@@ -173,10 +176,11 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
     out = {b.min, b.violated, b.left_set, b.slack_max, b.unmet};
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const bool safety = !std::isnan(safety_distance_);
-  m.safety_true_negative_steps = safety ? safety_true_negative_ : nan;
-  m.safety_filter_negative_steps = safety ? safety_filter_negative_ : nan;
-  m.range_below_bound_steps = safety ? range_below_bound_ : nan;
+  const bool lower = !std::isnan(safety_distance_), upper = !std::isnan(safety_max_distance_);
+  m.safety_true_negative_steps = lower || upper ? safety_true_negative_ : nan;
+  m.safety_filter_negative_steps = lower || upper ? safety_filter_negative_ : nan;
+  m.range_below_bound_steps = lower ? range_below_bound_ : nan;
+  m.range_above_bound_steps = upper ? range_above_bound_ : nan;
   m.health_ok = h.ok() ? 1.0 : 0.0;
   m.health_covariance_failures = static_cast<double>(h.covariance_failures);
   m.health_first_covariance_failure_step = static_cast<double>(h.first_covariance_failure_step);
@@ -187,7 +191,7 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
 }
 
 RunMetrics compute_metrics(const RunRecord& record) {
-  MetricsAccumulator acc(record.labels.barrier_names, record.labels.safety_distance);
+  MetricsAccumulator acc(record.labels.barrier_names, record.labels.safety_distance, record.labels.safety_max_distance);
   for (const SampleRecord& s : record.samples) acc.add(s);
   return acc.finish(record.timings, record.integrator, record.health);
 }
@@ -200,12 +204,16 @@ std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std
   // when the run does not have it.
   auto absent_barrier_column = [&](const MetricColumn& column) {
     if (column.barrier >= 0) return !present_kind(kBarrierKinds[static_cast<std::size_t>(column.barrier)]);
-    if (column.name == "safety_true_negative_steps" || column.name == "safety_filter_negative_steps" ||
-        column.name == "range_below_bound_steps") {
+    // The bounds' columns: NaN when no present barrier keeps that kind of bound.
+    auto none_with = [&](auto keeps) {
       for (const BarrierKind kind : kBarrierKinds)
-        if (is_safety(kind) && present_kind(kind)) return false;
+        if (keeps(range_bound_of(kind)) && present_kind(kind)) return false;
       return true;
-    }
+    };
+    if (column.name == "safety_true_negative_steps" || column.name == "safety_filter_negative_steps")
+      return none_with([](RangeBound b) { return b != RangeBound::none; });
+    if (column.name == "range_below_bound_steps") return none_with([](RangeBound b) { return b == RangeBound::lower; });
+    if (column.name == "range_above_bound_steps") return none_with([](RangeBound b) { return b == RangeBound::upper; });
     return false;
   };
   for (const MetricColumn& c : metric_columns()) {

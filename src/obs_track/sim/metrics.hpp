@@ -58,10 +58,13 @@ struct RunMetrics {
   // the statistics of its value h over the run (BarrierStatistics); NaN for a barrier the run's
   // filter does not have.
   std::array<BarrierStatistics, kBarrierCount> barriers{};
-  // Over the safety barriers (min_range, stopping_distance, backup_set; NaN without one): samples
-  // where the least of their h was negative on the true state and on the filter's state (the
-  // estimate under output feedback), and where the true range was below their bound.
+  // Over the safety barriers (min_range, stopping_distance, backup_set, max_range; NaN without
+  // one): samples where the least of their h was negative on the true state and on the filter's
+  // state (the estimate under output feedback); and where the true range was below the largest
+  // lower bound (NaN without a lower bound).
   double safety_true_negative_steps = 0, safety_filter_negative_steps = 0, range_below_bound_steps = 0;
+  // Samples where the true range was above the least upper bound (max_range; NaN without one).
+  double range_above_bound_steps = 0;
   // Numerical health (sim/run_health.hpp); a healthy run has 1, 0, -1, 0, 0 and a drift near 1e-10.
   double health_ok = 1;
   double health_covariance_failures = 0, health_first_covariance_failure_step = -1;
@@ -103,9 +106,11 @@ const std::vector<MetricColumn>& metric_columns();
 // over a stored record, so the result is bit-identical to compute_metrics on the same rows.
 class MetricsAccumulator {
  public:
-  // safety_distance: the safety barriers' bound on the true range (NaN: none).
+  // safety_distance, safety_max_distance: the safety barriers' lower and upper bounds on the true
+  // range (NaN: none of that kind).
   explicit MetricsAccumulator(const std::vector<std::string>& barrier_names,
-                              double safety_distance = std::numeric_limits<double>::quiet_NaN());
+                              double safety_distance = std::numeric_limits<double>::quiet_NaN(),
+                              double safety_max_distance = std::numeric_limits<double>::quiet_NaN());
   void add(const SampleRecord& sample);
   // The statistics of the samples so far, with the run's timings, solver and health figures.
   RunMetrics finish(const LoopTimings& timings, const IntegratorStats& integrator, const RunHealth& health) const;
@@ -134,8 +139,8 @@ class MetricsAccumulator {
   Stats est_, track_, range_;
   Trapezoid c_true_, c_est_, c_full_, c_gramian_, pos_var_max_;
   std::array<BarrierState, kBarrierCount> barriers_;  // by index_of(BarrierKind)
-  double safety_distance_;
-  double safety_true_negative_ = 0, safety_filter_negative_ = 0, range_below_bound_ = 0;
+  double safety_distance_, safety_max_distance_;
+  double safety_true_negative_ = 0, safety_filter_negative_ = 0, range_below_bound_ = 0, range_above_bound_ = 0;
 };
 
 // The statistics of a stored record (a MetricsAccumulator over its rows).

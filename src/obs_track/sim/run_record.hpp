@@ -2,6 +2,7 @@
 // What one run produces: a row per sample and the cost of each part of the loop.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -34,12 +35,12 @@ struct SampleRecord {
   double inv_cond_true = 0.0;      // C^{-1} of O_p (Eq. 15) on the true state
   double inv_cond_estimate = 0.0;  // the same on the estimated state
   double inv_cond_full = 0.0;      // C^{-1} of the vehicle's full observability matrix (Eq. 19)
-  // Issue 7: the filter's per-barrier report (RunLabels::barrier_names order) and the two
+  // The filter's per-barrier report (RunLabels::barrier_names order) and the two
   // observability scores beside the paper's.
   std::vector<BarrierReport> barriers;
   double ekf_pos_var_max = 0.0;    // lambda_max of the EKF's position covariance, m^2
   double gramian_inv_cond = 0.0;   // lambda_min / lambda_max of the empirical Gramian (sim/empirical_gramian.hpp)
-  // Issue 17: the least safety barrier value h on the true state and on the filter's state
+  // The least safety barrier value h on the true state and on the filter's state
   // (SafetyFilter::safety_value; NaN without a safety barrier).
   double safety_true = 0.0;
   double safety_filter = 0.0;
@@ -60,7 +61,9 @@ struct RunLabels {
   std::string vehicle, controller, filter, feedback;
   std::vector<std::string> state_names, input_names, measurement_names, estimate_names, derived_names;
   std::vector<std::string> barrier_names;  // the filter's barriers (none without a filter)
-  double safety_distance = std::numeric_limits<double>::quiet_NaN();           // SafetyFilter::safety_distance (NaN: no safety barrier)
+  double safety_distance = std::numeric_limits<double>::quiet_NaN();      // SafetyFilter::safety_distance (NaN: no lower bound)
+  double safety_max_distance = std::numeric_limits<double>::quiet_NaN();  // SafetyFilter::safety_max_distance (NaN: no upper bound)
+  bool has_safety() const { return !std::isnan(safety_distance) || !std::isnan(safety_max_distance); }
 };
 
 struct RunRecord {

@@ -57,6 +57,7 @@ class Glider final : public Vehicle {
   std::vector<std::string> measurement_names() const override {
     return {"range", "depth", "roll", "pitch", "yaw", "v1", "v2", "v3", "w1", "w2", "w3"};
   }
+  Eigen::Index range_measurement() const override { return 0; }
 
   // hold(u) with u = [m0, r_p1, delta] (the commands, with slew limits on); rhs =
   // glider_derivative at the held (or the actual) inputs, plus the actuator servos; no events;

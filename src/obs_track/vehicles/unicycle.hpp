@@ -89,6 +89,7 @@ class Unicycle final : public Vehicle {
   std::vector<std::string> state_names() const override { return {"x", "y", "psi", "v"}; }
   std::vector<std::string> input_names() const override { return {"u1", "u2"}; }
   std::vector<std::string> measurement_names() const override { return {"range", "psi", "v"}; }
+  Eigen::Index range_measurement() const override { return 0; }
 
   std::unique_ptr<Plant> make_plant() const override;
 

@@ -56,6 +56,9 @@ class Vehicle {
   virtual std::vector<std::string> state_names() const = 0;  // plant state, absolute position
   virtual std::vector<std::string> input_names() const = 0;
   virtual std::vector<std::string> measurement_names() const = 0;
+  // Which measurement is the range to the target (its name is "range"): the loop's true range
+  // and the range-only scores read it there. Declared by every vehicle, not assumed first.
+  virtual Eigen::Index range_measurement() const = 0;
 
   virtual std::unique_ptr<Plant> make_plant() const = 0;
 

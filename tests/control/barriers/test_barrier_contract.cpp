@@ -39,6 +39,21 @@ const std::vector<VehicleFixture>& vehicle_fixtures() { return test::registered_
 
 using test::BarrierFixture;
 
+// Whether the vehicle offers what the barrier needs (its Part::capabilities, the barrier part's
+// `needs`): a pair that cannot be built is reported as skipped, not checked.
+bool supported(const std::string& vehicle, const std::string& barrier) {
+  for (const VehicleKind v : kVehicleKinds) {
+    if (vehicle != to_string(v)) continue;
+    for (const BarrierKind b : kBarrierKinds) {
+      if (barrier != to_string(b)) continue;
+      return visit_vehicle(v, [&]<class Part>(Part) {
+        return visit_barrier(b, [&]<class Barrier>(Barrier) { return has(Part::capabilities, Barrier::needs); });
+      });
+    }
+  }
+  return true;
+}
+
 // Every barrier's fixture, registered beside its own tests (tests/support/barrier_fixture.hpp).
 const std::vector<BarrierFixture>& barrier_fixtures() { return test::registered_barrier_fixtures(); }
 
@@ -104,6 +119,10 @@ TEST_CASE("barrier contract: every vehicle x barrier pair", "[barriers][contract
   for (const VehicleFixture& v : vehicle_fixtures()) {
     for (const BarrierFixture& b : barrier_fixtures()) {
       DYNAMIC_SECTION("vehicle " << v.name << ", barrier " << b.name << " #" << ++pair) {
+        if (!supported(v.name, b.name)) {
+          WARN("skipped: vehicle " << v.name << " lacks what barrier " << b.name << " needs");
+          continue;
+        }
         const std::unique_ptr<Barrier> barrier = b.make(v, BarrierSoftness{});
         REQUIRE(std::string(barrier->name()) == b.name);
         test::RandomPoints rng(1234);
@@ -144,6 +163,10 @@ TEST_CASE("barrier contract: the report is the condition at the applied input, a
     for (const BarrierFixture& b : barrier_fixtures()) {
       for (const bool soft : {false, true}) {
         DYNAMIC_SECTION("vehicle " << v.name << ", barrier " << b.name << (soft ? " (soft)" : " (hard)") << " #" << ++pair) {
+          if (!supported(v.name, b.name)) {
+            WARN("skipped: vehicle " << v.name << " lacks what barrier " << b.name << " needs");
+            continue;
+          }
           // Class-K terms on, as in a run: a margin and rates that make the barrier bind.
           BarrierList list;
           list.push_back(b.binding(v, BarrierSoftness{soft, 10.0}));

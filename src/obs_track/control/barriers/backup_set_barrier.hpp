@@ -83,7 +83,7 @@ class BackupSetBarrier final : public Barrier {
   BackupSetBarrier(const BackupSetSettings& settings, BarrierSoftness softness);
   const char* name() const override { return "backup_set"; }
   BarrierCondition condition(const BarrierContext& context) const override;
-  bool safety() const override { return true; }
+  RangeBound range_bound() const override { return RangeBound::lower; }
   double safety_distance() const override { return s_.distance; }
   double value(const BarrierContext& context) const override;
   bool linearised() const override { return s_.condition == BackupCondition::sampled; }

@@ -39,7 +39,7 @@ struct BackupSetBarrierPart {
       "safety kept by a backup controller: h_b = least range of a rollout of the vehicle's backup law "
       "(and of its straight-line tail beyond the horizon) - distance >= 0; first order: h_b' + gain h_b >= 0, "
       "h_b' by central differences of rollouts";
-  static constexpr bool safety = true;
+  static constexpr RangeBound range_bound = RangeBound::lower;
   static constexpr VehicleCapability needs = VehicleCapability::backup_model;
 
   template <class Keys>

@@ -26,6 +26,13 @@ BarrierSoftness softness_of(const Params& p) {
   return {p.soft, p.penalty};
 }
 
+// Which bound on the distance to the target a safety barrier keeps: none (an observability
+// barrier), from below (min_range, stopping_distance, backup_set: the range at least its
+// distance) or from above (the range at most its distance: a modem's reach, a tether). Safety
+// barriers outrank the observability ones (the filter gives those up first), and the run's
+// statistics count the samples whose true range broke each kind of bound.
+enum class RangeBound { none, lower, upper };
+
 // What a vehicle (or its estimator) may offer beyond the interface every vehicle implements; a
 // barrier that needs one names it (Part::needs) and a scenario enabling it on a vehicle without
 // it is refused at the key (io/scenario_schema.cpp), before a run starts.
@@ -85,15 +92,18 @@ void declare_softness(Keys& keys, Params& p) {
 }
 
 // The keys every safety barrier on a distance bound shares (min_range, stopping_distance,
-// backup_set, max_range): on or off, the distance, the sampled-data buffer and the estimate's
-// sigmas.
+// backup_set, max_range): on or off, the distance, the sampled-data buffer (added to a lower
+// bound, taken off an upper one) and the estimate's sigmas.
 template <class Keys, class Params>
-void declare_safety_distance(Keys& keys, Params& p, const char* meaning = "least distance to the target on the filter's position") {
+void declare_safety_distance(Keys& keys, Params& p,
+                             const char* meaning = "least distance to the target on the filter's position",
+                             bool upper_bound = false) {
   using namespace barrier_bounds;
   keys.boolean("enabled", p.enabled, "enforce this barrier");
   keys.real("distance", p.distance, kDistance, "m", meaning);
   keys.real("buffer", p.buffer, KeyRange::non_negative.at_most(1e4, "m: as the distance"), "m",
-            "added to distance in the condition only: the sampled-data margin");
+            upper_bound ? "taken off distance in the condition only: the sampled-data margin"
+                        : "added to distance in the condition only: the sampled-data margin");
   keys.real("estimate_sigmas", p.estimate_sigmas,
             KeyRange::non_negative.at_most(100.0, "standard deviations: 100 sigma excludes everything"), "-",
             "k: the buffer grows by k EKF position standard deviations, k sqrt(lambda_max(P_pos))");

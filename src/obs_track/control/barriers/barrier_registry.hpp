@@ -84,11 +84,13 @@ constexpr decltype(auto) visit_barrier(BarrierKind kind, F&& f) {
   __builtin_unreachable();  // the cases are generated from the one list above
 }
 
-// A safety barrier (a bound on the distance to the target) outranks the observability ones:
-// the filter gives those up first when it cannot hold every hard one.
-constexpr bool is_safety(BarrierKind kind) {
-  return visit_barrier(kind, []<class Part>(Part) { return Part::safety; });
+// The bound a barrier keeps on the distance to the target (RangeBound::none: an observability
+// barrier). A safety barrier outranks the observability ones: the filter gives those up first
+// when it cannot hold every hard one.
+constexpr RangeBound range_bound_of(BarrierKind kind) {
+  return visit_barrier(kind, []<class Part>(Part) { return Part::range_bound; });
 }
+constexpr bool is_safety(BarrierKind kind) { return range_bound_of(kind) != RangeBound::none; }
 
 constexpr bool any_enabled(const BarrierParams& b) {
   bool any = false;

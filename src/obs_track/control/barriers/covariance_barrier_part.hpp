@@ -18,7 +18,7 @@ struct CovarianceBarrierPart {
   using Params = CovarianceBarrierParams;
   static constexpr const char* description =
       "h = trace_max - trace(P_pos) of the EKF, exponential CBF on the continuous Riccati equation";
-  static constexpr bool safety = false;
+  static constexpr RangeBound range_bound = RangeBound::none;
   static constexpr VehicleCapability needs = VehicleCapability::covariance_model;
 
   template <class Keys>

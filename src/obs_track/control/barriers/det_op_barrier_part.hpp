@@ -32,7 +32,7 @@ struct DetOpBarrierPart {
   using Params = DetOpBarrierParams;
   static constexpr const char* description =
       "the paper's h = B - margin, B = det(O_p)^2 (Eq. 16), first order: dh/dt + gamma h >= 0";
-  static constexpr bool safety = false;
+  static constexpr RangeBound range_bound = RangeBound::none;
   static constexpr VehicleCapability needs = VehicleCapability::none;
 
   template <class Keys>

@@ -17,7 +17,7 @@ struct InverseConditionBarrierPart {
   using Params = InverseConditionBarrierParams;
   static constexpr const char* description =
       "h = sigma_min/sigma_max of O_p - threshold (paper Sec. IV-E), first order with gamma";
-  static constexpr bool safety = false;
+  static constexpr RangeBound range_bound = RangeBound::none;
   static constexpr VehicleCapability needs = VehicleCapability::none;
 
   template <class Keys>

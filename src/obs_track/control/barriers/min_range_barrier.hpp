@@ -42,7 +42,7 @@ class MinRangeBarrier final : public Barrier {
       : Barrier(softness), distance_(distance), buffer_(buffer), rate_(rate), estimate_sigmas_(estimate_sigmas) {}
   const char* name() const override { return "min_range"; }
   BarrierCondition condition(const BarrierContext& context) const override;
-  bool safety() const override { return true; }
+  RangeBound range_bound() const override { return RangeBound::lower; }
   double safety_distance() const override { return distance_; }
 
  private:

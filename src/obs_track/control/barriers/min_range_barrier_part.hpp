@@ -20,7 +20,7 @@ struct MinRangeBarrierPart {
   using Params = MinRangeBarrierParams;
   static constexpr const char* description =
       "safety: h = range^2 - distance^2 >= 0, exponential CBF (relative degree 2)";
-  static constexpr bool safety = true;
+  static constexpr RangeBound range_bound = RangeBound::lower;
   static constexpr VehicleCapability needs = VehicleCapability::none;
 
   template <class Keys>

@@ -44,7 +44,7 @@ class StoppingDistanceBarrier final : public Barrier {
         speed_margin_(speed_margin) {}
   const char* name() const override { return "stopping_distance"; }
   BarrierCondition condition(const BarrierContext& context) const override;
-  bool safety() const override { return true; }
+  RangeBound range_bound() const override { return RangeBound::lower; }
   double safety_distance() const override { return distance_; }
 
  private:

@@ -26,7 +26,7 @@ struct StoppingDistanceBarrierPart {
   static constexpr const char* description =
       "safety that sees the braking limit: h = range - distance - max(0, v_c)^2 / (2 a_b) >= 0, v_c the "
       "closing speed, a_b the vehicle's braking deceleration; first order: h' + gain h >= 0";
-  static constexpr bool safety = true;
+  static constexpr RangeBound range_bound = RangeBound::lower;
   static constexpr VehicleCapability needs = VehicleCapability::braking_deceleration;
 
   template <class Keys>

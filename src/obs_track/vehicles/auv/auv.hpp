@@ -43,6 +43,7 @@ class Auv final : public Vehicle {
   std::vector<std::string> state_names() const override { return {"x", "y", "z", "psi", "v"}; }
   std::vector<std::string> input_names() const override { return {"a", "r", "w"}; }
   std::vector<std::string> measurement_names() const override { return {"range", "depth", "psi", "v"}; }
+  Eigen::Index range_measurement() const override { return 0; }
 
   std::unique_ptr<Plant> make_plant() const override;
 
