@@ -15,6 +15,7 @@
 #include "obs_track/control/barriers/covariance_barrier_part.hpp"
 #include "obs_track/control/barriers/det_op_barrier_part.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
+#include "obs_track/control/barriers/max_range_barrier_part.hpp"
 #include "obs_track/control/barriers/min_range_barrier_part.hpp"
 #include "obs_track/control/barriers/stopping_distance_barrier_part.hpp"
 
@@ -27,7 +28,8 @@
   X(covariance, CovarianceBarrierPart)              \
   X(min_range, MinRangeBarrierPart)                 \
   X(stopping_distance, StoppingDistanceBarrierPart) \
-  X(backup_set, BackupSetBarrierPart)
+  X(backup_set, BackupSetBarrierPart)               \
+  X(max_range, MaxRangeBarrierPart)
 
 namespace obs_track {
 
