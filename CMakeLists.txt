@@ -51,14 +51,13 @@ if(OBS_TRACK_TOP_LEVEL)
   target_compile_options(obs_track PRIVATE -Wall -Wextra -Wpedantic)
 endif()
 
-# Installed in the usual places: the program, its configs and bundled scenarios, the plot and
-# cluster scripts, and the documentation (docs/guide/installing.md).
+# Installed in the usual places: the program, its configs and bundled scenarios, the cluster
+# script, and the documentation (docs/guide/installing.md); the Python package (readers,
+# figures, the simulator's bindings) by python/CMakeLists.txt.
 include(GNUInstallDirs)
 install(TARGETS obs_track RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scenarios configs DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track)
-install(PROGRAMS scripts/plot-paths.sh scripts/plot-sweep.sh scripts/sweep-slurm.sh
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track/scripts)
-install(FILES scripts/gnuplot-common.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track/scripts)
+install(PROGRAMS scripts/sweep-slurm.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track/scripts)
 install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs PATTERN "src" EXCLUDE PATTERN "data" EXCLUDE)
 
@@ -70,7 +69,8 @@ set(CPACK_PACKAGE_CONTACT "obs_track developers <obs_track@localhost>")
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "obs_track developers <obs_track@localhost>")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
+# The Python package's readers and figures (python3 -m obs_track.plot) use these.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy, python3-pandas, python3-matplotlib, python3-yaml")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_GENERATOR DEB)
@@ -84,3 +84,5 @@ endif()
 if(OBS_TRACK_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+add_subdirectory(python)

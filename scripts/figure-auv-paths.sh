@@ -13,7 +13,8 @@ trap 'rm -rf "$work"' EXIT
 "$bin" run "$root/scenarios/auv/output_nocbf.yaml" --seed 2 -o "$work/output_2" >/dev/null
 "$bin" run "$root/scenarios/auv/output_nocbf.yaml" --seed 2 --set controller.one_step_mpc.depth_offset=3 \
   -o "$work/output_2_deep" >/dev/null
-"$root/scripts/plot-paths.sh" -o "$out" -t "AUV, no CBF: x-y paths" \
+python=/usr/bin/python3; [ -x "$python" ] || python=python3  # Debian's, with python3-matplotlib
+PYTHONPATH="$root/python" "$python" -m obs_track.plot paths -o "$out" -t "AUV, no CBF" \
   "$work/state_1=state feedback, seed 1" "$work/output_1=output feedback, seed 1" \
   "$work/output_2=output feedback, seed 2" "$work/output_2_deep=output feedback, seed 2, depth_offset 3 m"
 rm -f "$out.svg"  # the page shows the PNG

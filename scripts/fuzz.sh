@@ -13,8 +13,9 @@ seconds="${1:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${OBS_TRACK_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 fuzzers="${FUZZERS:-scenario sweep}"
+command -v clang++ >/dev/null || { echo "fuzz: needs clang (scripts/setup.sh --with fuzz)" >&2; exit 1; }
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DOBS_TRACK_BUILD_TESTS=OFF -DOBS_TRACK_BUILD_FUZZERS=ON >/dev/null
+  -DOBS_TRACK_BUILD_TESTS=OFF -DOBS_TRACK_BUILD_FUZZERS=ON -DOBS_TRACK_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" --target scenario_loader_fuzzer sweep_file_fuzzer -j "$(nproc)"
 
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1"

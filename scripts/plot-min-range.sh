@@ -5,57 +5,57 @@
 # (x_r, y_r) with the bound drawn (for the glider the 3D bound's horizontal circle: the path may
 # cross it while passing above or below); bottom: the true 3D distance over time with the bound.
 # Usage: plot-min-range.sh OBS_TRACK [OUT]   (OUT default: docs/min_range_paths; writes OUT.png)
+# Drawn by matplotlib with the conventions of python3 -m obs_track.plot (python/obs_track/plot.py).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-. "$root/scripts/gnuplot-common.sh"
 [ $# -ge 1 ] || { echo "usage: $0 OBS_TRACK [OUT]" >&2; exit 2; }
 bin="$1"; out="${2:-$root/docs/min_range_paths}"
-gnuplot_text_ok "$out"
+python=/usr/bin/python3; [ -x "$python" ] || python=python3  # Debian's, with python3-matplotlib
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-for run in unicycle_exponential_state unicycle_stopping_state unicycle_backup_state unicycle_backup_sampled_state \
-           glider_exponential_state glider_stopping_state glider_backup_state glider_backup_sampled_state; do
-  "$bin" run "$root/scenarios/studies/min_range/$run.yaml" --seed 1 -o "$work/$run" >/dev/null
+runs=(exponential stopping backup backup_sampled)
+for vehicle in unicycle glider; do
+  for form in "${runs[@]}"; do
+    "$bin" run "$root/scenarios/studies/min_range/${vehicle}_${form}_state.yaml" --seed 1 -o "$work/${vehicle}_$form" >/dev/null
+  done
 done
-{
-  gnuplot_output png 1200 900 "$out.png"
-  cat <<GP
-set datafile separator ','
-set multiplot layout 2,2 title 'Minimum range, seed 1, state feedback: exponential min_range (blue), stopping_distance (red), backup_set (green), backup_set sampled (purple)'
-set parametric
-set trange [0:2*pi]
-set size ratio -1
-set xlabel 'x_r (m)'; set ylabel 'y_r (m)'
-set key top right
-set title 'unicycle: path relative to the target, bound 0.3 m'
-plot '$(gq "$work/unicycle_exponential_state/timeseries.csv")' using (column('x_r')):(column('y_r')) with lines lc rgb '#1f77b4' title 'min_range', \\
-     '$(gq "$work/unicycle_stopping_state/timeseries.csv")' using (column('x_r')):(column('y_r')) with lines lc rgb '#d62728' title 'stopping_distance', \\
-     '$(gq "$work/unicycle_backup_state/timeseries.csv")' using (column('x_r')):(column('y_r')) with lines lc rgb '#2ca02c' title 'backup_set', \\
-     '$(gq "$work/unicycle_backup_sampled_state/timeseries.csv")' using (column('x_r')):(column('y_r')) with lines lc rgb '#9467bd' title 'backup_set sampled', \\
-     0.3*cos(t), 0.3*sin(t) with lines lc rgb 'black' dt 2 lw 2 title 'bound'
-set title 'glider: horizontal path relative to the target, 3D bound 0.8 m'
-plot '$(gq "$work/glider_exponential_state/timeseries.csv")' using (column('x_r')):(column('y_r')) with lines lc rgb '#1f77b4' title 'min_range', \\
-     '$(gq "$work/glider_stopping_state/timeseries.csv")' using (column('x_r')):(column('y_r')) with lines lc rgb '#d62728' title 'stopping_distance', \\
-     '$(gq "$work/glider_backup_state/timeseries.csv")' using (column('x_r')):(column('y_r')) with lines lc rgb '#2ca02c' title 'backup_set', \\
-     '$(gq "$work/glider_backup_sampled_state/timeseries.csv")' using (column('x_r')):(column('y_r')) with lines lc rgb '#9467bd' title 'backup_set sampled', \\
-     0.8*cos(t), 0.8*sin(t) with lines lc rgb 'black' dt 2 lw 2 title 'bound'
-unset parametric
-set size noratio
-set xlabel 't (s)'; set ylabel 'true distance (m)'
-set title 'unicycle: true distance to the target'
-set yrange [0:1.5]
-plot '$(gq "$work/unicycle_exponential_state/timeseries.csv")' using 1:(column('track_err')) with lines lc rgb '#1f77b4' title 'min_range', \\
-     '$(gq "$work/unicycle_stopping_state/timeseries.csv")' using 1:(column('track_err')) with lines lc rgb '#d62728' title 'stopping_distance', \\
-     '$(gq "$work/unicycle_backup_state/timeseries.csv")' using 1:(column('track_err')) with lines lc rgb '#2ca02c' title 'backup_set', \\
-     '$(gq "$work/unicycle_backup_sampled_state/timeseries.csv")' using 1:(column('track_err')) with lines lc rgb '#9467bd' title 'backup_set sampled', \\
-     0.3 with lines lc rgb 'black' dt 2 lw 2 title 'bound'
-set title 'glider: true 3D distance to the target'
-set yrange [0:5]
-plot '$(gq "$work/glider_exponential_state/timeseries.csv")' using 1:(sqrt(column('track_err')**2 + (column('z') - 3)**2)) with lines lc rgb '#1f77b4' title 'min_range', \\
-     '$(gq "$work/glider_stopping_state/timeseries.csv")' using 1:(sqrt(column('track_err')**2 + (column('z') - 3)**2)) with lines lc rgb '#d62728' title 'stopping_distance', \\
-     '$(gq "$work/glider_backup_state/timeseries.csv")' using 1:(sqrt(column('track_err')**2 + (column('z') - 3)**2)) with lines lc rgb '#2ca02c' title 'backup_set', \\
-     '$(gq "$work/glider_backup_sampled_state/timeseries.csv")' using 1:(sqrt(column('track_err')**2 + (column('z') - 3)**2)) with lines lc rgb '#9467bd' title 'backup_set sampled', \\
-     0.8 with lines lc rgb 'black' dt 2 lw 2 title 'bound'
-unset multiplot
-GP
-} | gnuplot
+PYTHONPATH="$root/python" "$python" - "$work" "$out" <<'PY'
+import sys
+import numpy as np
+import obs_track
+from obs_track import plot
+
+work, out = sys.argv[1], sys.argv[2]
+plt = plot._pyplot()
+forms = [("exponential", "min_range"), ("stopping", "stopping_distance"), ("backup", "backup_set"),
+         ("backup_sampled", "backup_set sampled")]
+fig, axes = plt.subplots(2, 2, figsize=(11, 9.5))
+for col, (vehicle, bound, depth) in enumerate([("unicycle", 0.3, None), ("glider", 0.8, 3.0)]):
+    top, bottom = axes[0][col], axes[1][col]
+    circle = np.linspace(0, 2 * np.pi, 200)
+    for i, (form, name) in enumerate(forms):
+        ts = obs_track.load_run(f"{work}/{vehicle}_{form}").timeseries
+        colour = plot.SERIES_COLOURS[i]
+        top.plot(ts["x_r"], ts["y_r"], color=colour, lw=1.2, label=name, zorder=3 + i)
+        top.scatter([ts["x_r"].iloc[0]], [ts["y_r"].iloc[0]], marker="o", s=30, facecolor="white",
+                    edgecolor=colour, lw=1.5, zorder=10)
+        plot._arrows(top, ts["x_r"], ts["y_r"], colour, count=4, zorder=3 + i)
+        distance = ts["track_err"] if depth is None else np.hypot(ts["track_err"], ts["z"] - depth)
+        bottom.plot(ts["t"], distance, color=colour, lw=1.2, zorder=3 + i)
+    top.plot(bound * np.cos(circle), bound * np.sin(circle), color=plot.BLACK, ls="--", lw=1.5, label="bound", zorder=20)
+    bottom.axhline(bound, color=plot.BLACK, ls="--", lw=1.5, zorder=20)
+    top.set_aspect("equal", adjustable="datalim")
+    top.set_xlabel(r"$x_r$ (m)")
+    top.set_ylabel(r"$y_r$ (m)")
+    top.set_title(f"{vehicle}: path relative to the target, bound {bound} m" +
+                  (" (3D; its horizontal circle)" if depth else ""))
+    bottom.set_xlabel("time t (s)")
+    bottom.set_ylabel("true 3D distance to the target (m)" if depth else "true distance to the target (m)")
+    bottom.set_ylim(0, 5 if depth else 1.5)
+    bottom.set_title(f"{vehicle}: true distance to the target")
+handles, labels = axes[0][0].get_legend_handles_labels()
+fig.suptitle("Minimum range, seed 1, state feedback")
+fig.legend(handles, labels, loc="lower center", ncol=len(handles), frameon=False)
+fig.tight_layout(rect=(0, 0.04, 1, 0.97))
+print("wrote " + ", ".join(plot.save(fig, out, ["png"])))
+PY

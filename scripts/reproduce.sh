@@ -25,6 +25,12 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OBS_TRACK_BUILD_DIR:-$root/build}/obs_track"
 res="$root/results"
 mkdir -p "$res"
+# The figures: python3 -m obs_track.plot (matplotlib; docs/guide/figures.md), from the package's
+# source (python/; the figures need no compiled part), under Debian's python3, whose
+# python3-matplotlib scripts/setup.sh installs.
+python="${OBS_TRACK_PYTHON:-python3}"
+[ -x /usr/bin/python3 ] && [ -z "${OBS_TRACK_PYTHON:-}" ] && python=/usr/bin/python3
+plot() { PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}" "$python" -m obs_track.plot "$@"; }
 cd "$root"
 started="$(date -u '+%Y-%m-%d %H:%M UTC')"
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
@@ -60,15 +66,15 @@ table() {
     "$bin" run "$s" -o "$res/runs/$name/$case_name" >/dev/null || continue
     specs+=("$res/runs/$name/$case_name=$(case_label "$case_name")")
   done
-  "$root/scripts/plot-paths.sh" -o "$res/$name" -t "$title (seed 1)" "${specs[@]}"
+  plot paths -o "$res/$name" -t "$title (seed 1)" "${specs[@]}"
 }
 
 table table1 scenarios/paper/table1 "Unicycle tracking a figure-8 target"
-table table2 scenarios/paper/table2 "Gliding robotic fish tracking a figure-8 target, x-y projection"
-table table2_brisk scenarios/paper/table2_brisk "Glider, brisk tracker variant, x-y projection"
-table table2_current_depth scenarios/paper/table2_current_depth "Glider, the paper's depth reference z_d = z, x-y projection"
+table table2 scenarios/paper/table2 "Gliding robotic fish tracking a figure-8 target"
+table table2_brisk scenarios/paper/table2_brisk "Glider, brisk tracker variant"
+table table2_current_depth scenarios/paper/table2_current_depth "Glider, the paper's depth reference z_d = z"
 # Beyond the paper: the 3D kinematic AUV's Table-I-style cases, with the claims carried to it (A1-A5).
-table auv scenarios/auv "AUV tracking a figure-8 target, x-y projection"
+table auv scenarios/auv "AUV tracking a figure-8 target"
 echo "== table3: the observability MPC against the CBF (unicycle and glider, output feedback)"
 t3=(scenarios/paper/table3/unicycle_optimize.yaml scenarios/paper/table3/unicycle_cbf.yaml
     scenarios/paper/table3/glider_optimize.yaml scenarios/paper/table3/glider_cbf.yaml)
@@ -78,9 +84,9 @@ t3=(scenarios/paper/table3/unicycle_optimize.yaml scenarios/paper/table3/unicycl
 for s in "${t3[@]}"; do
   "$bin" run "$s" -o "$res/runs/table3/$(basename "$s" .yaml)" >/dev/null || continue
 done
-"$root/scripts/plot-paths.sh" -o "$res/figure3" -t "Unicycle: observability MPC and CBF, output feedback (seed 1)" \
+plot paths -o "$res/figure3" -t "Unicycle: observability MPC and CBF, output feedback (seed 1)" \
   "$res/runs/table3/unicycle_optimize=observability MPC, output feedback" "$res/runs/table3/unicycle_cbf=output feedback, with barrier"
-"$root/scripts/plot-paths.sh" -o "$res/figure4" -t "Glider: observability MPC and CBF, output feedback, x-y projection (seed 1)" \
+plot paths -o "$res/figure4" -t "Glider: observability MPC and CBF, output feedback (seed 1)" \
   "$res/runs/table3/glider_optimize=observability MPC, output feedback" "$res/runs/table3/glider_cbf=output feedback, with barrier"
 
 for ext in png svg; do
@@ -96,7 +102,7 @@ sweep() { rm -rf "$2"; "$bin" sweep "$1" -o "$2" || [ $? -eq 3 ]; }
 echo "== the observability MPC's weight beta, swept (scenarios/studies/)"
 for v in unicycle glider; do
   sweep "scenarios/studies/beta_sweep_$v.yaml" "$res/beta_sweep_$v"
-  "$root/scripts/plot-sweep.sh" -o "$res/beta_sweep_$v" -x controller.observability_mpc.beta \
+  plot sweep -o "$res/beta_sweep_$v" -x controller.observability_mpc.beta \
     -m track_err_mean_m,track_err_max_m,est_err_mean_m,obs_score_s \
     -t "$v, observability MPC, output feedback: the weight beta, 20 seeds per value" "$res/beta_sweep_$v"
 done
@@ -104,7 +110,7 @@ done
 study_lines="no barrier,barrier γ=0.02,barrier γ=0.1,barrier γ=0.5,barrier γ=1,barrier γ=5"
 echo "== study: range noise x barrier gain, unicycle, output feedback (scenarios/studies/)"
 sweep scenarios/studies/unicycle_noise_gain.yaml "$res/study_noise_gain"
-"$root/scripts/plot-sweep.sh" -o "$res/study_noise_gain" -l -x noise.range_std -f 'track_err_max_m>5' \
+plot sweep -o "$res/study_noise_gain" -l -x noise.range_std -f 'track_err_max_m>5' \
   -m track_err_mean_m,est_err_mean_m,obs_score_s -k "$study_lines" \
   -t "Unicycle, output feedback: range noise x barrier gain, 50 seeds per point" "$res/study_noise_gain"
 echo "== barriers: each observability barrier alone and with min_range (unicycle, output feedback, issue 7)"
@@ -141,13 +147,13 @@ for b in det_op det_op_min_range inverse_condition; do
   "$bin" run "scenarios/studies/barriers/$b.yaml" -o "$res/runs/barriers/$b" >/dev/null || continue
   specs+=("$res/runs/barriers/$b=$(barrier_label "$b")")
 done
-"$root/scripts/plot-paths.sh" -o "$res/figure5" -t "Unicycle, output feedback: barriers (seed 1)" "${specs[@]}"
+plot paths -o "$res/figure5" -t "Unicycle, output feedback: barriers (seed 1)" "${specs[@]}"
 specs=()
 for b in det_op det_op_min_range covariance min_range; do
   "$bin" run "scenarios/studies/barriers/glider_$b.yaml" -o "$res/runs/barriers/glider_$b" >/dev/null || continue
   specs+=("$res/runs/barriers/glider_$b=$(barrier_label "$b")")
 done
-"$root/scripts/plot-paths.sh" -o "$res/figure6" -t "Glider, output feedback, target at 3 m depth: barriers (seed 1, x-y)" "${specs[@]}"
+plot paths -o "$res/figure6" -t "Glider, output feedback, target at 3 m depth: barriers (seed 1)" "${specs[@]}"
 
 echo "== the glider against the paper's text (issue 16): Table II in the runaway setting, both depth references and barrier inputs"
 runaway=(scenarios/paper/table2_runaway/{state_nocbf,output_nocbf,state_cbf,output_cbf}.yaml)
@@ -172,9 +178,12 @@ sweep scenarios/studies/glider_runaway_turn_rate.yaml "$res/glider_runaway_turn_
 "$root/scripts/glider-runaway-table.sh" "$res/glider_runaway_turn_rate/runs.csv" > "$res/glider_runaway_turn_rate_table.md"
 "$bin" run scenarios/paper/table2_runaway/output_nocbf.yaml --set noise.seed=7 -o "$res/runs/glider_runaway/nocbf" >/dev/null
 "$bin" run scenarios/paper/table2_runaway/output_cbf.yaml --set noise.seed=7 -o "$res/runs/glider_runaway/cbf" >/dev/null
-"$root/scripts/plot-glider-runaway.sh" -o "$res/glider_runaway_figure" \
+# Beside the paths, both runs' estimation error over time with the paper's max and mean of its
+# failed column (Table II, output feedback, no barrier: 22.2 m and 9.94 m).
+plot paths -o "$res/glider_runaway_figure" \
   -t "Glider, output feedback, 3 m initial estimation error, range noise 0.5 m (seed 7)" \
-  "$res/runs/glider_runaway/nocbf" "$res/runs/glider_runaway/cbf"
+  --series est_err --ref "22.2=paper, failed column: max (22.2 m)" --ref "9.94=paper, failed column: mean (9.94 m)" \
+  "$res/runs/glider_runaway/nocbf=output feedback, no barrier" "$res/runs/glider_runaway/cbf=output feedback, with the barrier (same seed)"
 
 
 echo "== bench: the paper's cases (5 runs each, one thread)"

@@ -3,8 +3,10 @@
 # guides cannot rot (ctest: docs_shell_blocks). A block fenced with ```sh is run; ```console,
 # ```text and the others are shown only. The blocks of one file run in order in one bash (a later
 # block may read what an earlier one wrote), with `set -euo pipefail`, in a fresh directory where
-# build/obs_track is the obs_track under test and scenarios/, scripts/ and configs/ are the
-# repository's.
+# build/obs_track is the obs_track under test, build/python its Python package (when the build
+# has one) and scenarios/, scripts/ and configs/ are the repository's. `python3` in a block is the
+# interpreter the package was built for (build/python/bin/python3: Debian's, whose numpy, pandas
+# and matplotlib the package uses), as it is on a Debian machine.
 # Usage: run-doc-blocks.sh OBS_TRACK_BINARY FILE.md...
 set -euo pipefail
 [ $# -ge 2 ] || { echo "usage: $0 OBS_TRACK_BINARY FILE.md..." >&2; exit 2; }
@@ -14,6 +16,8 @@ shift
 [ -x "$bin" ] || { echo "$0: $bin: not an executable" >&2; exit 2; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+python_bin=""
+[ -x "$(dirname "$bin")/python/bin/python3" ] && python_bin="$(dirname "$bin")/python/bin"
 status=0
 index=0
 for doc in "$@"; do
@@ -22,6 +26,7 @@ for doc in "$@"; do
   dir="$work/$index-$(basename "$doc" .md)"
   mkdir -p "$dir/build"
   ln -s "$bin" "$dir/build/obs_track"
+  [ -d "$(dirname "$bin")/python/obs_track" ] && ln -s "$(dirname "$bin")/python" "$dir/build/python"
   for d in scenarios scripts configs; do ln -s "$root/$d" "$dir/$d"; done
   # The script: every ```sh block, each preceded by an echo of where it starts.
   awk -v doc="$doc" '
@@ -30,7 +35,7 @@ for doc in "$@"; do
     inside { print }
   ' "$doc" > "$dir/blocks.sh"
   blocks=$(grep -c '^echo "== ' "$dir/blocks.sh" || true)
-  if ! (cd "$dir" && bash -euo pipefail blocks.sh > "$dir/log" 2>&1); then
+  if ! (cd "$dir" && PATH="$python_bin${python_bin:+:}$PATH" bash -euo pipefail blocks.sh > "$dir/log" 2>&1); then
     echo "FAIL: $doc: a shell block failed; its output:" >&2
     tail -n 30 "$dir/log" >&2
     status=1

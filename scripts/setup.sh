@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# Installs the Debian packages obs_track needs, if any is missing. Idempotent; works as root
-# or through sudo.
+# Installs the Debian packages obs_track needs to build, run and test, if any is missing; with
+# --with EXTRA, also an extra's (repeatable):
+#   --with slurm   munge and Slurm's daemons, for the test of scripts/sweep-slurm.sh under a real
+#                  single-node Slurm (ctest: slurm_job_array; without them it says "skipped: needs slurm")
+#   --with fuzz    clang and its runtimes, for scripts/fuzz.sh (libFuzzer, ASan, UBSan)
+# Idempotent; works as root or through sudo. apt waits for a lock another process holds (up to
+# 10 minutes) instead of failing.
+# Usage: scripts/setup.sh [--with slurm] [--with fuzz]
 set -euo pipefail
 
 packages=(
@@ -11,13 +17,28 @@ packages=(
   libcli11-dev           # command line
   catch2                 # tests
   libnlopt-cxx-dev       # nonlinear programs (MPC, glider barrier)
-  gnuplot-nox            # figures
   python3                # docs: results pages rendered from CSV, reference pages from the program (scripts/*.py)
+  python3-dev pybind11-dev  # the Python package's compiled simulator (python/, obs_track._core)
+  python3-numpy python3-pandas python3-yaml  # the Python package's readers (docs/guide/python.md)
+  python3-matplotlib     # figures (python3 -m obs_track.plot)
+  python3-pytest         # the Python package's tests
   file dpkg-dev          # the Debian package: CPack finds its library dependencies with file and dpkg-shlibdeps
-  munge slurmctld slurmd slurm-client  # the test of scripts/sweep-slurm.sh under a real single-node Slurm
-  clang                  # the fuzzer: libFuzzer is clang's (fuzz/, scripts/fuzz.sh)
-  libclang-rt-14-dev     # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz target
 )
+
+usage() { echo "usage: $0 [--with slurm] [--with fuzz]" >&2; exit 2; }
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --with)
+      [ $# -ge 2 ] || usage
+      case "$2" in
+        slurm) packages+=(munge slurmctld slurmd slurm-client) ;;
+        fuzz) packages+=(clang libclang-rt-14-dev) ;;  # libFuzzer, ASan and UBSan are clang's runtimes
+        *) echo "$0: --with $2: expected slurm or fuzz" >&2; exit 2 ;;
+      esac
+      shift 2 ;;
+    *) usage ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
@@ -37,5 +58,6 @@ else
   exit 1
 fi
 echo "setup: installing ${missing[*]}"
-"${sudo[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+apt=(apt-get -o DPkg::Lock::Timeout=600)
+"${sudo[@]}" "${apt[@]}" update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo[@]}" "${apt[@]}" install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Tests scripts/sweep-slurm.sh under a real Slurm: starts a throwaway single-node cluster from
-# Debian's packages (munge, slurmctld, slurmd; installed if missing, as root), submits a small
+# Debian's packages (munge, slurmctld, slurmd: scripts/setup.sh --with slurm), submits a small
 # sweep as a 3-task job array with its dependent collect, waits for them, checks that runs.csv
 # equals an unsharded sweep's (the clock-dependent columns aside), and stops the daemons. The daemons listen on
 # the loopback interface only (ports 6817/6818 unless SLURM_TEST_PORT is set).
 # Usage: scripts/test-slurm.sh [BUILD_DIR]
-# Exit 0 passed, 1 failed, 77 skipped (not root, or the packages cannot be had); ctest runs it
+# Exit 0 passed, 1 failed, 77 skipped (not root, or Slurm not installed); ctest runs it
 # as the test slurm_job_array.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -15,11 +15,10 @@ missing=()
 for p in munge slurmctld slurmd slurm-client; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Slurm is an extra of scripts/setup.sh (--with slurm): not installed, the test is skipped.
 if [ ${#missing[@]} -gt 0 ]; then
-  [ "$(id -u)" -eq 0 ] || { echo "test-slurm: skipped: needs root to install ${missing[*]}"; exit 77; }
-  apt-get update -qq || true
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null ||
-    { echo "test-slurm: skipped: cannot install ${missing[*]}"; exit 77; }
+  echo "test-slurm: skipped: needs slurm (${missing[*]}: scripts/setup.sh --with slurm)"
+  exit 77
 fi
 # slurmd runs jobs as their user and needs root for that.
 [ "$(id -u)" -eq 0 ] || { echo "test-slurm: skipped: slurmd needs root"; exit 77; }

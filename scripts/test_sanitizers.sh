@@ -9,7 +9,9 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${OBS_TRACK_ASAN_BUILD_DIR:-$root/build-asan}"
 flags="-O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DOBS_TRACK_BUILD_TESTS=ON \
+# The Python package stays out: its module would carry the sanitizers' runtime into a Python
+# that was not started with it (which ASan refuses); the Release suite tests it.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DOBS_TRACK_BUILD_TESTS=ON -DOBS_TRACK_BUILD_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build "$build" -j "$(nproc)"
 cd "$build"

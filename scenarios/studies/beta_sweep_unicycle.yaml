@@ -2,7 +2,7 @@
 # the observability metric -B), which the paper says must be tuned: the unicycle of Table III
 # under output feedback, 20 seeds per value, the same noise draws at every beta (paired).
 #   obs_track sweep scenarios/studies/beta_sweep_unicycle.yaml -o results/beta_sweep_unicycle
-#   scripts/plot-sweep.sh -o results/beta_sweep_unicycle -x controller.observability_mpc.beta results/beta_sweep_unicycle
+#   python3 -m obs_track.plot sweep -o results/beta_sweep_unicycle -x controller.observability_mpc.beta results/beta_sweep_unicycle
 sweep_version: 1
 name: beta_sweep_unicycle
 base: ../paper/table3/unicycle_optimize.yaml

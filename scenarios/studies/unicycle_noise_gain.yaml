@@ -3,7 +3,7 @@
 # feedback (the controllers see the EKF's estimate), every other setting at its default; the
 # EKF is told the true noise level (ekf.measurement_std follows noise.range_std).
 #   obs_track sweep scenarios/studies/unicycle_noise_gain.yaml -o results/study_noise_gain
-#   scripts/plot-sweep.sh -o results/study_noise_gain -l -x noise.range_std -f 'track_err_max_m>5' \
+#   python3 -m obs_track.plot sweep -o results/study_noise_gain -l -x noise.range_std -f 'track_err_max_m>5' \
 #     -m track_err_mean_m,est_err_mean_m,obs_score_s results/study_noise_gain   (reproduce.sh does both)
 sweep_version: 1
 name: unicycle_noise_gain

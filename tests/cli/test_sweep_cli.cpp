@@ -326,34 +326,7 @@ TEST_CASE("sweep bad input exits 2 with one-line errors and writes nothing", "[s
   fs::remove_all(dir);
 }
 
-TEST_CASE("the figure scripts draw a sweep and its paths to PNG and SVG", "[sweep_cli]") {
-  const fs::path dir = scratch("figures");
-  const fs::path file = sweep_file(dir, "1-2", 10, "  - noise.range_std: [0.1, 0.3]\n");
-  {  // with timeseries, for the paths
-    std::string text = slurp(file);
-    text.replace(text.find("timeseries: false"), 17, "timeseries: true");
-    std::ofstream(file) << text;
-  }
-  REQUIRE(cli("sweep " + file.string() + " -o " + (dir / "out").string()).code == 0);
-  const std::string src = std::string(OBS_TRACK_SOURCE_DIR);
-  const std::string out = (dir / "out").string();
-  const std::string sweep_plot = "'" + src + "/scripts/plot-sweep.sh' -o " + (dir / "s").string() +
-                                 " -l -x noise.range_std -f 'track_err_max_m>5' " + out + " >/dev/null 2>&1";
-  CHECK(std::system(sweep_plot.c_str()) == 0);
-  const std::string paths = "'" + src + "/scripts/plot-paths.sh' -o " + (dir / "p").string() + " -t test " + out +
-                            "/0000_type=none_range_std=0.1_seed=1 '" + out +
-                            "/0006_type=cbf_range_std=0.3_seed=1=with the barrier' >/dev/null 2>&1";
-  CHECK(std::system(paths.c_str()) == 0);
-  for (const char* f : {"s.png", "s.svg", "p.png", "p.svg"}) {
-    INFO(f);
-    CHECK(fs::file_size(dir / f) > 1000);
-  }
-  CHECK(slurp(dir / "p.png").substr(1, 3) == "PNG");
-  CHECK(slurp(dir / "p.svg").find("with the barrier") != std::string::npos);
-  // A bad option is an error, not a silent empty figure.
-  CHECK(std::system(("'" + src + "/scripts/plot-sweep.sh' -x no.such.key " + out + " >/dev/null 2>&1").c_str()) != 0);
-  fs::remove_all(dir);
-}
+// The figures of a sweep and of its runs (python3 -m obs_track.plot): python/tests/test_plot.py.
 
 TEST_CASE("sweep and collect have help", "[sweep_cli]") {
   for (const char* sub : {"sweep", "collect"}) {
