@@ -176,20 +176,22 @@ def target_depth(data):
     import numpy as np
     sc = data.scenario if isinstance(data.scenario, dict) else {}
     target = sc.get("target") or {}
-    kind = target.get("type")
-    params = target.get(kind) if isinstance(target.get(kind), dict) else {}
+    params = target.get(target.get("type")) if isinstance(target.get(target.get("type")), dict) else target
     t = data.timeseries["t"].to_numpy()
-    if kind == "recorded" and params.get("file"):
-        path = params["file"]
-        if not os.path.isabs(path):
-            path = os.path.join(os.path.dirname(str(sc.get("source_path", ""))), path)
-        try:
-            import pandas as pd
-            track = pd.read_csv(path, comment="#")
+    if target.get("type") == "recorded" and params.get("file"):
+        # The file is written relative to the original scenario's directory, which the resolved
+        # scenario does not record: tried as given and beside the run's directory.
+        for path in (params["file"], os.path.join(str(data.path), str(params["file"]))):
+            try:
+                import pandas as pd
+                track = pd.read_csv(path, comment="#")
+            except (OSError, ValueError):
+                continue
             if "z" in track.columns:
                 return np.interp(t, track["t"].to_numpy(float), track["z"].to_numpy(float))
-        except (OSError, ValueError, KeyError):
-            pass
+            break
+        else:
+            return None  # the track's file is not found: its depth is unknown
     depth = params.get("depth", target.get("depth"))
     if isinstance(depth, (int, float)):
         return np.full_like(t, float(depth))
@@ -244,14 +246,25 @@ def figure_paths(runs, title="", series=(), refs=()):
     """One panel per run: the x-y paths (shared axes, equal scale). 3D runs add a row with the
     depth against time (shared) and a row with the x-y-z view. ``series``: columns drawn over
     time for every run in one more panel, with horizontal reference lines ``refs``."""
+    import numpy as np
     plt = _pyplot()
     n = len(runs)
     any_3d = any(is_3d(d) for d, _ in runs)
     extra = 1 if series else 0
+    # The panels share their axes at equal scale: each is as tall as the data's extent needs.
+    xs, ys = [], []
+    for data, _ in runs:
+        ts = data.timeseries
+        xs += [ts["x"], ts["target_x"], ts["target_x"] + ts["est_x_r"]]
+        ys += [ts["y"], ts["target_y"], ts["target_y"] + ts["est_y_r"]]
+    xs, ys = np.concatenate([np.asarray(v, float) for v in xs]), np.concatenate([np.asarray(v, float) for v in ys])
+    width = max(np.nanmax(xs) - np.nanmin(xs), 1e-9)
+    ratio = min(max((np.nanmax(ys) - np.nanmin(ys)) / width, 0.35), 1.6)
     if any_3d:
         rows, cols = 3 + extra, n
-        fig = plt.figure(figsize=(4.2 * cols + (1.5 if extra and n < 2 else 0), 3.9 * rows))
-        gs = fig.add_gridspec(rows, cols, height_ratios=[1.25, 0.7, 1.15] + [0.8] * extra)
+        heights = [4.0 * ratio + 0.9, 2.6, 3.6] + [2.8] * extra
+        fig = plt.figure(figsize=(max(4.2 * cols, 7.5 if extra else 0), sum(heights) + 0.9))
+        gs = fig.add_gridspec(rows, cols, height_ratios=heights)
         xy = [fig.add_subplot(gs[0, 0])]
         xy += [fig.add_subplot(gs[0, i], sharex=xy[0], sharey=xy[0]) for i in range(1, n)]
         depth = [fig.add_subplot(gs[1, 0])]
@@ -260,8 +273,9 @@ def figure_paths(runs, title="", series=(), refs=()):
         extra_ax = fig.add_subplot(gs[3, :]) if extra else None
     else:
         rows, cols = _grid(n)
-        fig = plt.figure(figsize=(5.0 * cols, 4.6 * rows + 0.6 + (3.0 if extra else 0)))
-        gs = fig.add_gridspec(rows + extra, cols, height_ratios=[1.0] * rows + [0.7] * extra)
+        heights = [4.0 * ratio + 0.9] * rows + [2.8] * extra
+        fig = plt.figure(figsize=(max(5.0 * cols, 7.5 if extra else 0), sum(heights) + 0.9))
+        gs = fig.add_gridspec(rows + extra, cols, height_ratios=heights)
         xy = []
         for i in range(n):
             share = xy[0] if xy else None
@@ -275,7 +289,7 @@ def figure_paths(runs, title="", series=(), refs=()):
         h = _path_lines(ax, ts)
         handles = handles or h
         ax.set_title(label)
-        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_aspect("equal", adjustable="box")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
         if any_3d:
@@ -287,10 +301,9 @@ def figure_paths(runs, title="", series=(), refs=()):
     if title:
         fig.suptitle(title)
     labels = [h.get_label() for h in handles]
-    if any_3d:
-        labels = [l if l != "target" else "target (depth: from the scenario)" for l in labels]
     fig.legend(handles, labels, loc="lower center", ncol=len(handles), frameon=False, bbox_to_anchor=(0.5, 0.0))
-    fig.tight_layout(rect=(0, 0.04 if not extra else 0.03, 1, 0.97 if title else 1))
+    height = fig.get_size_inches()[1]
+    fig.tight_layout(rect=(0, 0.35 / height, 1, 1 - (0.45 / height if title else 0)))
     if extra_ax is not None:
         extra_ax.legend(loc="upper left", frameon=True, framealpha=0.9)
     return fig
@@ -447,7 +460,10 @@ def figure_sweep(directory, xkey=None, metrics=None, fraction=None, names=None, 
     xs_all = list(dict.fromkeys(agg[xkey].tolist()))
     categorical = not all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
                           for v in xs_all)
-    groups = list(agg.groupby(others, sort=False)) if others else [((), agg)]
+    if len(others) == 1:
+        groups = [((k,), g) for k, g in agg.groupby(others[0], sort=False)]
+    else:
+        groups = list(agg.groupby(others, sort=False)) if others else [((), agg)]
     series_names = []
     for key, _ in groups:
         key = key if isinstance(key, tuple) else (key,)
@@ -613,7 +629,7 @@ def figure_table(path, metrics=None, claims=None, names=None, title=""):
         rates = [claim_frame[c].sum() / n for c in claim_cols]
         ci = [wilson(int(claim_frame[c].sum()), n) for c in claim_cols]
         yc = np.arange(len(claim_cols))[::-1]
-        ax.hlines(yc, [c[0] for c in ci], [c[1] for c in ci], color=SKY, lw=5, zorder=2)
+        ax.hlines(yc, [c[0] for c in ci], [c[1] for c in ci], color=ORANGE, lw=5, zorder=2, alpha=0.6)
         ax.scatter(rates, yc, color=VERMILLION, marker="D", s=26, zorder=3, label="claim pass rate (Wilson 95 % CI)")
         ax.set_yticks(yc)
         ax.set_yticklabels(claim_cols)

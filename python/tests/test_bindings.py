@@ -75,7 +75,9 @@ def test_overrides_are_the_command_lines(tmp_path):
     path = scenario("scenarios/paper/table1/output_cbf.yaml")
     r = assert_same_as_cli(str(tmp_path), path, 2, ["noise.range_std=0.5", "filter.type=none"])
     as_dict = obs_track.run(path, seed=2, set={"noise.range_std": 0.5, "filter.type": "none"})
-    assert as_dict.summary == r.summary | {c: as_dict.summary[c] for c in CLOCK}
+    for c, v in r.summary.items():
+        if c not in CLOCK:
+            assert np.float64(v).tobytes() == np.float64(as_dict.summary[c]).tobytes(), c
     assert r.labels["filter"] == "none"
 
 
@@ -189,6 +191,16 @@ def test_run_many_checks_its_arguments():
     with pytest.raises(obs_track.BadInputError) as e:
         obs_track.run_many([path, path + ".missing"], seeds=1)
     assert ".missing" in str(e.value)
+
+
+def test_run_many_keeps_tables_work_limit(tmp_path):
+    path = scenario("scenarios/paper/table1/output_cbf.yaml")
+    code, err = cli_error("table", path, "--seeds", "1-1000", "--set", "simulation.duration=100000",
+                          "-o", str(tmp_path / "t.csv"))
+    assert code == 2 and err.startswith("obs_track table: 1000 runs of each of 1 scenario(s)")
+    with pytest.raises(obs_track.BadInputError) as e:
+        obs_track.run_many(path, seeds="1-1000", set={"simulation.duration": 100000})
+    assert str(e.value) == err
 
 
 def test_validate_reports_what_the_command_line_reports(tmp_path):

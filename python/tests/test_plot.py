@@ -59,7 +59,7 @@ def test_paths_3d_has_depth_and_xyz(small, tmp_path):
     check_files(out, must_contain=["depth against time", "x-y-z view", "depth z (m, down)", "x-y projection"])
     data = plot.load_runs([small["glider"]])[0][0]
     depth = plot.target_depth(data)
-    assert depth is not None and (depth == data.scenario["target"]["figure8"]["depth"]).all()
+    assert depth is not None and (depth == data.scenario["target"]["depth"]).all()
 
 
 def test_timeseries(small, tmp_path):

@@ -3,6 +3,8 @@
 // (docs/model/settings.md, "Output files"), prints the paper's table layout, and, when the four cases of a table are
 // given, the per-seed pass rates of the paper's claims.
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 #include <set>
@@ -21,6 +23,7 @@
 #include "obs_track/report/paper_values.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sweep/sweep_spec.hpp"
+#include "progress_line.hpp"
 #include "seed_range.hpp"
 
 namespace obs_track::cli {
@@ -233,7 +236,15 @@ int run(const TableOptions& o) {
       runs.back().noise.seed = seed;
     }
   }
-  const std::vector<BatchOutcome> outcomes = run_batch(runs, o.jobs);
+  // Progress on stderr as the sweep's (progress_line.hpp): on a terminal one line rewritten in
+  // place, otherwise (a log, a cluster job) a line every 5 s and one at the end.
+  std::vector<BatchOutcome> outcomes(runs.size());
+  ProgressLine progress("table", runs.size(), 0, ::isatty(STDERR_FILENO) == 1);
+  parallel_for(runs.size(), o.jobs, [&](std::size_t i) {
+    outcomes[i] = std::move(run_batch({runs[i]}, 1).front());  // one run, on this worker's thread
+    progress.run_finished(outcomes[i].metrics.has_value());
+  });
+  progress.finish();
 
   std::string csv = "scenario,seeds";
   for (const MetricColumn& c : metric_columns())
