@@ -4,7 +4,7 @@
 # ```text and the others are shown only. The blocks of one file run in order in one bash (a later
 # block may read what an earlier one wrote), with `set -euo pipefail`, in a fresh directory where
 # build/obs_track is the obs_track under test, build/python its Python package (when the build
-# has one) and scenarios/, scripts/ and configs/ are the repository's. `python3` in a block is the
+# has one) and scenarios/, scripts/, configs/ and docs/ are the repository's. `python3` in a block is the
 # interpreter the package was built for (build/python/bin/python3: Debian's, whose numpy, pandas
 # and matplotlib the package uses), as it is on a Debian machine.
 # Usage: run-doc-blocks.sh OBS_TRACK_BINARY FILE.md...
@@ -27,7 +27,7 @@ for doc in "$@"; do
   mkdir -p "$dir/build"
   ln -s "$bin" "$dir/build/obs_track"
   [ -d "$(dirname "$bin")/python/obs_track" ] && ln -s "$(dirname "$bin")/python" "$dir/build/python"
-  for d in scenarios scripts configs; do ln -s "$root/$d" "$dir/$d"; done
+  for d in scenarios scripts configs docs; do ln -s "$root/$d" "$dir/$d"; done
   # The script: every ```sh block, each preceded by an echo of where it starts.
   awk -v doc="$doc" '
     /^```sh[[:space:]]*$/ { inside = 1; start = NR; printf "echo \"== %s:%d\"\n", doc, NR; next }
