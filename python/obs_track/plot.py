@@ -296,16 +296,27 @@ def figure_paths(runs, title="", series=(), refs=()):
             ax.set_title(label + (", x-y projection" if is_3d(data) else ""))
             _depth_panel(depth[i], data, i == 0)
             _view_3d(views[i], data)
+    if views:  # the x-y-z views are compared too: one box for all
+        limits = [[math.inf, -math.inf] for _ in range(3)]
+        for view in views:
+            for k, get in enumerate((view.get_xlim3d, view.get_ylim3d, view.get_zlim3d)):
+                lo, hi = sorted(get())
+                limits[k] = [min(limits[k][0], lo), max(limits[k][1], hi)]
+        for view in views:
+            view.set_xlim3d(*limits[0])
+            view.set_ylim3d(*limits[1])
+            view.set_zlim3d(limits[2][1], limits[2][0])  # depth down
+    legend_rows = 1
     if extra_ax is not None:
-        _series_panel(extra_ax, runs, series, refs)
+        handles = handles + list(_series_panel(extra_ax, runs, series, refs))
+        legend_rows = math.ceil(len(handles) / 4)
     if title:
         fig.suptitle(title)
     labels = [h.get_label() for h in handles]
-    fig.legend(handles, labels, loc="lower center", ncol=len(handles), frameon=False, bbox_to_anchor=(0.5, 0.0))
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(handles), 4), frameon=False,
+               bbox_to_anchor=(0.5, 0.0))
     height = fig.get_size_inches()[1]
-    fig.tight_layout(rect=(0, 0.35 / height, 1, 1 - (0.45 / height if title else 0)))
-    if extra_ax is not None:
-        extra_ax.legend(loc="upper left", frameon=True, framealpha=0.9)
+    fig.tight_layout(rect=(0, 0.35 * legend_rows / height, 1, 1 - (0.45 / height if title else 0)))
     return fig
 
 
@@ -340,12 +351,17 @@ def _view_3d(ax, data):
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m, down)")
     ax.invert_zaxis()
+    from matplotlib.ticker import MaxNLocator
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(4))
     ax.set_title("x-y-z view", pad=0)
     ax.view_init(elev=22, azim=-60)
 
 
 def _series_panel(ax, runs, columns, refs):
-    colours = [BLUE, VERMILLION, GREEN, PURPLE, ORANGE, SKY]
+    """Columns over time for every run; returns the lines (for the figure's one legend). Not in
+    the paths' blue and vermillion, which mean truth and estimate there."""
+    colours = [GREEN, PURPLE, ORANGE, SKY, BLACK]
     k = 0
     for data, label in runs:
         ts = data.timeseries
@@ -358,8 +374,9 @@ def _series_panel(ax, runs, columns, refs):
     _refs(ax, refs)
     ax.set_xlabel("time t (s)")
     ax.set_ylabel(label_of(columns[0]) if len(columns) == 1 else ", ".join(columns))
-    if all(lower_bound(c) == 0.0 for c in columns):
-        ax.set_ylim(bottom=0)
+    top = max([ax.get_ylim()[1]] + [1.05 * v for v, _ in refs])
+    ax.set_ylim(0 if all(lower_bound(c) == 0.0 for c in columns) else ax.get_ylim()[0], top)
+    return ax.get_lines()
 
 
 def _refs(ax, refs):

@@ -12,6 +12,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -67,6 +68,8 @@ struct Column {
 // not know) throws rather than mislabel a column.
 class ArraySink final : public SampleSink {
  public:
+  explicit ArraySink(std::size_t expected_rows = 0) : expected_rows_(expected_rows) {}
+
   void begin(const RunLabels& labels) override {
     names_.clear();
     std::string header = io::timeseries_header(labels);
@@ -79,6 +82,7 @@ class ArraySink final : public SampleSink {
       start = comma + 1;
     }
     columns_.assign(names_.size(), Column{});
+    for (Column& c : columns_) c.reals.reserve(expected_rows_);  // most columns are numbers
   }
 
   void add(const SampleRecord& s) override {
@@ -132,6 +136,7 @@ class ArraySink final : public SampleSink {
   void integer(std::int64_t v) { slot(Column::Kind::integer).integers.push_back(v); }
   void text(const char* v) { slot(Column::Kind::text).texts.push_back(v); }
 
+  std::size_t expected_rows_;
   std::vector<std::string> names_;
   std::vector<Column> columns_;
   std::size_t next_ = 0;
@@ -164,7 +169,8 @@ void check_work(const char* command, const std::vector<Scenario>& scenarios, dou
 void simulate(const Scenario& sc, Outcome& out, bool keep_rows) {
   try {
     if (keep_rows) {
-      out.rows.emplace();
+      const double samples = sc.simulation.duration / sc.simulation.dt + 2.0;  // t = 0, dt, ..., duration
+      out.rows.emplace(samples > 0 && samples < 1e7 ? static_cast<std::size_t>(samples) : 0);
       out.result = run_closed_loop(sc, *out.rows);
     } else {
       DiscardingSink discard;
@@ -210,6 +216,7 @@ py::dict to_python(Outcome& o) {
   for (const MetricColumn& c : metric_columns()) summary[c.name] = o.result->metrics.*(c.member);
   d["summary"] = summary;
   if (o.rows) {
+    py::module_ numpy = py::module_::import("numpy");
     py::dict series;
     py::list names;
     std::vector<Column>& columns = o.rows->columns();
@@ -220,9 +227,15 @@ py::dict to_python(Outcome& o) {
       if (c.kind == Column::Kind::integer) {
         series[name.c_str()] = to_array(std::move(c.integers));
       } else if (c.kind == Column::Kind::text) {
-        py::list texts;
-        for (const char* t : c.texts) texts.append(py::str(t));
-        series[name.c_str()] = py::module_::import("numpy").attr("array")(texts, "object");
+        // A few distinct statuses (to_string's static strings): one str object each.
+        std::vector<std::pair<const char*, py::str>> known;
+        py::list texts(c.texts.size());
+        for (std::size_t k = 0; k < c.texts.size(); ++k) {
+          auto it = std::find_if(known.begin(), known.end(), [&](const auto& e) { return e.first == c.texts[k]; });
+          if (it == known.end()) it = known.insert(known.end(), {c.texts[k], py::str(c.texts[k])});
+          texts[k] = it->second;
+        }
+        series[name.c_str()] = numpy.attr("array")(texts, "object");
       } else {
         series[name.c_str()] = to_array(std::move(c.reals));  // a run of no samples: an empty column
       }
