@@ -213,7 +213,7 @@ py::dict to_python(Outcome& o) {
   if (!o.result) return d;
   d["labels"] = labels_dict(o.result->labels);
   py::dict summary;
-  for (const MetricColumn& c : metric_columns()) summary[c.name] = o.result->metrics.*(c.member);
+  for (const MetricColumn& c : metric_columns()) summary[c.name.c_str()] = c.of(o.result->metrics);
   d["summary"] = summary;
   if (o.rows) {
     py::module_ numpy = py::module_::import("numpy");
