@@ -202,7 +202,12 @@ def output_columns_page(binary, workdir):
         for key in OPTIONAL_COLUMN_KEYS:
             if any(r["vehicle"] == v and r["key"] == key for r in rows):
                 extra += ["--set", f"{key}=true"]
-        runs[v] = short_run(binary, os.path.join(ROOT, "configs", v + ".yaml"), workdir, "cols_" + v, extra)
+        # The vehicle's defaults as `obs_track keys --config` writes them (configs/<v>.yaml may not
+        # exist yet for a vehicle registered since the last run of this script).
+        config = os.path.join(workdir, v + ".yaml")
+        with open(config, "w", encoding="utf-8") as f:
+            f.write(config_files(binary)[os.path.join("configs", v + ".yaml")])
+        runs[v] = short_run(binary, config, workdir, "cols_" + v, extra)
     written = {}
     for vehicle, d in runs.items():
         written[("summary", vehicle)] = header_of(os.path.join(d, "summary.csv"))
