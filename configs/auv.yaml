@@ -9,7 +9,7 @@ schema_version: 1             # format of this file; must be 1 (1)
 name: "auv"                   # free text naming the run in the outputs; default: the file's stem (text)
 
 vehicle:                      # the vehicle model and its parameters
-  type: auv                   # vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md) or auv (a 3D kinematic AUV, docs/model/auv.md); the defaults of every other section depend on it (one of unicycle, glider, auv)
+  type: auv                   # vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md), auv (a 3D kinematic AUV, docs/model/auv.md) or rov (a holonomic ROV of the BlueROV2 class, docs/model/rov.md); the defaults of every other section depend on it (one of unicycle, glider, auv, rov)
   speed_max: 0.5              # m/s, bound on the surge speed |v|; reversing is allowed (> 0)
   turn_rate_max: 0.7853981633974483 # rad/s, bound on the yaw rate |r| = |dpsi/dt| (> 0)
   accel_max: 0.3              # m/s^2, bound on the surge acceleration |a| = |dv/dt| (> 0)
@@ -43,7 +43,7 @@ ekf:                          # the vehicle's EKF
   measurement_std: [0.2, 0.02, 0.02, 0.01] # [m, m, rad, m/s], of [range, depth, heading, speed]; if left out, the noise stds (each > 0)
 
 controller:                   # the nominal tracking controller
-  nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (unicycle, auv), backstepping (glider) or observability_mpc (unicycle, glider; the paper's Eq. 23) (one of one_step_mpc, backstepping, observability_mpc)
+  nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (unicycle, auv, rov), backstepping (glider) or observability_mpc (unicycle, glider; the paper's Eq. 23) (one of one_step_mpc, backstepping, observability_mpc)
   one_step_mpc:               # min ||tau_e(t + dt)||^2 over the turn rate, with a depth channel beside it (docs/model/auv.md)
     turn_rate_grid: 41        # points, points of the coarse grid over [-turn_rate_max, turn_rate_max] before refining (integer >= 3)
     turn_rate_tolerance: 1e-09 # rad/s, width of the golden-section bracket that ends the turn-rate search ([1e-12, 1])

@@ -9,7 +9,7 @@ schema_version: 1             # format of this file; must be 1 (1)
 name: "glider"                # free text naming the run in the outputs; default: the file's stem (text)
 
 vehicle:                      # the vehicle model and its parameters
-  type: glider                # vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md) or auv (a 3D kinematic AUV, docs/model/auv.md); the defaults of every other section depend on it (one of unicycle, glider, auv)
+  type: glider                # vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md), auv (a 3D kinematic AUV, docs/model/auv.md) or rov (a holonomic ROV of the BlueROV2 class, docs/model/rov.md); the defaults of every other section depend on it (one of unicycle, glider, auv, rov)
   g: 9.8                      # m/s^2, gravitational acceleration ((0, 100])
   rho: 1000.0                 # kg/m^3, water density; fresh water ((0, 100000])
   mass: [3.88, 9.9, 5.32]     # kg, [m1, m2, m3]: rigid plus added mass along the body axes (each (0, 10000])
@@ -74,7 +74,7 @@ ekf:                          # the vehicle's EKF
   range_std: 0.2              # m, R = std^2; if left out, noise.range_std ((0, 10000])
 
 controller:                   # the nominal tracking controller
-  nominal: backstepping       # nominal tracking controller, one of the vehicle's: one_step_mpc (unicycle, auv), backstepping (glider) or observability_mpc (unicycle, glider; the paper's Eq. 23) (one of one_step_mpc, backstepping, observability_mpc)
+  nominal: backstepping       # nominal tracking controller, one of the vehicle's: one_step_mpc (unicycle, auv, rov), backstepping (glider) or observability_mpc (unicycle, glider; the paper's Eq. 23) (one of one_step_mpc, backstepping, observability_mpc)
   backstepping:               # docs/model/glider.md, "Backstepping" (our reconstruction)
     k_o: 1.0                  # 1/m, along-track gain in the modified pitch reference theta_d + sgn(theta_d) c tanh(k_o e_a) ((0, 1000])
     c: 0.3490658503988659     # rad, amplitude of that modification; pi/9 = 20 deg; 0 turns it off ([0, 1.5708])

@@ -699,16 +699,16 @@ TEST_CASE("a key of the other vehicle is unknown, and the message says whose it 
   };
   const std::vector<Case> cases = {
       {"vehicle: {type: glider}\nnoise:\n  heading_std: 0.02\n",
-       "4:3: unknown key 'noise.heading_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv; "
+       "4:3: unknown key 'noise.heading_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov; "
        "valid here: seed, range_std, depth_std, attitude_std, velocity_std, rate_std)"},
       {"vehicle: {type: glider}\ninitial:\n  speed: 0.1\n",
-       "4:3: unknown key 'initial.speed' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv; "
+       "4:3: unknown key 'initial.speed' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov; "
        "valid here: relative_position, heading, depth, trim_m0, trim_rp1, estimate_offset)"},
       {"vehicle: {type: glider}\nekf:\n  measurement_std: [0.2, 0.02, 0.01]\n",
-       "4:3: unknown key 'ekf.measurement_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv; "
+       "4:3: unknown key 'ekf.measurement_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov; "
        "valid here: process_std, initial_std, range_std)"},
       {"vehicle: {type: glider}\ncontroller:\n  one_step_mpc: {turn_rate_grid: 3}\n",
-       "4:3: unknown key 'controller.one_step_mpc' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv; "
+       "4:3: unknown key 'controller.one_step_mpc' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov; "
        "valid here: nominal, backstepping, observability_mpc)"},
       {"vehicle: {type: glider, accel_max: 1}\n", "2:25: unknown key 'vehicle.accel_max' for vehicle.type glider "
                                                    "(it is for vehicle.type unicycle, vehicle.type auv; valid here: type, g, rho, mass,"},

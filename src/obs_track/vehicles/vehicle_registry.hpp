@@ -13,6 +13,7 @@
 
 #include "obs_track/vehicles/auv/auv_part.hpp"
 #include "obs_track/vehicles/glider_part.hpp"
+#include "obs_track/vehicles/rov/rov_part.hpp"
 #include "obs_track/vehicles/unicycle_part.hpp"
 
 // X(name, Part): `name` is the scenario's vehicle.type and the Scenario member holding
@@ -20,7 +21,8 @@
 #define OBS_TRACK_VEHICLES(X) \
   X(unicycle, UnicyclePart)   \
   X(glider, GliderPart)       \
-  X(auv, AuvPart)
+  X(auv, AuvPart)             \
+  X(rov, RovPart)
 
 namespace obs_track {
 
