@@ -43,7 +43,7 @@ ekf:                          # the vehicle's EKF
   measurement_std: [0.2, 0.02, 0.02, 0.01] # [m, m, rad, m/s], of [range, depth, heading, speed]; if left out, the noise stds (each > 0)
 
 controller:                   # the nominal tracking controller
-  nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (unicycle, auv, rov), backstepping (glider) or observability_mpc (unicycle, glider; the paper's Eq. 23) (one of one_step_mpc, backstepping, observability_mpc)
+  nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (min ||tau_e(t + dt)||^2 over the input box, one sample ahead; unicycle, auv, rov), backstepping (the glider's backstepping tracking law (docs/model/glider.md); glider) or observability_mpc (the paper's Eq. 23: tracking and observability over N samples; unicycle, glider) (one of one_step_mpc, backstepping, observability_mpc)
   one_step_mpc:               # min ||tau_e(t + dt)||^2 over the turn rate, with a depth channel beside it (docs/model/auv.md)
     turn_rate_grid: 41        # points, points of the coarse grid over [-turn_rate_max, turn_rate_max] before refining (integer >= 3)
     turn_rate_tolerance: 1e-09 # rad/s, width of the golden-section bracket that ends the turn-rate search ([1e-12, 1])

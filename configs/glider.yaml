@@ -74,7 +74,7 @@ ekf:                          # the vehicle's EKF
   range_std: 0.2              # m, R = std^2; if left out, noise.range_std ((0, 10000])
 
 controller:                   # the nominal tracking controller
-  nominal: backstepping       # nominal tracking controller, one of the vehicle's: one_step_mpc (unicycle, auv, rov), backstepping (glider) or observability_mpc (unicycle, glider; the paper's Eq. 23) (one of one_step_mpc, backstepping, observability_mpc)
+  nominal: backstepping       # nominal tracking controller, one of the vehicle's: one_step_mpc (min ||tau_e(t + dt)||^2 over the input box, one sample ahead; unicycle, auv, rov), backstepping (the glider's backstepping tracking law (docs/model/glider.md); glider) or observability_mpc (the paper's Eq. 23: tracking and observability over N samples; unicycle, glider) (one of one_step_mpc, backstepping, observability_mpc)
   backstepping:               # docs/model/glider.md, "Backstepping" (our reconstruction)
     k_o: 1.0                  # 1/m, along-track gain in the modified pitch reference theta_d + sgn(theta_d) c tanh(k_o e_a) ((0, 1000])
     c: 0.3490658503988659     # rad, amplitude of that modification; pi/9 = 20 deg; 0 turns it off ([0, 1.5708])

@@ -48,7 +48,7 @@ ekf:                          # the vehicle's EKF
   measurement_std: [0.2, 0.02, 0.01] # [m, m, m/s], of [range, depth, velocity (each DVL axis)]; if left out, the noise stds (each (0, 10000])
 
 controller:                   # the nominal tracking controller
-  nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (unicycle, auv, rov), backstepping (glider) or observability_mpc (unicycle, glider; the paper's Eq. 23) (one of one_step_mpc, backstepping, observability_mpc)
+  nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (min ||tau_e(t + dt)||^2 over the input box, one sample ahead; unicycle, auv, rov), backstepping (the glider's backstepping tracking law (docs/model/glider.md); glider) or observability_mpc (the paper's Eq. 23: tracking and observability over N samples; unicycle, glider) (one of one_step_mpc, backstepping, observability_mpc)
   one_step_mpc:               # min ||tau_e(t + dt)||^2 over the surge and sway commands (exact, closed form), with heading and depth channels beside it (docs/model/rov.md)
     depth_offset: 1.0         # m, depth reference minus the target's depth (positive: below it); the reference is kept >= 0 ([-10000, 10000])
     depth_time_constant: 5.0  # s, time constant of the first-order approach to the depth reference the heave command aims at ([0.001, 1e+06])

@@ -255,15 +255,16 @@ def output_columns_page(binary, workdir):
 # stamps its contract over every registered one (docs/guide/extending.md).
 PART_KINDS = [
     ("vehicle", "vehicle.type", "one line of `OBS_TRACK_VEHICLES` in `vehicles/vehicle_registry.hpp`",
-     "`tests/vehicles/test_vehicle_contract.cpp`, `tests/control/barriers/test_barrier_contract.cpp`"),
+     "`tests/vehicles/test_vehicle_contract.cpp`, `tests/control/barriers/test_barrier_contract.cpp`, "
+     "`tests/sim/test_every_barrier_on_every_vehicle.cpp`"),
     ("target path", "target.type", "one line of `OBS_TRACK_TARGET_PATHS` in `targets/target_paths.hpp`",
      "`tests/targets/test_target_paths.cpp`"),
-    ("nominal controller", "controller.nominal", "`control/nominal_kind.hpp`, each vehicle's `Part::drives` "
-     "and `Part::build`", "the vehicle's own tests"),
+    ("nominal controller", "controller.nominal", "one line of `OBS_TRACK_NOMINALS` in `control/nominal_kind.hpp`; "
+     "`Part::nominals` and `Part::build` of each vehicle that drives it", "the vehicle's own tests"),
     ("safety filter", "filter.type", "`scenario/scenario.hpp`, `sim/build_parts.cpp` (`filter`)",
      "`tests/control/barriers/test_barrier_contract.cpp`"),
-    ("barrier", "filter.barriers.NAME", "`control/barriers/barrier_params.hpp`, `sim/build_parts.cpp` (`barriers`)",
-     "`tests/control/barriers/test_barrier_contract.cpp`"),
+    ("barrier", "filter.barriers.NAME", "one line of `OBS_TRACK_BARRIERS` in `control/barriers/barrier_registry.hpp`",
+     "`tests/control/barriers/test_barrier_contract.cpp`, `tests/sim/test_every_barrier_on_every_vehicle.cpp`"),
 ]
 
 

@@ -12,15 +12,6 @@ Scenario default_scenario(VehicleKind vehicle) {
   return s;
 }
 
-const char* to_string(NominalKind kind) {
-  switch (kind) {
-    case NominalKind::one_step_mpc: return "one_step_mpc";
-    case NominalKind::backstepping: return "backstepping";
-    case NominalKind::observability_mpc: return "observability_mpc";
-  }
-  return "?";
-}
-
 const char* to_string(ObservabilityMetric metric) {
   switch (metric) {
     case ObservabilityMetric::barrier: return "barrier";

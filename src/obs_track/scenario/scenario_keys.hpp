@@ -48,8 +48,7 @@ inline const char* nominal_meaning() {
       for (VehicleKind v : kVehicleKinds)
         if (visit_vehicle(v, [&]<class Part>(Part) { return Part::drives(kNominalKinds[i]); }))
           driven += (driven.empty() ? "" : ", ") + std::string(to_string(v));
-      t += std::string(to_string(kNominalKinds[i])) + " (" + driven +
-           (kNominalKinds[i] == NominalKind::observability_mpc ? "; the paper's Eq. 23" : "") + ")";
+      t += std::string(to_string(kNominalKinds[i])) + " (" + description(kNominalKinds[i]) + "; " + driven + ")";
     }
     return t;
   }();

@@ -6,6 +6,7 @@
 // Templates on the scenario type S, as in vehicles/unicycle_part.hpp.
 
 #include <numbers>
+#include <array>
 #include <vector>
 
 #include "obs_track/control/glider_backstepping_params.hpp"
@@ -35,14 +36,8 @@ struct GliderPart {
   using Spec = GliderSpec;
   // What vehicle.type names, in the key reference.
   static constexpr const char* description = "the gliding robotic fish, a 3D rigid body, docs/model/glider.md";
-  static constexpr bool drives(NominalKind nominal) {
-    switch (nominal) {
-      case NominalKind::backstepping:
-      case NominalKind::observability_mpc: return true;
-      case NominalKind::one_step_mpc: return false;
-    }
-    return false;
-  }
+  static constexpr std::array nominals{NominalKind::backstepping, NominalKind::observability_mpc};
+  static constexpr bool drives(NominalKind nominal) { return listed(nominals, nominal); }
   // Its observability MPC integrates the model over the horizon (prediction_step), and its
   // det_op barrier can see the tail in two ways (det_op.input).
   static constexpr bool integrated_prediction = true;

@@ -34,17 +34,14 @@ void GliderPart::build(const Scenario& sc, const TargetState& target0, LoopParts
   parts.noise_std << n.range_std, n.depth_std, n.attitude_std, n.attitude_std, n.attitude_std, n.velocity_std,
       n.velocity_std, n.velocity_std, n.rate_std, n.rate_std, n.rate_std;
   parts.estimator = std::make_unique<GliderEkf>(g.ekf, rel0 + Eigen::Vector2d(sc.initial.estimate_offset[0], sc.initial.estimate_offset[1]), target0.depth);
-  switch (sc.nominal) {
-    case NominalKind::observability_mpc:
-      parts.nominal = std::make_unique<GliderObservabilityMpc>(g.vehicle, g.backstepping, sc.observability_mpc,
-                                                               sc.simulation.dt, g.initial.depth);
-      break;
-    case NominalKind::backstepping:
-      parts.nominal = std::make_unique<GliderBackstepping>(g.vehicle, g.backstepping, sc.simulation.dt,
-                                                           g.initial.depth);
-      break;
-    case NominalKind::one_step_mpc: throw_unsupported_nominal(sc);
-  }
+  // The controllers of GliderPart::nominals (a scenario naming another is refused at the key).
+  if (sc.nominal == NominalKind::observability_mpc)
+    parts.nominal = std::make_unique<GliderObservabilityMpc>(g.vehicle, g.backstepping, sc.observability_mpc,
+                                                             sc.simulation.dt, g.initial.depth);
+  else if (sc.nominal == NominalKind::backstepping)
+    parts.nominal = std::make_unique<GliderBackstepping>(g.vehicle, g.backstepping, sc.simulation.dt, g.initial.depth);
+  else
+    throw_unsupported_nominal(sc);
 }
 
 }  // namespace obs_track

@@ -6,6 +6,7 @@
 // are scenario/scenario_keys.hpp's. The key functions are templates on the scenario type S so
 // that this header comes before Scenario (whose members the registry generates).
 
+#include <array>
 #include <vector>
 
 #include "obs_track/control/barriers/barrier_part.hpp"
@@ -51,14 +52,8 @@ struct UnicyclePart {
   // What vehicle.type names, in the key reference.
   static constexpr const char* description = "kinematic, states x, y, psi, v";
   // The nominal controllers that drive it (a scenario naming another is a located error).
-  static constexpr bool drives(NominalKind nominal) {
-    switch (nominal) {
-      case NominalKind::one_step_mpc:
-      case NominalKind::observability_mpc: return true;
-      case NominalKind::backstepping: return false;
-    }
-    return false;
-  }
+  static constexpr std::array nominals{NominalKind::one_step_mpc, NominalKind::observability_mpc};
+  static constexpr bool drives(NominalKind nominal) { return listed(nominals, nominal); }
   // Its observability MPC predicts with the exact step (no prediction_step key), and its det_op
   // barrier sees the turn rate directly (no det_op.input key).
   static constexpr bool integrated_prediction = false;

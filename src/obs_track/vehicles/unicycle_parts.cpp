@@ -20,15 +20,13 @@ void UnicyclePart::build(const Scenario& sc, const TargetState& target0, LoopPar
   const Eigen::Vector2d guess = rel0 + Eigen::Vector2d(sc.initial.estimate_offset[0], sc.initial.estimate_offset[1]);
   parts.estimator = std::make_unique<UnicycleEkf>(sc.unicycle.ekf, sc.unicycle.vehicle.speed_max,
                                                   Eigen::Vector4d(guess.x(), guess.y(), sc.initial.heading, sc.initial.speed));
-  switch (sc.nominal) {
-    case NominalKind::observability_mpc:
-      parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.observability_mpc, sc.unicycle.vehicle, sc.simulation.dt);
-      break;
-    case NominalKind::one_step_mpc:
-      parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
-      break;
-    case NominalKind::backstepping: throw_unsupported_nominal(sc);
-  }
+  // The controllers of UnicyclePart::nominals (a scenario naming another is refused at the key).
+  if (sc.nominal == NominalKind::observability_mpc)
+    parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.observability_mpc, sc.unicycle.vehicle, sc.simulation.dt);
+  else if (sc.nominal == NominalKind::one_step_mpc)
+    parts.nominal = std::make_unique<UnicycleOneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
+  else
+    throw_unsupported_nominal(sc);
 }
 
 }  // namespace obs_track

@@ -8,6 +8,7 @@
 // Templates on the scenario type S, as in vehicles/unicycle_part.hpp.
 
 #include <cstddef>
+#include <array>
 #include <vector>
 
 #include "obs_track/control/barriers/barrier_part.hpp"
@@ -27,14 +28,8 @@ struct AuvPart {
   // What vehicle.type names, in the key reference.
   static constexpr const char* description = "a 3D kinematic AUV, docs/model/auv.md";
   // The one-step MPC with its depth channel; no observability MPC of its own yet.
-  static constexpr bool drives(NominalKind nominal) {
-    switch (nominal) {
-      case NominalKind::one_step_mpc: return true;
-      case NominalKind::backstepping:
-      case NominalKind::observability_mpc: return false;
-    }
-    return false;
-  }
+  static constexpr std::array nominals{NominalKind::one_step_mpc};
+  static constexpr bool drives(NominalKind nominal) { return listed(nominals, nominal); }
   static constexpr bool integrated_prediction = false;
   static constexpr bool det_op_input = false;
   // Its number of inputs (Vehicle::input_names), which sizes the filter's QP (sim/build_parts.cpp).

@@ -7,6 +7,7 @@
 // Vehicle interface. Templates on the scenario type S, as in vehicles/unicycle_part.hpp.
 
 #include <cstddef>
+#include <array>
 #include <vector>
 
 #include "obs_track/control/barriers/barrier_part.hpp"
@@ -25,14 +26,8 @@ struct RovPart {
   // What vehicle.type names, in the key reference.
   static constexpr const char* description = "a holonomic ROV of the BlueROV2 class, docs/model/rov.md";
   // Its one-step MPC (surge and sway, with heading and depth channels); no observability MPC.
-  static constexpr bool drives(NominalKind nominal) {
-    switch (nominal) {
-      case NominalKind::one_step_mpc: return true;
-      case NominalKind::backstepping:
-      case NominalKind::observability_mpc: return false;
-    }
-    return false;
-  }
+  static constexpr std::array nominals{NominalKind::one_step_mpc};
+  static constexpr bool drives(NominalKind nominal) { return listed(nominals, nominal); }
   static constexpr bool integrated_prediction = false;
   static constexpr bool det_op_input = false;
   // Its number of inputs (Vehicle::input_names), which sizes the filter's QP (sim/build_parts.cpp).
