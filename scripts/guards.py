@@ -3,23 +3,34 @@
 re-baselining"); scripts/rebaseline.sh runs the program and calls this for the logic.
 
 A seed-1 golden file is a bit-level guard: any change that reorders floating-point work moves
-it. What must not move is the statistics: over seeds 1-100, per table,
-  - every claim's pass count ("N of 100 seeds") and every case's count of failed runs stays
-    within 3 seeds of the baseline (the binomial spread at 75 % over 100 seeds is about 4);
+it. What must not move is the statistics: over seeds 1-100 (the same seeds before and after),
+per table,
+  - every claim's per-seed verdicts: McNemar's exact paired test. Over the seeds evaluated in
+    both runs, b seeds flip pass -> fail and c seeds fail -> pass; the two-sided p-value is
+    p = min(1, 2 sum_{k <= min(b, c)} C(b + c, k) / 2^(b + c)) (p = 1 when b + c = 0), and the
+    claim holds when p >= 0.05: the move is not significant at 5 %. The baseline keeps each
+    claim's verdicts as a string, one character per seed ('1' pass, '0' fail, '-' not evaluated
+    because a run of that seed failed);
+  - every case's count of failed runs stays within 3 of the baseline. Not McNemar: a lost run
+    is rare, and the exact test cannot reach 5 % below 6 one-way flips (0 -> 5 lost runs gives
+    p = 0.0625), so it would allow more than the count does; the lost seeds are kept and printed;
   - every Monte Carlo mean of the tables' metrics stays within 2 % of the baseline's mean, or
-    inside the simultaneous 95 % interval of the difference of the two means:
-    |after - before| <= z_M sqrt(std_b^2 / n_b + std_a^2 / n_a), z_M the two-sided normal
-    quantile at 0.05 / M for the baseline's M mean guards (Bonferroni; 3.81 for M = 360).
-    Why not the baseline's own interval (mean +- 1.96 std / sqrt(n)): the closed loop is
-    chaotic in some metrics, so a change of one ulp re-draws them; the "after" mean is then a
-    second sample, not the baseline's, and with hundreds of guards some always fall outside
-    one-at-a-time intervals. Measured: one ulp added to the det_op barrier's drift on the
-    unchanged code failed 10 of 360 means that way (docs/guide/testing.md). The one-sample
-    verdict is still counted and printed, for information.
+    inside the simultaneous 95 % interval of the paired difference: over the n seeds where both
+    runs have the metric, d_s = after_s - before_s, and |mean(d)| <= z_M std(d) / sqrt(n), z_M
+    the two-sided normal quantile at 0.05 / M for the baseline's M mean guards (Bonferroni;
+    3.81 for M = 360). The per-seed values are the baseline's guards_runs.csv beside
+    guards.csv. Why simultaneous: the closed loop is chaotic in some metrics, so a change of one
+    ulp re-draws them, and with hundreds of guards some always fall outside one-at-a-time
+    intervals (one ulp added to the det_op barrier's drift failed 10 of 360 means that way,
+    docs/guide/testing.md). Why paired: the seeds are the same, so a metric that a change does
+    not re-draw differs seed by seed by far less than the seeds differ from each other. The
+    baseline's own interval (mean +- 1.96 std / sqrt(n)) is still counted and printed, for
+    information.
 
 Usage:
   guards.py compute DIR -o FILE --commit C --date D --seeds S
-        the guards from the `obs_track table` outputs in DIR (<name>_mc.csv, <name>_claims.csv)
+        the guards from the `obs_track table` outputs in DIR (<name>_mc.csv, <name>_claims.csv,
+        <name>_runs.csv), into FILE and, per seed, FILE's sibling <FILE without .csv>_runs.csv
   guards.py compare BEFORE AFTER [--all]
         the guard table (failures only, or every guard with --all); exit 1 if any fails
   guards.py moved BEFORE AFTER
@@ -31,7 +42,7 @@ import csv
 import math
 import os
 import sys
-from statistics import NormalDist
+from statistics import NormalDist, mean as _mean, stdev as _stdev
 
 # The golden sets the guards stand behind: tests/golden/<name>_seed1.csv. The first three have
 # per-seed claims (`obs_track table --claims`); the barrier study has none.
@@ -43,11 +54,16 @@ METRICS = ["est_err_max_m", "est_err_mean_m", "track_err_min_m", "track_err_max_
            "obs_score_s", "obs_score_est_s", "obs_score_full_s", "filter_infeasible_steps"]
 BARRIER_METRICS = ["obs_score_gramian_s", "ekf_pos_var_max_integral_m2s", "range_min_m"]
 
-COUNT_TOLERANCE = 3      # seeds
+COUNT_TOLERANCE = 3      # failed runs
+CLAIM_ALPHA = 0.05       # McNemar's exact test, two-sided
 MEAN_RELATIVE = 0.02     # 2 %
 Z95 = 1.959963984540054  # two-sided 95 % normal quantile
 
-FIELDS = ["kind", "table", "case", "name", "value", "std", "n", "half_width"]
+# per_seed: a claim's verdicts, one character a seed from the first ('1', '0', '-': not
+# evaluated); a failed-run guard's lost seeds, space-separated; empty for a mean (its per-seed
+# values are in the runs file beside the guards file: RUNS_FIELDS).
+FIELDS = ["kind", "table", "case", "name", "value", "std", "n", "half_width", "per_seed"]
+RUNS_FIELDS = ["table", "case", "seed"] + METRICS + BARRIER_METRICS
 
 
 class GuardError(Exception):
@@ -71,22 +87,44 @@ def _num(text):
     return float("nan") if text in ("", "nan", "-nan") else float(text)
 
 
+def _seed_range(text):
+    first, last = (int(x) for x in text.split("-")) if "-" in text else (int(text),) * 2
+    return first, last
+
+
+def _round9(value):
+    """A per-seed value as the runs file keeps it (9 significant digits; before and after alike)."""
+    return float(f"{value:.9g}")
+
+
 def guards_from_outputs(directory):
-    """The guards of one run: a list of dicts with the FIELDS."""
+    """The guards of one run: a list of dicts with the FIELDS, each mean guard also holding its
+    per-seed values (key "runs": {seed: value}, the seeds where the metric is a number)."""
     out = []
     for table in TABLES:
         mc = os.path.join(directory, table + "_mc.csv")
-        if not os.path.exists(mc):
-            raise GuardError(f"{mc}: no such file")
+        runs_path = os.path.join(directory, table + "_runs.csv")
+        for path in (mc, runs_path):
+            if not os.path.exists(path):
+                raise GuardError(f"{path}: no such file")
         with open(mc, newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
+        with open(runs_path, newline="", encoding="utf-8") as f:
+            per_run = list(csv.DictReader(f))
         metrics = METRICS + (BARRIER_METRICS if table == "barriers" else [])
+        first = last = None
         for r in rows:
             failed = int(float(r["runs_failed"]))
-            first, last = (int(x) for x in r["seeds"].split("-")) if "-" in r["seeds"] else (int(r["seeds"]),) * 2
+            first, last = _seed_range(r["seeds"])
             n = last - first + 1 - failed
+            runs = [x for x in per_run if x["scenario"] == r["scenario"]]
+            if len(runs) != last - first + 1:
+                raise GuardError(f"{runs_path}: {len(runs)} rows of {r['scenario']}, expected {last - first + 1}")
+            lost = [x["seed"] for x in runs if x[METRICS[0]] == ""]
+            if len(lost) != failed:
+                raise GuardError(f"{runs_path}: {len(lost)} failed runs of {r['scenario']}, {mc} says {failed}")
             out.append({"kind": "failed", "table": table, "case": r["scenario"], "name": "runs_failed",
-                        "value": failed, "std": "", "n": last - first + 1, "half_width": ""})
+                        "value": failed, "std": "", "n": last - first + 1, "half_width": "", "per_seed": " ".join(lost)})
             for m in metrics:
                 if m + "_mean" not in r:
                     raise GuardError(f"{mc}: no column {m}_mean")
@@ -94,50 +132,88 @@ def guards_from_outputs(directory):
                 if math.isnan(mean):
                     continue  # a barrier the scenario does not have
                 half = Z95 * std / math.sqrt(n) if n > 0 else float("inf")
+                values = {int(x["seed"]): _round9(_num(x[m])) for x in runs if x[m] != ""}
                 out.append({"kind": "mean", "table": table, "case": r["scenario"], "name": m, "value": mean,
-                            "std": std, "n": n, "half_width": half})
+                            "std": std, "n": n, "half_width": half, "per_seed": "",
+                            "runs": {k: v for k, v in values.items() if not math.isnan(v)}})
         if table in CLAIM_TABLES:
             path = os.path.join(directory, table + "_claims.csv")
             if not os.path.exists(path):
                 raise GuardError(f"{path}: no such file")
             with open(path, newline="", encoding="utf-8") as f:
                 reader = csv.DictReader(f)
-                counts, seeds = {}, {}
+                verdicts = {}
                 for r in reader:
                     prefix = r["vehicle"] + ":" if "vehicle" in r else ""
                     for name, v in r.items():
                         if name in ("seed", "vehicle"):
                             continue
-                        counts[prefix + name] = counts.get(prefix + name, 0) + int(v)
-                        seeds[prefix + name] = seeds.get(prefix + name, 0) + 1
-            for name in counts:
-                out.append({"kind": "claim", "table": table, "case": "", "name": name, "value": counts[name],
-                            "std": "", "n": seeds[name], "half_width": ""})
+                        verdicts.setdefault(prefix + name, {})[int(r["seed"])] = int(v)
+            for name, by_seed in verdicts.items():
+                lo = first if first is not None else min(by_seed)
+                hi = last if last is not None else max(by_seed)
+                vector = "".join("-" if s not in by_seed else "1" if by_seed[s] else "0" for s in range(lo, hi + 1))
+                out.append({"kind": "claim", "table": table, "case": "", "name": name, "value": sum(by_seed.values()),
+                            "std": "", "n": len(by_seed), "half_width": "", "per_seed": vector})
     return out
 
 
+def runs_file(path):
+    """The per-seed values' file beside a guards file: guards.csv -> guards_runs.csv."""
+    root, ext = os.path.splitext(path)
+    return root + "_runs" + (ext or ".csv")
+
+
 def write_guards(path, guards, header):
+    """The guards file and, beside it (runs_file), the mean guards' per-seed values: one row per
+    table, case and seed, a column per metric (empty: the run failed or has no such metric)."""
     with open(path, "w", newline="", encoding="utf-8") as f:
         for line in header:
             f.write("# " + line + "\n")
         w = csv.DictWriter(f, fieldnames=FIELDS, lineterminator="\n")
         w.writeheader()
         for g in guards:
-            w.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in g.items()})
+            w.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in g.items() if k in FIELDS})
+    rows = {}
+    for g in guards:
+        if g["kind"] != "mean":
+            continue
+        for seed, v in g.get("runs", {}).items():
+            rows.setdefault((g["table"], g["case"], seed), {})[g["name"]] = f"{v:.9g}"
+    order = {}
+    for g in guards:
+        order.setdefault((g["table"], g["case"]), len(order))
+    with open(runs_file(path), "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(RUNS_FIELDS)
+        for (table, case, seed) in sorted(rows, key=lambda k: (order[k[:2]], k[2])):
+            values = rows[(table, case, seed)]
+            w.writerow([table, case, seed] + [values.get(m, "") for m in METRICS + BARRIER_METRICS])
 
 
 def read_guards(path):
-    """(header lines, guards) of a guards file."""
+    """(header lines, guards) of a guards file, each mean guard with its per-seed values ("runs")
+    from the runs file beside it (empty when there is none: a baseline from before the paired rule)."""
     header, body = [], []
     with open(path, encoding="utf-8") as f:
         for line in f:
             (header if line.startswith("#") else body).append(line[2:].rstrip("\n") if line.startswith("#") else line)
+    per_seed = {}
+    if os.path.exists(runs_file(path)):
+        with open(runs_file(path), newline="", encoding="utf-8") as f:
+            for r in csv.DictReader(f):
+                for m in METRICS + BARRIER_METRICS:
+                    if r.get(m, "") != "" and not math.isnan(_num(r[m])):
+                        per_seed.setdefault((r["table"], r["case"], m), {})[int(r["seed"])] = _num(r[m])
     guards = []
     for r in csv.DictReader(body):
         g = dict(r)
+        g.setdefault("per_seed", "")
+        g["per_seed"] = g["per_seed"] or ""
         if g["kind"] == "mean":
             for k in ("value", "std", "half_width"):
                 g[k] = _num(g[k])
+            g["runs"] = per_seed.get((g["table"], g["case"], g["name"]), {})
         else:
             g["value"] = int(g["value"])
         g["n"] = int(g["n"])
@@ -152,11 +228,49 @@ def simultaneous_z(guards):
     return NormalDist().inv_cdf(1.0 - 0.05 / (2 * max(m, 1)))
 
 
+def mcnemar_p(b, c):
+    """McNemar's exact two-sided p-value for b flips one way and c the other:
+    min(1, 2 sum_{k <= min(b, c)} C(b + c, k) / 2^(b + c)); 1 when b + c = 0."""
+    n = b + c
+    if n == 0:
+        return 1.0
+    tail = sum(math.comb(n, k) for k in range(min(b, c) + 1))
+    return min(1.0, 2 * tail / 2 ** n)
+
+
+def mcnemar_passes(b, c):
+    """p >= 0.05, decided in integers (2 tail / 2^n >= 1 / 20 <=> 40 tail >= 2^n)."""
+    n = b + c
+    tail = sum(math.comb(n, k) for k in range(min(b, c) + 1))
+    return n == 0 or 40 * tail >= 2 ** n
+
+
+def claim_flips(before, after):
+    """(b, c): the seeds evaluated in both where the claim goes pass -> fail and fail -> pass."""
+    v, w = before["per_seed"], after["per_seed"]
+    if not v or not w or len(v) != len(w):
+        raise GuardError(f"{guard_label(before)}: no per-seed verdicts of the same seeds to pair "
+                         f"({len(v)} and {len(w)} seeds)")
+    b = sum(1 for x, y in zip(v, w) if x == "1" and y == "0")
+    c = sum(1 for x, y in zip(v, w) if x == "0" and y == "1")
+    return b, c
+
+
+def paired_difference(before, after):
+    """(mean, std, n) of after - before over the seeds where both have the metric."""
+    common = sorted(set(before.get("runs", {})) & set(after.get("runs", {})))
+    d = [after["runs"][s] - before["runs"][s] for s in common]
+    if len(d) < 2:
+        return (d[0] if d else float("nan")), float("nan"), len(d)
+    return _mean(d), _stdev(d), len(d)
+
+
 def difference_half_width(before, after, z):
-    """z times the standard error of the difference of two independent means."""
-    if before["n"] <= 0 or after["n"] <= 0 or math.isnan(before["std"]) or math.isnan(after["std"]):
+    """z times the standard error of the paired difference's mean (infinite below two pairs)."""
+    _, std, n = paired_difference(before, after)
+    if n < 2 or math.isnan(std):
         return float("inf")
-    return z * math.sqrt(before["std"] ** 2 / before["n"] + after["std"] ** 2 / after["n"])
+    return z * std / math.sqrt(n)
 
 
 def inside_one_sample_interval(before, after):
@@ -169,13 +283,21 @@ def check_guard(before, after, z):
     """(passed, allowed) of one guard: after against before; z from simultaneous_z(baseline)."""
     if before["kind"] == "mean":
         b, a = before["value"], after["value"]
-        half = difference_half_width(before, after, z)
-        allowed = f"±2 % or ±{half:.4g} (simultaneous 95 %)"
         if math.isnan(b) or math.isnan(a):
-            return math.isnan(b) and math.isnan(a), allowed
-        diff = abs(a - b)
-        return diff <= MEAN_RELATIVE * abs(b) or diff <= half, allowed
-    return abs(after["value"] - before["value"]) <= COUNT_TOLERANCE, f"±{COUNT_TOLERANCE} seeds"
+            return math.isnan(b) and math.isnan(a), "both nan"
+        if not before.get("runs") or not after.get("runs"):
+            return False, "per-seed values of both runs (none in one: re-baseline with --init)"
+        d, _, n = paired_difference(before, after)
+        half = difference_half_width(before, after, z)
+        allowed = f"±2 % or paired mean(d) {d:+.4g} within ±{half:.4g} (simultaneous 95 %, {n} seeds)"
+        return abs(a - b) <= MEAN_RELATIVE * abs(b) or abs(d) <= half, allowed
+    if before["kind"] == "claim":
+        try:
+            b, c = claim_flips(before, after)
+        except GuardError as e:
+            return False, str(e)
+        return mcnemar_passes(b, c), f"McNemar b={b} c={c} p={mcnemar_p(b, c):.4g} >= {CLAIM_ALPHA}"
+    return abs(after["value"] - before["value"]) <= COUNT_TOLERANCE, f"±{COUNT_TOLERANCE} runs"
 
 
 def fmt(g):
@@ -215,8 +337,16 @@ def moved(before, after):
             if not same:
                 rel = (a["value"] - b["value"]) / abs(b["value"]) * 100 if b["value"] else float("inf")
                 lines.append(f"{guard_label(b)}: {fmt(b)} -> {fmt(a)} ({rel:+.2f} %)")
-        elif a["value"] != b["value"]:
-            lines.append(f"{guard_label(b)}: {fmt(b)} -> {fmt(a)}")
+        elif b["kind"] == "claim" and (a["value"] != b["value"] or a["per_seed"] != b["per_seed"]):
+            try:
+                fb, fc = claim_flips(b, a)
+                flips = f" (b={fb} pass->fail, c={fc} fail->pass, McNemar p={mcnemar_p(fb, fc):.4g})"
+            except GuardError:
+                flips = ""
+            lines.append(f"{guard_label(b)}: {fmt(b)} -> {fmt(a)}{flips}")
+        elif b["kind"] == "failed" and (a["value"] != b["value"] or a["per_seed"] != b["per_seed"]):
+            lines.append(f"{guard_label(b)}: {fmt(b)} -> {fmt(a)} (lost seeds: {b['per_seed'] or 'none'} -> "
+                         f"{a['per_seed'] or 'none'})")
     known = {guard_key(b) for b in before}
     lines += [f"{guard_label(a)}: new, {fmt(a)}" for a in after if guard_key(a) not in known]
     return lines
@@ -226,16 +356,26 @@ def markdown(before, after):
     """Markdown tables for a results page: every claim count and every nonzero failed-run count,
     before and after, then the means that moved by more than 2 %, with their verdict."""
     index = {guard_key(g): g for g in after}
-    lines = ["| claim | before | after |", "|---|---|---|"]
-    lines += [f"| {b['table']} {b['name']} | {fmt(b)} | {fmt(index.get(guard_key(b)))} |"
-              for b in before if b["kind"] == "claim"]
+    lines = ["| claim | before | after | pass -> fail (b) | fail -> pass (c) | McNemar p | guard |",
+             "|---|---|---|---|---|---|---|"]
+    for b in before:
+        if b["kind"] != "claim":
+            continue
+        a = index.get(guard_key(b))
+        try:
+            fb, fc = claim_flips(b, a) if a else (None, None)
+        except GuardError:
+            fb = fc = None
+        flips = (f"{fb} | {fc} | {mcnemar_p(fb, fc):.4g} | {'holds' if mcnemar_passes(fb, fc) else 'FAIL'}"
+                 if fb is not None else "- | - | - | FAIL")
+        lines.append(f"| {b['table']} {b['name']} | {fmt(b)} | {fmt(a)} | {flips} |")
     lines += ["", "| runs failed | before | after |", "|---|---|---|"]
     for b in before:
         a = index.get(guard_key(b))
         if b["kind"] == "failed" and (b["value"] or (a and a["value"])):
             lines.append(f"| {b['table']} {short_case(b['case'])} | {fmt(b)} | {fmt(a)} |")
-    lines += ["", "| mean moved by more than 2 % | before | after | change | allowed (simultaneous 95 %) | guard |",
-              "|---|---|---|---|---|---|"]
+    lines += ["", "| mean moved by more than 2 % | before | after | change | paired mean difference | "
+              "allowed (simultaneous 95 %) | guard |", "|---|---|---|---|---|---|---|"]
     z = simultaneous_z(before)
     for b in before:
         a = index.get(guard_key(b))
@@ -244,7 +384,8 @@ def markdown(before, after):
         if abs(a["value"] - b["value"]) > MEAN_RELATIVE * abs(b["value"]):
             rel = (a["value"] - b["value"]) / abs(b["value"]) * 100 if b["value"] else float("inf")
             ok, _ = check_guard(b, a, z)
-            lines.append(f"| {guard_label(b)} | {b['value']:.4g} | {a['value']:.4g} | {rel:+.1f} % | "
+            d = paired_difference(b, a)[0]
+            lines.append(f"| {guard_label(b)} | {b['value']:.4g} | {a['value']:.4g} | {rel:+.1f} % | {d:+.3g} | "
                          f"±{difference_half_width(b, a, z):.2g} | {'inside' if ok else 'FAIL'} |")
     return lines
 
@@ -301,7 +442,8 @@ def main(argv):
               + (f"; {len(failed)} FAIL" if failed else "") + f" (baseline: {' '.join(hb[1:])})")
         print(f"for information: {len(outside)} means outside the baseline's own 95 % interval "
               f"({', '.join(guard_label(b) for b in outside) or 'none'}); "
-              f"the guard uses the simultaneous interval of the difference, z = {simultaneous_z(before):.3f}")
+              f"the guard uses the simultaneous interval of the paired difference, z = {simultaneous_z(before):.3f}; "
+              f"claims: McNemar's exact test, p >= {CLAIM_ALPHA}")
         return 1 if failed else 0
     except (GuardError, OSError, KeyError, ValueError) as e:
         print(f"guards.py: {e}", file=sys.stderr)

@@ -2,14 +2,22 @@
 # Re-baselines the seed-1 golden files, allowed only when the statistical guards hold
 # (docs/guide/testing.md, "Golden values and re-baselining"; the logic is scripts/guards.py).
 #   1. Runs Tables I-III and the barrier study over seeds 1-100 with the obs_track under test
-#      (niced): per-seed claim pass counts, failed runs, and the Monte Carlo means of the tables'
-#      metrics with their 95 % intervals.
-#   2. Compares them with the baseline tests/golden/guards.csv and refuses (exit 1, a table of
-#      what failed) unless every claim count and failed-run count is within 3 seeds of the
-#      baseline and every mean within 2 % of it or inside its 95 % interval.
+#      (niced): each claim's verdict per seed, the failed runs, and every run's metrics.
+#   2. Compares them with the baseline tests/golden/guards.csv (and its per-seed values,
+#      tests/golden/guards_runs.csv), over the same seeds, and refuses (exit 1, a table of what
+#      failed) unless every guard holds:
+#      - a claim: McNemar's exact paired test. b = the seeds where it flips pass -> fail, c =
+#        fail -> pass (seeds evaluated in both runs); p = min(1, 2 sum_{k<=min(b,c)} C(b+c,k) /
+#        2^(b+c)), p = 1 when b + c = 0; it holds when p >= 0.05 (not significant at 5 %,
+#        two-sided). E.g. b=1, c=9: p = 0.0215 fails; b=2, c=8: p = 0.109 holds.
+#      - a case's failed runs: within 3 of the baseline's count (McNemar would allow 0 -> 5);
+#      - a Monte Carlo mean: within 2 % of the baseline's, or inside the simultaneous 95 %
+#        interval of the paired difference: |mean_s(after_s - before_s)| <= z_M sd(d) / sqrt(n)
+#        over the n seeds both ran, z_M the normal quantile at 0.05 / (2 M), M the mean guards.
 #   3. Only then regenerates tests/golden/{table1,table2,table3,barriers}_seed1.csv (seed 1 of the
-#      scenarios each file already lists, in its order) and the baseline, and prints which guard
-#      numbers moved, before -> after, for the commit message.
+#      scenarios each file already lists, in its order) and the baseline (guards.csv and
+#      guards_runs.csv), and prints which guard numbers moved, before -> after (for a claim its
+#      b, c and p), for the commit message.
 # Usage: scripts/rebaseline.sh [--check] [--init] [--from DIR] [-o DIR]
 #   --check     compute and compare, change nothing (exit 0 when the guards hold)
 #   --init      write the first baseline without comparing and leave the goldens (no baseline yet)
@@ -24,6 +32,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OBS_TRACK_BUILD_DIR:-$root/build}/obs_track"
 golden="$root/tests/golden"
 baseline="$golden/guards.csv"
+baseline_runs="$golden/guards_runs.csv"
 seeds=1-100
 check=0 init=0 from="" out="$root/results/rebaseline"
 while [ $# -gt 0 ]; do
@@ -64,6 +73,7 @@ else
     echo "== $t: ${#cases[@]} scenarios, seeds $seeds"
     # Exit code 3: some runs failed; they are counted (runs_failed is a guard).
     nice -n 10 "$out/obs_track" table "${cases[@]}" --seeds "$seeds" "${jobs[@]}" -o "$out/${t}_mc.csv" "${claims[@]}" \
+      --runs "$out/${t}_runs.csv" \
       > "$out/$t.log" 2>&1 || [ $? -eq 3 ] || { cat "$out/$t.log" >&2; exit 1; }
   done
   echo "$binary_sum" > "$out/BINARY"
@@ -75,7 +85,8 @@ python3 "$root/scripts/guards.py" compute "$out" -o "$out/guards.csv" --commit "
 
 if [ "$init" = 1 ]; then
   cp "$out/guards.csv" "$baseline"
-  echo "== --init: wrote $baseline (the goldens are left as they are)"
+  cp "$out/guards_runs.csv" "$baseline_runs"
+  echo "== --init: wrote $baseline and $baseline_runs (the goldens are left as they are)"
   exit 0
 fi
 echo "== the guards against $baseline"
@@ -103,4 +114,5 @@ for t in table1 table2 table3 barriers; do cp "$out/${t}_seed1.csv" "$golden/${t
 echo "== guard numbers that moved (before -> after), for the commit message:"
 python3 "$root/scripts/guards.py" moved "$baseline" "$out/guards.csv"
 cp "$out/guards.csv" "$baseline"
-echo "== wrote $baseline and tests/golden/{table1,table2,table3,barriers}_seed1.csv; run ctest, then commit"
+cp "$out/guards_runs.csv" "$baseline_runs"
+echo "== wrote $baseline, $baseline_runs and tests/golden/{table1,table2,table3,barriers}_seed1.csv; run ctest, then commit"

@@ -33,6 +33,7 @@ struct TableOptions {
   std::string out_csv;
   std::string markdown;
   std::string claims_csv;
+  std::string runs_csv;
   std::string paper;
   std::vector<std::string> overrides;
   int jobs = 0;
@@ -200,13 +201,13 @@ int run(const TableOptions& o) {
   // Where the results go is checked before the runs, not after them; each output directory is
   // locked so that two commands cannot mix their files there.
   std::vector<std::string> outputs;
-  for (const std::string& file : {o.out_csv, o.markdown, o.claims_csv})
+  for (const std::string& file : {o.out_csv, o.markdown, o.claims_csv, o.runs_csv})
     if (!file.empty()) outputs.push_back(file);
   for (std::size_t i = 0; i < outputs.size(); ++i)
     for (std::size_t j = 0; j < i; ++j) {
       std::error_code ignored;
       if (std::filesystem::weakly_canonical(outputs[i], ignored) == std::filesystem::weakly_canonical(outputs[j], ignored)) {
-        std::cerr << "obs_track table: " << outputs[i] << " is given for two outputs (-o, --markdown, --claims): "
+        std::cerr << "obs_track table: " << outputs[i] << " is given for two outputs (-o, --markdown, --claims, --runs): "
                   << "expected a file for each\n";
         return kExitBadInput;
       }
@@ -239,6 +240,11 @@ int run(const TableOptions& o) {
   for (const MetricColumn& c : metric_columns())
     for (const char* stat : {"mean", "std", "min", "max"}) csv += std::string(",") + c.name + "_" + stat;
   csv += ",runs_failed\n";
+  // --runs: one row per run (scenario, seed, every metric; the metrics empty when it failed),
+  // for paired comparisons of two sets over the same seeds (scripts/guards.py).
+  std::string runs_csv = "scenario,seed";
+  for (const MetricColumn& c : metric_columns()) runs_csv += std::string(",") + c.name;
+  runs_csv += "\n";
   std::vector<TableColumn> columns;
   int failed_total = 0;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
@@ -251,6 +257,12 @@ int run(const TableOptions& o) {
     std::vector<const RunMetrics*> ok;
     for (std::size_t k = 0; k < seeds->size(); ++k) {
       const BatchOutcome& r = outcomes[i * seeds->size() + k];
+      runs_csv += io::csv_field(o.scenarios[i]) + "," + std::to_string((*seeds)[k]);
+      for (const MetricColumn& c : metric_columns()) {
+        runs_csv += ',';
+        if (r.metrics) io::append_number(runs_csv, (*r.metrics).*(c.member));
+      }
+      runs_csv += '\n';
       if (r.metrics) {
         ok.push_back(&*r.metrics);
         if (r.metrics->health_ok == 0.0)
@@ -285,6 +297,7 @@ int run(const TableOptions& o) {
     std::vector<std::pair<std::filesystem::path, std::string>> files;
     if (!o.markdown.empty()) files.emplace_back(o.markdown, markdown);
     if (!o.claims_csv.empty()) files.emplace_back(o.claims_csv, per_seed_claims);
+    if (!o.runs_csv.empty()) files.emplace_back(o.runs_csv, runs_csv);
     files.emplace_back(o.out_csv, csv);
     io::write_files_atomic(files);
   } catch (const std::exception& e) {
@@ -305,6 +318,7 @@ Action add_table_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->out_csv, "Output CSV (one row per scenario)")->required();
   cmd->add_option("--markdown", o->markdown, "Also write the Markdown table (and claims) to this file");
   cmd->add_option("--claims", o->claims_csv, "Write per-seed claim results (needs the four cases) to this CSV");
+  cmd->add_option("--runs", o->runs_csv, "Also write one row per run (scenario, seed, every metric) to this CSV");
   cmd->add_option("--paper", o->paper, "CSV of the paper's values to print beside ours");
   add_set_option(*cmd, o->overrides);
   add_force_option(*cmd, o->force);
