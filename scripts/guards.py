@@ -337,14 +337,14 @@ def moved(before, after):
             if not same:
                 rel = (a["value"] - b["value"]) / abs(b["value"]) * 100 if b["value"] else float("inf")
                 lines.append(f"{guard_label(b)}: {fmt(b)} -> {fmt(a)} ({rel:+.2f} %)")
-        elif b["kind"] == "claim" and (a["value"] != b["value"] or a["per_seed"] != b["per_seed"]):
+        elif b["kind"] == "claim" and (a["value"] != b["value"] or (b["per_seed"] and a["per_seed"] != b["per_seed"])):
             try:
                 fb, fc = claim_flips(b, a)
                 flips = f" (b={fb} pass->fail, c={fc} fail->pass, McNemar p={mcnemar_p(fb, fc):.4g})"
             except GuardError:
                 flips = ""
             lines.append(f"{guard_label(b)}: {fmt(b)} -> {fmt(a)}{flips}")
-        elif b["kind"] == "failed" and (a["value"] != b["value"] or a["per_seed"] != b["per_seed"]):
+        elif b["kind"] == "failed" and (a["value"] != b["value"] or (b["per_seed"] and a["per_seed"] != b["per_seed"])):
             lines.append(f"{guard_label(b)}: {fmt(b)} -> {fmt(a)} (lost seeds: {b['per_seed'] or 'none'} -> "
                          f"{a['per_seed'] or 'none'})")
     known = {guard_key(b) for b in before}
