@@ -271,7 +271,7 @@ int run(const TableOptions& o) {
       runs_csv += io::csv_field(o.scenarios[i]) + "," + std::to_string((*seeds)[k]);
       for (const MetricColumn& c : metric_columns()) {
         runs_csv += ',';
-        if (r.metrics) io::append_number(runs_csv, (*r.metrics).*(c.member));
+        if (r.metrics) io::append_number(runs_csv, c.of(*r.metrics));
       }
       runs_csv += '\n';
       if (r.metrics) {
