@@ -142,7 +142,7 @@ TEST_CASE("the scores defaults are the Gramian's former constants, 10 samples an
   CHECK(ScoreParams{}.gramian_perturbation == 0.01);
   CHECK(EmpiricalGramianSettings{}.window == 10);
   CHECK(EmpiricalGramianSettings{}.epsilon == 0.01);
-  for (VehicleKind vehicle : {VehicleKind::unicycle, VehicleKind::glider}) {
+  for (VehicleKind vehicle : kVehicleKinds) {
     INFO(to_string(vehicle));
     CHECK(default_scenario(vehicle).scores.gramian_window == 10);
     CHECK(default_scenario(vehicle).scores.gramian_perturbation == 0.01);
@@ -196,8 +196,8 @@ TEST_CASE("scores.gramian_window and gramian_perturbation change the run's Grami
 TEST_CASE("the online Gramian window equals the window sum recomputed from scratch, to the bit", "[gramian]") {
   // Each sample's term is computed once and the window summed from a ring; the score must be
   // what summing the whole window again at every sample gives (empirical_gramian), exactly,
-  // for both vehicles, at the start of the run (short windows) and after.
-  for (VehicleKind vehicle : {VehicleKind::unicycle, VehicleKind::glider}) {
+  // for every registered vehicle, at the start of the run (short windows) and after.
+  for (VehicleKind vehicle : kVehicleKinds) {
     INFO(to_string(vehicle));
     for (int window : {1, 2, 10, 37}) {
       Scenario sc = default_scenario(vehicle);

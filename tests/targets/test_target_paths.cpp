@@ -285,7 +285,8 @@ TEST_CASE("every target path loads, writes back to itself and runs in the closed
       "type: recorded\n  file: track.csv",
       "type: lissajous\n  frequency_x: 3\n  frequency_y: 4\n  period: 900",
   };
-  for (const std::string& vehicle : {"unicycle", "glider"}) {
+  for (const VehicleKind kind : kVehicleKinds) {
+    const std::string vehicle = to_string(kind);
     for (const std::string& target : targets) {
       INFO(vehicle << ", " << target);
       const std::string path =
