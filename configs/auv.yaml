@@ -47,7 +47,7 @@ controller:                   # the nominal tracking controller
   one_step_mpc:               # min ||tau_e(t + dt)||^2 over the turn rate, with a depth channel beside it (docs/model/auv.md)
     turn_rate_grid: 41        # points, points of the coarse grid over [-turn_rate_max, turn_rate_max] before refining (integer >= 3)
     turn_rate_tolerance: 1e-09 # rad/s, width of the golden-section bracket that ends the turn-rate search ([1e-12, 1])
-    turn_rate_search: golden_section # refinement of the grid's best bracket: golden_section (shrink by 0.618 per evaluation) or brent (parabolic steps from the grid's best point, golden-section where they are not trusted; fewer evaluations to the same bracket width) (one of golden_section, brent)
+    turn_rate_search: brent   # refinement of the grid's best bracket: golden_section (shrink by 0.618 per evaluation) or brent (parabolic steps from the grid's best point, golden-section where they are not trusted; fewer evaluations to the same bracket width) (one of golden_section, brent)
     depth_offset: 1.0         # m, depth reference minus the target's depth (positive: below it); the reference is kept >= 0 (any)
     depth_time_constant: 5.0  # s, time constant of the first-order approach to the depth reference the depth channel aims at (> 0)
 

@@ -44,7 +44,7 @@ controller:                   # the nominal tracking controller
   one_step_mpc:               # min ||tau_e(t + dt)||^2 over the turn rate
     turn_rate_grid: 41        # points, points of the coarse grid over [-turn_rate_max, turn_rate_max] before refining (integer >= 3)
     turn_rate_tolerance: 1e-09 # rad/s, width of the golden-section bracket that ends the turn-rate search ([1e-12, 1])
-    turn_rate_search: golden_section # refinement of the grid's best bracket: golden_section (shrink by 0.618 per evaluation) or brent (parabolic steps from the grid's best point, golden-section where they are not trusted; fewer evaluations to the same bracket width) (one of golden_section, brent)
+    turn_rate_search: brent   # refinement of the grid's best bracket: golden_section (shrink by 0.618 per evaluation) or brent (parabolic steps from the grid's best point, golden-section where they are not trusted; fewer evaluations to the same bracket width) (one of golden_section, brent)
   observability_mpc:          # paper Eq. 23 (docs/model/controllers.md, "Observability MPC"): over N held inputs, minimise sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j); NLopt SLSQP, warm-started
     horizon: 5                # steps, N, steps of simulation.dt in the horizon (5 steps = 1 s) (integer >= 1)
     beta: 0.3                 # weight of the tracking term; 1 - beta weighs the observability term ([0, 1])

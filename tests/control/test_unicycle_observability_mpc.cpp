@@ -78,7 +78,12 @@ TEST_CASE("with beta = 1 and one step the observability MPC is the one-step MPC"
   p.horizon = 1;
   p.beta = 1.0;
   p.tolerance = 1e-12;
-  UnicycleOneStepMpc one_step(OneStepMpcParams{}, 0.2);
+  // The golden-section search, whose point is within its 1e-9 rad/s bracket of the minimum;
+  // Brent's (the default) reaches the same cost but, on a flat minimum, a turn rate 6.7e-6
+  // rad/s away (trial 115, the only one of 200), beyond this test's 1e-6.
+  OneStepMpcParams search;
+  search.turn_rate_search = TurnRateSearch::golden_section;
+  UnicycleOneStepMpc one_step(search, 0.2);
   for (int trial = 0; trial < 200; ++trial) {
     INFO("trial " << trial);
     const Feedback fb = random_feedback(rng);

@@ -140,6 +140,7 @@ TEST_CASE("one-step MPC: the faster search chooses the former search's input to 
   int differing_turns = 0;
   for (int trial = 0; trial < 12000; ++trial) {
     OneStepMpcParams params;
+    params.turn_rate_search = TurnRateSearch::golden_section;  // the former search is golden-section's
     const int grids[] = {3, 4, 5, 41, 41, 41, 100, 600};
     params.turn_rate_grid = grids[trial % 8];
     const double dt = trial % 5 == 0 ? 0.05 : 0.2;
@@ -167,6 +168,7 @@ TEST_CASE("one-step MPC: Brent's refinement reaches the golden-section search's 
   int close_turns = 0, strictly_better = 0, worse_than_rounding = 0;
   for (int trial = 0; trial < 12000; ++trial) {
     OneStepMpcParams golden;
+    golden.turn_rate_search = TurnRateSearch::golden_section;  // not the default since brent is
     const int grids[] = {3, 5, 41, 41, 41, 100};
     golden.turn_rate_grid = grids[trial % 6];
     OneStepMpcParams brent = golden;

@@ -1046,7 +1046,7 @@ TEST_CASE("the resolved YAML writes only the keys of the scenario's vehicle", "[
   for (const std::string& yaml : {unicycle, glider})
     CHECK_THAT(yaml, Contains("  max_steps: 20000\nscores:\n  gramian_window: 10\n  gramian_perturbation: 0.01\n"));
   CHECK_THAT(unicycle, Contains("  nominal: one_step_mpc\n  one_step_mpc:\n    turn_rate_grid: 41\n"
-                                "    turn_rate_tolerance: 1e-09\n    turn_rate_search: golden_section\n  observability_mpc:\n    horizon: 5\n"
+                                "    turn_rate_tolerance: 1e-09\n    turn_rate_search: brent\n  observability_mpc:\n    horizon: 5\n"
                                 "    beta: 0.3\n    metric: barrier\n    max_evaluations: 200\n    tolerance: 1e-08\n"));
 }
 

@@ -22,7 +22,7 @@ const char* to_string(TurnRateSearch search);
 struct OneStepMpcParams {
   int turn_rate_grid = 41;            // coarse grid over [-u2max, u2max] before refinement
   double turn_rate_tolerance = 1e-9;  // rad/s, width of the refined bracket
-  TurnRateSearch turn_rate_search = TurnRateSearch::golden_section;
+  TurnRateSearch turn_rate_search = TurnRateSearch::brent;
 };
 
 template <class Keys>
