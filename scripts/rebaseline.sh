@@ -25,8 +25,8 @@
 #   --from DIR  take the runs from an earlier invocation's DIR instead of running them again;
 #               refused unless they came from this very obs_track binary
 # The obs_track under test is ${OBS_TRACK_BUILD_DIR:-build}/obs_track (build it first);
-# OBS_TRACK_JOBS sets its worker threads (default: all cores). Measured: 889 s to 1663 s on
-# 2 cores shared with other jobs (load average about 3 to 10); Table III's MPC is half of it.
+# OBS_TRACK_JOBS sets its worker threads (default: all cores). Measured: 889 s to 2259 s on
+# 2 cores shared with other jobs (load average about 3 to 13); Table III's MPC is half of it.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OBS_TRACK_BUILD_DIR:-$root/build}/obs_track"
