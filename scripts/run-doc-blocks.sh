@@ -16,6 +16,10 @@ shift
 [ -x "$bin" ] || { echo "$0: $bin: not an executable" >&2; exit 2; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+if [ "${OBS_TRACK_HAVE_PYTHON:-1}" = 0 ]; then
+  echo "skipped: needs the Python package (this build has OBS_TRACK_BUILD_PYTHON off)"
+  exit 77
+fi
 python_bin=""
 [ -x "$(dirname "$bin")/python/bin/python3" ] && python_bin="$(dirname "$bin")/python/bin"
 status=0

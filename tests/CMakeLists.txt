@@ -43,6 +43,11 @@ add_test(NAME docs_results_current
 add_test(NAME docs_self_contained COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs.py)
 add_test(NAME install_staging COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(docs_shell_blocks docs_reference_current install_staging PROPERTIES TIMEOUT 600)
+# The guides' blocks draw figures and call obs_track from Python: a build without the Python
+# package (the sanitizer build, OBS_TRACK_BUILD_PYTHON=OFF) reports the test skipped; the
+# Release build runs it.
+set_tests_properties(docs_shell_blocks PROPERTIES SKIP_RETURN_CODE 77
+                     ENVIRONMENT "OBS_TRACK_HAVE_PYTHON=$<TARGET_EXISTS:obs_track_python_core>")
 
 # The re-baselining policy's guard logic (scripts/guards.py, docs/guide/testing.md "Golden values
 # and re-baselining") on fabricated inputs; the full guards run in scripts/rebaseline.sh.
