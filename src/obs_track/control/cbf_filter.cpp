@@ -500,19 +500,25 @@ CbfFilter::CbfFilter(BarrierList barriers, const Vehicle& vehicle, const CbfSolv
 
 std::vector<std::string> CbfFilter::barrier_names() const { return obs_track::barrier_names(barriers_); }
 
-double CbfFilter::safety_distance() const {
+namespace {
+
+// The tightest of the barriers' bounds of one kind: the largest lower bound, the least upper
+// one; NaN without a barrier of that kind.
+double tightest_bound(const BarrierList& barriers, RangeBound kind) {
   double d = std::numeric_limits<double>::quiet_NaN();
-  for (const auto& b : barriers_)
-    if (b->range_bound() == RangeBound::lower) d = std::isnan(d) ? b->safety_distance() : std::max(d, b->safety_distance());
+  for (const auto& b : barriers) {
+    if (b->range_bound() != kind) continue;
+    const double x = b->safety_distance();
+    d = std::isnan(d) ? x : kind == RangeBound::lower ? std::max(d, x) : std::min(d, x);
+  }
   return d;
 }
 
-double CbfFilter::safety_max_distance() const {
-  double d = std::numeric_limits<double>::quiet_NaN();
-  for (const auto& b : barriers_)
-    if (b->range_bound() == RangeBound::upper) d = std::isnan(d) ? b->safety_distance() : std::min(d, b->safety_distance());
-  return d;
-}
+}  // namespace
+
+double CbfFilter::safety_distance() const { return tightest_bound(barriers_, RangeBound::lower); }
+
+double CbfFilter::safety_max_distance() const { return tightest_bound(barriers_, RangeBound::upper); }
 
 double CbfFilter::safety_value(const Feedback& fb) const {
   double h = std::numeric_limits<double>::quiet_NaN();

@@ -97,7 +97,7 @@ TraceRates rates_autodiff_with(const HeadingSpeedEkfModel& model, const Eigen::M
 }
 
 // ---------------------------------------------------------------------------------------------
-// The same rates without Eigen's AutoDiff (issue 15): phi needs only P'(0,0) and P'(1,1), but
+// The same rates without Eigen's AutoDiff: phi needs only P'(0,0) and P'(1,1), but
 // riccati_rate<AD> builds all of P' with K-direction derivatives on every one of its 16 entries.
 // These are the operations of the AutoDiff evaluation that reach those two entries, in its order
 // and with its zeros (a zero's sign can reach the result): AutoDiffScalar's rules (a b:

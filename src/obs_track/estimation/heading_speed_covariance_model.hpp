@@ -32,7 +32,7 @@ class HeadingSpeedCovarianceModel final : public CovarianceModel {
   HeadingSpeedCovarianceModel(const HeadingSpeedEkfModel& model, double dt);
   TraceRates rates(const Feedback& feedback, const RelativeMotion& motion) const override;
   // The same rates by Eigen's AutoDiff through the whole Riccati rate, as rates() computed them
-  // before issue 15: rates() must equal them to the bit (tests).
+  // before the hand-written rates replaced them: rates() must equal them to the bit (tests).
   TraceRates rates_autodiff(const Feedback& feedback, const RelativeMotion& motion) const;
   // P' of the Riccati equation at s = [x_r, y_r, psi, V] and relative depth e (for tests).
   Eigen::Matrix4d covariance_rate(const Eigen::Vector4d& s, const Eigen::Matrix4d& P, double depth = 0.0) const;

@@ -36,7 +36,7 @@ namespace {
 // 2 and 1: glider) on plain arrays, with the arithmetic of the Eigen 3.4 code above (SSE2,
 // packets of two doubles, no FMA), operation for operation, so that every result is the same
 // double; at these sizes Eigen's dynamic-size dispatch and its ten heap temporaries per update
-// cost several times the arithmetic (issue 15). What that code does, and these repeat:
+// cost several times the arithmetic. What that code does, and these repeat:
 // - a product of dynamic matrices this small is a lazy (coefficient-based) product: each
 //   coefficient summed over k in order, from 0 where the destination column is written in
 //   packets of two (the pairs of the column-major array's 16-byte-aligned storage that lie

@@ -44,7 +44,7 @@ namespace {
 // A timeseries row is written in place: room for every field is made once (a number takes at
 // most kGeneral12BufferChars bytes with format_general12's fixed-size copies), the fields are
 // written at a pointer, and the string is cut to what was written. Appending field by field
-// cost as much as formatting the numbers (issue 15).
+// cost as much as formatting the numbers.
 class RowWriter {
  public:
   explicit RowWriter(char* at) : p_(at) {}

@@ -14,7 +14,7 @@
 namespace obs_track {
 
 // Vectors with their storage inside (at most 8 inputs): building and solving the problem
-// allocates nothing, as the one-barrier filter does it at every control step (issue 15). The
+// allocates nothing, as the one-barrier filter does it at every control step. The
 // arithmetic is that of dynamic vectors (the same element-wise operations and dot products).
 using HalfspaceBoxVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
 

@@ -1,6 +1,6 @@
 #pragma once
 // The small QP's linear algebra (math/small_qp.cpp) on plain arrays, with the arithmetic of the
-// Eigen 3.4 code it replaces (issue 15): `Eigen::LDLT` of a Gram matrix of at most 8 x 8 and its
+// Eigen 3.4 code it replaces: `Eigen::LDLT` of a Gram matrix of at most 8 x 8 and its
 // solve, operation for operation and in the same order of sums, so that every result is the same
 // double. At these sizes Eigen's dynamic-size dispatch cost far more than the arithmetic.
 //

@@ -37,7 +37,7 @@ struct Candidate {
 // GA x and GA^T y with the arithmetic of Eigen 3.4's matrix-vector kernels, which `GA * x` and
 // `GA.transpose() * y` call for these dynamic sizes (Eigen/src/Core/products/GeneralMatrixVector.h,
 // SSE2 packets of two doubles, no FMA), without their dispatch, which cost more than the sums at
-// these sizes (issue 15). Column-major GA x: each row's sum from 0, column by column, added to the
+// these sizes. Column-major GA x: each row's sum from 0, column by column, added to the
 // zeroed result; a single row is an inner product from its first term, which gives the same
 // number. Row-major GA^T y: per output, the even and the odd terms summed apart from 0 (the two
 // lanes), the lanes added, then the last term of an odd count, added to the zeroed result.
@@ -126,7 +126,7 @@ bool satisfies_kkt_eigen(const SmallQp& p, const Candidate& c) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The same candidate and the same KKT verdict on plain arrays (issue 15): solve_on_eigen and
+// The same candidate and the same KKT verdict on plain arrays: solve_on_eigen and
 // satisfies_kkt_eigen above, operation for operation (math/small_ldlt.hpp says which Eigen kernels
 // do what), without Eigen's dynamic-size dispatch, which cost more than the arithmetic at these
 // sizes, and with what every active set shares computed once per problem: each row scaled by

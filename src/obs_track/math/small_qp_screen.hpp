@@ -1,6 +1,6 @@
 #pragma once
 // What can be decided about the small QP (math/small_qp.hpp) before its active-set enumeration,
-// to the same verdict and the same solution (issue 15): the enumeration tries every active set
+// to the same verdict and the same solution: the enumeration tries every active set
 // before it can say "infeasible" (93 sets with 3 variables and 8 rows, the several-barrier
 // filter's infeasible steps), and tries sets that can never pass.
 //

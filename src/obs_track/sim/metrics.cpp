@@ -128,17 +128,16 @@ void MetricsAccumulator::add(const SampleRecord& s) {
     if (s.true_range < safety_distance_) range_below_bound_ += 1;      // false when NaN
     if (s.true_range > safety_max_distance_) range_above_bound_ += 1;  // false when NaN
   }
-  for (BarrierState& state : barriers_) {
-    BarrierState* b = &state;
-    if (b->index < 0) continue;
-    const BarrierReport& r = s.barriers[static_cast<std::size_t>(b->index)];
-    b->min = std::min(b->min, r.value);
-    if (r.value < 0.0 && s.filter_status != FilterStatus::infeasible) b->violated += 1;
-    if (!r.met) b->unmet += 1;
-    if (!first && r.value < 0.0 && b->previous_value >= 0.0 && b->previous_met) b->left_set += 1;
-    b->slack_max = std::max(b->slack_max, r.slack);
-    b->previous_value = r.value;
-    b->previous_met = r.met;
+  for (BarrierState& b : barriers_) {
+    if (b.index < 0) continue;
+    const BarrierReport& r = s.barriers[static_cast<std::size_t>(b.index)];
+    b.min = std::min(b.min, r.value);
+    if (r.value < 0.0 && s.filter_status != FilterStatus::infeasible) b.violated += 1;
+    if (!r.met) b.unmet += 1;
+    if (!first && r.value < 0.0 && b.previous_value >= 0.0 && b.previous_met) b.left_set += 1;
+    b.slack_max = std::max(b.slack_max, r.slack);
+    b.previous_value = r.value;
+    b.previous_met = r.met;
   }
   ++count_;
 }

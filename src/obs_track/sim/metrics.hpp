@@ -95,9 +95,6 @@ struct MetricColumn {
   double of(const RunMetrics& m) const {
     return barrier >= 0 ? m.barriers[static_cast<std::size_t>(barrier)].*statistic : m.*member;
   }
-  double& of(RunMetrics& m) const {
-    return barrier >= 0 ? m.barriers[static_cast<std::size_t>(barrier)].*statistic : m.*member;
-  }
 };
 const std::vector<MetricColumn>& metric_columns();
 

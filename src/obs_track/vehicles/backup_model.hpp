@@ -1,6 +1,6 @@
 #pragma once
 // A vehicle's own model with a fixed backup law, for the backup-set barrier's rollouts
-// (control/barriers/backup_set_barrier.hpp, issue 17). The barrier is written once against
+// (control/barriers/backup_set_barrier.hpp). The barrier is written once against
 // this: it rolls the model forward from the feedback with the backup law, takes the least range
 // to the target, and differentiates that along the model's derivative at the held input.
 //

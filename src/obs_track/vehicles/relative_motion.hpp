@@ -25,7 +25,7 @@
 namespace obs_track {
 
 // 3 x m with its storage inside (m <= 8 inputs): the motion is computed at every control step,
-// and so allocates nothing (issue 15).
+// and so allocates nothing.
 using MotionGain = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 8>;
 
 struct RelativeMotion {

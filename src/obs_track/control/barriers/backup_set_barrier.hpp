@@ -1,5 +1,5 @@
 #pragma once
-// A minimum range kept by a backup controller (issue 17; the "backup CBF" of the safety-filter
+// A minimum range kept by a backup controller (the "backup CBF" of the safety-filter
 // literature): from the filter's state, roll the vehicle's own model forward under a fixed
 // backup law (vehicles/backup_model.hpp: brake to rest, or turn away) for `horizon` seconds,
 // and require the whole rolled-out path, continued beyond the horizon, to keep the distance:

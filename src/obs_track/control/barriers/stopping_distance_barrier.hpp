@@ -1,5 +1,5 @@
 #pragma once
-// A minimum range that sees the vehicle's braking limit (issue 17): keep the range above d_min
+// A minimum range that sees the vehicle's braking limit: keep the range above d_min
 // plus the distance the vehicle needs to shed its closing speed,
 //
 //   h = |p_r| - d_min - max(0, v_c + v_m)^2 / (2 a_b),   v_c = -p_r . v_r / |p_r|,
