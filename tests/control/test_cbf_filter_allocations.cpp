@@ -15,8 +15,8 @@
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
-#include "obs_track/estimation/unicycle_ekf.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/vehicles/unicycle/unicycle_ekf.hpp"
+#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "obs_track/math/small_qp.hpp"
 #include "test_support.hpp"
 

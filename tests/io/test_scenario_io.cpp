@@ -20,6 +20,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/io/atomic_file.hpp"
 #include "obs_track/io/did_you_mean.hpp"
 #include "obs_track/io/declared_keys.hpp"
@@ -146,25 +148,30 @@ void check_same_backstepping(const obs_track::BacksteppingParams& a, const obs_t
 // Every field of a Scenario but source_path (which says where it was read, not what it is).
 // When a field is added to scenario.hpp, add it here, to the schema and to the writer.
 void check_same_fields(const Scenario& a, const Scenario& b) {
+  // Only the chosen vehicle's Spec exists (Scenario::vehicle_spec).
   CHECK(a.schema_version == b.schema_version);
   CHECK(a.name == b.name);
   CHECK(a.vehicle == b.vehicle);
-  CHECK(a.unicycle.vehicle.speed_max == b.unicycle.vehicle.speed_max);
-  CHECK(a.unicycle.vehicle.turn_rate_max == b.unicycle.vehicle.turn_rate_max);
-  CHECK(a.unicycle.vehicle.accel_max == b.unicycle.vehicle.accel_max);
-  check_same_glider(a.glider.vehicle, b.glider.vehicle);
-  CHECK(a.glider.initial.depth == b.glider.initial.depth);
-  CHECK(a.glider.initial.trim_m0 == b.glider.initial.trim_m0);
-  CHECK(a.glider.initial.trim_rp1 == b.glider.initial.trim_rp1);
-  CHECK(a.glider.noise.range_std == b.glider.noise.range_std);
-  CHECK(a.glider.noise.depth_std == b.glider.noise.depth_std);
-  CHECK(a.glider.noise.attitude_std == b.glider.noise.attitude_std);
-  CHECK(a.glider.noise.velocity_std == b.glider.noise.velocity_std);
-  CHECK(a.glider.noise.rate_std == b.glider.noise.rate_std);
-  CHECK(a.glider.ekf.process_std == b.glider.ekf.process_std);
-  CHECK(a.glider.ekf.initial_std == b.glider.ekf.initial_std);
-  CHECK(a.glider.ekf.range_std == b.glider.ekf.range_std);
-  check_same_backstepping(a.glider.backstepping, b.glider.backstepping);
+  if (a.vehicle == obs_track::vehicle_kind_of<obs_track::UnicyclePart>()) {
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).vehicle.speed_max == obs_track::spec_of<obs_track::UnicyclePart>(b).vehicle.speed_max);
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).vehicle.turn_rate_max == obs_track::spec_of<obs_track::UnicyclePart>(b).vehicle.turn_rate_max);
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).vehicle.accel_max == obs_track::spec_of<obs_track::UnicyclePart>(b).vehicle.accel_max);
+  }
+  if (a.vehicle == obs_track::vehicle_kind_of<obs_track::GliderPart>()) {
+    check_same_glider(obs_track::spec_of<obs_track::GliderPart>(a).vehicle, obs_track::spec_of<obs_track::GliderPart>(b).vehicle);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).initial.depth == obs_track::spec_of<obs_track::GliderPart>(b).initial.depth);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).initial.trim_m0 == obs_track::spec_of<obs_track::GliderPart>(b).initial.trim_m0);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).initial.trim_rp1 == obs_track::spec_of<obs_track::GliderPart>(b).initial.trim_rp1);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).noise.range_std == obs_track::spec_of<obs_track::GliderPart>(b).noise.range_std);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).noise.depth_std == obs_track::spec_of<obs_track::GliderPart>(b).noise.depth_std);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).noise.attitude_std == obs_track::spec_of<obs_track::GliderPart>(b).noise.attitude_std);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).noise.velocity_std == obs_track::spec_of<obs_track::GliderPart>(b).noise.velocity_std);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).noise.rate_std == obs_track::spec_of<obs_track::GliderPart>(b).noise.rate_std);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).ekf.process_std == obs_track::spec_of<obs_track::GliderPart>(b).ekf.process_std);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).ekf.initial_std == obs_track::spec_of<obs_track::GliderPart>(b).ekf.initial_std);
+    CHECK(obs_track::spec_of<obs_track::GliderPart>(a).ekf.range_std == obs_track::spec_of<obs_track::GliderPart>(b).ekf.range_std);
+    check_same_backstepping(obs_track::spec_of<obs_track::GliderPart>(a).backstepping, obs_track::spec_of<obs_track::GliderPart>(b).backstepping);
+  }
   CHECK(a.target.type == b.target.type);
   CHECK(a.target.figure8.amplitude_x == b.target.figure8.amplitude_x);
   CHECK(a.target.figure8.amplitude_y == b.target.figure8.amplitude_y);
@@ -177,12 +184,14 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.initial.speed == b.initial.speed);
   CHECK(a.initial.estimate_offset == b.initial.estimate_offset);
   CHECK(a.noise.seed == b.noise.seed);
-  CHECK(a.unicycle.noise.range_std == b.unicycle.noise.range_std);
-  CHECK(a.unicycle.noise.heading_std == b.unicycle.noise.heading_std);
-  CHECK(a.unicycle.noise.speed_std == b.unicycle.noise.speed_std);
-  CHECK(a.unicycle.ekf.process_std == b.unicycle.ekf.process_std);
-  CHECK(a.unicycle.ekf.initial_std == b.unicycle.ekf.initial_std);
-  CHECK(a.unicycle.ekf.measurement_std == b.unicycle.ekf.measurement_std);
+  if (a.vehicle == obs_track::vehicle_kind_of<obs_track::UnicyclePart>()) {
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).noise.range_std == obs_track::spec_of<obs_track::UnicyclePart>(b).noise.range_std);
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).noise.heading_std == obs_track::spec_of<obs_track::UnicyclePart>(b).noise.heading_std);
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).noise.speed_std == obs_track::spec_of<obs_track::UnicyclePart>(b).noise.speed_std);
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).ekf.process_std == obs_track::spec_of<obs_track::UnicyclePart>(b).ekf.process_std);
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).ekf.initial_std == obs_track::spec_of<obs_track::UnicyclePart>(b).ekf.initial_std);
+    CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).ekf.measurement_std == obs_track::spec_of<obs_track::UnicyclePart>(b).ekf.measurement_std);
+  }
   CHECK(a.nominal == b.nominal);
   CHECK(a.one_step_mpc.turn_rate_grid == b.one_step_mpc.turn_rate_grid);
   CHECK(a.one_step_mpc.turn_rate_tolerance == b.one_step_mpc.turn_rate_tolerance);
@@ -195,27 +204,27 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.filter == b.filter);
   CHECK(a.cbf.gamma == b.cbf.gamma);
   const obs_track::BarrierParams &ba = a.cbf.barriers, &bb = b.cbf.barriers;
-  CHECK(ba.det_op.enabled == bb.det_op.enabled);
-  CHECK(ba.det_op.margin == bb.det_op.margin);
-  CHECK(ba.det_op.soft == bb.det_op.soft);
-  CHECK(ba.det_op.penalty == bb.det_op.penalty);
-  CHECK(ba.det_op.input == bb.det_op.input);
-  CHECK(ba.inverse_condition.enabled == bb.inverse_condition.enabled);
-  CHECK(ba.inverse_condition.threshold == bb.inverse_condition.threshold);
-  CHECK(ba.inverse_condition.soft == bb.inverse_condition.soft);
-  CHECK(ba.inverse_condition.penalty == bb.inverse_condition.penalty);
-  CHECK(ba.covariance.enabled == bb.covariance.enabled);
-  CHECK(ba.covariance.trace_max == bb.covariance.trace_max);
-  CHECK(ba.covariance.rate == bb.covariance.rate);
-  CHECK(ba.covariance.soft == bb.covariance.soft);
-  CHECK(ba.covariance.penalty == bb.covariance.penalty);
-  CHECK(ba.min_range.enabled == bb.min_range.enabled);
-  CHECK(ba.min_range.distance == bb.min_range.distance);
-  CHECK(ba.min_range.buffer == bb.min_range.buffer);
-  CHECK(ba.min_range.estimate_sigmas == bb.min_range.estimate_sigmas);
-  CHECK(ba.min_range.rate == bb.min_range.rate);
-  CHECK(ba.min_range.soft == bb.min_range.soft);
-  CHECK(ba.min_range.penalty == bb.min_range.penalty);
+  CHECK(ba.of<obs_track::DetOpBarrierPart>().enabled == bb.of<obs_track::DetOpBarrierPart>().enabled);
+  CHECK(ba.of<obs_track::DetOpBarrierPart>().margin == bb.of<obs_track::DetOpBarrierPart>().margin);
+  CHECK(ba.of<obs_track::DetOpBarrierPart>().soft == bb.of<obs_track::DetOpBarrierPart>().soft);
+  CHECK(ba.of<obs_track::DetOpBarrierPart>().penalty == bb.of<obs_track::DetOpBarrierPart>().penalty);
+  CHECK(ba.of<obs_track::DetOpBarrierPart>().input == bb.of<obs_track::DetOpBarrierPart>().input);
+  CHECK(ba.of<obs_track::InverseConditionBarrierPart>().enabled == bb.of<obs_track::InverseConditionBarrierPart>().enabled);
+  CHECK(ba.of<obs_track::InverseConditionBarrierPart>().threshold == bb.of<obs_track::InverseConditionBarrierPart>().threshold);
+  CHECK(ba.of<obs_track::InverseConditionBarrierPart>().soft == bb.of<obs_track::InverseConditionBarrierPart>().soft);
+  CHECK(ba.of<obs_track::InverseConditionBarrierPart>().penalty == bb.of<obs_track::InverseConditionBarrierPart>().penalty);
+  CHECK(ba.of<obs_track::CovarianceBarrierPart>().enabled == bb.of<obs_track::CovarianceBarrierPart>().enabled);
+  CHECK(ba.of<obs_track::CovarianceBarrierPart>().trace_max == bb.of<obs_track::CovarianceBarrierPart>().trace_max);
+  CHECK(ba.of<obs_track::CovarianceBarrierPart>().rate == bb.of<obs_track::CovarianceBarrierPart>().rate);
+  CHECK(ba.of<obs_track::CovarianceBarrierPart>().soft == bb.of<obs_track::CovarianceBarrierPart>().soft);
+  CHECK(ba.of<obs_track::CovarianceBarrierPart>().penalty == bb.of<obs_track::CovarianceBarrierPart>().penalty);
+  CHECK(ba.of<obs_track::MinRangeBarrierPart>().enabled == bb.of<obs_track::MinRangeBarrierPart>().enabled);
+  CHECK(ba.of<obs_track::MinRangeBarrierPart>().distance == bb.of<obs_track::MinRangeBarrierPart>().distance);
+  CHECK(ba.of<obs_track::MinRangeBarrierPart>().buffer == bb.of<obs_track::MinRangeBarrierPart>().buffer);
+  CHECK(ba.of<obs_track::MinRangeBarrierPart>().estimate_sigmas == bb.of<obs_track::MinRangeBarrierPart>().estimate_sigmas);
+  CHECK(ba.of<obs_track::MinRangeBarrierPart>().rate == bb.of<obs_track::MinRangeBarrierPart>().rate);
+  CHECK(ba.of<obs_track::MinRangeBarrierPart>().soft == bb.of<obs_track::MinRangeBarrierPart>().soft);
+  CHECK(ba.of<obs_track::MinRangeBarrierPart>().penalty == bb.of<obs_track::MinRangeBarrierPart>().penalty);
   CHECK(a.feedback == b.feedback);
   CHECK(a.simulation.duration == b.simulation.duration);
   CHECK(a.simulation.dt == b.simulation.dt);
@@ -557,9 +566,9 @@ TEST_CASE("a zero noise std needs an explicit ekf.measurement_std", "[io]") {
   }
   const std::string given =
       dir.write("given.yaml", "schema_version: 1\nnoise: {range_std: 0}\nekf: {measurement_std: [0.1, 0.02, 0.01]}\n");
-  CHECK(load_scenario(given).unicycle.ekf.measurement_std == std::array{0.1, 0.02, 0.01});
+  CHECK(obs_track::spec_of<obs_track::UnicyclePart>(load_scenario(given)).ekf.measurement_std == std::array{0.1, 0.02, 0.01});
   const std::string derived = dir.write("derived.yaml", "schema_version: 1\nnoise: {range_std: 0.5, speed_std: 0.03}\n");
-  CHECK(load_scenario(derived).unicycle.ekf.measurement_std == std::array{0.5, 0.02, 0.03});
+  CHECK(obs_track::spec_of<obs_track::UnicyclePart>(load_scenario(derived)).ekf.measurement_std == std::array{0.5, 0.02, 0.03});
 }
 
 TEST_CASE("all the problems of a file are reported, in file order, not just the first", "[io]") {
@@ -601,7 +610,7 @@ TEST_CASE("overrides set values, create missing sections, and later ones win", "
                                           "feedback=output", "name=with override"});
   CHECK(s.cbf.gamma == 0.2);
   CHECK(s.noise.seed == 7);
-  CHECK(s.unicycle.ekf.process_std == std::array{0.01, 0.01, 0.01, 0.01});
+  CHECK(obs_track::spec_of<obs_track::UnicyclePart>(s).ekf.process_std == std::array{0.01, 0.01, 0.01, 0.01});
   CHECK(s.one_step_mpc.turn_rate_grid == 11);
   CHECK(s.feedback == obs_track::FeedbackKind::output);
   CHECK(s.name == "with override");
@@ -668,7 +677,7 @@ TEST_CASE("a minimal glider file gives the glider's defaults", "[io]") {
   CHECK(loaded.cbf.gamma == 0.5);
   CHECK(loaded.target.figure8.amplitude_x == 4.0);
   CHECK(loaded.target.figure8.amplitude_y == 2.0);
-  CHECK(loaded.glider.vehicle.delta_max == std::numbers::pi / 4.0);
+  CHECK(obs_track::spec_of<obs_track::GliderPart>(loaded).vehicle.delta_max == std::numbers::pi / 4.0);
 
   // The type decides the defaults wherever it stands in the file, and an override can set it.
   const std::string late = dir.write("late.yaml", "schema_version: 1\nfilter: {type: cbf}\nvehicle: {type: glider}\n");
@@ -681,14 +690,14 @@ TEST_CASE("the glider's EKF range std defaults to its noise range std", "[io]") 
   TempDir dir;
   const std::string derived =
       dir.write("derived.yaml", "schema_version: 1\nvehicle: {type: glider}\nnoise: {range_std: 0.4}\n");
-  CHECK(load_scenario(derived).glider.ekf.range_std == 0.4);
+  CHECK(obs_track::spec_of<obs_track::GliderPart>(load_scenario(derived)).ekf.range_std == 0.4);
   const auto [path, message] =
       one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\nnoise:\n  range_std: 0\n");
   CHECK(message == path + ":4:14: ekf.range_std: must be given when noise.range_std is 0 "
                           "(it defaults to noise.range_std, and a zero std makes the EKF's R singular)");
   const std::string given =
       dir.write("given.yaml", "schema_version: 1\nvehicle: {type: glider}\nnoise: {range_std: 0}\nekf: {range_std: 0.1}\n");
-  CHECK(load_scenario(given).glider.ekf.range_std == 0.1);
+  CHECK(obs_track::spec_of<obs_track::GliderPart>(load_scenario(given)).ekf.range_std == 0.1);
 }
 
 TEST_CASE("a key of the other vehicle is unknown, and the message says whose it is", "[io]") {
@@ -827,8 +836,8 @@ TEST_CASE("booleans are YAML 1.2's true and false only", "[io]") {
   TempDir dir;
   const std::string path = dir.write("bool.yaml", kMinimalGlider);
   const auto set_lift = [](const std::string& value) { return std::vector<std::string>{"vehicle.lift_cos_alpha=" + value}; };
-  for (const char* yes : {"true", "True", "TRUE"}) CHECK(load_scenario(path, set_lift(yes)).glider.vehicle.lift_cos_alpha);
-  CHECK_FALSE(load_scenario(path, set_lift("false")).glider.vehicle.lift_cos_alpha);
+  for (const char* yes : {"true", "True", "TRUE"}) CHECK(obs_track::spec_of<obs_track::GliderPart>(load_scenario(path, set_lift(yes))).vehicle.lift_cos_alpha);
+  CHECK_FALSE(obs_track::spec_of<obs_track::GliderPart>(load_scenario(path, set_lift("false"))).vehicle.lift_cos_alpha);
   for (const char* other : {"yes", "on", "1", "y", "tru"}) {
     INFO(other);
     CHECK(validate_scenario(path, set_lift(other)).size() == 1);
@@ -852,7 +861,7 @@ TEST_CASE("a minimal file gives the built-in defaults, named after the file", "[
   const Scenario loaded = load_scenario(path);
   check_same_fields(loaded, defaults_named("minimal_case"));
   CHECK(loaded.source_path == path);
-  CHECK(loaded.unicycle.vehicle.turn_rate_max == std::numbers::pi / 4.0);
+  CHECK(obs_track::spec_of<obs_track::UnicyclePart>(loaded).vehicle.turn_rate_max == std::numbers::pi / 4.0);
   CHECK(loaded.nominal == obs_track::NominalKind::one_step_mpc);
   CHECK(loaded.observability_mpc.horizon == 5);
   CHECK(loaded.observability_mpc.beta == 0.3);
@@ -1007,15 +1016,15 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(changed_mpc.observability_mpc.max_evaluations == std::numeric_limits<int>::max());
   CHECK(changed_mpc.observability_mpc.tolerance == 1.0000000000000002e-15);
   const Scenario& changed_barriers = originals[originals.size() - 6];
-  CHECK_FALSE(changed_barriers.cbf.barriers.det_op.enabled);
-  CHECK(changed_barriers.cbf.barriers.min_range.estimate_sigmas == 2.5);
-  CHECK(changed_barriers.cbf.barriers.inverse_condition.threshold == 0.30000000000000004);
+  CHECK_FALSE(changed_barriers.cbf.barriers.of<obs_track::DetOpBarrierPart>().enabled);
+  CHECK(changed_barriers.cbf.barriers.of<obs_track::MinRangeBarrierPart>().estimate_sigmas == 2.5);
+  CHECK(changed_barriers.cbf.barriers.of<obs_track::InverseConditionBarrierPart>().threshold == 0.30000000000000004);
   const Scenario& changed_glider = originals[originals.size() - 8];
-  CHECK(changed_glider.glider.vehicle.lift_cos_alpha);
-  CHECK(changed_glider.glider.vehicle.mass == std::array{4.1, 10.000000000000002, 5.0});
-  CHECK(changed_glider.glider.ekf.range_std == 0.3);
-  CHECK(changed_glider.glider.vehicle.actuators.slew_limits);
-  CHECK(changed_glider.glider.vehicle.actuators.tail_rate == std::numbers::pi / 4.0);
+  CHECK(obs_track::spec_of<obs_track::GliderPart>(changed_glider).vehicle.lift_cos_alpha);
+  CHECK(obs_track::spec_of<obs_track::GliderPart>(changed_glider).vehicle.mass == std::array{4.1, 10.000000000000002, 5.0});
+  CHECK(obs_track::spec_of<obs_track::GliderPart>(changed_glider).ekf.range_std == 0.3);
+  CHECK(obs_track::spec_of<obs_track::GliderPart>(changed_glider).vehicle.actuators.slew_limits);
+  CHECK(obs_track::spec_of<obs_track::GliderPart>(changed_glider).vehicle.actuators.tail_rate == std::numbers::pi / 4.0);
   const Scenario& tricky = originals[originals.size() - 7];
   CHECK(tricky.name == "yes: \"quoted\" \\ # not a comment");
   CHECK(tricky.integrator.atol == std::numeric_limits<double>::denorm_min());

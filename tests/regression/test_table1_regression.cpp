@@ -30,7 +30,7 @@ TEST_CASE("Table I claims hold at the stated rates over 40 seeds", "[regression]
     REQUIRE(c.oc.obs_score_s > 2.0 * c.sn.obs_score_s);
     REQUIRE(c.sc.obs_score_s > 2.0 * c.sn.obs_score_s);
   }
-  auto passed = test::pass_counts(cases, unicycle_claims());
+  auto passed = test::pass_counts(cases, table1_claims());
   INFO("C1 " << passed["C1"] << " C2 " << passed["C2"] << " C3 " << passed["C3"] << " C4 " << passed["C4"]
              << " C5 " << passed["C5"] << " of " << cases.size());
   // Floors: a little below the observed rates (31, 36, 31, 40 of 40), far above chance.

@@ -36,7 +36,7 @@ TEST_CASE("Table II claims over 10 seeds", "[regression][table2][claims]") {
   // were written once) and 77 (after; docs/results/rebaseline-barriers-once.md); seeds 1-10 gave 9
   // and 8. At a rate of 75 %, 6 of 10 or more has probability 0.92.
   CHECK(score_raised >= 6);
-  auto passed = test::pass_counts(cases, glider_claims());
+  auto passed = test::pass_counts(cases, table2_claims());
   INFO("G1 " << passed["G1"] << " G2 " << passed["G2"] << " G3 " << passed["G3"] << " of " << cases.size());
   CHECK(passed["G2"] >= 7);  // observed 9/10
   CHECK(passed["G1"] <= 2);  // observed 0/10: no runaway without the barrier (see above)

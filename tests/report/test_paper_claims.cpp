@@ -19,7 +19,7 @@ RunMetrics errors(double track_mean, double est_mean) {
 }
 
 bool holds(const std::string& id, const TableCases& c) {
-  for (const Claim& claim : glider_claims())
+  for (const Claim& claim : table2_claims())
     if (claim.id == id) return claim.holds(c);
   FAIL("no glider claim " << id);
   return false;
@@ -29,7 +29,7 @@ bool holds(const std::string& id, const TableCases& c) {
 
 TEST_CASE("glider claims: G1-G3, then the estimation ranking under its own name", "[claims]") {
   std::string ids;
-  for (const Claim& c : glider_claims()) ids += std::string(c.id) + " ";
+  for (const Claim& c : table2_claims()) ids += std::string(c.id) + " ";
   CHECK(ids == "G1 G2 G3 G3-est ");
 }
 

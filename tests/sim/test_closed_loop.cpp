@@ -4,7 +4,7 @@
 
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/sim/closed_loop.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/vehicles/unicycle/unicycle.hpp"
 
 using namespace obs_track;
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "obs_track/sim/cvode_integrator.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;

@@ -9,7 +9,7 @@
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/empirical_gramian.hpp"
 #include "obs_track/sim/metrics.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;

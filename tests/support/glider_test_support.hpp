@@ -1,11 +1,11 @@
 #pragma once
 // Random glider states for the tests of the glider's controllers and barrier, and the
-// feedback state (vehicles/glider.hpp layout) a controller sees at them with exact measurements.
+// feedback state (vehicles/glider/glider.hpp layout) a controller sees at them with exact measurements.
 
 #include <Eigen/Core>
 
-#include "obs_track/vehicles/glider.hpp"
-#include "obs_track/vehicles/glider_model.hpp"
+#include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/glider/glider_model.hpp"
 #include "test_support.hpp"
 
 namespace obs_track::test {

@@ -9,10 +9,11 @@
 #include <memory>
 #include <vector>
 
-#include "obs_track/control/glider_observability_mpc.hpp"
-#include "obs_track/control/unicycle_observability_mpc.hpp"
+#include "obs_track/vehicles/unicycle/unicycle_part.hpp"
+#include "obs_track/vehicles/glider/glider_observability_mpc.hpp"
+#include "obs_track/vehicles/unicycle/unicycle_observability_mpc.hpp"
 #include "obs_track/sim/closed_loop.hpp"
-#include "obs_track/vehicles/glider_part.hpp"
+#include "obs_track/vehicles/glider/glider_part.hpp"
 
 namespace obs_track::test {
 
@@ -59,8 +60,8 @@ inline ObservabilityMpcParams with_method(ObservabilityMpcParams p, Observabilit
 inline std::vector<MethodStep> compare_unicycle(const Scenario& sc, const std::vector<RecordedSample>& samples,
                                                 const ObservabilityMpcParams& candidate) {
   const double dt = sc.simulation.dt;
-  UnicycleObservabilityMpc ref(with_method(sc.observability_mpc, ObservabilityMpcMethod::reference), sc.unicycle.vehicle, dt);
-  UnicycleObservabilityMpc cand(candidate, sc.unicycle.vehicle, dt);
+  UnicycleObservabilityMpc ref(with_method(sc.observability_mpc, ObservabilityMpcMethod::reference), spec_of<UnicyclePart>(sc).vehicle, dt);
+  UnicycleObservabilityMpc cand(candidate, spec_of<UnicyclePart>(sc).vehicle, dt);
   std::vector<MethodStep> steps;
   for (const RecordedSample& r : samples) {
     MethodStep s;
@@ -79,7 +80,7 @@ inline std::vector<MethodStep> compare_unicycle(const Scenario& sc, const std::v
 inline std::vector<MethodStep> compare_glider(const Scenario& sc, const std::vector<RecordedSample>& samples,
                                               const ObservabilityMpcParams& candidate) {
   const double dt = sc.simulation.dt;
-  const GliderSpec& g = sc.glider;
+  const GliderSpec& g = spec_of<GliderPart>(sc);
   const double depth0 = g.initial.depth;
   GliderObservabilityMpc ref(g.vehicle, g.backstepping, with_method(sc.observability_mpc, ObservabilityMpcMethod::reference),
                              dt, depth0);

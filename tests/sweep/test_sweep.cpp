@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 
+#include "obs_track/vehicles/unicycle/unicycle_part.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sweep/aggregate.hpp"
 #include "obs_track/sweep/csv_line.hpp"
@@ -56,7 +57,7 @@ TEST_CASE("axes are crossed in order, zipped keys vary together, seeds fastest",
   REQUIRE(plan.groups.size() == 6);
   CHECK(plan.keys == std::vector<std::string>{"noise.range_std", "filter.type", "filter.gamma"});
   CHECK(plan.group_values[3] == std::vector<std::string>{"0.2", "cbf", "0.3"});
-  CHECK(plan.groups[3].unicycle.noise.range_std == 0.2);
+  CHECK(obs_track::spec_of<obs_track::UnicyclePart>(plan.groups[3]).noise.range_std == 0.2);
   CHECK(plan.groups[3].filter == FilterKind::cbf);
   CHECK(plan.groups[3].cbf.gamma == 0.3);
   CHECK(plan.runs[7].name == "0007_range_std=0.2_type=cbf_gamma=0.3_seed=4");

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """A vehicle with its own folder lives there and in its one registration line: no source file
-outside src/obs_track/vehicles/<name>/ and vehicles/vehicle_registry.hpp names it in code
+outside src/obs_track/vehicles/<name>/ and the registry (vehicles/vehicle_kind.hpp, its line;
+vehicles/vehicle_registry.hpp, its include) names it in code
 (comments, which may explain a design by its example, aside). This is what makes a new vehicle
 one folder and one line (docs/guide/extending.md, "A new vehicle"); it fails, naming the file
 and line, when shared code starts to special-case a vehicle."""
@@ -11,11 +12,13 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SRC = ROOT / "src"
-REGISTRY = SRC / "obs_track/vehicles/vehicle_registry.hpp"
+REGISTRY = SRC / "obs_track/vehicles/vehicle_kind.hpp"
+INCLUDES = SRC / "obs_track/vehicles/vehicle_registry.hpp"
 
 
 def code_only(text):
-    """The text with // and /* */ comments blanked (string literals kept), lines kept."""
+    """The text with // and /* */ comments and string literals blanked, lines kept: a key's
+    meaning may name a vehicle as its example, as a comment may."""
     out, i, n = [], 0, len(text)
     while i < n:
         c = text[i]
@@ -23,7 +26,7 @@ def code_only(text):
             j = i + 1
             while j < n and text[j] != '"':
                 j += 2 if text[j] == "\\" else 1
-            out.append(text[i:j + 1])
+            out.append('""' + "\n" * text.count("\n", i, j + 1))
             i = j + 1
         elif text.startswith("//", i):
             j = text.find("\n", i)
@@ -40,7 +43,7 @@ def code_only(text):
 
 
 def main():
-    registered = re.findall(r"X\((\w+),\s*(\w+)\)", REGISTRY.read_text())
+    registered = [r for r in re.findall(r"X\((\w+),\s*(\w+)\)", REGISTRY.read_text()) if r != ("name", "Part")]
     if not registered:
         print(f"{REGISTRY}: no X(name, Part) line in OBS_TRACK_VEHICLES")
         return 1
@@ -49,11 +52,12 @@ def main():
     for name, _part in registered:
         folder = SRC / "obs_track/vehicles" / name
         if not folder.is_dir():
-            continue  # the paper's two vehicles predate folders (vehicles/<name>_*.{hpp,cpp})
+            problems.append(f"{REGISTRY.relative_to(ROOT)}: vehicle '{name}' has no folder src/obs_track/vehicles/{name}/")
+            continue
         checked += 1
         word = re.compile(r"\b" + name + r"\b|\b" + name.capitalize() + r"[A-Z_a-z]*")
         for path in sorted(SRC.rglob("*.[ch]pp")):
-            if path == REGISTRY or folder in path.parents:
+            if path in (REGISTRY, INCLUDES) or folder in path.parents:
                 continue
             for number, line in enumerate(code_only(path.read_text()).splitlines(), 1):
                 if word.search(line):

@@ -51,7 +51,7 @@
 
 #include "obs_track/control/barrier.hpp"
 #include "obs_track/control/controller.hpp"
-#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/control/cbf_solver_params.hpp"
 
 namespace obs_track {
 

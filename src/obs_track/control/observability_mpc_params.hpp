@@ -4,7 +4,7 @@
 // minimise sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j) over N held inputs, by NLopt
 // SLSQP warm-started from the shifted previous solution. The unicycle optimises both inputs
 // with its exact step; the glider optimises its tail angle over the model integrated by RK4
-// (control/glider_observability_mpc.hpp says why and how), so only the glider has
+// (vehicles/glider/glider_observability_mpc.hpp says why and how), so only the glider has
 // `prediction_step`. The horizon and evaluations are work limits (scenario_limits.hpp).
 
 #include <array>

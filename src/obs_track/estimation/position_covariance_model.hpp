@@ -1,6 +1,6 @@
 #pragma once
 // The covariance model (covariance_model.hpp) of an EKF on the horizontal position p alone,
-// driven by a measured velocity (F = I; estimation/glider_ekf.hpp) and updated by the 3D range:
+// driven by a measured velocity (F = I; vehicles/glider/glider_ekf.hpp) and updated by the 3D range:
 // no A term, P' = Q_c - rho P H^T H P with H = p^T / r the horizontal part of the range's
 // gradient (r^2 = ||p||^2 + e^2, e the relative depth) and rho = R_c^{-1}, Q_c = qc I:
 //   g = -trace(P),  g' = -trace(Q_c) + rho s,  s = ||P p||^2 / r^2.

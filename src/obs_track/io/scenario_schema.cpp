@@ -1,3 +1,5 @@
+#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/io/scenario_schema.hpp"
 
 #include <cmath>
@@ -141,7 +143,7 @@ void start_from_defaults(Scenario& scenario, VehicleKind vehicle) {
 bool read_vehicle_type(MapReader& root, Scenario& scenario) {
   std::optional<MapReader> vehicle = root.section("vehicle");
   if (!vehicle) return false;
-  VehicleKind type = VehicleKind::unicycle;
+  VehicleKind type = kVehicleKinds.front();
   if (!vehicle->choice("type", type, kVehicleKinds)) {
     vehicle->accept_all_keys();
     vehicle->finish();
@@ -298,7 +300,7 @@ void check_filter(const CrossKeyChecks& c, const Scenario& s) {
     c.report("filter", "barriers", "filter.barriers: expected at least one barrier enabled with filter.type cbf, got none");
   // The backup_set rollout: a step within the horizon and at most 10000 steps per rollout (it
   // runs 7 to 11 times per sample).
-  const BackupSetBarrierParams& backup = s.cbf.barriers.backup_set;
+  const BackupSetBarrierParams& backup = s.cbf.barriers.of<BackupSetBarrierPart>();
   c.expect("filter.barriers.backup_set", "step", backup.step, backup.step <= backup.horizon,
            "a rollout step at most filter.barriers.backup_set.horizon = " + CrossKeyChecks::number(backup.horizon));
   c.expect("filter.barriers.backup_set", "horizon", backup.horizon, backup.horizon / backup.step <= 10000.0,

@@ -1,3 +1,4 @@
+#include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/report/comparison_pairs.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+#include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/report/paper_claims.hpp"
 
 #include <algorithm>
@@ -86,7 +87,7 @@ bool t_all(const ComparisonCases& c) {
 
 }  // namespace
 
-const std::vector<Claim>& unicycle_claims() {
+const std::vector<Claim>& table1_claims() {
   static const std::vector<Claim> claims{{
       {"C1", table1_checks::kOnFails, table1_checks::on_fails},
       {"C2", table1_checks::kOcLikeSc, table1_checks::oc_like_sc},
@@ -113,10 +114,7 @@ const std::vector<Claim>& table_claims(VehicleKind vehicle) {
   return visit_vehicle(vehicle, [&]<class Part>(Part) -> const std::vector<Claim>& { return Part::table_claims(); });
 }
 
-const std::vector<Claim>& UnicyclePart::table_claims() { return unicycle_claims(); }
-const std::vector<Claim>& GliderPart::table_claims() { return glider_claims(); }
-
-const std::vector<Claim>& glider_claims() {
+const std::vector<Claim>& table2_claims() {
   static const std::vector<Claim> claims{{
       {"G1", "ON: lowest score, highest max tracking error and highest max estimation error", g1},
       {"G2", "OC within 1.5x of SC on mean tracking error, mean estimation error and score", g2},

@@ -21,10 +21,10 @@ struct Claim {
 };
 
 // C1-C5 for the unicycle (Table I), in order.
-const std::vector<Claim>& unicycle_claims();
+const std::vector<Claim>& table1_claims();
 // G1-G3 for the glider (Table II), in order, then G3-est: the estimation ranking that is
 // reported beside G3 but is not one of the paper's claims.
-const std::vector<Claim>& glider_claims();
+const std::vector<Claim>& table2_claims();
 // The claims a table of the four cases checks, by vehicle: its part's (Part::table_claims).
 const std::vector<Claim>& table_claims(VehicleKind vehicle);
 

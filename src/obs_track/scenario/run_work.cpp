@@ -1,3 +1,4 @@
+#include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/scenario/run_work.hpp"
 
 #include <algorithm>

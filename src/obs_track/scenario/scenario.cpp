@@ -1,14 +1,23 @@
 #include "obs_track/scenario/scenario.hpp"
 
+#include "obs_track/vehicles/vehicle_registry.hpp"
+
 // These spellings are the scenario file's enum values and the CSV columns' contents: the
 // loader reads an enum by matching them, so each one is spelled here and nowhere else.
 
 namespace obs_track {
 
+Scenario::Scenario() {
+  visit_vehicle(vehicle, [&]<class Part>(Part) { vehicle_spec = typename Part::Spec{}; });
+}
+
 Scenario default_scenario(VehicleKind vehicle) {
   Scenario s;
   s.vehicle = vehicle;
-  visit_vehicle(vehicle, [&]<class Part>(Part) { Part::defaults(s); });
+  visit_vehicle(vehicle, [&]<class Part>(Part) {
+    s.vehicle_spec = typename Part::Spec{};
+    Part::defaults(s);
+  });
   return s;
 }
 
@@ -28,34 +37,10 @@ const char* to_string(ObservabilityMpcMethod method) {
   return "?";
 }
 
-const char* to_string(DepthReference reference) {
-  switch (reference) {
-    case DepthReference::current: return "current";
-    case DepthReference::triangle: return "triangle";
-  }
-  return "?";
-}
-
 const char* to_string(InputWeighting weighting) {
   switch (weighting) {
     case InputWeighting::unit: return "unit";
     case InputWeighting::box: return "box";
-  }
-  return "?";
-}
-
-const char* to_string(DetOpInput input) {
-  switch (input) {
-    case DetOpInput::acceleration: return "acceleration";
-    case DetOpInput::turn_rate: return "turn_rate";
-  }
-  return "?";
-}
-
-const char* to_string(BackupCondition condition) {
-  switch (condition) {
-    case BackupCondition::continuous: return "continuous";
-    case BackupCondition::sampled: return "sampled";
   }
   return "?";
 }

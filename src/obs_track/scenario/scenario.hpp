@@ -5,6 +5,7 @@
 // the loop (sim/) builds its parts from it and never sees YAML.
 // Defaults are the paper's unicycle experiment (docs/model/settings.md, "Unicycle").
 
+#include <any>
 #include <array>
 #include <cstdint>
 #include <numbers>
@@ -14,14 +15,14 @@
 #include "obs_track/control/barriers/barrier_params.hpp"
 #include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/control/observability_mpc_params.hpp"
-#include "obs_track/control/unicycle_one_step_mpc_params.hpp"
+#include "obs_track/control/one_step_mpc_params.hpp"
 #include "obs_track/scenario/initial_conditions.hpp"
 #include "obs_track/sim/fault_injection_params.hpp"
 #include "obs_track/sim/integrator_params.hpp"
 #include "obs_track/sim/score_params.hpp"
 #include "obs_track/sim/simulation_params.hpp"
 #include "obs_track/targets/target_paths.hpp"
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/vehicles/vehicle_kind.hpp"
 
 namespace obs_track {
 
@@ -33,16 +34,17 @@ inline constexpr std::array kFilterKinds{FilterKind::none, FilterKind::cbf};
 inline constexpr std::array kFeedbackKinds{FeedbackKind::state, FeedbackKind::output};
 
 struct Scenario {
+  Scenario();  // the first registered vehicle's defaults: default_scenario(kVehicleKinds.front())
+
   int schema_version = kScenarioSchemaVersion;
   std::string name;         // free text; defaults to the file's stem
   std::string source_path;  // the path as given on the command line (not written back)
 
-  VehicleKind vehicle = VehicleKind::unicycle;
-  // One member per registered vehicle (vehicles/vehicle_registry.hpp): `unicycle`, `glider`,
-  // `auv`, each its part's Spec; only the chosen vehicle's is read, written and used.
-#define OBS_TRACK_VEHICLE_MEMBER(name, Part) Part::Spec name;
-  OBS_TRACK_VEHICLES(OBS_TRACK_VEHICLE_MEMBER)
-#undef OBS_TRACK_VEHICLE_MEMBER
+  VehicleKind vehicle = kVehicleKinds.front();
+  // The chosen vehicle's Part::Spec (vehicles/vehicle_kind.hpp: spec_of<Part>(scenario)), held
+  // type-erased so that this type does not include every part: only the chosen vehicle's is
+  // read, written and used, and choosing a vehicle starts from its defaults (default_scenario).
+  std::any vehicle_spec;
 
   TargetSpec target;
 

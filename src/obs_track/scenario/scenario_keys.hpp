@@ -20,7 +20,9 @@
 
 #include <string>
 
+#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/scenario/scenario.hpp"
+#include "obs_track/vehicles/vehicle_registry.hpp"
 
 namespace obs_track {
 

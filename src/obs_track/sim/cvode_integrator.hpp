@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/integrator_params.hpp"
 #include "obs_track/sim/ode_system.hpp"
 
 namespace obs_track {

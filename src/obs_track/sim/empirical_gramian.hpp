@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "obs_track/math/observability.hpp"
-#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/score_params.hpp"
 #include "obs_track/sim/run_record.hpp"
 #include "obs_track/targets/target_path.hpp"
 #include "obs_track/vehicles/vehicle.hpp"

@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/sim/fault_injection_params.hpp"
 #include "obs_track/sim/ode_system.hpp"
 
 namespace obs_track {

@@ -1,3 +1,4 @@
+#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/sim/metrics.hpp"
 
 #include <algorithm>

@@ -11,8 +11,8 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/vehicles/auv/auv.hpp"
-#include "obs_track/vehicles/glider.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "barrier_test_support.hpp"
 #include "min_range_study_runs.hpp"
 #include "test_support.hpp"
@@ -119,7 +119,7 @@ TEST_CASE("backup_set: under state feedback the true distance never falls below 
     REQUIRE(out[i].metrics.has_value());
     const RunMetrics& m = *out[i].metrics;
     CHECK(m.range_below_bound_steps == 0);
-    CHECK(m.range_min_m >= runs[i].cbf.barriers.backup_set.distance);
+    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<BackupSetBarrierPart>().distance);
     CHECK(std::isnan(m.barrier(BarrierKind::stopping_distance).min));
     CHECK(m.barrier(BarrierKind::backup_set).min == Approx(m.barrier(BarrierKind::backup_set).min));  // present, finite
   }

@@ -13,7 +13,7 @@
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/vehicles/auv/auv.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "barrier_test_support.hpp"
 #include "min_range_study_runs.hpp"
 #include "test_support.hpp"
@@ -134,7 +134,7 @@ TEST_CASE("backup_set sampled: under state feedback the unicycle's true distance
     REQUIRE(out[i].metrics.has_value());
     const RunMetrics& m = *out[i].metrics;
     CHECK(m.range_below_bound_steps == 0);
-    CHECK(m.range_min_m >= runs[i].cbf.barriers.backup_set.distance);
+    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<BackupSetBarrierPart>().distance);
     // Unmet samples are those inside the buffer where recovery at the gain's rate was out of
     // reach (the header).
     CHECK(m.barrier(BarrierKind::backup_set).unmet_steps < 100);

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/sim/rk4_step.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/io/declared_keys.hpp"

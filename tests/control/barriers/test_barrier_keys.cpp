@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "test_support.hpp"
 
@@ -21,12 +22,12 @@ const std::string kGlider = "scenarios/paper/table2/output_cbf.yaml";
 
 TEST_CASE("filter.barriers defaults to the paper's det_op barrier alone", "[io][barriers]") {
   const Scenario s = io::load_scenario(test::source_path(kUnicycle));
-  CHECK(s.cbf.barriers.det_op.enabled);
-  CHECK(s.cbf.barriers.det_op.margin == 0.0);
-  CHECK_FALSE(s.cbf.barriers.det_op.soft);
-  CHECK_FALSE(s.cbf.barriers.inverse_condition.enabled);
-  CHECK_FALSE(s.cbf.barriers.covariance.enabled);
-  CHECK_FALSE(s.cbf.barriers.min_range.enabled);
+  CHECK(s.cbf.barriers.of<DetOpBarrierPart>().enabled);
+  CHECK(s.cbf.barriers.of<DetOpBarrierPart>().margin == 0.0);
+  CHECK_FALSE(s.cbf.barriers.of<DetOpBarrierPart>().soft);
+  CHECK_FALSE(s.cbf.barriers.of<InverseConditionBarrierPart>().enabled);
+  CHECK_FALSE(s.cbf.barriers.of<CovarianceBarrierPart>().enabled);
+  CHECK_FALSE(s.cbf.barriers.of<MinRangeBarrierPart>().enabled);
 }
 
 TEST_CASE("filter.barriers values are checked with their expectation", "[io][barriers]") {

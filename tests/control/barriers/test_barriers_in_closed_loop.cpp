@@ -36,9 +36,9 @@ TEST_CASE("min_range holds at every sample beside each observability barrier", "
     CHECK(m.barrier(BarrierKind::min_range).violated_steps == 0);
     CHECK(m.barrier(BarrierKind::min_range).left_set_steps == 0);
     CHECK(m.barrier(BarrierKind::min_range).min >= 0.0);
-    if (runs[i].feedback == FeedbackKind::state) CHECK(m.track_err_min_m >= runs[i].cbf.barriers.min_range.distance);
+    if (runs[i].feedback == FeedbackKind::state) CHECK(m.track_err_min_m >= runs[i].cbf.barriers.of<MinRangeBarrierPart>().distance);
     // A soft barrier that starts violated reports the slack it used.
-    if (runs[i].cbf.barriers.covariance.enabled && runs[i].cbf.barriers.covariance.soft)
+    if (runs[i].cbf.barriers.of<CovarianceBarrierPart>().enabled && runs[i].cbf.barriers.of<CovarianceBarrierPart>().soft)
       CHECK(m.barrier(BarrierKind::covariance).slack_max > 0.0);
   }
 }
@@ -82,7 +82,7 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
     // min_range's condition was met. Where the filter had to give min_range up (the glider
     // cannot always brake: unmet steps), h may dip and then return.
     CHECK(m.barrier(BarrierKind::min_range).left_set_steps == 0);
-    const double d = runs[i].cbf.barriers.min_range.distance;
+    const double d = runs[i].cbf.barriers.of<MinRangeBarrierPart>().distance;
     if (m.barrier(BarrierKind::min_range).unmet_steps == 0) {
       ++always_met;
       CHECK(m.barrier(BarrierKind::min_range).violated_steps == 0);
@@ -91,7 +91,7 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
       // measured with 1 cm noise, well inside the 3 cm buffer).
       if (runs[i].feedback == FeedbackKind::state) CHECK(m.range_min_m >= d);
     }
-    if (runs[i].cbf.barriers.covariance.enabled && runs[i].feedback == FeedbackKind::output)
+    if (runs[i].cbf.barriers.of<CovarianceBarrierPart>().enabled && runs[i].feedback == FeedbackKind::output)
       CHECK(m.barrier(BarrierKind::covariance).slack_max > 0.0);
   }
   // The runs where min_range's condition could be met throughout (11 of these 16 when written)
@@ -113,7 +113,7 @@ TEST_CASE("stopping_distance: under state feedback the true distance never falls
     // measured depth (the AUV's, 2 cm noise), heading and speed, and h charges the closing speed.
     CHECK(m.safety_true_negative_steps == 0);
     CHECK(m.range_below_bound_steps == 0);
-    CHECK(m.range_min_m >= runs[i].cbf.barriers.stopping_distance.distance);
+    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<StoppingDistanceBarrierPart>().distance);
     CHECK(std::isnan(m.barrier(BarrierKind::min_range).min));
   }
 }

@@ -7,8 +7,8 @@
 
 #include "obs_track/control/barriers/det_op_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
-#include "obs_track/vehicles/glider.hpp"
-#include "obs_track/vehicles/glider_model.hpp"
+#include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/glider/glider_model.hpp"
 #include "barrier_test_support.hpp"
 #include "glider_test_support.hpp"
 

@@ -47,8 +47,8 @@ TEST_CASE("max_range: under state feedback on every vehicle the true range never
       const bool strays = farthest > start + 0.05;
       const double bound = strays ? farthest : start + 0.2;
       Scenario bounded = free;
-      bounded.cbf.barriers.max_range.enabled = true;
-      bounded.cbf.barriers.max_range.distance = bound;
+      bounded.cbf.barriers.of<MaxRangeBarrierPart>().enabled = true;
+      bounded.cbf.barriers.of<MaxRangeBarrierPart>().distance = bound;
       std::vector<Scenario> runs;
       int free_beyond = 0;  // seeds whose free run leaves the bound
       for (std::uint64_t seed = 1; seed <= 20; ++seed) {

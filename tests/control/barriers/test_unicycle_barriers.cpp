@@ -14,9 +14,9 @@
 #include "obs_track/control/barriers/min_range_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/estimation/heading_speed_covariance_model.hpp"
-#include "obs_track/estimation/unicycle_ekf.hpp"
+#include "obs_track/vehicles/unicycle/unicycle_ekf.hpp"
 #include "obs_track/math/observability.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "barrier_test_support.hpp"
 #include "test_support.hpp"
 

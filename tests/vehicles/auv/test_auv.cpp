@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
 #include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/vehicles/auv/auv.hpp"

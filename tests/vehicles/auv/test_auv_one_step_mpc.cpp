@@ -42,7 +42,7 @@ TEST_CASE("AUV one-step MPC: horizontal inputs are the unicycle's, the heave rat
   Auv auv{AuvParams{}};
   const AuvDepthParams depth;
   AuvOneStepMpc mpc(OneStepMpcParams{}, depth, dt);
-  UnicycleOneStepMpc planar(OneStepMpcParams{}, dt);
+  OneStepMpc planar(OneStepMpcParams{}, dt);
   test::RandomPoints rng(22);
   for (int trial = 0; trial < 30; ++trial) {
     Feedback fb;

@@ -11,6 +11,7 @@
 #include "cli_support.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/scenario/scenario.hpp"
+#include "obs_track/vehicles/auv/auv_part.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -29,7 +30,7 @@ TEST_CASE("AUV: the CBF-off scenarios load as the AUV's defaults with their feed
     CHECK(s.filter == obs_track::FilterKind::none);
     CHECK(s.feedback == feedback);
     CHECK(s.nominal == obs_track::NominalKind::one_step_mpc);
-    CHECK(s.auv == obs_track::AuvSpec{});
+    CHECK(obs_track::spec_of<obs_track::AuvPart>(s) == obs_track::AuvSpec{});
   }
 }
 

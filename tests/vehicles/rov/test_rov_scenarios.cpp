@@ -11,6 +11,8 @@
 #include "cli_support.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/scenario/scenario.hpp"
+#include "obs_track/vehicles/rov/rov_part.hpp"
+#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -36,8 +38,8 @@ TEST_CASE("ROV: the four scenarios load as the ROV's defaults with their feedbac
     CHECK(s.filter == c.filter);
     CHECK(s.feedback == c.feedback);
     CHECK(s.nominal == obs_track::NominalKind::one_step_mpc);
-    CHECK(s.rov == obs_track::RovSpec{});
-    if (c.filter == obs_track::FilterKind::cbf) CHECK(s.cbf.barriers.det_op.enabled);
+    CHECK(obs_track::spec_of<obs_track::RovPart>(s) == obs_track::RovSpec{});
+    if (c.filter == obs_track::FilterKind::cbf) CHECK(s.cbf.barriers.of<obs_track::DetOpBarrierPart>().enabled);
   }
 }
 

@@ -302,4 +302,13 @@ std::unique_ptr<Barrier> BackupSetBarrierPart::build(const Params& p, const Barr
       softness_of(p));
 }
 
+// The spelling of the key's values in scenario files.
+const char* to_string(BackupCondition condition) {
+  switch (condition) {
+    case BackupCondition::continuous: return "continuous";
+    case BackupCondition::sampled: return "sampled";
+  }
+  return "?";
+}
+
 }  // namespace obs_track

@@ -1,17 +1,14 @@
 #pragma once
-// Every barrier a scenario can enable, registered here and nowhere else: one X(name, Part) line
-// in OBS_TRACK_BARRIERS and the include of its part (<name>_barrier_part.hpp: its parameters,
-// keys, the capability it needs and its builder). From that line come the BarrierKind value,
-// its spelling (filter.barriers.<name> and the summary's barrier_<name>_* columns), its
-// BarrierParams member, its section of keys, its place in the filter's list (the composition
-// root, sim/build_parts.cpp), its summary statistics (sim/metrics.hpp) and its contract tests.
-// docs/guide/extending.md, "A new barrier", walks through one.
+// The registered barriers' parts (control/barriers/barrier_kind.hpp has the list): the include
+// of each part and what is derived from all of them. Only the code that reaches into the parts
+// includes this header (the schema, the composition root, the metrics), so that a change to one
+// barrier recompiles its own files and these few.
 
-#include <array>
-#include <cstddef>
 #include <utility>
 
 #include "obs_track/control/barriers/backup_set_barrier_part.hpp"
+#include "obs_track/control/barriers/barrier_kind.hpp"
+#include "obs_track/control/barriers/barrier_params.hpp"
 #include "obs_track/control/barriers/covariance_barrier_part.hpp"
 #include "obs_track/control/barriers/det_op_barrier_part.hpp"
 #include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
@@ -19,57 +16,13 @@
 #include "obs_track/control/barriers/min_range_barrier_part.hpp"
 #include "obs_track/control/barriers/stopping_distance_barrier_part.hpp"
 
-// X(name, Part): `name` is the key section filter.barriers.<name> and the BarrierParams member
-// holding Part::Params. The order is the order of the keys, of the filter's list (which is the
-// order of the timeseries' barrier columns) and of the summary's barrier columns.
-#define OBS_TRACK_BARRIERS(X)                       \
-  X(det_op, DetOpBarrierPart)                       \
-  X(inverse_condition, InverseConditionBarrierPart) \
-  X(covariance, CovarianceBarrierPart)              \
-  X(min_range, MinRangeBarrierPart)                 \
-  X(stopping_distance, StoppingDistanceBarrierPart) \
-  X(backup_set, BackupSetBarrierPart)               \
-  X(max_range, MaxRangeBarrierPart)
-
 namespace obs_track {
-
-#define OBS_TRACK_BARRIER_ENUMERATOR(name, Part) name,
-enum class BarrierKind { OBS_TRACK_BARRIERS(OBS_TRACK_BARRIER_ENUMERATOR) };
-#undef OBS_TRACK_BARRIER_ENUMERATOR
-
-#define OBS_TRACK_BARRIER_KIND(name, Part) BarrierKind::name,
-inline constexpr std::array kBarrierKinds{OBS_TRACK_BARRIERS(OBS_TRACK_BARRIER_KIND)};
-#undef OBS_TRACK_BARRIER_KIND
-
-// How many barriers are registered: a filter holds at most this many conditions, which sizes
-// its QP (math/small_qp.hpp; the bound is checked where the filter is built).
-inline constexpr std::size_t kBarrierCount = kBarrierKinds.size();
-
-constexpr std::size_t index_of(BarrierKind kind) { return static_cast<std::size_t>(kind); }
-
-// The spelling of a barrier in scenario files and column names.
-constexpr const char* to_string(BarrierKind kind) {
-  switch (kind) {
-#define OBS_TRACK_BARRIER_NAME(name, Part) \
-  case BarrierKind::name: return #name;
-    OBS_TRACK_BARRIERS(OBS_TRACK_BARRIER_NAME)
-#undef OBS_TRACK_BARRIER_NAME
-  }
-  return "?";
-}
-
-// The parameters of every registered barrier, one member each (`det_op`, `min_range`, ...).
-struct BarrierParams {
-#define OBS_TRACK_BARRIER_MEMBER(name, Part) Part::Params name;
-  OBS_TRACK_BARRIERS(OBS_TRACK_BARRIER_MEMBER)
-#undef OBS_TRACK_BARRIER_MEMBER
-};
 
 // Calls f(Part{}, params) for every registered barrier in list order, with its parameters in
 // `b` (const or not, as b is).
 template <class Params, class F>
-constexpr void for_each_barrier(Params& b, F&& f) {
-#define OBS_TRACK_BARRIER_EACH(name, Part) f(Part{}, BarrierKind::name, b.name);
+void for_each_barrier(Params& b, F&& f) {
+#define OBS_TRACK_BARRIER_EACH(name, Part) f(Part{}, BarrierKind::name, b.template of<Part>());
   OBS_TRACK_BARRIERS(OBS_TRACK_BARRIER_EACH)
 #undef OBS_TRACK_BARRIER_EACH
 }
@@ -94,7 +47,7 @@ constexpr RangeBound range_bound_of(BarrierKind kind) {
 }
 constexpr bool is_safety(BarrierKind kind) { return range_bound_of(kind) != RangeBound::none; }
 
-constexpr bool any_enabled(const BarrierParams& b) {
+inline bool any_enabled(const BarrierParams& b) {
   bool any = false;
   for_each_barrier(b, [&](auto, BarrierKind, const auto& p) { any = any || p.enabled; });
   return any;

@@ -27,4 +27,13 @@ std::unique_ptr<Barrier> DetOpBarrierPart::build(const Params& p, const BarrierB
   return std::make_unique<DetOpBarrier>(c.gamma, p.margin, softness_of(p), p.input, c.det_op_turn_gain);
 }
 
+// The spelling of the key's values in scenario files.
+const char* to_string(DetOpInput input) {
+  switch (input) {
+    case DetOpInput::acceleration: return "acceleration";
+    case DetOpInput::turn_rate: return "turn_rate";
+  }
+  return "?";
+}
+
 }  // namespace obs_track

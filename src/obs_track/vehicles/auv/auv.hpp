@@ -14,7 +14,7 @@
 
 #include "obs_track/vehicles/auv/auv_params.hpp"
 #include "obs_track/vehicles/relative_motion.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/vehicles/unicycle_kinematics.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
 namespace obs_track {

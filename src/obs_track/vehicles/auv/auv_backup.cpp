@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "obs_track/vehicles/unicycle_backup.hpp"
+#include "obs_track/vehicles/unicycle_backup_laws.hpp"
 
 namespace obs_track {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The AUV's backup model (vehicles/backup_model.hpp): state [x_r, y_r, z_r, psi, v] (z_r the
 // depth minus the target's), input [a, r, w], the plant's equations without the speed bound.
-// Laws, as the unicycle's in the horizontal (vehicles/unicycle_backup.hpp):
+// Laws, as the unicycle's in the horizontal (vehicles/unicycle_backup_laws.hpp):
 // - brake: a = -clamp(v / step, -a_max, a_max), r = 0, w = 0 (hold the depth): at rest, an
 //   equilibrium;
 // - turn_away: the same surge, r turning away at the limit, and the heave away from the

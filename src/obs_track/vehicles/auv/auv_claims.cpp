@@ -3,6 +3,7 @@
 // so the paper's Table I argument applies to its horizontal motion unchanged
 // (docs/model/claims.md).
 
+#include "obs_track/vehicles/auv/auv_part.hpp"
 #include "obs_track/report/paper_claims.hpp"
 
 namespace obs_track {

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "obs_track/estimation/unicycle_ekf.hpp"
-#include "obs_track/vehicles/unicycle.hpp"
+#include "obs_track/estimation/heading_speed_prediction.hpp"
+#include "obs_track/vehicles/unicycle_kinematics.hpp"
 
 namespace obs_track {
 

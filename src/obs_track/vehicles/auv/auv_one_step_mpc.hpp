@@ -2,7 +2,7 @@
 // The AUV's nominal tracker (docs/model/auv.md, "Controller"): the paper's one-step MPC
 // (Sec. IV-B) with a depth channel. The horizontal inputs (a, r) minimise the predicted squared
 // horizontal tracking error ||tau_e(t + dt)||^2 exactly as the unicycle's one-step MPC does
-// (control/unicycle_one_step_mpc.hpp: the AUV's horizontal motion is the unicycle's); the heave
+// (control/one_step_mpc.hpp: the AUV's horizontal motion is the unicycle's); the heave
 // rate w does not move the horizontal position, so the problem splits and w minimises the depth
 // channel's own one-step cost
 //   (z(t + dt) - z_aim)^2,  z(t + dt) = z + w dt,
@@ -14,7 +14,7 @@
 // noise, divided by dt, out of the heave command.)
 
 #include "obs_track/control/controller.hpp"
-#include "obs_track/control/unicycle_one_step_mpc.hpp"
+#include "obs_track/control/one_step_mpc.hpp"
 #include "obs_track/vehicles/auv/auv_params.hpp"
 
 namespace obs_track {
@@ -34,7 +34,7 @@ class AuvOneStepMpc final : public NominalController {
   Eigen::VectorXd command(const Feedback& feedback, const InputBox& box) override;
 
  private:
-  UnicycleOneStepMpc horizontal_;
+  OneStepMpc horizontal_;
   AuvDepthParams depth_;
   double dt_;
 };

@@ -5,7 +5,7 @@
 // built (vehicles/auv/auv_parts.cpp) and the claims its tables check
 // (vehicles/auv/auv_claims.cpp). Everything else of it (barriers, the CBF filter, the loop, the
 // scores) it gets through the Vehicle interface: it has no barrier or filter code of its own.
-// Templates on the scenario type S, as in vehicles/unicycle_part.hpp.
+// Templates on the scenario type S, as in vehicles/unicycle/unicycle_part.hpp.
 
 #include <cstddef>
 #include <array>
@@ -13,7 +13,7 @@
 
 #include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
-#include "obs_track/control/unicycle_one_step_mpc_params.hpp"
+#include "obs_track/control/one_step_mpc_params.hpp"
 #include "obs_track/vehicles/auv/auv_params.hpp"
 
 namespace obs_track {
@@ -54,36 +54,36 @@ struct AuvPart {
 
   template <class Checks, class S>
   static void check(const Checks& c, S& s) {
-    const double limit = s.auv.vehicle.speed_max;
+    const double limit = spec_of<AuvPart>(s).vehicle.speed_max;
     c.expect("initial", "speed", s.initial.speed, s.initial.speed <= limit && s.initial.speed >= -limit,
              c.within_limit("a speed", "speed_max", limit));
     if (c.readable("noise") && c.readable("ekf") && !c.has("ekf", "measurement_std")) {
       const char* keys[] = {"range_std", "depth_std", "heading_std", "speed_std"};
-      const AuvNoiseParams& n = s.auv.noise;
+      const AuvNoiseParams& n = spec_of<AuvPart>(s).noise;
       const double levels[] = {n.range_std, n.depth_std, n.heading_std, n.speed_std};
       for (int i = 0; i < 4; ++i)
-        c.default_from_noise(keys[i], levels[i], s.auv.ekf.measurement_std[static_cast<std::size_t>(i)],
+        c.default_from_noise(keys[i], levels[i], spec_of<AuvPart>(s).ekf.measurement_std[static_cast<std::size_t>(i)],
                              "measurement_std", "the noise stds");
     }
   }
 
   template <class Keys, class S>
   static void vehicle_keys(Keys& keys, S& s) {
-    declare_keys(keys, s.auv.vehicle);
+    declare_keys(keys, spec_of<AuvPart>(s).vehicle);
   }
   template <class Keys, class S>
   static void initial_keys(Keys& keys, S& s) {
     keys.real("speed", s.initial.speed, KeyRange::within(100.0, "m/s: as vehicle.speed_max"), "m/s",
               "v, the surge speed (|speed| <= vehicle.speed_max)");
-    declare_keys(keys, s.auv.initial);
+    declare_keys(keys, spec_of<AuvPart>(s).initial);
   }
   template <class Keys, class S>
   static void noise_keys(Keys& keys, S& s) {
-    declare_keys(keys, s.auv.noise);
+    declare_keys(keys, spec_of<AuvPart>(s).noise);
   }
   template <class Keys, class S>
   static void ekf_keys(Keys& keys, S& s) {
-    declare_keys(keys, s.auv.ekf);
+    declare_keys(keys, spec_of<AuvPart>(s).ekf);
   }
   template <class Keys, class S>
   static void controller_keys(Keys& keys, S& s) {
@@ -91,7 +91,7 @@ struct AuvPart {
                  "min ||tau_e(t + dt)||^2 over the turn rate, with a depth channel beside it (docs/model/auv.md)",
                  [&](auto& k) {
                    declare_keys(k, s.one_step_mpc);
-                   declare_keys(k, s.auv.depth);
+                   declare_keys(k, spec_of<AuvPart>(s).depth);
                  });
   }
 };

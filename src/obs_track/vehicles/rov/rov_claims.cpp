@@ -3,6 +3,7 @@
 // the paper's det_op on the horizontal O_p, so Table I's argument applies to its horizontal
 // motion: driven straight at the target, range alone stops telling it where it is.
 
+#include "obs_track/vehicles/rov/rov_part.hpp"
 #include "obs_track/report/paper_claims.hpp"
 
 namespace obs_track {

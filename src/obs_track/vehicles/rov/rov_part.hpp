@@ -4,7 +4,7 @@
 // vehicles/rov/rov_params.hpp, which of the shared parts it takes, how its run's parts are built
 // (vehicles/rov/rov_parts.cpp) and the claims its tables check (vehicles/rov/rov_claims.cpp).
 // Everything else of it (barriers, the CBF filter, the loop, the scores) it gets through the
-// Vehicle interface. Templates on the scenario type S, as in vehicles/unicycle_part.hpp.
+// Vehicle interface. Templates on the scenario type S, as in vehicles/unicycle/unicycle_part.hpp.
 
 #include <cstddef>
 #include <array>
@@ -50,43 +50,43 @@ struct RovPart {
   // true noise.
   template <class Checks, class S>
   static void check(const Checks& c, S& s) {
-    const double limit = s.rov.vehicle.surge_max;
+    const double limit = spec_of<RovPart>(s).vehicle.surge_max;
     c.expect("initial", "speed", s.initial.speed, s.initial.speed <= limit && s.initial.speed >= -limit,
              c.within_limit("a surge speed", "surge_max", limit));
     if (c.readable("noise") && c.readable("ekf") && !c.has("ekf", "measurement_std")) {
       const char* keys[] = {"range_std", "depth_std", "velocity_std"};
-      const RovNoiseParams& n = s.rov.noise;
+      const RovNoiseParams& n = spec_of<RovPart>(s).noise;
       const double levels[] = {n.range_std, n.depth_std, n.velocity_std};
       for (int i = 0; i < 3; ++i)
-        c.default_from_noise(keys[i], levels[i], s.rov.ekf.measurement_std[static_cast<std::size_t>(i)],
+        c.default_from_noise(keys[i], levels[i], spec_of<RovPart>(s).ekf.measurement_std[static_cast<std::size_t>(i)],
                              "measurement_std", "the noise stds");
     }
   }
 
   template <class Keys, class S>
   static void vehicle_keys(Keys& keys, S& s) {
-    declare_keys(keys, s.rov.vehicle);
+    declare_keys(keys, spec_of<RovPart>(s).vehicle);
   }
   template <class Keys, class S>
   static void initial_keys(Keys& keys, S& s) {
     keys.real("speed", s.initial.speed, KeyRange::within(100.0, "m/s: as vehicle.surge_max"), "m/s",
               "u, the surge speed (|speed| <= vehicle.surge_max); sway, heave and yaw rate start at 0");
-    declare_keys(keys, s.rov.initial);
+    declare_keys(keys, spec_of<RovPart>(s).initial);
   }
   template <class Keys, class S>
   static void noise_keys(Keys& keys, S& s) {
-    declare_keys(keys, s.rov.noise);
+    declare_keys(keys, spec_of<RovPart>(s).noise);
   }
   template <class Keys, class S>
   static void ekf_keys(Keys& keys, S& s) {
-    declare_keys(keys, s.rov.ekf);
+    declare_keys(keys, spec_of<RovPart>(s).ekf);
   }
   template <class Keys, class S>
   static void controller_keys(Keys& keys, S& s) {
     keys.section("one_step_mpc",
                  "min ||tau_e(t + dt)||^2 over the surge and sway commands (exact, closed form), with heading and "
                  "depth channels beside it (docs/model/rov.md)",
-                 [&](auto& k) { declare_keys(k, s.rov.track); });
+                 [&](auto& k) { declare_keys(k, spec_of<RovPart>(s).track); });
   }
 };
 

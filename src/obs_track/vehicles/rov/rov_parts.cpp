@@ -2,6 +2,7 @@
 // measurements, its EKF and its nominal tracker. The composition root (sim/build_parts.cpp)
 // adds the target and the safety filter.
 
+#include "obs_track/vehicles/rov/rov_part.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/vehicles/rov/rov.hpp"
@@ -11,7 +12,7 @@
 namespace obs_track {
 
 void RovPart::build(const Scenario& sc, const TargetState& target0, LoopParts& parts) {
-  const RovSpec& rov = sc.rov;
+  const RovSpec& rov = spec_of<RovPart>(sc);
   const InitialConditions& initial = sc.initial;
   const Eigen::Vector2d rel0(initial.relative_position[0], initial.relative_position[1]);
   parts.vehicle = std::make_unique<Rov>(rov.vehicle);

@@ -1,0 +1,30 @@
+#pragma once
+// EKF for the unicycle (docs/model/estimation.md, "Unicycle EKF"): state [x_r, y_r, psi, v], measurements
+// [range, heading, speed]; prediction by the exact unicycle step with the applied input.
+
+#include "obs_track/estimation/estimator.hpp"
+#include "obs_track/vehicles/unicycle/unicycle_ekf_params.hpp"
+
+namespace obs_track {
+
+class UnicycleEkf final : public Estimator {
+ public:
+  UnicycleEkf(const EkfParams& params, double speed_max, const Eigen::Vector4d& initial_mean);
+
+  void update(const Eigen::VectorXd& measurement) override;
+  void predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
+               const TargetState& next) override;
+  const Belief& belief() const override { return belief_; }
+  Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
+  RelativeKinematics relative_kinematics(const TargetState& target) const override;
+  std::vector<std::string> state_names() const override { return {"x_r", "y_r", "psi", "v"}; }
+  // The heading-speed model with a 2D range; the unicycle's inputs set v' = u1 and psi' = u2.
+  std::shared_ptr<const CovarianceModel> covariance_model(double dt) const override;
+
+ private:
+  Belief belief_;
+  Eigen::MatrixXd Q_, R_;
+  double speed_max_;
+};
+
+}  // namespace obs_track
