@@ -20,8 +20,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "obs_track/control/barriers/barrier_registry.hpp"
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/control/barriers/covariance_barrier_part.hpp"
+#include "obs_track/control/barriers/det_op_barrier_part.hpp"
+#include "obs_track/vehicles/glider/glider_part.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
+#include "obs_track/control/barriers/min_range_barrier_part.hpp"
+#include "obs_track/vehicles/unicycle/unicycle_part.hpp"
 #include "obs_track/io/atomic_file.hpp"
 #include "obs_track/io/did_you_mean.hpp"
 #include "obs_track/io/declared_keys.hpp"

@@ -1,4 +1,4 @@
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/report/comparison_pairs.hpp"
 
 #include <algorithm>
@@ -26,7 +26,7 @@ std::vector<ComparisonPair> find_comparison_pairs(const std::vector<Scenario>& s
 }
 
 double paper_run_time_ratio(VehicleKind vehicle) {
-  return visit_vehicle(vehicle, []<class Part>(Part) { return Part::paper_run_time_ratio; });
+  return facts_of(vehicle).paper_run_time_ratio;
 }
 
 std::string paper_run_time_text(VehicleKind vehicle) {
@@ -37,7 +37,7 @@ std::string paper_run_time_text(VehicleKind vehicle) {
 }
 
 const char* comparison_table(VehicleKind vehicle) {
-  return visit_vehicle(vehicle, []<class Part>(Part) -> const char* { return Part::comparison_table; });
+  return facts_of(vehicle).comparison_table;
 }
 
 }  // namespace obs_track

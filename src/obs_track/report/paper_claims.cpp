@@ -1,4 +1,4 @@
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/report/paper_claims.hpp"
 
 #include <algorithm>
@@ -111,7 +111,7 @@ const std::vector<ComparisonClaim>& comparison_claims() {
 }
 
 const std::vector<Claim>& table_claims(VehicleKind vehicle) {
-  return visit_vehicle(vehicle, [&]<class Part>(Part) -> const std::vector<Claim>& { return Part::table_claims(); });
+  return facts_of(vehicle).table_claims();
 }
 
 const std::vector<Claim>& table2_claims() {

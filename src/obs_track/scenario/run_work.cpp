@@ -1,4 +1,4 @@
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/scenario/run_work.hpp"
 
 #include <algorithm>
@@ -25,7 +25,7 @@ RunWork run_work(const Scenario& s) {
     const ObservabilityMpcParams& mpc = s.observability_mpc;
     const double evaluations = mpc.max_evaluations, horizon = mpc.horizon;
     // A vehicle whose MPC integrates its model over the horizon pays per RK4 substep.
-    const bool integrated = visit_vehicle(s.vehicle, []<class Part>(Part) { return Part::integrated_prediction; });
+    const bool integrated = facts_of(s.vehicle).integrated_prediction;
     if (integrated) {
       const double substeps = std::max(1.0, std::ceil(s.simulation.dt / mpc.prediction_step));
       w.per_sample += evaluations * horizon * substeps * kGliderPredictionSubstepWork;

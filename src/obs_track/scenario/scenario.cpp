@@ -1,23 +1,18 @@
 #include "obs_track/scenario/scenario.hpp"
 
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/vehicles/vehicle_facts.hpp"
 
 // These spellings are the scenario file's enum values and the CSV columns' contents: the
 // loader reads an enum by matching them, so each one is spelled here and nowhere else.
 
 namespace obs_track {
 
-Scenario::Scenario() {
-  visit_vehicle(vehicle, [&]<class Part>(Part) { vehicle_spec = typename Part::Spec{}; });
-}
+Scenario::Scenario() { facts_of(vehicle).set_defaults(*this); }
 
 Scenario default_scenario(VehicleKind vehicle) {
   Scenario s;
   s.vehicle = vehicle;
-  visit_vehicle(vehicle, [&]<class Part>(Part) {
-    s.vehicle_spec = typename Part::Spec{};
-    Part::defaults(s);
-  });
+  facts_of(vehicle).set_defaults(s);
   return s;
 }
 

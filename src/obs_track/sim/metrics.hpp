@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/barrier_kind.hpp"
 #include "obs_track/sim/run_record.hpp"
 
 namespace obs_track {

@@ -3,7 +3,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/covariance_barrier_part.hpp"
+#include "obs_track/control/barriers/det_op_barrier_part.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
+#include "obs_track/control/barriers/min_range_barrier_part.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "test_support.hpp"
 

@@ -5,6 +5,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "obs_track/control/barriers/covariance_barrier_part.hpp"
+#include "obs_track/control/barriers/min_range_barrier_part.hpp"
+#include "obs_track/control/barriers/stopping_distance_barrier_part.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "obs_track/control/barriers/max_range_barrier_part.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "obs_track/control/barriers/det_op_barrier_part.hpp"
+#include "obs_track/vehicles/rov/rov_part.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/scenario/scenario.hpp"
-#include "obs_track/vehicles/rov/rov_part.hpp"
-#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

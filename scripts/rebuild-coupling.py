@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""How many translation units a change to one part's header recompiles, as the build records it.
+
+Usage: scripts/rebuild-coupling.py NINJA_BUILD_DIR [HEADER ...] [--list]
+
+Reads the dependencies the compiler recorded for every object of a built Ninja tree (`ninja -t
+deps`; configure with `cmake -G Ninja -S . -B DIR` and build it once) and prints, for each
+header, the objects whose recorded dependencies include it: exactly what `ninja` recompiles
+after the header is touched. Without headers: every registered part's headers (each vehicle's
+part, parameters and model, each barrier's part and class). --list names the objects.
+"""
+
+import glob
+import os
+import subprocess
+import sys
+
+
+def recorded_dependencies(build):
+    out = subprocess.run(["ninja", "-C", build, "-t", "deps"], capture_output=True, text=True, check=True).stdout
+    deps, current = {}, None
+    for line in out.splitlines():
+        if line and not line.startswith(" "):
+            current = line.split(":")[0]
+            deps[current] = set()
+        elif line.strip() and current:
+            deps[current].add(os.path.realpath(os.path.join(build, line.strip())))
+    return {o: d for o, d in deps.items() if o.endswith(".o")}
+
+
+def default_headers(root):
+    src = os.path.join(root, "src/obs_track")
+    found = []
+    for folder in sorted(glob.glob(os.path.join(src, "vehicles/*/"))):
+        name = os.path.basename(os.path.dirname(folder))
+        found += [os.path.join(folder, f"{name}{suffix}.hpp") for suffix in ("_part", "_params", "")]
+    for part in sorted(glob.glob(os.path.join(src, "control/barriers/*_barrier_part.hpp"))):
+        found += [part, part.replace("_part.hpp", ".hpp")]
+    return [h for h in found if os.path.exists(h)]
+
+
+def main(argv):
+    args = [a for a in argv if a != "--list"]
+    if not args:
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        return 2
+    build, headers = args[0], args[1:]
+    root = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    deps = recorded_dependencies(build)
+    if not deps:
+        print(f"{build}: no recorded dependencies (a Ninja build, built once, is needed)", file=sys.stderr)
+        return 2
+    for header in headers or default_headers(root):
+        path = os.path.realpath(header)
+        objects = sorted(o for o, d in deps.items() if path in d)
+        print(f"{len(objects):4d} of {len(deps)}  {os.path.relpath(path, root)}")
+        if "--list" in argv:
+            for o in objects:
+                print(f"        {o.split('.dir/')[-1]}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,38 @@
+#include "obs_track/vehicles/vehicle_facts.hpp"
+
+#include <array>
+
+#include "obs_track/scenario/scenario.hpp"
+#include "obs_track/vehicles/vehicle_registry.hpp"
+
+namespace obs_track {
+
+namespace {
+
+template <class Part>
+VehicleFacts facts_for() {
+  VehicleFacts f;
+  f.integrated_prediction = Part::integrated_prediction;
+  f.comparison_table = Part::comparison_table;
+  f.paper_run_time_ratio = Part::paper_run_time_ratio;
+  f.table_claims = &Part::table_claims;
+  f.set_defaults = [](Scenario& s) {
+    s.vehicle_spec = typename Part::Spec{};
+    Part::defaults(s);
+  };
+  return f;
+}
+
+}  // namespace
+
+const VehicleFacts& facts_of(VehicleKind kind) {
+  static const std::array<VehicleFacts, kVehicleKinds.size()> facts = [] {
+    std::array<VehicleFacts, kVehicleKinds.size()> a{};
+    for (std::size_t i = 0; i < kVehicleKinds.size(); ++i)
+      a[i] = visit_vehicle(kVehicleKinds[i], []<class Part>(Part) { return facts_for<Part>(); });
+    return a;
+  }();
+  return facts[static_cast<std::size_t>(kind)];
+}
+
+}  // namespace obs_track
