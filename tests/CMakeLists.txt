@@ -57,3 +57,6 @@ add_test(NAME golden_guards COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/t
 # (docs/guide/extending.md, "A new vehicle").
 add_test(NAME vehicle_registry_isolation
          COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/vehicles/test_registry_isolation.py)
+# The include directions between the layers of src/obs_track (tests/architecture/test_layering.py).
+add_test(NAME source_layering
+         COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/architecture/test_layering.py)

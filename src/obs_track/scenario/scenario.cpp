@@ -1,20 +1,10 @@
 #include "obs_track/scenario/scenario.hpp"
 
-#include "obs_track/vehicles/vehicle_facts.hpp"
 
 // These spellings are the scenario file's enum values and the CSV columns' contents: the
 // loader reads an enum by matching them, so each one is spelled here and nowhere else.
 
 namespace obs_track {
-
-Scenario::Scenario() { facts_of(vehicle).set_defaults(*this); }
-
-Scenario default_scenario(VehicleKind vehicle) {
-  Scenario s;
-  s.vehicle = vehicle;
-  facts_of(vehicle).set_defaults(s);
-  return s;
-}
 
 const char* to_string(ObservabilityMetric metric) {
   switch (metric) {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "obs_track/sim/integrator_params.hpp"
-#include "obs_track/sim/ode_system.hpp"
+#include "obs_track/math/ode_system.hpp"
 
 namespace obs_track {
 

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "obs_track/sim/fault_injection_params.hpp"
-#include "obs_track/sim/ode_system.hpp"
+#include "obs_track/math/ode_system.hpp"
 
 namespace obs_track {
 

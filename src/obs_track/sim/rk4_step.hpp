@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "obs_track/sim/ode_system.hpp"
+#include "obs_track/math/ode_system.hpp"
 
 namespace obs_track {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "obs_track/sim/ode_system.hpp"
+#include "obs_track/math/ode_system.hpp"
 #include "obs_track/targets/target_path.hpp"
 #include "obs_track/vehicles/backup_model.hpp"
 #include "obs_track/vehicles/relative_motion.hpp"
