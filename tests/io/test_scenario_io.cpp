@@ -20,6 +20,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/control/barriers/covariance_barrier_part.hpp"
 #include "obs_track/control/barriers/det_op_barrier_part.hpp"
 #include "obs_track/vehicles/glider/glider_part.hpp"
@@ -177,12 +178,12 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
     check_same_backstepping(obs_track::spec_of<obs_track::GliderPart>(a).backstepping, obs_track::spec_of<obs_track::GliderPart>(b).backstepping);
   }
   CHECK(a.target.type == b.target.type);
-  CHECK(a.target.figure8.amplitude_x == b.target.figure8.amplitude_x);
-  CHECK(a.target.figure8.amplitude_y == b.target.figure8.amplitude_y);
-  CHECK(a.target.figure8.period == b.target.figure8.period);
-  CHECK(a.target.figure8.center[0] == b.target.figure8.center[0]);
-  CHECK(a.target.figure8.center[1] == b.target.figure8.center[1]);
-  CHECK(a.target.figure8.depth == b.target.figure8.depth);
+  CHECK(a.target.as<obs_track::Figure8Params>().amplitude_x == b.target.as<obs_track::Figure8Params>().amplitude_x);
+  CHECK(a.target.as<obs_track::Figure8Params>().amplitude_y == b.target.as<obs_track::Figure8Params>().amplitude_y);
+  CHECK(a.target.as<obs_track::Figure8Params>().period == b.target.as<obs_track::Figure8Params>().period);
+  CHECK(a.target.as<obs_track::Figure8Params>().center[0] == b.target.as<obs_track::Figure8Params>().center[0]);
+  CHECK(a.target.as<obs_track::Figure8Params>().center[1] == b.target.as<obs_track::Figure8Params>().center[1]);
+  CHECK(a.target.as<obs_track::Figure8Params>().depth == b.target.as<obs_track::Figure8Params>().depth);
   CHECK(a.initial.relative_position == b.initial.relative_position);
   CHECK(a.initial.heading == b.initial.heading);
   CHECK(a.initial.speed == b.initial.speed);
@@ -679,8 +680,8 @@ TEST_CASE("a minimal glider file gives the glider's defaults", "[io]") {
   CHECK(loaded.vehicle == obs_track::VehicleKind::glider);
   CHECK(loaded.nominal == obs_track::NominalKind::backstepping);
   CHECK(loaded.cbf.gamma == 0.5);
-  CHECK(loaded.target.figure8.amplitude_x == 4.0);
-  CHECK(loaded.target.figure8.amplitude_y == 2.0);
+  CHECK(loaded.target.as<obs_track::Figure8Params>().amplitude_x == 4.0);
+  CHECK(loaded.target.as<obs_track::Figure8Params>().amplitude_y == 2.0);
   CHECK(obs_track::spec_of<obs_track::GliderPart>(loaded).vehicle.delta_max == std::numbers::pi / 4.0);
 
   // The type decides the defaults wherever it stands in the file, and an override can set it.
@@ -1004,7 +1005,7 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
     obs_track::io::write_file_atomic(copy, yaml);
     const Scenario reloaded = load_scenario(copy.string(), {}, obs_track::LimitPolicy::lift);
     check_same_fields(reloaded, original);
-    CHECK(std::signbit(reloaded.target.figure8.center[0]) == std::signbit(original.target.figure8.center[0]));
+    CHECK(std::signbit(reloaded.target.as<obs_track::Figure8Params>().center[0]) == std::signbit(original.target.as<obs_track::Figure8Params>().center[0]));
     CHECK(without_comments(scenario_to_yaml(reloaded)) == without_comments(yaml));
   }
   CHECK(originals.back().fault.nonfinite_derivative_at == 12.300000000000001);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/empirical_gramian.hpp"
 #include "obs_track/sim/metrics.hpp"

@@ -172,7 +172,7 @@ std::filesystem::path scenario_directory(const Scenario& scenario) {
 
 // A recorded track's file is read with the scenario, so that `validate` judges it too.
 void load_recorded_track(const CrossKeyChecks& c, Scenario& scenario) {
-  RecordedTrackParams& p = scenario.target.recorded;
+  RecordedTrackParams& p = scenario.target.as<RecordedTrackParams>();
   if (!c.readable("target")) return;
   if (p.file.empty()) {
     c.report("target", "file",
@@ -204,8 +204,9 @@ void check_target(const CrossKeyChecks& c, Scenario& scenario) {
 
 // A recorded track must cover the run: from t <= 0 to t >= simulation.duration.
 void check_track_covers_run(const CrossKeyChecks& c, const Scenario& scenario) {
-  const RecordedTrackParams& p = scenario.target.recorded;
-  if (scenario.target.type != TargetKind::recorded || !p.track) return;
+  if (scenario.target.type != TargetKind::recorded) return;
+  const RecordedTrackParams& p = scenario.target.as<RecordedTrackParams>();
+  if (!p.track) return;
   const double first = p.track->t.front(), last = p.track->t.back();
   const double duration = scenario.simulation.duration;
   if (first <= 0.0 && last >= duration) return;

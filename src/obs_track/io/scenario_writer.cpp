@@ -205,8 +205,9 @@ struct KeyWriter {
 // the resolved scenario runs from anywhere.
 Scenario as_written(const Scenario& s) {
   Scenario copy = s;
-  RecordedTrackParams& recorded = copy.target.recorded;
-  if (copy.target.type == TargetKind::recorded && !recorded.resolved.empty()) {
+  if (copy.target.type != TargetKind::recorded) return copy;
+  RecordedTrackParams& recorded = copy.target.as<RecordedTrackParams>();
+  if (!recorded.resolved.empty()) {
     recorded.file = std::filesystem::absolute(recorded.resolved).lexically_normal().string();
   }
   return copy;

@@ -21,7 +21,7 @@
 #include "obs_track/sim/integrator_params.hpp"
 #include "obs_track/sim/score_params.hpp"
 #include "obs_track/sim/simulation_params.hpp"
-#include "obs_track/targets/target_paths.hpp"
+#include "obs_track/targets/target_kind.hpp"
 #include "obs_track/vehicles/vehicle_kind.hpp"
 
 namespace obs_track {

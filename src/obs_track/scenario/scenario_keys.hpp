@@ -22,6 +22,7 @@
 
 #include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/scenario/scenario.hpp"
+#include "obs_track/targets/target_paths.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
 
 namespace obs_track {

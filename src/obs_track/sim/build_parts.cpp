@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "obs_track/targets/target_paths.hpp"
 #include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/control/cbf_filter.hpp"

@@ -1,3 +1,4 @@
+#include "obs_track/targets/recorded_track.hpp"
 #include "obs_track/sweep/run_plan.hpp"
 
 #include <algorithm>
@@ -87,9 +88,9 @@ std::string key_of(const std::string& argument) { return argument.substr(0, argu
 // the track's file only, so without them an edited track file would let the results of the old
 // track pass a resume as the new one's. "" for every other target path.
 std::string track_text(const Scenario& s) {
-  if (s.target.type != TargetKind::recorded || !s.target.recorded.track) return "";
+  if (s.target.type != TargetKind::recorded || !s.target.as<RecordedTrackParams>().track) return "";
   std::string bytes;
-  const TrackData& d = *s.target.recorded.track;
+  const TrackData& d = *s.target.as<RecordedTrackParams>().track;
   for (const std::vector<double>* column : {&d.t, &d.x, &d.y, &d.z})
     bytes.append(reinterpret_cast<const char*>(column->data()), column->size() * sizeof(double)).push_back(';');
   return "\n# track " + hex(fnv1a(bytes)) + "\n";

@@ -2,6 +2,8 @@
 
 namespace obs_track {
 
+TargetSpec::TargetSpec() : params(Figure8Params{}) {}
+
 const char* to_string(TargetKind kind) {
   switch (kind) {
 #define OBS_TRACK_TARGET_NAME(name, Params, Path) \
@@ -21,7 +23,7 @@ PathProblem path_problem(const WaypointsParams& params) {
 std::unique_ptr<TargetPath> make_target_path(const TargetSpec& spec) {
   switch (spec.type) {
 #define OBS_TRACK_TARGET_MAKE(name, Params, Path) \
-  case TargetKind::name: return std::make_unique<Path>(spec.name);
+  case TargetKind::name: return std::make_unique<Path>(spec.as<Params>());
     OBS_TRACK_TARGET_PATHS(OBS_TRACK_TARGET_MAKE)
 #undef OBS_TRACK_TARGET_MAKE
   }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/vehicles/glider/glider_part.hpp"
 #include "obs_track/vehicles/glider/glider_backstepping.hpp"
 #include "obs_track/vehicles/glider/glider_ekf.hpp"
@@ -20,9 +21,9 @@ namespace {
 // simulation of docs/model/glider.md, "Backstepping").
 Scenario straight_line(double c) {
   Scenario sc = default_scenario(VehicleKind::glider);
-  sc.target.figure8.amplitude_x = 1000.0;
-  sc.target.figure8.amplitude_y = 0.0;
-  sc.target.figure8.period = 2.0 * std::numbers::pi * 1000.0 / 0.17;
+  sc.target.as<obs_track::Figure8Params>().amplitude_x = 1000.0;
+  sc.target.as<obs_track::Figure8Params>().amplitude_y = 0.0;
+  sc.target.as<obs_track::Figure8Params>().period = 2.0 * std::numbers::pi * 1000.0 / 0.17;
   sc.initial.relative_position = {0.0, 2.0};
   sc.simulation.duration = 300.0;
   spec_of<GliderPart>(sc).backstepping.c = c;

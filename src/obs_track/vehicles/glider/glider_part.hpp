@@ -14,6 +14,7 @@
 #include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/vehicles/glider/glider_ekf_params.hpp"
 #include "obs_track/vehicles/glider/glider_params.hpp"
+#include "obs_track/targets/figure_eight.hpp"
 
 namespace obs_track {
 
@@ -57,8 +58,8 @@ struct GliderPart {
   // the backstepping controller, gamma 0.5, the filter's input weighted by the box.
   template <class S>
   static void defaults(S& s) {
-    s.target.figure8.amplitude_x = 4.0;
-    s.target.figure8.amplitude_y = 2.0;
+    s.target.template as<Figure8Params>().amplitude_x = 4.0;
+    s.target.template as<Figure8Params>().amplitude_y = 2.0;
     s.nominal = NominalKind::backstepping;
     s.cbf.gamma = 0.5;
     s.cbf.solver.weighting = decltype(s.cbf.solver.weighting)::box;
