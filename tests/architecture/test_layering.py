@@ -5,7 +5,8 @@ place that knows YAML). The layers, lowest first (a file may include
 its own layer and any lower one):
 
   vocabulary   math/, the key vocabulary (scenario/key_range) and every parameter or kind
-               header (*_params.hpp, *_kind.hpp, estimation/ekf_std_bound.hpp): plain values
+               header (*_params.hpp, *_kind.hpp, estimation/ekf_std_bound.hpp) and
+               scenario/part_slots.hpp: plain values
                that any layer may name
   targets      targets/: the target's paths
   scenario     scenario/scenario.{hpp,cpp}, scenario/initial_conditions.hpp: the resolved
@@ -41,7 +42,8 @@ REGISTRY = {"obs_track/vehicles/vehicle_registry.hpp", "obs_track/vehicles/vehic
             "obs_track/scenario/run_work.hpp", "obs_track/scenario/run_work.cpp", "obs_track/scenario/scenario_defaults.cpp",
             "obs_track/sim/build_parts.cpp"}
 VOCABULARY = {"obs_track/scenario/key_range.hpp", "obs_track/scenario/key_range.cpp",
-              "obs_track/estimation/ekf_std_bound.hpp", "obs_track/scenario/scenario_limits.hpp"}
+              "obs_track/estimation/ekf_std_bound.hpp", "obs_track/scenario/scenario_limits.hpp",
+              "obs_track/scenario/part_slots.hpp"}
 KNOWN = {
     # A recorded track reads its CSV file when the path is built, through the size-limited,
     # located-error reader of io/; moving that reader below targets/ is left to a later change.

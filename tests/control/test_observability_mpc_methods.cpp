@@ -22,7 +22,7 @@ Scenario table3(const std::string& stem, double duration, std::uint64_t seed, Ob
   Scenario sc = io::load_scenario(test::source_path("scenarios/paper/table3/" + stem + ".yaml"));
   sc.simulation.duration = duration;
   sc.noise.seed = seed;
-  sc.observability_mpc.method = method;
+  sc.nominals.of<ObservabilityMpcParams>().method = method;
   return sc;
 }
 
@@ -48,14 +48,14 @@ double mean_evaluations(const std::vector<test::MethodStep>& steps, bool candida
 void check_method(const std::string& stem, double duration, std::uint64_t seed = 1) {
   const Scenario sc = table3(stem, duration, seed, ObservabilityMpcMethod::reference);
   const std::vector<test::MethodStep> steps =
-      compare(sc, test::with_method(sc.observability_mpc, ObservabilityMpcMethod::fast));
+      compare(sc, test::with_method(sc.nominals.of<ObservabilityMpcParams>(), ObservabilityMpcMethod::fast));
   // The rebuilt feedback is the loop's: the reference reproduces the run's inputs bit for bit.
   for (const test::MethodStep& s : steps) REQUIRE(s.reproduces_run);
   INFO(stem << ": evaluations per sample, reference " << mean_evaluations(steps, false) << ", fast "
             << mean_evaluations(steps, true));
   CHECK(count_worse(steps) == 0);
   // The test can fail: three evaluations per sample end short of the reference's optimum.
-  ObservabilityMpcParams crippled = test::with_method(sc.observability_mpc, ObservabilityMpcMethod::fast);
+  ObservabilityMpcParams crippled = test::with_method(sc.nominals.of<ObservabilityMpcParams>(), ObservabilityMpcMethod::fast);
   crippled.max_evaluations = 3;
   CHECK(count_worse(compare(sc, crippled)) > 0);
 }
@@ -96,9 +96,9 @@ TEST_CASE("observability MPC methods at every sample of whole Table III runs (st
       for (ObservabilityMpcMethod driver : kObservabilityMpcMethods) {
         Scenario sc = io::load_scenario(test::source_path(std::string("scenarios/paper/table3/") + stem + ".yaml"));
         sc.noise.seed = static_cast<std::uint64_t>(seed);
-        sc.observability_mpc.method = driver;
+        sc.nominals.of<ObservabilityMpcParams>().method = driver;
         const std::vector<test::MethodStep> steps =
-            compare(sc, test::with_method(sc.observability_mpc, ObservabilityMpcMethod::fast));
+            compare(sc, test::with_method(sc.nominals.of<ObservabilityMpcParams>(), ObservabilityMpcMethod::fast));
         for (std::size_t k = 0; k < steps.size(); ++k) {
           const test::MethodStep& s = steps[k];
           std::fprintf(out, "%s,%d,%s,%zu,%.17g,%.17g,%d,%d\n", stem, seed, to_string(driver), k, s.reference, s.candidate,

@@ -20,6 +20,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "obs_track/control/one_step_mpc_params.hpp"
+#include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/control/barriers/covariance_barrier_part.hpp"
 #include "obs_track/control/barriers/det_op_barrier_part.hpp"
@@ -198,14 +200,14 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
     CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).ekf.measurement_std == obs_track::spec_of<obs_track::UnicyclePart>(b).ekf.measurement_std);
   }
   CHECK(a.nominal == b.nominal);
-  CHECK(a.one_step_mpc.turn_rate_grid == b.one_step_mpc.turn_rate_grid);
-  CHECK(a.one_step_mpc.turn_rate_tolerance == b.one_step_mpc.turn_rate_tolerance);
-  CHECK(a.observability_mpc.horizon == b.observability_mpc.horizon);
-  CHECK(a.observability_mpc.beta == b.observability_mpc.beta);
-  CHECK(a.observability_mpc.max_evaluations == b.observability_mpc.max_evaluations);
-  CHECK(a.observability_mpc.tolerance == b.observability_mpc.tolerance);
-  CHECK(a.observability_mpc.metric == b.observability_mpc.metric);
-  CHECK(a.observability_mpc.prediction_step == b.observability_mpc.prediction_step);
+  CHECK(a.nominals.of<obs_track::OneStepMpcParams>().turn_rate_grid == b.nominals.of<obs_track::OneStepMpcParams>().turn_rate_grid);
+  CHECK(a.nominals.of<obs_track::OneStepMpcParams>().turn_rate_tolerance == b.nominals.of<obs_track::OneStepMpcParams>().turn_rate_tolerance);
+  CHECK(a.nominals.of<obs_track::ObservabilityMpcParams>().horizon == b.nominals.of<obs_track::ObservabilityMpcParams>().horizon);
+  CHECK(a.nominals.of<obs_track::ObservabilityMpcParams>().beta == b.nominals.of<obs_track::ObservabilityMpcParams>().beta);
+  CHECK(a.nominals.of<obs_track::ObservabilityMpcParams>().max_evaluations == b.nominals.of<obs_track::ObservabilityMpcParams>().max_evaluations);
+  CHECK(a.nominals.of<obs_track::ObservabilityMpcParams>().tolerance == b.nominals.of<obs_track::ObservabilityMpcParams>().tolerance);
+  CHECK(a.nominals.of<obs_track::ObservabilityMpcParams>().metric == b.nominals.of<obs_track::ObservabilityMpcParams>().metric);
+  CHECK(a.nominals.of<obs_track::ObservabilityMpcParams>().prediction_step == b.nominals.of<obs_track::ObservabilityMpcParams>().prediction_step);
   CHECK(a.filter == b.filter);
   CHECK(a.cbf.gamma == b.cbf.gamma);
   const obs_track::BarrierParams &ba = a.cbf.barriers, &bb = b.cbf.barriers;
@@ -616,7 +618,7 @@ TEST_CASE("overrides set values, create missing sections, and later ones win", "
   CHECK(s.cbf.gamma == 0.2);
   CHECK(s.noise.seed == 7);
   CHECK(obs_track::spec_of<obs_track::UnicyclePart>(s).ekf.process_std == std::array{0.01, 0.01, 0.01, 0.01});
-  CHECK(s.one_step_mpc.turn_rate_grid == 11);
+  CHECK(s.nominals.of<obs_track::OneStepMpcParams>().turn_rate_grid == 11);
   CHECK(s.feedback == obs_track::FeedbackKind::output);
   CHECK(s.name == "with override");
 }
@@ -772,15 +774,15 @@ TEST_CASE("the unicycle takes both MPC sections whichever nominal controller it 
   const std::string path = dir.write("both.yaml", both);
   const Scenario one_step = load_scenario(path);
   CHECK(one_step.nominal == obs_track::NominalKind::one_step_mpc);
-  CHECK(one_step.one_step_mpc.turn_rate_grid == 11);
-  CHECK(one_step.observability_mpc.horizon == 8);
-  CHECK(one_step.observability_mpc.beta == 1.0);
-  CHECK(one_step.observability_mpc.max_evaluations == 50);
-  CHECK(one_step.observability_mpc.tolerance == 1e-6);
+  CHECK(one_step.nominals.of<obs_track::OneStepMpcParams>().turn_rate_grid == 11);
+  CHECK(one_step.nominals.of<obs_track::ObservabilityMpcParams>().horizon == 8);
+  CHECK(one_step.nominals.of<obs_track::ObservabilityMpcParams>().beta == 1.0);
+  CHECK(one_step.nominals.of<obs_track::ObservabilityMpcParams>().max_evaluations == 50);
+  CHECK(one_step.nominals.of<obs_track::ObservabilityMpcParams>().tolerance == 1e-6);
   const Scenario optimise = load_scenario(path, {"controller.nominal=observability_mpc"});
   CHECK(optimise.nominal == obs_track::NominalKind::observability_mpc);
-  CHECK(optimise.one_step_mpc.turn_rate_grid == 11);
-  CHECK(optimise.observability_mpc.horizon == 8);
+  CHECK(optimise.nominals.of<obs_track::OneStepMpcParams>().turn_rate_grid == 11);
+  CHECK(optimise.nominals.of<obs_track::ObservabilityMpcParams>().horizon == 8);
   // The ends of the ranges are valid.
   CHECK(validate_scenario(path, {"controller.observability_mpc={horizon: 1, beta: 0, max_evaluations: 1}"}).empty());
   CHECK(validate_scenario(path, {"controller.observability_mpc.horizon=50"}).empty());
@@ -868,10 +870,10 @@ TEST_CASE("a minimal file gives the built-in defaults, named after the file", "[
   CHECK(loaded.source_path == path);
   CHECK(obs_track::spec_of<obs_track::UnicyclePart>(loaded).vehicle.turn_rate_max == std::numbers::pi / 4.0);
   CHECK(loaded.nominal == obs_track::NominalKind::one_step_mpc);
-  CHECK(loaded.observability_mpc.horizon == 5);
-  CHECK(loaded.observability_mpc.beta == 0.3);
-  CHECK(loaded.observability_mpc.max_evaluations == 200);
-  CHECK(loaded.observability_mpc.tolerance == 1e-8);
+  CHECK(loaded.nominals.of<obs_track::ObservabilityMpcParams>().horizon == 5);
+  CHECK(loaded.nominals.of<obs_track::ObservabilityMpcParams>().beta == 0.3);
+  CHECK(loaded.nominals.of<obs_track::ObservabilityMpcParams>().max_evaluations == 200);
+  CHECK(loaded.nominals.of<obs_track::ObservabilityMpcParams>().tolerance == 1e-8);
 }
 
 TEST_CASE("sections left empty read as all defaults", "[io]") {
@@ -1011,15 +1013,15 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(originals.back().fault.nonfinite_derivative_at == 12.300000000000001);
   const Scenario& changed_glider_mpc = originals[originals.size() - 2];
   CHECK(changed_glider_mpc.nominal == obs_track::NominalKind::observability_mpc);
-  CHECK(changed_glider_mpc.observability_mpc.metric == obs_track::ObservabilityMetric::inverse_condition);
-  CHECK(changed_glider_mpc.observability_mpc.prediction_step == 0.07);
+  CHECK(changed_glider_mpc.nominals.of<obs_track::ObservabilityMpcParams>().metric == obs_track::ObservabilityMetric::inverse_condition);
+  CHECK(changed_glider_mpc.nominals.of<obs_track::ObservabilityMpcParams>().prediction_step == 0.07);
   const Scenario& changed_mpc = originals[originals.size() - 3];
   CHECK(changed_mpc.nominal == obs_track::NominalKind::observability_mpc);
-  CHECK(changed_mpc.observability_mpc.metric == obs_track::ObservabilityMetric::inverse_condition);
-  CHECK(changed_mpc.observability_mpc.horizon == 50);
-  CHECK(changed_mpc.observability_mpc.beta == 0.30000000000000004);
-  CHECK(changed_mpc.observability_mpc.max_evaluations == std::numeric_limits<int>::max());
-  CHECK(changed_mpc.observability_mpc.tolerance == 1.0000000000000002e-15);
+  CHECK(changed_mpc.nominals.of<obs_track::ObservabilityMpcParams>().metric == obs_track::ObservabilityMetric::inverse_condition);
+  CHECK(changed_mpc.nominals.of<obs_track::ObservabilityMpcParams>().horizon == 50);
+  CHECK(changed_mpc.nominals.of<obs_track::ObservabilityMpcParams>().beta == 0.30000000000000004);
+  CHECK(changed_mpc.nominals.of<obs_track::ObservabilityMpcParams>().max_evaluations == std::numeric_limits<int>::max());
+  CHECK(changed_mpc.nominals.of<obs_track::ObservabilityMpcParams>().tolerance == 1.0000000000000002e-15);
   const Scenario& changed_barriers = originals[originals.size() - 6];
   CHECK_FALSE(changed_barriers.cbf.barriers.of<obs_track::DetOpBarrierPart>().enabled);
   CHECK(changed_barriers.cbf.barriers.of<obs_track::MinRangeBarrierPart>().estimate_sigmas == 2.5);

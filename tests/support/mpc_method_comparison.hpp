@@ -60,7 +60,7 @@ inline ObservabilityMpcParams with_method(ObservabilityMpcParams p, Observabilit
 inline std::vector<MethodStep> compare_unicycle(const Scenario& sc, const std::vector<RecordedSample>& samples,
                                                 const ObservabilityMpcParams& candidate) {
   const double dt = sc.simulation.dt;
-  UnicycleObservabilityMpc ref(with_method(sc.observability_mpc, ObservabilityMpcMethod::reference), spec_of<UnicyclePart>(sc).vehicle, dt);
+  UnicycleObservabilityMpc ref(with_method(sc.nominals.of<ObservabilityMpcParams>(), ObservabilityMpcMethod::reference), spec_of<UnicyclePart>(sc).vehicle, dt);
   UnicycleObservabilityMpc cand(candidate, spec_of<UnicyclePart>(sc).vehicle, dt);
   std::vector<MethodStep> steps;
   for (const RecordedSample& r : samples) {
@@ -82,10 +82,10 @@ inline std::vector<MethodStep> compare_glider(const Scenario& sc, const std::vec
   const double dt = sc.simulation.dt;
   const GliderSpec& g = spec_of<GliderPart>(sc);
   const double depth0 = g.initial.depth;
-  GliderObservabilityMpc ref(g.vehicle, g.backstepping, with_method(sc.observability_mpc, ObservabilityMpcMethod::reference),
+  GliderObservabilityMpc ref(g.vehicle, g.backstepping, with_method(sc.nominals.of<ObservabilityMpcParams>(), ObservabilityMpcMethod::reference),
                              dt, depth0);
   GliderObservabilityMpc cand(g.vehicle, g.backstepping, candidate, dt, depth0);
-  const ObservabilityMpcParams& p = sc.observability_mpc;
+  const ObservabilityMpcParams& p = sc.nominals.of<ObservabilityMpcParams>();
   std::vector<MethodStep> steps;
   for (const RecordedSample& r : samples) {
     MethodStep s;

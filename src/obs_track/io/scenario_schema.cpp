@@ -1,3 +1,5 @@
+#include "obs_track/control/one_step_mpc_params.hpp"
+#include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/io/scenario_schema.hpp"
@@ -233,9 +235,9 @@ void check_controller(const CrossKeyChecks& c, const Scenario& s) {
     }
   }
   const char* one_step = "controller.one_step_mpc";
-  check_limit(c, one_step, "turn_rate_grid", s.one_step_mpc.turn_rate_grid, limits::kMaxTurnRateGrid,
-              std::to_string(s.one_step_mpc.turn_rate_grid) + " grid points", "each is evaluated at every sample");
-  const ObservabilityMpcParams& mpc = s.observability_mpc;
+  check_limit(c, one_step, "turn_rate_grid", s.nominals.of<OneStepMpcParams>().turn_rate_grid, limits::kMaxTurnRateGrid,
+              std::to_string(s.nominals.of<OneStepMpcParams>().turn_rate_grid) + " grid points", "each is evaluated at every sample");
+  const ObservabilityMpcParams& mpc = s.nominals.of<ObservabilityMpcParams>();
   const char* omp = "controller.observability_mpc";
   check_limit(c, omp, "horizon", mpc.horizon, limits::kMaxObservabilityHorizon,
               "a horizon of " + std::to_string(mpc.horizon) + " steps",

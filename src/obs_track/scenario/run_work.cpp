@@ -1,3 +1,5 @@
+#include "obs_track/control/one_step_mpc_params.hpp"
+#include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/scenario/run_work.hpp"
 
@@ -22,7 +24,7 @@ RunWork run_work(const Scenario& s) {
   RunWork w;
   w.samples = std::floor(s.simulation.duration / s.simulation.dt) + 1.0;
   if (s.nominal == NominalKind::observability_mpc) {
-    const ObservabilityMpcParams& mpc = s.observability_mpc;
+    const ObservabilityMpcParams& mpc = s.nominals.of<ObservabilityMpcParams>();
     const double evaluations = mpc.max_evaluations, horizon = mpc.horizon;
     // A vehicle whose MPC integrates its model over the horizon pays per RK4 substep.
     const bool integrated = facts_of(s.vehicle).integrated_prediction;
@@ -36,8 +38,8 @@ RunWork run_work(const Scenario& s) {
       w.optimiser = "max_evaluations " + number(evaluations) + " x horizon " + number(horizon) + " x " +
                     number(kUnicyclePredictionStepWork);
     }
-  } else if (s.nominal == NominalKind::one_step_mpc && s.one_step_mpc.turn_rate_grid > 41) {
-    const double extra = s.one_step_mpc.turn_rate_grid - 41;
+  } else if (s.nominal == NominalKind::one_step_mpc && s.nominals.of<OneStepMpcParams>().turn_rate_grid > 41) {
+    const double extra = s.nominals.of<OneStepMpcParams>().turn_rate_grid - 41;
     w.per_sample += extra * kTurnRateGridPointWork;
     w.optimiser = number(extra) + " grid points beyond 41 x " + number(kTurnRateGridPointWork);
   }

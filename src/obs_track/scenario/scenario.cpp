@@ -6,22 +6,6 @@
 
 namespace obs_track {
 
-const char* to_string(ObservabilityMetric metric) {
-  switch (metric) {
-    case ObservabilityMetric::barrier: return "barrier";
-    case ObservabilityMetric::inverse_condition: return "inverse_condition";
-  }
-  return "?";
-}
-
-const char* to_string(ObservabilityMpcMethod method) {
-  switch (method) {
-    case ObservabilityMpcMethod::reference: return "reference";
-    case ObservabilityMpcMethod::fast: return "fast";
-  }
-  return "?";
-}
-
 const char* to_string(InputWeighting weighting) {
   switch (weighting) {
     case InputWeighting::unit: return "unit";

@@ -14,8 +14,6 @@
 
 #include "obs_track/control/barriers/barrier_params.hpp"
 #include "obs_track/control/nominal_kind.hpp"
-#include "obs_track/control/observability_mpc_params.hpp"
-#include "obs_track/control/one_step_mpc_params.hpp"
 #include "obs_track/scenario/initial_conditions.hpp"
 #include "obs_track/sim/fault_injection_params.hpp"
 #include "obs_track/sim/integrator_params.hpp"
@@ -52,8 +50,7 @@ struct Scenario {
   NoiseParams noise;          // the seed; each vehicle's stds are in its Spec
 
   NominalKind nominal = NominalKind::one_step_mpc;
-  OneStepMpcParams one_step_mpc;
-  ObservabilityMpcParams observability_mpc;
+  NominalParams nominals;  // every controller's parameters: nominals.of<OneStepMpcParams>()
 
   FilterKind filter = FilterKind::none;
   CbfParams cbf;

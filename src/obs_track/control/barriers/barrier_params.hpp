@@ -4,11 +4,9 @@
 // enforces all that are enabled in one QP) and its solver's settings. That at least one barrier
 // is enabled under filter.type cbf is a check after reading.
 
-#include <any>
-#include <array>
-
 #include "obs_track/control/barriers/barrier_kind.hpp"
 #include "obs_track/control/cbf_solver_params.hpp"
+#include "obs_track/scenario/part_slots.hpp"
 
 namespace obs_track {
 
@@ -16,19 +14,17 @@ namespace obs_track {
 // the scenario type does not include every part: of<Part>() is the part's Params (its own code
 // and the registry's loops name it; barrier_registry.hpp's for_each_barrier visits them all).
 // Each starts at its Params' defaults (barrier_registry.cpp).
-struct BarrierParams {
+struct BarrierParams : PartSlots<kBarrierCount> {
   BarrierParams();
 
   template <class Part>
   typename Part::Params& of() {
-    return std::any_cast<typename Part::Params&>(slots[index_of(barrier_kind_of<Part>())]);
+    return at<typename Part::Params>(index_of(barrier_kind_of<Part>()));
   }
   template <class Part>
   const typename Part::Params& of() const {
-    return std::any_cast<const typename Part::Params&>(slots[index_of(barrier_kind_of<Part>())]);
+    return at<typename Part::Params>(index_of(barrier_kind_of<Part>()));
   }
-
-  std::array<std::any, kBarrierCount> slots;
 };
 
 struct CbfParams {

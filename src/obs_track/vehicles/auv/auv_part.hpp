@@ -90,7 +90,7 @@ struct AuvPart {
     keys.section("one_step_mpc",
                  "min ||tau_e(t + dt)||^2 over the turn rate, with a depth channel beside it (docs/model/auv.md)",
                  [&](auto& k) {
-                   declare_keys(k, s.one_step_mpc);
+                   declare_keys(k, s.nominals.template of<OneStepMpcParams>());
                    declare_keys(k, spec_of<AuvPart>(s).depth);
                  });
   }

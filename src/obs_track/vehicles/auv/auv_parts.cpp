@@ -25,7 +25,7 @@ void AuvPart::build(const Scenario& sc, const TargetState& target0, LoopParts& p
   parts.estimator = std::make_unique<AuvEkf>(auv.ekf, auv.vehicle.speed_max,
                                              Eigen::Vector4d(guess.x(), guess.y(), initial.heading, initial.speed),
                                              target0.depth);
-  parts.nominal = std::make_unique<AuvOneStepMpc>(sc.one_step_mpc, auv.depth, sc.simulation.dt);
+  parts.nominal = std::make_unique<AuvOneStepMpc>(sc.nominals.of<OneStepMpcParams>(), auv.depth, sc.simulation.dt);
 }
 
 }  // namespace obs_track

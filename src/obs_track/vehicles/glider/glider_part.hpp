@@ -9,6 +9,7 @@
 #include <array>
 #include <vector>
 
+#include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/vehicles/glider/glider_backstepping_params.hpp"
 #include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
@@ -127,7 +128,7 @@ struct GliderPart {
                  "paper Eq. 23 (docs/model/controllers.md, \"Glider\"): over N held tail angles, minimise "
                  "sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j) on the model integrated by RK4; m0 and r_p1 "
                  "from the backstepping's depth and pitch laws; NLopt SLSQP, warm-started",
-                 [&](auto& k) { declare_keys(k, s.observability_mpc, integrated_prediction); });
+                 [&](auto& k) { declare_keys(k, s.nominals.template of<ObservabilityMpcParams>(), integrated_prediction); });
   }
 };
 

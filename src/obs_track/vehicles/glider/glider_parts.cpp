@@ -37,7 +37,7 @@ void GliderPart::build(const Scenario& sc, const TargetState& target0, LoopParts
   parts.estimator = std::make_unique<GliderEkf>(g.ekf, rel0 + Eigen::Vector2d(sc.initial.estimate_offset[0], sc.initial.estimate_offset[1]), target0.depth);
   // The controllers of GliderPart::nominals (a scenario naming another is refused at the key).
   if (sc.nominal == NominalKind::observability_mpc)
-    parts.nominal = std::make_unique<GliderObservabilityMpc>(g.vehicle, g.backstepping, sc.observability_mpc,
+    parts.nominal = std::make_unique<GliderObservabilityMpc>(g.vehicle, g.backstepping, sc.nominals.of<ObservabilityMpcParams>(),
                                                              sc.simulation.dt, g.initial.depth);
   else if (sc.nominal == NominalKind::backstepping)
     parts.nominal = std::make_unique<GliderBackstepping>(g.vehicle, g.backstepping, sc.simulation.dt, g.initial.depth);

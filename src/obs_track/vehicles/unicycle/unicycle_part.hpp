@@ -9,6 +9,8 @@
 #include <array>
 #include <vector>
 
+#include "obs_track/control/one_step_mpc_params.hpp"
+#include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/vehicles/unicycle/unicycle_ekf_params.hpp"
@@ -115,11 +117,11 @@ struct UnicyclePart {
   }
   template <class Keys, class S>
   static void controller_keys(Keys& keys, S& s) {
-    keys.section("one_step_mpc", "min ||tau_e(t + dt)||^2 over the turn rate", [&](auto& k) { declare_keys(k, s.one_step_mpc); });
+    keys.section("one_step_mpc", "min ||tau_e(t + dt)||^2 over the turn rate", [&](auto& k) { declare_keys(k, s.nominals.template of<OneStepMpcParams>()); });
     keys.section("observability_mpc",
                  "paper Eq. 23 (docs/model/controllers.md, \"Observability MPC\"): over N held inputs, minimise "
                  "sum_{j=1..N} dt (beta ||tau_e,j||^2 + (1 - beta) O_j); NLopt SLSQP, warm-started",
-                 [&](auto& k) { declare_keys(k, s.observability_mpc, integrated_prediction); });
+                 [&](auto& k) { declare_keys(k, s.nominals.template of<ObservabilityMpcParams>(), integrated_prediction); });
   }
 };
 

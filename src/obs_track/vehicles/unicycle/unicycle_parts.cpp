@@ -23,9 +23,9 @@ void UnicyclePart::build(const Scenario& sc, const TargetState& target0, LoopPar
                                                   Eigen::Vector4d(guess.x(), guess.y(), sc.initial.heading, sc.initial.speed));
   // The controllers of UnicyclePart::nominals (a scenario naming another is refused at the key).
   if (sc.nominal == NominalKind::observability_mpc)
-    parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.observability_mpc, spec_of<UnicyclePart>(sc).vehicle, sc.simulation.dt);
+    parts.nominal = std::make_unique<UnicycleObservabilityMpc>(sc.nominals.of<ObservabilityMpcParams>(), spec_of<UnicyclePart>(sc).vehicle, sc.simulation.dt);
   else if (sc.nominal == NominalKind::one_step_mpc)
-    parts.nominal = std::make_unique<OneStepMpc>(sc.one_step_mpc, sc.simulation.dt);
+    parts.nominal = std::make_unique<OneStepMpc>(sc.nominals.of<OneStepMpcParams>(), sc.simulation.dt);
   else
     throw_unsupported_nominal(sc);
 }
