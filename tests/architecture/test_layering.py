@@ -4,7 +4,8 @@ one, no vehicle's folder includes another's, and only io/ includes yaml-cpp (the
 place that knows YAML). The layers, lowest first (a file may include
 its own layer and any lower one):
 
-  vocabulary   math/, the key vocabulary (scenario/key_range) and every parameter or kind
+  vocabulary   math/, the key vocabulary (scenario/key_range), the plain file reader
+               (io/input_file) and every parameter or kind
                header (*_params.hpp, *_kind.hpp, estimation/ekf_std_bound.hpp) and
                scenario/part_slots.hpp: plain values
                that any layer may name
@@ -25,8 +26,9 @@ its own layer and any lower one):
   sweep        sweep/
   cli          src/cli/
 
-KNOWN lists the edges that still go the wrong way, each with the reason it is left; the test
-fails on any other, and on a KNOWN edge that no longer exists (so the list only shrinks).
+KNOWN (empty today) and KNOWN_YAML list what still goes the wrong way, each with its reason; the
+test fails on anything else, and on a listed exception that no longer exists (so the lists only
+shrink).
 Run: tests/architecture/test_layering.py (ctest: source_layering)."""
 
 import pathlib
@@ -43,19 +45,12 @@ REGISTRY = {"obs_track/vehicles/vehicle_registry.hpp", "obs_track/vehicles/vehic
             "obs_track/sim/build_parts.cpp"}
 VOCABULARY = {"obs_track/scenario/key_range.hpp", "obs_track/scenario/key_range.cpp",
               "obs_track/estimation/ekf_std_bound.hpp", "obs_track/scenario/scenario_limits.hpp",
-              "obs_track/scenario/part_slots.hpp"}
-KNOWN = {
-    # A recorded track reads its CSV file when the path is built, through the size-limited,
-    # located-error reader of io/; moving that reader below targets/ is left to a later change.
-    ("obs_track/targets/recorded_track.cpp", "obs_track/io/input_file.hpp"),
-    # The reports name each vehicle's claims and comparison labels through vehicle_facts (the
-    # registry), while the parts' claims use report's Claim type: the dispatch by vehicle is
-    # to move into the registry.
-    ("obs_track/report/paper_claims.cpp", "obs_track/vehicles/vehicle_facts.hpp"),
-    ("obs_track/report/comparison_pairs.cpp", "obs_track/vehicles/vehicle_facts.hpp"),
-    # The paper's values file (--paper) is read through io/'s reader.
-    ("obs_track/report/paper_values.cpp", "obs_track/io/input_file.hpp"),
-}
+              "obs_track/scenario/part_slots.hpp",
+              # a plain reader of regular files (size-limited, located errors), no project header:
+              # the scenario loader, a recorded track and the paper's values file use it
+              "obs_track/io/input_file.hpp", "obs_track/io/input_file.cpp"}
+# Edges that still go the wrong way, each with the reason it is left: none today.
+KNOWN = set()
 
 # Files outside io/ that still include yaml-cpp, with the reason.
 KNOWN_YAML = {

@@ -1,4 +1,3 @@
-#include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/report/comparison_pairs.hpp"
 
 #include <algorithm>
@@ -25,19 +24,11 @@ std::vector<ComparisonPair> find_comparison_pairs(const std::vector<Scenario>& s
   return pairs;
 }
 
-double paper_run_time_ratio(VehicleKind vehicle) {
-  return facts_of(vehicle).paper_run_time_ratio;
-}
-
 std::string paper_run_time_text(VehicleKind vehicle) {
   if (comparison_table(vehicle) == nullptr) return "none (not in the paper)";
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, "%.2f", paper_run_time_ratio(vehicle));
   return ratio;
-}
-
-const char* comparison_table(VehicleKind vehicle) {
-  return facts_of(vehicle).comparison_table;
 }
 
 }  // namespace obs_track

@@ -1,4 +1,3 @@
-#include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/report/paper_claims.hpp"
 
 #include <algorithm>
@@ -108,10 +107,6 @@ const std::vector<ComparisonClaim>& comparison_claims() {
       {"T1/T2", "all five at once (the paper's claim)", t_all},
   }};
   return claims;
-}
-
-const std::vector<Claim>& table_claims(VehicleKind vehicle) {
-  return facts_of(vehicle).table_claims();
 }
 
 const std::vector<Claim>& table2_claims() {

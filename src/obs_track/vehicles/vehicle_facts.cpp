@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "obs_track/report/comparison_pairs.hpp"
+#include "obs_track/report/paper_claims.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
 
@@ -34,5 +36,11 @@ const VehicleFacts& facts_of(VehicleKind kind) {
   }();
   return facts[static_cast<std::size_t>(kind)];
 }
+
+// The reports' questions by vehicle (declared in report/), answered here, above the parts, so that
+// the reports include none of them.
+const std::vector<Claim>& table_claims(VehicleKind vehicle) { return facts_of(vehicle).table_claims(); }
+double paper_run_time_ratio(VehicleKind vehicle) { return facts_of(vehicle).paper_run_time_ratio; }
+const char* comparison_table(VehicleKind vehicle) { return facts_of(vehicle).comparison_table; }
 
 }  // namespace obs_track
