@@ -46,6 +46,7 @@ ekf:                          # the vehicle's EKF
   process_std: [0.003, 0.003, 0.005, 0.005] # [m, m, m/s, m/s], per step on [x_r, y_r, u, v] (u, v the body velocity): Q = diag(std^2) (each [0, 10000])
   initial_std: [0.5, 0.5, 0.02, 0.02] # [m, m, m/s, m/s], P0 = diag(std^2) (each (0, 10000])
   measurement_std: [0.2, 0.02, 0.01] # [m, m, m/s], of [range, depth, velocity (each DVL axis)]; if left out, the noise stds (each (0, 10000])
+  velocity_feedback: measured # the surge and sway the controllers get under output feedback: measured (the DVL's) or estimated (this EKF's); state feedback always gets the measured ones (one of measured, estimated)
 
 controller:                   # the nominal tracking controller
   nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (min ||tau_e(t + dt)||^2 over the input box, one sample ahead; unicycle, auv, rov), backstepping (the glider's backstepping tracking law (docs/model/glider.md); glider) or observability_mpc (the paper's Eq. 23: tracking and observability over N samples; unicycle, glider) (one of one_step_mpc, backstepping, observability_mpc)

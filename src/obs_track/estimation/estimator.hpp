@@ -29,6 +29,14 @@ class Estimator {
   // The estimated relative position and velocity (for the observability score on the estimate).
   virtual RelativeKinematics relative_kinematics(const TargetState& target) const = 0;
   virtual std::vector<std::string> state_names() const = 0;
+  // The controller-side state (Feedback::state, the vehicle's layout) under output feedback,
+  // from this sample's measurement: by default the vehicle's own, from the estimated relative
+  // position and the measured rest (Vehicle::feedback_state). An estimator that estimates more
+  // of that state than the position (a velocity, say) overrides it to put its estimate there,
+  // so that what it estimates reaches the controllers and the filter.
+  virtual Eigen::VectorXd controller_state(const Vehicle& vehicle, const Eigen::VectorXd& measurement) const {
+    return vehicle.feedback_state(relative_position(), measurement);
+  }
   // How its covariance evolves between samples at sample time dt, for the `covariance`
   // barrier (covariance_model.hpp); none by default (the barrier then refuses to be built).
   virtual std::shared_ptr<const CovarianceModel> covariance_model(double /*dt*/) const { return nullptr; }

@@ -43,12 +43,15 @@ double determinant(const RelativeKinematics& k) {
 }
 
 // The horizontal relative position the controllers are fed (scenario key `feedback`).
-Eigen::Vector2d feedback_position(FeedbackKind kind, const Eigen::Vector2d& truth, const Estimator& estimator) {
+// The controllers' state: under state feedback the true relative position and the measured rest
+// (the vehicle's layout); under output feedback the estimator's (Estimator::controller_state).
+Eigen::VectorXd controller_state(FeedbackKind kind, const Vehicle& vehicle, const Eigen::Vector2d& truth,
+                                 const Estimator& estimator, const Eigen::VectorXd& y) {
   switch (kind) {
-    case FeedbackKind::state: return truth;
-    case FeedbackKind::output: return estimator.relative_position();
+    case FeedbackKind::state: return vehicle.feedback_state(truth, y);
+    case FeedbackKind::output: return estimator.controller_state(vehicle, y);
   }
-  throw std::logic_error("feedback_position: unknown feedback kind");
+  throw std::logic_error("controller_state: unknown feedback kind");
 }
 
 }  // namespace
@@ -109,8 +112,8 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     health.check_covariance(estimator.belief().covariance, k);
 
     const RelativeKinematics truth = vehicle.relative(x, target);
-    const Eigen::Vector2d fb_position = feedback_position(sc.feedback, truth.position, estimator);
-    const Feedback feedback{t, vehicle.feedback_state(fb_position, y), target, estimator.belief().covariance};
+    const Feedback feedback{t, controller_state(sc.feedback, vehicle, truth.position, estimator, y), target,
+                            estimator.belief().covariance};
     const InputBox box = vehicle.input_box(feedback, dt);
 
     t0 = Clock::now();

@@ -109,3 +109,29 @@ TEST_CASE("ROV EKF converges on a noisy run at a depth offset, consistently", "[
   CHECK(rms < 0.15);
   CHECK(sum_nees / counted < 4.0);  // 2 degrees of freedom: about 2 if consistent
 }
+
+TEST_CASE("ROV EKF: under velocity_feedback estimated its surge and sway reach the controllers", "[rov][ekf]") {
+  // The estimator fills the controllers' state (Estimator::controller_state): by default the
+  // vehicle's layout from the estimated position and the DVL's measured u, v; with `estimated`,
+  // the EKF's u, v instead, the rest unchanged.
+  RovEkfParams p;
+  const Rov rov{RovParams{}};
+  Eigen::VectorXd y(7);
+  y << 5.06, 5.0, 0.3, 0.01, 0.11, -0.01, 0.02;
+  RovEkf measured(p, RovParams{}, Eigen::Vector4d(3.0, 0.5, 0.1, 0.0), 0.3, 1.0);
+  measured.update(y);
+  const Eigen::VectorXd m = measured.controller_state(rov, y);
+  CHECK(m == rov.feedback_state(measured.relative_position(), y));
+  CHECK(m[RovFeedbackIndex::u] == y[RovMeasurementIndex::u]);
+
+  p.velocity_feedback = VelocityFeedback::estimated;
+  RovEkf estimated(p, RovParams{}, Eigen::Vector4d(3.0, 0.5, 0.1, 0.0), 0.3, 1.0);
+  estimated.update(y);
+  const Eigen::VectorXd e = estimated.controller_state(rov, y);
+  CHECK(e[RovFeedbackIndex::u] == estimated.belief().mean[2]);
+  CHECK(e[RovFeedbackIndex::v] == estimated.belief().mean[3]);
+  CHECK(e[RovFeedbackIndex::u] != y[RovMeasurementIndex::u]);  // the update moved it off the DVL's
+  for (int i : {int(RovFeedbackIndex::x_r), int(RovFeedbackIndex::y_r), int(RovFeedbackIndex::psi),
+                int(RovFeedbackIndex::w), int(RovFeedbackIndex::r), int(RovFeedbackIndex::z)})
+    CHECK(e[i] == m[i]);
+}

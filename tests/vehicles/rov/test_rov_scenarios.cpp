@@ -78,6 +78,24 @@ TEST_CASE("ROV: the CBF cases run with the barriers written once, and the barrie
   }
 }
 
+TEST_CASE("ROV: the EKF's estimated surge and sway reach the controllers under output feedback", "[rov][cli]") {
+  // ekf.velocity_feedback: estimated puts the EKF's u, v in the controllers' state instead of the
+  // DVL's (Estimator::controller_state): the same noise, a different run; state feedback ignores it.
+  const fs::path a = scratch("rov_vel_measured"), b = scratch("rov_vel_estimated"), c = scratch("rov_vel_state");
+  const std::string shorter = " --set simulation.duration=40";
+  REQUIRE(cli("run scenarios/rov/output_nocbf.yaml -o " + a.string() + shorter).code == 0);
+  REQUIRE(cli("run scenarios/rov/output_nocbf.yaml -o " + b.string() + shorter + " --set ekf.velocity_feedback=estimated")
+              .code == 0);
+  CHECK(slurp(a / "timeseries.csv") != slurp(b / "timeseries.csv"));
+  CHECK(slurp(b / "scenario.yaml").find("velocity_feedback: estimated") != std::string::npos);
+  const fs::path d = scratch("rov_vel_state_estimated");
+  REQUIRE(cli("run scenarios/rov/state_nocbf.yaml -o " + c.string() + shorter).code == 0);
+  REQUIRE(cli("run scenarios/rov/state_nocbf.yaml -o " + d.string() + shorter + " --set ekf.velocity_feedback=estimated")
+              .code == 0);
+  CHECK(slurp(c / "timeseries.csv") == slurp(d / "timeseries.csv"));
+  for (const fs::path& p : {a, b, c, d}) fs::remove_all(p);
+}
+
 TEST_CASE("ROV: its keys are its own, and other vehicles' keys are not", "[rov][io]") {
   const fs::path out = scratch("rov_keys");
   struct Case {

@@ -22,7 +22,11 @@ Eigen::Matrix2d rotation(double psi) {
 
 RovEkf::RovEkf(const RovEkfParams& p, const RovParams& vehicle, const Eigen::Vector4d& initial_mean, double heading,
                double target_depth)
-    : vehicle_(vehicle), heading_(heading), yaw_rate_(0.0), target_depth_(target_depth) {
+    : vehicle_(vehicle),
+      heading_(heading),
+      yaw_rate_(0.0),
+      target_depth_(target_depth),
+      velocity_feedback_(p.velocity_feedback) {
   belief_.mean = initial_mean;
   Eigen::Vector4d p0, q;
   for (int i = 0; i < 4; ++i) {
@@ -81,6 +85,23 @@ void RovEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now
 
 std::shared_ptr<const CovarianceModel> RovEkf::covariance_model(double dt) const {
   return std::make_shared<PositionCovarianceModel>(Q_(0, 0), range_var_, dt);
+}
+
+Eigen::VectorXd RovEkf::controller_state(const Vehicle& vehicle, const Eigen::VectorXd& measurement) const {
+  Eigen::VectorXd s = vehicle.feedback_state(relative_position(), measurement);
+  if (velocity_feedback_ == VelocityFeedback::estimated) {
+    s[RovFeedbackIndex::u] = belief_.mean[2];
+    s[RovFeedbackIndex::v] = belief_.mean[3];
+  }
+  return s;
+}
+
+const char* to_string(VelocityFeedback feedback) {
+  switch (feedback) {
+    case VelocityFeedback::measured: return "measured";
+    case VelocityFeedback::estimated: return "estimated";
+  }
+  return "?";
 }
 
 }  // namespace obs_track

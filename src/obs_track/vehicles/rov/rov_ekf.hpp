@@ -43,6 +43,8 @@ class RovEkf final : public Estimator {
   // position's variance per sample is about (velocity_std dt)^2, 4e-6 m^2 at the defaults);
   // docs/model/rov.md.
   std::shared_ptr<const CovarianceModel> covariance_model(double dt) const override;
+  // Under velocity_feedback: estimated, the controllers' surge and sway are this EKF's.
+  Eigen::VectorXd controller_state(const Vehicle& vehicle, const Eigen::VectorXd& measurement) const override;
 
  private:
   Belief belief_;
@@ -51,6 +53,7 @@ class RovEkf final : public Estimator {
   double range_var_, depth_var_, velocity_var_;
   double heading_, yaw_rate_;  // from the last update's measurement
   double target_depth_;        // the target's depth at the next update
+  VelocityFeedback velocity_feedback_;
 };
 
 }  // namespace obs_track

@@ -89,10 +89,17 @@ void declare_keys(Keys& keys, RovNoiseParams& p) {
 // The EKF on [x_r, y_r, u, v] (vehicles/rov/rov_ekf.hpp): the horizontal relative position and
 // the horizontal body velocity. Its measurement stds are those of [range, depth, velocity]; the
 // depth's enters the range's variance through the depth difference the range is corrected for.
+// Which body velocity the controllers get under output feedback: the DVL's measurement, or
+// the EKF's estimate (which filters the DVL's noise through the motion model).
+enum class VelocityFeedback { measured, estimated };
+inline constexpr std::array kVelocityFeedbacks{VelocityFeedback::measured, VelocityFeedback::estimated};
+const char* to_string(VelocityFeedback);
+
 struct RovEkfParams {
   std::array<double, 4> process_std{0.003, 0.003, 0.005, 0.005};  // per step, Q = diag(std^2)
   std::array<double, 4> initial_std{0.5, 0.5, 0.02, 0.02};        // P0 = diag(std^2)
   std::array<double, 3> measurement_std{0.2, 0.02, 0.01};         // [range, depth, velocity]
+  VelocityFeedback velocity_feedback = VelocityFeedback::measured;
   bool operator==(const RovEkfParams&) const = default;
 };
 
@@ -104,6 +111,9 @@ void declare_keys(Keys& keys, RovEkfParams& p) {
              "P0 = diag(std^2)");
   keys.reals("measurement_std", p.measurement_std, KeyRange::positive.at_most(1e4, "as the noise stds"), "[m, m, m/s]",
              "of [range, depth, velocity (each DVL axis)]; if left out, the noise stds");
+  keys.choice("velocity_feedback", p.velocity_feedback, kVelocityFeedbacks,
+              "the surge and sway the controllers get under output feedback: measured (the DVL's) or "
+              "estimated (this EKF's); state feedback always gets the measured ones");
 }
 
 // The heading and depth channels of the ROV's tracker (vehicles/rov/rov_one_step_mpc.hpp): the
