@@ -256,13 +256,13 @@ void check_controller(const CrossKeyChecks& c, const Scenario& s) {
 template <class Part>
 void check_barrier_needs(const CrossKeyChecks& c, const Scenario& s) {
   if (s.filter != FilterKind::cbf) return;
-  for_each_barrier(s.cbf.barriers, [&]<class Barrier>(Barrier, BarrierKind kind, const typename Barrier::Params& p) {
-    if (!p.enabled || has(Part::capabilities, Barrier::needs)) return;
+  for (BarrierKind kind : unsupported_barriers(Part::capabilities, s.cbf.barriers)) {
+    const VehicleCapability need = visit_barrier(kind, []<class Barrier>(Barrier) { return Barrier::needs; });
     const std::string section = std::string("filter.barriers.") + to_string(kind);
     c.report(section, "enabled",
-             section + ".enabled: vehicle " + to_string(s.vehicle) + " has no " + describe(Barrier::needs) +
-                 ", which barrier " + to_string(kind) + " needs: expected false");
-  });
+             section + ".enabled: vehicle " + to_string(s.vehicle) + " has no " + describe(need) + ", which barrier " +
+                 to_string(kind) + " needs: expected false");
+  }
 }
 
 // The safety barriers' bounds must leave a band to be in: an upper bound's buffer inside its

@@ -5,6 +5,7 @@
 // barrier recompiles its own files and these few.
 
 #include <utility>
+#include <vector>
 
 #include "obs_track/control/barriers/backup_set_barrier_part.hpp"
 #include "obs_track/control/barriers/barrier_kind.hpp"
@@ -51,6 +52,16 @@ inline bool any_enabled(const BarrierParams& b) {
   bool any = false;
   for_each_barrier(b, [&](auto, BarrierKind, const auto& p) { any = any || p.enabled; });
   return any;
+}
+
+// The enabled barriers that need a capability `capabilities` lacks (Part::needs), in list order:
+// a scenario enabling one is refused at its `enabled` key (io/scenario_schema.cpp).
+inline std::vector<BarrierKind> unsupported_barriers(const VehicleCapabilities& capabilities, const BarrierParams& b) {
+  std::vector<BarrierKind> out;
+  for_each_barrier(b, [&]<class Part>(Part, BarrierKind kind, const typename Part::Params& p) {
+    if (p.enabled && !has(capabilities, Part::needs)) out.push_back(kind);
+  });
+  return out;
 }
 
 // Every barrier's section of keys, in list order (filter.barriers.<name>).
