@@ -68,6 +68,9 @@ noise:                        # zero-mean Gaussian measurement noise, one measur
   velocity_std: 0.005         # m/s, std of each body velocity v1, v2, v3 ([0, 100])
   rate_std: 0.005             # rad/s, std of each body rate omega1, omega2, omega3 ([0, 100])
 
+estimation:                   # what the run estimates, and with which estimator
+  estimator: ekf              # the estimator, one of the vehicle's: ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov) (one of ekf)
+
 ekf:                          # the vehicle's EKF
   process_std: 0.003          # m, per step, each axis: Q = std^2 I ([0, 10000])
   initial_std: 0.5            # m, each axis: P0 = std^2 I ((0, 10000])

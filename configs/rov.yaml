@@ -42,6 +42,9 @@ noise:                        # zero-mean Gaussian measurement noise, one measur
   yaw_rate_std: 0.01          # rad/s, std of the gyro's yaw rate r ([0, 100])
   velocity_std: 0.01          # m/s, std of each of the DVL's body velocities u, v, w ([0, 100])
 
+estimation:                   # what the run estimates, and with which estimator
+  estimator: ekf              # the estimator, one of the vehicle's: ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov) (one of ekf)
+
 ekf:                          # the vehicle's EKF
   process_std: [0.003, 0.003, 0.005, 0.005] # [m, m, m/s, m/s], per step on [x_r, y_r, u, v] (u, v the body velocity): Q = diag(std^2) (each [0, 10000])
   initial_std: [0.5, 0.5, 0.02, 0.02] # [m, m, m/s, m/s], P0 = diag(std^2) (each (0, 10000])

@@ -34,6 +34,9 @@ noise:                        # zero-mean Gaussian measurement noise, one measur
   heading_std: 0.02           # rad, std of the heading psi ([0, 10])
   speed_std: 0.01             # m/s, std of the speed v ([0, 100])
 
+estimation:                   # what the run estimates, and with which estimator
+  estimator: ekf              # the estimator, one of the vehicle's: ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov) (one of ekf)
+
 ekf:                          # the vehicle's EKF
   process_std: [0.003, 0.003, 0.01, 0.005] # [m, m, rad, m/s], per step: Q = diag(std^2) (each [0, 10000])
   initial_std: [0.5, 0.5, 0.05, 0.02] # [m, m, rad, m/s], P0 = diag(std^2) (each (0, 10000])

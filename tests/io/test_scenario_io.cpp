@@ -199,6 +199,7 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
     CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).ekf.initial_std == obs_track::spec_of<obs_track::UnicyclePart>(b).ekf.initial_std);
     CHECK(obs_track::spec_of<obs_track::UnicyclePart>(a).ekf.measurement_std == obs_track::spec_of<obs_track::UnicyclePart>(b).ekf.measurement_std);
   }
+  CHECK(a.estimator == b.estimator);
   CHECK(a.nominal == b.nominal);
   CHECK(a.nominals.of<obs_track::OneStepMpcParams>().turn_rate_grid == b.nominals.of<obs_track::OneStepMpcParams>().turn_rate_grid);
   CHECK(a.nominals.of<obs_track::OneStepMpcParams>().turn_rate_tolerance == b.nominals.of<obs_track::OneStepMpcParams>().turn_rate_tolerance);
@@ -765,6 +766,15 @@ TEST_CASE("the nominal controller must be one of the vehicle's", "[io]") {
     CHECK(message == path + ":3:23: controller.nominal: expected one of 'one_step_mpc', 'backstepping', "
                             "'observability_mpc', got 'backsteping' (did you mean 'backstepping'?)");
   }
+}
+
+TEST_CASE("the estimator is a registered one, ekf by default, and written in the resolved YAML", "[io]") {
+  TempDir dir;
+  const auto [path, message] = one_problem(dir, "schema_version: 1\nestimation:\n  estimator: ukf\n");
+  CHECK(message == path + ":3:14: estimation.estimator: expected 'ekf', got 'ukf' (did you mean 'ekf'?)");
+  const Scenario s = load_scenario(dir.write("minimal.yaml", "schema_version: 1\n"));
+  CHECK(s.estimator == obs_track::EstimatorKind::ekf);
+  CHECK(scenario_to_yaml(s).find("estimation:\n  estimator: ekf\n") != std::string::npos);
 }
 
 TEST_CASE("the unicycle takes both MPC sections whichever nominal controller it uses", "[io]") {

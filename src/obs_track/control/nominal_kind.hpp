@@ -60,12 +60,6 @@ constexpr const char* description(NominalKind kind) {
   return "?";
 }
 
-// Whether `kind` is in a vehicle part's list of the controllers it drives.
-template <std::size_t N>
-constexpr bool listed(const std::array<NominalKind, N>& nominals, NominalKind kind) {
-  return std::find(nominals.begin(), nominals.end(), kind) != nominals.end();
-}
-
 // The slot of the first controller whose parameters are Params.
 template <class Params>
 constexpr std::size_t nominal_slot_of() {

@@ -217,13 +217,21 @@ void check_track_covers_run(const CrossKeyChecks& c, const Scenario& scenario) {
                " s, the run t = 0 to " + short_number(duration) + " s (simulation.duration)");
 }
 
-// "'backstepping'": the nominal controllers of the vehicle, as a choice() message lists them.
-template <class Part>
-std::string nominal_names() {
+// "'one_step_mpc', 'observability_mpc'": a part's list (its nominal controllers or estimators), as
+// a choice() message lists them.
+template <class Kind, std::size_t N>
+std::string listed_names(const std::array<Kind, N>& kinds) {
   std::string names;
-  for (NominalKind nominal : kNominalKinds)
-    if (Part::drives(nominal)) names += (names.empty() ? "'" : ", '") + std::string(to_string(nominal)) + "'";
+  for (Kind kind : kinds) names += (names.empty() ? "'" : ", '") + std::string(to_string(kind)) + "'";
   return names;
+}
+
+template <class Part>
+void check_estimator(const CrossKeyChecks& c, const Scenario& s) {
+  if (Part::estimates(s.estimator)) return;
+  if (std::optional<MapReader> estimation = c.section("estimation"))
+    estimation->report_expected("estimator", "an estimator of " + vehicle_setting(s.vehicle) + " (" +
+                                                 listed_names(Part::estimators) + ")");
 }
 
 template <class Part>
@@ -231,7 +239,7 @@ void check_controller(const CrossKeyChecks& c, const Scenario& s) {
   if (!Part::drives(s.nominal)) {
     if (std::optional<MapReader> controller = c.section("controller")) {
       controller->report_expected("nominal", "a nominal controller of " + vehicle_setting(s.vehicle) + " (" +
-                                                 nominal_names<Part>() + ")");
+                                                 listed_names(Part::nominals) + ")");
     }
   }
   const char* one_step = "controller.one_step_mpc";
@@ -369,6 +377,7 @@ void check_scenario(MapReader& root, Scenario& scenario) {
   const CrossKeyChecks c(root);
   check_target(c, scenario);
   Part::check(c, scenario);
+  check_estimator<Part>(c, scenario);
   check_controller<Part>(c, scenario);
   check_filter(c, scenario);
   check_barrier_needs<Part>(c, scenario);

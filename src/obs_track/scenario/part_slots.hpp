@@ -4,6 +4,7 @@
 // without including their headers: a part's own code names its parameter type, the registry's
 // loops visit every slot, and nothing else recompiles when one part's parameters change.
 
+#include <algorithm>
 #include <any>
 #include <array>
 #include <cstddef>
@@ -25,5 +26,11 @@ struct PartSlots {
 
   std::array<std::any, N> slots;
 };
+
+// Whether `kind` is in a part's list (a vehicle's nominal controllers or estimators).
+template <class Kind, std::size_t N>
+constexpr bool listed(const std::array<Kind, N>& kinds, Kind kind) {
+  return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+}
 
 }  // namespace obs_track

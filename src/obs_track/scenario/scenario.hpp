@@ -14,6 +14,7 @@
 
 #include "obs_track/control/barriers/barrier_params.hpp"
 #include "obs_track/control/nominal_kind.hpp"
+#include "obs_track/estimation/estimator_kind.hpp"
 #include "obs_track/scenario/initial_conditions.hpp"
 #include "obs_track/sim/fault_injection_params.hpp"
 #include "obs_track/sim/integrator_params.hpp"
@@ -48,6 +49,9 @@ struct Scenario {
 
   InitialConditions initial;  // the horizontal start every vehicle shares
   NoiseParams noise;          // the seed; each vehicle's stds are in its Spec
+
+  EstimatorKind estimator = EstimatorKind::ekf;  // estimation.estimator: one of the vehicle's
+  EstimatorParams estimators;  // every estimator's parameters: estimators.of<Params>()
 
   NominalKind nominal = NominalKind::one_step_mpc;
   NominalParams nominals;  // every controller's parameters: nominals.of<OneStepMpcParams>()

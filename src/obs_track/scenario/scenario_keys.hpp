@@ -58,6 +58,23 @@ inline const char* nominal_meaning() {
   return text.c_str();
 }
 
+// estimation.estimator's meaning: each estimator with the vehicles that have it (Part::estimates).
+inline const char* estimator_meaning() {
+  static const std::string text = [] {
+    std::string t = "the estimator, one of the vehicle's: ";
+    for (std::size_t i = 0; i < kEstimatorKinds.size(); ++i) {
+      if (i > 0) t += i + 1 == kEstimatorKinds.size() ? " or " : ", ";
+      std::string has;
+      for (VehicleKind v : kVehicleKinds)
+        if (visit_vehicle(v, [&]<class Part>(Part) { return Part::estimates(kEstimatorKinds[i]); }))
+          has += (has.empty() ? "" : ", ") + std::string(to_string(v));
+      t += std::string(to_string(kEstimatorKinds[i])) + " (" + description(kEstimatorKinds[i]) + "; " + has + ")";
+    }
+    return t;
+  }();
+  return text.c_str();
+}
+
 template <class Keys>
 void declare_scenario_keys(Keys& keys, Scenario& s) {
   keys.integer("schema_version", s.schema_version, kScenarioSchemaVersion, kScenarioSchemaVersion, "-",
@@ -87,6 +104,9 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
     keys.section("noise", "zero-mean Gaussian measurement noise, one measurement of each at every sample", [&](auto& k) {
       k.integer("seed", s.noise.seed, std::uint64_t{0}, UINT64_MAX, "-", "every random number derives from it (64-bit)");
       Part::noise_keys(k, s);
+    });
+    keys.section("estimation", "what the run estimates, and with which estimator", [&](auto& k) {
+      k.choice("estimator", s.estimator, kEstimatorKinds, estimator_meaning());
     });
     keys.section("ekf", "the vehicle's EKF", [&](auto& k) { Part::ekf_keys(k, s); });
     keys.section("controller", "the nominal tracking controller", [&](auto& k) {

@@ -13,6 +13,7 @@
 
 #include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
+#include "obs_track/estimation/estimator_kind.hpp"
 #include "obs_track/control/one_step_mpc_params.hpp"
 #include "obs_track/vehicles/auv/auv_params.hpp"
 
@@ -30,6 +31,9 @@ struct AuvPart {
   // The one-step MPC with its depth channel; no observability MPC of its own yet.
   static constexpr std::array nominals{NominalKind::one_step_mpc};
   static constexpr bool drives(NominalKind nominal) { return listed(nominals, nominal); }
+  // The estimators it has (a scenario naming another is a located error): its own EKF.
+  static constexpr std::array estimators{EstimatorKind::ekf};
+  static constexpr bool estimates(EstimatorKind estimator) { return listed(estimators, estimator); }
   static constexpr bool integrated_prediction = false;
   static constexpr bool det_op_input = false;
   // Its number of inputs (Vehicle::input_names), which sizes the filter's QP (sim/build_parts.cpp).

@@ -13,6 +13,7 @@
 #include "obs_track/vehicles/glider/glider_backstepping_params.hpp"
 #include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
+#include "obs_track/estimation/estimator_kind.hpp"
 #include "obs_track/vehicles/glider/glider_ekf_params.hpp"
 #include "obs_track/vehicles/glider/glider_params.hpp"
 #include "obs_track/targets/figure_eight.hpp"
@@ -40,6 +41,9 @@ struct GliderPart {
   static constexpr const char* description = "the gliding robotic fish, a 3D rigid body, docs/model/glider.md";
   static constexpr std::array nominals{NominalKind::backstepping, NominalKind::observability_mpc};
   static constexpr bool drives(NominalKind nominal) { return listed(nominals, nominal); }
+  // The estimators it has (a scenario naming another is a located error): its own EKF.
+  static constexpr std::array estimators{EstimatorKind::ekf};
+  static constexpr bool estimates(EstimatorKind estimator) { return listed(estimators, estimator); }
   // Its observability MPC integrates the model over the horizon (prediction_step), and its
   // det_op barrier can see the tail in two ways (det_op.input).
   static constexpr bool integrated_prediction = true;

@@ -12,6 +12,7 @@
 
 #include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
+#include "obs_track/estimation/estimator_kind.hpp"
 #include "obs_track/vehicles/rov/rov_params.hpp"
 
 namespace obs_track {
@@ -28,6 +29,9 @@ struct RovPart {
   // Its one-step MPC (surge and sway, with heading and depth channels); no observability MPC.
   static constexpr std::array nominals{NominalKind::one_step_mpc};
   static constexpr bool drives(NominalKind nominal) { return listed(nominals, nominal); }
+  // The estimators it has (a scenario naming another is a located error): its own EKF.
+  static constexpr std::array estimators{EstimatorKind::ekf};
+  static constexpr bool estimates(EstimatorKind estimator) { return listed(estimators, estimator); }
   static constexpr bool integrated_prediction = false;
   static constexpr bool det_op_input = false;
   // Its number of inputs (Vehicle::input_names), which sizes the filter's QP (sim/build_parts.cpp).

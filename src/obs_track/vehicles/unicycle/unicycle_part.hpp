@@ -13,6 +13,7 @@
 #include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/control/nominal_kind.hpp"
+#include "obs_track/estimation/estimator_kind.hpp"
 #include "obs_track/vehicles/unicycle/unicycle_ekf_params.hpp"
 #include "obs_track/scenario/key_range.hpp"
 #include "obs_track/vehicles/unicycle/unicycle_params.hpp"
@@ -56,6 +57,9 @@ struct UnicyclePart {
   // The nominal controllers that drive it (a scenario naming another is a located error).
   static constexpr std::array nominals{NominalKind::one_step_mpc, NominalKind::observability_mpc};
   static constexpr bool drives(NominalKind nominal) { return listed(nominals, nominal); }
+  // The estimators it has (a scenario naming another is a located error): its own EKF.
+  static constexpr std::array estimators{EstimatorKind::ekf};
+  static constexpr bool estimates(EstimatorKind estimator) { return listed(estimators, estimator); }
   // Its observability MPC predicts with the exact step (no prediction_step key), and its det_op
   // barrier sees the turn rate directly (no det_op.input key).
   static constexpr bool integrated_prediction = false;

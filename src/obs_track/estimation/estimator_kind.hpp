@@ -1,0 +1,84 @@
+#pragma once
+// Every estimator a scenario can name (estimation.estimator), registered here and nowhere else:
+// one X(name, Params, meaning) line in OBS_TRACK_ESTIMATORS. From it come EstimatorKind,
+// kEstimatorKinds, its spelling, its meaning in the key reference and its slot of parameters in
+// the scenario (EstimatorParams, of<Params>(); NoEstimatorParams for an estimator whose settings
+// are its vehicle's, as each vehicle's own EKF, set in the vehicle's ekf section). As with the
+// nominal controllers, each vehicle's part lists the estimators it has (Part::estimators) and
+// builds the chosen one (Part::build); a scenario naming another is refused at the key.
+
+#include <array>
+#include <type_traits>
+
+#include "obs_track/scenario/part_slots.hpp"
+
+// X(name, Params, meaning): `name` is the value of estimation.estimator.
+#define OBS_TRACK_ESTIMATORS(X) \
+  X(ekf, NoEstimatorParams,     \
+    "the vehicle's extended Kalman filter on its state relative to the target, from the range and its own "  \
+    "measurements (its settings: the ekf section)")
+
+namespace obs_track {
+
+// The parameters of an estimator that has none of its own.
+struct NoEstimatorParams {};
+
+#define OBS_TRACK_ESTIMATOR_ENUMERATOR(name, Params, meaning) name,
+enum class EstimatorKind { OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_ENUMERATOR) };
+#undef OBS_TRACK_ESTIMATOR_ENUMERATOR
+
+#define OBS_TRACK_ESTIMATOR_KIND(name, Params, meaning) EstimatorKind::name,
+inline constexpr std::array kEstimatorKinds{OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_KIND)};
+#undef OBS_TRACK_ESTIMATOR_KIND
+
+constexpr const char* to_string(EstimatorKind kind) {
+  switch (kind) {
+#define OBS_TRACK_ESTIMATOR_NAME(name, Params, meaning) \
+  case EstimatorKind::name: return #name;
+    OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_NAME)
+#undef OBS_TRACK_ESTIMATOR_NAME
+  }
+  return "?";
+}
+
+// What the estimator is, in the key reference.
+constexpr const char* description(EstimatorKind kind) {
+  switch (kind) {
+#define OBS_TRACK_ESTIMATOR_MEANING(name, Params, meaning) \
+  case EstimatorKind::name: return meaning;
+    OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_MEANING)
+#undef OBS_TRACK_ESTIMATOR_MEANING
+  }
+  return "?";
+}
+
+// The slot of the first estimator whose parameters are Params.
+template <class Params>
+constexpr std::size_t estimator_slot_of() {
+  std::size_t i = 0;
+#define OBS_TRACK_ESTIMATOR_SLOT(name, P, meaning) \
+  if (std::is_same_v<Params, P>) return i;         \
+  ++i;
+  OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_SLOT)
+#undef OBS_TRACK_ESTIMATOR_SLOT
+  return i;
+}
+
+// Every registered estimator's parameters, one slot each in list order, at their defaults
+// (estimation/estimator_params.cpp); of<Params>() reads one.
+struct EstimatorParams : PartSlots<kEstimatorKinds.size()> {
+  EstimatorParams();
+
+  template <class Params>
+  Params& of() {
+    static_assert(estimator_slot_of<Params>() < kEstimatorKinds.size(), "not a registered estimator's parameters");
+    return at<Params>(estimator_slot_of<Params>());
+  }
+  template <class Params>
+  const Params& of() const {
+    static_assert(estimator_slot_of<Params>() < kEstimatorKinds.size(), "not a registered estimator's parameters");
+    return at<Params>(estimator_slot_of<Params>());
+  }
+};
+
+}  // namespace obs_track
