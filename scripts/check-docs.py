@@ -5,6 +5,11 @@
    directory of the repository; no link leaves it (http:, https:, or a path outside the tree).
 2. No tracked text file cites material that a clone does not contain: the project's private
    specification files or the directory beside the repository that holds them.
+3. Every path of the repository that a tracked text file names in its text (a scenario's header
+   naming its results page, a comment naming a test, a page naming a script), such as
+   `docs/results/table1.md` or `tests/control/test_one_step_mpc.cpp`, exists, from the root or
+   from the file's folder. Placeholders (`scenarios/x.yaml`, `configs/VEHICLE.yaml`, a path with
+   `{`, `*`, `<` or `$`) are not paths.
 
 Usage: check-docs.py
 """
@@ -37,6 +42,30 @@ def files():
         return sorted(found)
 
 
+# A path of the repository as a text names it: a top-level folder, then a file with an extension.
+NAMED_PATH = re.compile(r"(?<![\w/.-])((?:docs|scenarios|scripts|configs|src|tests|python|fuzz|packaging)/"
+                        r"[\w./-]*\w\.(?:md|png|svg|yaml|csv|py|sh|hpp|cpp|txt|in))\b")
+
+
+def placeholder(path):
+    stem = os.path.splitext(os.path.basename(path))[0]
+    return any(c in path for c in "{*<$%") or stem == "x" or (stem.isupper() and len(stem) > 1)
+
+
+def named_paths(rel, text):
+    """check 3: the paths `rel` names that exist neither from the root nor from its folder."""
+    missing = []
+    for n, line in enumerate(text.splitlines(), 1):
+        for m in NAMED_PATH.finditer(line):
+            target = m.group(1)
+            if placeholder(target):
+                continue
+            if not (os.path.exists(os.path.join(ROOT, target)) or
+                    os.path.exists(os.path.join(ROOT, os.path.dirname(rel), target))):
+                missing.append(f"{rel}:{n}: names '{target}': no such file in the repository")
+    return missing
+
+
 def main():
     problems = []
     for rel in files():
@@ -53,6 +82,8 @@ def main():
             for word in FORBIDDEN:
                 if word in line:
                     problems.append(f"{rel}:{n}: cites '{word}', which a clone of the repository does not contain")
+        if not rel.startswith("docs/results/data/") and not rel.startswith("CHANGELOG"):
+            problems += named_paths(rel, text)
         if not rel.endswith(".md"):
             continue
         in_code = False
@@ -79,7 +110,7 @@ def main():
     if problems:
         print(f"check-docs: {len(problems)} problem(s)", file=sys.stderr)
         sys.exit(1)
-    print("check-docs: every link resolves inside the repository; nothing cites outside it")
+    print("check-docs: every link resolves inside the repository, every path named exists; nothing cites outside it")
 
 
 if __name__ == "__main__":

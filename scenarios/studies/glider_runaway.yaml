@@ -4,7 +4,7 @@
 # starts at (3, 1) m from the target), at two range noise levels, with and without the
 # barrier, for both depth references (the paper's z_d = z and the triangle wave). 50 seeds,
 # the same noise draws at every grid point (paired). A runaway is judged from the summary by
-# scripts/glider-runaway-table.sh (docs/results/glider_paper_text.md says how).
+# scripts/glider-runaway-table.sh (docs/results/glider-paper-text.md says how).
 #   obs_track sweep scenarios/studies/glider_runaway.yaml -o results/glider_runaway -j 1
 #   scripts/glider-runaway-table.sh results/glider_runaway/runs.csv   (reproduce.sh does both)
 sweep_version: 1

@@ -43,7 +43,7 @@ namespace {
 // bit: the same operations in the same order (GaussLegendre4's nodes mapped to [0, dt], the
 // weighted sum node by node, then the clamp), with what does not depend on w (the nodes, the
 // target's step, the state) computed once per solve instead of once per evaluation
-// (tests/vehicles/unicycle/test_unicycle_one_step_mpc.cpp compares the two).
+// (tests/control/test_one_step_mpc.cpp compares the two).
 struct TurnRateCost {
   double r0x, r0y, psi, v, stepx, stepy, half, lo, hi;
   std::array<double, 4> t;
