@@ -261,6 +261,9 @@ TEST_CASE("vehicle contract: every registered vehicle's estimator, started on th
       worst_position = std::max(worst_position, (estimator.relative_position() - truth.position).norm());
       worst_velocity = std::max(worst_velocity, (estimator.relative_kinematics(target).velocity - truth.velocity).norm());
       REQUIRE(estimator.belief().mean.allFinite());
+      // The state starts with the relative position, whose covariance is the belief's top-left
+      // block: what the scores and the barriers read.
+      REQUIRE(estimator.belief().mean.head<2>() == estimator.relative_position());
       const InputBox box = vehicle.input_box(feedback_at(vehicle, t, x, target), dt);
       if (k % 5 == 0) u = uniform_in(rng, box);
       const Eigen::VectorXd applied = u.cwiseMax(box.lower).cwiseMin(box.upper);

@@ -26,6 +26,9 @@ class Estimator {
   virtual const Belief& belief() const = 0;
   // The estimated horizontal position relative to the target.
   virtual Eigen::Vector2d relative_position() const = 0;
+  // Its covariance: the contract is that the state starts with the relative position, so the
+  // belief's top-left 2 x 2 block (the block every score and barrier reads from Feedback).
+  Eigen::Matrix2d relative_position_covariance() const { return belief().covariance.topLeftCorner<2, 2>(); }
   // The estimated relative position and velocity (for the observability score on the estimate).
   virtual RelativeKinematics relative_kinematics(const TargetState& target) const = 0;
   virtual std::vector<std::string> state_names() const = 0;

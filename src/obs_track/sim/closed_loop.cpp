@@ -150,7 +150,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     s.inv_cond_estimate = inverse_condition(estimator.relative_kinematics(target));
     s.inv_cond_full = vehicle.full_observability_inverse_condition(x, target, filtered.u);
     s.barriers = filtered.barriers;
-    s.ekf_pos_var_max = largest_eigenvalue_2x2(estimator.belief().covariance.topLeftCorner<2, 2>());
+    s.ekf_pos_var_max = largest_eigenvalue_2x2(estimator.relative_position_covariance());
     s.gramian_inv_cond = gramian.add(s);
     if (has_safety) {
       const Feedback true_feedback{t, vehicle.feedback_state(truth.position, y_true), target,
