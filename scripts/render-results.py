@@ -215,6 +215,24 @@ def total(r, column):
     return "-" if math.isnan(m) else f"{m * seeds_ok(r):.0f}"
 
 
+def case_runs(name, case):
+    """The per-run rows of one scenario in a table's --runs file (case: rov/output_nocbf)."""
+    found = [r for r in rows(name) if r["scenario"].endswith("/" + case + ".yaml")]
+    if not found:
+        raise RenderError(f"docs/results/data/{name}: no runs of '{case}'")
+    return found
+
+
+def values(name, case, column, keep=lambda v: True):
+    """A column of one scenario's runs (case_runs), as numbers, those that `keep` accepts."""
+    return [v for v in (number(r[column]) for r in case_runs(name, case)) if keep(v)]
+
+
+def holds(name, claim):
+    """On how many seeds a claim holds in a claims CSV (one row a seed, 1 where it holds)."""
+    return sum(1 for r in rows(name) if r[claim] == "1")
+
+
 def run_info():
     info = {}
     for line in open(data_path("RUN_INFO"), encoding="utf-8"):
@@ -226,7 +244,8 @@ def run_info():
 
 HELPERS = {"rows": rows, "row": row, "value": value, "pm": pm, "fmt": fmt, "number": number,
            "table": table, "claims": claims, "pivot": pivot, "agg_table": agg_table, "rows_table": rows_table, "col": col, "colpm": colpm, "left_set": left_set,
-           "total": total, "seeds_ok": seeds_ok, "math": math, "mean": mean}
+           "total": total, "seeds_ok": seeds_ok, "math": math, "mean": mean, "case_runs": case_runs,
+           "values": values, "holds": holds}
 
 
 def directive(text):
@@ -272,9 +291,10 @@ def render(template_name):
 # the columns to keep of a large CSV or None for all).
 DATA_FILES = [
     (f"{t}{suffix}", f"{t}{suffix}", None)
-    for t in ("table1", "table2", "table2_brisk", "table2_current_depth", "table3", "auv")
+    for t in ("table1", "table2", "table2_brisk", "table2_current_depth", "table3", "auv", "rov")
     for suffix in (".csv", ".md", "_mc.csv", "_mc.md", "_claims.csv")
 ] + [
+    ("rov_runs.csv", "rov_runs.csv", ["scenario", "seed", "est_err_mean_m", "track_err_mean_m", "obs_score_s"]),
     ("barriers_mc.csv", "barriers_mc.csv", None),
     ("barriers_glider_mc.csv", "barriers_glider_mc.csv", None),
     ("barriers_glider_depth3_mc.csv", "barriers_glider_depth3_mc.csv", None),

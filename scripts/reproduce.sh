@@ -7,6 +7,7 @@
 #   results/table2_brisk*                         the glider's "brisk tracker" variant (docs/model/settings.md)
 #   results/table3*, results/figure{3,4}.{png,svg}  the observability MPC against the CBF (unicycle, glider)
 #   results/auv*                                  the 3D kinematic AUV's four cases and claims A1-A5 (beyond the paper)
+#   results/rov*                                  the holonomic ROV's four cases, claims R1-R5 and per-run rows
 #   results/beta_sweep_{unicycle,glider}*         the MPC's weight beta swept (scenarios/studies/)
 #   results/study_noise_gain*                     the range-noise x barrier-gain study (scenarios/studies/)
 #   results/barriers_mc.*, results/figure5.{png,svg}  the barrier study (scenarios/studies/barriers/)
@@ -46,9 +47,11 @@ case_label() {
   esac
 }
 
-# table NAME DIR TITLE: seed-1 table, Monte Carlo with claims, and the figure of seed 1.
+# table NAME DIR TITLE [RUNS]: seed-1 table, Monte Carlo with claims (and, with RUNS, a row per
+# run in NAME_runs.csv), and the figure of seed 1.
 table() {
-  local name="$1" dir="$2" title="$3"
+  local name="$1" dir="$2" title="$3" per_run=()
+  [ "${4:-}" = runs ] && per_run=(--runs "$res/${name}_runs.csv")
   local cases=("$dir/state_nocbf.yaml" "$dir/output_nocbf.yaml" "$dir/state_cbf.yaml" "$dir/output_cbf.yaml")
   local paper=()
   [ -f "$dir/paper.csv" ] && paper=(--paper "$dir/paper.csv")
@@ -57,7 +60,7 @@ table() {
   "$bin" table "${cases[@]}" --seeds 1 "${paper[@]}" -o "$res/$name.csv" --markdown "$res/$name.md" || [ $? -eq 3 ]
   echo "== $name, seeds ${SEEDS:-1-100} (Monte Carlo)"
   "$bin" table "${cases[@]}" --seeds "${SEEDS:-1-100}" "${paper[@]}" -o "$res/${name}_mc.csv" \
-    --markdown "$res/${name}_mc.md" --claims "$res/${name}_claims.csv" || [ $? -eq 3 ]
+    --markdown "$res/${name}_mc.md" --claims "$res/${name}_claims.csv" "${per_run[@]}" || [ $? -eq 3 ]
   echo "== $name: paths of seed 1"
   local specs=()
   for s in "${cases[@]}"; do
@@ -75,6 +78,8 @@ table table2_brisk scenarios/paper/table2_brisk "Glider, brisk tracker variant"
 table table2_current_depth scenarios/paper/table2_current_depth "Glider, the paper's depth reference z_d = z"
 # Beyond the paper: the 3D kinematic AUV's Table-I-style cases, with the claims carried to it (A1-A5).
 table auv scenarios/auv "AUV tracking a figure-8 target"
+# The holonomic ROV's (BlueROV2 class), with its claims R1-R5 and the per-run rows its page reads.
+table rov scenarios/rov "ROV tracking a figure-8 target" runs
 echo "== table3: the observability MPC against the CBF (unicycle and glider, output feedback)"
 t3=(scenarios/paper/table3/unicycle_optimize.yaml scenarios/paper/table3/unicycle_cbf.yaml
     scenarios/paper/table3/glider_optimize.yaml scenarios/paper/table3/glider_cbf.yaml)
@@ -203,10 +208,11 @@ if [ "${SEEDS:-1-100}" = "1-100" ]; then
   echo "== docs/results/: the pages regenerated from this run's data"
   python3 "$root/scripts/render-results.py" --collect "$res"
   cp "$res/auv.png" "$root/docs/auv_table.png"
+  cp "$res/rov.png" "$root/docs/rov_table.png"
   for f in figure1 figure2 figure3 figure4 figure5 figure6 beta_sweep_unicycle beta_sweep_glider study_noise_gain; do
     cp "$res/$f.png" "$root/docs/$f.png"
   done
   cp "$res/glider_runaway_figure.png" "$root/docs/glider_runaway.png"
 fi
 
-echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, auv*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, barriers_glider*_mc*, figure{5,6}.{png,svg}, table2_current_depth*, table2_runaway*, glider_runaway*"
+echo "wrote $res/: table1*, table2*, table2_brisk*, table3*, auv*, rov*, figure{1,2,3,4}.{png,svg}, beta_sweep_*, study_noise_gain.{png,svg}, barriers_mc*, barriers_glider*_mc*, figure{5,6}.{png,svg}, table2_current_depth*, table2_runaway*, glider_runaway*"
