@@ -53,5 +53,6 @@ Action add_keys_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
 Action add_collect_command(CLI::App& app);
+Action add_calibrate_command(CLI::App& app);
 
 }  // namespace obs_track::cli

@@ -33,10 +33,11 @@ int main(int argc, char** argv) {
   add(add_sweep_command, "sweep");
   add(add_collect_command, "collect");
   add(add_keys_command, "keys");
+  add(add_calibrate_command, "calibrate");
 
   // CLI11 reports an unknown subcommand only as "a subcommand is required": name it instead.
   if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
-    std::cerr << "obs_track: unknown command '" << argv[1] << "' (expected one of: run, validate, table, bench, sweep, collect, keys)\n";
+    std::cerr << "obs_track: unknown command '" << argv[1] << "' (expected one of: run, validate, table, bench, sweep, collect, keys, calibrate)\n";
     return kExitBadInput;
   }
   try {
