@@ -22,7 +22,7 @@ search:
   # Subplex: the distance jumps where a seed's run changes character (a runaway that starts or
   # not), which misleads a quadratic model (BOBYQA); Subplex is made for such objectives.
   algorithm: sbplx
-  max_evaluations: 200
+  max_evaluations: 400
   initial_step: 0.25
   x_tolerance: 0.0001
 parameters:
@@ -39,7 +39,11 @@ parameters:
   # The one-step MPC's only physical setting: the bound on u1 = dv/dt of its input box (the
   # paper's u1 is unbounded; its turn rate and speed bounds are stated and stay). Its other keys
   # (grid, tolerance, search) only decide how exactly the optimum is found.
-  - {key: vehicle.accel_max, min: 0.03, max: 3, scale: log, start: 0.3}
+  - {key: vehicle.accel_max, min: 0.01, max: 3, scale: log, start: 0.3}
+  # The target's speed: the period of its figure-8 (the paper gives the shape, not its size or
+  # pace; the amplitudes 7 m and 3 m stay). At 125 s the target's top speed, 0.46 m/s, is
+  # beyond the tracker's 0.3 m/s.
+  - {key: target.period, min: 125, max: 500, scale: log, start: 250}
   # The class-K gain: the paper asks only for a class-K function; docs/model/settings.md found
   # the barrier stops helping above about 0.2 1/s, so the search may go somewhat beyond it.
   - {key: filter.gamma, min: 0.02, max: 0.5, scale: log, start: 0.1}

@@ -21,7 +21,7 @@ TEST_CASE("the parameter space maps [0, 1] onto the bounds, on a log scale where
   CHECK(space.from_unit(0, u[0]) == 0.5);
   CHECK(space.from_unit(1, u[1]) == 1.0);
   CHECK(space.override_text(0, 0.5) == "filter.gamma=0.5");
-  CHECK(space.override_text(1, 2.0) == "ekf.process_std=[0.0060000000000000001, 0.0060000000000000001, 0.02, 0.01]");
+  CHECK(space.override_text(1, 2.0) == "ekf.process_std=[0.006, 0.006, 0.02, 0.01]");
 }
 
 TEST_CASE("bad bounds are named", "[calibration]") {

@@ -2,16 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <charconv>
+#include <system_error>
 
 namespace obs_track::calibration {
 
 const char* to_string(Scale scale) { return scale == Scale::log ? "log" : "linear"; }
 
 std::string exact_number(double value) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", value);
-  return buf;
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);  // the shortest text that reads back exactly
+  return ec == std::errc() ? std::string(buf, end) : std::string("nan");
 }
 
 std::string bounds_problem(const Parameter& p) {

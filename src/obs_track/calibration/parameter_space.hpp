@@ -25,7 +25,7 @@ struct Parameter {
 // on a log scale, min <= start <= max.
 std::string bounds_problem(const Parameter& parameter);
 
-// A double as text that reads back as the same double ("%.17g").
+// A double as the shortest text that reads back as the same double (std::to_chars): "0.2", "1e-05".
 std::string exact_number(double value);
 
 class ParameterSpace {
