@@ -1,4 +1,4 @@
-// obs_track calibrate SPEC.yaml -o DIR [-j N] [--force]
+// obs_track calibrate SPEC.yaml -o DIR [--algorithm A] [--max-evaluations N] [-j N] [--force]
 // Fits the settings a paper leaves unstated to its published table: a derivative-free search
 // (NLopt) over the parameters of a calibration file, each point a table's worth of runs over
 // the seeds, scored by the log distance to the paper's cells (src/obs_track/calibration/,
@@ -27,6 +27,8 @@ namespace {
 struct CalibrateOptions {
   std::string spec;
   std::string out_dir;
+  std::string algorithm;     // overrides search.algorithm
+  int max_evaluations = 0;   // > 0: overrides search.max_evaluations
   int jobs = 0;
   bool force = false;
 };
@@ -41,6 +43,30 @@ int run(const CalibrateOptions& o) {
   } catch (const io::ScenarioError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
+  }
+  if (!o.algorithm.empty()) {
+    bool known = false;
+    for (calibration::Algorithm a : calibration::kAlgorithms)
+      if (o.algorithm == calibration::to_string(a)) {
+        spec.search.algorithm = a;
+        known = true;
+      }
+    if (!known) {
+      std::cerr << "obs_track calibrate: --algorithm " << o.algorithm << ": expected one of sbplx, bobyqa, neldermead\n";
+      return kExitBadInput;
+    }
+    if (spec.search.algorithm == calibration::Algorithm::bobyqa && spec.space.size() == 1) {
+      std::cerr << "obs_track calibrate: --algorithm bobyqa needs at least 2 parameters\n";
+      return kExitBadInput;
+    }
+  }
+  if (o.max_evaluations != 0) {
+    if (o.max_evaluations < 1 || o.max_evaluations > calibration::kMaxEvaluations) {
+      std::cerr << "obs_track calibrate: --max-evaluations " << o.max_evaluations << ": expected 1 to "
+                << calibration::kMaxEvaluations << "\n";
+      return kExitBadInput;
+    }
+    spec.search.max_evaluations = o.max_evaluations;
   }
   const double runs_each = static_cast<double>(spec.seeds.size()) * spec.search.max_evaluations;
   if (!within_work_limit("calibrate", scenarios, runs_each, o.force)) return kExitBadInput;
@@ -110,6 +136,8 @@ Action add_calibrate_command(CLI::App& app) {
       "calibrate", "Fit unstated settings to a paper's table: a derivative-free search over a calibration file's parameters");
   cmd->add_option("spec", o->spec, "Calibration YAML file (docs/guide/calibration.md)")->required();
   cmd->add_option("-o,--output", o->out_dir, "Output directory (created if missing)")->required();
+  cmd->add_option("--algorithm", o->algorithm, "Override the file's search.algorithm: sbplx, bobyqa or neldermead");
+  cmd->add_option("--max-evaluations", o->max_evaluations, "Override the file's search.max_evaluations");
   add_force_option(*cmd, o->force);
   cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
   return [o] { return run(*o); };

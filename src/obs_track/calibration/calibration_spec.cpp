@@ -318,11 +318,14 @@ class SpecReader {
         const Parameter& p = space.parameters()[i];
         for (const char* bound : {"min", "max"}) {
           const double value = bound[1] == 'i' ? p.min : p.max;
+          const std::string where = "parameters[" + std::to_string(i) + "]." + bound;
+          if (refused_bounds_.count(where)) continue;  // once, at the first scenario that refuses it
           try {
             io::load_scenario(path, overrides_with(i, value));
           } catch (const io::ScenarioError& e) {
-            report(parameter_nodes_[i][bound], "parameters[" + std::to_string(i) + "]." + bound + ": " + path +
-                                                   " refuses " + space.value_text(i, value) + ": " + e.errors().front());
+            refused_bounds_.insert(where);
+            report(parameter_nodes_[i][bound],
+                   where + ": " + path + " refuses " + space.value_text(i, value) + ": " + e.errors().front());
           }
         }
       }
@@ -344,7 +347,7 @@ class SpecReader {
   io::Diagnostics& d_;
   CalibrationSpec& spec_;
   std::vector<YAML::Node> scenario_nodes_, parameter_nodes_;
-  std::set<std::string> set_keys_, columns_;
+  std::set<std::string> set_keys_, columns_, refused_bounds_;
   bool columns_given_ = false;
 };
 
