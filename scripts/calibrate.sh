@@ -9,7 +9,9 @@
 #   6. the data copied into docs/results/data/calibration/ and the page rendered
 #      (scripts/render-calibration.py).
 # Everything goes to results/calibration/ first. GLIDER=0 skips step 5 (the page then says so);
-# COMPARE=0 skips the two other methods; JOBS (default: every core) sets -j.
+# COMPARE=0 skips the two other methods, COMPARE_EVALUATIONS (default 150) is their budget;
+# JOBS (default: every core) sets -j; REUSE=1 keeps a fit whose complete set (summary.csv) is
+# already in results/calibration/ (the search is deterministic: it would give the same files).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -25,12 +27,18 @@ started="$(date -u '+%Y-%m-%d %H:%M UTC')"
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 t0=$(date +%s)
 
+reused=()
 calibrate() {  # NAME SPEC [options]: a calibration into results/calibration/NAME
   local name="$1" spec="$2"
   shift 2
-  echo "== calibrate $name ($spec $*)"
-  # Exit code 3: some runs failed (counted in the log); keep going.
-  "$bin" calibrate "$spec" -o "$res/$name" "${jobs[@]}" "$@" || [ $? -eq 3 ]
+  if [ "${REUSE:-0}" = 1 ] && [ -f "$res/$name/summary.csv" ]; then
+    echo "== calibrate $name: reusing the complete set in $res/$name (REUSE=1)"
+    reused+=("$name")
+  else
+    echo "== calibrate $name ($spec $*)"
+    # Exit code 3: some runs failed (counted in the log); keep going.
+    "$bin" calibrate "$spec" -o "$res/$name" "${jobs[@]}" "$@" || [ $? -eq 3 ]
+  fi
   mkdir -p "$data/$name"
   cp "$res/$name"/{evaluations,cells,best,summary}.csv "$data/$name/"
 }
@@ -39,7 +47,8 @@ calibrate() {  # NAME SPEC [options]: a calibration into results/calibration/NAM
 table() {
   local name="$1"
   shift
-  "$bin" table "$@" --seeds 1-20 "${jobs[@]}" -o "$res/$name.csv" --runs "$res/${name}_runs.csv" >/dev/null || [ $? -eq 3 ]
+  "$bin" table "$@" --seeds 1-20 "${jobs[@]}" -o "$res/$name.csv" --runs "$res/${name}_runs.csv" \
+    --markdown "$res/$name.md" >/dev/null || [ $? -eq 3 ]
   mkdir -p "$data/checks"
   cp "$res/$name.csv" "$data/checks/$name.csv"
 }
@@ -47,8 +56,9 @@ table() {
 # 1-3: the unicycle.
 calibrate table1 scenarios/calibration/table1.yaml
 if [ "${COMPARE:-1}" = 1 ]; then
-  calibrate table1_bobyqa scenarios/calibration/table1.yaml --algorithm bobyqa
-  calibrate table1_neldermead scenarios/calibration/table1.yaml --algorithm neldermead
+  n="${COMPARE_EVALUATIONS:-150}"
+  calibrate table1_bobyqa scenarios/calibration/table1.yaml --algorithm bobyqa --max-evaluations "$n"
+  calibrate table1_neldermead scenarios/calibration/table1.yaml --algorithm neldermead --max-evaluations "$n"
 fi
 "$python" scripts/calibration-scenarios.py
 calibrate table3_unicycle_defaults scenarios/calibration/table3_unicycle_defaults.yaml
@@ -56,13 +66,35 @@ calibrate table3_unicycle_calibrated scenarios/calibration/table3_unicycle_calib
 
 # 4: the checks of the cells that stay far (docs/results/calibration.md, "What stays far").
 cal=scenarios/paper-calibrated/table1
-# The state-feedback tracker's mean error after its approach: the same runs from t = 60 s on,
-# counted by a run started there (the tracker already on the target's path, at rest beside it).
-table check_sn_fitted "$cal/state_nocbf.yaml" "$cal/state_cbf.yaml"
-# The estimation error's floor: the fitted cases with no range noise at all, and with the
-# initial estimate exact, to see which of the two sets the mean and the maximum.
-table check_no_range_noise "$cal/state_nocbf.yaml" "$cal/state_cbf.yaml" --set noise.range_std=0.001
-table check_exact_start "$cal/state_nocbf.yaml" "$cal/state_cbf.yaml" --set initial.estimate_offset=[0,0]
+t1=("$cal/state_nocbf.yaml" "$cal/output_nocbf.yaml" "$cal/state_cbf.yaml" "$cal/output_cbf.yaml")
+# (a) The fitted set as scenario files, per run and with the claims: it must give the fit's cells
+# again, and its per-seed spread and runaways are what the checks read.
+table check_fitted "${t1[@]}" --claims "$res/check_fitted_claims.csv"
+cp "$res/check_fitted_runs.csv" "$res/check_fitted_claims.csv" "$data/checks/"
+# (b) The initial estimate's error at 0.5 m (the paper's maximum estimation errors of the cases
+# that track are 0.48-0.56 m) instead of the fit's: the estimation maxima against the runaways.
+table check_offset_half "${t1[@]}" --set 'initial.estimate_offset=[0.3, -0.4]' --claims "$res/check_offset_half_claims.csv"
+cp "$res/check_offset_half_claims.csv" "$data/checks/"
+# (c) The state-feedback tracker without the barrier after its approach: each seed's run, its
+# mean tracking error over the whole run and from t = 30 s on, and when it first came within
+# 0.1 m of the target.
+for seed in $(seq 1 20); do
+  "$bin" run "$cal/state_nocbf.yaml" --seed "$seed" -o "$res/sn_runs/$seed" >/dev/null
+done
+"$python" - "$res/sn_runs" "$data/checks/sn_after_approach.csv" <<'PY'
+import csv, sys
+root, out = sys.argv[1], sys.argv[2]
+with open(out, "w", newline="") as f:
+    w = csv.writer(f, lineterminator="\n")
+    w.writerow(["seed", "track_err_mean_m", "track_err_mean_after_30s_m", "first_within_0.1m_s"])
+    for seed in range(1, 21):
+        rows = list(csv.DictReader(open(f"{root}/{seed}/timeseries.csv")))
+        t = [float(r["t"]) for r in rows]
+        e = [float(r["track_err"]) for r in rows]
+        after = [x for ti, x in zip(t, e) if ti >= 30.0]
+        first = next((ti for ti, x in zip(t, e) if x < 0.1), float("nan"))
+        w.writerow([seed, repr(sum(e) / len(e)), repr(sum(after) / len(after)), repr(first)])
+PY
 
 # 5: the glider.
 if [ "${GLIDER:-1}" = 1 ]; then
@@ -82,5 +114,6 @@ fi
   echo "wall_time_s=$(( $(date +%s) - t0 ))"
   echo "glider=${GLIDER:-1}"
   echo "compare=${COMPARE:-1}"
+  echo "reused=${reused[*]:-}"
 } > "$data/RUN_INFO"
 "$python" scripts/render-calibration.py

@@ -40,6 +40,17 @@ add_test(NAME docs_reference_current
          COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/gen-reference.py $<TARGET_FILE:obs_track> --check)
 add_test(NAME docs_results_current
          COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render-results.py --check)
+# The calibration study's page and its scenario set match their data (docs/results/calibration.md,
+# scenarios/paper-calibrated/; scripts/calibrate.sh makes all three). The scenario writer needs
+# PyYAML, which Debian's python3 has (python3-yaml).
+set(OBS_TRACK_DEBIAN_PYTHON3 ${OBS_TRACK_PYTHON3})
+if(EXISTS /usr/bin/python3)
+  set(OBS_TRACK_DEBIAN_PYTHON3 /usr/bin/python3)
+endif()
+add_test(NAME docs_calibration_current
+         COMMAND ${OBS_TRACK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render-calibration.py --check)
+add_test(NAME calibration_scenarios_current
+         COMMAND ${OBS_TRACK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/calibration-scenarios.py --check)
 add_test(NAME docs_self_contained COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs.py)
 add_test(NAME install_staging COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(docs_shell_blocks docs_reference_current install_staging PROPERTIES TIMEOUT 600)
