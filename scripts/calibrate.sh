@@ -3,7 +3,8 @@
 #   1. Table I: obs_track calibrate scenarios/calibration/table1.yaml (Subplex), and the same
 #      search with BOBYQA and Nelder-Mead at the same budget, for the choice of method;
 #   2. scenarios/paper-calibrated/ written from the fit (scripts/calibration-scenarios.py);
-#   3. Table III's unicycle rows out of sample: the defaults and the fit, evaluated once;
+#   3. Table III's unicycle rows out of sample: the defaults and the fit, evaluated once; Table I
+#      on seeds 21-40, which the fit never saw;
 #   4. the checks of the cells that stay far (runs of the fitted scenarios, see below);
 #   5. the glider the same way: Table II fitted, Table III's glider rows out of sample;
 #   6. the data copied into docs/results/data/calibration/ and the page rendered
@@ -63,6 +64,9 @@ fi
 "$python" scripts/calibration-scenarios.py
 calibrate table3_unicycle_defaults scenarios/calibration/table3_unicycle_defaults.yaml
 calibrate table3_unicycle_calibrated scenarios/calibration/table3_unicycle_calibrated.yaml
+# Table I on seeds the fit never saw.
+calibrate table1_defaults_seeds21-40 scenarios/calibration/table1_defaults_seeds21-40.yaml
+calibrate table1_calibrated_seeds21-40 scenarios/calibration/table1_calibrated_seeds21-40.yaml
 
 # 4: the checks of the cells that stay far (docs/results/calibration.md, "What stays far").
 cal=scenarios/paper-calibrated/table1
@@ -95,6 +99,15 @@ with open(out, "w", newline="") as f:
         first = next((ti for ti, x in zip(t, e) if x < 0.1), float("nan"))
         w.writerow([seed, repr(sum(e) / len(e)), repr(sum(after) / len(after)), repr(first)])
 PY
+
+# (d) The observability MPC out of sample: which fitted settings make it lose the target. The
+# fit's speed noise and Q added to the defaults one at a time, and both taken back out of the fit.
+best_set() { "$python" -c "import csv, sys; print(next(r['set'] for r in csv.DictReader(open(sys.argv[1])) if r['key'] == sys.argv[2]))" "$res/table1/best.csv" "$1"; }
+mpc=scenarios/paper/table3/unicycle_optimize.yaml
+table mpc_defaults_plus_speed_noise "$mpc" --set "noise.speed_std=$(best_set noise.speed_std)"
+table mpc_defaults_plus_q "$mpc" --set "ekf.process_std=$(best_set ekf.process_std)"
+table mpc_fit_minus_both scenarios/paper-calibrated/table3/unicycle_optimize.yaml --set noise.speed_std=0.01 \
+  --set 'ekf.process_std=[0.003, 0.003, 0.01, 0.005]'
 
 # 5: the glider.
 if [ "${GLIDER:-1}" = 1 ]; then

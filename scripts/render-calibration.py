@@ -280,10 +280,15 @@ def render():
         parts.append(
             "At a bound: " + ", ".join(bound) + ". The search would go further there; the bounds are what the\n"
             "settings can plausibly be (docs/model/settings.md's ranges), and the fit is the best within them.\n")
+    same = all(abs(table_value("check_fitted", c["scenario"].split("/")[-1], c["column"] + "_mean") - num(c["best"]))
+               <= 1e-9 * max(1.0, abs(num(c["best"]))) for c in cells("table1"))
     parts.append(
         "The fit as scenarios: `scenarios/paper-calibrated/` (the four cases of Table I and Table III's unicycle\n"
         "rows, with the fitted keys written out; written by `scripts/calibration-scenarios.py` from `best.csv`).\n"
-        "The defaults of obs_track do not change.\n")
+        "The defaults of obs_track do not change. "
+        + ("Run by `obs_track table` over the same seeds, the four files give the fit's\n24 cells again, each "
+           "to the printed digits (`checks/check_fitted.csv`).\n" if same else
+           "**Run by `obs_track table`, the four files do not give the fit's cells again** (`checks/check_fitted.csv`).\n"))
 
     # The search.
     parts.append("## The search\n")
@@ -300,7 +305,7 @@ def render():
                    f"{num(s['distance_start']):.4f} | **{num(s['distance_best']):.4f}** | "
                    f"{factor(s['distance_start']):.2f} → {factor(s['distance_best']):.2f} | {minutes(wall(fit))} |")
     parts.append(
-        f"Each evaluation runs the 4 cases over {t1['seeds'].replace('-', ' to ')} seeds "
+        f"Each evaluation runs the 4 cases over seeds {t1['seeds']} "
         f"({int(num(t1['runs']) / num(t1['evaluations']))} runs) on the batch runner's threads. One took "
         f"{min(num(e['wall_time_s']) for e in evaluations('table1')):.1f} to "
         f"{max(num(e['wall_time_s']) for e in evaluations('table1')):.1f} s here "
@@ -309,13 +314,21 @@ def render():
     parts.append("\n".join(out) + "\n")
     parts.append("The least distance found by each evaluation count:\n")
     parts.append(convergence([(t, f) for t, f in rows_s]) + "\n")
+    compare = []
+    sb = [num(e["distance"]) for e in evaluations("table1")]
+    for title, fit in rows_s[1:]:
+        s_ = summary(fit)
+        n = int(s_["evaluations"])
+        how = ("stopped by itself" if s_["stop_reason"] != "max_evaluations" else "used its budget")
+        compare.append(f"{title} {how} after {n} evaluations at D = {num(s_['distance_best']):.3f}, where Subplex "
+                       f"had {min(sb[:n]):.3f}")
     parts.append(
         "Subplex is the method of the study because the distance is a mean over seeds of outcomes that change\n"
         "character as the settings move (on a seed, output feedback without the barrier runs away or not), so\n"
         "it jumps and has no gradient; Subplex (Nelder-Mead on a sequence of small subspaces) was designed for\n"
-        "such objectives, BOBYQA's quadratic model for smooth ones. The table above is the check at the same\n"
-        "budget; none of the three draws random numbers, so each line is reproduced to the bit by\n"
-        "`scripts/calibrate.sh`.\n")
+        "such objectives, BOBYQA's quadratic model for smooth ones. The other two, run from the same start for\n"
+        "the comparison: " + "; ".join(compare) + ". None of the three draws random numbers, so each\n"
+        "line is reproduced to the bit by `scripts/calibrate.sh`.\n")
 
     # Table I.
     parts.append("## Table I: the paper, today's defaults, the fit\n")
@@ -332,6 +345,18 @@ def render():
     parts.append("Per case (the same formula over each case's six cells):\n")
     parts.append("\n".join(per_case) + "\n")
 
+    if have("table1_calibrated_seeds21-40", "summary.csv"):
+        d, c = summary("table1_defaults_seeds21-40"), summary("table1_calibrated_seeds21-40")
+        parts.append("### On other seeds\n")
+        parts.append(
+            "The fit chose its settings on seeds 1-20. The same two scenario sets over seeds 21-40, which the\n"
+            "search never saw (`scenarios/calibration/table1_{defaults,calibrated}_seeds21-40.yaml`): D = "
+            f"{num(d['distance_start']):.4f} for the defaults and **{num(c['distance_start']):.4f}** for the fit "
+            f"(on seeds 1-20: {num(t1['distance_start']):.4f} and {num(t1['distance_best']):.4f}). On new seeds the fit "
+            f"lowers D by {num(d['distance_start']) - num(c['distance_start']):.3f} instead of "
+            f"{num(t1['distance_start']) - num(t1['distance_best']):.3f}: it keeps "
+            f"{100 * (num(d['distance_start']) - num(c['distance_start'])) / (num(t1['distance_start']) - num(t1['distance_best'])):.0f} % "
+            "of its gain, the rest was a fit to the noise of seeds 1-20.\n")
     parts.append(far_section())
     parts.append(out_of_sample_section())
     parts.append(glider_section(i))
@@ -398,9 +423,13 @@ def explain_minimum():
         out.append(f"| {case_name(suffix)} | {g(paper, 4)} | {g(m, 4)} | {g(lo, 3)} to {g(hi, 3)} | "
                    f"{'yes' if ok else 'no'} |")
     out.append("")
+    sn_hi = table_value("check_fitted", "state_nocbf", "track_err_min_m_max")
+    sn_paper = cell("table1", "state_nocbf", "track_err_min_m", "paper")
     out.append(f"The paper's minimum lies within the range of our seeds in {inside} of the 4 cases: a single run's\n"
                "minimum is as far from the mean over seeds as these cells are, and no setting can match one draw\n"
-               "of the noise. Their weight is half for this reason.\n")
+               "of the noise. Their weight is half for this reason."
+               + (f" Where it does not (SN), ours comes closer to the target on every\nseed than the paper's did "
+                  "at its closest: the tighter tracking of the next paragraph." if sn_hi < sn_paper else "") + "\n")
     return "\n".join(out)
 
 
@@ -414,8 +443,10 @@ def explain_state_feedback():
     loosest = max(ev, key=lambda e: num(e[col_t]))
     paper_t = cell("table1", "state_nocbf", "track_err_mean_m", "paper")
     paper_s = cell("table1", "state_nocbf", "obs_score_s", "paper")
-    near = [e for e in ev if num(e[col_t]) >= 0.5 * paper_t]
-    low_score = min((num(e[col_s]) for e in near), default=math.nan)
+    default_t = num(ev[0][col_t])
+    looser = [e for e in ev if num(e[col_t]) >= 2 * default_t]
+    low_score = min((num(e[col_s]) for e in looser), default=math.nan)
+    half = [e for e in ev if num(e[col_t]) >= 0.5 * paper_t]
     speed = fitted_best("noise.speed_std")
     accel = fitted_best("vehicle.accel_max")
     return "\n".join([
@@ -428,13 +459,14 @@ def explain_state_feedback():
         "all along, a tracker that never settles on the target. The settings in the search that loosen ours\n"
         "are the noise on the heading and speed it steers by and the acceleration bound; the fit put the speed\n"
         f"noise at its upper bound ({g(speed)} m/s) and the acceleration bound down to {g(accel)} m/s², and it\n"
-        f"is still {g(cell('table1', 'state_nocbf', 'track_err_mean_m'), 3)} m. Loosening it raises its score as well: "
-        f"the loosest tracker of all {len(ev)}\n"
-        f"evaluations (evaluation {loosest['evaluation']}) had a mean error of {g(loosest[col_t], 3)} m at a score of "
-        f"{g(loosest[col_s], 3)} s, and the\n"
-        f"{len(near)} evaluations with a mean error of at least half the paper's scored {g(low_score, 3)} s or more, "
-        f"against the\npaper's {g(paper_s, 4)} s (the log, `table1/evaluations.csv`). A jittery tracker sweeps the line "
-        "of sight;\nthe paper's is loose without being observable, which none of these settings reproduces.\n"])
+        f"is still {g(cell('table1', 'state_nocbf', 'track_err_mean_m'), 3)} m; "
+        + (f"none of the {len(ev)} evaluations brought it to half the paper's" if not half else
+           f"{len(half)} of the {len(ev)} evaluations brought it to half the paper's or more")
+        + f" (the loosest,\nevaluation {loosest['evaluation']}: {g(loosest[col_t], 3)} m). Loosening it raises its score as well: the "
+        f"{len(looser)} evaluations\nwhose tracker's mean error was at least twice the defaults' ({g(2 * default_t, 3)} m) all "
+        f"scored {g(low_score, 3)} s or more,\nagainst the defaults' {g(ev[0][col_s], 3)} s and the paper's {g(paper_s, 4)} s "
+        "(the log, `table1/evaluations.csv`). A jittery tracker sweeps the line of sight;\n"
+        "the paper's is loose without being observable, which none of these settings reproduces.\n"])
 
 
 def explain_estimation():
@@ -460,7 +492,7 @@ def explain_estimation():
         "(docs/model/settings.md, \"Why these values\"), and the paper's failed column is a runaway of 52 m.\n"
         "The check, the fitted set with the initial error at 0.50 m (`checks/check_offset_half.csv`):\n",
         "\n".join(rows_out) + "\n",
-        "The fit trades the tracking cases' maxima against the failed column: at 0.5 m the maxima meet the\n"
+        "The fit trades the tracking cases' maxima against the failed column: at 0.5 m the maxima come near the\n"
         "paper's, and ON runs away on fewer seeds, so its mean errors fall further below the paper's.\n"
         f"The state-feedback case's mean estimation error stays below the paper's for another reason, the\n"
         "one behind claim C5 ([table1.md](table1.md)): sitting on the target, a range sensor is informative in\n"
@@ -516,7 +548,46 @@ def out_of_sample_section():
 
 
 def OUT_OF_SAMPLE_READING():
-    return ""
+    d = partial_distance("table3_unicycle_defaults", "unicycle_optimize")
+    c = partial_distance("table3_unicycle_calibrated", "unicycle_optimize")
+    speed, q = fitted_best("noise.speed_std"), fitted_best("ekf_q_scale")
+
+    def r(name, column):
+        for row in rows("checks", name + ".csv"):
+            return num(row[column + "_mean"])
+
+    paper = [cell("table3_unicycle_defaults", "unicycle_optimize", k, "paper") for k in
+             ("track_err_max_m", "track_err_mean_m", "est_err_max_m", "obs_score_s")]
+    back = [r("mpc_fit_minus_both", k) for k in ("track_err_max_m", "track_err_mean_m", "est_err_max_m", "obs_score_s")]
+    lines = ["| observability MPC, seeds 1-20 | max ‖τ_e‖ (m) | mean ‖τ_e‖ (m) | max ‖κ_e‖ (m) | score (s) |",
+             "|---|---|---|---|---|"]
+    for title, name in (("today's defaults", None),
+                        (f"defaults + the fit's speed noise ({g(speed)} m/s)", "mpc_defaults_plus_speed_noise"),
+                        (f"defaults + the fit's Q (x {g(q, 3)})", "mpc_defaults_plus_q"),
+                        ("the fit", None),
+                        ("the fit with speed noise and Q at the defaults", "mpc_fit_minus_both")):
+        if name is None:
+            fit = "table3_unicycle_defaults" if title.startswith("today") else "table3_unicycle_calibrated"
+            vals = [cell(fit, "unicycle_optimize", k, "start") for k in
+                    ("track_err_max_m", "track_err_mean_m", "est_err_max_m", "obs_score_s")]
+        else:
+            vals = [r(name, k) for k in ("track_err_max_m", "track_err_mean_m", "est_err_max_m", "obs_score_s")]
+        lines.append(f"| {title} | " + " | ".join(g(v, 3) for v in vals) + " |")
+    lines.append("| paper | " + " | ".join(g(v, 4) for v in paper) + " |")
+    verdict = "nearer to" if c < d else "farther from"
+    return "\n".join([
+        f"The fit does not carry over to the observability MPC: its row moves {verdict} the paper's (D {d:.3f} → {c:.3f}).\n"
+        "Under the fitted settings it loses the target on some seeds (its maximum tracking error jumps), while\n"
+        f"the paper's MPC tracks with a maximum of {g(paper[0], 3)} m. Two of the fitted settings each do it alone, the speed\n"
+        "noise and the EKF's Q, both raised by the fit: the MPC predicts its horizon from the measured speed and\n"
+        "steers by the estimate, and the one-step MPC with the barrier tolerates both where it does not. The\n"
+        "check, the MPC's row with one or two settings changed (`checks/mpc_*.csv`):\n",
+        "\n".join(lines) + "\n",
+        "With the speed noise and Q back at the defaults and the rest of the fit kept, the MPC tracks again, more\n"
+        f"tightly than the paper's (mean {g(back[1], 3)} m against {g(paper[1], 4)} m), and its score is "
+        f"{g(back[3], 3)} s against the paper's {g(paper[3], 4)} s. Table I alone does not pin the speed noise and Q: the search raised them for the\n"
+        "state-feedback cases' looseness and the estimation errors, which the MPC's row contradicts. A fit to\n"
+        "Tables I and III together (one calibration file with all six scenarios) would have to trade the two.\n"])
 
 
 def glider_section(i):
@@ -562,7 +633,33 @@ def missing_section(i):
 
 
 def MISSING():
-    return ""
+    i = info()
+    heading = fitted_best("noise.heading_std")
+    start_heading = next(num(p["start"]) for p in rows("table1", "best.csv") if p["key"] == "noise.heading_std")
+    items = [
+        "- **A local search from the defaults.** Subplex found a better point, not the best one: the distance\n"
+        "  was still falling slowly at the end of the budget (the convergence table), and a rough objective has\n"
+        "  other minima. Restarts from other points, or a global method, were not tried.",
+        "- **Settings not searched.** The target's shape and size (its amplitudes; only its period was searched),\n"
+        "  the initial relative position (fixed by the paper's √10 m maximum tracking error), the one-step\n"
+        "  MPC's numerical settings (its grid, tolerance and line search decide only how exactly its optimum is\n"
+        "  found), the observability MPC's horizon and β (Table III is out of sample), and for the glider the\n"
+        "  model's own parameters and every gain of the baseline controller but the two horizontal ones.",
+        "- **Twenty seeds.** Each point is a mean over seeds 1-20, so the fit is partly a fit to their noise; the\n"
+        "  check on seeds 21-40 above measures how much.",
+    ]
+    if heading == start_heading:
+        items.append(
+            f"- **The heading noise never moved** from its start ({g(heading)} rad): the search's steps along it did\n"
+            "  not lower the distance, and Subplex spent its budget on the other coordinates.")
+    if i.get("glider", "1") != "1" or not have("table2", "summary.csv"):
+        items.append("- **The glider was not fitted in this run** (`GLIDER=0`).")
+    elif not have("table3_glider_calibrated", "summary.csv"):
+        items.append("- **Table III's glider rows were not evaluated in this run.**")
+    items.append(
+        "- **The paper's table is one run per case; ours are means over seeds.** Where one run's value is far from\n"
+        "  the mean over seeds (the minima, the failed column), no setting can bring the mean to it.")
+    return "\n".join(items) + "\n"
 
 
 def main():

@@ -15,7 +15,7 @@ distance:
   weights: {track_err_min_m: 0.5}
 search:
   algorithm: sbplx
-  max_evaluations: 100
+  max_evaluations: 150
   initial_step: 0.25
   x_tolerance: 0.0001
 parameters:
