@@ -112,6 +112,7 @@ table mpc_fit_minus_both scenarios/paper-calibrated/table3/unicycle_optimize.yam
 # 5: the glider.
 if [ "${GLIDER:-1}" = 1 ]; then
   calibrate table2 scenarios/calibration/table2.yaml
+  calibrate table2_brisk_point scenarios/calibration/table2_brisk_point.yaml
   "$python" scripts/calibration-scenarios.py
   calibrate table3_glider_defaults scenarios/calibration/table3_glider_defaults.yaml
   calibrate table3_glider_calibrated scenarios/calibration/table3_glider_calibrated.yaml

@@ -45,6 +45,13 @@ def run_info(fit):
         return next(csv.DictReader(f))
 
 
+class Dumper(yaml.SafeDumper):
+    """Maps in block style, as the paper's scenarios are written; lists in flow style ([a, b])."""
+
+
+Dumper.add_representer(list, lambda d, v: d.represent_sequence("tag:yaml.org,2002:seq", v, flow_style=True))
+
+
 def merge(tree, dotted, value):
     node = tree
     parts = dotted.split(".")
@@ -70,7 +77,7 @@ def render(fit, table, scenario, settings):
         "# The paper's values for this case: the paper.csv beside scenarios/paper/" + scenario + ".yaml.",
         "# Original header:",
     ] + comments
-    body = yaml.safe_dump(tree, sort_keys=False, default_flow_style=None, width=100)
+    body = yaml.dump(tree, Dumper=Dumper, sort_keys=False, default_flow_style=False, width=120)
     return "\n".join(head) + "\n" + body
 
 

@@ -621,11 +621,40 @@ def glider_section(i):
 
 
 def GLIDER_READING():
-    return ""
+    per_case = ["| case | D, defaults | D, fit |", "|---|---|---|"]
+    for suffix in ("state_nocbf", "output_nocbf", "state_cbf", "output_cbf"):
+        per_case.append(f"| {case_name(suffix)} | {partial_distance('table2', suffix, 'start'):.3f} | "
+                        f"{partial_distance('table2', suffix, 'best'):.3f} |")
+    on_max = cell("table2", "output_nocbf", "est_err_max_m")
+    on_paper = cell("table2", "output_nocbf", "est_err_max_m", "paper")
+    out = ["Per case:\n", "\n".join(per_case) + "\n"]
+    text = (f"The glider's fit moves far less than the unicycle's. Its failed column stays unfailed: output feedback\n"
+            f"without the barrier has a maximum estimation error of {g(on_max, 3)} m at the fit against the paper's "
+            f"{g(on_paper, 4)} m, so the\ncolumn's errors stay a factor of ten and more below the paper's. "
+            "docs/model/settings.md (\"Reference values\") found the\nreason when the settings were fixed: a glider "
+            "cannot stop on the target, each pass overshoots and swings the\nline of sight by about 180°, and the "
+            "range-only EKF converges within one pass.")
+    if have("table2_brisk_point", "summary.csv"):
+        b = summary("table2_brisk_point")
+        text += (" The brisk-tracker variant\n(`scenarios/paper/table2_brisk/`: lookahead 1 m, course gain 0.8, range "
+                 "noise 0.5 m, twice the initial error,\nγ = 1), which does run away on some seeds, is a point of the "
+                 "same space; evaluated as one\n(`scenarios/calibration/table2_brisk_point.yaml`) its distance is "
+                 f"{num(b['distance_start']):.4f}, against the fit's {num(summary('table2')['distance_best']):.4f}: "
+                 + ("a runaway on some seeds\ncosts the other cells more than it gains in the failed column." if
+                    num(b["distance_start"]) > num(summary("table2")["distance_best"]) else
+                    "better than the fit, which the local search from the\ndefaults did not reach within its budget."))
+    text += (" The glider's far cells were not checked by runs of their own\nin this study; the model and the "
+             "baseline controller are our reconstructions (docs/model/glider.md), and the\nsearch could not "
+             "reach what they leave out.\n")
+    out.append(text)
+    return "\n".join(out)
 
 
 def GLIDER_OUT_OF_SAMPLE_READING():
-    return ""
+    d = partial_distance("table3_glider_defaults", "glider_optimize")
+    c = partial_distance("table3_glider_calibrated", "glider_optimize")
+    return (f"The glider's observability MPC (out of sample) moves {'nearer to' if c < d else 'farther from'} the "
+            f"paper's row under the fitted settings (D {d:.3f} → {c:.3f}).\n")
 
 
 def missing_section(i):

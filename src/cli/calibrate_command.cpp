@@ -1,13 +1,16 @@
-// obs_track calibrate SPEC.yaml -o DIR [--algorithm A] [--max-evaluations N] [-j N] [--force]
+// obs_track calibrate SPEC.yaml -o DIR [--algorithm A] [--max-evaluations N] [--resume] [-j N] [--force]
 // Fits the settings a paper leaves unstated to its published table: a derivative-free search
 // (NLopt) over the parameters of a calibration file, each point a table's worth of runs over
 // the seeds, scored by the log distance to the paper's cells (src/obs_track/calibration/,
 // docs/guide/calibration.md). Writes DIR/evaluations.csv as it goes, and at the end
-// cells.csv, best.csv and summary.csv (the mark of a complete set).
+// cells.csv, best.csv and summary.csv (the mark of a complete set). With --resume the evaluations
+// already in DIR/evaluations.csv are taken from it (the search is deterministic).
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <optional>
 
 #include "command_work_limit.hpp"
@@ -29,6 +32,7 @@ struct CalibrateOptions {
   std::string out_dir;
   std::string algorithm;     // overrides search.algorithm
   int max_evaluations = 0;   // > 0: overrides search.max_evaluations
+  bool resume = false;
   int jobs = 0;
   bool force = false;
 };
@@ -83,6 +87,21 @@ int run(const CalibrateOptions& o) {
     return kExitFailure;
   }
 
+  // --resume: the evaluations an earlier run of this file logged in DIR are not run again.
+  std::vector<calibration::LoggedEvaluation> replay;
+  if (o.resume && std::filesystem::exists(dir / "evaluations.csv")) {
+    try {
+      std::ifstream in(dir / "evaluations.csv", std::ios::binary);
+      std::stringstream text;
+      text << in.rdbuf();
+      replay = calibration::read_evaluations_csv(spec, text.str());
+    } catch (const std::exception& e) {
+      std::cerr << "obs_track calibrate: --resume: " << (dir / "evaluations.csv").string() << ": " << e.what() << '\n';
+      return kExitBadInput;
+    }
+    std::fprintf(stderr, "calibrate %s: resuming from %zu logged evaluations\n", spec.name.c_str(), replay.size());
+  }
+
   calibration::CalibrationResult result;
   try {
     const int total = spec.search.max_evaluations;
@@ -94,7 +113,7 @@ int run(const CalibrateOptions& o) {
                    b.distance.distance, b.index, e.runs_failed, e.wall_time_s);
       if (e.runs_failed > 0) std::fprintf(stderr, "  first failure: %s\n", e.first_error.c_str());
       io::write_file_atomic(dir / "evaluations.csv", calibration::evaluations_csv(spec, so_far));
-    });
+    }, replay);
   } catch (const io::WriteError& e) {
     std::cerr << "obs_track calibrate: cannot write results: " << e.what() << '\n';
     return kExitFailure;
@@ -138,6 +157,8 @@ Action add_calibrate_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->out_dir, "Output directory (created if missing)")->required();
   cmd->add_option("--algorithm", o->algorithm, "Override the file's search.algorithm: sbplx, bobyqa or neldermead");
   cmd->add_option("--max-evaluations", o->max_evaluations, "Override the file's search.max_evaluations");
+  cmd->add_flag("--resume", o->resume,
+                "Take the evaluations DIR/evaluations.csv already logged for this file instead of running them again");
   add_force_option(*cmd, o->force);
   cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: all cores)");
   return [o] { return run(*o); };

@@ -73,6 +73,17 @@ TEST_CASE("obs_track calibrate: a tiny search writes its log, and the same file 
   CHECK(slurp(dir / "a" / "best.csv") == slurp(dir / "b" / "best.csv"));
   CHECK(lines_of(slurp(dir / "a" / "cells.csv")).size() == 1 + 12);
   CHECK(lines_of(slurp(dir / "a" / "best.csv")).size() == 1 + 2);
+
+  // --resume: a longer search over the same directory takes the 3 logged evaluations from the log
+  // and runs only the rest, to the same log as a search that ran all 5.
+  const auto resumed = cli("calibrate '" + spec.string() + "' -o '" + (dir / "a").string() + "' --resume --max-evaluations 5");
+  REQUIRE(resumed.code == 0);
+  CHECK(resumed.err.find("resuming from 3 logged evaluations") != std::string::npos);
+  const auto fresh = cli("calibrate '" + spec.string() + "' -o '" + (dir / "c").string() + "' --max-evaluations 5");
+  REQUIRE(fresh.code == 0);
+  CHECK(lines_of(slurp(dir / "a" / "evaluations.csv")).size() == 6);
+  CHECK(without_wall_time(slurp(dir / "a" / "evaluations.csv")) == without_wall_time(slurp(dir / "c" / "evaluations.csv")));
+  CHECK(slurp(dir / "a" / "best.csv") == slurp(dir / "c" / "best.csv"));
   fs::remove_all(dir);
 }
 

@@ -11,14 +11,23 @@
 # configs/unicycle.yaml lists them all with their units.
 schema_version: 1
 name: table3/unicycle_optimize
-vehicle: {type: unicycle, accel_max: 0.05625090846052995}
-controller: {nominal: observability_mpc}
-filter: {type: none, gamma: 0.052000917786689985}
+vehicle:
+  type: unicycle
+  accel_max: 0.05625090846052995
+controller:
+  nominal: observability_mpc
+filter:
+  type: none
+  gamma: 0.052000917786689985
 feedback: output
-noise: {range_std: 0.3810935215920774, heading_std: 0.02, speed_std: 0.1}
+noise:
+  range_std: 0.3810935215920774
+  heading_std: 0.02
+  speed_std: 0.1
 ekf:
   process_std: [0.012384088307104815, 0.012384088307104815, 0.04128029435701605, 0.020640147178508025]
   initial_std: [0.43138330301226374, 0.43138330301226374, 0.04313833030122638, 0.01725533212049055]
 initial:
   estimate_offset: [0.43919035181792215, -0.5855871357572296]
-target: {period: 254.18772282710344}
+target:
+  period: 254.18772282710344

@@ -1,6 +1,10 @@
 #include "obs_track/calibration/calibration_log.hpp"
 
 #include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "obs_track/io/yaml_numbers.hpp"
 
 #include "obs_track/io/results_csv.hpp"
 
@@ -105,6 +109,66 @@ std::string summary_csv(const CalibrationSpec& spec, const CalibrationResult& re
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.1f\n", result.wall_time_s);
   return out + wall;
+}
+
+namespace {
+
+std::vector<std::string> split_fields(const std::string& line) {
+  // The log's fields are numbers and names without commas, but a name may be quoted.
+  std::vector<std::string> out;
+  std::string field;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      out.push_back(field);
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  out.push_back(field);
+  return out;
+}
+
+}  // namespace
+
+std::vector<LoggedEvaluation> read_evaluations_csv(const CalibrationSpec& spec, const std::string& text) {
+  std::istringstream in(text);
+  std::string header;
+  std::getline(in, header);
+  const std::vector<std::string> names = split_fields(header);
+  const std::size_t n = spec.space.size();
+  // evaluation, the parameters, the cells, runs_failed, distance, wall_time_s
+  bool ok = names.size() >= n + 4 && names.front() == "evaluation" && names[names.size() - 3] == "runs_failed" &&
+            names[names.size() - 2] == "distance" && names.back() == "wall_time_s";
+  for (std::size_t i = 0; ok && i < n; ++i) ok = names[1 + i] == spec.space.parameters()[i].name;
+  std::vector<std::pair<std::string, std::string>> cells;
+  for (std::size_t c = n + 1; ok && c + 3 < names.size(); ++c) {
+    const auto colon = names[c].rfind(':');
+    ok = colon != std::string::npos;
+    if (ok) cells.emplace_back(names[c].substr(0, colon), names[c].substr(colon + 1));
+  }
+  if (!ok) throw std::runtime_error("its header is not that of this calibration file's log");
+  std::vector<LoggedEvaluation> out;
+  for (std::string line; std::getline(in, line);) {
+    const std::vector<std::string> f = split_fields(line);
+    if (f.size() != names.size()) break;  // a line cut short
+    LoggedEvaluation e;
+    for (std::size_t i = 0; i < n; ++i) e.values.push_back(f[1 + i]);
+    auto real = [&](const std::string& t) {
+      const auto v = io::parse_real(t);
+      if (!v) throw std::runtime_error("row " + std::to_string(out.size() + 1) + ": '" + t + "' is not a number");
+      return *v;
+    };
+    for (std::size_t c = 0; c < cells.size(); ++c) e.means[cells[c].first][cells[c].second] = real(f[n + 1 + c]);
+    e.runs_failed = static_cast<int>(real(f[f.size() - 3]));
+    e.distance = real(f[f.size() - 2]);
+    e.wall_time_s = real(f.back());
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 }  // namespace obs_track::calibration

@@ -24,4 +24,9 @@ std::string cells_csv(const CalibrationSpec& spec, const CalibrationResult& resu
 std::string best_csv(const CalibrationSpec& spec, const CalibrationResult& result);
 std::string summary_csv(const CalibrationSpec& spec, const CalibrationResult& result);
 
+// The rows of an evaluations.csv that `spec` wrote, to resume from (calibration_run.hpp). Throws
+// std::runtime_error when its header is not the one `spec` writes (another file's log) or a row
+// is malformed; a last line cut short by a kill is left out.
+std::vector<LoggedEvaluation> read_evaluations_csv(const CalibrationSpec& spec, const std::string& text);
+
 }  // namespace obs_track::calibration

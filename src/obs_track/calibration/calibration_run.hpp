@@ -29,9 +29,23 @@ struct CalibrationResult {
   double wall_time_s = 0;
 };
 
+// An evaluation read back from an earlier log of the same file (calibration_log.hpp): the
+// search's points are a function of the file, so a log's rows are the first points again.
+struct LoggedEvaluation {
+  std::vector<std::string> values;  // each parameter's value as the log wrote it
+  TableValues means;                // ours, per cell, as logged
+  int runs_failed = 0;
+  double distance = 0;              // as logged (exact)
+  double wall_time_s = 0;
+};
+
 // Runs the calibration on `jobs` threads (<= 0: every core). after_each is called after every
-// evaluation with the result so far (to write the log as it grows, to print progress).
+// evaluation with the result so far (to write the log as it grows, to print progress). With
+// `replay`, the search's first points take their results from it instead of running, as long
+// as each point's values are the logged ones to the last digit (a resumed calibration); from
+// the first that differs on, and beyond its end, the points are run.
 CalibrationResult run_calibration(const CalibrationSpec& spec, int jobs,
-                                  const std::function<void(const CalibrationResult&)>& after_each = {});
+                                  const std::function<void(const CalibrationResult&)>& after_each = {},
+                                  const std::vector<LoggedEvaluation>& replay = {});
 
 }  // namespace obs_track::calibration
