@@ -12,7 +12,9 @@
 # Everything goes to results/calibration/ first. GLIDER=0 skips step 5 (the page then says so);
 # COMPARE=0 skips the two other methods, COMPARE_EVALUATIONS (default 150) is their budget;
 # JOBS (default: every core) sets -j; REUSE=1 keeps a fit whose complete set (summary.csv) is
-# already in results/calibration/ (the search is deterministic: it would give the same files).
+# already in results/calibration/ (the search is deterministic: it would give the same files);
+# RESUME=1 passes --resume to every calibrate (a fit killed midway takes its logged evaluations
+# from its log); GLIDER_EVALUATIONS caps the glider's fit below its file's 150.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -38,7 +40,7 @@ calibrate() {  # NAME SPEC [options]: a calibration into results/calibration/NAM
   else
     echo "== calibrate $name ($spec $*)"
     # Exit code 3: some runs failed (counted in the log); keep going.
-    "$bin" calibrate "$spec" -o "$res/$name" "${jobs[@]}" "$@" || [ $? -eq 3 ]
+    "$bin" calibrate "$spec" -o "$res/$name" "${jobs[@]}" ${RESUME:+--resume} "$@" || [ $? -eq 3 ]
   fi
   mkdir -p "$data/$name"
   cp "$res/$name"/{evaluations,cells,best,summary}.csv "$data/$name/"
@@ -111,7 +113,7 @@ table mpc_fit_minus_both scenarios/paper-calibrated/table3/unicycle_optimize.yam
 
 # 5: the glider.
 if [ "${GLIDER:-1}" = 1 ]; then
-  calibrate table2 scenarios/calibration/table2.yaml
+  calibrate table2 scenarios/calibration/table2.yaml ${GLIDER_EVALUATIONS:+--max-evaluations "$GLIDER_EVALUATIONS"}
   calibrate table2_brisk_point scenarios/calibration/table2_brisk_point.yaml
   "$python" scripts/calibration-scenarios.py
   calibrate table3_glider_defaults scenarios/calibration/table3_glider_defaults.yaml
@@ -129,5 +131,6 @@ fi
   echo "glider=${GLIDER:-1}"
   echo "compare=${COMPARE:-1}"
   echo "reused=${reused[*]:-}"
+  echo "glider_evaluations=${GLIDER_EVALUATIONS:-}"
 } > "$data/RUN_INFO"
 "$python" scripts/render-calibration.py

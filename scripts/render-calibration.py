@@ -248,11 +248,17 @@ def render():
         "derivative-free search (`obs_track calibrate`, [docs/guide/calibration.md](../guide/calibration.md))\n"
         "over the unstated settings, each point the whole of Table I over 20 seeds, scored by its distance to\n"
         "every cell of the paper's table; then the fit is tried on a table it was not fitted to (Table III).\n")
+    fits = sorted(d for d in os.listdir(DATA) if have(d, "summary.csv"))
+    total = sum(wall(f) for f in fits)
+    reused = i.get("reused", "").split()
     parts.append(
         f"Run of {i['date']} (commit `{i['commit']}`, {i['machine']}; load average {i['load_before']} at the start, "
-        f"{i['load_after']} at the end), by `scripts/calibrate.sh`, {minutes(num(i['wall_time_s']))} of wall time "
-        "in all. The data: `docs/results/data/calibration/` (each fit's `evaluations.csv`, every evaluation\n"
-        "logged, `cells.csv`, `best.csv`, `summary.csv`).\n")
+        f"{i['load_after']} at the end), by `scripts/calibrate.sh`: {minutes(num(i['wall_time_s']))} of wall time"
+        + (f", the complete set{'s' if len(reused) > 1 else ''} of {', '.join(reused)} taken from an earlier run of the "
+           "same `obs_track calibrate` command (`REUSE=1`; the search is deterministic)" if reused else "")
+        + f". The evaluations of all {len(fits)} calibrations took {minutes(total)} (the sum of their logged wall "
+        "times). The data: `docs/results/data/calibration/` (each calibration's `evaluations.csv`, every\n"
+        "evaluation logged, `cells.csv`, `best.csv`, `summary.csv`; the checks' tables in `checks/`).\n")
 
     # The distance.
     cs = cells("table1")
@@ -398,6 +404,13 @@ def claims_count(name, claim):
     return sum(int(r[claim]) for r in rs), len(rs)
 
 
+def fitted_best_of(fit, key):
+    for p in rows(fit, "best.csv"):
+        if p["key"] == key or p["name"] == key:
+            return num(p["best"])
+    raise RenderError(f"{fit}/best.csv: no parameter {key}")
+
+
 def fitted_best(key):
     for p in rows("table1", "best.csv"):
         if p["key"] == key or p["name"] == key:
@@ -455,7 +468,7 @@ def explain_state_feedback():
         f"set it first comes within 0.1 m of the target after {first:.1f} s (median), its mean error over the\n"
         f"whole run is {whole:.3f} m and from t = 30 s on {after:.3f} m (`checks/sn_after_approach.csv`, each\n"
         "seed's timeseries). The mean is mostly the approach; the paper's "
-        f"{g(paper_t, 4)} m needs an error of about 0.3 m\n"
+        f"{g(paper_t, 4)} m needs, with an approach like ours, an error of about {g(paper_t - (whole - after), 2)} m\n"
         "all along, a tracker that never settles on the target. The settings in the search that loosen ours\n"
         "are the noise on the heading and speed it steers by and the acceleration bound; the fit put the speed\n"
         f"noise at its upper bound ({g(speed)} m/s) and the acceleration bound down to {g(accel)} m/s², and it\n"
@@ -476,6 +489,7 @@ def explain_estimation():
     c1_fit, n1 = claims_count("check_fitted", "C1")
     c1_half, n2 = claims_count("check_offset_half", "C1")
     c5_fit, n5 = claims_count("check_fitted", "C5")
+    paper_max = [cell("table1", x, "est_err_max_m", "paper") for x in ("state_nocbf", "state_cbf", "output_cbf")]
     rows_out = ["| | fit (initial error " + f"{size:.2f} m) | initial error 0.50 m | paper |", "|---|---|---|---|"]
     for suffix, column in (("state_nocbf", "est_err_max_m"), ("state_cbf", "est_err_max_m"),
                            ("output_cbf", "est_err_max_m"), ("output_nocbf", "est_err_max_m"),
@@ -487,7 +501,8 @@ def explain_estimation():
     rows_out.append(f"| ON runs away (claim C1), seeds | {c1_fit}/{n1} | {c1_half}/{n2} | its one run |")
     return "\n".join([
         "**The estimation errors of the cases that track.** Their maximum is the initial estimate's error,\n"
-        f"{size:.2f} m at the fit (the offset scaled by {g(fitted_best('offset_scale'), 3)}); the paper's 0.48-0.56 m ask for about\n"
+        f"{size:.2f} m at the fit (the offset scaled by {g(fitted_best('offset_scale'), 3)}); the paper's "
+        f"{g(min(paper_max), 2)}-{g(max(paper_max), 2)} m ask for about\n"
         "0.5 m. But output feedback without the barrier runs away only when the initial error is large enough\n"
         "(docs/model/settings.md, \"Why these values\"), and the paper's failed column is a runaway of 52 m.\n"
         "The check, the fitted set with the initial error at 0.50 m (`checks/check_offset_half.csv`):\n",
@@ -598,7 +613,12 @@ def glider_section(i):
     parts = ["## The glider: Table II fitted, Table III's glider rows out of sample\n",
              f"The same study for the gliding robotic fish: `scenarios/calibration/table2.yaml`, "
              f"{s['parameters']} parameters, {s['algorithm']}, {s['evaluations']} evaluations (stopped by "
-             f"{s['stop_reason']}), seeds {s['seeds']}, {minutes(wall('table2'))} of evaluations.\n",
+             f"{s['stop_reason']}"
+             + (f", capped at {i['glider_evaluations']} of the file's 150 for run time: `GLIDER_EVALUATIONS`"
+                if i.get("glider_evaluations") else "")
+             + f"), seeds {s['seeds']}, {minutes(wall('table2'))} of evaluations "
+             f"(one took {median([num(e['wall_time_s']) for e in evaluations('table2')]):.1f} s, the median, on the "
+             f"shared machine). Runs that failed: {s['runs_failed']} of {s['runs']}, left out of their cells' means.\n",
              parameters_table("table2") + "\n"]
     bound = at_bound("table2")
     if bound:
@@ -628,12 +648,24 @@ def GLIDER_READING():
     on_max = cell("table2", "output_nocbf", "est_err_max_m")
     on_paper = cell("table2", "output_nocbf", "est_err_max_m", "paper")
     out = ["Per case:\n", "\n".join(per_case) + "\n"]
-    text = (f"The glider's fit moves far less than the unicycle's. Its failed column stays unfailed: output feedback\n"
-            f"without the barrier has a maximum estimation error of {g(on_max, 3)} m at the fit against the paper's "
-            f"{g(on_paper, 4)} m, so the\ncolumn's errors stay a factor of ten and more below the paper's. "
-            "docs/model/settings.md (\"Reference values\") found the\nreason when the settings were fixed: a glider "
-            "cannot stop on the target, each pass overshoots and swings the\nline of sight by about 180°, and the "
-            "range-only EKF converges within one pass.")
+    s2, s1 = summary("table2"), summary("table1")
+    drop2 = 1 - num(s2["distance_best"]) / num(s2["distance_start"])
+    drop1 = 1 - num(s1["distance_best"]) / num(s1["distance_start"])
+    ratios = [cell("table2", "output_nocbf", k, "paper") / cell("table2", "output_nocbf", k)
+              for k in ("est_err_max_m", "est_err_mean_m", "track_err_max_m", "track_err_mean_m")]
+    est_max = [cell("table2", x, "est_err_max_m") for x in ("state_nocbf", "state_cbf", "output_cbf")]
+    paper_max = [cell("table2", x, "est_err_max_m", "paper") for x in ("state_nocbf", "state_cbf", "output_cbf")]
+    text = (f"The fit lowers the glider's distance by {100 * drop2:.0f} % (the unicycle's: {100 * drop1:.0f} %), and "
+            "not by making the failed\ncolumn fail: output feedback without the barrier has a maximum estimation "
+            f"error of {g(on_max, 3)} m at the fit against the\npaper's {g(on_paper, 4)} m, and its four error cells "
+            f"stay a factor of {min(ratios):.1f} to {max(ratios):.1f} below the paper's. The search pushed the\n"
+            f"range noise to {g(fitted_best_of('table2', 'noise.range_std'), 3)} m and the initial error to "
+            f"{g(fitted_best_of('table2', 'offset_scale'), 3)} times today's, towards a runaway, and\npaid with the "
+            f"estimation maxima of the cases that track ({g(min(est_max), 3)} to {g(max(est_max), 3)} m against the "
+            f"paper's {g(min(paper_max), 3)}-{g(max(paper_max), 3)} m),\nthe unicycle's trade-off again. "
+            "docs/model/settings.md (\"Reference values\") found why the glider does not run\naway when the "
+            "settings were fixed: it cannot stop on the target, each pass overshoots and swings the\nline of sight "
+            "by about 180°, and the range-only EKF converges within one pass.")
     if have("table2_brisk_point", "summary.csv"):
         b = summary("table2_brisk_point")
         text += (" The brisk-tracker variant\n(`scenarios/paper/table2_brisk/`: lookahead 1 m, course gain 0.8, range "
@@ -683,7 +715,15 @@ def MISSING():
             "  not lower the distance, and Subplex spent its budget on the other coordinates.")
     if i.get("glider", "1") != "1" or not have("table2", "summary.csv"):
         items.append("- **The glider was not fitted in this run** (`GLIDER=0`).")
-    elif not have("table3_glider_calibrated", "summary.csv"):
+    elif i.get("glider_evaluations"):
+        ev = [num(e["distance"]) for e in evaluations("table2")]
+        last = min(ev) - min(ev[:-20]) if len(ev) > 20 else math.nan
+        items.append(
+            f"- **The glider's fit was cut short** at {len(ev)} of its file's 150 evaluations for run time; over its\n"
+            f"  last 20 the least distance fell by {-last:.3f}"
+            + (", so a longer search would likely find more" if -last > 1e-3 else ", it had stalled")
+            + " (`calibrate --resume` continues it from its log).")
+    if have("table2", "summary.csv") and not have("table3_glider_calibrated", "summary.csv"):
         items.append("- **Table III's glider rows were not evaluated in this run.**")
     items.append(
         "- **The paper's table is one run per case; ours are means over seeds.** Where one run's value is far from\n"

@@ -72,7 +72,9 @@ int run(const CalibrateOptions& o) {
     }
     spec.search.max_evaluations = o.max_evaluations;
   }
-  const double runs_each = static_cast<double>(spec.seeds.size()) * spec.search.max_evaluations;
+  // Without parameters the table is evaluated once, whatever max_evaluations says.
+  const int evaluations = spec.space.size() == 0 ? 1 : spec.search.max_evaluations;
+  const double runs_each = static_cast<double>(spec.seeds.size()) * evaluations;
   if (!within_work_limit("calibrate", scenarios, runs_each, o.force)) return kExitBadInput;
 
   const std::filesystem::path dir(o.out_dir);
