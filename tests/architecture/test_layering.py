@@ -24,6 +24,7 @@ its own layer and any lower one):
                sim/build_parts.cpp (the composition root)
   io           io/: YAML, files, CSV
   sweep        sweep/
+  calibration  calibration/: the search of unstated settings (on io/ and the batch runner)
   cli          src/cli/
 
 KNOWN (empty today) and KNOWN_YAML list what still goes the wrong way, each with its reason; the
@@ -38,7 +39,7 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SRC = ROOT / "src"
 ORDER = ["vocabulary", "targets", "scenario", "vehicles", "estimation", "control", "sim", "report", "parts",
-         "registry", "io", "sweep", "cli"]
+         "registry", "io", "sweep", "calibration", "cli"]
 REGISTRY = {"obs_track/vehicles/vehicle_registry.hpp", "obs_track/vehicles/vehicle_facts.hpp",
             "obs_track/vehicles/vehicle_facts.cpp", "obs_track/scenario/scenario_keys.hpp",
             "obs_track/scenario/run_work.hpp", "obs_track/scenario/run_work.cpp", "obs_track/scenario/scenario_defaults.cpp",
@@ -57,6 +58,9 @@ KNOWN_YAML = {
     # The sweep spec's reader walks its YAML itself (with io/'s located errors); to move onto
     # io/'s map reader.
     "obs_track/sweep/sweep_spec.cpp",
+    # The calibration spec's reader, the same way (lists of scenarios and parameters beside io/'s
+    # MapReader for its sections).
+    "obs_track/calibration/calibration_spec.cpp",
 }
 
 
@@ -99,6 +103,9 @@ def main():
             checked += 1
             target = m.group(1)
             theirs = layer(target)
+            if theirs not in ORDER:
+                problems.append(f"src/{rel}:{number}: includes {target}, in no layer ({theirs})")
+                continue
             if mine == "parts" and theirs == "parts" and rel.split("/")[2] != target.split("/")[2]:
                 problems.append(f"src/{rel}:{number}: vehicle folder {rel.split('/')[2]}/ includes another's: {target}")
             elif ORDER.index(theirs) > ORDER.index(mine):
