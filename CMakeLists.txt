@@ -55,26 +55,20 @@ endif()
 # script, and the documentation (docs/guide/installing.md); the Python package (readers,
 # figures, the simulator's bindings) by python/CMakeLists.txt.
 include(GNUInstallDirs)
+# The documentation goes to share/doc/obs-track, the Debian package's name (Debian policy: the doc
+# directory is /usr/share/doc/PACKAGE, and a package name has no underscore), not to GNUInstallDirs'
+# default DATAROOTDIR/doc/PROJECT_NAME. GNUInstallDirs caches an empty CMAKE_INSTALL_DOCDIR and
+# derives the default at each configure, so this also moves an existing build tree's; a
+# -DCMAKE_INSTALL_DOCDIR=... still wins.
+if("$CACHE{CMAKE_INSTALL_DOCDIR}" STREQUAL "")
+  set(CMAKE_INSTALL_DOCDIR "${CMAKE_INSTALL_DATAROOTDIR}/doc/obs-track")
+  GNUInstallDirs_get_absolute_install_dir(CMAKE_INSTALL_FULL_DOCDIR CMAKE_INSTALL_DOCDIR DOCDIR)
+endif()
 install(TARGETS obs_track RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scenarios configs DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track)
 install(PROGRAMS scripts/sweep-slurm.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/obs_track/scripts)
 install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs PATTERN "src" EXCLUDE PATTERN "data" EXCLUDE)
-
-# A Debian package (cd build && cpack -G DEB); its dependencies come from the linked libraries.
-set(CPACK_PACKAGE_NAME obs_track)
-set(CPACK_PACKAGE_VENDOR "obs_track developers")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Batch simulator for observability-aware range-only target tracking (CBF, EKF)")
-set(CPACK_PACKAGE_CONTACT "obs_track developers <obs_track@localhost>")
-set(CPACK_DEBIAN_PACKAGE_MAINTAINER "obs_track developers <obs_track@localhost>")
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# The Python package's readers and figures (python3 -m obs_track.plot) use these.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy, python3-pandas, python3-matplotlib, python3-yaml")
-set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_GENERATOR DEB)
-include(CPack)
 
 if(OBS_TRACK_BUILD_TESTS)
   enable_testing()
@@ -86,3 +80,6 @@ if(OBS_TRACK_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(python)
+
+# The Debian package (cd build && cpack -G DEB): last, since it depends on whether python/ builds.
+include(packaging/Debian.cmake)
