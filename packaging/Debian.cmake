@@ -61,7 +61,8 @@ set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${OBS_TRACK_DEB_MAINTAINER}")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "simulator for observability-aware range-only target tracking")
-# The extended description: CPack indents it and writes " ." for the empty lines.
+# The extended description: CPack indents it and writes " ." for the empty lines. (No double
+# quotes in it: CPack's re-encoding turns the spaces between them into semicolons.)
 set(CPACK_PACKAGE_DESCRIPTION [=[
 obs_track simulates robots that measure only their range to a moving target
 and estimate their own position with an extended Kalman filter. Driven
@@ -73,8 +74,8 @@ an AUV and an ROV.
 
 The command-line program obs_track runs one scenario file (YAML) or many
 over seeds, writes CSV summaries and time series, reproduces the tables of
-the paper "Incorporating Observability via Control Barrier Functions with
-Application to Range-based Target Tracking", and runs resumable, sharded
+the paper 'Incorporating Observability via Control Barrier Functions with
+Application to Range-based Target Tracking', and runs resumable, sharded
 parameter sweeps (a Slurm job-array script is included). The bundled
 scenarios and commented configs are in /usr/share/obs_track.
 
@@ -84,13 +85,24 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends: the run-time libraries of the linked ones (dpkg-shlibdeps, which needs file and
 # dpkg-dev) and, when the Python package is built, the Python whose ABI its compiled module has
-# (python/CMakeLists.txt sets OBS_TRACK_PYTHON_DEB_DEPENDS).
+# and numpy (python/CMakeLists.txt sets OBS_TRACK_PYTHON_DEB_DEPENDS and says why).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 if(OBS_TRACK_PYTHON_DEB_DEPENDS)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "${OBS_TRACK_PYTHON_DEB_DEPENDS}")
 endif()
 # The Python package's readers and figures (python3 -m obs_track.plot) use these.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy, python3-pandas, python3-matplotlib, python3-yaml")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-pandas, python3-matplotlib, python3-yaml")
+# With the Python package: postinst byte-compiles it and prerm removes the byte-code (as
+# dh_python3's py3compile and py3clean do), so that removing the package leaves no directory.
+if(OBS_TRACK_PYTHON_DEB_DEPENDS)
+  set(OBS_TRACK_DEB_PYTHON_DIR ${OBS_TRACK_DEB_PREFIX}/${OBS_TRACK_PYTHON_INSTALL_DIR}/obs_track)
+  foreach(script postinst prerm)
+    configure_file(${CMAKE_CURRENT_LIST_DIR}/debian/${script}.in ${_deb_out}/${script} @ONLY)
+  endforeach()
+  set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${_deb_out}/postinst ${_deb_out}/prerm)
+  # Maintainer scripts 0755, the other control files 0644, whatever the umask.
+  set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+endif()
 set(CPACK_STRIP_FILES ON)
 set(CPACK_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS
     OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)

@@ -70,12 +70,14 @@ set(OBS_TRACK_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where the Python package is installed, relative to the prefix (Debian: lib/python3/dist-packages)")
 install(TARGETS obs_track_python_core LIBRARY DESTINATION ${OBS_TRACK_PYTHON_INSTALL_DIR}/obs_track)
 install(FILES ${_obs_track_py_outputs} DESTINATION ${OBS_TRACK_PYTHON_INSTALL_DIR}/obs_track)
-# The compiled module loads only into the Python it was built for (its name carries the ABI,
-# _core.cpython-311-...so): the Debian package depends on that minor version, as dh_python3
-# would write it (packaging/Debian.cmake).
+# The Debian package's Depends for this package (packaging/Debian.cmake): the compiled module
+# loads only into the Python it was built for (its name carries the ABI, _core.cpython-311-...so),
+# so that minor version, as dh_python3 writes it; and numpy, which the module imports for a run's
+# timeseries (obs_track.run keeps them by default) and format_numbers. pandas, matplotlib and
+# PyYAML (the readers and figures) are only recommended.
 math(EXPR _obs_track_python_next_minor "${Python3_VERSION_MINOR} + 1")
 set(OBS_TRACK_PYTHON_DEB_DEPENDS
-    "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${_obs_track_python_next_minor})"
+    "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${_obs_track_python_next_minor}), python3-numpy"
     PARENT_SCOPE)
 
 if(OBS_TRACK_BUILD_TESTS)
