@@ -4,9 +4,11 @@
 #   --with slurm   munge and Slurm's daemons, for the test of scripts/sweep-slurm.sh under a real
 #                  single-node Slurm (ctest: slurm_job_array; without them it says "skipped: needs slurm")
 #   --with fuzz    clang and its runtimes, for scripts/fuzz.sh (libFuzzer, ASan, UBSan)
+#   --with debroot debootstrap, for scripts/test-deb-root.sh (the Debian package installed by apt
+#                  into a scratch Debian root)
 # Idempotent; works as root or through sudo. apt waits for a lock another process holds (up to
 # 10 minutes) instead of failing.
-# Usage: scripts/setup.sh [--with slurm] [--with fuzz]
+# Usage: scripts/setup.sh [--with slurm] [--with fuzz] [--with debroot]
 set -euo pipefail
 
 packages=(
@@ -23,9 +25,10 @@ packages=(
   python3-matplotlib     # figures (python3 -m obs_track.plot)
   python3-pytest         # the Python package's tests
   file dpkg-dev          # the Debian package: CPack finds its library dependencies with file and dpkg-shlibdeps
+  lintian man-db         # the Debian package's test (install_staging): lintian, and man to render its manual page
 )
 
-usage() { echo "usage: $0 [--with slurm] [--with fuzz]" >&2; exit 2; }
+usage() { echo "usage: $0 [--with slurm] [--with fuzz] [--with debroot]" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --with)
@@ -33,7 +36,8 @@ while [ $# -gt 0 ]; do
       case "$2" in
         slurm) packages+=(munge slurmctld slurmd slurm-client) ;;
         fuzz) packages+=(clang libclang-rt-14-dev) ;;  # libFuzzer, ASan and UBSan are clang's runtimes
-        *) echo "$0: --with $2: expected slurm or fuzz" >&2; exit 2 ;;
+        debroot) packages+=(debootstrap) ;;
+        *) echo "$0: --with $2: expected slurm, fuzz or debroot" >&2; exit 2 ;;
       esac
       shift 2 ;;
     *) usage ;;
