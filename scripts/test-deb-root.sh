@@ -16,7 +16,7 @@
 #   --keep           leave the scratch root (its path is printed) instead of removing it
 #   --no-recommends  skip step 2
 # Environment: OBS_TRACK_DEB_MIRROR (default http://deb.debian.org/debian), TMPDIR (where the
-# scratch folder is made; about 400 MB with the Recommends).
+# scratch folder is made; about 1.5 GB with the Recommends).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 keep=0 recommends=1 deb=""
