@@ -113,8 +113,9 @@ done
 LINTIAN_ACCEPTED=()
 rc=0
 lintian_out="$(lintian --no-cfg --display-level '>=warning' "$deb" 2>"$work/lintian.err")" || rc=$?
-# 1: it found what it fails on (errors, judged below with the warnings); more: lintian failed.
-[ $rc -le 1 ] || { cat "$work/lintian.err" >&2; fail_deb "lintian itself failed (exit $rc)"; }
+# 2: it found what it fails on by default (an error; judged below with the warnings); 1: lintian
+# itself failed.
+[ $rc = 0 ] || [ $rc = 2 ] || { cat "$work/lintian.err" >&2; fail_deb "lintian itself failed (exit $rc)"; }
 printf '%s\n' "$lintian_out" >"$work/lintian.txt"
 unaccepted="$(printf '%s\n' "$lintian_out" | awk -v ok="${LINTIAN_ACCEPTED[*]-}" '
   BEGIN { n = split(ok, a, " "); for (i = 1; i <= n; i++) accepted[a[i]] = 1 }
