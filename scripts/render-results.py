@@ -228,6 +228,31 @@ def values(name, case, column, keep=lambda v: True):
     return [v for v in (number(r[column]) for r in case_runs(name, case)) if keep(v)]
 
 
+def md_rows(name):
+    """The rows of a Markdown table in data/ (the first table of the file), as dicts by header."""
+    lines = [l for l in open(data_path(name), encoding="utf-8").read().splitlines() if l.startswith("|")]
+    if len(lines) < 3:
+        raise RenderError(f"docs/results/data/{name}: no Markdown table")
+    cells = lambda l: [c.strip() for c in l.strip().strip("|").split("|")]
+    head = cells(lines[0])
+    return [dict(zip(head, cells(l))) for l in lines[2:]]
+
+
+def md_cell(name, match, column):
+    """The cell `column` of the one row of a Markdown table whose cells equal `match` (a dict)."""
+    found = [r for r in md_rows(name) if all(r.get(k) == v for k, v in match.items())]
+    if len(found) != 1 or column not in found[0]:
+        raise RenderError(f"docs/results/data/{name}: {'no' if not found else 'not one'} row {match} with '{column}'")
+    return found[0][column]
+
+
+def runaway(depth, noise, error, column):
+    """A cell of the runaway study's table (glider_runaway_table.md): depth reference, range std
+    and initial error as the table spells them."""
+    return md_cell("glider_runaway_table.md", {"depth reference": depth, "range std (m)": noise,
+                                                "initial estimation error (m)": error}, column)
+
+
 def holds(name, claim):
     """On how many seeds a claim holds in a claims CSV (one row a seed, 1 where it holds)."""
     return sum(1 for r in rows(name) if r[claim] == "1")
@@ -245,7 +270,8 @@ def run_info():
 HELPERS = {"rows": rows, "row": row, "value": value, "pm": pm, "fmt": fmt, "number": number,
            "table": table, "claims": claims, "pivot": pivot, "agg_table": agg_table, "rows_table": rows_table, "col": col, "colpm": colpm, "left_set": left_set,
            "total": total, "seeds_ok": seeds_ok, "math": math, "mean": mean, "case_runs": case_runs,
-           "values": values, "holds": holds}
+           "values": values, "holds": holds, "md_rows": md_rows, "md_cell": md_cell,
+           "runaway": runaway}
 
 
 def directive(text):
