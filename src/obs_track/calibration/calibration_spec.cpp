@@ -10,7 +10,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obs_track/io/diagnostics.hpp"
-#include "obs_track/io/input_file.hpp"
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/io/yaml_numbers.hpp"
@@ -379,12 +378,7 @@ CalibrationSpec spec_from_text(const std::optional<std::string>& text, const std
 
 CalibrationSpec load_calibration_spec(const std::string& path) {
   io::Diagnostics diagnostics(path);
-  auto read = io::read_input_file(path);
-  std::optional<std::string> text;
-  if (auto* problem = std::get_if<io::InputFileProblem>(&read))
-    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read the calibration file (" + problem->reason + ")");
-  else
-    text = std::move(std::get<std::string>(read));
+  const std::optional<std::string> text = io::read_input_text(path, diagnostics, "the calibration file");
   return spec_from_text(text, path, diagnostics);
 }
 

@@ -1,6 +1,9 @@
 #include "obs_track/io/diagnostics.hpp"
 
 #include <algorithm>
+#include <variant>
+
+#include "obs_track/io/input_file.hpp"
 
 namespace obs_track::io {
 namespace {
@@ -112,6 +115,15 @@ const Diagnostics::OverrideOrigin* Diagnostics::override_at(std::string_view key
 std::string Diagnostics::file_position(const YAML::Mark& mark) const {
   if (mark.is_null() || mark.line < 0 || mark.column < 0) return file_;
   return file_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::optional<std::string> read_input_text(const std::string& path, Diagnostics& diagnostics, std::string_view what) {
+  auto read = read_input_file(path);
+  if (auto* problem = std::get_if<InputFileProblem>(&read)) {
+    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read " + std::string(what) + " (" + problem->reason + ")");
+    return std::nullopt;
+  }
+  return std::move(std::get<std::string>(read));
 }
 
 }  // namespace obs_track::io

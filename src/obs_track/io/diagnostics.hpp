@@ -3,6 +3,7 @@
 // offending text came from: "FILE:LINE:COL: ..." for the file, "--set ARG: ..." for a value
 // given on the command line (its position inside the argument would mean nothing).
 
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -61,5 +62,11 @@ class Diagnostics {
   std::vector<Problem> problems_;
   std::set<std::string, std::less<>> problem_paths_;
 };
+
+// The text of an input file (io/input_file.hpp: a regular file, size-limited); nullopt after
+// reporting "cannot read <what> (reason)" to `diagnostics` when it cannot be read. `what` names the
+// file in the message: "file" for a scenario, "the sweep file", "the calibration file".
+std::optional<std::string> read_input_text(const std::string& path, Diagnostics& diagnostics,
+                                           std::string_view what = "file");
 
 }  // namespace obs_track::io

@@ -11,7 +11,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obs_track/io/diagnostics.hpp"
-#include "obs_track/io/input_file.hpp"
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/overrides.hpp"
 #include "obs_track/io/scenario_schema.hpp"
@@ -24,15 +23,6 @@ std::string join_lines(const std::vector<std::string>& lines) {
   std::string text;
   for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
   return text;
-}
-
-std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diagnostics) {
-  auto read = read_input_file(path);
-  if (auto* problem = std::get_if<InputFileProblem>(&read)) {
-    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read file (" + problem->reason + ")");
-    return std::nullopt;
-  }
-  return std::move(std::get<std::string>(read));
 }
 
 // The file's one document, which must be a map; nullopt after reporting otherwise.
@@ -97,7 +87,7 @@ ScenarioError::ScenarioError(std::vector<std::string> errors)
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, LimitPolicy limits) {
   Diagnostics diagnostics(path);
-  const Source text = read_text_file(path, diagnostics);
+  const Source text = read_input_text(path, diagnostics);
   Scenario scenario = read(path, text, overrides, limits, diagnostics);
   if (!diagnostics.empty()) throw ScenarioError(diagnostics.messages());
   return scenario;
@@ -106,7 +96,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 std::vector<std::string> validate_scenario(const std::string& path, const std::vector<std::string>& overrides,
                                            LimitPolicy limits) {
   Diagnostics diagnostics(path);
-  const Source text = read_text_file(path, diagnostics);
+  const Source text = read_input_text(path, diagnostics);
   read(path, text, overrides, limits, diagnostics);
   return diagnostics.messages();
 }

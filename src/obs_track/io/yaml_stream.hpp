@@ -2,8 +2,8 @@
 // The outline of a YAML stream: how many documents, where the second one's root is, and whether
 // yaml-cpp's parser got stuck. Needed because YAML::LoadAll in yaml-cpp 0.7 (Debian 12) loops
 // forever, allocating gigabytes, on a stream its parser cannot advance through: a ',' where a
-// document's content should start (found by our fuzzer; yaml-cpp issue 1040, fixed upstream in
-// pull request 1319, not in 0.7). This walks the stream with the parser itself and stops when a
+// document's content should start (found by our fuzzer; a known parser bug of yaml-cpp, fixed in
+// its later releases, not in 0.7). This walks the stream with the parser itself and stops when a
 // document starts where the previous one did.
 
 #include <string>

@@ -42,7 +42,6 @@ double determinant(const RelativeKinematics& k) {
   return k.position.x() * k.velocity.y() - k.position.y() * k.velocity.x();
 }
 
-// The horizontal relative position the controllers are fed (scenario key `feedback`).
 // The controllers' state: under state feedback the true relative position and the measured rest
 // (the vehicle's layout); under output feedback the estimator's (Estimator::controller_state).
 Eigen::VectorXd controller_state(FeedbackKind kind, const Vehicle& vehicle, const Eigen::Vector2d& truth,

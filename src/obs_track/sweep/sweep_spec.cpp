@@ -12,7 +12,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "obs_track/io/diagnostics.hpp"
-#include "obs_track/io/input_file.hpp"
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 
@@ -272,12 +271,7 @@ std::optional<std::vector<std::uint64_t>> parse_seeds(const std::string& text) {
 
 SweepSpec load_sweep_spec(const std::string& path) {
   io::Diagnostics diagnostics(path);
-  auto read = io::read_input_file(path);
-  std::optional<std::string> text;
-  if (auto* problem = std::get_if<io::InputFileProblem>(&read))
-    diagnostics.report_in_file(YAML::Mark::null_mark(), "cannot read the sweep file (" + problem->reason + ")");
-  else
-    text = std::move(std::get<std::string>(read));
+  const std::optional<std::string> text = io::read_input_text(path, diagnostics, "the sweep file");
   return spec_from_text(text, path, diagnostics);
 }
 
