@@ -9,7 +9,7 @@ schema_version: 1             # format of this file; must be 1 (1)
 name: "glider"                # free text naming the run in the outputs; default: the file's stem (text)
 
 vehicle:                      # the vehicle model and its parameters
-  type: glider                # vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md), auv (a 3D kinematic AUV, docs/model/auv.md) or rov (a holonomic ROV of the BlueROV2 class, docs/model/rov.md); the defaults of every other section depend on it (one of unicycle, glider, auv, rov)
+  type: glider                # vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md), auv (a 3D kinematic AUV, docs/model/auv.md), rov (a holonomic ROV of the BlueROV2 class, docs/model/rov.md) or speed_unicycle (kinematic, commanded in speed and turn rate; states x, y, psi, v); the defaults of every other section depend on it (one of unicycle, glider, auv, rov, speed_unicycle)
   g: 9.8                      # m/s^2, gravitational acceleration ((0, 100])
   rho: 1000.0                 # kg/m^3, water density; fresh water ((0, 100000])
   mass: [3.88, 9.9, 5.32]     # kg, [m1, m2, m3]: rigid plus added mass along the body axes (each (0, 10000])
@@ -45,7 +45,7 @@ vehicle:                      # the vehicle model and its parameters
     gain: 9.0                 # 1/s, servo gain of all three, a' = sat_{+-rate}(gain (c - a)); 9 is the tail servo's ((0, 10000])
 
 target:                       # the target's path
-  type: figure8               # target path (docs/model/targets.md; figure8 is the paper's) (one of figure8, circle, line, waypoints, recorded, lissajous)
+  type: figure8               # target path (docs/model/targets.md; figure8 is the paper's) (one of figure8, circle, line, waypoints, recorded, lissajous, meander)
   amplitude_x: 4.0            # m, ax ([0, 100000])
   amplitude_y: 2.0            # m, ay ([0, 100000])
   period: 250.0               # s, time of one figure-8, w = 2 pi / period ((0, 1e+07])
@@ -68,8 +68,19 @@ noise:                        # zero-mean Gaussian measurement noise, one measur
   velocity_std: 0.005         # m/s, std of each body velocity v1, v2, v3 ([0, 100])
   rate_std: 0.005             # rad/s, std of each body rate omega1, omega2, omega3 ([0, 100])
 
+ranging:                      # when the range reaches the estimator: an acoustic modem's schedule (every sample by default)
+  period: 0.0                 # s, time between ranges (a whole number of simulation.dt); 0: a range at every sample ([0, 10000])
+  first_ping: 0.0             # s, the time of the first range (a whole number of simulation.dt, before simulation.duration) ([0, 1e+07])
+
 estimation:                   # what the run estimates, and with which estimator
-  estimator: ekf              # the estimator, one of the vehicle's: ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov) (one of ekf)
+  unknown: tracker            # the side of the problem that is unknown: tracker (the paper's: the target's position is communicated, the tracker's relative position estimated) or target (the tracker knows its own position; the target's position and velocity are estimated from range; docs/model/target-localization.md) (one of tracker, target)
+  estimator: ekf              # the estimator, one of the vehicle's or, for estimation.unknown: target, one of the target's (every vehicle has those; default: the first of the side): ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov, speed_unicycle) or target_cv (an EKF on the target's position and velocity, constant-velocity model, from the range and the tracker's known position (its settings: estimation.target_cv); the target; every vehicle) (one of ekf, target_cv)
+  target_cv:                  # the target's constant-velocity EKF (estimation.estimator: target_cv)
+    initial_position: [0.0, 0.0] # m, [q_x, q_y]: the target's estimated position at t = 0 (absolute) (each [-1e+06, 1e+06])
+    initial_velocity: [0.0, 0.0] # m/s, [v_x, v_y]: the target's estimated velocity at t = 0 (each [-100, 100])
+    initial_variance: [250.0, 150.0, 0.5, 0.5] # m^2, m^2/s^2, the diagonal of P(0) over [q_x, q_y, v_x, v_y] (each (0, 1e+12])
+    process_variance_rate: [0.01, 0.01, 0.001, 0.001] # m^2/s, m^2/s^3, the diagonal of Q per second over [q_x, q_y, v_x, v_y]; each step adds dt times it (each [0, 1e+06])
+    range_variance: 10.0      # m^2, R, the range variance the filter assumes (the setup's 10, above the true noise on purpose) ((0, 1e+08])
 
 ekf:                          # the vehicle's EKF
   process_std: 0.003          # m, per step, each axis: Q = std^2 I ([0, 10000])
@@ -77,7 +88,7 @@ ekf:                          # the vehicle's EKF
   range_std: 0.2              # m, R = std^2; if left out, noise.range_std ((0, 10000])
 
 controller:                   # the nominal tracking controller
-  nominal: backstepping       # nominal tracking controller, one of the vehicle's: one_step_mpc (min ||tau_e(t + dt)||^2 over the input box, one sample ahead; unicycle, auv, rov), backstepping (the glider's backstepping tracking law (docs/model/glider.md); glider) or observability_mpc (the paper's Eq. 23: tracking and observability over N samples; unicycle, glider) (one of one_step_mpc, backstepping, observability_mpc)
+  nominal: backstepping       # nominal tracking controller, one of the vehicle's: one_step_mpc (min ||tau_e(t + dt)||^2 over the input box, one sample ahead; unicycle, auv, rov), backstepping (the glider's backstepping tracking law (docs/model/glider.md); glider), observability_mpc (the paper's Eq. 23: tracking and observability over N samples; unicycle, glider) or pursuit_circle (pursuit on a circle about the (estimated) target, the target-localization setup's law (docs/model/target-localization.md); speed_unicycle) (one of one_step_mpc, backstepping, observability_mpc, pursuit_circle)
   backstepping:               # docs/model/glider.md, "Backstepping" (our reconstruction)
     k_o: 1.0                  # 1/m, along-track gain in the modified pitch reference theta_d + sgn(theta_d) c tanh(k_o e_a) ((0, 1000])
     c: 0.3490658503988659     # rad, amplitude of that modification; pi/9 = 20 deg; 0 turns it off ([0, 1.5708])
@@ -183,3 +194,4 @@ integrator:                   # CVODE, integrating the plant over each sample in
 scores:                       # scores of the recorded run, computed after it; they change nothing in the run
   gramian_window: 10          # samples, samples in the empirical Gramian's sliding window (10 = 2 s at 5 Hz); samples x min(window, samples) at most 2e8 unless --force: the score sums the window at every sample (integer >= 2)
   gramian_perturbation: 0.01  # m, the +- perturbation of the window's initial horizontal position, epsilon ([1e-09, 10000])
+  settle_time: 200.0          # s, the after-convergence window t >= settle_time of target_err_mean_m and pursuit_err_mean_m (the target-localization setup's 200 s) ([0, 1e+07])

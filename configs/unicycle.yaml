@@ -9,13 +9,13 @@ schema_version: 1             # format of this file; must be 1 (1)
 name: "unicycle"              # free text naming the run in the outputs; default: the file's stem (text)
 
 vehicle:                      # the vehicle model and its parameters
-  type: unicycle              # vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md), auv (a 3D kinematic AUV, docs/model/auv.md) or rov (a holonomic ROV of the BlueROV2 class, docs/model/rov.md); the defaults of every other section depend on it (one of unicycle, glider, auv, rov)
+  type: unicycle              # vehicle model: unicycle (kinematic, states x, y, psi, v), glider (the gliding robotic fish, a 3D rigid body, docs/model/glider.md), auv (a 3D kinematic AUV, docs/model/auv.md), rov (a holonomic ROV of the BlueROV2 class, docs/model/rov.md) or speed_unicycle (kinematic, commanded in speed and turn rate; states x, y, psi, v); the defaults of every other section depend on it (one of unicycle, glider, auv, rov, speed_unicycle)
   speed_max: 0.3              # m/s, bound on |v|; reversing is allowed ((0, 100])
   turn_rate_max: 0.7853981633974483 # rad/s, bound on |u2| = |dpsi/dt|; pi/4 ((0, 100])
   accel_max: 0.3              # m/s^2, bound on |u1| = |dv/dt| ((0, 1000])
 
 target:                       # the target's path
-  type: figure8               # target path (docs/model/targets.md; figure8 is the paper's) (one of figure8, circle, line, waypoints, recorded, lissajous)
+  type: figure8               # target path (docs/model/targets.md; figure8 is the paper's) (one of figure8, circle, line, waypoints, recorded, lissajous, meander)
   amplitude_x: 7.0            # m, ax ([0, 100000])
   amplitude_y: 3.0            # m, ay ([0, 100000])
   period: 250.0               # s, time of one figure-8, w = 2 pi / period ((0, 1e+07])
@@ -34,8 +34,19 @@ noise:                        # zero-mean Gaussian measurement noise, one measur
   heading_std: 0.02           # rad, std of the heading psi ([0, 10])
   speed_std: 0.01             # m/s, std of the speed v ([0, 100])
 
+ranging:                      # when the range reaches the estimator: an acoustic modem's schedule (every sample by default)
+  period: 0.0                 # s, time between ranges (a whole number of simulation.dt); 0: a range at every sample ([0, 10000])
+  first_ping: 0.0             # s, the time of the first range (a whole number of simulation.dt, before simulation.duration) ([0, 1e+07])
+
 estimation:                   # what the run estimates, and with which estimator
-  estimator: ekf              # the estimator, one of the vehicle's: ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov) (one of ekf)
+  unknown: tracker            # the side of the problem that is unknown: tracker (the paper's: the target's position is communicated, the tracker's relative position estimated) or target (the tracker knows its own position; the target's position and velocity are estimated from range; docs/model/target-localization.md) (one of tracker, target)
+  estimator: ekf              # the estimator, one of the vehicle's or, for estimation.unknown: target, one of the target's (every vehicle has those; default: the first of the side): ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov, speed_unicycle) or target_cv (an EKF on the target's position and velocity, constant-velocity model, from the range and the tracker's known position (its settings: estimation.target_cv); the target; every vehicle) (one of ekf, target_cv)
+  target_cv:                  # the target's constant-velocity EKF (estimation.estimator: target_cv)
+    initial_position: [0.0, 0.0] # m, [q_x, q_y]: the target's estimated position at t = 0 (absolute) (each [-1e+06, 1e+06])
+    initial_velocity: [0.0, 0.0] # m/s, [v_x, v_y]: the target's estimated velocity at t = 0 (each [-100, 100])
+    initial_variance: [250.0, 150.0, 0.5, 0.5] # m^2, m^2/s^2, the diagonal of P(0) over [q_x, q_y, v_x, v_y] (each (0, 1e+12])
+    process_variance_rate: [0.01, 0.01, 0.001, 0.001] # m^2/s, m^2/s^3, the diagonal of Q per second over [q_x, q_y, v_x, v_y]; each step adds dt times it (each [0, 1e+06])
+    range_variance: 10.0      # m^2, R, the range variance the filter assumes (the setup's 10, above the true noise on purpose) ((0, 1e+08])
 
 ekf:                          # the vehicle's EKF
   process_std: [0.003, 0.003, 0.01, 0.005] # [m, m, rad, m/s], per step: Q = diag(std^2) (each [0, 10000])
@@ -43,7 +54,7 @@ ekf:                          # the vehicle's EKF
   measurement_std: [0.2, 0.02, 0.01] # [m, rad, m/s], R = diag(std^2); if left out, [noise.range_std, noise.heading_std, noise.speed_std] (each (0, 10000])
 
 controller:                   # the nominal tracking controller
-  nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (min ||tau_e(t + dt)||^2 over the input box, one sample ahead; unicycle, auv, rov), backstepping (the glider's backstepping tracking law (docs/model/glider.md); glider) or observability_mpc (the paper's Eq. 23: tracking and observability over N samples; unicycle, glider) (one of one_step_mpc, backstepping, observability_mpc)
+  nominal: one_step_mpc       # nominal tracking controller, one of the vehicle's: one_step_mpc (min ||tau_e(t + dt)||^2 over the input box, one sample ahead; unicycle, auv, rov), backstepping (the glider's backstepping tracking law (docs/model/glider.md); glider), observability_mpc (the paper's Eq. 23: tracking and observability over N samples; unicycle, glider) or pursuit_circle (pursuit on a circle about the (estimated) target, the target-localization setup's law (docs/model/target-localization.md); speed_unicycle) (one of one_step_mpc, backstepping, observability_mpc, pursuit_circle)
   one_step_mpc:               # min ||tau_e(t + dt)||^2 over the turn rate
     turn_rate_grid: 41        # points, points of the coarse grid over [-turn_rate_max, turn_rate_max] before refining (integer >= 3)
     turn_rate_tolerance: 1e-09 # rad/s, width of the golden-section bracket that ends the turn-rate search ([1e-12, 1])
@@ -136,3 +147,4 @@ integrator:                   # CVODE, integrating the plant over each sample in
 scores:                       # scores of the recorded run, computed after it; they change nothing in the run
   gramian_window: 10          # samples, samples in the empirical Gramian's sliding window (10 = 2 s at 5 Hz); samples x min(window, samples) at most 2e8 unless --force: the score sums the window at every sample (integer >= 2)
   gramian_perturbation: 0.01  # m, the +- perturbation of the window's initial horizontal position, epsilon ([1e-09, 10000])
+  settle_time: 200.0          # s, the after-convergence window t >= settle_time of target_err_mean_m and pursuit_err_mean_m (the target-localization setup's 200 s) ([0, 1e+07])

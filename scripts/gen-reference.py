@@ -49,6 +49,25 @@ def short_run(binary, scenario, workdir, name, extra=()):
     return out
 
 
+def refused_barriers(binary, vehicle, kinds):
+    """The barriers a vehicle refuses (a capability it lacks, or one commanded in velocity): the
+    'filter.barriers.NAME.enabled: ... expected false' lines of a run that enables them all."""
+    with tempfile.TemporaryDirectory() as d:
+        config = os.path.join(d, "s.yaml")
+        with open(config, "w", encoding="utf-8") as f:
+            f.write(f"schema_version: 1\nvehicle:\n  type: {vehicle}\n")
+        extra = ["--set", "filter.type=cbf"]
+        for k in kinds:
+            extra += ["--set", f"filter.barriers.{k}.enabled=true"]
+        r = run([binary, "run", config, "-o", os.path.join(d, "out"), "--set", "simulation.duration=1", *extra])
+        if r.returncode == 0:
+            return []
+        refused = [k for k in kinds if f"filter.barriers.{k}.enabled: " in r.stderr and "expected false" in r.stderr]
+        if not refused:
+            fail(f"obs_track run with every barrier on {vehicle} failed: {r.stderr.strip()}")
+        return refused
+
+
 def header_of(path):
     with open(path, encoding="utf-8") as f:
         return f.readline().strip().split(",")
@@ -193,12 +212,17 @@ def output_columns_page(binary, workdir):
     kinds = barrier_kinds(rows)
     vehicles = list(dict.fromkeys(r["vehicle"] for r in rows))
     runs = {}
+    taken_by = {}
     for v in vehicles:
-        # Every registered barrier at once.
-        extra = ["--set", "filter.type=cbf"]
-        for k in kinds:
-            if any(r["vehicle"] == v and r["key"] == f"filter.barriers.{k}.enabled" for r in rows):
-                extra += ["--set", f"filter.barriers.{k}.enabled=true"]
+        # Every registered barrier at once, of those the vehicle takes.
+        refused = refused_barriers(binary, v, kinds)
+        taken = [k for k in kinds if k not in refused
+                 and any(r["vehicle"] == v and r["key"] == f"filter.barriers.{k}.enabled" for r in rows)]
+        taken_by[v] = taken
+        extra = ["--set", "filter.type=cbf"] if taken else []
+        extra += ["--set", "filter.barriers.det_op.enabled=false"] if taken and "det_op" not in taken else []
+        for k in taken:
+            extra += ["--set", f"filter.barriers.{k}.enabled=true"]
         for key in OPTIONAL_COLUMN_KEYS:
             if any(r["vehicle"] == v and r["key"] == key for r in rows):
                 extra += ["--set", f"{key}=true"]
@@ -219,7 +243,7 @@ def output_columns_page(binary, workdir):
         for v in [only] if only else vehicles:
             if v not in vehicles:
                 fail(f"docs/reference/src/columns.txt names vehicle '{v}', which obs_track does not register")
-            for n in expand(name, kinds):
+            for n in expand(name, taken_by[v] if base == "timeseries" else kinds):
                 described[(base, v, n)] = True
     problems = []
     for (base, v), cols in written.items():
@@ -303,12 +327,15 @@ def parts_page(binary):
     out += ["\n## Per vehicle\n\n",
             "The nominal controllers a vehicle drives (a scenario naming another is a located error) are the\n"
             "controller sections it declares; every barrier is written once against the vehicle's relative\n"
-            "motion, so every vehicle has every barrier, and every target path.\n\n",
+            "motion, so every vehicle has every barrier whose needs it meets (a vehicle commanded in velocity\n"
+            "has none: they are written for inputs that reach its motion through its acceleration), and\n"
+            "every target path.\n\n",
             "| vehicle | nominal controllers | barriers | target paths |\n|---|---|---|---|\n"]
     for v in vehicles:
         drives = [n for n in nominal if n in sections(v, "controller.")]
-        barriers = sections(v, "filter.barriers.")
-        out.append(f"| `{v}` | " + ", ".join(f"`{n}`" for n in drives) + " | " + ", ".join(f"`{n}`" for n in barriers)
+        refused = refused_barriers(binary, v, sections(v, "filter.barriers."))
+        barriers = [n for n in sections(v, "filter.barriers.") if n not in refused]
+        out.append(f"| `{v}` | " + ", ".join(f"`{n}`" for n in drives) + " | " + (", ".join(f"`{n}`" for n in barriers) or "none")
                    + " | " + ", ".join(f"`{n}`" for n in registered["target.type"]) + " |\n")
     return "".join(out)
 

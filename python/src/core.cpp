@@ -111,6 +111,10 @@ class ArraySink final : public SampleSink {
       real(b.slack);
       integer(b.active ? 1 : 0);
     }
+    integer(s.range_fresh ? 1 : 0);
+    real(s.nis);
+    integer(s.nis_dof);
+    for (double v : {s.nees_position, s.nees, s.target_err, s.pursuit_err}) real(v);
     if (next_ != columns_.size())
       throw OutOfDate("obs_track._core: a timeseries row has " + std::to_string(next_) + " fields for " +
                              std::to_string(columns_.size()) + " columns: python/src/core.cpp is out of date with "

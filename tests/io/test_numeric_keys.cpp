@@ -208,7 +208,7 @@ TEST_CASE("every numeric key at and past the ends of its range, and the special 
     cases_to_try.push_back({stopping, file_text(stopping), "filter.barriers.stopping_distance."});
   // table1 with each other target path (the scenario has no target section of its own).
   REQUIRE(unicycle.find("\ntarget:") == std::string::npos);
-  for (const std::string target : {"circle", "line", "waypoints", "lissajous", "recorded"}) {
+  for (const std::string target : {"circle", "line", "waypoints", "lissajous", "meander", "recorded"}) {
     const std::string section = "\ntarget:\n  type: " + target + (target == "recorded" ? "\n  file: '" + track + "'" : "") + "\n";
     cases_to_try.push_back({"table1 with target " + target, unicycle + section, "target."});
   }

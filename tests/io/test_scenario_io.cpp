@@ -398,7 +398,7 @@ TEST_CASE("the scores section takes gramian_window and gramian_perturbation only
   }
   {
     const auto [path, message] = one_problem(dir, "schema_version: 1\nscores:\n  epsilon: 0.1\n");
-    CHECK(message == path + ":3:3: unknown key 'scores.epsilon' (valid here: gramian_window, gramian_perturbation)");
+    CHECK(message == path + ":3:3: unknown key 'scores.epsilon' (valid here: gramian_window, gramian_perturbation, settle_time)");
   }
   {
     const auto [path, message] = one_problem(dir, "schema_version: 1\nscore:\n  gramian_window: 20\n");
@@ -716,13 +716,13 @@ TEST_CASE("a key of the other vehicle is unknown, and the message says whose it 
   };
   const std::vector<Case> cases = {
       {"vehicle: {type: glider}\nnoise:\n  heading_std: 0.02\n",
-       "4:3: unknown key 'noise.heading_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov; "
+       "4:3: unknown key 'noise.heading_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov, vehicle.type speed_unicycle; "
        "valid here: seed, range_std, depth_std, attitude_std, velocity_std, rate_std)"},
       {"vehicle: {type: glider}\ninitial:\n  speed: 0.1\n",
-       "4:3: unknown key 'initial.speed' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov; "
+       "4:3: unknown key 'initial.speed' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov, vehicle.type speed_unicycle; "
        "valid here: relative_position, heading, depth, trim_m0, trim_rp1, estimate_offset)"},
       {"vehicle: {type: glider}\nekf:\n  measurement_std: [0.2, 0.02, 0.01]\n",
-       "4:3: unknown key 'ekf.measurement_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov; "
+       "4:3: unknown key 'ekf.measurement_std' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov, vehicle.type speed_unicycle; "
        "valid here: process_std, initial_std, range_std)"},
       {"vehicle: {type: glider}\ncontroller:\n  one_step_mpc: {turn_rate_grid: 3}\n",
        "4:3: unknown key 'controller.one_step_mpc' for vehicle.type glider (it is for vehicle.type unicycle, vehicle.type auv, vehicle.type rov; "
@@ -764,17 +764,17 @@ TEST_CASE("the nominal controller must be one of the vehicle's", "[io]") {
     const auto [path, message] =
         one_problem(dir, "schema_version: 1\nvehicle: {type: glider}\ncontroller: {nominal: backsteping}\n");
     CHECK(message == path + ":3:23: controller.nominal: expected one of 'one_step_mpc', 'backstepping', "
-                            "'observability_mpc', got 'backsteping' (did you mean 'backstepping'?)");
+                            "'observability_mpc', 'pursuit_circle', got 'backsteping' (did you mean 'backstepping'?)");
   }
 }
 
 TEST_CASE("the estimator is a registered one, ekf by default, and written in the resolved YAML", "[io]") {
   TempDir dir;
   const auto [path, message] = one_problem(dir, "schema_version: 1\nestimation:\n  estimator: ukf\n");
-  CHECK(message == path + ":3:14: estimation.estimator: expected 'ekf', got 'ukf' (did you mean 'ekf'?)");
+  CHECK(message == path + ":3:14: estimation.estimator: expected one of 'ekf', 'target_cv', got 'ukf' (did you mean 'ekf'?)");
   const Scenario s = load_scenario(dir.write("minimal.yaml", "schema_version: 1\n"));
   CHECK(s.estimator == obs_track::EstimatorKind::ekf);
-  CHECK(scenario_to_yaml(s).find("estimation:\n  estimator: ekf\n") != std::string::npos);
+  CHECK(scenario_to_yaml(s).find("estimation:\n  unknown: tracker\n  estimator: ekf\n") != std::string::npos);
 }
 
 TEST_CASE("the unicycle takes both MPC sections whichever nominal controller it uses", "[io]") {

@@ -34,7 +34,8 @@ TEST_CASE("every barrier enabled, hard and soft, on every vehicle: finite result
             // A located refusal: the file or key and what is expected.
             const std::string what = e.what();
             INFO(what);
-            CHECK(what.find("every_barrier.yaml") != std::string::npos);
+            // The key as the file gives it, or the --set that gave it.
+            CHECK((what.find("every_barrier.yaml") != std::string::npos || what.find("--set filter.barriers.") == 0));
             CHECK(what.find("filter.barriers.") != std::string::npos);
             continue;
           }

@@ -20,6 +20,7 @@
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/targets/target_paths.hpp"
+#include "obs_track/vehicles/vehicle_registry.hpp"
 
 namespace {
 
@@ -90,6 +91,11 @@ std::vector<std::pair<std::string, std::unique_ptr<TargetPath>>> every_path(cons
   LissajousParams lissajous;
   lissajous.phase = 0.4;
   out.emplace_back("lissajous 3:2", std::make_unique<Lissajous>(lissajous));
+  MeanderParams meander;
+  meander.amplitude = {20.0, 4.0};
+  meander.angular_rate = 0.05;
+  meander.phase = {3.0, 0.5};
+  out.emplace_back("meander", std::make_unique<Meander>(meander));
   return out;
 }
 
@@ -284,14 +290,18 @@ TEST_CASE("every target path loads, writes back to itself and runs in the closed
       "type: waypoints\n  points: [[0, 0], [6, 0], [6, 3]]\n  loop: false\n  speed: 0.05",
       "type: recorded\n  file: track.csv",
       "type: lissajous\n  frequency_x: 3\n  frequency_y: 4\n  period: 900",
+      "type: meander\n  amplitude: [3, 1]\n  angular_rate: 0.05\n  drift: [0.02, 0.01]",
   };
   for (const VehicleKind kind : kVehicleKinds) {
     const std::string vehicle = to_string(kind);
+    // A vehicle commanded in velocity has no barrier (control/barriers/barrier_part.hpp).
+    const std::string filter =
+        visit_vehicle(kind, []<class Part>(Part) { return Part::capabilities.acceleration_input; }) ? "cbf" : "none";
     for (const std::string& target : targets) {
       INFO(vehicle << ", " << target);
       const std::string path =
           dir.write("s.yaml", "schema_version: 1\nvehicle:\n  type: " + vehicle + "\ntarget:\n  " + target +
-                                  "\nfilter:\n  type: cbf\nfeedback: output\nsimulation:\n  duration: 20\n");
+                                  "\nfilter:\n  type: " + filter + "\nfeedback: output\nsimulation:\n  duration: 20\n");
       const Scenario sc = obs_track::io::load_scenario(path);
       const std::string yaml = obs_track::io::scenario_to_yaml(sc);
       // The resolved scenario, written elsewhere, loads to the same YAML (the track's path absolute).

@@ -94,7 +94,9 @@ std::optional<Eigen::VectorXd> moved(const Vehicle& vehicle, const Sample& s, do
   plant->hold(s.u);
   Eigen::VectorXd x = s.x;
   plant->begin_segment(s.t, x.data());
-  if (x != s.x) return std::nullopt;  // the segment starts in another mode
+  // The segment starts in another mode (a plant with events); a plant without events may set its
+  // state to the held input there (the speed a speed-commanded vehicle holds).
+  if (x != s.x && plant->event_count() > 0) return std::nullopt;
   const int events = plant->event_count();
   Eigen::VectorXd g0(events), g1(events);
   plant->events(s.t, x.data(), g0.data());
@@ -148,9 +150,12 @@ TEST_CASE("vehicle contract: every registered vehicle's declared part matches th
         CHECK(c.braking_deceleration == vehicle.braking_deceleration(s.feedback).has_value());
         CHECK(c.backup_model == (vehicle.backup_model(s.feedback, BackupLaw::brake) != nullptr));
         CHECK(c.covariance_model == (parts.estimator->covariance_model(sc.simulation.dt) != nullptr));
+        const MotionGain& vg = vehicle.relative_motion(s.feedback).velocity_gain;
+        CHECK(c.acceleration_input == (vg.size() == 0 || vg.topRows(2).isZero(0.0)));
         if (!c.braking_deceleration) WARN("skipped: vehicle " << to_string(kind) << " has no braking deceleration");
         if (!c.backup_model) WARN("skipped: vehicle " << to_string(kind) << " has no backup model");
         if (!c.covariance_model) WARN("skipped: vehicle " << to_string(kind) << " has no estimator covariance model");
+        if (!c.acceleration_input) WARN("skipped: vehicle " << to_string(kind) << " is commanded in velocity (no det_op, inverse_condition)");
       });
     }
   }
@@ -181,7 +186,12 @@ TEST_CASE("vehicle contract: every registered vehicle's layouts and relative kin
       REQUIRE(motion.inputs() == box.lower.size());
       const double scale = 1.0 + rel.position.norm();
       CHECK((motion.position.head<2>() - rel.position).norm() <= 1e-12 * scale);
-      CHECK((motion.velocity_at(s.u).head<2>() - rel.velocity).norm() <= 1e-12 * (1.0 + rel.velocity.norm()));
+      // A vehicle commanded in velocity moves at the input it holds: relative() reports the
+      // velocity of the last sample's input, relative_motion() the next one's (s.u), so they
+      // agree in position only; its v_r(u) is checked against the plant below.
+      const bool acceleration_input = visit_vehicle(kind, []<class Part>(Part) { return Part::capabilities.acceleration_input; });
+      if (acceleration_input)
+        CHECK((motion.velocity_at(s.u).head<2>() - rel.velocity).norm() <= 1e-12 * (1.0 + rel.velocity.norm()));
 
       const double score = vehicle.full_observability_inverse_condition(s.x, s.target, s.u);
       CHECK(score >= 0.0);

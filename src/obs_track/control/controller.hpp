@@ -37,6 +37,9 @@ class NominalController {
   virtual Eigen::VectorXd command(const Feedback& feedback, const InputBox& box) = 0;
   // The solve behind the last command.
   virtual SolverReport last_solve() const { return {}; }
+  // How far the vehicle is from what the last command aimed at, judged on the true relative
+  // state `truth` (a pursuit law's path error); NaN for a controller without such a reference.
+  virtual double tracking_error(const Feedback& /*truth*/) const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 // What the filter did at a sample; the status is recorded in every timeseries row.

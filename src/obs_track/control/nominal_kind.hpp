@@ -20,7 +20,10 @@
 #define OBS_TRACK_NOMINALS(X)                                                                            \
   X(one_step_mpc, OneStepMpcParams, "min ||tau_e(t + dt)||^2 over the input box, one sample ahead")      \
   X(backstepping, NoNominalParams, "the glider's backstepping tracking law (docs/model/glider.md)")      \
-  X(observability_mpc, ObservabilityMpcParams, "the paper's Eq. 23: tracking and observability over N samples")
+  X(observability_mpc, ObservabilityMpcParams, "the paper's Eq. 23: tracking and observability over N samples") \
+  X(pursuit_circle, PursuitCircleParams,                                                                 \
+    "pursuit on a circle about the (estimated) target, the target-localization setup's law "             \
+    "(docs/model/target-localization.md)")
 
 namespace obs_track {
 

@@ -9,17 +9,34 @@
 #include "obs_track/targets/target_path.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace obs_track {
 
+// What a sample delivers to an estimator beside its measurement vector.
+struct MeasurementContext {
+  // Whether the range channel carries a new reading (the ranging schedule, sim/ranging.hpp):
+  // without one the update leaves the range row out (estimation/kalman.hpp, measurement_update).
+  bool range_fresh = true;
+  // The tracker's own horizontal position and velocity, and its depth minus the target's: what
+  // an estimator of the target (estimation.unknown: target) takes as known, as a tracker with a
+  // surface fix or a good navigation filter knows them. Unused by the trackers' own EKFs.
+  Eigen::Vector2d own_position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d own_velocity = Eigen::Vector2d::Zero();
+  double depth_difference = 0.0;
+};
+
 class Estimator {
  public:
   virtual ~Estimator() = default;
   // Measurement update at a sample with the (noisy) measurement vector.
-  virtual void update(const Eigen::VectorXd& measurement) = 0;
+  virtual void update(const Eigen::VectorXd& measurement, const MeasurementContext& context) = 0;
+  // The same with every channel fresh (tests and the trackers' own EKFs of the paper's setting).
+  void update(const Eigen::VectorXd& measurement) { update(measurement, MeasurementContext{}); }
   // Prediction over one sample with the applied input, target motion known.
   virtual void predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
                        const TargetState& next) = 0;
@@ -43,6 +60,19 @@ class Estimator {
   // How its covariance evolves between samples at sample time dt, for the `covariance`
   // barrier (covariance_model.hpp); none by default (the barrier then refuses to be built).
   virtual std::shared_ptr<const CovarianceModel> covariance_model(double /*dt*/) const { return nullptr; }
+
+  // The target the controllers see under output feedback: the communicated one (the paper's
+  // problem, by default), or an estimator of the target's own estimate of it.
+  virtual TargetState controller_target(const TargetState& communicated) const { return communicated; }
+  // The last update's normalised innovation squared and its degrees of freedom (0: no update).
+  virtual UpdateReport last_update() const { return {}; }
+  // The estimate minus the truth of the estimator's whole state, where the estimator can name
+  // its true value from the plant's state and the target (an estimator of the target: its
+  // position and velocity); none otherwise. NEES and the target-localization error read it.
+  virtual std::optional<Eigen::VectorXd> state_error(const Vehicle& /*vehicle*/, const Eigen::VectorXd& /*x*/,
+                                                     const TargetState& /*target*/) const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace obs_track

@@ -12,28 +12,45 @@
 
 #include "obs_track/scenario/part_slots.hpp"
 
-// X(name, Params, meaning): `name` is the value of estimation.estimator.
-#define OBS_TRACK_ESTIMATORS(X) \
-  X(ekf, NoEstimatorParams,     \
+// X(name, Params, unknown, meaning): `name` is the value of estimation.estimator, `unknown` the
+// side of the problem it estimates (estimation.unknown: the tracker's position relative to a
+// communicated target, or the target's state from a tracker that knows its own).
+#define OBS_TRACK_ESTIMATORS(X)                                                                               \
+  X(ekf, NoEstimatorParams, tracker,                                                                          \
     "the vehicle's extended Kalman filter on its state relative to the target, from the range and its own "  \
-    "measurements (its settings: the ekf section)")
+    "measurements (its settings: the ekf section)")                                                           \
+  X(target_cv, TargetCvParams, target,                                                                        \
+    "an EKF on the target's position and velocity, constant-velocity model, from the range and the tracker's " \
+    "known position (its settings: estimation.target_cv)")
 
 namespace obs_track {
 
+// Which side of the range-only problem a run estimates (estimation.unknown).
+enum class EstimationUnknown {
+  tracker,  // the paper's: the target's position is communicated, the tracker's estimated
+  target,   // the dual: the tracker knows its position, the target's position and velocity are estimated
+};
+inline constexpr std::array kEstimationUnknowns{EstimationUnknown::tracker, EstimationUnknown::target};
+
+constexpr const char* to_string(EstimationUnknown u) {
+  return u == EstimationUnknown::tracker ? "tracker" : "target";
+}
+
 // The parameters of an estimator that has none of its own.
 struct NoEstimatorParams {};
+struct TargetCvParams;
 
-#define OBS_TRACK_ESTIMATOR_ENUMERATOR(name, Params, meaning) name,
+#define OBS_TRACK_ESTIMATOR_ENUMERATOR(name, Params, unknown, meaning) name,
 enum class EstimatorKind { OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_ENUMERATOR) };
 #undef OBS_TRACK_ESTIMATOR_ENUMERATOR
 
-#define OBS_TRACK_ESTIMATOR_KIND(name, Params, meaning) EstimatorKind::name,
+#define OBS_TRACK_ESTIMATOR_KIND(name, Params, unknown, meaning) EstimatorKind::name,
 inline constexpr std::array kEstimatorKinds{OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_KIND)};
 #undef OBS_TRACK_ESTIMATOR_KIND
 
 constexpr const char* to_string(EstimatorKind kind) {
   switch (kind) {
-#define OBS_TRACK_ESTIMATOR_NAME(name, Params, meaning) \
+#define OBS_TRACK_ESTIMATOR_NAME(name, Params, unknown, meaning) \
   case EstimatorKind::name: return #name;
     OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_NAME)
 #undef OBS_TRACK_ESTIMATOR_NAME
@@ -44,7 +61,7 @@ constexpr const char* to_string(EstimatorKind kind) {
 // What the estimator is, in the key reference.
 constexpr const char* description(EstimatorKind kind) {
   switch (kind) {
-#define OBS_TRACK_ESTIMATOR_MEANING(name, Params, meaning) \
+#define OBS_TRACK_ESTIMATOR_MEANING(name, Params, unknown, meaning) \
   case EstimatorKind::name: return meaning;
     OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_MEANING)
 #undef OBS_TRACK_ESTIMATOR_MEANING
@@ -52,11 +69,22 @@ constexpr const char* description(EstimatorKind kind) {
   return "?";
 }
 
+// The side of the problem an estimator estimates.
+constexpr EstimationUnknown unknown_of(EstimatorKind kind) {
+  switch (kind) {
+#define OBS_TRACK_ESTIMATOR_UNKNOWN(name, Params, unknown, meaning) \
+  case EstimatorKind::name: return EstimationUnknown::unknown;
+    OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_UNKNOWN)
+#undef OBS_TRACK_ESTIMATOR_UNKNOWN
+  }
+  return EstimationUnknown::tracker;
+}
+
 // The slot of the first estimator whose parameters are Params.
 template <class Params>
 constexpr std::size_t estimator_slot_of() {
   std::size_t i = 0;
-#define OBS_TRACK_ESTIMATOR_SLOT(name, P, meaning) \
+#define OBS_TRACK_ESTIMATOR_SLOT(name, P, unknown, meaning) \
   if (std::is_same_v<Params, P>) return i;         \
   ++i;
   OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_SLOT)

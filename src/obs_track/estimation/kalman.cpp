@@ -214,4 +214,27 @@ void joseph_update(Belief& b, const Eigen::VectorXd& innovation, const Eigen::Ma
   kalman_reference::joseph_update(b, innovation, H, R);
 }
 
+UpdateReport measurement_update(Belief& b, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& H,
+                                const Eigen::MatrixXd& R, bool range_fresh) {
+  const Eigen::Index first = range_fresh ? 0 : 1;
+  const Eigen::Index rows = innovation.size() - first;
+  UpdateReport report;
+  if (rows <= 0) return report;
+  if (first == 0) {
+    const Eigen::MatrixXd S = H * b.covariance * H.transpose() + R;
+    report.nis = innovation.dot(S.ldlt().solve(innovation));
+    report.dof = static_cast<int>(rows);
+    joseph_update(b, innovation, H, R);
+    return report;
+  }
+  const Eigen::VectorXd nu = innovation.tail(rows);
+  const Eigen::MatrixXd Hs = H.bottomRows(rows);
+  const Eigen::MatrixXd Rs = R.bottomRightCorner(rows, rows);
+  const Eigen::MatrixXd S = Hs * b.covariance * Hs.transpose() + Rs;
+  report.nis = nu.dot(S.ldlt().solve(nu));
+  report.dof = static_cast<int>(rows);
+  joseph_update(b, nu, Hs, Rs);
+  return report;
+}
+
 }  // namespace obs_track

@@ -35,6 +35,7 @@ std::string timeseries_header(const RunLabels& l) {
   out += ",ekf_pos_var_max,gramian_inv_cond";
   for (const auto& n : l.barrier_names)
     out += ",barrier_" + n + "_value,barrier_" + n + "_residual,barrier_" + n + "_slack,barrier_" + n + "_active";
+  out += ",range_fresh,nis,nis_dof,nees_pos,nees,target_err,pursuit_err";
   out += '\n';
   return out;
 }
@@ -77,11 +78,11 @@ void append_timeseries_row(std::string& out, const SampleRecord& s) {
   const char* filter_status = to_string(s.filter_status);
   const char* nominal_status = to_string(s.nominal_solve.status);
   const std::size_t filter_chars = std::strlen(filter_status), nominal_chars = std::strlen(nominal_status);
-  const std::size_t numbers = 1 + 6 + 8 + 2 + 3 * s.barriers.size() +
+  const std::size_t numbers = 1 + 6 + 8 + 2 + 3 * s.barriers.size() + 5 +
                               static_cast<std::size_t>(s.true_state.size() + s.derived.size() + s.estimate.size() +
                                                        s.measurement.size() + s.u_nominal.size() + s.u.size());
-  const std::size_t room = numbers * (1 + kGeneral12BufferChars) + filter_chars + nominal_chars + 2 + (1 + 24) +
-                           2 * s.barriers.size() + 1;
+  const std::size_t room = numbers * (1 + kGeneral12BufferChars) + filter_chars + nominal_chars + 2 + 2 * (1 + 24) +
+                           2 * s.barriers.size() + 2 + 1;
   const std::size_t start = out.size();
   out.resize(start + room);
   RowWriter w(format_general12(out.data() + start, s.t));  // the first field, with no comma before it
@@ -108,6 +109,10 @@ void append_timeseries_row(std::string& out, const SampleRecord& s) {
     w.number(b.slack);
     w.text(b.active ? "1" : "0", 1);
   }
+  w.text(s.range_fresh ? "1" : "0", 1);
+  w.number(s.nis);
+  w.integer(s.nis_dof);
+  for (double v : {s.nees_position, s.nees, s.target_err, s.pursuit_err}) w.number(v);
   w.byte('\n');
   out.resize(static_cast<std::size_t>(w.end() - out.data()));
 }

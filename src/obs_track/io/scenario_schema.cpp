@@ -226,8 +226,30 @@ std::string listed_names(const std::array<Kind, N>& kinds) {
   return names;
 }
 
+// The first registered estimator of a side of the problem.
+EstimatorKind first_estimator_of(EstimationUnknown unknown) {
+  for (EstimatorKind kind : kEstimatorKinds)
+    if (unknown_of(kind) == unknown) return kind;
+  return kEstimatorKinds.front();
+}
+
 template <class Part>
-void check_estimator(const CrossKeyChecks& c, const Scenario& s) {
+void check_estimator(const CrossKeyChecks& c, Scenario& s) {
+  // estimation.unknown picks the side; an estimator the file does not name is that side's first.
+  if (unknown_of(s.estimator) != s.unknown) {
+    if (!c.has("estimation", "estimator")) {
+      s.estimator = first_estimator_of(s.unknown);
+    } else if (std::optional<MapReader> estimation = c.section("estimation")) {
+      std::string names;
+      for (EstimatorKind kind : kEstimatorKinds)
+        if (unknown_of(kind) == s.unknown) names += (names.empty() ? "'" : ", '") + std::string(to_string(kind)) + "'";
+      estimation->report_expected("estimator", std::string("an estimator of the ") + to_string(s.unknown) +
+                                                   " (estimation.unknown: " + to_string(s.unknown) + "): " + names);
+      return;
+    }
+  }
+  // An estimator of the target needs of the vehicle only its range: every vehicle has it.
+  if (unknown_of(s.estimator) == EstimationUnknown::target) return;
   if (Part::estimates(s.estimator)) return;
   if (std::optional<MapReader> estimation = c.section("estimation"))
     estimation->report_expected("estimator", "an estimator of " + vehicle_setting(s.vehicle) + " (" +
@@ -264,12 +286,20 @@ void check_controller(const CrossKeyChecks& c, const Scenario& s) {
 template <class Part>
 void check_barrier_needs(const CrossKeyChecks& c, const Scenario& s) {
   if (s.filter != FilterKind::cbf) return;
-  for (BarrierKind kind : unsupported_barriers(Part::capabilities, s.cbf.barriers)) {
-    const VehicleCapability need = visit_barrier(kind, []<class Barrier>(Barrier) { return Barrier::needs; });
+  // An estimator of the target has no covariance model (the covariance barrier's need).
+  VehicleCapabilities capabilities = Part::capabilities;
+  if (unknown_of(s.estimator) == EstimationUnknown::target) capabilities.covariance_model = false;
+  for (BarrierKind kind : unsupported_barriers(capabilities, s.cbf.barriers)) {
+    const VehicleCapability need =
+        missing(capabilities, visit_barrier(kind, []<class Barrier>(Barrier) { return Barrier::needs; }));
+    // The covariance model is the estimator's: an estimator of the target has none.
+    const std::string who = need == VehicleCapability::covariance_model && Part::capabilities.covariance_model
+                                ? std::string("estimator ") + to_string(s.estimator)
+                                : std::string("vehicle ") + to_string(s.vehicle);
     const std::string section = std::string("filter.barriers.") + to_string(kind);
     c.report(section, "enabled",
-             section + ".enabled: vehicle " + to_string(s.vehicle) + " has no " + describe(need) + ", which barrier " +
-                 to_string(kind) + " needs: expected false");
+             section + ".enabled: " + who + " has no " + describe(need) + ", which barrier " + to_string(kind) +
+                 " needs: expected false");
   }
 }
 
@@ -352,6 +382,25 @@ void check_simulation(const CrossKeyChecks& c, const SimulationParams& params) {
               "samples per run: about 0.4 GB of timeseries per million samples");
 }
 
+// The ranging schedule counts samples: its period and first ping are whole numbers of dt, and the
+// first ping comes before the run ends.
+void check_ranging(const CrossKeyChecks& c, const Scenario& s) {
+  std::optional<MapReader> ranging = c.section("ranging");
+  if (!ranging) return;
+  const double dt = s.simulation.dt;
+  auto whole = [&](double v) { return std::abs(v - std::round(v / dt) * dt) <= 1e-9 * std::max(1.0, v); };
+  const RangingParams& p = s.ranging;
+  if (p.period > 0.0 && (!whole(p.period) || std::round(p.period / dt) < 1.0))
+    ranging->report_expected("period", "a whole multiple of simulation.dt = " + short_number(dt) + " (" +
+                                           short_number(p.period / dt) + " samples), or 0 for every sample");
+  if (!whole(p.first_ping))
+    ranging->report_expected("first_ping", "a whole multiple of simulation.dt = " + short_number(dt) + " (" +
+                                               short_number(p.first_ping / dt) + " samples)");
+  else if (p.first_ping > s.simulation.duration)
+    ranging->report_expected("first_ping", "a time within the run (simulation.duration = " +
+                                               short_number(s.simulation.duration) + " s)");
+}
+
 void check_integrator(const CrossKeyChecks& c, const IntegratorParams& params) {
   check_limit(c, "integrator", "max_steps", static_cast<double>(params.max_steps), limits::kMaxIntegratorStepsPerSample,
               std::to_string(params.max_steps) + " steps", "CVODE steps per sample; the cap is what stops a stalled run");
@@ -383,6 +432,7 @@ void check_scenario(MapReader& root, Scenario& scenario) {
   check_barrier_needs<Part>(c, scenario);
   check_range_bounds(c, scenario);
   check_simulation(c, scenario.simulation);
+  check_ranging(c, scenario);
   check_integrator(c, scenario.integrator);
   check_scores(c, scenario);
   check_track_covers_run(c, scenario);

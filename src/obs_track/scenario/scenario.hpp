@@ -18,6 +18,7 @@
 #include "obs_track/scenario/initial_conditions.hpp"
 #include "obs_track/sim/fault_injection_params.hpp"
 #include "obs_track/sim/integrator_params.hpp"
+#include "obs_track/sim/ranging_params.hpp"
 #include "obs_track/sim/score_params.hpp"
 #include "obs_track/sim/simulation_params.hpp"
 #include "obs_track/targets/target_kind.hpp"
@@ -49,8 +50,10 @@ struct Scenario {
 
   InitialConditions initial;  // the horizontal start every vehicle shares
   NoiseParams noise;          // the seed; each vehicle's stds are in its Spec
+  RangingParams ranging;      // when the range reaches the estimator
 
-  EstimatorKind estimator = EstimatorKind::ekf;  // estimation.estimator: one of the vehicle's
+  EstimationUnknown unknown = EstimationUnknown::tracker;  // estimation.unknown
+  EstimatorKind estimator = EstimatorKind::ekf;  // estimation.estimator: one of the vehicle's, or of the target
   EstimatorParams estimators;  // every estimator's parameters: estimators.of<Params>()
 
   NominalKind nominal = NominalKind::one_step_mpc;

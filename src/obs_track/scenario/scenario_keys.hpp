@@ -21,6 +21,7 @@
 #include <string>
 
 #include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/estimation/target_cv_params.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/targets/target_paths.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
@@ -61,13 +62,15 @@ inline const char* nominal_meaning() {
 // estimation.estimator's meaning: each estimator with the vehicles that have it (Part::estimates).
 inline const char* estimator_meaning() {
   static const std::string text = [] {
-    std::string t = "the estimator, one of the vehicle's: ";
+    std::string t = "the estimator, one of the vehicle's or, for estimation.unknown: target, one of the target's "
+                    "(every vehicle has those; default: the first of the side): ";
     for (std::size_t i = 0; i < kEstimatorKinds.size(); ++i) {
       if (i > 0) t += i + 1 == kEstimatorKinds.size() ? " or " : ", ";
       std::string has;
       for (VehicleKind v : kVehicleKinds)
         if (visit_vehicle(v, [&]<class Part>(Part) { return Part::estimates(kEstimatorKinds[i]); }))
           has += (has.empty() ? "" : ", ") + std::string(to_string(v));
+      if (unknown_of(kEstimatorKinds[i]) == EstimationUnknown::target) has = "the target; every vehicle";
       t += std::string(to_string(kEstimatorKinds[i])) + " (" + description(kEstimatorKinds[i]) + "; " + has + ")";
     }
     return t;
@@ -105,8 +108,16 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
       k.integer("seed", s.noise.seed, std::uint64_t{0}, UINT64_MAX, "-", "every random number derives from it (64-bit)");
       Part::noise_keys(k, s);
     });
+    keys.section("ranging", "when the range reaches the estimator: an acoustic modem's schedule (every sample by default)",
+                 [&](auto& k) { declare_keys(k, s.ranging); });
     keys.section("estimation", "what the run estimates, and with which estimator", [&](auto& k) {
+      k.choice("unknown", s.unknown, kEstimationUnknowns,
+               "the side of the problem that is unknown: tracker (the paper's: the target's position is communicated, "
+               "the tracker's relative position estimated) or target (the tracker knows its own position; the "
+               "target's position and velocity are estimated from range; docs/model/target-localization.md)");
       k.choice("estimator", s.estimator, kEstimatorKinds, estimator_meaning());
+      k.section("target_cv", "the target's constant-velocity EKF (estimation.estimator: target_cv)",
+                [&](auto& t) { declare_keys(t, s.estimators.template of<TargetCvParams>()); });
     });
     keys.section("ekf", "the vehicle's EKF", [&](auto& k) { Part::ekf_keys(k, s); });
     keys.section("controller", "the nominal tracking controller", [&](auto& k) {

@@ -11,6 +11,7 @@
 #include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/control/cbf_filter.hpp"
+#include "obs_track/estimation/target_cv_ekf.hpp"
 #include "obs_track/math/small_qp.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/unsupported_nominal.hpp"
@@ -62,6 +63,17 @@ std::unique_ptr<SafetyFilter> filter(const Scenario& sc, const LoopParts& parts)
   throw std::logic_error("build_parts: unknown filter kind");
 }
 
+// An estimator of the target (estimation.unknown: target) needs of the vehicle only where its
+// range is; it replaces the vehicle's own EKF (-Wswitch flags a new estimator here).
+std::unique_ptr<Estimator> target_estimator(const Scenario& sc, const Vehicle& vehicle) {
+  switch (sc.estimator) {
+    case EstimatorKind::target_cv:
+      return std::make_unique<TargetCvEkf>(sc.estimators.of<TargetCvParams>(), vehicle.range_measurement());
+    case EstimatorKind::ekf: break;
+  }
+  throw std::logic_error(std::string("build_parts: ") + to_string(sc.estimator) + " is no estimator of the target");
+}
+
 }  // namespace
 
 LoopParts build_parts(const Scenario& sc) {
@@ -69,6 +81,7 @@ LoopParts build_parts(const Scenario& sc) {
   parts.target = make_target_path(sc.target);
   const TargetState target0 = parts.target->at(0.0);
   visit_vehicle(sc.vehicle, [&]<class Part>(Part) { Part::build(sc, target0, parts); });
+  if (unknown_of(sc.estimator) == EstimationUnknown::target) parts.estimator = target_estimator(sc, *parts.vehicle);
   parts.filter = filter(sc, parts);
   return parts;
 }

@@ -1,5 +1,7 @@
 #include "obs_track/sim/closed_loop.hpp"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -38,6 +40,13 @@ double inverse_condition(const RelativeKinematics& k) {
   return inverse_condition_number_2x2(k.position.x(), k.position.y(), k.velocity.x(), k.velocity.y());
 }
 
+// e^T P^-1 e for the 2 x 2 position block (NaN where P is singular).
+double normalized_error_squared(const Eigen::Vector2d& e, const Eigen::Matrix2d& P) {
+  const double det = P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0);
+  if (!(det > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return (P(1, 1) * e.x() * e.x() - (P(0, 1) + P(1, 0)) * e.x() * e.y() + P(0, 0) * e.y() * e.y()) / det;
+}
+
 double determinant(const RelativeKinematics& k) {
   return k.position.x() * k.velocity.y() - k.position.y() * k.velocity.x();
 }
@@ -67,6 +76,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
                    vehicle.state_names(), vehicle.input_names(), vehicle.measurement_names(),
                    parts.estimator->state_names(), vehicle.derived_names(), parts.filter->barrier_names(),
                    parts.filter->safety_distance(), parts.filter->safety_max_distance()};
+  result.labels.settle_time = sc.scores.settle_time;
   const RunLabels& labels = result.labels;
   // The sink's own time (formatting and writing the timeseries) is output, not the run's cost.
   double output_seconds = 0.0;
@@ -85,11 +95,17 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   // (sim/empirical_gramian.hpp) and the run's statistics. They change nothing in the run.
   const EmpiricalGramianSettings gramian_settings{sc.scores.gramian_window, sc.scores.gramian_perturbation};
   EmpiricalGramianWindow gramian(vehicle, *parts.target, dt, gramian_settings);
-  MetricsAccumulator metrics(labels.barrier_names, labels.safety_distance, labels.safety_max_distance);
+  MetricsAccumulator metrics(labels.barrier_names, labels.safety_distance, labels.safety_max_distance,
+                             labels.settle_time);
   const bool has_safety = labels.has_safety();
   // One row object for the whole run: its vectors keep their storage from sample to sample.
   SampleRecord s;
   FilterResult filtered;  // filled by the filter at every sample, its storage reused
+
+  const RangingSchedule ranging(sc.ranging, dt);
+  const TargetState kOrigin{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.0};
+  TargetState estimated_target;  // the controllers' target under output feedback, its storage kept
+  const double nan = std::numeric_limits<double>::quiet_NaN();
 
   Eigen::VectorXd x = parts.initial_state;
   for (long k = 0; k <= samples; ++k) {
@@ -100,18 +116,28 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     // Draw every channel's noise every sample, whatever the controller: the noise sequence is
     // then identical across the cases of a table.
     Eigen::VectorXd y = vehicle.measure(x, target);
-    // The safety barriers on the true state (statistics only): the noise-free measurement.
-    const Eigen::VectorXd y_true = has_safety ? y : Eigen::VectorXd();
+    // The true state's feedback (the safety barriers' and the pursuit error's statistics only):
+    // the noise-free measurement.
+    const Eigen::VectorXd y_true = y;
     const double true_range = y[vehicle.range_measurement()];
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += parts.noise_std[i] * noise.next();
 
+    const RelativeKinematics truth = vehicle.relative(x, target);
+    // What an estimator of the target takes as known: the tracker's own motion (relative to a
+    // target at rest at the origin) and the depth difference the true range has.
+    const RelativeKinematics own = vehicle.relative(x, kOrigin);
+    const MeasurementContext context{ranging.fresh(k), own.position, own.velocity,
+                                     std::sqrt(std::max(0.0, true_range * true_range - truth.position.squaredNorm()))};
     t0 = Clock::now();
-    estimator.update(y);
+    estimator.update(y, context);
     timing.estimation += seconds_since(t0);
     health.check_covariance(estimator.belief().covariance, k);
 
-    const RelativeKinematics truth = vehicle.relative(x, target);
-    const Feedback feedback{t, controller_state(sc.feedback, vehicle, truth.position, estimator, y), target,
+    // Under output feedback the controllers see the estimator's target: the communicated one in
+    // the paper's problem, the estimate when the target is the unknown.
+    if (sc.feedback == FeedbackKind::output) estimated_target = estimator.controller_target(target);
+    const TargetState& seen_target = sc.feedback == FeedbackKind::output ? estimated_target : target;
+    const Feedback feedback{t, controller_state(sc.feedback, vehicle, truth.position, estimator, y), seen_target,
                             estimator.belief().covariance};
     const InputBox box = vehicle.input_box(feedback, dt);
 
@@ -151,9 +177,21 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     s.barriers = filtered.barriers;
     s.ekf_pos_var_max = largest_eigenvalue_2x2(estimator.relative_position_covariance());
     s.gramian_inv_cond = gramian.add(s);
+    const Feedback true_feedback{t, vehicle.feedback_state(truth.position, y_true), target,
+                                 estimator.belief().covariance};
+    s.range_fresh = context.range_fresh;
+    const UpdateReport update = estimator.last_update();
+    s.nis = update.dof > 0 ? update.nis : nan;
+    s.nis_dof = update.dof;
+    s.nees_position = normalized_error_squared(s.estimated_relative - s.true_relative, estimator.relative_position_covariance());
+    if (const std::optional<Eigen::VectorXd> e = estimator.state_error(vehicle, x, target)) {
+      s.nees = e->dot(estimator.belief().covariance.ldlt().solve(*e));
+      s.target_err = e->norm();
+    } else {
+      s.nees = s.target_err = nan;
+    }
+    s.pursuit_err = parts.nominal->tracking_error(true_feedback);
     if (has_safety) {
-      const Feedback true_feedback{t, vehicle.feedback_state(truth.position, y_true), target,
-                                   estimator.belief().covariance};
       s.safety_true = parts.filter->safety_value(true_feedback);
       s.safety_filter = parts.filter->last_safety_value();  // the conditions filter() evaluated
     } else {

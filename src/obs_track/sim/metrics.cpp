@@ -1,6 +1,8 @@
 #include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/sim/metrics.hpp"
 
+#include "obs_track/math/chi_square.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -44,6 +46,19 @@ const std::vector<MetricColumn>& metric_columns() {
       {"health_barrier_violations", &RunMetrics::health_barrier_violations, ColumnKind::diagnostic},
       {"health_barrier_residual_min", &RunMetrics::health_barrier_residual_min, ColumnKind::diagnostic},
       {"health_rotation_drift_max", &RunMetrics::health_rotation_drift_max, ColumnKind::diagnostic},
+      {"range_updates", &RunMetrics::range_updates},
+      {"nis_mean", &RunMetrics::nis_mean},
+      {"nis_band_low", &RunMetrics::nis_band_low},
+      {"nis_band_high", &RunMetrics::nis_band_high},
+      {"nees_pos_mean", &RunMetrics::nees_pos_mean},
+      {"nees_pos_band_low", &RunMetrics::nees_pos_band_low},
+      {"nees_pos_band_high", &RunMetrics::nees_pos_band_high},
+      {"nees_mean", &RunMetrics::nees_mean},
+      {"nees_band_low", &RunMetrics::nees_band_low},
+      {"nees_band_high", &RunMetrics::nees_band_high},
+      {"target_err_mean_m", &RunMetrics::target_err_mean_m},
+      {"target_err_final_m", &RunMetrics::target_err_final_m},
+      {"pursuit_err_mean_m", &RunMetrics::pursuit_err_mean_m},
   };
   static const std::vector<MetricColumn> all = [] {
     std::vector<MetricColumn> out = columns;
@@ -85,9 +100,29 @@ void MetricsAccumulator::Stats::add(double x) {
 
 MetricsAccumulator::BarrierState::BarrierState() : min(std::numeric_limits<double>::infinity()) {}
 
+void MetricsAccumulator::ChiSquareMean::add(double x, double d) {
+  if (std::isnan(x) || d <= 0.0) return;
+  sum += x;
+  dof += d;
+  ++count;
+}
+
+// The mean of N draws whose degrees of freedom sum to D: N mean ~ chi-square(D) when the draws
+// are independent and the filter consistent, so its band is [q(0.025, D), q(0.975, D)] / N.
+void MetricsAccumulator::ChiSquareMean::finish(double& mean, double& low, double& high) const {
+  if (count == 0) {
+    mean = low = high = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  const double n = static_cast<double>(count);
+  mean = sum / n;
+  low = chi_square_quantile(0.025, dof) / n;
+  high = chi_square_quantile(0.975, dof) / n;
+}
+
 MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& names, double safety_distance,
-                                       double safety_max_distance)
-    : safety_distance_(safety_distance), safety_max_distance_(safety_max_distance) {
+                                       double safety_max_distance, double settle_time)
+    : safety_distance_(safety_distance), safety_max_distance_(safety_max_distance), settle_time_(settle_time) {
   for (const BarrierKind kind : kBarrierKinds) {
     const auto it = std::find(names.begin(), names.end(), to_string(kind));
     if (it != names.end()) barriers_[index_of(kind)].index = static_cast<int>(it - names.begin());
@@ -128,6 +163,16 @@ void MetricsAccumulator::add(const SampleRecord& s) {
     if (s.safety_filter < 0.0) safety_filter_negative_ += 1;
     if (s.true_range < safety_distance_) range_below_bound_ += 1;      // false when NaN
     if (s.true_range > safety_max_distance_) range_above_bound_ += 1;  // false when NaN
+  }
+  if (s.range_fresh) range_updates_ += 1;
+  nis_.add(s.nis, s.nis_dof);
+  nees_pos_.add(s.nees_position, 2.0);
+  nees_.add(s.nees, static_cast<double>(s.estimate.size()));
+  last_target_err_ = s.target_err;
+  if (s.t >= settle_time_) {
+    settled_target_.add(s.target_err);
+    settled_pursuit_.add(s.pursuit_err);
+    ++settled_count_;
   }
   for (BarrierState& b : barriers_) {
     if (b.index < 0) continue;
@@ -187,11 +232,21 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
   m.health_barrier_violations = static_cast<double>(h.barrier_violations);
   m.health_barrier_residual_min = h.barrier_residual_min;
   m.health_rotation_drift_max = h.rotation_drift_max;
+  m.range_updates = range_updates_;
+  nis_.finish(m.nis_mean, m.nis_band_low, m.nis_band_high);
+  nees_pos_.finish(m.nees_pos_mean, m.nees_pos_band_low, m.nees_pos_band_high);
+  nees_.finish(m.nees_mean, m.nees_band_low, m.nees_band_high);
+  // NaN where the run has no such error, or no sample after settle_time.
+  const double settled = settled_count_ > 0 ? static_cast<double>(settled_count_) : nan;
+  m.target_err_mean_m = settled_target_.sum / settled;
+  m.target_err_final_m = last_target_err_;
+  m.pursuit_err_mean_m = settled_pursuit_.sum / settled;
   return m;
 }
 
 RunMetrics compute_metrics(const RunRecord& record) {
-  MetricsAccumulator acc(record.labels.barrier_names, record.labels.safety_distance, record.labels.safety_max_distance);
+  MetricsAccumulator acc(record.labels.barrier_names, record.labels.safety_distance, record.labels.safety_max_distance,
+                         record.labels.settle_time);
   for (const SampleRecord& s : record.samples) acc.add(s);
   return acc.finish(record.timings, record.integrator, record.health);
 }
@@ -214,6 +269,15 @@ std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std
       return none_with([](RangeBound b) { return b != RangeBound::none; });
     if (column.name == "range_below_bound_steps") return none_with([](RangeBound b) { return b == RangeBound::lower; });
     if (column.name == "range_above_bound_steps") return none_with([](RangeBound b) { return b == RangeBound::upper; });
+    // NaN by design where the run has no such quantity: no update (NIS), an estimator that does
+    // not name its truth (NEES of the state), no target estimate or no tracking reference, no
+    // sample after settle_time.
+    static const char* const optional[] = {"nis_mean", "nis_band_low", "nis_band_high", "nees_pos_mean",
+                                           "nees_pos_band_low", "nees_pos_band_high", "nees_mean", "nees_band_low",
+                                           "nees_band_high", "target_err_mean_m", "target_err_final_m",
+                                           "pursuit_err_mean_m"};
+    for (const char* name : optional)
+      if (column.name == name) return true;
     return false;
   };
   for (const MetricColumn& c : metric_columns()) {

@@ -70,6 +70,18 @@ struct RunMetrics {
   double health_covariance_failures = 0, health_first_covariance_failure_step = -1;
   double health_barrier_violations = 0, health_barrier_residual_min = 0;
   double health_rotation_drift_max = 0;
+  // The ranging schedule and the estimator's consistency (docs/model/scores.md, "Consistency"):
+  // the samples whose range reached the estimator; the mean NIS over the updates and the mean
+  // NEES of the relative position (2 dof) and of the whole state (where the estimator names its
+  // truth; NaN otherwise), each with the two-sided 95 % chi-square band of such a mean.
+  double range_updates = 0;
+  double nis_mean = 0, nis_band_low = 0, nis_band_high = 0;
+  double nees_pos_mean = 0, nees_pos_band_low = 0, nees_pos_band_high = 0;
+  double nees_mean = 0, nees_band_low = 0, nees_band_high = 0;
+  // The target problem's (docs/model/target-localization.md): the mean of ||x_t - x_hat_t|| over
+  // t >= scores.settle_time and its last value (NaN unless the target is estimated); the mean of
+  // the nominal controller's tracking error over the same window (NaN for one without).
+  double target_err_mean_m = 0, target_err_final_m = 0, pursuit_err_mean_m = 0;
 
   const BarrierStatistics& barrier(BarrierKind kind) const { return barriers[index_of(kind)]; }
   BarrierStatistics& barrier(BarrierKind kind) { return barriers[index_of(kind)]; }
@@ -105,9 +117,11 @@ class MetricsAccumulator {
  public:
   // safety_distance, safety_max_distance: the safety barriers' lower and upper bounds on the true
   // range (NaN: none of that kind).
+  // settle_time: the start of the after-convergence window (scores.settle_time).
   explicit MetricsAccumulator(const std::vector<std::string>& barrier_names,
                               double safety_distance = std::numeric_limits<double>::quiet_NaN(),
-                              double safety_max_distance = std::numeric_limits<double>::quiet_NaN());
+                              double safety_max_distance = std::numeric_limits<double>::quiet_NaN(),
+                              double settle_time = 200.0);
   void add(const SampleRecord& sample);
   // The statistics of the samples so far, with the run's timings, solver and health figures.
   RunMetrics finish(const LoopTimings& timings, const IntegratorStats& integrator, const RunHealth& health) const;
@@ -138,6 +152,18 @@ class MetricsAccumulator {
   std::array<BarrierState, kBarrierCount> barriers_;  // by index_of(BarrierKind)
   double safety_distance_, safety_max_distance_;
   double safety_true_negative_ = 0, safety_filter_negative_ = 0, range_below_bound_ = 0, range_above_bound_ = 0;
+  // A mean with the degrees of freedom of its terms (the chi-square band's).
+  struct ChiSquareMean {
+    double sum = 0.0, dof = 0.0;
+    std::size_t count = 0;
+    void add(double x, double d);
+    void finish(double& mean, double& low, double& high) const;
+  };
+  double settle_time_;
+  ChiSquareMean nis_, nees_pos_, nees_;
+  Stats settled_target_, settled_pursuit_;
+  std::size_t settled_count_ = 0;
+  double range_updates_ = 0, last_target_err_ = 0;
 };
 
 // The statistics of a stored record (a MetricsAccumulator over its rows).

@@ -44,6 +44,14 @@ struct SampleRecord {
   // (SafetyFilter::safety_value; NaN without a safety barrier).
   double safety_true = 0.0;
   double safety_filter = 0.0;
+  // The estimator's consistency and the target problem's errors (docs/model/scores.md).
+  bool range_fresh = true;  // the range reached the estimator at this sample (ranging schedule)
+  double nis = 0.0;         // the update's normalised innovation squared (NaN: no update)
+  int nis_dof = 0;          // its degrees of freedom: the rows the update used
+  double nees_position = 0.0;  // e^T P^-1 e of the relative position (2 dof)
+  double nees = 0.0;        // of the estimator's whole state, where it names its truth (NaN otherwise)
+  double target_err = 0.0;  // ||x_t - x_hat_t|| over the target's position and velocity (NaN: not estimated)
+  double pursuit_err = 0.0; // the nominal controller's tracking error (NaN: it has none)
 };
 
 // Wall-clock seconds spent in each part of the loop, summed over the run.
@@ -63,6 +71,7 @@ struct RunLabels {
   std::vector<std::string> barrier_names;  // the filter's barriers (none without a filter)
   double safety_distance = std::numeric_limits<double>::quiet_NaN();      // SafetyFilter::safety_distance (NaN: no lower bound)
   double safety_max_distance = std::numeric_limits<double>::quiet_NaN();  // SafetyFilter::safety_max_distance (NaN: no upper bound)
+  double settle_time = 200.0;  // s, scores.settle_time: the after-convergence window's start
   bool has_safety() const { return !std::isnan(safety_distance) || !std::isnan(safety_max_distance); }
 };
 

@@ -13,6 +13,7 @@ namespace obs_track {
 struct ScoreParams {
   int gramian_window = 10;             // samples (2 s at 5 Hz), >= 2
   double gramian_perturbation = 0.01;  // m, epsilon
+  double settle_time = 200.0;          // s: the window of the after-convergence means starts here
 };
 
 template <class Keys>
@@ -25,6 +26,9 @@ void declare_keys(Keys& keys, ScoreParams& p) {
                               "m: the central difference of ranges of metres needs a perturbation far above their "
                               "1e-16 m spacing, and one of 10 km is no derivative"),
             "m", "the +- perturbation of the window's initial horizontal position, epsilon");
+  keys.real("settle_time", p.settle_time, KeyRange::non_negative.at_most(1e7, "s: as simulation.duration"), "s",
+            "the after-convergence window t >= settle_time of target_err_mean_m and pursuit_err_mean_m (the "
+            "target-localization setup's 200 s)");
 }
 
 }  // namespace obs_track

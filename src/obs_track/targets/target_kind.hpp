@@ -18,7 +18,8 @@
   X(line, LineParams, StraightLine)               \
   X(waypoints, WaypointsParams, Waypoints)        \
   X(recorded, RecordedTrackParams, RecordedTrack) \
-  X(lissajous, LissajousParams, Lissajous)
+  X(lissajous, LissajousParams, Lissajous)       \
+  X(meander, MeanderParams, Meander)
 
 namespace obs_track {
 

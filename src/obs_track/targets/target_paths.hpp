@@ -10,6 +10,7 @@
 #include "obs_track/targets/circle.hpp"
 #include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/targets/lissajous.hpp"
+#include "obs_track/targets/meander.hpp"
 #include "obs_track/targets/recorded_track.hpp"
 #include "obs_track/targets/straight_line.hpp"
 #include "obs_track/targets/target_kind.hpp"

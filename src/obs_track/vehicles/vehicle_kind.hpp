@@ -21,7 +21,8 @@
   X(unicycle, UnicyclePart)   \
   X(glider, GliderPart)       \
   X(auv, AuvPart)             \
-  X(rov, RovPart)
+  X(rov, RovPart)             \
+  X(speed_unicycle, SpeedUnicyclePart)
 
 namespace obs_track {
 

@@ -10,6 +10,7 @@
 #include "obs_track/vehicles/auv/auv_part.hpp"
 #include "obs_track/vehicles/glider/glider_part.hpp"
 #include "obs_track/vehicles/rov/rov_part.hpp"
+#include "obs_track/vehicles/speed_unicycle/speed_unicycle_part.hpp"
 #include "obs_track/vehicles/unicycle/unicycle_part.hpp"
 #include "obs_track/vehicles/vehicle_kind.hpp"
 

@@ -29,6 +29,16 @@ TEST_CASE("a vehicle without a capability refuses exactly the enabled barriers t
   const VehicleCapabilities all{.braking_deceleration = true, .backup_model = true, .covariance_model = true};
   b.of<BackupSetBarrierPart>().enabled = true;
   CHECK(unsupported_barriers(all, b).empty());
+
+  // A vehicle commanded in velocity has none of them, whatever else it offers.
+  VehicleCapabilities velocity = all;
+  velocity.acceleration_input = false;
+  std::size_t enabled = 0;
+  for_each_barrier(b, [&]<class Part>(Part, BarrierKind, const typename Part::Params& p) { enabled += p.enabled ? 1 : 0; });
+  CHECK(enabled >= 3);
+  CHECK(unsupported_barriers(velocity, b).size() == enabled);
+  CHECK(missing(velocity, VehicleCapability::none) == VehicleCapability::acceleration_input);
+  CHECK(missing(all, VehicleCapability::backup_model) == VehicleCapability::none);
 }
 
 TEST_CASE("each barrier names the capability it needs", "[barriers][registry]") {

@@ -40,18 +40,34 @@ struct VehicleCapabilities {
   bool braking_deceleration = false;  // Vehicle::braking_deceleration: stopping_distance
   bool backup_model = false;          // Vehicle::backup_model: backup_set
   bool covariance_model = false;      // Estimator::covariance_model: covariance
+  // The input reaches the horizontal relative motion through its acceleration only (the
+  // horizontal rows of its velocity_gain are zero, vehicles/relative_motion.hpp). Every barrier
+  // obs_track has is written for such inputs (their conditions take the relative acceleration's
+  // curvature in the input as diagonal, and det_op's and inverse_condition's functions of the
+  // relative velocity need the input one derivative away); a vehicle commanded in speed has none
+  // of them. True for every vehicle but one commanded in speed.
+  bool acceleration_input = true;
 };
 
-enum class VehicleCapability { none, braking_deceleration, backup_model, covariance_model };
+enum class VehicleCapability { none, braking_deceleration, backup_model, covariance_model, acceleration_input };
 
+// Whether a barrier needing `need` can be built on a vehicle with `c`.
 constexpr bool has(const VehicleCapabilities& c, VehicleCapability need) {
+  if (!c.acceleration_input) return false;
   switch (need) {
     case VehicleCapability::none: return true;
     case VehicleCapability::braking_deceleration: return c.braking_deceleration;
     case VehicleCapability::backup_model: return c.backup_model;
     case VehicleCapability::covariance_model: return c.covariance_model;
+    case VehicleCapability::acceleration_input: return c.acceleration_input;
   }
   return false;
+}
+
+// What a vehicle with `c` lacks for a barrier needing `need` (none: nothing).
+constexpr VehicleCapability missing(const VehicleCapabilities& c, VehicleCapability need) {
+  if (!c.acceleration_input) return VehicleCapability::acceleration_input;
+  return has(c, need) ? VehicleCapability::none : need;
 }
 
 // What the capability is, in an error message: "vehicle auv has no <what>".
@@ -61,6 +77,9 @@ constexpr const char* describe(VehicleCapability need) {
     case VehicleCapability::braking_deceleration: return "braking deceleration model (Vehicle::braking_deceleration)";
     case VehicleCapability::backup_model: return "backup model (Vehicle::backup_model)";
     case VehicleCapability::covariance_model: return "estimator covariance model (Estimator::covariance_model)";
+    case VehicleCapability::acceleration_input:
+      return "input that reaches its horizontal motion through its acceleration (it is commanded in velocity, and "
+             "every barrier is written for inputs one derivative further)";
   }
   return "requirement";
 }

@@ -36,7 +36,7 @@ RelativeKinematics AuvEkf::relative_kinematics(const TargetState& target) const 
   return {m.head<2>(), Eigen::Vector2d(m[3] * std::cos(m[2]), m[3] * std::sin(m[2])) - target.velocity};
 }
 
-void AuvEkf::update(const Eigen::VectorXd& y) {
+void AuvEkf::update(const Eigen::VectorXd& y, const MeasurementContext& context) {
   const Eigen::VectorXd& m = belief_.mean;
   const double dz = y[1] - target_depth_;
   const double range = std::sqrt(m[0] * m[0] + m[1] * m[1] + dz * dz);
@@ -48,7 +48,7 @@ void AuvEkf::update(const Eigen::VectorXd& y) {
   if (range > 0.0) r[0] += (dz / range) * (dz / range) * depth_var_;
   const Eigen::MatrixXd R = r.asDiagonal();
   const Eigen::Vector3d innovation(y[0] - range, wrap_angle(y[2] - m[2]), y[3] - m[3]);
-  joseph_update(belief_, innovation, H, R);
+  last_update_ = measurement_update(belief_, innovation, H, R, context.range_fresh);
 }
 
 void AuvEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) {

@@ -22,7 +22,9 @@ class AuvEkf final : public Estimator {
   // takes the target's depth at the next sample from its `next` state.
   AuvEkf(const AuvEkfParams& params, double speed_max, const Eigen::Vector4d& initial_mean, double target_depth);
 
-  void update(const Eigen::VectorXd& measurement) override;
+  using Estimator::update;
+  void update(const Eigen::VectorXd& measurement, const MeasurementContext& context) override;
+  UpdateReport last_update() const override { return last_update_; }
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
                const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
@@ -35,6 +37,7 @@ class AuvEkf final : public Estimator {
   std::shared_ptr<const CovarianceModel> covariance_model(double dt) const override;
 
  private:
+  UpdateReport last_update_;
   Belief belief_;
   Eigen::MatrixXd Q_;
   Eigen::Vector3d range_heading_speed_var_;  // R's diagonal without the depth's share

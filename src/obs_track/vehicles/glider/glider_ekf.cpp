@@ -30,7 +30,7 @@ void GliderEkf::predict(const Eigen::VectorXd&, double dt, const TargetState& no
   target_depth_ = next.depth;  // the depth at the next update (constant on most paths)
 }
 
-void GliderEkf::update(const Eigen::VectorXd& y) {
+void GliderEkf::update(const Eigen::VectorXd& y, const MeasurementContext& context) {
   const Eigen::Vector2d velocity = measured_horizontal_velocity(y);
   if (pending_ && have_last_) {
     // x_r(k+1) = x_r(k) + dt (v(k) + v(k+1)) / 2 - target shift; F = I.
@@ -47,7 +47,7 @@ void GliderEkf::update(const Eigen::VectorXd& y) {
   const double range = std::sqrt(m.squaredNorm() + dz * dz);
   Eigen::MatrixXd H(1, 2);
   H << (range > 0 ? m.x() / range : 0.0), (range > 0 ? m.y() / range : 0.0);
-  joseph_update(belief_, Eigen::VectorXd::Constant(1, y[Meas::range] - range), H, Eigen::MatrixXd::Constant(1, 1, range_var_));
+  last_update_ = measurement_update(belief_, Eigen::VectorXd::Constant(1, y[Meas::range] - range), H, Eigen::MatrixXd::Constant(1, 1, range_var_), context.range_fresh);
 }
 
 RelativeKinematics GliderEkf::relative_kinematics(const TargetState& target) const {

@@ -15,7 +15,9 @@ class GliderEkf final : public Estimator {
  public:
   GliderEkf(const GliderEkfParams& params, const Eigen::Vector2d& initial_mean, double target_depth);
 
-  void update(const Eigen::VectorXd& measurement) override;
+  using Estimator::update;
+  void update(const Eigen::VectorXd& measurement, const MeasurementContext& context) override;
+  UpdateReport last_update() const override { return last_update_; }
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
@@ -28,6 +30,7 @@ class GliderEkf final : public Estimator {
   static Eigen::Vector2d measured_horizontal_velocity(const Eigen::VectorXd& measurement);
 
  private:
+  UpdateReport last_update_;
   Belief belief_;
   double process_var_, range_var_, target_depth_;
   Eigen::Vector2d last_velocity_ = Eigen::Vector2d::Zero();

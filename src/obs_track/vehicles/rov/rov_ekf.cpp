@@ -45,7 +45,7 @@ RelativeKinematics RovEkf::relative_kinematics(const TargetState& target) const 
   return {m.head<2>(), rotation(heading_) * m.segment<2>(2) - target.velocity};
 }
 
-void RovEkf::update(const Eigen::VectorXd& y) {
+void RovEkf::update(const Eigen::VectorXd& y, const MeasurementContext& context) {
   heading_ = y[Meas::psi];
   yaw_rate_ = y[Meas::r];
   const Eigen::VectorXd& m = belief_.mean;
@@ -59,7 +59,7 @@ void RovEkf::update(const Eigen::VectorXd& y) {
   if (range > 0.0) r[0] += (dz / range) * (dz / range) * depth_var_;
   const Eigen::MatrixXd R = r.asDiagonal();
   const Eigen::Vector3d innovation(y[Meas::range] - range, y[Meas::u] - m[2], y[Meas::v] - m[3]);
-  joseph_update(belief_, innovation, H, R);
+  last_update_ = measurement_update(belief_, innovation, H, R, context.range_fresh);
 }
 
 void RovEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) {

@@ -31,7 +31,9 @@ class RovEkf final : public Estimator {
   RovEkf(const RovEkfParams& params, const RovParams& vehicle, const Eigen::Vector4d& initial_mean, double heading,
          double target_depth);
 
-  void update(const Eigen::VectorXd& measurement) override;
+  using Estimator::update;
+  void update(const Eigen::VectorXd& measurement, const MeasurementContext& context) override;
+  UpdateReport last_update() const override { return last_update_; }
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
@@ -47,6 +49,7 @@ class RovEkf final : public Estimator {
   Eigen::VectorXd controller_state(const Vehicle& vehicle, const Eigen::VectorXd& measurement) const override;
 
  private:
+  UpdateReport last_update_;
   Belief belief_;
   RovParams vehicle_;
   Eigen::Matrix4d Q_;

@@ -35,7 +35,7 @@ RelativeKinematics UnicycleEkf::relative_kinematics(const TargetState& target) c
   return {m.head<2>(), Eigen::Vector2d(m[3] * std::cos(m[2]), m[3] * std::sin(m[2])) - target.velocity};
 }
 
-void UnicycleEkf::update(const Eigen::VectorXd& y) {
+void UnicycleEkf::update(const Eigen::VectorXd& y, const MeasurementContext& context) {
   const Eigen::VectorXd& m = belief_.mean;
   const double range = std::hypot(m[0], m[1]);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, 4);
@@ -43,7 +43,7 @@ void UnicycleEkf::update(const Eigen::VectorXd& y) {
   H(1, 2) = 1.0;
   H(2, 3) = 1.0;
   const Eigen::Vector3d innovation(y[0] - range, wrap_angle(y[1] - m[2]), y[2] - m[3]);
-  joseph_update(belief_, innovation, H, R_);
+  last_update_ = measurement_update(belief_, innovation, H, R_, context.range_fresh);
 }
 
 

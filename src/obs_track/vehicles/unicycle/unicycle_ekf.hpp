@@ -11,7 +11,9 @@ class UnicycleEkf final : public Estimator {
  public:
   UnicycleEkf(const EkfParams& params, double speed_max, const Eigen::Vector4d& initial_mean);
 
-  void update(const Eigen::VectorXd& measurement) override;
+  using Estimator::update;
+  void update(const Eigen::VectorXd& measurement, const MeasurementContext& context) override;
+  UpdateReport last_update() const override { return last_update_; }
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
                const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
@@ -22,6 +24,7 @@ class UnicycleEkf final : public Estimator {
   std::shared_ptr<const CovarianceModel> covariance_model(double dt) const override;
 
  private:
+  UpdateReport last_update_;
   Belief belief_;
   Eigen::MatrixXd Q_, R_;
   double speed_max_;
