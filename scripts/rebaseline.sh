@@ -14,7 +14,7 @@
 #      - a Monte Carlo mean: within 2 % of the baseline's, or inside the simultaneous 95 %
 #        interval of the paired difference: |mean_s(after_s - before_s)| <= z_M sd(d) / sqrt(n)
 #        over the n seeds both ran, z_M the normal quantile at 0.05 / (2 M), M the mean guards.
-#   3. Only then regenerates tests/golden/{table1,table2,table3,barriers}_seed1.csv (seed 1 of the
+#   3. Only then regenerates tests/golden/{table1,table2,table3,barriers,localization}_seed1.csv (seed 1 of the
 #      scenarios each file already lists, in its order) and the baseline (guards.csv and
 #      guards_runs.csv), and prints which guard numbers moved, before -> after (for a claim its
 #      b, c and p), for the commit message.
@@ -103,16 +103,18 @@ fi
 echo "== regenerating the seed-1 goldens"
 [ "$(sha256sum "$bin" | cut -d' ' -f1)" = "$binary_sum" ] ||
   { echo "$0: $bin changed while the guards ran: run again" >&2; exit 2; }
-for t in table1 table2 table3 barriers; do
+# The localization golden has no guard of the 100-seed kind yet: its regression test checks its
+# 20-seed mean against the setup's figure (tests/regression/test_localization_regression.cpp).
+for t in table1 table2 table3 barriers localization; do
   mapfile -t cases < <(golden_scenarios "$t")
   # Exit code 3: a seed-1 run was lost; the golden keeps it as lost (tests/support/regression_support.hpp).
   nice -n 10 "$bin" table "${cases[@]}" --seeds 1 "${jobs[@]}" -o "$out/${t}_seed1.csv" > "$out/${t}_seed1.log" 2>&1 ||
     [ $? -eq 3 ] || { cat "$out/${t}_seed1.log" >&2; exit 1; }
   grep -h "seed 1 failed" "$out/${t}_seed1.log" | sed 's/^/== lost in the golden: /' || true
 done
-for t in table1 table2 table3 barriers; do cp "$out/${t}_seed1.csv" "$golden/${t}_seed1.csv"; done
+for t in table1 table2 table3 barriers localization; do cp "$out/${t}_seed1.csv" "$golden/${t}_seed1.csv"; done
 echo "== guard numbers that moved (before -> after), for the commit message:"
 python3 "$root/scripts/guards.py" moved "$baseline" "$out/guards.csv"
 cp "$out/guards.csv" "$baseline"
 cp "$out/guards_runs.csv" "$baseline_runs"
-echo "== wrote $baseline, $baseline_runs and tests/golden/{table1,table2,table3,barriers}_seed1.csv; run ctest, then commit"
+echo "== wrote $baseline, $baseline_runs and tests/golden/{table1,table2,table3,barriers,localization}_seed1.csv; run ctest, then commit"
