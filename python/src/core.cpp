@@ -112,6 +112,7 @@ class ArraySink final : public SampleSink {
       integer(b.active ? 1 : 0);
     }
     integer(s.range_fresh ? 1 : 0);
+    integer(s.range_rejected);
     real(s.nis);
     integer(s.nis_dof);
     for (double v : {s.nees_position, s.nees, s.target_err, s.pursuit_err}) real(v);

@@ -72,7 +72,7 @@ TEST_CASE("target_cv: a range along x shrinks the x variance only, and the relat
   CHECK(ekf.last_update().nis == Approx(1.0 / (4.0 + 0.5)));
   CHECK((ekf.relative_position() - (c.own_position - ekf.belief().mean.head<2>())).norm() == 0.0);
   // No range at this sample: no update, NIS dof 0.
-  c.range_fresh = false;
+  c.range.fresh = false;
   const Eigen::VectorXd before = ekf.belief().mean;
   ekf.update(y, c);
   CHECK(ekf.belief().mean == before);

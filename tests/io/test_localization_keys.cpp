@@ -65,3 +65,17 @@ TEST_CASE("what does not fit the target problem or the ranging schedule is a loc
                      "    covariance:\n      enabled: true\n"),
              Contains("filter.barriers.covariance.enabled: estimator target_cv has no estimator covariance model"));
 }
+
+TEST_CASE("the ranging link's settings that cannot hold are located refusals", "[io][localization][ranging]") {
+  CHECK_THAT(refusal(kTracker + "simulation:\n  duration: 10\nranging:\n  delay: 12\n"),
+             Contains("ranging.delay: expected a delay (delay + delay_spread = 12 s) shorter than the run"));
+  CHECK_THAT(refusal(kTracker + "ranging:\n  dropout: 1.5\n"), Contains("ranging.dropout"));
+  CHECK_THAT(refusal(kTracker + "ranging:\n  outlier: -0.1\n"), Contains("ranging.outlier"));
+  CHECK_THAT(refusal(kTracker + "ranging:\n  burst_length: 0.5\n"), Contains("ranging.burst_length"));
+  CHECK_THAT(refusal(kTracker + "ranging:\n  period: 2\n  dropout: 0.9\n  dropout_model: bursty\n  burst_length: 2\n"),
+             Contains("ranging.burst_length: expected at least dropout / (1 - dropout) = 9 pings"));
+  CHECK_THAT(refusal(kTracker + "ranging:\n  period: 2\n  jitter: 1\n"),
+             Contains("ranging.jitter: expected less than half of ranging.period = 2 s"));
+  CHECK_THAT(refusal(kTracker + "ranging:\n  jitter: 0.2\n"), Contains("ranging.jitter"));
+  CHECK_THAT(refusal(kTracker + "estimation:\n  gate_probability: 1\n"), Contains("estimation.gate_probability"));
+}

@@ -19,9 +19,10 @@ namespace obs_track {
 
 // What a sample delivers to an estimator beside its measurement vector.
 struct MeasurementContext {
-  // Whether the range channel carries a new reading (the ranging schedule, sim/ranging.hpp):
-  // without one the update leaves the range row out (estimation/kalman.hpp, measurement_update).
-  bool range_fresh = true;
+  // Whether the range channel carries a reading at this sample (the ranging schedule and link,
+  // sim/range_link.hpp), and the robust update's gate and Huber threshold
+  // (estimation/kalman.hpp, measurement_update).
+  RangeUpdate range;
   // The tracker's own horizontal position and velocity, and its depth minus the target's: what
   // an estimator of the target (estimation.unknown: target) takes as known, as a tracker with a
   // surface fix or a good navigation filter knows them. Unused by the trackers' own EKFs.
@@ -66,12 +67,28 @@ class Estimator {
   virtual TargetState controller_target(const TargetState& communicated) const { return communicated; }
   // The last update's normalised innovation squared and its degrees of freedom (0: no update).
   virtual UpdateReport last_update() const { return {}; }
+  // A copy of its whole state, and the return to one (the re-processing of a late range,
+  // sim/measurement_history.hpp): `snapshot` is a clone() of an estimator of the same type.
+  virtual std::unique_ptr<Estimator> clone() const = 0;
+  virtual void restore(const Estimator& snapshot) = 0;
   // The estimate minus the truth of the estimator's whole state, where the estimator can name
   // its true value from the plant's state and the target (an estimator of the target: its
   // position and velocity); none otherwise. NEES and the target-localization error read it.
   virtual std::optional<Eigen::VectorXd> state_error(const Vehicle& /*vehicle*/, const Eigen::VectorXd& /*x*/,
                                                      const TargetState& /*target*/) const {
     return std::nullopt;
+  }
+};
+
+// clone() and restore() of an estimator whose copy is its whole state.
+template <class Derived>
+class CopyableEstimator : public Estimator {
+ public:
+  std::unique_ptr<Estimator> clone() const override {
+    return std::make_unique<Derived>(static_cast<const Derived&>(*this));
+  }
+  void restore(const Estimator& snapshot) override {
+    static_cast<Derived&>(*this) = dynamic_cast<const Derived&>(snapshot);
   }
 };
 

@@ -215,12 +215,24 @@ void joseph_update(Belief& b, const Eigen::VectorXd& innovation, const Eigen::Ma
 }
 
 UpdateReport measurement_update(Belief& b, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& H,
-                                const Eigen::MatrixXd& R, bool range_fresh) {
-  const Eigen::Index first = range_fresh ? 0 : 1;
-  const Eigen::Index rows = innovation.size() - first;
+                                const Eigen::MatrixXd& R, const RangeUpdate& range) {
   UpdateReport report;
+  bool use_range = range.fresh;
+  double range_scale = 1.0;
+  if (use_range && (range.gate > 0.0 || range.huber > 0.0)) {
+    const double s = H.row(0).dot(b.covariance * H.row(0).transpose()) + R(0, 0);
+    const double z2 = innovation[0] * innovation[0] / s;
+    if (range.gate > 0.0 && z2 > range.gate) {
+      use_range = false;
+      report.rejected = true;
+    } else if (range.huber > 0.0 && std::sqrt(z2) > range.huber) {
+      range_scale = std::sqrt(z2) / range.huber;
+    }
+  }
+  const Eigen::Index first = use_range ? 0 : 1;
+  const Eigen::Index rows = innovation.size() - first;
   if (rows <= 0) return report;
-  if (first == 0) {
+  if (first == 0 && range_scale == 1.0) {
     const Eigen::MatrixXd S = H * b.covariance * H.transpose() + R;
     report.nis = innovation.dot(S.ldlt().solve(innovation));
     report.dof = static_cast<int>(rows);
@@ -229,7 +241,8 @@ UpdateReport measurement_update(Belief& b, const Eigen::VectorXd& innovation, co
   }
   const Eigen::VectorXd nu = innovation.tail(rows);
   const Eigen::MatrixXd Hs = H.bottomRows(rows);
-  const Eigen::MatrixXd Rs = R.bottomRightCorner(rows, rows);
+  Eigen::MatrixXd Rs = R.bottomRightCorner(rows, rows);
+  if (first == 0) Rs(0, 0) *= range_scale;
   const Eigen::MatrixXd S = Hs * b.covariance * Hs.transpose() + Rs;
   report.nis = nu.dot(S.ldlt().solve(nu));
   report.dof = static_cast<int>(rows);

@@ -21,17 +21,28 @@ void joseph_update(Belief& belief, const Eigen::VectorXd& innovation, const Eige
 
 // What a measurement update did: the normalised innovation squared nu^T S^-1 nu of the rows it
 // used (S = H P H^T + R before the update) and their number, its degrees of freedom (0 when no
-// row had a reading: no update).
+// row had a reading: no update); whether the range row was rejected by the gate.
 struct UpdateReport {
   double nis = 0.0;
   int dof = 0;
+  bool rejected = false;
 };
 
-// joseph_update with the first row (every estimator's range, estimation/estimator.hpp) left out
-// when `range_fresh` is false (the range channel has no new reading at this sample), and the
-// update's NIS. With every row it is joseph_update to the bit.
+// How the range row (every estimator's first, estimation/estimator.hpp) enters an update.
+struct RangeUpdate {
+  bool fresh = true;  // the range channel carries a reading at this sample
+  // The gate: a range whose squared normalised innovation z^2 = nu^2 / S exceeds it is left out
+  // (0: no gate). The Huber threshold: beyond |z| = huber the range's variance is scaled by
+  // |z| / huber, the Huber weight huber / |z| of an M-estimator's one reweighting step (0: none).
+  double gate = 0.0;
+  double huber = 0.0;
+};
+
+// joseph_update with the range row left out when it has no reading or the gate rejects it, its
+// variance inflated beyond the Huber threshold, and the update's NIS. With every row and
+// neither gate nor Huber it is joseph_update to the bit.
 UpdateReport measurement_update(Belief& belief, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& H,
-                                const Eigen::MatrixXd& R, bool range_fresh);
+                                const Eigen::MatrixXd& R, const RangeUpdate& range);
 
 // Both steps as Eigen's dynamic-size expressions, for any size. The functions above compute the
 // estimators' sizes (4 states and 3 measurements, 2 and 1) on fixed-size arrays with the same

@@ -13,7 +13,7 @@
 
 namespace obs_track {
 
-class TargetCvEkf final : public Estimator {
+class TargetCvEkf final : public CopyableEstimator<TargetCvEkf> {
  public:
   // `range_index`: where the vehicle's measurement vector has the range.
   TargetCvEkf(const TargetCvParams& params, Eigen::Index range_index);

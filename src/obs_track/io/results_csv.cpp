@@ -35,7 +35,7 @@ std::string timeseries_header(const RunLabels& l) {
   out += ",ekf_pos_var_max,gramian_inv_cond";
   for (const auto& n : l.barrier_names)
     out += ",barrier_" + n + "_value,barrier_" + n + "_residual,barrier_" + n + "_slack,barrier_" + n + "_active";
-  out += ",range_fresh,nis,nis_dof,nees_pos,nees,target_err,pursuit_err";
+  out += ",range_fresh,range_rejected,nis,nis_dof,nees_pos,nees,target_err,pursuit_err";
   out += '\n';
   return out;
 }
@@ -81,7 +81,7 @@ void append_timeseries_row(std::string& out, const SampleRecord& s) {
   const std::size_t numbers = 1 + 6 + 8 + 2 + 3 * s.barriers.size() + 5 +
                               static_cast<std::size_t>(s.true_state.size() + s.derived.size() + s.estimate.size() +
                                                        s.measurement.size() + s.u_nominal.size() + s.u.size());
-  const std::size_t room = numbers * (1 + kGeneral12BufferChars) + filter_chars + nominal_chars + 2 + 2 * (1 + 24) +
+  const std::size_t room = numbers * (1 + kGeneral12BufferChars) + filter_chars + nominal_chars + 2 + 3 * (1 + 24) +
                            2 * s.barriers.size() + 2 + 1;
   const std::size_t start = out.size();
   out.resize(start + room);
@@ -110,6 +110,7 @@ void append_timeseries_row(std::string& out, const SampleRecord& s) {
     w.text(b.active ? "1" : "0", 1);
   }
   w.text(s.range_fresh ? "1" : "0", 1);
+  w.integer(s.range_rejected);
   w.number(s.nis);
   w.integer(s.nis_dof);
   for (double v : {s.nees_position, s.nees, s.target_err, s.pursuit_err}) w.number(v);

@@ -399,6 +399,22 @@ void check_ranging(const CrossKeyChecks& c, const Scenario& s) {
   else if (p.first_ping > s.simulation.duration)
     ranging->report_expected("first_ping", "a time within the run (simulation.duration = " +
                                                short_number(s.simulation.duration) + " s)");
+  // The pings stay in order: each within half a period of its slot.
+  const double every = p.period > 0.0 ? std::round(p.period / dt) : 1.0;
+  if (p.jitter > 0.0 && !(2.0 * std::round(p.jitter / dt) < every))
+    ranging->report_expected("jitter", "less than half of ranging.period = " + short_number(p.period) +
+                                           " s (each ping within half a period of its slot; 0 with no period)");
+  if (p.delay + p.delay_spread >= s.simulation.duration)
+    ranging->report_expected(ranging->has("delay") ? "delay" : "delay_spread",
+                             "a delay (delay + delay_spread = " + short_number(p.delay + p.delay_spread) +
+                                 " s) shorter than the run (simulation.duration = " + short_number(s.simulation.duration) +
+                                 " s)");
+  // Gilbert-Elliott: entering a burst with probability p / (L (1 - p)) needs L >= p / (1 - p).
+  if (p.dropout_model == DropoutModel::bursty && p.dropout > 0.0 && p.dropout < 1.0 &&
+      p.dropout / (p.burst_length * (1.0 - p.dropout)) > 1.0)
+    ranging->report_expected("burst_length", "at least dropout / (1 - dropout) = " +
+                                                 short_number(p.dropout / (1.0 - p.dropout)) +
+                                                 " pings (a loss rate that high needs longer bursts)");
 }
 
 void check_integrator(const CrossKeyChecks& c, const IntegratorParams& params) {

@@ -15,6 +15,7 @@
 #include "obs_track/control/barriers/barrier_params.hpp"
 #include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/estimation/estimator_kind.hpp"
+#include "obs_track/estimation/robust_update_params.hpp"
 #include "obs_track/scenario/initial_conditions.hpp"
 #include "obs_track/sim/fault_injection_params.hpp"
 #include "obs_track/sim/integrator_params.hpp"
@@ -55,6 +56,7 @@ struct Scenario {
   EstimationUnknown unknown = EstimationUnknown::tracker;  // estimation.unknown
   EstimatorKind estimator = EstimatorKind::ekf;  // estimation.estimator: one of the vehicle's, or of the target
   EstimatorParams estimators;  // every estimator's parameters: estimators.of<Params>()
+  RobustUpdateParams robust;   // the range update's gate and Huber weighting (every estimator)
 
   NominalKind nominal = NominalKind::one_step_mpc;
   NominalParams nominals;  // every controller's parameters: nominals.of<OneStepMpcParams>()

@@ -116,6 +116,7 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
                "the tracker's relative position estimated) or target (the tracker knows its own position; the "
                "target's position and velocity are estimated from range; docs/model/target-localization.md)");
       k.choice("estimator", s.estimator, kEstimatorKinds, estimator_meaning());
+      declare_keys(k, s.robust);
       k.section("target_cv", "the target's constant-velocity EKF (estimation.estimator: target_cv)",
                 [&](auto& t) { declare_keys(t, s.estimators.template of<TargetCvParams>()); });
     });

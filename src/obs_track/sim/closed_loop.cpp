@@ -8,19 +8,24 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "obs_track/math/chi_square.hpp"
 #include "obs_track/math/gaussian.hpp"
 #include "obs_track/math/observability.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
 #include "obs_track/sim/empirical_gramian.hpp"
 #include "obs_track/sim/fault_injection.hpp"
+#include "obs_track/sim/measurement_history.hpp"
+#include "obs_track/sim/range_link.hpp"
 #include "obs_track/sim/run_health.hpp"
 
 namespace obs_track {
 
 namespace {
 
-// Purpose tags of the random streams derived from the scenario seed.
+// Purpose tags of the random streams derived from the scenario seed: the measurements' Gaussian
+// noise, and the ranging link's draws (sim/range_link.hpp).
 constexpr std::uint64_t kMeasurementNoiseStream = 1;
+constexpr std::uint64_t kRangingLinkStream = 2;
 
 using Clock = std::chrono::steady_clock;
 
@@ -102,7 +107,15 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   SampleRecord s;
   FilterResult filtered;  // filled by the filter at every sample, its storage reused
 
-  const RangingSchedule ranging(sc.ranging, dt);
+  RangeLink link(sc.ranging, dt, derive_stream_seed(sc.noise.seed, kRangingLinkStream));
+  std::vector<RangeArrival> arrivals;
+  const Eigen::Index range_index = vehicle.range_measurement();
+  // The history to re-process late ranges, only when one can be late.
+  std::unique_ptr<MeasurementHistory> history =
+      link.max_delay() > 0 ? std::make_unique<MeasurementHistory>(link.max_delay()) : nullptr;
+  RangeUpdate robust;
+  robust.gate = sc.robust.gate_probability > 0.0 ? chi_square_quantile(sc.robust.gate_probability, 1.0) : 0.0;
+  robust.huber = sc.robust.huber_threshold;
   const TargetState kOrigin{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.0};
   TargetState estimated_target;  // the controllers' target under output feedback, its storage kept
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -126,10 +139,24 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     // What an estimator of the target takes as known: the tracker's own motion (relative to a
     // target at rest at the origin) and the depth difference the true range has.
     const RelativeKinematics own = vehicle.relative(x, kOrigin);
-    const MeasurementContext context{ranging.fresh(k), own.position, own.velocity,
-                                     std::sqrt(std::max(0.0, true_range * true_range - truth.position.squaredNorm()))};
+    // The ranging link: a ping at this sample (its range may come back off a multipath), and the
+    // ranges arriving now, each for the sample it was measured at.
+    const PingEvent ping = link.at(k, true_range, y[range_index], arrivals);
+    MeasurementContext context{robust, own.position, own.velocity,
+                               std::sqrt(std::max(0.0, true_range * true_range - truth.position.squaredNorm()))};
     t0 = Clock::now();
-    estimator.update(y, context);
+    int rejected = 0;
+    if (history) {
+      // A late range: the estimator re-runs from the sample it describes.
+      context.range.fresh = false;
+      history->record(k, estimator, y, context);
+      for (const RangeArrival& a : arrivals) history->deliver(a.measured, range_index, a.range);
+      rejected = history->update(arrivals.empty() ? k : std::min(k, arrivals.front().measured), k, estimator);
+    } else {
+      context.range.fresh = !arrivals.empty();  // the range measured now (y's)
+      estimator.update(y, context);
+      rejected = context.range.fresh && estimator.last_update().rejected ? 1 : 0;
+    }
     timing.estimation += seconds_since(t0);
     health.check_covariance(estimator.belief().covariance, k);
 
@@ -179,7 +206,11 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     s.gramian_inv_cond = gramian.add(s);
     const Feedback true_feedback{t, vehicle.feedback_state(truth.position, y_true), target,
                                  estimator.belief().covariance};
-    s.range_fresh = context.range_fresh;
+    s.range_fresh = !arrivals.empty();
+    s.range_rejected = rejected;
+    s.ping_sent = ping.sent;
+    s.ping_lost = ping.lost;
+    s.ping_multipath = ping.multipath;
     const UpdateReport update = estimator.last_update();
     s.nis = update.dof > 0 ? update.nis : nan;
     s.nis_dof = update.dof;
@@ -217,7 +248,9 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     health.check_rotation(plant->rotation_drift());
 
     t0 = Clock::now();
-    estimator.predict(filtered.u, dt, target, parts.target->at(t_next));
+    const TargetState target_next = parts.target->at(t_next);
+    if (history) history->record_prediction(k, filtered.u, dt, target, target_next);
+    estimator.predict(filtered.u, dt, target, target_next);
     timing.estimation += seconds_since(t0);
     health.check_covariance(estimator.belief().covariance, k + 1);
     if (!estimator.belief().mean.allFinite()) {

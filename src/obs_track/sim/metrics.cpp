@@ -47,6 +47,10 @@ const std::vector<MetricColumn>& metric_columns() {
       {"health_barrier_residual_min", &RunMetrics::health_barrier_residual_min, ColumnKind::diagnostic},
       {"health_rotation_drift_max", &RunMetrics::health_rotation_drift_max, ColumnKind::diagnostic},
       {"range_updates", &RunMetrics::range_updates},
+      {"range_pings", &RunMetrics::range_pings},
+      {"range_dropped", &RunMetrics::range_dropped},
+      {"range_outliers", &RunMetrics::range_outliers},
+      {"range_rejected", &RunMetrics::range_rejected},
       {"nis_mean", &RunMetrics::nis_mean},
       {"nis_band_low", &RunMetrics::nis_band_low},
       {"nis_band_high", &RunMetrics::nis_band_high},
@@ -165,6 +169,10 @@ void MetricsAccumulator::add(const SampleRecord& s) {
     if (s.true_range > safety_max_distance_) range_above_bound_ += 1;  // false when NaN
   }
   if (s.range_fresh) range_updates_ += 1;
+  range_pings_ += s.ping_sent ? 1 : 0;
+  range_dropped_ += s.ping_lost ? 1 : 0;
+  range_outliers_ += s.ping_multipath ? 1 : 0;
+  range_rejected_ += s.range_rejected;
   nis_.add(s.nis, s.nis_dof);
   nees_pos_.add(s.nees_position, 2.0);
   nees_.add(s.nees, static_cast<double>(s.estimate.size()));
@@ -233,6 +241,10 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
   m.health_barrier_residual_min = h.barrier_residual_min;
   m.health_rotation_drift_max = h.rotation_drift_max;
   m.range_updates = range_updates_;
+  m.range_pings = range_pings_;
+  m.range_dropped = range_dropped_;
+  m.range_outliers = range_outliers_;
+  m.range_rejected = range_rejected_;
   nis_.finish(m.nis_mean, m.nis_band_low, m.nis_band_high);
   nees_pos_.finish(m.nees_pos_mean, m.nees_pos_band_low, m.nees_pos_band_high);
   nees_.finish(m.nees_mean, m.nees_band_low, m.nees_band_high);

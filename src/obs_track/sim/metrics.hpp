@@ -75,6 +75,8 @@ struct RunMetrics {
   // NEES of the relative position (2 dof) and of the whole state (where the estimator names its
   // truth; NaN otherwise), each with the two-sided 95 % chi-square band of such a mean.
   double range_updates = 0;
+  // The ranging link: pings sent, lost, off a multipath; and the ranges the gate rejected.
+  double range_pings = 0, range_dropped = 0, range_outliers = 0, range_rejected = 0;
   double nis_mean = 0, nis_band_low = 0, nis_band_high = 0;
   double nees_pos_mean = 0, nees_pos_band_low = 0, nees_pos_band_high = 0;
   double nees_mean = 0, nees_band_low = 0, nees_band_high = 0;
@@ -164,6 +166,7 @@ class MetricsAccumulator {
   Stats settled_target_, settled_pursuit_;
   std::size_t settled_count_ = 0;
   double range_updates_ = 0, last_target_err_ = 0;
+  double range_pings_ = 0, range_dropped_ = 0, range_outliers_ = 0, range_rejected_ = 0;
 };
 
 // The statistics of a stored record (a MetricsAccumulator over its rows).

@@ -45,7 +45,9 @@ struct SampleRecord {
   double safety_true = 0.0;
   double safety_filter = 0.0;
   // The estimator's consistency and the target problem's errors (docs/model/scores.md).
-  bool range_fresh = true;  // the range reached the estimator at this sample (ranging schedule)
+  bool range_fresh = true;  // a range reached the estimator at this sample (the ranging link)
+  int range_rejected = 0;   // ranges the gate rejected at this sample
+  bool ping_sent = true, ping_lost = false, ping_multipath = false;  // the link at this sample
   double nis = 0.0;         // the update's normalised innovation squared (NaN: no update)
   int nis_dof = 0;          // its degrees of freedom: the rows the update used
   double nees_position = 0.0;  // e^T P^-1 e of the relative position (2 dof)

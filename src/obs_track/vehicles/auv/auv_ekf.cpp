@@ -48,7 +48,7 @@ void AuvEkf::update(const Eigen::VectorXd& y, const MeasurementContext& context)
   if (range > 0.0) r[0] += (dz / range) * (dz / range) * depth_var_;
   const Eigen::MatrixXd R = r.asDiagonal();
   const Eigen::Vector3d innovation(y[0] - range, wrap_angle(y[2] - m[2]), y[3] - m[3]);
-  last_update_ = measurement_update(belief_, innovation, H, R, context.range_fresh);
+  last_update_ = measurement_update(belief_, innovation, H, R, context.range);
 }
 
 void AuvEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) {

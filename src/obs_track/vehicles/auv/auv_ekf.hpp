@@ -16,7 +16,7 @@
 
 namespace obs_track {
 
-class AuvEkf final : public Estimator {
+class AuvEkf final : public CopyableEstimator<AuvEkf> {
  public:
   // `target_depth` is the target's depth at t = 0, for the first update; each prediction then
   // takes the target's depth at the next sample from its `next` state.

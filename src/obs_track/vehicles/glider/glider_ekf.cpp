@@ -47,7 +47,7 @@ void GliderEkf::update(const Eigen::VectorXd& y, const MeasurementContext& conte
   const double range = std::sqrt(m.squaredNorm() + dz * dz);
   Eigen::MatrixXd H(1, 2);
   H << (range > 0 ? m.x() / range : 0.0), (range > 0 ? m.y() / range : 0.0);
-  last_update_ = measurement_update(belief_, Eigen::VectorXd::Constant(1, y[Meas::range] - range), H, Eigen::MatrixXd::Constant(1, 1, range_var_), context.range_fresh);
+  last_update_ = measurement_update(belief_, Eigen::VectorXd::Constant(1, y[Meas::range] - range), H, Eigen::MatrixXd::Constant(1, 1, range_var_), context.range);
 }
 
 RelativeKinematics GliderEkf::relative_kinematics(const TargetState& target) const {

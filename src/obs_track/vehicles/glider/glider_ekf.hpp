@@ -11,7 +11,7 @@
 
 namespace obs_track {
 
-class GliderEkf final : public Estimator {
+class GliderEkf final : public CopyableEstimator<GliderEkf> {
  public:
   GliderEkf(const GliderEkfParams& params, const Eigen::Vector2d& initial_mean, double target_depth);
 

@@ -59,7 +59,7 @@ void RovEkf::update(const Eigen::VectorXd& y, const MeasurementContext& context)
   if (range > 0.0) r[0] += (dz / range) * (dz / range) * depth_var_;
   const Eigen::MatrixXd R = r.asDiagonal();
   const Eigen::Vector3d innovation(y[Meas::range] - range, y[Meas::u] - m[2], y[Meas::v] - m[3]);
-  last_update_ = measurement_update(belief_, innovation, H, R, context.range_fresh);
+  last_update_ = measurement_update(belief_, innovation, H, R, context.range);
 }
 
 void RovEkf::predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) {

@@ -24,7 +24,7 @@
 
 namespace obs_track {
 
-class RovEkf final : public Estimator {
+class RovEkf final : public CopyableEstimator<RovEkf> {
  public:
   // `target_depth` is the target's depth at t = 0 and `heading` the heading there, for the first
   // update; the yaw rate starts at 0 (each update then takes both from its measurement).

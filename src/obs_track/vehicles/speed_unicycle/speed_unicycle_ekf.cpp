@@ -32,7 +32,7 @@ void SpeedUnicycleEkf::update(const Eigen::VectorXd& y, const MeasurementContext
   if (range > 0.0) H.row(0) << m[0] / range, m[1] / range, 0.0;
   H(1, 2) = 1.0;
   const Eigen::Vector2d innovation(y[0] - range, wrap_angle(y[1] - m[2]));
-  last_update_ = measurement_update(belief_, innovation, H, R_, context.range_fresh);
+  last_update_ = measurement_update(belief_, innovation, H, R_, context.range);
 }
 
 // The exact arc: psi moves by r dt, the position by u times the integral of (cos, sin)(psi).

@@ -8,7 +8,7 @@
 
 namespace obs_track {
 
-class SpeedUnicycleEkf final : public Estimator {
+class SpeedUnicycleEkf final : public CopyableEstimator<SpeedUnicycleEkf> {
  public:
   SpeedUnicycleEkf(const SpeedUnicycleEkfParams& params, const Eigen::Vector3d& initial_mean);
 

@@ -43,7 +43,7 @@ void UnicycleEkf::update(const Eigen::VectorXd& y, const MeasurementContext& con
   H(1, 2) = 1.0;
   H(2, 3) = 1.0;
   const Eigen::Vector3d innovation(y[0] - range, wrap_angle(y[1] - m[2]), y[2] - m[3]);
-  last_update_ = measurement_update(belief_, innovation, H, R_, context.range_fresh);
+  last_update_ = measurement_update(belief_, innovation, H, R_, context.range);
 }
 
 

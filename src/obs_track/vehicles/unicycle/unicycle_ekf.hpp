@@ -7,7 +7,7 @@
 
 namespace obs_track {
 
-class UnicycleEkf final : public Estimator {
+class UnicycleEkf final : public CopyableEstimator<UnicycleEkf> {
  public:
   UnicycleEkf(const EkfParams& params, double speed_max, const Eigen::Vector4d& initial_mean);
 
