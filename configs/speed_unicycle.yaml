@@ -134,6 +134,12 @@ filter:                       # safety filter on the nominal input
       rate: 0.2               # 1/s, double pole of the exponential CBF ((0, 1000])
       soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
       penalty: 10000.0        # weight of the slack squared (> 0)
+    bearing_rate:             # observability from range with the target's velocity unknown: the line of sight keeps turning, |p_r x v_r| / ||p_r||^2 >= rate, ahead with the input held (docs/model/barriers.md, "Bearing rate")
+      enabled: false          # enforce this barrier (true or false)
+      rate: 0.02              # rad/s, the least line-of-sight rate |p_r x v_r| / ||p_r||^2 kept ahead ((0, 10])
+      horizon: 3.0            # s, how far ahead, with the input held, the rate is asked (at least simulation.dt): long enough for a turn to show ((0, 60])
+      soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
+      penalty: 10000.0        # weight of the slack squared (> 0)
   solver:                     # the CBF filter's solver: exact QP for affine conditions, grid then SLSQP for curved ones
     weighting: unit           # how the objective weighs an input's change: unit (in its own units, paper Eq. 17) or box (divided by its largest bound; for inputs of different scales) (one of unit, box)
     grid: 48                  # intervals, intervals of the grid over each input a condition is curved in, before SLSQP polishes the best point (integer >= 1)

@@ -189,7 +189,13 @@ TEST_CASE("barrier contract: the report is the condition at the applied input, a
             REQUIRE((r.u.array() <= box.upper.array() + 1e-12).all());
             REQUIRE(r.barriers[0].value == c.value);
             const double size = std::abs(c.drift) + c.gain.cwiseAbs().sum() + 1e-12;
-            REQUIRE(r.barriers[0].residual == Approx(c.at(r.u)).epsilon(1e-9).margin(1e-12 * size));
+            // A linearised barrier reports its exact condition at the applied input (Barrier::exact),
+            // the others their row.
+            const std::unique_ptr<Barrier> same = b.binding(v, BarrierSoftness{soft, 10.0});
+            const RelativeMotion motion = v.vehicle->relative_motion(fb);
+            const BarrierContext context{fb, motion, *v.vehicle, &box, &u_nom};
+            const double expected = same->linearised() ? same->exact(context, r.u).residual : c.at(r.u);
+            REQUIRE(r.barriers[0].residual == Approx(expected).epsilon(1e-9).margin(1e-12 * size));
             if (soft) {
               REQUIRE(r.barriers[0].slack == Approx(std::max(0.0, -r.barriers[0].residual)).margin(1e-15));
             } else {

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "obs_track/control/barriers/barrier_registry.hpp"
 
 using namespace obs_track;
@@ -30,14 +32,18 @@ TEST_CASE("a vehicle without a capability refuses exactly the enabled barriers t
   b.of<BackupSetBarrierPart>().enabled = true;
   CHECK(unsupported_barriers(all, b).empty());
 
-  // A vehicle commanded in velocity has none of them, whatever else it offers.
+  // A vehicle commanded in velocity takes only the barriers that need no acceleration input.
   VehicleCapabilities velocity = all;
   velocity.acceleration_input = false;
-  std::size_t enabled = 0;
-  for_each_barrier(b, [&]<class Part>(Part, BarrierKind, const typename Part::Params& p) { enabled += p.enabled ? 1 : 0; });
-  CHECK(enabled >= 3);
-  CHECK(unsupported_barriers(velocity, b).size() == enabled);
-  CHECK(missing(velocity, VehicleCapability::none) == VehicleCapability::acceleration_input);
+  b.of<DetOpBarrierPart>().enabled = true;
+  b.of<MinRangeBarrierPart>().enabled = true;
+  b.of<BearingRatePart>().enabled = true;
+  const std::vector<BarrierKind> refused = unsupported_barriers(velocity, b);
+  CHECK(std::find(refused.begin(), refused.end(), BarrierKind::det_op) != refused.end());
+  CHECK(std::find(refused.begin(), refused.end(), BarrierKind::min_range) != refused.end());
+  CHECK(std::find(refused.begin(), refused.end(), BarrierKind::bearing_rate) == refused.end());
+  CHECK(missing(velocity, VehicleCapability::acceleration_input) == VehicleCapability::acceleration_input);
+  CHECK(missing(velocity, VehicleCapability::none) == VehicleCapability::none);
   CHECK(missing(all, VehicleCapability::backup_model) == VehicleCapability::none);
 }
 
@@ -49,7 +55,8 @@ TEST_CASE("each barrier names the capability it needs", "[barriers][registry]") 
       case BarrierKind::stopping_distance: CHECK(need == VehicleCapability::braking_deceleration); break;
       case BarrierKind::backup_set: CHECK(need == VehicleCapability::backup_model); break;
       case BarrierKind::covariance: CHECK(need == VehicleCapability::covariance_model); break;
-      default: CHECK(need == VehicleCapability::none);
+      case BarrierKind::bearing_rate: CHECK(need == VehicleCapability::none); break;
+      default: CHECK(need == VehicleCapability::acceleration_input);
     }
   }
 }

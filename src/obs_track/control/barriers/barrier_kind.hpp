@@ -26,7 +26,8 @@
   X(min_range, MinRangeBarrierPart)                 \
   X(stopping_distance, StoppingDistanceBarrierPart) \
   X(backup_set, BackupSetBarrierPart)               \
-  X(max_range, MaxRangeBarrierPart)
+  X(max_range, MaxRangeBarrierPart)                 \
+  X(bearing_rate, BearingRatePart)
 
 namespace obs_track {
 

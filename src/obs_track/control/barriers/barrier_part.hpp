@@ -41,11 +41,12 @@ struct VehicleCapabilities {
   bool backup_model = false;          // Vehicle::backup_model: backup_set
   bool covariance_model = false;      // Estimator::covariance_model: covariance
   // The input reaches the horizontal relative motion through its acceleration only (the
-  // horizontal rows of its velocity_gain are zero, vehicles/relative_motion.hpp). Every barrier
-  // obs_track has is written for such inputs (their conditions take the relative acceleration's
-  // curvature in the input as diagonal, and det_op's and inverse_condition's functions of the
-  // relative velocity need the input one derivative away); a vehicle commanded in speed has none
-  // of them. True for every vehicle but one commanded in speed.
+  // horizontal rows of its velocity_gain are zero, vehicles/relative_motion.hpp). The barriers
+  // written as time derivatives of functions of the relative motion need it (det_op's and
+  // inverse_condition's functions of the relative velocity need the input one derivative away;
+  // min_range's and max_range's conditions take the acceleration's curvature in the input as
+  // diagonal); bearing_rate, taken one sample ahead, does not. True for every vehicle but one
+  // commanded in speed, which lacks the braking, backup and covariance models as well.
   bool acceleration_input = true;
 };
 
@@ -53,7 +54,6 @@ enum class VehicleCapability { none, braking_deceleration, backup_model, covaria
 
 // Whether a barrier needing `need` can be built on a vehicle with `c`.
 constexpr bool has(const VehicleCapabilities& c, VehicleCapability need) {
-  if (!c.acceleration_input) return false;
   switch (need) {
     case VehicleCapability::none: return true;
     case VehicleCapability::braking_deceleration: return c.braking_deceleration;
@@ -66,7 +66,6 @@ constexpr bool has(const VehicleCapabilities& c, VehicleCapability need) {
 
 // What a vehicle with `c` lacks for a barrier needing `need` (none: nothing).
 constexpr VehicleCapability missing(const VehicleCapabilities& c, VehicleCapability need) {
-  if (!c.acceleration_input) return VehicleCapability::acceleration_input;
   return has(c, need) ? VehicleCapability::none : need;
 }
 
@@ -78,8 +77,8 @@ constexpr const char* describe(VehicleCapability need) {
     case VehicleCapability::backup_model: return "backup model (Vehicle::backup_model)";
     case VehicleCapability::covariance_model: return "estimator covariance model (Estimator::covariance_model)";
     case VehicleCapability::acceleration_input:
-      return "input that reaches its horizontal motion through its acceleration (it is commanded in velocity, and "
-             "every barrier is written for inputs one derivative further)";
+      return "input that reaches its horizontal motion through its acceleration (it is commanded in velocity; "
+             "bearing_rate takes such an input)";
   }
   return "requirement";
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "obs_track/control/barriers/backup_set_barrier_part.hpp"
+#include "obs_track/control/barriers/bearing_rate_barrier_part.hpp"
 #include "obs_track/control/barriers/barrier_kind.hpp"
 #include "obs_track/control/barriers/barrier_params.hpp"
 #include "obs_track/control/barriers/covariance_barrier_part.hpp"

@@ -33,7 +33,7 @@ struct DetOpBarrierPart {
   static constexpr const char* description =
       "the paper's h = B - margin, B = det(O_p)^2 (Eq. 16), first order: dh/dt + gamma h >= 0";
   static constexpr RangeBound range_bound = RangeBound::none;
-  static constexpr VehicleCapability needs = VehicleCapability::none;
+  static constexpr VehicleCapability needs = VehicleCapability::acceleration_input;
 
   template <class Keys>
   static void declare(Keys& k, Params& p, const BarrierKeyOptions& options) {

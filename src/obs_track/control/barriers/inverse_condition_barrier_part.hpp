@@ -18,7 +18,7 @@ struct InverseConditionBarrierPart {
   static constexpr const char* description =
       "h = sigma_min/sigma_max of O_p - threshold (paper Sec. IV-E), first order with gamma";
   static constexpr RangeBound range_bound = RangeBound::none;
-  static constexpr VehicleCapability needs = VehicleCapability::none;
+  static constexpr VehicleCapability needs = VehicleCapability::acceleration_input;
 
   template <class Keys>
   static void declare(Keys& k, Params& p, const BarrierKeyOptions&) {

@@ -27,7 +27,7 @@ struct MaxRangeBarrierPart {
       "safety: h = distance^2 - range^2 >= 0 (the range kept below a bound: a modem's reach, a tether), "
       "exponential CBF (relative degree 2)";
   static constexpr RangeBound range_bound = RangeBound::upper;
-  static constexpr VehicleCapability needs = VehicleCapability::none;
+  static constexpr VehicleCapability needs = VehicleCapability::acceleration_input;
 
   template <class Keys>
   static void declare(Keys& k, Params& p, const BarrierKeyOptions&) {

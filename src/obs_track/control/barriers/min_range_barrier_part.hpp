@@ -21,7 +21,7 @@ struct MinRangeBarrierPart {
   static constexpr const char* description =
       "safety: h = range^2 - distance^2 >= 0, exponential CBF (relative degree 2)";
   static constexpr RangeBound range_bound = RangeBound::lower;
-  static constexpr VehicleCapability needs = VehicleCapability::none;
+  static constexpr VehicleCapability needs = VehicleCapability::acceleration_input;
 
   template <class Keys>
   static void declare(Keys& k, Params& p, const BarrierKeyOptions&) {
