@@ -84,7 +84,7 @@ ranging:                      # when the range reaches the estimator: an acousti
 
 estimation:                   # what the run estimates, and with which estimator
   unknown: tracker            # the side of the problem that is unknown: tracker (the paper's: the target's position is communicated, the tracker's relative position estimated) or target (the tracker knows its own position; the target's position and velocity are estimated from range; docs/model/target-localization.md) (one of tracker, target)
-  estimator: ekf              # the estimator, one of the vehicle's or, for estimation.unknown: target, one of the target's (every vehicle has those; default: the first of the side): ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov, speed_unicycle) or target_cv (an EKF on the target's position and velocity, constant-velocity model, from the range and the tracker's known position (its settings: estimation.target_cv); the target; every vehicle) (one of ekf, target_cv)
+  estimator: ekf              # the estimator, one of the vehicle's or, for estimation.unknown: target, one of the target's (every vehicle has those; default: the first of the side): ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov, speed_unicycle), target_cv (an EKF on the target's position and velocity, constant-velocity model, from the range and the tracker's known position (its settings: estimation.target_cv); the target; every vehicle) or target_singer (an EKF on the target's position, velocity and acceleration, Singer's manoeuvre model (its settings: estimation.target_singer); the target; every vehicle) (one of ekf, target_cv, target_singer)
   gate_probability: 0.0       # 1, the chi-square(1) probability of the range's innovation gate: a range whose z^2 = nu^2 / S exceeds its quantile is rejected (0.9973: 3 sigma); 0: no gate ([0, 1))
   huber_threshold: 0.0        # sigmas, beyond |z| = huber_threshold the range's variance is scaled by |z| / huber_threshold (the Huber weight; 1.345 is the usual); 0: none ([0, 100])
   target_cv:                  # the target's constant-velocity EKF (estimation.estimator: target_cv)
@@ -93,6 +93,13 @@ estimation:                   # what the run estimates, and with which estimator
     initial_variance: [250.0, 150.0, 0.5, 0.5] # m^2, m^2/s^2, the diagonal of P(0) over [q_x, q_y, v_x, v_y] (each (0, 1e+12])
     process_variance_rate: [0.01, 0.01, 0.001, 0.001] # m^2/s, m^2/s^3, the diagonal of Q per second over [q_x, q_y, v_x, v_y]; each step adds dt times it (each [0, 1e+06])
     range_variance: 10.0      # m^2, R, the range variance the filter assumes (the setup's 10, above the true noise on purpose) ((0, 1e+08])
+  target_singer:              # the target's Singer-model EKF (estimation.estimator: target_singer)
+    initial_position: [0.0, 0.0] # m, [q_x, q_y]: the target's estimated position at t = 0 (absolute) (each [-1e+06, 1e+06])
+    initial_velocity: [0.0, 0.0] # m/s, [v_x, v_y]: the target's estimated velocity at t = 0 (its acceleration starts at 0) (each [-100, 100])
+    initial_variance: [250.0, 150.0, 0.5, 0.5, 1e-04, 1e-04] # m^2, m^2/s^2, m^2/s^4, the diagonal of P(0) over [q_x, q_y, v_x, v_y, a_x, a_y] (each (0, 1e+12])
+    maneuver_time: 60.0       # s, tau: the correlation time of the target's acceleration (Singer's 1 / alpha) ((0, 1e+06])
+    acceleration_std: 0.005   # m/s^2, sigma_a: the stationary std of the target's acceleration ([0, 100])
+    range_variance: 10.0      # m^2, R, the range variance the filter assumes ((0, 1e+08])
 
 ekf:                          # the vehicle's EKF
   process_std: 0.003          # m, per step, each axis: Q = std^2 I ([0, 10000])

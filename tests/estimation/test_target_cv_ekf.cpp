@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "obs_track/estimation/target_cv_ekf.hpp"
+#include "obs_track/estimation/target_singer_ekf.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/math/chi_square.hpp"
 #include "obs_track/sim/closed_loop.hpp"
@@ -109,4 +110,29 @@ TEST_CASE("target_cv on a benign run: NIS within its band, NEES about its 4 degr
   CHECK(nis_in_band >= 8);
   CHECK(nees >= chi_square_quantile(0.025, 4.0 * seeds) / seeds);
   CHECK(nees <= chi_square_quantile(0.975, 4.0 * seeds) / seeds);
+}
+
+TEST_CASE("target_singer: Van Loan's F and Q are Singer's closed forms", "[estimation][target_singer]") {
+  TargetSingerParams p;
+  p.maneuver_time = 20.0;
+  p.acceleration_std = 0.1;
+  p.initial_velocity = {0.5, -0.25};
+  p.initial_variance = {1e-300, 1e-300, 1e-300, 1e-300, 1e-300, 4.0};  // only a_y uncertain
+  TargetSingerEkf ekf(p, 0);
+  const TargetState none{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.0};
+  const double T = 2.0, alpha = 1.0 / 20.0, e = std::exp(-alpha * T);
+  ekf.predict(Eigen::Vector2d::Zero(), T, none, none);
+  const Eigen::VectorXd& m = ekf.belief().mean;
+  CHECK(m[0] == Approx(1.0));
+  CHECK(m[1] == Approx(-0.5));
+  const Eigen::MatrixXd& P = ekf.belief().covariance;
+  // The acceleration's variance: e^2 var + sigma^2 (1 - e^2) (stationary at sigma^2).
+  CHECK(P(5, 5) == Approx(e * e * 4.0 + 0.01 * (1.0 - e * e)).epsilon(1e-10));
+  CHECK(P(4, 4) == Approx(0.01 * (1.0 - e * e)).epsilon(1e-10));
+  // The y position's variance beyond x's (the same Q) is F(q, a)^2 var_a, F(q, a) = (alpha T - 1 + e) / alpha^2.
+  const double f_qa = (alpha * T - 1.0 + e) / (alpha * alpha);
+  CHECK(P(1, 1) - P(0, 0) == Approx(f_qa * f_qa * 4.0).epsilon(1e-9));
+  const double f_va = (1.0 - e) / alpha;
+  CHECK(P(3, 3) - P(2, 2) == Approx(f_va * f_va * 4.0).epsilon(1e-9));
+  CHECK(ekf.state_names().size() == 6u);
 }

@@ -43,7 +43,7 @@ TEST_CASE("estimation.unknown: target picks the target's estimator; the default 
 TEST_CASE("what does not fit the target problem or the ranging schedule is a located refusal", "[io][localization]") {
   CHECK_THAT(refusal(kTracker + "estimation:\n  unknown: target\n  estimator: ekf\n"),
              StartsWith("s.yaml:6:14: estimation.estimator: expected an estimator of the target (estimation.unknown: "
-                        "target): 'target_cv', got 'ekf'"));
+                        "target): 'target_cv', 'target_singer', got 'ekf'"));
   CHECK_THAT(refusal(kTracker + "estimation:\n  estimator: target_cv\n"),
              Contains("estimation.estimator: expected an estimator of the tracker"));
   CHECK_THAT(refusal(kTracker + "simulation:\n  dt: 0.1\nranging:\n  period: 0.25\n"),

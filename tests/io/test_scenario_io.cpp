@@ -771,7 +771,7 @@ TEST_CASE("the nominal controller must be one of the vehicle's", "[io]") {
 TEST_CASE("the estimator is a registered one, ekf by default, and written in the resolved YAML", "[io]") {
   TempDir dir;
   const auto [path, message] = one_problem(dir, "schema_version: 1\nestimation:\n  estimator: ukf\n");
-  CHECK(message == path + ":3:14: estimation.estimator: expected one of 'ekf', 'target_cv', got 'ukf' (did you mean 'ekf'?)");
+  CHECK(message == path + ":3:14: estimation.estimator: expected one of 'ekf', 'target_cv', 'target_singer', got 'ukf' (did you mean 'ekf'?)");
   const Scenario s = load_scenario(dir.write("minimal.yaml", "schema_version: 1\n"));
   CHECK(s.estimator == obs_track::EstimatorKind::ekf);
   CHECK(scenario_to_yaml(s).find("estimation:\n  unknown: tracker\n  estimator: ekf\n") != std::string::npos);

@@ -73,7 +73,8 @@ class Estimator {
   virtual void restore(const Estimator& snapshot) = 0;
   // The estimate minus the truth of the estimator's whole state, where the estimator can name
   // its true value from the plant's state and the target (an estimator of the target: its
-  // position and velocity); none otherwise. NEES and the target-localization error read it.
+  // position and velocity first, then what else it estimates); none otherwise. NEES reads it
+  // whole, the target-localization error its first four components.
   virtual std::optional<Eigen::VectorXd> state_error(const Vehicle& /*vehicle*/, const Eigen::VectorXd& /*x*/,
                                                      const TargetState& /*target*/) const {
     return std::nullopt;

@@ -21,7 +21,10 @@
     "measurements (its settings: the ekf section)")                                                           \
   X(target_cv, TargetCvParams, target,                                                                        \
     "an EKF on the target's position and velocity, constant-velocity model, from the range and the tracker's " \
-    "known position (its settings: estimation.target_cv)")
+    "known position (its settings: estimation.target_cv)")                                                    \
+  X(target_singer, TargetSingerParams, target,                                                                \
+    "an EKF on the target's position, velocity and acceleration, Singer's manoeuvre model (its settings: "    \
+    "estimation.target_singer)")
 
 namespace obs_track {
 
@@ -39,6 +42,7 @@ constexpr const char* to_string(EstimationUnknown u) {
 // The parameters of an estimator that has none of its own.
 struct NoEstimatorParams {};
 struct TargetCvParams;
+struct TargetSingerParams;
 
 #define OBS_TRACK_ESTIMATOR_ENUMERATOR(name, Params, unknown, meaning) name,
 enum class EstimatorKind { OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_ENUMERATOR) };

@@ -1,5 +1,6 @@
 #include "obs_track/estimation/estimator_kind.hpp"
 #include "obs_track/estimation/target_cv_params.hpp"
+#include "obs_track/estimation/target_singer_params.hpp"
 
 namespace obs_track {
 

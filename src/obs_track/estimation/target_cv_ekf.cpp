@@ -1,5 +1,7 @@
 #include "obs_track/estimation/target_cv_ekf.hpp"
 
+#include "obs_track/estimation/target_range_update.hpp"
+
 #include <cmath>
 
 namespace obs_track {
@@ -18,15 +20,7 @@ TargetCvEkf::TargetCvEkf(const TargetCvParams& p, Eigen::Index range_index)
 void TargetCvEkf::update(const Eigen::VectorXd& y, const MeasurementContext& context) {
   own_position_ = context.own_position;
   own_velocity_ = context.own_velocity;
-  last_update_ = {};
-  if (!context.range.fresh) return;
-  const Eigen::Vector2d d = belief_.mean.head<2>() - own_position_;  // q - p
-  const double dz = context.depth_difference;
-  const double range = std::sqrt(d.squaredNorm() + dz * dz);
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(1, 4);
-  if (range > 0.0) H.row(0) << d.x() / range, d.y() / range, 0.0, 0.0;
-  const Eigen::VectorXd innovation = Eigen::VectorXd::Constant(1, y[range_index_] - range);
-  last_update_ = measurement_update(belief_, innovation, H, Eigen::MatrixXd::Constant(1, 1, range_variance_), context.range);
+  last_update_ = target_range_update(belief_, y, range_index_, range_variance_, context);
 }
 
 void TargetCvEkf::predict(const Eigen::VectorXd&, double dt, const TargetState&, const TargetState&) {

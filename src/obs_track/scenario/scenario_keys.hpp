@@ -22,6 +22,7 @@
 
 #include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/estimation/target_cv_params.hpp"
+#include "obs_track/estimation/target_singer_params.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/targets/target_paths.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
@@ -119,6 +120,8 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
       declare_keys(k, s.robust);
       k.section("target_cv", "the target's constant-velocity EKF (estimation.estimator: target_cv)",
                 [&](auto& t) { declare_keys(t, s.estimators.template of<TargetCvParams>()); });
+      k.section("target_singer", "the target's Singer-model EKF (estimation.estimator: target_singer)",
+                [&](auto& t) { declare_keys(t, s.estimators.template of<TargetSingerParams>()); });
     });
     keys.section("ekf", "the vehicle's EKF", [&](auto& k) { Part::ekf_keys(k, s); });
     keys.section("controller", "the nominal tracking controller", [&](auto& k) {

@@ -12,6 +12,7 @@
 #include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/estimation/target_cv_ekf.hpp"
+#include "obs_track/estimation/target_singer_ekf.hpp"
 #include "obs_track/math/small_qp.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/unsupported_nominal.hpp"
@@ -69,6 +70,8 @@ std::unique_ptr<Estimator> target_estimator(const Scenario& sc, const Vehicle& v
   switch (sc.estimator) {
     case EstimatorKind::target_cv:
       return std::make_unique<TargetCvEkf>(sc.estimators.of<TargetCvParams>(), vehicle.range_measurement());
+    case EstimatorKind::target_singer:
+      return std::make_unique<TargetSingerEkf>(sc.estimators.of<TargetSingerParams>(), vehicle.range_measurement());
     case EstimatorKind::ekf: break;
   }
   throw std::logic_error(std::string("build_parts: ") + to_string(sc.estimator) + " is no estimator of the target");

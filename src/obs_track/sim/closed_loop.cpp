@@ -217,7 +217,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     s.nees_position = normalized_error_squared(s.estimated_relative - s.true_relative, estimator.relative_position_covariance());
     if (const std::optional<Eigen::VectorXd> e = estimator.state_error(vehicle, x, target)) {
       s.nees = e->dot(estimator.belief().covariance.ldlt().solve(*e));
-      s.target_err = e->norm();
+      s.target_err = e->head(std::min<Eigen::Index>(4, e->size())).norm();  // position and velocity
     } else {
       s.nees = s.target_err = nan;
     }

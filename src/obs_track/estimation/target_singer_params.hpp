@@ -1,0 +1,38 @@
+#pragma once
+// The settings of the target's Singer-model EKF (estimation.target_singer), declared once: a
+// target whose acceleration is a first-order Gauss-Markov process (Singer, 1970), for a swimmer
+// that manoeuvres now and then rather than drifting at a constant velocity.
+
+#include <array>
+
+#include "obs_track/scenario/key_range.hpp"
+
+namespace obs_track {
+
+struct TargetSingerParams {
+  std::array<double, 2> initial_position{0.0, 0.0};  // m, absolute
+  std::array<double, 2> initial_velocity{0.0, 0.0};  // m/s
+  std::array<double, 6> initial_variance{250.0, 150.0, 0.5, 0.5, 1e-4, 1e-4};  // over [q, v, a]
+  double maneuver_time = 60.0;        // s, tau: the acceleration's correlation time
+  double acceleration_std = 0.005;    // m/s^2, sigma_a: its stationary std
+  double range_variance = 10.0;       // m^2, R the filter assumes
+};
+
+template <class Keys>
+void declare_keys(Keys& keys, TargetSingerParams& p) {
+  keys.reals("initial_position", p.initial_position, KeyRange::within(1e6, "m: a thousand kilometres from the origin"),
+             "m", "[q_x, q_y]: the target's estimated position at t = 0 (absolute)");
+  keys.reals("initial_velocity", p.initial_velocity, KeyRange::within(100.0, "m/s: far beyond any swimmer"), "m/s",
+             "[v_x, v_y]: the target's estimated velocity at t = 0 (its acceleration starts at 0)");
+  keys.reals("initial_variance", p.initial_variance,
+             KeyRange::positive.at_most(1e12, "m^2: a thousand kilometres' std"), "m^2, m^2/s^2, m^2/s^4",
+             "the diagonal of P(0) over [q_x, q_y, v_x, v_y, a_x, a_y]");
+  keys.real("maneuver_time", p.maneuver_time, KeyRange::positive.at_most(1e6, "s: as long as any run"), "s",
+            "tau: the correlation time of the target's acceleration (Singer's 1 / alpha)");
+  keys.real("acceleration_std", p.acceleration_std, KeyRange::non_negative.at_most(100.0, "m/s^2: ten g"), "m/s^2",
+            "sigma_a: the stationary std of the target's acceleration");
+  keys.real("range_variance", p.range_variance, KeyRange::positive.at_most(1e8, "m^2: ten kilometres' std"), "m^2",
+            "R, the range variance the filter assumes");
+}
+
+}  // namespace obs_track
