@@ -71,38 +71,42 @@ rm -rf "$res/run"
 # 2. Study (a): Table I's claims as the link degrades.
 echo "== study (a): Table I's claims, range period and losses"
 study_a=()
-a_case() {  # NAME FAMILY VALUE MODEL --set ...
-  local name="$1" family="$2" value="$3" model="$4"
-  shift 4
+a_case() {  # NAME FAMILY VALUE MODEL BURST --set ...
+  local name="$1" family="$2" value="$3" model="$4" burst="$5"
+  shift 5
   echo "   $name"
   table "${t1[@]}" -o "$res/a_$name.csv" --claims "$res/a_${name}_claims.csv" --markdown "$res/a_$name.md" "$@"
-  study_a+=("$name:$family:$value:$model")
+  study_a+=("$name:$family:$value:$model:$burst")
 }
 for p in 0.2 1 2 5; do
-  a_case "period_$p" period "$p" independent --set "ranging.period=$p"
+  a_case "period_$p" period "$p" independent 1 --set "ranging.period=$p"
 done
 for d in 0 0.1 0.3 0.5; do
-  a_case "dropout_independent_$d" dropout "$d" independent --set "ranging.dropout=$d" \
+  a_case "dropout_independent_$d" dropout "$d" independent 1 --set "ranging.dropout=$d" \
     --set ranging.dropout_model=independent
 done
+# Bursts of mean 3 pings: the chain needs burst_length >= dropout / (1 - dropout), 1 at 0.5.
 for d in 0 0.1 0.3 0.5; do
-  a_case "dropout_bursty_$d" dropout "$d" bursty --set "ranging.dropout=$d" \
+  a_case "dropout_bursty_$d" dropout "$d" bursty 3 --set "ranging.dropout=$d" \
     --set ranging.dropout_model=bursty --set ranging.burst_length=3
 done
 
 # 3. Study (b): multipath returns and the robust update.
 echo "== study (b): one tracker, multipath returns x the robust update"
 study_b=()
+gate=0.9973   # 3 sigma
+huber=1.345
 for o in 0 0.05 0.2; do
   for u in plain gate gate_huber; do
-    robust=()
     case "$u" in
-      gate) robust=(--set estimation.gate_probability=0.9973) ;;
-      gate_huber) robust=(--set estimation.gate_probability=0.9973 --set estimation.huber_threshold=1.345) ;;
+      plain) gp=0 hk=0 ;;
+      gate) gp=$gate hk=0 ;;
+      gate_huber) gp=$gate hk=$huber ;;
     esac
     echo "   outlier $o, $u"
-    table "$one" -o "$res/b_${o}_$u.csv" --runs "$res/b_${o}_${u}_runs.csv" --set "ranging.outlier=$o" "${robust[@]}"
-    study_b+=("$o:$u")
+    table "$one" -o "$res/b_${o}_$u.csv" --runs "$res/b_${o}_${u}_runs.csv" --set "ranging.outlier=$o" \
+      --set "estimation.gate_probability=$gp" --set "estimation.huber_threshold=$hk"
+    study_b+=("$o:$u:$gp:$hk")
   done
 done
 
@@ -178,25 +182,37 @@ with open(os.path.join(res, "series", "paths.csv"), encoding="utf-8") as f:
 write("seed1_paths.csv", ["t", "x", "y", "target_x", "target_y", "est_q_x", "est_q_y"],
       [[g(p[0], 6)] + [g(v, 5) for v in p[1:]] for p in paths])
 
-# The scenarios' durations, for the performance figures (from the resolved scenarios).
-durations = {}
-for name in ("one_tracker", "table1_output_cbf"):
-    sc = yaml.safe_load(open(os.path.join(res, "perf", name, "scenario.yaml"), encoding="utf-8"))
+# The settings the page describes, from the resolved scenarios (every default filled in): the
+# one-tracker case's (seed 1's run) and Table I's (output_cbf's performance run).
+SETTINGS = ["simulation.duration", "simulation.dt", "scores.settle_time", "noise.range_std", "ranging.period",
+            "ranging.outlier_model", "ranging.outlier_bias", "estimation.target_cv.range_variance",
+            "controller.pursuit_circle.radius"]
+settings, durations = [], {}
+for name, resolved in (("one_tracker", os.path.join(res, "seed1_scenario.yaml")),
+                       ("table1_output_cbf", os.path.join(res, "perf", "table1_output_cbf", "scenario.yaml"))):
+    sc = yaml.safe_load(open(resolved, encoding="utf-8"))
+    for key in SETTINGS:
+        v = sc
+        for part in key.split("."):
+            v = v.get(part) if isinstance(v, dict) else None
+        if v is not None:
+            settings.append([name, key, v])
     durations[name] = (float(sc["simulation"]["duration"]), float(sc["simulation"]["dt"]))
+write("settings.csv", ["case", "key", "value"], settings)
 
 # Study (a): every seed's claims and the four cases' means, per condition.
 claims, cases = [], []
 for item in study_a.split():
-    name, family, value, model = item.split(":")
+    name, family, value, model, burst = item.split(":")
     for r in read(os.path.join(res, f"a_{name}_claims.csv")):
-        claims.append([name, family, value, model, r["seed"]] + [r[f"C{k}"] for k in range(1, 6)])
+        claims.append([name, r["seed"]] + [r[f"C{k}"] for k in range(1, 6)])
     for r in read(os.path.join(res, f"a_{name}.csv")):
-        cases.append([name, family, value, model, os.path.basename(r["scenario"])[:-len(".yaml")], r["seeds"],
+        cases.append([name, family, value, model, burst, os.path.basename(r["scenario"])[:-len(".yaml")], r["seeds"],
                       r["runs_failed"], r["est_err_mean_m_mean"], r["track_err_mean_m_mean"],
                       r["range_pings_mean"], r["range_dropped_mean"]])
-write("study_a_claims.csv", ["condition", "family", "value", "dropout_model", "seed", "C1", "C2", "C3", "C4", "C5"],
-      claims)
-write("study_a_cases.csv", ["condition", "family", "value", "dropout_model", "case", "seeds", "runs_failed",
+write("study_a_claims.csv", ["condition", "seed", "C1", "C2", "C3", "C4", "C5"], claims)
+write("study_a_cases.csv", ["condition", "family", "value", "dropout_model", "burst_length", "case", "seeds",
+                            "runs_failed",
                             "est_err_mean_m_mean", "track_err_mean_m_mean", "range_pings_mean",
                             "range_dropped_mean"], cases)
 
@@ -205,13 +221,14 @@ B_COLUMNS = ["seed", "target_err_mean_m", "target_err_final_m", "pursuit_err_mea
              "range_outliers", "range_rejected", "nis_mean", "nees_mean", "health_ok"]
 rows_b, failed_b = [], []
 for item in study_b.split():
-    outlier, update = item.split(":")
+    outlier, update, gp, hk = item.split(":")
     t = read(os.path.join(res, f"b_{outlier}_{update}.csv"))[0]
-    failed_b.append([outlier, update, t["seeds"], t["runs_failed"]])
+    failed_b.append([outlier, update, gp, hk, t["seeds"], t["runs_failed"]])
     for r in read(os.path.join(res, f"b_{outlier}_{update}_runs.csv")):
         rows_b.append([outlier, update] + [r[c] for c in B_COLUMNS])
 write("study_b_runs.csv", ["outlier", "update"] + B_COLUMNS, rows_b)
-write("study_b_tables.csv", ["outlier", "update", "seeds", "runs_failed"], failed_b)
+write("study_b_tables.csv", ["outlier", "update", "gate_probability", "huber_threshold", "seeds", "runs_failed"],
+      failed_b)
 
 # Performance.
 perf = read(os.path.join(res, "perf_runs.csv"))
@@ -234,7 +251,13 @@ print(("same" if same else "differs") + " in " + ", ".join(cols))
 PY
 )"
 dirty=""
-git -C "$root" diff --quiet HEAD -- src scenarios 2>/dev/null || dirty=" (with uncommitted changes to src/ or scenarios/)"
+git -C "$root" diff --quiet HEAD -- src scenarios scripts/localization-study.sh 2>/dev/null ||
+  dirty=" (with uncommitted changes to src/, scenarios/ or this script)"
+# The program as the page names it: its path if it is in the repository, else only that it was given.
+case "$(realpath "$bin")" in
+  "$(realpath "$root")"/*) program="$(realpath --relative-to="$root" "$bin")" ;;
+  *) program="OBS_TRACK_BIN" ;;
+esac
 {
   echo "date=$started"
   echo "commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)$dirty"
@@ -244,7 +267,7 @@ git -C "$root" diff --quiet HEAD -- src scenarios 2>/dev/null || dirty=" (with u
   echo "wall_time_s=$(( $(date +%s) - t0 ))"
   echo "jobs=${JOBS:-0}"
   echo "nice=$(nice)"
-  echo "program=$([ -n "${OBS_TRACK_BIN:-}" ] && echo "OBS_TRACK_BIN" || echo "build/obs_track"), $("$bin" --version), sha256 $(sha256sum "$bin" | cut -c1-12)"
+  echo "program=$program, $("$bin" --version), sha256 $(sha256sum "$bin" | cut -c1-12)"
   echo "golden_seed1=$golden"
   echo "bench=$bench_at"
   echo "perf_runs=$perf_runs"

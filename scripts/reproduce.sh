@@ -16,6 +16,8 @@
 #                                                 runaway setting with both barrier inputs
 #   results/glider_runaway*, results/glider_runaway_figure.png  the glider runaway study and its figure
 #   results/bench_{paper,table3}.txt              obs_track bench of the paper's cases (medians of 5 runs)
+#   results/localization/                         the target-localization study (scripts/localization-study.sh:
+#                                                 docs/results/localization.md, its data and docs/localization_paths.png)
 # Then it copies the data the results pages use into docs/results/data/, regenerates every page
 # of docs/results/ from it (scripts/render-results.py) and copies the figures into docs/.
 # Set SEEDS (default 1-100) to change the Monte Carlo; the pages are regenerated only for 1-100.
@@ -195,6 +197,14 @@ echo "== bench: the paper's cases (5 runs each, one thread)"
 bench_at="$(date -u '+%Y-%m-%d %H:%M UTC')"
 "$bin" bench scenarios/paper/table1/*.yaml scenarios/paper/table2/*.yaml --runs 5 > "$res/bench_paper.txt"
 "$bin" bench "${t3[@]}" --runs 5 > "$res/bench_table3.txt"
+
+if [ "${SEEDS:-1-100}" = "1-100" ]; then
+  # Its own data set (docs/results/data/localization/, with its own RUN_INFO) and page; the
+  # study script renders the page and figure from it at its end.
+  echo "== the target-localization study (scripts/localization-study.sh)"
+  OBS_TRACK_BIN="$bin" "$root/scripts/localization-study.sh"
+  "$python" "$root/scripts/render-localization.py" --check
+fi
 
 {
   echo "date=$started"
