@@ -287,7 +287,7 @@ def one_tracker_section(s, rs):
         f"*Figure (`docs/localization_paths.png`): left, seed 1: the tracker's path, the target's and the estimated "
         f"target's, from\nthe initial guess to a circle of {fnum(setting(s, 'one_tracker', 'controller.pursuit_circle.radius'))} "
         "m about the estimate. Right: E_loc over time, the mean and the 5-95 % band over\nthe 100 seeds (sampled "
-        f"every second) and seed 1; at t = {settle:g} s, where the mean E_loc starts, the band spans\n"
+        f"every second) and seed 1; at t = {settle:g} s, where `target_err_mean_m`'s average starts, the band spans\n"
         f"{percentile(at_settle, 5):.2f}-{percentile(at_settle, 95):.2f} m.*\n")
     return "\n".join(out)
 
@@ -571,7 +571,7 @@ def study_b_reading(st, outliers, rs_one, s, labels):
             f"({hi_plain['lost']} beyond {LOST_M:g} m). The gate keeps {100 - hi_gate['nc']} within\n"
             f"{NOT_CONVERGED_M:g} m, the gate with Huber {100 - hi_huber['nc']}, and their medians ({hi_gate['median']:.2f} "
             f"and {hi_huber['median']:.2f} m) stay well above the clean {clean_plain['median']:.2f} m. Their\n"
-            f"failures are of two kinds. {len(off)} of the gated runs end a few metres off (final "
+            f"failures are of two kinds. {len(off)} of the {len(gated)} gated runs (both rows) end a few metres off (final "
             + (f"{min(map(fin, off)):.1f}-{max(map(fin, off)):.1f} m, mean E_loc\n"
                f"{min(num(r['target_err_mean_m']) for r in off):.1f}-{max(num(r['target_err_mean_m']) for r in off):.1f} m)"
                if off else "-")
@@ -656,6 +656,16 @@ def performance_section(s, i):
 
 # ---------------------------------------------------------------------------------------------
 
+def golden(g):
+    """RUN_INFO's seed-1 check against tests/golden/localization_seed1.csv, in words."""
+    verdict, _, cols = g.partition(" in ")
+    cols = ", ".join(f"`{c}`" for c in cols.split(", "))
+    if verdict == "same":
+        return (f"its seed 1 gives the {cols} of the commit's golden\n(`tests/golden/localization_seed1.csv`) to 1e-9 "
+                "relative")
+    return f"its seed 1 **differs** from the commit's golden (`tests/golden/localization_seed1.csv`) in {cols}"
+
+
 def produced(i):
     where, _, version_sha = i["program"].partition(", ")
     given = where == "OBS_TRACK_BIN"
@@ -666,8 +676,7 @@ def produced(i):
         f"Run of {i['date']} (commit `{i['commit']}`, {i['machine']}; load average {i['load_before']} at the start, "
         f"{i['load_after']} at the end,\nshared with other work), by `scripts/localization-study.sh` at niceness "
         f"{i['nice']} with `obs_track table -j {i['jobs']}`: {minutes(num(i['wall_time_s']))} of wall\ntime. The "
-        f"program: {how} ({version_sha}); its seed-1 run against the commit's golden\n"
-        f"(`tests/golden/localization_seed1.csv`): {i['golden_seed1']}. The data: `docs/results/data/localization/` "
+        f"program: {how} ({version_sha}); {golden(i['golden_seed1'])}. The data: `docs/results/data/localization/` "
         "(the one-tracker\ncase's table and per-run rows, E_loc every second per seed, seed 1's paths, the studies' "
         "per-seed claims and\nruns, the timings; `RUN_INFO`). To redo it, and to redraw this page and its figure "
         "from the data alone:\n\n```console\n"
