@@ -9,6 +9,8 @@
 #   3. study (b): the one-tracker case under multipath returns (ranging.outlier 0, 0.05, 0.2,
 #      the default `bias` model) with the plain update, the chi-square gate (0.9973) and the gate
 #      plus the Huber weight (1.345), seeds 1-100;
+#   3b. study (c): the bearing-rate barrier on and off, on the setup's pursuit and with its circle
+#      frozen (scenarios/localization/station_keeping*.yaml), and the Singer model on the setup's case;
 #   4. performance: the whole-process wall time of a one-tracker run (450 s) and of a Table I run
 #      (scenarios/paper/table1/output_cbf.yaml, 250 s), RUNS of each (default 11) interleaved,
 #      and `obs_track bench` of both (5 runs);
@@ -110,6 +112,21 @@ for o in 0 0.05 0.2; do
   done
 done
 
+# 3b. Study (c): the bearing-rate barrier on and off, on the setup's pursuit and with its circle
+# frozen (station keeping); and the second motion model (target_singer) on the setup's case.
+echo "== study (c): the bearing-rate barrier, station keeping; the Singer model"
+study_c=()
+for c in one_tracker one_tracker_bearing_rate station_keeping station_keeping_bearing_rate; do
+  echo "   $c"
+  table "scenarios/localization/$c.yaml" -o "$res/c_$c.csv" --runs "$res/c_${c}_runs.csv"
+  study_c+=("$c")
+done
+echo "   one_tracker with target_singer"
+table "$one" -o "$res/c_one_tracker_singer.csv" --runs "$res/c_one_tracker_singer_runs.csv" \
+  --set estimation.estimator=target_singer --set "estimation.target_singer.initial_position=[-20, -15]" \
+  --set "estimation.target_singer.initial_velocity=[-0.5, 0.5]"
+study_c+=("one_tracker_singer")
+
 # 4. Performance: whole processes, the two cases interleaved so that both see the same load.
 echo "== performance: $perf_runs whole runs of each case"
 echo "case,scenario,run,wall_s" > "$res/perf_runs.csv"
@@ -129,11 +146,11 @@ bench_at="$(date -u '+%Y-%m-%d %H:%M UTC')"
 
 # 5. The data for the page.
 echo "== docs/results/data/localization/"
-"$python" - "$res" "$data" "${study_a[*]}" "${study_b[*]}" <<'PY'
+"$python" - "$res" "$data" "${study_a[*]}" "${study_b[*]}" "${study_c[*]}" <<'PY'
 import csv, math, os, sys
 import yaml
 
-res, data, study_a, study_b = sys.argv[1:5]
+res, data, study_a, study_b, study_c = sys.argv[1:6]
 
 
 def read(path):
@@ -229,6 +246,18 @@ for item in study_b.split():
 write("study_b_runs.csv", ["outlier", "update"] + B_COLUMNS, rows_b)
 write("study_b_tables.csv", ["outlier", "update", "gate_probability", "huber_threshold", "seeds", "runs_failed"],
       failed_b)
+
+# Study (c): every run.
+C_COLUMNS = ["seed", "target_err_mean_m", "target_err_final_m", "pursuit_err_mean_m", "filter_active_steps",
+             "filter_infeasible_steps", "nees_mean", "health_ok"]
+rows_c = []
+for case in study_c.split():
+    t = read(os.path.join(res, f"c_{case}.csv"))[0]
+    if t["runs_failed"] not in ("0", "0.0"):
+        sys.exit(f"localization-study: study (c) {case}: {t['runs_failed']} runs failed")
+    for r in read(os.path.join(res, f"c_{case}_runs.csv")):
+        rows_c.append([case] + [r[c] for c in C_COLUMNS])
+write("study_c_runs.csv", ["case"] + C_COLUMNS, rows_c)
 
 # Performance.
 perf = read(os.path.join(res, "perf_runs.csv"))

@@ -593,6 +593,61 @@ def study_b_reading(st, outliers, rs_one, s, labels):
 # ---------------------------------------------------------------------------------------------
 # Performance.
 
+def study_c_section():
+    """Study (c): the bearing-rate barrier on and off, and the second motion model."""
+    by = {}
+    for r in rows("study_c_runs.csv"):
+        by.setdefault(r["case"], []).append(r)
+    labels = [
+        ("one_tracker", "the setup's pursuit (circling at 0.05 rad/s), no barrier"),
+        ("one_tracker_bearing_rate", "the same with the bearing-rate barrier"),
+        ("station_keeping", "the circle frozen (station keeping), no barrier"),
+        ("station_keeping_bearing_rate", "station keeping with the bearing-rate barrier"),
+        ("one_tracker_singer", "the setup's pursuit, the target's Singer-model EKF instead of the constant-velocity one"),
+    ]
+    out = ["## Study (c): the bearing-rate barrier, and a second motion model\n",
+           "The bearing-rate barrier ([docs/model/barriers.md](../model/barriers.md#bearing-rate)) keeps the line of "
+           "sight turning\n(|p_r x v_r| / ||p_r||^2 >= 0.02 rad/s, 3 s ahead). Its effect is measured where the "
+           "nominal keeps the geometry\ninformative (the setup's pursuit) and where it does not (the circle frozen: "
+           "the tracker holds a fixed bearing 30 m from the\nestimate). Seeds 1-100 each; \"diverged\": final E_loc "
+           f"above {NOT_CONVERGED_M:g} m.\n",
+           "| case | mean E_loc (m) | median E_loc (m) | diverged | filter active (median samples) | infeasible (median samples) |",
+           "|---|---|---|---|---|---|"]
+    stats = {}
+    for case, label in labels:
+        rs = by.get(case, [])
+        if len(rs) != 100:
+            raise RenderError(f"study_c_runs.csv: {case}: {len(rs)} runs, not 100")
+        e = [num(r["target_err_mean_m"]) for r in rs]
+        final = [num(r["target_err_final_m"]) for r in rs]
+        diverged = sum(1 for f in final if f > NOT_CONVERGED_M)
+        active = median([num(r["filter_active_steps"]) for r in rs])
+        infeasible = median([num(r["filter_infeasible_steps"]) for r in rs])
+        stats[case] = (mean(e), median(e), diverged)
+        out.append(f"| {label} | {fnum(mean(e))} | {fnum(median(e))} | {diverged} of 100 | {active:.0f} | {infeasible:.0f} |")
+    sk, skb = stats["station_keeping"], stats["station_keeping_bearing_rate"]
+    one, oneb, singer = stats["one_tracker"], stats["one_tracker_bearing_rate"], stats["one_tracker_singer"]
+    reading = ["", "**What it shows.**"]
+    if skb[2] < sk[2]:
+        reading.append(f"- With the circle frozen the target's velocity across the line of sight is unobservable, and "
+                       f"{sk[2]} of 100 runs diverge; with the\n  barrier {skb[2]} do: it restores enough turning to "
+                       "localize the target in most runs, though on many samples it cannot be met\n  (the heading, "
+                       "which decides whether any speed helps, moves only through the turn rate) and the best-effort "
+                       "input is\n  applied.")
+    else:
+        raise RenderError("study (c): the barrier no longer lowers the station-keeping divergences; the prose needs a rewrite")
+    reading.append(f"- On the setup's pursuit the barrier changes little (mean E_loc {fnum(one[0])} m without, "
+                   f"{fnum(oneb[0])} m with): the circle already\n  turns the line of sight at 0.05 rad/s, above the "
+                   "barrier's 0.02 rad/s.")
+    if singer[0] >= one[0]:
+        raise RenderError("study (c): the Singer model no longer beats the constant-velocity one; the prose needs a rewrite")
+    reading.append(f"- The Singer model gives a lower mean E_loc than the constant-velocity model on the same runs "
+                   f"({fnum(singer[0])} m against {fnum(one[0])} m):\n  the target's sway is a slowly varying "
+                   "acceleration, which the Singer model carries and the constant-velocity model\n  absorbs as "
+                   "process noise.")
+    return "\n".join(out + reading) + "\n"
+
+
 def bench_row(name):
     lines = [l for l in text(name).splitlines() if l.strip()]
     head = lines[0].split()
@@ -698,18 +753,16 @@ def case_section(s):
         f"{g('scores.settle_time')} s, the setup's figure of merit. Besides the case over 100 seeds,\nthis page holds "
         "two studies of the range link (`ranging`, [estimation.md](../model/estimation.md#ranges-as-an-acoustic-link)):\n"
         "(a) the paper's own Table I claims as the ranges thin out, (b) the one tracker under multipath returns with "
-        "the\nrobust update; and the cost of a one-tracker run.\n")
+        "the\nrobust update; a study (c) of the bearing-rate barrier and of a second motion model; and the cost of a "
+        "one-tracker run.\n")
 
 
 def missing_section(s):
     bias = fnum(setting(s, "one_tracker", "ranging.outlier_bias"))
     return "\n".join([
         "## What this does not show\n",
-        "- **No observability barrier for this problem yet.** Every barrier obs_track has is written for inputs that "
-        "reach\n  the relative motion through its acceleration; the `speed_unicycle` moves it directly, and each "
-        "barrier refuses\n  it. The pursuit circles the estimate by design, which keeps the geometry informative here; "
-        "whether a barrier\n  helps when it does not (a straight pursuit, a tracker that has to stop) is the part of "
-        "the study that will\n  come.",
+        "- **The barrier's station-keeping case is a stress test**, not the setup's; a straight pursuit or a tracker "
+        "that has\n  to stop would be others.",
         "- **Study (a) is the paper's problem, not the localization case.** The one tracker was not run at other "
         "periods or\n  loss rates here; its 2 s period is the setup's.",
         f"- **One multipath model** (`bias`, mean excess {bias} m) and one gate probability and Huber threshold; "
@@ -741,6 +794,7 @@ def render(draw):
         one_tracker_section(s, rs),
         study_a_section(s),
         study_b_section(s, rs),
+        study_c_section(),
         performance_section(s, i),
         missing_section(s),
     ]
