@@ -56,6 +56,13 @@ ranging:                      # when the range reaches the estimator: an acousti
   outlier_bias: 20.0          # m, mean excess path of a multipath return (bias) ((0, 1e+06])
   outlier_reach: 1000.0       # m, the modem's reach (uniform) ((0, 1e+06])
 
+target_link:                  # how the target's position reaches the tracker when it is communicated (estimation.unknown: tracker): at every sample by default
+  period: 0.0                 # s, time between the target's messages (a whole number of simulation.dt); 0: at every sample ([0, 10000])
+  dropout: 0.0                # 1, probability that a message is lost ([0, 1])
+  dropout_model: independent  # independent or bursty (a Gilbert-Elliott chain, mean burst burst_length), as ranging.dropout_model (one of independent, bursty)
+  burst_length: 1.0           # messages, mean length of a run of lost messages (bursty; at least 1) ([1, 1e+06])
+  delay: 0.0                  # s, time from a message's sending to its arrival, rounded to samples ([0, 1e+07])
+
 estimation:                   # what the run estimates, and with which estimator
   unknown: tracker            # the side of the problem that is unknown: tracker (the paper's: the target's position is communicated, the tracker's relative position estimated) or target (the tracker knows its own position; the target's position and velocity are estimated from range; docs/model/target-localization.md) (one of tracker, target)
   estimator: ekf              # the estimator, one of the vehicle's or, for estimation.unknown: target, one of the target's (every vehicle has those; default: the first of the side): ekf (the vehicle's extended Kalman filter on its state relative to the target, from the range and its own measurements (its settings: the ekf section); unicycle, glider, auv, rov, speed_unicycle), target_cv (an EKF on the target's position and velocity, constant-velocity model, from the range and the tracker's known position (its settings: estimation.target_cv); the target; every vehicle) or target_singer (an EKF on the target's position, velocity and acceleration, Singer's manoeuvre model (its settings: estimation.target_singer); the target; every vehicle) (one of ekf, target_cv, target_singer)

@@ -42,6 +42,10 @@ rm -rf "$res"
 mkdir -p "$res" "$data"
 rm -f "$data"/*.csv "$data"/*.txt "$data/RUN_INFO"
 started="$(date -u '+%Y-%m-%d %H:%M UTC')"
+# Whether the tree the program and the scenarios come from is the commit's, at the start.
+dirty=""
+git -C "$root" diff --quiet HEAD -- src scenarios scripts/localization-study.sh 2>/dev/null ||
+  dirty=" (with uncommitted changes to src/, scenarios/ or this script)"
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 t0=$(date +%s)
 
@@ -279,9 +283,6 @@ same = all(abs(float(gold[c + "_mean"]) - float(run[c])) <= 1e-9 * max(1.0, abs(
 print(("same" if same else "differs") + " in " + ", ".join(cols))
 PY
 )"
-dirty=""
-git -C "$root" diff --quiet HEAD -- src scenarios scripts/localization-study.sh 2>/dev/null ||
-  dirty=" (with uncommitted changes to src/, scenarios/ or this script)"
 # The program as the page names it: its path if it is in the repository, else only that it was given.
 case "$(realpath "$bin")" in
   "$(realpath "$root")"/*) program="$(realpath --relative-to="$root" "$bin")" ;;

@@ -631,9 +631,10 @@ def study_c_section():
     if skb[2] < sk[2]:
         reading.append(f"- With the circle frozen the target's velocity across the line of sight is unobservable, and "
                        f"{sk[2]} of 100 runs diverge; with the\n  barrier {skb[2]} do: it restores enough turning to "
-                       "localize the target in most runs, though on many samples it cannot be met\n  (the heading, "
-                       "which decides whether any speed helps, moves only through the turn rate) and the best-effort "
-                       "input is\n  applied.")
+                       f"localize the target in {100 - skb[2]} of 100 runs. It cannot be met on many samples\n  (the "
+                       "heading, which decides whether any speed helps, moves only through the turn rate, and the "
+                       "3 s\n  expansion of a turning path is only approximate), where the best-effort input is "
+                       "applied, and where it\n  fails the run is as lost as without it.")
     else:
         raise RenderError("study (c): the barrier no longer lowers the station-keeping divergences; the prose needs a rewrite")
     reading.append(f"- On the setup's pursuit the barrier changes little (mean E_loc {fnum(one[0])} m without, "

@@ -79,3 +79,12 @@ TEST_CASE("the ranging link's settings that cannot hold are located refusals", "
   CHECK_THAT(refusal(kTracker + "ranging:\n  jitter: 0.2\n"), Contains("ranging.jitter"));
   CHECK_THAT(refusal(kTracker + "estimation:\n  gate_probability: 1\n"), Contains("estimation.gate_probability"));
 }
+
+TEST_CASE("target_link is for the paper's problem: with the target unknown it is refused", "[io][localization][target_link]") {
+  CHECK_THAT(refusal(kTracker + "estimation:\n  unknown: target\ntarget_link:\n  period: 2\n"),
+             Contains("target_link.period: expected 0 (no target_link setting): with estimation.unknown: target"));
+  CHECK_THAT(refusal("schema_version: 1\ntarget_link:\n  period: 0.3\n"),
+             Contains("target_link.period: expected a whole multiple of simulation.dt = 0.2"));
+  CHECK_THAT(refusal("schema_version: 1\nsimulation:\n  duration: 10\ntarget_link:\n  delay: 10\n"),
+             Contains("target_link.delay: expected a delay"));
+}

@@ -10,7 +10,9 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/metrics.hpp"
+#include "obs_track/sim/communicated_target.hpp"
 #include "obs_track/sim/range_link.hpp"
+#include "obs_track/targets/circle.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -200,4 +202,37 @@ TEST_CASE("with 20 % multipath returns the gate rejects the far ones and keeps t
   CHECK(gated.range_rejected >= 0.4 * gated.range_outliers);
   CHECK(gated.range_rejected <= gated.range_outliers + 5);
   CHECK(gated.target_err_mean_m < 0.5 * plain.target_err_mean_m);
+}
+
+TEST_CASE("the communicated target: the last message extrapolated at its velocity; the path itself by default", "[sim][target_link]") {
+  CircleParams circle;
+  const Circle path(circle);
+  TargetLinkParams p;
+  const CommunicatedTarget exact(p, 0.1, 3, path);
+  CHECK(exact.known(1.23).position == path.at(1.23).position);  // the paper's: the path known
+  p.period = 2.0;
+  p.delay = 0.5;
+  CommunicatedTarget link(p, 0.1, 3, path);
+  int arrived = 0;
+  for (long k = 0; k <= 30; ++k) {
+    arrived += link.at(k);
+    const double t = 0.1 * static_cast<double>(k);
+    // The message of t = 0 arrives at 0.5 s; until then the start is known, as after it.
+    const double sent = k >= 25 ? 2.0 : 0.0;
+    const TargetState last = path.at(sent);
+    const TargetState known = link.known(t);
+    CHECK((known.position - (last.position + (t - sent) * last.velocity)).norm() <= 1e-12);
+    CHECK(known.velocity == last.velocity);
+  }
+  CHECK(arrived == 2);
+}
+
+TEST_CASE("a target communicated every 2 s: messages counted, the estimate worse than with the path known", "[sim][target_link]") {
+  const std::string path = test::source_path("scenarios/paper/table1/output_cbf.yaml");
+  const RunMetrics known = compute_metrics(run_closed_loop(io::load_scenario(path)));
+  const RunMetrics sparse = compute_metrics(run_closed_loop(io::load_scenario(path, {"target_link.period=2"})));
+  CHECK(known.target_messages == 1251);
+  CHECK(sparse.target_messages == 126);  // t = 0, 2, ..., 250
+  INFO("est_err_mean_m known " << known.est_err_mean_m << ", every 2 s " << sparse.est_err_mean_m);
+  CHECK(sparse.est_err_mean_m > known.est_err_mean_m);
 }

@@ -382,14 +382,14 @@ void check_simulation(const CrossKeyChecks& c, const SimulationParams& params) {
               "samples per run: about 0.4 GB of timeseries per million samples");
 }
 
-// The ranging schedule counts samples: its period and first ping are whole numbers of dt, and the
-// first ping comes before the run ends.
-void check_ranging(const CrossKeyChecks& c, const Scenario& s) {
-  std::optional<MapReader> ranging = c.section("ranging");
+// A link (ranging, target_link) counts samples: its period and first ping are whole numbers of dt,
+// the first ping comes before the run ends, the pings keep their order, a delay ends within the
+// run, and a bursty loss rate has bursts long enough for it.
+void check_link(const CrossKeyChecks& c, const Scenario& s, const char* name, const RangingParams& p) {
+  std::optional<MapReader> ranging = c.section(name);
   if (!ranging) return;
   const double dt = s.simulation.dt;
   auto whole = [&](double v) { return std::abs(v - std::round(v / dt) * dt) <= 1e-9 * std::max(1.0, v); };
-  const RangingParams& p = s.ranging;
   if (p.period > 0.0 && (!whole(p.period) || std::round(p.period / dt) < 1.0))
     ranging->report_expected("period", "a whole multiple of simulation.dt = " + short_number(dt) + " (" +
                                            short_number(p.period / dt) + " samples), or 0 for every sample");
@@ -402,7 +402,7 @@ void check_ranging(const CrossKeyChecks& c, const Scenario& s) {
   // The pings stay in order: each within half a period of its slot.
   const double every = p.period > 0.0 ? std::round(p.period / dt) : 1.0;
   if (p.jitter > 0.0 && !(2.0 * std::round(p.jitter / dt) < every))
-    ranging->report_expected("jitter", "less than half of ranging.period = " + short_number(p.period) +
+    ranging->report_expected("jitter", std::string("less than half of ") + name + ".period = " + short_number(p.period) +
                                            " s (each ping within half a period of its slot; 0 with no period)");
   if (p.delay + p.delay_spread >= s.simulation.duration)
     ranging->report_expected(ranging->has("delay") ? "delay" : "delay_spread",
@@ -415,6 +415,20 @@ void check_ranging(const CrossKeyChecks& c, const Scenario& s) {
     ranging->report_expected("burst_length", "at least dropout / (1 - dropout) = " +
                                                  short_number(p.dropout / (1.0 - p.dropout)) +
                                                  " pings (a loss rate that high needs longer bursts)");
+}
+
+// The ranges' link and the communicated target's; the target is communicated only when it is not
+// the unknown.
+void check_ranging(const CrossKeyChecks& c, const Scenario& s) {
+  check_link(c, s, "ranging", s.ranging);
+  check_link(c, s, "target_link", as_ranging(s.target_link));
+  // A link that changes what the tracker knows (the defaults, as a resolved file writes them, do not).
+  const TargetLinkParams& t = s.target_link;
+  const char* changed = t.period != 0.0 ? "period" : t.dropout != 0.0 ? "dropout" : t.delay != 0.0 ? "delay" : nullptr;
+  if (s.unknown == EstimationUnknown::target && changed != nullptr)
+    if (std::optional<MapReader> link = c.section("target_link"))
+      link->report_expected(changed, "0 (no target_link setting): with estimation.unknown: target the target is "
+                                     "estimated, not communicated");
 }
 
 void check_integrator(const CrossKeyChecks& c, const IntegratorParams& params) {

@@ -20,6 +20,7 @@
 #include "obs_track/sim/fault_injection_params.hpp"
 #include "obs_track/sim/integrator_params.hpp"
 #include "obs_track/sim/ranging_params.hpp"
+#include "obs_track/sim/target_link_params.hpp"
 #include "obs_track/sim/score_params.hpp"
 #include "obs_track/sim/simulation_params.hpp"
 #include "obs_track/targets/target_kind.hpp"
@@ -52,6 +53,7 @@ struct Scenario {
   InitialConditions initial;  // the horizontal start every vehicle shares
   NoiseParams noise;          // the seed; each vehicle's stds are in its Spec
   RangingParams ranging;      // when the range reaches the estimator
+  TargetLinkParams target_link;  // how the target's position reaches the tracker (the paper's problem)
 
   EstimationUnknown unknown = EstimationUnknown::tracker;  // estimation.unknown
   EstimatorKind estimator = EstimatorKind::ekf;  // estimation.estimator: one of the vehicle's, or of the target

@@ -111,6 +111,10 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
     });
     keys.section("ranging", "when the range reaches the estimator: an acoustic modem's schedule (every sample by default)",
                  [&](auto& k) { declare_keys(k, s.ranging); });
+    keys.section("target_link",
+                 "how the target's position reaches the tracker when it is communicated (estimation.unknown: tracker): "
+                 "at every sample by default",
+                 [&](auto& k) { declare_keys(k, s.target_link); });
     keys.section("estimation", "what the run estimates, and with which estimator", [&](auto& k) {
       k.choice("unknown", s.unknown, kEstimationUnknowns,
                "the side of the problem that is unknown: tracker (the paper's: the target's position is communicated, "

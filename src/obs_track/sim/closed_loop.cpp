@@ -11,6 +11,7 @@
 #include "obs_track/math/chi_square.hpp"
 #include "obs_track/math/gaussian.hpp"
 #include "obs_track/math/observability.hpp"
+#include "obs_track/sim/communicated_target.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
 #include "obs_track/sim/empirical_gramian.hpp"
 #include "obs_track/sim/fault_injection.hpp"
@@ -23,7 +24,7 @@ namespace obs_track {
 namespace {
 
 // Purpose tags of the random streams derived from the scenario seed: the measurements' Gaussian
-// noise, and the ranging link's draws (sim/range_link.hpp).
+// noise, the ranging link's draws (sim/range_link.hpp) and the target link's (tag 3).
 constexpr std::uint64_t kMeasurementNoiseStream = 1;
 constexpr std::uint64_t kRangingLinkStream = 2;
 
@@ -113,6 +114,9 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   // The history to re-process late ranges, only when one can be late.
   std::unique_ptr<MeasurementHistory> history =
       link.max_delay() > 0 ? std::make_unique<MeasurementHistory>(link.max_delay()) : nullptr;
+  // The target as the tracker knows it (the paper's problem: communicated over target_link).
+  constexpr std::uint64_t kTargetLinkStream = 3;
+  CommunicatedTarget communicated(sc.target_link, dt, derive_stream_seed(sc.noise.seed, kTargetLinkStream), *parts.target);
   RangeUpdate robust;
   robust.gate = sc.robust.gate_probability > 0.0 ? chi_square_quantile(sc.robust.gate_probability, 1.0) : 0.0;
   robust.huber = sc.robust.huber_threshold;
@@ -125,6 +129,8 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     // Sample times from the integer counter, never by accumulating dt.
     const double t = static_cast<double>(k) * dt;
     const TargetState target = parts.target->at(t);
+    const int target_messages = communicated.at(k);
+    const TargetState known = communicated.known(t);
 
     // Draw every channel's noise every sample, whatever the controller: the noise sequence is
     // then identical across the cases of a table.
@@ -162,7 +168,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
 
     // Under output feedback the controllers see the estimator's target: the communicated one in
     // the paper's problem, the estimate when the target is the unknown.
-    if (sc.feedback == FeedbackKind::output) estimated_target = estimator.controller_target(target);
+    if (sc.feedback == FeedbackKind::output) estimated_target = estimator.controller_target(known);
     const TargetState& seen_target = sc.feedback == FeedbackKind::output ? estimated_target : target;
     const Feedback feedback{t, controller_state(sc.feedback, vehicle, truth.position, estimator, y), seen_target,
                             estimator.belief().covariance};
@@ -199,7 +205,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     s.filter_status = filtered.status;
     s.filter_solve = filtered.solve;
     s.inv_cond_true = inverse_condition(truth);
-    s.inv_cond_estimate = inverse_condition(estimator.relative_kinematics(target));
+    s.inv_cond_estimate = inverse_condition(estimator.relative_kinematics(known));
     s.inv_cond_full = vehicle.full_observability_inverse_condition(x, target, filtered.u);
     s.barriers = filtered.barriers;
     s.ekf_pos_var_max = largest_eigenvalue_2x2(estimator.relative_position_covariance());
@@ -208,6 +214,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
                                  estimator.belief().covariance};
     s.range_fresh = !arrivals.empty();
     s.range_rejected = rejected;
+    s.target_messages = target_messages;
     s.ping_sent = ping.sent;
     s.ping_lost = ping.lost;
     s.ping_multipath = ping.multipath;
@@ -248,9 +255,11 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     health.check_rotation(plant->rotation_drift());
 
     t0 = Clock::now();
-    const TargetState target_next = parts.target->at(t_next);
-    if (history) history->record_prediction(k, filtered.u, dt, target, target_next);
-    estimator.predict(filtered.u, dt, target, target_next);
+    // The estimator's prediction moves with the target as known: its motion extrapolated to the
+    // next sample from what has arrived by now.
+    const TargetState known_next = communicated.known(t_next);
+    if (history) history->record_prediction(k, filtered.u, dt, known, known_next);
+    estimator.predict(filtered.u, dt, known, known_next);
     timing.estimation += seconds_since(t0);
     health.check_covariance(estimator.belief().covariance, k + 1);
     if (!estimator.belief().mean.allFinite()) {

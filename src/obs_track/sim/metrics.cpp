@@ -51,6 +51,7 @@ const std::vector<MetricColumn>& metric_columns() {
       {"range_dropped", &RunMetrics::range_dropped},
       {"range_outliers", &RunMetrics::range_outliers},
       {"range_rejected", &RunMetrics::range_rejected},
+      {"target_messages", &RunMetrics::target_messages},
       {"nis_mean", &RunMetrics::nis_mean},
       {"nis_band_low", &RunMetrics::nis_band_low},
       {"nis_band_high", &RunMetrics::nis_band_high},
@@ -173,6 +174,7 @@ void MetricsAccumulator::add(const SampleRecord& s) {
   range_dropped_ += s.ping_lost ? 1 : 0;
   range_outliers_ += s.ping_multipath ? 1 : 0;
   range_rejected_ += s.range_rejected;
+  target_messages_ += s.target_messages;
   nis_.add(s.nis, s.nis_dof);
   nees_pos_.add(s.nees_position, 2.0);
   nees_.add(s.nees, static_cast<double>(s.estimate.size()));
@@ -245,6 +247,7 @@ RunMetrics MetricsAccumulator::finish(const LoopTimings& timings, const Integrat
   m.range_dropped = range_dropped_;
   m.range_outliers = range_outliers_;
   m.range_rejected = range_rejected_;
+  m.target_messages = target_messages_;
   nis_.finish(m.nis_mean, m.nis_band_low, m.nis_band_high);
   nees_pos_.finish(m.nees_pos_mean, m.nees_pos_band_low, m.nees_pos_band_high);
   nees_.finish(m.nees_mean, m.nees_band_low, m.nees_band_high);

@@ -77,6 +77,8 @@ struct RunMetrics {
   double range_updates = 0;
   // The ranging link: pings sent, lost, off a multipath; and the ranges the gate rejected.
   double range_pings = 0, range_dropped = 0, range_outliers = 0, range_rejected = 0;
+  // The communicated target's messages that arrived (target_link; every sample by default).
+  double target_messages = 0;
   double nis_mean = 0, nis_band_low = 0, nis_band_high = 0;
   double nees_pos_mean = 0, nees_pos_band_low = 0, nees_pos_band_high = 0;
   double nees_mean = 0, nees_band_low = 0, nees_band_high = 0;
@@ -166,7 +168,7 @@ class MetricsAccumulator {
   Stats settled_target_, settled_pursuit_;
   std::size_t settled_count_ = 0;
   double range_updates_ = 0, last_target_err_ = 0;
-  double range_pings_ = 0, range_dropped_ = 0, range_outliers_ = 0, range_rejected_ = 0;
+  double range_pings_ = 0, range_dropped_ = 0, range_outliers_ = 0, range_rejected_ = 0, target_messages_ = 0;
 };
 
 // The statistics of a stored record (a MetricsAccumulator over its rows).

@@ -47,6 +47,7 @@ struct SampleRecord {
   // The estimator's consistency and the target problem's errors (docs/model/scores.md).
   bool range_fresh = true;  // a range reached the estimator at this sample (the ranging link)
   int range_rejected = 0;   // ranges the gate rejected at this sample
+  int target_messages = 1;  // the target's messages that arrived at this sample (target_link)
   bool ping_sent = true, ping_lost = false, ping_multipath = false;  // the link at this sample
   double nis = 0.0;         // the update's normalised innovation squared (NaN: no update)
   int nis_dof = 0;          // its degrees of freedom: the rows the update used
