@@ -71,7 +71,7 @@ estimation:                   # what the run estimates, and with which estimator
     range_variance: 10.0      # m^2, R, the range variance the filter assumes (the setup's 10, above the true noise on purpose) ((0, 1e+08])
   target_singer:              # the target's Singer-model EKF (estimation.estimator: target_singer)
     initial_position: [0.0, 0.0] # m, [q_x, q_y]: the target's estimated position at t = 0 (absolute) (each [-1e+06, 1e+06])
-    initial_velocity: [0.0, 0.0] # m/s, [v_x, v_y]: the target's estimated velocity at t = 0 (its acceleration starts at 0) (each [-100, 100])
+    initial_velocity: [0.0, 0.0] # m/s, [v_x, v_y]: the target's estimated velocity at t = 0 (each [-100, 100])
     initial_variance: [250.0, 150.0, 0.5, 0.5, 1e-04, 1e-04] # m^2, m^2/s^2, m^2/s^4, the diagonal of P(0) over [q_x, q_y, v_x, v_y, a_x, a_y] (each (0, 1e+12])
     maneuver_time: 60.0       # s, tau: the correlation time of the target's acceleration (Singer's 1 / alpha) ((0, 1e+06])
     acceleration_std: 0.005   # m/s^2, sigma_a: the stationary std of the target's acceleration ([0, 100])

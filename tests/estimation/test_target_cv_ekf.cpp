@@ -31,8 +31,8 @@ namespace {
 
 TargetCvParams params() {
   TargetCvParams p;
-  p.initial_position = {1.0, 2.0};
-  p.initial_velocity = {0.3, -0.1};
+  p.initial.position = {1.0, 2.0};
+  p.initial.velocity = {0.3, -0.1};
   p.initial_variance = {4.0, 9.0, 0.25, 0.5};
   p.process_variance_rate = {0.01, 0.02, 0.001, 0.002};
   p.range_variance = 0.5;
@@ -116,7 +116,7 @@ TEST_CASE("target_singer: Van Loan's F and Q are Singer's closed forms", "[estim
   TargetSingerParams p;
   p.maneuver_time = 20.0;
   p.acceleration_std = 0.1;
-  p.initial_velocity = {0.5, -0.25};
+  p.initial.velocity = {0.5, -0.25};
   p.initial_variance = {1e-300, 1e-300, 1e-300, 1e-300, 1e-300, 4.0};  // only a_y uncertain
   TargetSingerEkf ekf(p, 0);
   const TargetState none{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.0};

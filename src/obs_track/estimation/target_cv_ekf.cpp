@@ -8,8 +8,8 @@ namespace obs_track {
 
 TargetCvEkf::TargetCvEkf(const TargetCvParams& p, Eigen::Index range_index)
     : range_variance_(p.range_variance), range_index_(range_index) {
-  belief_.mean = Eigen::Vector4d(p.initial_position[0], p.initial_position[1], p.initial_velocity[0],
-                                 p.initial_velocity[1]);
+  belief_.mean = Eigen::Vector4d(p.initial.position[0], p.initial.position[1], p.initial.velocity[0],
+                                 p.initial.velocity[1]);
   belief_.covariance = Eigen::Vector4d(p.initial_variance[0], p.initial_variance[1], p.initial_variance[2],
                                        p.initial_variance[3])
                            .asDiagonal();

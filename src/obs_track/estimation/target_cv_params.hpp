@@ -6,13 +6,13 @@
 
 #include <array>
 
+#include "obs_track/estimation/target_guess_params.hpp"
 #include "obs_track/scenario/key_range.hpp"
 
 namespace obs_track {
 
 struct TargetCvParams {
-  std::array<double, 2> initial_position{0.0, 0.0};  // m, absolute
-  std::array<double, 2> initial_velocity{0.0, 0.0};  // m/s
+  TargetInitialGuess initial;
   std::array<double, 4> initial_variance{250.0, 150.0, 0.5, 0.5};
   std::array<double, 4> process_variance_rate{0.01, 0.01, 0.001, 0.001};
   double range_variance = 10.0;  // m^2, the variance the filter assumes (not the true noise)
@@ -20,10 +20,7 @@ struct TargetCvParams {
 
 template <class Keys>
 void declare_keys(Keys& keys, TargetCvParams& p) {
-  keys.reals("initial_position", p.initial_position, KeyRange::within(1e6, "m: a thousand kilometres from the origin"),
-             "m", "[q_x, q_y]: the target's estimated position at t = 0 (absolute)");
-  keys.reals("initial_velocity", p.initial_velocity, KeyRange::within(100.0, "m/s: far beyond any swimmer"), "m/s",
-             "[v_x, v_y]: the target's estimated velocity at t = 0");
+  declare_keys(keys, p.initial);
   keys.reals("initial_variance", p.initial_variance,
              KeyRange::positive.at_most(1e12, "m^2: a thousand kilometres' std"), "m^2, m^2/s^2",
              "the diagonal of P(0) over [q_x, q_y, v_x, v_y]");

@@ -12,7 +12,7 @@ TargetSingerEkf::TargetSingerEkf(const TargetSingerParams& p, Eigen::Index range
       range_variance_(p.range_variance),
       range_index_(range_index) {
   belief_.mean = Eigen::VectorXd::Zero(6);
-  belief_.mean << p.initial_position[0], p.initial_position[1], p.initial_velocity[0], p.initial_velocity[1], 0.0, 0.0;
+  belief_.mean << p.initial.position[0], p.initial.position[1], p.initial.velocity[0], p.initial.velocity[1], 0.0, 0.0;
   Eigen::VectorXd d(6);
   for (int i = 0; i < 6; ++i) d[i] = p.initial_variance[static_cast<std::size_t>(i)];
   belief_.covariance = d.asDiagonal();

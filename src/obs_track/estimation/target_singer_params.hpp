@@ -5,13 +5,13 @@
 
 #include <array>
 
+#include "obs_track/estimation/target_guess_params.hpp"
 #include "obs_track/scenario/key_range.hpp"
 
 namespace obs_track {
 
 struct TargetSingerParams {
-  std::array<double, 2> initial_position{0.0, 0.0};  // m, absolute
-  std::array<double, 2> initial_velocity{0.0, 0.0};  // m/s
+  TargetInitialGuess initial;
   std::array<double, 6> initial_variance{250.0, 150.0, 0.5, 0.5, 1e-4, 1e-4};  // over [q, v, a]
   double maneuver_time = 60.0;        // s, tau: the acceleration's correlation time
   double acceleration_std = 0.005;    // m/s^2, sigma_a: its stationary std
@@ -20,10 +20,7 @@ struct TargetSingerParams {
 
 template <class Keys>
 void declare_keys(Keys& keys, TargetSingerParams& p) {
-  keys.reals("initial_position", p.initial_position, KeyRange::within(1e6, "m: a thousand kilometres from the origin"),
-             "m", "[q_x, q_y]: the target's estimated position at t = 0 (absolute)");
-  keys.reals("initial_velocity", p.initial_velocity, KeyRange::within(100.0, "m/s: far beyond any swimmer"), "m/s",
-             "[v_x, v_y]: the target's estimated velocity at t = 0 (its acceleration starts at 0)");
+  declare_keys(keys, p.initial);
   keys.reals("initial_variance", p.initial_variance,
              KeyRange::positive.at_most(1e12, "m^2: a thousand kilometres' std"), "m^2, m^2/s^2, m^2/s^4",
              "the diagonal of P(0) over [q_x, q_y, v_x, v_y, a_x, a_y]");
