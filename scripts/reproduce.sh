@@ -36,6 +36,9 @@ python="${OBS_TRACK_PYTHON:-python3}"
 plot() { PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}" "$python" -m obs_track.plot "$@"; }
 cd "$root"
 started="$(date -u '+%Y-%m-%d %H:%M UTC')"
+# The commit the run is of, and whether the tree differed from it, at the start: the run itself
+# rewrites files under docs/ (the localization study's data) before RUN_INFO is written.
+commit_info="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$root" diff --quiet HEAD 2>/dev/null || echo ' (with uncommitted changes)')"
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 # A case's file name in words, for the figures' panel titles.
@@ -208,7 +211,7 @@ fi
 
 {
   echo "date=$started"
-  echo "commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$root" diff --quiet HEAD 2>/dev/null || echo ' (with uncommitted changes)')"
+  echo "commit=$commit_info"
   echo "machine=$(nproc) cores, $(uname -m), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)"
   echo "load=load average $load_before at the start, $(cut -d' ' -f1-3 /proc/loadavg) at the end"
   echo "seeds=${SEEDS:-1-100}"
