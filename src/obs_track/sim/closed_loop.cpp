@@ -124,6 +124,9 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
   TargetState estimated_target;  // the controllers' target under output feedback, its storage kept
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
+  Eigen::VectorXd y_true;  // the noise-free measurement of each sample
+  Feedback true_feedback;   // the controllers' view of the true state at each sample
+
   Eigen::VectorXd x = parts.initial_state;
   for (long k = 0; k <= samples; ++k) {
     // Sample times from the integer counter, never by accumulating dt.
@@ -137,7 +140,7 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     Eigen::VectorXd y = vehicle.measure(x, target);
     // The true state's feedback (the safety barriers' and the pursuit error's statistics only):
     // the noise-free measurement.
-    const Eigen::VectorXd y_true = y;
+    y_true = y;  // its storage kept from sample to sample
     const double true_range = y[vehicle.range_measurement()];
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += parts.noise_std[i] * noise.next();
 
@@ -210,8 +213,11 @@ RunResult run_closed_loop(const Scenario& sc, SampleSink& sink) {
     s.barriers = filtered.barriers;
     s.ekf_pos_var_max = largest_eigenvalue_2x2(estimator.relative_position_covariance());
     s.gramian_inv_cond = gramian.add(s);
-    const Feedback true_feedback{t, vehicle.feedback_state(truth.position, y_true), target,
-                                 estimator.belief().covariance};
+    // The true state's feedback, one object for the run: its covariance keeps its storage.
+    true_feedback.t = t;
+    true_feedback.state = vehicle.feedback_state(truth.position, y_true);
+    true_feedback.target = target;
+    true_feedback.covariance = estimator.belief().covariance;
     s.range_fresh = !arrivals.empty();
     s.range_rejected = rejected;
     s.target_messages = target_messages;
