@@ -157,6 +157,18 @@ filter:                       # safety filter on the nominal input
       horizon: 3.0            # s, how far ahead, with the input held, the rate is asked (at least simulation.dt): long enough for a turn to show ((0, 60])
       soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
       penalty: 10000.0        # weight of the slack squared (> 0)
+    separation:               # a team's safety between trackers: no two closer than `distance`, each tracker keeping its distance to every other ahead with its input held and theirs moving on (docs/model/barriers.md, "Team barriers"); a team's only
+      enabled: false          # enforce this barrier (a team's trackers only) (true or false)
+      distance: 10.0          # m, the least distance kept between two trackers, horizontal ((0, 100000])
+      horizon: 2.0            # s, how far ahead, with the input held, the distance is asked (at least simulation.dt) ((0, 60])
+      soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
+      penalty: 10000.0        # weight of the slack squared (> 0)
+    team_information:         # a team's observability of the target: the determinant of the trackers' range information about its position, sum of u_k u_k^T over the lines of sight, kept above `level` times its largest value N^2 / 4 (trackers evenly spread), ahead with the input held (docs/model/barriers.md, "Team barriers"); a team's only
+      enabled: false          # enforce this barrier (a team's trackers only) (true or false)
+      level: 0.5              # 1, the least det(sum u_k u_k^T) kept, as a share of N^2 / 4 (its value with the trackers evenly spread) ([0, 1])
+      horizon: 3.0            # s, how far ahead, with the input held, the information is asked (at least simulation.dt) ((0, 60])
+      soft: false             # true: a slack with the penalty below; false: a hard constraint (true or false)
+      penalty: 10000.0        # weight of the slack squared (> 0)
   solver:                     # the CBF filter's solver: exact QP for affine conditions, grid then SLSQP for curved ones
     weighting: unit           # how the objective weighs an input's change: unit (in its own units, paper Eq. 17) or box (divided by its largest bound; for inputs of different scales) (one of unit, box)
     grid: 48                  # intervals, intervals of the grid over each input a condition is curved in, before SLSQP polishes the best point (integer >= 1)

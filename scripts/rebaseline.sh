@@ -112,9 +112,15 @@ for t in table1 table2 table3 barriers localization; do
     [ $? -eq 3 ] || { cat "$out/${t}_seed1.log" >&2; exit 1; }
   grep -h "seed 1 failed" "$out/${t}_seed1.log" | sed 's/^/== lost in the golden: /' || true
 done
+# The team golden is the summary of one run (a team's summary has its own columns); no 100-seed
+# guard yet either (tests/regression/test_team_regression.cpp checks its 20-seed claims).
+rm -rf "$out/team_seed1"
+nice -n 10 "$bin" run "$root/scenarios/localization/three_trackers.yaml" --seed 1 -o "$out/team_seed1" > "$out/team_seed1.log" 2>&1 ||
+  { cat "$out/team_seed1.log" >&2; exit 1; }
 for t in table1 table2 table3 barriers localization; do cp "$out/${t}_seed1.csv" "$golden/${t}_seed1.csv"; done
+cp "$out/team_seed1/summary.csv" "$golden/team_seed1.csv"
 echo "== guard numbers that moved (before -> after), for the commit message:"
 python3 "$root/scripts/guards.py" moved "$baseline" "$out/guards.csv"
 cp "$out/guards.csv" "$baseline"
 cp "$out/guards_runs.csv" "$baseline_runs"
-echo "== wrote $baseline, $baseline_runs and tests/golden/{table1,table2,table3,barriers,localization}_seed1.csv; run ctest, then commit"
+echo "== wrote $baseline, $baseline_runs and tests/golden/{table1,table2,table3,barriers,localization,team}_seed1.csv; run ctest, then commit"

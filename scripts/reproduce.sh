@@ -18,6 +18,8 @@
 #   results/bench_{paper,table3}.txt              obs_track bench of the paper's cases (medians of 5 runs)
 #   results/localization/                         the target-localization study (scripts/localization-study.sh:
 #                                                 docs/results/localization.md, its data and docs/localization_paths.png)
+#   docs/results/data/teams/                      the teams study (scripts/team-study.py, scripts/render-teams.py:
+#                                                 docs/results/teams.md and docs/teams_paths.png)
 # Then it copies the data the results pages use into docs/results/data/, regenerates every page
 # of docs/results/ from it (scripts/render-results.py) and copies the figures into docs/.
 # Set SEEDS (default 1-100) to change the Monte Carlo; the pages are regenerated only for 1-100.
@@ -207,6 +209,10 @@ if [ "${SEEDS:-1-100}" = "1-100" ]; then
   echo "== the target-localization study (scripts/localization-study.sh)"
   OBS_TRACK_BIN="$bin" "$root/scripts/localization-study.sh"
   "$python" "$root/scripts/render-localization.py" --check
+  # The teams study: its data (docs/results/data/teams/, with its own RUN_INFO), page and figure.
+  echo "== the teams study (scripts/team-study.py)"
+  OBS_TRACK_BIN="$bin" "$python" "$root/scripts/team-study.py"
+  "$python" "$root/scripts/render-teams.py"
 fi
 
 {

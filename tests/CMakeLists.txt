@@ -53,6 +53,8 @@ add_test(NAME docs_calibration_current
 # scripts/localization-study.sh makes the data, scripts/render-localization.py the page and its figure).
 add_test(NAME docs_localization_current
          COMMAND ${OBS_TRACK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render-localization.py --check)
+add_test(NAME docs_teams_current
+         COMMAND ${OBS_TRACK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render-teams.py --check)
 add_test(NAME calibration_scenarios_current
          COMMAND ${OBS_TRACK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/calibration-scenarios.py --check)
 add_test(NAME docs_self_contained COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs.py)

@@ -8,15 +8,17 @@ into pandas, and its figures (python3 -m obs_track.plot). docs/guide/python.md s
     obs_track.summaries(runs)                      # a DataFrame, one row per run
     obs_track.load_run("out/oc").timeseries        # what obs_track run -o out/oc wrote
     obs_track.load_sweep("out/sweep")              # runs.csv, each varied key a column
+    obs_track.load_trackers("out/team")            # a team's trackers.csv, one row per tracker per sample
 """
 
 from .errors import BadInputError, Error, OutputError, RunFailedError
 from .columns import describe, units
-from .readers import RunData, load_aggregate, load_run, load_summary, load_table, load_sweep, load_timeseries
+from .readers import (RunData, load_aggregate, load_run, load_summary, load_table, load_sweep, load_timeseries,
+                      load_trackers)
 from ._api import Run, format_numbers, keys, run, run_many, summaries, validate
 
 __all__ = [
     "BadInputError", "Error", "OutputError", "RunFailedError", "Run", "RunData", "describe", "format_numbers",
-    "keys", "load_aggregate", "load_run", "load_summary", "load_sweep", "load_table", "load_timeseries", "run",
+    "keys", "load_aggregate", "load_run", "load_summary", "load_sweep", "load_table", "load_timeseries", "load_trackers", "run",
     "run_many", "summaries", "units", "validate",
 ]

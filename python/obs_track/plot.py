@@ -667,6 +667,45 @@ def figure_table(path, metrics=None, claims=None, names=None, title=""):
 # Command line
 
 
+def figure_team(directory, title=""):
+    """A team's run (a scenario with `trackers:`): the target's and every tracker's x-y path with
+    starts, directions of travel and each tracker's estimate of the target every 10 s (left), and
+    each tracker's localization error over time, on a log axis (right)."""
+    from .readers import load_trackers, load_timeseries
+    try:
+        trackers = load_trackers(directory)
+        team = load_timeseries(os.path.join(directory, "timeseries.csv"))
+    except (OSError, ValueError) as e:
+        raise InputError(str(e)) from None
+    plt = _pyplot()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.8))
+    tx, ty = team["target_x"].to_numpy(), team["target_y"].to_numpy()
+    handles = [left.plot(tx, ty, color=TARGET, lw=1.3, ls="--", zorder=1, label="target")[0]]
+    _arrows(left, tx, ty, TARGET, zorder=1)
+    left.scatter([tx[0]], [ty[0]], marker="o", s=36, facecolor="white", edgecolor=TARGET, lw=1.5, zorder=6)
+    for k, (i, rows) in enumerate(trackers.groupby("tracker")):
+        colour = SERIES_COLOURS[k % len(SERIES_COLOURS)]
+        x, y = rows["x"].to_numpy(), rows["y"].to_numpy()
+        handles.append(left.plot(x, y, color=colour, lw=1.4, zorder=4, label=f"tracker {i}")[0])
+        _arrows(left, x, y, colour, zorder=4)
+        left.scatter([x[0]], [y[0]], marker="o", s=36, facecolor="white", edgecolor=colour, lw=1.5, zorder=6)
+        every = rows[(rows["t"] % 10.0).abs() < 1e-6]
+        left.scatter(every["target_est_x"], every["target_est_y"], marker="x", s=14, color=colour, lw=1.0, zorder=3)
+        right.plot(rows["t"], rows["target_err"].clip(lower=1e-6), color=colour, lw=1.2, label=f"tracker {i}")
+    left.set_aspect("equal", adjustable="datalim")
+    left.set_xlabel("x (m)")
+    left.set_ylabel("y (m)")
+    left.set_title("paths (o start; x each tracker's estimate of the target, every 10 s)", fontsize=9)
+    right.set_yscale("log")
+    right.set_xlabel("t (s)")
+    right.set_ylabel(r"localization error $\|x_t - \hat{x}_t\|$ (m)")
+    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 6), fontsize=8, frameon=False)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    return fig
+
+
 def _list(text):
     return [t for t in (text or "").split(",") if t]
 
@@ -718,6 +757,10 @@ def main(argv=None):
     p.add_argument("-l", "--log-x", action="store_true", help="logarithmic x axis")
     p.add_argument("dir", metavar="DIR")
 
+    p = sub.add_parser("team", help="a team's run (trackers:): every tracker's path and localization error")
+    common(p, "team")
+    p.add_argument("dir", metavar="RUN_DIR")
+
     p = sub.add_parser("table", help="an obs_track table CSV: per metric, each scenario's mean, std and range")
     common(p, None)
     p.add_argument("-m", "--metrics", default="", help="comma-separated summary columns")
@@ -736,6 +779,11 @@ def main(argv=None):
             out = a.output
         elif a.kind == "timeseries":
             fig = figure_timeseries(load_runs(a.runs), _list(a.columns), a.title, set(_list(a.log)), _parse_refs(a.ref))
+            out = a.output
+        elif a.kind == "team":
+            if not os.path.isdir(a.dir):
+                raise InputError(f"{a.dir}: no such run directory")
+            fig = figure_team(a.dir, a.title)
             out = a.output
         elif a.kind == "sweep":
             if not os.path.isdir(a.dir):

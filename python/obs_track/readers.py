@@ -4,7 +4,9 @@
 - load_run(DIR): what ``obs_track run -o DIR`` (or a sweep's run) wrote;
 - load_table(CSV): the files of ``obs_track table`` (-o, --claims) and any other CSV it writes;
 - load_sweep(DIR): a sweep's runs.csv, one row per run, each varied key a column;
-- load_aggregate(DIR): a sweep's aggregate.csv, one row per grid point.
+- load_aggregate(DIR): a sweep's aggregate.csv, one row per grid point;
+- load_trackers(DIR): a team's trackers.csv (``obs_track run`` of a scenario with ``trackers:``),
+  one row per tracker per sample (docs/model/teams.md, "Outputs").
 
 Dtypes: every number float64 (NaN where the command line prints nan or leaves a field empty),
 ``seed`` uint64, counts and indices (``run``, ``group``, ``replicate``, ``runs``, ``ok``,
@@ -118,9 +120,37 @@ def load_timeseries(path):
     return attach_units(_read(path, integer=ints, category=CATEGORY_COLUMNS), "timeseries")
 
 
+def _team_text_columns(header):
+    """A team's summary: its estimation and fusion, and each tracker's labels, are text."""
+    labels = ("_vehicle", "_controller", "_filter", "_feedback")
+    return {c for c in header if c in ("estimation", "fusion") or (c.startswith("tracker") and c.endswith(labels))}
+
+
 def load_summary(path):
-    """A summary.csv (one row per run)."""
-    return attach_units(_read(path, text=TEXT_COLUMNS), "summary")
+    """A summary.csv (one row per run; a team's: the team's columns, then tracker<i>_ ones)."""
+    text = TEXT_COLUMNS | _team_text_columns(_header(path))
+    return attach_units(_read(path, text=text), "summary")
+
+
+# trackers.csv's units (docs/model/teams.md, "Outputs").
+TRACKER_UNITS = {"t": "s", "tracker": "-", "x": "m", "y": "m", "heading": "rad", "u_0": "input", "u_1": "input",
+                 "range": "m", "range_true": "m", "range_fresh": "1", "target_est_x": "m", "target_est_y": "m",
+                 "target_err": "m", "pursuit_err": "m", "nis": "1", "nees": "1", "pos_var_max": "m^2",
+                 "filter_status": "-"}
+
+
+def load_trackers(directory):
+    """A team's trackers.csv in long form: one row per tracker (``tracker``, from 1, int64) per
+    sample, every number float64, ``filter_status`` categorical; units in ``frame.attrs["units"]``.
+    ``frame.pivot(index="t", columns="tracker", values="target_err")`` gives one column per tracker."""
+    directory = os.fspath(directory)
+    path = os.path.join(directory, "trackers.csv")
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"{directory}: no trackers.csv here (expected the directory of obs_track run -o DIR "
+                                "for a team scenario, one with `trackers:`)")
+    frame = _read(path, integer={"tracker"}, category={"filter_status"})
+    frame.attrs["units"] = {c: TRACKER_UNITS.get(c, "") for c in frame.columns}
+    return frame
 
 
 def load_run(directory):

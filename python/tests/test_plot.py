@@ -62,6 +62,18 @@ def test_paths_3d_has_depth_and_xyz(small, tmp_path):
     assert depth is not None and (depth == data.scenario["target"]["depth"]).all()
 
 
+def test_team(workdir, tmp_path):
+    from conftest import cli, scenario
+    d = os.path.join(workdir, "runs", "team_plot")
+    cli("run", scenario("scenarios/localization/three_trackers.yaml"), "-o", d, "--set", "simulation.duration=60")
+    out = str(tmp_path / "team")
+    code, stdout, err = draw("team", "-o", out, "-t", "Three trackers", d)
+    assert code == 0, err
+    check_files(out, ("png", "svg"), ["tracker 1", "tracker 3", "target", "Three trackers"])
+    code, _, err = draw("team", "-o", out, str(tmp_path))  # not a team's run
+    assert code == 2 and "no trackers.csv" in err and err.count("\n") == 1
+
+
 def test_timeseries(small, tmp_path):
     out = str(tmp_path / "ts")
     code, _, err = draw("timeseries", "-o", out, "-c", "est_err,track_err,B_true", "--log", "B_true",

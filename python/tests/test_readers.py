@@ -110,3 +110,23 @@ def test_summaries_frame_is_summary_csv(small):
     assert list(frame.columns[:-2]) == list(from_file.columns)
     assert (frame.dtypes[:-2] == from_file.dtypes).all()
     assert isinstance(frame, pd.DataFrame) and frame["status"].tolist() == ["ok"]
+
+
+def test_load_trackers_and_a_team_summary(workdir):
+    d = os.path.join(workdir, "runs", "team")
+    from conftest import cli
+    cli("run", scenario("scenarios/localization/three_trackers.yaml"), "-o", d, "--set", "simulation.duration=30")
+    frame = obs_track.load_trackers(d)
+    assert frame["tracker"].dtype == np.int64 and sorted(frame["tracker"].unique()) == [1, 2, 3]
+    assert len(frame) == 3 * 301 and frame["x"].dtype == np.float64
+    assert str(frame["filter_status"].dtype) == "category"
+    assert frame.attrs["units"]["target_err"] == "m"
+    wide = frame.pivot(index="t", columns="tracker", values="target_err")
+    assert list(wide.columns) == [1, 2, 3] and len(wide) == 301
+    run = obs_track.load_run(d)
+    s = run.summary
+    assert s["trackers"].iloc[0] == 3 and s["estimation"].iloc[0] == "distributed"
+    assert s["tracker2_vehicle"].iloc[0] == "speed_unicycle" and s["tracker3_target_err_final_m"].dtype == np.float64
+    assert len(run.scenario["trackers"]) == 3
+    with pytest.raises(FileNotFoundError, match="no trackers.csv"):
+        obs_track.load_trackers(os.path.join(workdir, "runs", "glider"))

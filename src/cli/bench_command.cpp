@@ -5,6 +5,7 @@
 // time over it. A benchmark, not a test: nothing here asserts a time.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -14,6 +15,7 @@
 #include "obs_track/report/comparison_pairs.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/integration_floor.hpp"
+#include "obs_track/sim/team_record.hpp"
 
 namespace obs_track::cli {
 
@@ -43,6 +45,81 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// A team's runs: the team's wall time and each part's cost per sample, summed over its trackers
+// and per tracker; with teams of three or more sizes, the least-squares line of the cost per
+// simulated second against the number of trackers and its residuals (the cost is linear in N when
+// every tracker's loop is its own).
+int bench_teams(const BenchOptions& o, const std::vector<Scenario>& scenarios) {
+  std::printf("%-44s %5s %8s %10s %10s %10s %10s %10s %10s %12s\n", "scenario", "runs", "trackers", "run_ms", "min_ms",
+              "integr_us", "ekf_us", "nominal_us", "filter_us", "ms_per_sim_s");
+  std::vector<double> sizes, per_second;
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    const Scenario& sc = scenarios[k];
+    std::vector<double> total, integ, est, nom, filt;
+    for (int i = 0; i < o.runs; ++i) {
+      DiscardingTeamSink sink;
+      TeamResult r;
+      try {
+        r = run_team(sc, sink);
+      } catch (const std::exception& e) {
+        std::cerr << o.scenarios[k] << ": run failed: " << e.what() << '\n';
+        return kExitRunFailed;
+      }
+      const double steps = std::max(1.0, std::round(sc.simulation.duration / sc.simulation.dt));
+      double a = 0, b = 0, c = 0, d = 0;
+      for (const RunResult& t : r.trackers) {
+        a += t.timings.integration;
+        b += t.timings.estimation;
+        c += t.timings.nominal;
+        d += t.timings.filter;
+      }
+      total.push_back(r.metrics.wall_time_s * 1e3);
+      integ.push_back(a / steps * 1e6);
+      est.push_back(b / steps * 1e6);
+      nom.push_back(c / steps * 1e6);
+      filt.push_back(d / steps * 1e6);
+    }
+    const double n = static_cast<double>(sc.trackers.size());
+    const double ms = median(total);
+    sizes.push_back(n);
+    per_second.push_back(ms / sc.simulation.duration);
+    std::printf("%-44s %5d %8.0f %10.3f %10.3f %10.2f %10.2f %10.2f %10.2f %12.4f\n", o.scenarios[k].c_str(), o.runs, n,
+                ms, *std::min_element(total.begin(), total.end()), median(integ), median(est), median(nom), median(filt),
+                per_second.back());
+  }
+  std::printf("run_ms: median wall time of a whole team run (the loop, not its files); *_us: median cost per sample\n"
+              "summed over the trackers; ms_per_sim_s: run_ms per simulated second.\n");
+  std::vector<double> distinct = sizes;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  if (distinct.size() >= 3) {
+    double mx = 0, my = 0;
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      mx += sizes[i];
+      my += per_second[i];
+    }
+    mx /= static_cast<double>(sizes.size());
+    my /= static_cast<double>(sizes.size());
+    double sxy = 0, sxx = 0, syy = 0;
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      sxy += (sizes[i] - mx) * (per_second[i] - my);
+      sxx += (sizes[i] - mx) * (sizes[i] - mx);
+    }
+    const double slope = sxy / sxx, intercept = my - slope * mx;
+    double worst = 0, ss = 0;
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      const double r = per_second[i] - (intercept + slope * sizes[i]);
+      worst = std::max(worst, std::abs(r) / per_second[i]);
+      ss += r * r;
+      syy += (per_second[i] - my) * (per_second[i] - my);
+    }
+    std::printf("cost per simulated second = %.4f + %.4f N ms (least squares over %zu teams), R^2 %.4f, "
+                "largest residual %.1f %% of its point\n",
+                intercept, slope, sizes.size(), syy > 0 ? 1.0 - ss / syy : 1.0, 100.0 * worst);
+  }
+  return kExitOk;
+}
+
 int run(const BenchOptions& o) {
   if (o.runs < 1) {
     std::cerr << "obs_track bench: --runs must be at least 1\n";
@@ -61,6 +138,17 @@ int run(const BenchOptions& o) {
   }
   if (bad) return kExitBadInput;
   if (!within_work_limit("bench", scenarios, o.runs, o.force)) return kExitBadInput;
+  // Teams are timed on their own (bench_teams): a different table.
+  std::vector<std::size_t> teams;
+  for (std::size_t k = 0; k < scenarios.size(); ++k)
+    if (scenarios[k].is_team()) teams.push_back(k);
+  if (!teams.empty()) {
+    if (teams.size() != scenarios.size()) {
+      std::cerr << "obs_track bench: time teams (scenarios with trackers:) and single trackers in separate calls\n";
+      return kExitBadInput;
+    }
+    return bench_teams(o, scenarios);
+  }
 
   std::printf("%-44s %5s %10s %10s %9s %7s %10s %10s %10s %10s %10s %9s\n", "scenario", "runs", "run_ms", "min_ms",
               "floor_ms", "ratio", "integr_us", "ekf_us", "nominal_us", "filter_us", "control_us", "cvode_st");

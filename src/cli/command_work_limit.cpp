@@ -1,12 +1,24 @@
 #include "command_work_limit.hpp"
 
 #include <iostream>
+#include <string_view>
 
 #include "obs_track/scenario/run_work.hpp"
 
 namespace obs_track::cli {
 
 bool within_work_limit(const char* command, const std::vector<Scenario>& scenarios, double runs_each, bool force) {
+  // Only `run` and `bench` run a team (docs/model/teams.md): the batch commands' outputs are one
+  // tracker's.
+  if (std::string_view(command) != "run" && std::string_view(command) != "bench") {
+    for (const Scenario& s : scenarios) {
+      if (!s.is_team()) continue;
+      std::cerr << "obs_track " << command << ": " << s.source_path
+                << ": a team scenario (trackers:) runs with `obs_track run`, one seed per call; " << command
+                << " runs one tracker\n";
+      return false;
+    }
+  }
   if (force) return true;
   const std::optional<std::string> problem = work_limit_problem(scenarios, runs_each);
   if (!problem) return true;

@@ -10,7 +10,7 @@
 
 namespace obs_track::cli {
 
-// Unless `force`, prints "obs_track COMMAND: ... above the limit ..." and returns false when
+// A team scenario for any command but run: prints why and returns false (exit 2). Unless `force`, prints "obs_track COMMAND: ... above the limit ..." and returns false when
 // `runs_each` runs of every scenario exceed the limit.
 bool within_work_limit(const char* command, const std::vector<Scenario>& scenarios, double runs_each, bool force);
 

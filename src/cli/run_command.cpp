@@ -11,8 +11,10 @@
 #include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/io/team_writer.hpp"
 #include "obs_track/io/timeseries_writer.hpp"
 #include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/sim/team_record.hpp"
 
 namespace obs_track::cli {
 
@@ -25,6 +27,52 @@ struct RunOptions {
   std::vector<std::string> overrides;
   bool force = false;
 };
+
+// A team's run (sim/team_record.hpp): timeseries.csv (the team's rows), trackers.csv (every
+// tracker's, long form), summary.csv (one row: the team's columns, then each tracker's), and
+// scenario.yaml, published as one set as a tracker's are.
+int run_team_files(const RunOptions& o, const Scenario& sc, const std::filesystem::path& dir,
+                   io::CreatedDirectories& created, std::optional<io::LockFile>& lock) {
+  std::optional<io::TeamFilesWriter> files;
+  TeamResult result;
+  try {
+    files.emplace(dir);
+    result = run_team(sc, *files);
+    for (const RunResult& r : result.trackers) check_finite(r.metrics, r.labels.barrier_names);
+  } catch (const io::WriteError& e) {
+    std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << o.scenario << ": run failed (seed " << sc.noise.seed << "): " << e.what() << '\n';
+    files.reset();
+    lock.reset();
+    io::remove_created(created);
+    return kExitRunFailed;
+  }
+  for (std::size_t i = 0; i < result.trackers.size(); ++i) {
+    if (!result.trackers[i].health.ok())
+      std::cerr << o.scenario << ": warning: tracker " << i + 1 << ": numerical health check failed (seed "
+                << sc.noise.seed << "); recorded in summary.csv (tracker" << i + 1 << "_health_*)\n";
+  }
+  try {
+    files->finish();
+    io::write_files_atomic({{dir / "scenario.yaml", io::scenario_to_yaml(sc)},
+                            {dir / "summary.csv", io::team_summary_header(result) +
+                                                      io::team_summary_line(o.scenario, sc.noise.seed, result)}},
+                           [&] { files->commit(); });
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const TeamMetrics& m = result.metrics;
+  std::printf("%s seed %llu: %d trackers (%s), target err mean %.4f m (worst tracker %.4f m), pursuit err mean "
+              "%.4f m, messages %d (%d bytes), separation min %.4f m, wall %.4f s -> %s\n",
+              o.scenario.c_str(), static_cast<unsigned long long>(sc.noise.seed), static_cast<int>(m.trackers),
+              result.labels.estimation.c_str(), m.target_err_mean_m, m.target_err_worst_m, m.pursuit_err_mean_m,
+              static_cast<int>(m.messages_sent), static_cast<int>(m.bytes_sent), m.separation_min_m, m.wall_time_s,
+              o.out_dir.c_str());
+  return kExitOk;
+}
 
 int run(const RunOptions& o) {
   Scenario sc;
@@ -62,6 +110,7 @@ int run(const RunOptions& o) {
     std::cerr << "obs_track run: cannot write results: " << e.what() << '\n';
     return kExitFailure;
   };
+  if (sc.is_team()) return run_team_files(o, sc, dir, created, lock);
   std::optional<io::TimeseriesWriter> timeseries;
   RunResult result;
   try {

@@ -7,6 +7,7 @@
 
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/scenario/scenario.hpp"
+#include "scenario_refusal.hpp"
 
 using namespace obs_track;
 using Catch::Matchers::Contains;
@@ -14,14 +15,7 @@ using Catch::Matchers::StartsWith;
 
 namespace {
 
-std::string refusal(const std::string& text) {
-  try {
-    io::load_scenario_text(text, "s.yaml");
-  } catch (const io::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string refusal(const std::string& text) { return test::scenario_refusal(text, "s.yaml"); }
 
 const std::string kTracker = "schema_version: 1\nvehicle:\n  type: speed_unicycle\n";
 

@@ -81,7 +81,9 @@ TEST_CASE("obs_track keys lists exactly the keys the resolved scenario writes, f
     INFO(name);
     std::set<std::string> listed;
     for (const auto& k : keys) {
-      if (k.vehicle != name || k.range == "section" || k.key.starts_with("fault.")) continue;
+      // fault.*: written only when set; team.*: only in a team's file.
+      if (k.vehicle != name || k.range == "section" || k.key.starts_with("fault.") || k.key.starts_with("team."))
+        continue;
       // The default target's keys only: the other paths' are listed under their own type.
       if (k.section.starts_with("target (") && k.section != "target (type: figure8)") continue;
       listed.insert(k.key);

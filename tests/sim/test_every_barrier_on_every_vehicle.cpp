@@ -7,7 +7,9 @@
 #include <string>
 
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/sim/team_record.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -23,6 +25,7 @@ TEST_CASE("every barrier enabled, hard and soft, on every vehicle: finite result
                                            "feedback=" + std::string(to_string(feedback)),
                                            "simulation.duration=10"};
           for (const BarrierKind b : kBarrierKinds) {
+            if (needs_team(b)) continue;  // a team's: the team case below
             const std::string key = std::string("filter.barriers.") + to_string(b);
             sets.push_back(key + ".enabled=true");
             sets.push_back(key + ".soft=" + (soft ? "true" : "false"));
@@ -43,7 +46,56 @@ TEST_CASE("every barrier enabled, hard and soft, on every vehicle: finite result
           CHECK(record.samples.size() == 51u);
           const RunMetrics m = compute_metrics(record);
           CHECK_NOTHROW(check_finite(m, record.labels.barrier_names));
-          CHECK(record.labels.barrier_names.size() == kBarrierCount);
+          std::size_t team_barriers = 0;
+          for (const BarrierKind b : kBarrierKinds) team_barriers += needs_team(b) ? 1 : 0;
+          CHECK(record.labels.barrier_names.size() == kBarrierCount - team_barriers);
+        }
+      }
+    }
+  }
+}
+
+// The same for a team of two of each vehicle, with every barrier, the team's included.
+TEST_CASE("every barrier enabled on a team of two of every vehicle: finite results or a located refusal",
+          "[barriers][closed_loop][contract][team]") {
+  for (const VehicleKind kind : kVehicleKinds) {
+    for (const bool soft : {false, true}) {
+      DYNAMIC_SECTION("vehicle " << to_string(kind) << (soft ? ", soft" : ", hard")) {
+        std::vector<std::string> sets = {"vehicle.type=" + std::string(to_string(kind)), "filter.type=cbf",
+                                         "simulation.duration=10"};
+        for (const BarrierKind b : kBarrierKinds) {
+          const std::string key = std::string("filter.barriers.") + to_string(b);
+          sets.push_back(key + ".enabled=true");
+          sets.push_back(key + ".soft=" + (soft ? "true" : "false"));
+        }
+        Scenario sc;
+        try {
+          sc = io::load_scenario_text(
+              "schema_version: 1\ntrackers:\n  - {}\n  - initial:\n      relative_position: [60, 0]\n",
+              "every_barrier_team.yaml", sets);
+        } catch (const io::ScenarioError& e) {
+          const std::string what = e.what();
+          INFO(what);
+          CHECK((what.find("every_barrier_team.yaml") != std::string::npos || what.find("--set filter.barriers.") == 0));
+          CHECK(what.find("filter.barriers.") != std::string::npos);
+          continue;
+        }
+        DiscardingTeamSink sink;
+        TeamResult r;
+        try {
+          r = run_team(sc, sink);
+        } catch (const std::exception& e) {
+          // A run that ends with its reason (exit 3), as a tracker alone's can with every soft
+          // barrier from some starts: the CBF filter's QP with every barrier relaxed.
+          const std::string what = e.what();
+          INFO(what);
+          CHECK(what.find("solver failure") != std::string::npos);
+          continue;
+        }
+        REQUIRE(r.trackers.size() == 2u);
+        for (const RunResult& t : r.trackers) {
+          CHECK_NOTHROW(check_finite(t.metrics, t.labels.barrier_names));
+          CHECK(t.labels.barrier_names.size() == kBarrierCount);
         }
       }
     }

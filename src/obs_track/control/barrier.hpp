@@ -78,6 +78,10 @@ class Barrier {
   // filter gives up observability first (cbf_filter.hpp).
   virtual RangeBound range_bound() const { return RangeBound::none; }
   bool safety() const { return range_bound() != RangeBound::none; }
+  // Whether the filter gives this barrier up only after the observability ones, when the hard
+  // barriers cannot all hold: every safety barrier, and a safety barrier of another kind (the
+  // team's separation, which bounds no distance to the target).
+  virtual bool outranks_observability() const { return safety(); }
   // A safety barrier's bound on the true distance to the target, m (NaN for the others): what
   // the run's statistics compare the true range with (range_below_bound_steps for a lower bound,
   // range_above_bound_steps for an upper one).

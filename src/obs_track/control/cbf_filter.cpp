@@ -598,12 +598,19 @@ void CbfFilter::check_linearised(const BarrierContext& context, const InputBox& 
     // wherever its h >= 0, and on the segment from the input found to it the point nearest the
     // input found that meets every checked condition (bisection: the fallback itself, then
     // kBisections halvings of the distance to it). Of the segments the one nearest the nominal; if
-    // no candidate meets them, the one with the largest least residual.
+    // no candidate meets them, one that meets the barriers that outrank observability (the team's
+    // separation) before one that does not, then the one with the largest least residual.
     constexpr int kBisections = 4;
     const Eigen::VectorXd found = out.u;
+    auto ranked_met = [&](const Eigen::VectorXd& u) {
+      for (const std::size_t j : linearised_)
+        if (barriers_[j]->outranks_observability() && !barriers_[j]->exact(context, u).met) return false;
+      return true;
+    };
     Eigen::VectorXd best = out.u;
     double best_worst = worst;
     bool best_met = false;
+    bool best_ranked = ranked_met(out.u);
     double best_cost = std::numeric_limits<double>::infinity();
     auto cost_of = [&](const Eigen::VectorXd& u) {
       double cost = 0.0;
@@ -615,10 +622,13 @@ void CbfFilter::check_linearised(const BarrierContext& context, const InputBox& 
     };
     auto consider = [&](const Eigen::VectorXd& u, bool m, double w) {
       const double cost = cost_of(u);
-      if ((m && (!best_met || cost < best_cost)) || (!m && !best_met && w > best_worst)) {
+      const bool ranked = m || ranked_met(u);
+      if ((m && (!best_met || cost < best_cost)) ||
+          (!m && !best_met && ((ranked && !best_ranked) || (ranked == best_ranked && w > best_worst)))) {
         best = u;
         best_worst = w;
         best_met = m;
+        best_ranked = ranked;
         best_cost = cost;
       }
     };
@@ -734,7 +744,7 @@ void CbfFilter::affine(const Feedback& fb, const InputBox& box, const Eigen::Vec
   if (!s.feasible) {
     r.status = FilterStatus::infeasible;
     for (std::size_t j = 0; j < conds.size(); ++j)
-      if (!specs[j].soft && !barriers_[j]->safety()) specs[j] = relaxed(conds[j], settings_.fallback_penalty);
+      if (!specs[j].soft && !barriers_[j]->outranks_observability()) specs[j] = relaxed(conds[j], settings_.fallback_penalty);
     s = solve_rows(conds, specs, box, u_nominal, settings_);
     if (!s.feasible) {
       for (std::size_t j = 0; j < conds.size(); ++j)
@@ -922,7 +932,7 @@ FilterResult CbfFilter::curved(const Feedback& /*feedback*/, const InputBox& box
       if (x) break;
       r.status = FilterStatus::infeasible;
       for (std::size_t j = 0; j < p.rows.size(); ++j) {
-        if (p.rows[j].soft || (barriers_[j]->safety() && !give_up_safety)) continue;
+        if (p.rows[j].soft || (barriers_[j]->outranks_observability() && !give_up_safety)) continue;
         p.rows[j].soft = true;
         p.rows[j].penalty = settings_.fallback_penalty;
         p.rows[j].unit = p.rows[j].reach;

@@ -40,6 +40,12 @@ class NominalController {
   // How far the vehicle is from what the last command aimed at, judged on the true relative
   // state `truth` (a pursuit law's path error); NaN for a controller without such a reference.
   virtual double tracking_error(const Feedback& /*truth*/) const { return std::numeric_limits<double>::quiet_NaN(); }
+  // A team's coordination (sim/team_coordination.hpp) of controllers that follow a path
+  // parameter: its value at the next command (none for a controller without one), and a
+  // correction to its desired rate for the next command on (omega_i = omega + v_c,i). The schema
+  // lets a team coordinate only the controllers that have one.
+  virtual std::optional<double> path_parameter() const { return std::nullopt; }
+  virtual void set_rate_correction(double /*correction*/) {}
 };
 
 // What the filter did at a sample; the status is recorded in every timeseries row.

@@ -26,6 +26,8 @@ class PursuitCircle final : public NominalController {
   // ||(e_q, gamma' - omega)|| at the last command's gamma, with e_q the body-frame error against
   // the circle about the target of `truth` (the true relative state): the setup's pursuit error.
   double tracking_error(const Feedback& truth) const override;
+  std::optional<double> path_parameter() const override { return gamma_; }
+  void set_rate_correction(double correction) override { rate_correction_ = correction; }
 
  private:
   Eigen::Vector2d body_error(const Feedback& feedback, double gamma) const;
@@ -33,6 +35,8 @@ class PursuitCircle final : public NominalController {
   double dt_;
   double gamma_, gamma_rate_ = 0.0;
   double last_gamma_, last_gamma_rate_ = 0.0;  // the values the last command used
+  double rate_correction_ = 0.0;               // v_c: the team's coordination term
+  double last_rate_ = 0.0;                     // omega + v_c at the last command
 };
 
 }  // namespace obs_track

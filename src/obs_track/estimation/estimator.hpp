@@ -12,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,12 @@ class Estimator {
   virtual void predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
                        const TargetState& next) = 0;
   virtual const Belief& belief() const = 0;
+  // Replaces the belief with one of the same size: a team's fused estimate (sim/team_loop.hpp).
+  // Only an estimator whose state is the target's, the same for every tracker, can take one; the
+  // schema fuses no other (the default refuses).
+  virtual void replace_belief(const Belief& /*belief*/) {
+    throw std::logic_error("replace_belief: this estimator's state is its own tracker's and cannot be fused");
+  }
   // The estimated horizontal position relative to the target.
   virtual Eigen::Vector2d relative_position() const = 0;
   // Its covariance: the contract is that the state starts with the relative position, so the

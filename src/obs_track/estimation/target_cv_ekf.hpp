@@ -22,6 +22,7 @@ class TargetCvEkf final : public CopyableEstimator<TargetCvEkf> {
   void update(const Eigen::VectorXd& measurement, const MeasurementContext& context) override;
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
+  void replace_belief(const Belief& belief) override { belief_ = belief; }
   Eigen::Vector2d relative_position() const override { return own_position_ - belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"q_x", "q_y", "vq_x", "vq_y"}; }

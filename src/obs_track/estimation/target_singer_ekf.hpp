@@ -20,6 +20,7 @@ class TargetSingerEkf final : public CopyableEstimator<TargetSingerEkf> {
   void update(const Eigen::VectorXd& measurement, const MeasurementContext& context) override;
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
+  void replace_belief(const Belief& belief) override { belief_ = belief; }
   Eigen::Vector2d relative_position() const override { return own_position_ - belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"q_x", "q_y", "vq_x", "vq_y", "aq_x", "aq_y"}; }

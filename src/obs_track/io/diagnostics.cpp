@@ -86,11 +86,11 @@ void Diagnostics::report(std::string_view key_path, const YAML::Mark& mark, std:
 void Diagnostics::report_in_file(const YAML::Mark& mark, std::string_view message) {
   const bool located = !mark.is_null() && mark.line >= 0 && mark.column >= 0;
   problems_.push_back(
-      {located ? 1 : 0, mark.line, mark.column, single_line(file_position(mark) + ": " + std::string(message))});
+      {located ? 1 : 0, mark.line, mark.column, single_line(file_position(mark) + ": " + context_ + std::string(message))});
 }
 
 void Diagnostics::report_override(std::string_view argument, std::string_view message) {
-  problems_.push_back({2, 0, 0, single_line("--set " + std::string(argument) + ": " + std::string(message))});
+  problems_.push_back({2, 0, 0, single_line("--set " + std::string(argument) + ": " + context_ + std::string(message))});
 }
 
 std::vector<std::string> Diagnostics::messages() const {
@@ -106,8 +106,10 @@ std::vector<std::string> Diagnostics::messages() const {
 }
 
 const Diagnostics::OverrideOrigin* Diagnostics::override_at(std::string_view key_path) const {
-  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it)
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
     if (is_within(key_path, it->key_path)) return &*it;
+    if (!context_path_.empty() && is_within(context_path_ + "." + std::string(key_path), it->key_path)) return &*it;
+  }
   return nullptr;
 }
 

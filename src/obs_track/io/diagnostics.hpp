@@ -35,6 +35,13 @@ class Diagnostics {
   void report_in_file(const YAML::Mark& mark, std::string_view message);
   // "--set ARG: message", for an override argument that could not be applied.
   void report_override(std::string_view argument, std::string_view message);
+  // From now on every message says, after its position, which part of the file it was judged
+  // in ("tracker 2: "): a team's trackers are read from the same lines of the file. A key path
+  // judged there is also looked for under `path` ("trackers.2") among the overrides.
+  void set_context(std::string context, std::string path = {}) {
+    context_ = std::move(context);
+    context_path_ = std::move(path);
+  }
 
   bool empty() const { return problems_.empty(); }
   // Whether a problem was reported at `key_path` itself (by the reader, say, refusing its value).
@@ -58,6 +65,7 @@ class Diagnostics {
   std::string file_position(const YAML::Mark& mark) const;
 
   std::string file_;
+  std::string context_, context_path_;
   std::vector<OverrideOrigin> overrides_;
   std::vector<Problem> problems_;
   std::set<std::string, std::less<>> problem_paths_;

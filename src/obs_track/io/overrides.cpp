@@ -52,18 +52,50 @@ std::string join(const std::vector<std::string>& keys, std::size_t count) {
   return path;
 }
 
-// Walks down to the map that holds the last key, creating missing maps on the way. Returns the
-// number of leading keys that existed before, or nullopt (after reporting) when a key on the
-// way holds something other than a map.
+// A list's item by its number from 1 (a team's `trackers.2`, as the file's messages number them);
+// nullopt, after reporting, when `key` is no such number.
+std::optional<std::size_t> item_of(const YAML::Node& list, const std::string& key, const Override& change,
+                                   std::size_t depth, const std::string& argument, Diagnostics& diagnostics) {
+  std::size_t number = 0;
+  const bool digits = !key.empty() && key.size() < 10 && std::all_of(key.begin(), key.end(), [](char c) {
+    return c >= '0' && c <= '9';
+  });
+  if (digits) number = static_cast<std::size_t>(std::stoul(key));
+  if (!digits || number < 1 || number > list.size()) {
+    diagnostics.report_override(argument, "cannot set '" + join(change.keys, change.keys.size()) + "': '" +
+                                              join(change.keys, depth) + "' is a list of " + std::to_string(list.size()) +
+                                              " items: expected an item number from 1 to " + std::to_string(list.size()) +
+                                              ", got '" + key + "'");
+    return std::nullopt;
+  }
+  return number - 1;
+}
+
+// Walks down to the map (or list) that holds the last key, creating missing maps on the way; a
+// list is entered by an item's number from 1. Returns the number of leading keys that existed
+// before, or nullopt (after reporting) when a key on the way holds something else.
 std::optional<std::size_t> descend(YAML::Node& node, const Override& change, const std::string& argument,
                                    Diagnostics& diagnostics) {
   std::size_t existing = change.keys.size() - 1;
   for (std::size_t i = 0; i + 1 < change.keys.size(); ++i) {
+    if (node.IsSequence()) {
+      const std::optional<std::size_t> item = item_of(node, change.keys[i], change, i, argument, diagnostics);
+      if (!item) return std::nullopt;
+      YAML::Node next = node[*item];
+      if (!next.IsMap()) {
+        diagnostics.report_override(argument, "cannot set '" + join(change.keys, change.keys.size()) + "': '" +
+                                                  join(change.keys, i + 1) + "' is not a map (it is " +
+                                                  describe(next) + ")");
+        return std::nullopt;
+      }
+      node.reset(next);
+      continue;
+    }
     YAML::Node next = node[change.keys[i]];
     if (!next.IsDefined() || next.IsNull()) {
       existing = std::min(existing, i);
       next = YAML::Node(YAML::NodeType::Map);  // assigns into the document
-    } else if (!next.IsMap()) {
+    } else if (!next.IsMap() && !next.IsSequence()) {
       diagnostics.report_override(argument, "cannot set '" + join(change.keys, change.keys.size()) + "': '" +
                                                 join(change.keys, i + 1) + "' is not a map (it is " +
                                                 describe(next) + ")");
@@ -80,7 +112,14 @@ void apply_override(YAML::Node& document, const Override& change, const std::str
   node.reset(document);
   const std::optional<std::size_t> existing = descend(node, change, argument, diagnostics);
   if (!existing) return;
-  node[change.keys.back()] = change.value;
+  if (node.IsSequence()) {
+    const std::optional<std::size_t> item =
+        item_of(node, change.keys.back(), change, change.keys.size() - 1, argument, diagnostics);
+    if (!item) return;
+    node[*item] = change.value;
+  } else {
+    node[change.keys.back()] = change.value;
+  }
   // Everything from the first key the override created (or the key it replaced) downward
   // came from this argument.
   diagnostics.add_override(join(change.keys, *existing + 1), argument);

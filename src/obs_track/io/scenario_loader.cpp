@@ -14,6 +14,7 @@
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/overrides.hpp"
 #include "obs_track/io/scenario_schema.hpp"
+#include "obs_track/io/team_reader.hpp"
 #include "obs_track/io/yaml_stream.hpp"
 
 namespace obs_track::io {
@@ -73,10 +74,15 @@ Scenario read(const std::string& path, const Source& text, const std::vector<std
   YAML::Node root = document.value_or(YAML::Node());
   apply_overrides(root, overrides, diagnostics);
   if (!document) return scenario;
+  if (is_team_document(root)) {
+    read_team_scenario(root, scenario, diagnostics, limits);
+    return scenario;
+  }
   MapReader reader(diagnostics, root, "", root.Mark());
   reader.set_limit_policy(limits);
   read_scenario(reader, scenario);
   reader.finish();
+  refuse_team_barriers(root, scenario, diagnostics);
   return scenario;
 }
 

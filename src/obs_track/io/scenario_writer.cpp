@@ -17,6 +17,7 @@
 
 #include "obs_track/io/declared_keys.hpp"
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/io/team_reader.hpp"
 #include "obs_track/scenario/scenario_keys.hpp"
 
 #ifndef OBS_TRACK_VERSION
@@ -215,6 +216,43 @@ Scenario as_written(const Scenario& s) {
 
 }  // namespace
 
+namespace {
+
+std::string tracker_list(const std::vector<int>& trackers) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < trackers.size(); ++i) text += (i == 0 ? "" : ", ") + std::to_string(trackers[i] + 1);
+  return text + "]";
+}
+
+// A tracker's entry: its whole resolved scenario but the team's keys (team_reader.hpp) and the
+// seed, as a list item. Read back over the top level, every key is the entry's own.
+std::string tracker_entry(const Scenario& tracker, const std::vector<int>& hears, const std::vector<int>& follows) {
+  Writer out;
+  Scenario written = as_written(tracker);
+  KeyWriter keys{out};
+  declare_scenario_keys(keys, written);
+  const std::string full = out.take();
+  std::string entry = "  - hears: " + tracker_list(hears) + "\n    follows: " + tracker_list(follows) + "\n";
+  bool skipping = false, in_noise = false;
+  std::size_t start = 0;
+  while (start < full.size()) {
+    const std::size_t end = full.find('\n', start);
+    const std::string line = full.substr(start, end - start);
+    start = end == std::string::npos ? full.size() : end + 1;
+    if (!line.empty() && line[0] != ' ') {
+      const std::string key = line.substr(0, line.find(':'));
+      skipping = false;
+      for (const char* team_key : kTeamOnlyKeys) skipping = skipping || key == team_key;
+      in_noise = key == "noise";
+    }
+    if (skipping || (in_noise && line.rfind("  seed:", 0) == 0)) continue;
+    entry += "    " + line + "\n";
+  }
+  return entry;
+}
+
+}  // namespace
+
 std::string scenario_to_yaml(const Scenario& s) {
   Writer out;
   out.comment("Resolved by obs_track " OBS_TRACK_VERSION ": every setting written out, so loading this file gives the same scenario.");
@@ -222,7 +260,12 @@ std::string scenario_to_yaml(const Scenario& s) {
   Scenario written = as_written(s);
   KeyWriter keys{out};
   declare_scenario_keys(keys, written);
-  return out.take();
+  if (!s.is_team()) return out.take();
+  // A team: the team's settings, then each tracker in full (docs/model/teams.md, "The file").
+  keys.section("team", "", [&](auto& k) { declare_keys(k, written.team); });
+  std::string text = out.take() + "trackers:\n";
+  for (std::size_t i = 0; i < s.trackers.size(); ++i) text += tracker_entry(s.trackers[i], s.team.hears[i], s.team.follows[i]);
+  return text;
 }
 
 std::string default_config(VehicleKind vehicle) {
@@ -310,6 +353,12 @@ std::vector<DeclaredKey> declared_keys() {
     Scenario defaults = default_scenario(vehicle);
     KeyLister lister{to_string(vehicle), "", "", out};
     declare_scenario_keys(lister, defaults);
+    // A team's own keys (a scenario with `trackers:`, docs/model/teams.md); each entry of
+    // `trackers:` takes the keys above, and `hears` and `follows`.
+    lister.section("team",
+                   "a team's settings, in a scenario with `trackers:` (a list of trackers, each the keys above over "
+                   "the top level's, and `hears` and `follows`: lists of tracker numbers; docs/model/teams.md)",
+                   [&](auto& k) { declare_keys(k, defaults.team); });
   }
   return out;
 }

@@ -28,8 +28,8 @@ namespace obs_track {
 // time that the registered vehicles and barriers fit: the most inputs of a vehicle plus the
 // number of barriers variables, the barriers plus twice the inputs rows; the filter refuses a
 // list that does not (never a write past the end). Rows are held in 32-bit masks.
-inline constexpr int kSmallQpMaxVariables = 12;
-inline constexpr int kSmallQpMaxRows = 16;
+inline constexpr int kSmallQpMaxVariables = 14;
+inline constexpr int kSmallQpMaxRows = 18;
 static_assert(kSmallQpMaxRows <= 32, "the enumeration holds sets of rows in unsigned masks");
 
 using SmallQpVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kSmallQpMaxVariables, 1>;

@@ -21,6 +21,18 @@ std::string number(double value) {
 }  // namespace
 
 RunWork run_work(const Scenario& s) {
+  if (s.is_team()) {
+    // A team's sample is every tracker's.
+    RunWork team;
+    team.per_sample = 0.0;
+    for (const Scenario& t : s.trackers) {
+      const RunWork w = run_work(t);
+      team.samples = w.samples;
+      team.per_sample += w.per_sample;
+    }
+    team.optimiser = number(static_cast<double>(s.trackers.size())) + " trackers";
+    return team;
+  }
   RunWork w;
   w.samples = std::floor(s.simulation.duration / s.simulation.dt) + 1.0;
   if (s.nominal == NominalKind::observability_mpc) {

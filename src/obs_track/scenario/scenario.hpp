@@ -11,6 +11,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "obs_track/control/barriers/barrier_params.hpp"
 #include "obs_track/control/nominal_kind.hpp"
@@ -23,6 +24,7 @@
 #include "obs_track/sim/target_link_params.hpp"
 #include "obs_track/sim/score_params.hpp"
 #include "obs_track/sim/simulation_params.hpp"
+#include "obs_track/sim/team_params.hpp"
 #include "obs_track/targets/target_kind.hpp"
 #include "obs_track/vehicles/vehicle_kind.hpp"
 
@@ -72,6 +74,14 @@ struct Scenario {
   IntegratorParams integrator;
   ScoreParams scores;
   FaultInjection fault;
+
+  // A team (docs/model/teams.md): each tracker's resolved scenario (this one's settings with the
+  // tracker's entry over them; its noise.seed is derived from this one's at run time), and the
+  // team's own settings. Empty: this scenario is its one tracker, as every scenario without
+  // `trackers:` is.
+  std::vector<Scenario> trackers;
+  TeamParams team;
+  bool is_team() const { return !trackers.empty(); }
 };
 
 // The defaults of a vehicle's scenarios: the Scenario's own, then its part's `defaults`

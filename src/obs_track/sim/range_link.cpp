@@ -3,13 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "obs_track/sim/sample_count.hpp"
+
 namespace obs_track {
-
-namespace {
-
-long samples_of(double seconds, double dt) { return static_cast<long>(std::floor(seconds / dt + 0.5)); }
-
-}  // namespace
 
 RangeLink::RangeLink(const RangingParams& p, double dt, std::uint64_t seed)
     : p_(p),
@@ -19,14 +15,9 @@ RangeLink::RangeLink(const RangingParams& p, double dt, std::uint64_t seed)
       delay_(samples_of(p.delay, dt)),
       delay_spread_(samples_of(p.delay_spread, dt)),
       max_delay_(delay_ + delay_spread_),
-      draws_(seed) {
-  if (p.dropout_model == DropoutModel::bursty && p.dropout > 0.0) {
-    // Stationary loss rate p = enter / (enter + leave), leave = 1 / L: enter = p / (L (1 - p)).
-    const double leave = 1.0 / p.burst_length;
-    stay_in_burst_ = 1.0 - leave;
-    enter_burst_ = p.dropout >= 1.0 ? 1.0 : std::min(1.0, p.dropout * leave / (1.0 - p.dropout));
-    in_burst_ = draws_.next() < p.dropout;  // the chain starts in its stationary distribution
-  }
+      draws_(seed),
+      losses_(p.dropout_model, p.dropout, p.burst_length) {
+  losses_.start(draws_);
   next_slot_ = first_;
   next_ping_ = std::max(0L, next_slot_ + jitter_draw());
 }
@@ -44,13 +35,7 @@ PingEvent RangeLink::at(long k, double true_range, double& measured_range, std::
     ++pings_;
     event.sent = true;
     const double loss = draws_.next(), delay = draws_.next(), multipath = draws_.next(), excess = draws_.next();
-    bool lost;
-    if (p_.dropout_model == DropoutModel::bursty && p_.dropout > 0.0) {
-      in_burst_ = loss < (in_burst_ ? stay_in_burst_ : enter_burst_);
-      lost = in_burst_;
-    } else {
-      lost = loss < p_.dropout;
-    }
+    const bool lost = losses_.lost(loss);
     if (multipath < p_.outlier) {
       ++outliers_;
       event.multipath = true;

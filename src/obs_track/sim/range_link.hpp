@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "obs_track/math/uniform_stream.hpp"
+#include "obs_track/sim/loss_chain.hpp"
 #include "obs_track/sim/ranging_params.hpp"
 
 namespace obs_track {
@@ -51,9 +52,8 @@ class RangeLink {
   long jitter_draw();
   RangingParams p_;
   long first_, every_, jitter_, delay_, delay_spread_, max_delay_;
-  double enter_burst_ = 0.0, stay_in_burst_ = 0.0;  // Gilbert-Elliott transition probabilities
-  bool in_burst_ = false;
   UniformStream draws_;
+  LossChain losses_;
   long next_slot_ = 0;   // the due sample of the next ping
   long next_ping_ = 0;   // its sample, jitter included
   std::vector<RangeArrival> pending_;  // in flight, by arrival sample (measured + its delay)

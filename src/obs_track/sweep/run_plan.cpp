@@ -195,6 +195,10 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
     }
     try {
       Scenario s = io::load_scenario(spec.base_path, arguments, limits);
+      if (s.is_team()) {
+        throw io::ScenarioError({spec.base_path + ": a team scenario (trackers:) runs with `obs_track run`, one seed per "
+                                                  "call; a sweep runs one tracker (docs/model/teams.md)"});
+      }
       plan.groups.push_back(std::move(s));
       plan.group_values.push_back(std::move(values));
     } catch (const io::ScenarioError& e) {

@@ -23,6 +23,13 @@ struct InputBox {
 
 // What a controller sees at a sample: the vehicle's controller-side state (relative position
 // from the truth or the estimate, the rest from measurements) and the target's known motion.
+// The other trackers of a team as a tracker knows them at a sample (docs/model/teams.md,
+// "Barriers over the team"): their horizontal positions and velocities, absolute, as they share
+// them (their own navigation). Empty for a tracker alone.
+struct TeamView {
+  std::vector<Eigen::Vector2d> positions, velocities;
+};
+
 struct Feedback {
   double t = 0.0;
   Eigen::VectorXd state;
@@ -30,6 +37,8 @@ struct Feedback {
   // The estimator's covariance after this sample's update, in its own state's coordinates
   // (for barriers on the estimation error; empty where no estimator is involved).
   Eigen::MatrixXd covariance;
+  // The team's other trackers (the team barriers'); null for a tracker alone.
+  const TeamView* team = nullptr;
 };
 
 // Horizontal relative position and velocity (tracker minus target): tau_e and V_r of Eq. 13.

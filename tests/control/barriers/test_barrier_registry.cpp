@@ -56,6 +56,12 @@ TEST_CASE("each barrier names the capability it needs", "[barriers][registry]") 
       case BarrierKind::backup_set: CHECK(need == VehicleCapability::backup_model); break;
       case BarrierKind::covariance: CHECK(need == VehicleCapability::covariance_model); break;
       case BarrierKind::bearing_rate: CHECK(need == VehicleCapability::none); break;
+      // The team's barriers are asked ahead, as bearing_rate: any input reaches them.
+      case BarrierKind::separation:
+      case BarrierKind::team_information:
+        CHECK(need == VehicleCapability::none);
+        CHECK(needs_team(kind));
+        break;
       default: CHECK(need == VehicleCapability::acceleration_input);
     }
   }

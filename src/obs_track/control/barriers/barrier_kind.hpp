@@ -27,7 +27,9 @@
   X(stopping_distance, StoppingDistanceBarrierPart) \
   X(backup_set, BackupSetBarrierPart)               \
   X(max_range, MaxRangeBarrierPart)                 \
-  X(bearing_rate, BearingRatePart)
+  X(bearing_rate, BearingRatePart)                  \
+  X(separation, SeparationBarrierPart)              \
+  X(team_information, TeamInformationBarrierPart)
 
 namespace obs_track {
 

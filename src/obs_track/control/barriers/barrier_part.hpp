@@ -109,6 +109,14 @@ void declare_softness(Keys& keys, Params& p) {
   keys.real("penalty", p.penalty, KeyRange::positive, "-", "weight of the slack squared");
 }
 
+// The horizon of a barrier asked ahead with the input held (control/barriers/look_ahead.hpp):
+// bearing_rate and the team's barriers, each with its own meaning.
+template <class Keys>
+void declare_horizon(Keys& keys, double& horizon, const char* meaning) {
+  keys.real("horizon", horizon, KeyRange::positive.at_most(60.0, "s: beyond it the second-order expansion is no prediction"),
+            "s", meaning);
+}
+
 // The keys every safety barrier on a distance bound shares (min_range, stopping_distance,
 // backup_set, max_range): on or off, the distance, the sampled-data buffer (added to a lower
 // bound, taken off an upper one) and the estimate's sigmas.

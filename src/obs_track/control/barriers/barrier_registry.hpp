@@ -16,7 +16,9 @@
 #include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
 #include "obs_track/control/barriers/max_range_barrier_part.hpp"
 #include "obs_track/control/barriers/min_range_barrier_part.hpp"
+#include "obs_track/control/barriers/separation_barrier_part.hpp"
 #include "obs_track/control/barriers/stopping_distance_barrier_part.hpp"
+#include "obs_track/control/barriers/team_information_barrier_part.hpp"
 
 namespace obs_track {
 
@@ -48,6 +50,24 @@ constexpr RangeBound range_bound_of(BarrierKind kind) {
   return visit_barrier(kind, []<class Part>(Part) { return Part::range_bound; });
 }
 constexpr bool is_safety(BarrierKind kind) { return range_bound_of(kind) != RangeBound::none; }
+
+// Whether a barrier is a team's (Part::needs_team): it reads the other trackers, so a tracker
+// alone is refused it.
+constexpr bool needs_team(BarrierKind kind) {
+  return visit_barrier(kind, []<class Part>(Part) {
+    if constexpr (requires { Part::needs_team; }) return Part::needs_team;
+    else return false;
+  });
+}
+
+// The enabled barriers that need a team, in list order.
+inline std::vector<BarrierKind> enabled_team_barriers(const BarrierParams& b) {
+  std::vector<BarrierKind> out;
+  for_each_barrier(b, [&](auto, BarrierKind kind, const auto& p) {
+    if (p.enabled && needs_team(kind)) out.push_back(kind);
+  });
+  return out;
+}
 
 inline bool any_enabled(const BarrierParams& b) {
   bool any = false;

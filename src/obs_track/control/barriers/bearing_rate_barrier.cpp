@@ -3,57 +3,37 @@
 #include <algorithm>
 #include <cmath>
 
+#include "obs_track/control/barriers/look_ahead.hpp"
+
 namespace obs_track {
 
 namespace {
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// The input the condition is taken about when the filter gives none (the statistics): zero.
-Eigen::VectorXd about_input(const BarrierContext& ctx) {
-  return ctx.input ? *ctx.input : Eigen::VectorXd::Zero(ctx.motion.inputs());
-}
-
 }  // namespace
 
 double BearingRateBarrier::ahead(const RelativeMotion& m, const Eigen::VectorXd& u, double sigma) const {
-  const Eigen::Vector2d v = m.velocity_at(u).head<2>(), a = m.acceleration_at(u).head<2>();
-  const Eigen::Vector2d p1 = m.position.head<2>() + dt_ * v + 0.5 * dt_ * dt_ * a;
-  const Eigen::Vector2d v1 = v + dt_ * a;
-  return sigma * cross(p1, v1) - rate_ * p1.squaredNorm();
+  const look_ahead::Ahead r = look_ahead::relative(m, u, dt_);
+  return sigma * cross(r.position, r.velocity) - rate_ * r.position.squaredNorm();
 }
 
 // The sense the line of sight turns in at the nominal (the input the filter linearises about):
 // the barrier asks it to keep turning that way, never to reverse through zero.
 double BearingRateBarrier::sense(const BarrierContext& ctx, const Eigen::VectorXd& u) const {
   const Eigen::VectorXd& at = ctx.input ? *ctx.input : u;
-  const RelativeMotion& m = ctx.motion;
-  const Eigen::Vector2d v = m.velocity_at(at).head<2>(), a = m.acceleration_at(at).head<2>();
-  const Eigen::Vector2d p1 = m.position.head<2>() + dt_ * v + 0.5 * dt_ * dt_ * a;
-  return cross(p1, v + dt_ * a) >= 0.0 ? 1.0 : -1.0;
+  const look_ahead::Ahead r = look_ahead::relative(ctx.motion, at, dt_);
+  return cross(r.position, r.velocity) >= 0.0 ? 1.0 : -1.0;
 }
 
 BarrierCondition BearingRateBarrier::condition_about(const BarrierContext& ctx, const Eigen::VectorXd& u0) const {
   const double sigma = sense(ctx, u0);
-  BarrierCondition c;
-  c.value = ahead(ctx.motion, u0, sigma);
-  // h is a polynomial of low degree in u: central differences at a step far above rounding.
-  const Eigen::Index n = u0.size();
-  c.gain.resize(n);
-  Eigen::VectorXd up = u0, down = u0;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double step = 1e-5 * (1.0 + std::abs(u0[j]));
-    up[j] = u0[j] + step;
-    down[j] = u0[j] - step;
-    c.gain[j] = (ahead(ctx.motion, up, sigma) - ahead(ctx.motion, down, sigma)) / (2.0 * step);
-    up[j] = down[j] = u0[j];
-  }
-  c.drift = c.value - c.gain.dot(u0);
-  return c;
+  return look_ahead::linearised([&](const Eigen::VectorXd& u) { return ahead(ctx.motion, u, sigma); }, u0,
+                                ahead(ctx.motion, u0, sigma));
 }
 
 BarrierCondition BearingRateBarrier::condition(const BarrierContext& ctx) const {
-  return condition_about(ctx, about_input(ctx));
+  return condition_about(ctx, look_ahead::about_input(ctx));
 }
 
 ExactCheck BearingRateBarrier::exact(const BarrierContext& ctx, const Eigen::VectorXd& u) const {

@@ -29,9 +29,9 @@ struct BearingRatePart {
     k.boolean("enabled", p.enabled, "enforce this barrier");
     k.real("rate", p.rate, KeyRange::positive.at_most(10.0, "rad/s: faster than any vehicle turns about a target"),
            "rad/s", "the least line-of-sight rate |p_r x v_r| / ||p_r||^2 kept ahead");
-    k.real("horizon", p.horizon, KeyRange::positive.at_most(60.0, "s: beyond it the second-order expansion is no prediction"),
-           "s", "how far ahead, with the input held, the rate is asked (at least simulation.dt): long enough for a "
-           "turn to show");
+    declare_horizon(k, p.horizon,
+                    "how far ahead, with the input held, the rate is asked (at least simulation.dt): long enough for a "
+                    "turn to show");
     declare_softness(k, p);
   }
   static std::unique_ptr<Barrier> build(const Params& p, const BarrierBuildContext& context);

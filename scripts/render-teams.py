@@ -1,0 +1,341 @@
+#!/usr/bin/env python3
+"""Renders docs/results/teams.md and docs/teams_paths.png from the data of
+scripts/team-study.py (docs/results/data/teams/, with RUN_INFO).
+
+Every number on the page is read from those files or from scenarios/localization/reference.csv
+(the setup's own figure). Where the prose states a direction (the team better than one tracker,
+a barrier that lowers the error), the renderer checks that the data show it and words the
+sentence by what they show.
+
+Usage: render-teams.py [--check]
+With --check nothing is written: exit code 1 when the page differs from its rendering (ctest:
+docs_teams_current). The figure is drawn by matplotlib (Agg) without --check only.
+"""
+import csv
+import math
+import os
+import statistics
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DATA = os.path.join(ROOT, "docs", "results", "data", "teams")
+PAGE = os.path.join(ROOT, "docs", "results", "teams.md")
+FIGURE = os.path.join(ROOT, "docs", "teams_paths.png")
+REFERENCE = os.path.join(ROOT, "scenarios", "localization", "reference.csv")
+
+
+def rows(name):
+    with open(os.path.join(DATA, name), encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+def by_case(table):
+    out = {}
+    for r in table:
+        out.setdefault(r["case"], []).append(r)
+    return out
+
+
+def values(runs, column):
+    return [float(r[column]) for r in runs if r.get(column, "") not in ("", "nan")]
+
+
+def mean_sd(v):
+    return statistics.fmean(v), (statistics.stdev(v) if len(v) > 1 else 0.0)
+
+
+def f3(x):
+    return "%.3f" % x
+
+
+def paired(a_runs, b_runs, column):
+    """Mean of b - a over the seeds both have, its 95 % interval (normal), and the seeds where b < a."""
+    a = {r["seed"]: float(r[column]) for r in a_runs}
+    b = {r["seed"]: float(r[column]) for r in b_runs}
+    d = [b[s] - a[s] for s in a if s in b]
+    m, sd = mean_sd(d)
+    half = 1.96 * sd / math.sqrt(len(d))
+    return m, m - half, m + half, sum(1 for x in d if x < 0), len(d)
+
+
+# A run "lost": its final E_loc above this (m); the team then pursues an estimate that has run
+# away with it. A choice of the page, stated on it.
+LOST_M = 5.0
+
+
+def lost(runs):
+    return sum(1 for r in runs if float(r["target_err_final_m"]) > LOST_M)
+
+
+def reference_value(name):
+    with open(REFERENCE, encoding="utf-8") as f:
+        for r in csv.DictReader(f):
+            if r.get("quantity") == name:
+                return float(r["value"])
+    return None
+
+
+def render():
+    info = open(os.path.join(DATA, "RUN_INFO"), encoding="utf-8").read().strip().splitlines()
+    main = by_case(rows("main.csv"))
+    est = by_case(rows("estimation.csv"))
+    ns = by_case(rows("trackers_n.csv"))
+    bunched = by_case(rows("bunched.csv"))
+    drop = by_case(rows("dropout.csv"))
+    cost = rows("cost.csv")
+    whole = {r["case"]: float(r["median_s"]) for r in rows("whole_process.csv")}
+    three, one = main["three"], main["one"]
+    out = []
+    w = out.append
+    w("# Teams: three trackers on one target\n")
+    w("The target-localization setup's three-tracker case (`scenarios/localization/three_trackers.yaml`,")
+    w("[docs/model/teams.md](../model/teams.md)): three trackers range one target every 2 s, each")
+    w("estimates it with its own constant-velocity EKF and averages its information with the one")
+    w("neighbour it hears every 2 s, and they pursue it on a 30 m circle about their estimates, a third")
+    w("of a turn apart, their path parameters coordinated on the ring. Beside it the one-tracker case")
+    w("([localization.md](localization.md)), and four studies of what the team's design changes.\n")
+    w("Regenerate: `/usr/bin/python3 scripts/team-study.py && /usr/bin/python3 scripts/render-teams.py`")
+    w("(the study runs `obs_track run` once per seed; data in `docs/results/data/teams/`).\n")
+    w("Run: " + "; ".join(line for line in info if not line.startswith("  ")) + ".\n")
+
+    # The case and the reference.
+    w("## The three-tracker case\n")
+    ref_one = reference_value("target_err_mean_m")
+    ref_team = reference_value("tracker_target_err_mean_m_three")
+    w("E_loc = ‖x_t − x̂_t‖ over the target's position and velocity, its mean over t ≥ 200 s")
+    w("(`target_err_mean_m`) and its last value (`target_err_final_m`), per tracker, over seeds 1-20")
+    w("and 1-100. The setup's own code gives each tracker a mean of about " + f3(ref_team) + " m on seed 1,")
+    w("about half the single tracker's (about " + f3(ref_one) + " m); the must-show band is within 25 % of")
+    w(f3(ref_team) + " m over seeds 1-20.\n")
+    w("| | seeds 1-20: mean E_loc (m) | within 25 % of " + f3(ref_team) + " | seeds 1-100: mean ± sd (m) | final E_loc, mean (m) | NEES mean (4 dof) |")
+    w("|---|---|---|---|---|---|")
+    first20 = [r for r in three if int(r["seed"]) <= 20]
+    for i in (1, 2, 3):
+        m20 = statistics.fmean(values(first20, f"tracker{i}_target_err_mean_m"))
+        m, sd = mean_sd(values(three, f"tracker{i}_target_err_mean_m"))
+        fin = statistics.fmean(values(three, f"tracker{i}_target_err_final_m"))
+        nees = statistics.fmean(values(three, f"tracker{i}_nees_mean"))
+        ok = "yes" if abs(m20 - ref_team) <= 0.25 * ref_team else "no"
+        w(f"| tracker {i} | {f3(m20)} | {ok} | {f3(m)} ± {f3(sd)} | {f3(fin)} | {f3(nees)} |")
+    o20 = statistics.fmean(values([r for r in one if int(r["seed"]) <= 20], "target_err_mean_m"))
+    om, osd = mean_sd(values(one, "target_err_mean_m"))
+    w(f"| one tracker alone | {f3(o20)} | (about {f3(ref_one)}) | {f3(om)} ± {f3(osd)} | "
+      f"{f3(statistics.fmean(values(one, 'target_err_final_m')))} | {f3(statistics.fmean(values(one, 'nees_mean')))} |")
+    team_m = statistics.fmean(values(three, "target_err_mean_m"))
+    ratio = team_m / om
+    w("")
+    w(f"Over seeds 1-100 the team's trackers average {f3(team_m)} m, {ratio:.2f} times the single tracker's "
+      f"{f3(om)} m{' (about half, as the setup reports)' if 0.4 <= ratio <= 0.6 else ''}. "
+      f"Separation: the trackers never came closer than {min(values(three, 'separation_min_m')):.1f} m "
+      f"(seeds 1-100). Messages: {statistics.fmean(values(three, 'messages_sent')):.0f} broadcasts per run "
+      f"({statistics.fmean(values(three, 'bytes_sent')):.0f} bytes).\n")
+    w("![The three trackers' paths, seed 1, and each tracker's E_loc over time](../teams_paths.png)\n")
+    w("Left: seed 1's paths (the target's, each tracker's, and each tracker's estimate of the target")
+    w("every 10 s). Right: E_loc over time, each tracker's and the single tracker's, the mean over seeds")
+    w("1-100.\n")
+
+    # (a)
+    w("## (a) Estimation across the team: error against messages\n")
+    w("The three-tracker case with its estimation changed, seeds 1-100. `told the truth`: every filter")
+    w("assumes the true range variance 0.25 m² instead of the setup's 10 m² and starts at the target's")
+    w("true state with a small covariance (diag(1, 1, 0.01, 0.01)), so that none diverges and the NEES")
+    w("(4 dof) measures the fusion; the setup's filters, told R = 10 m², from a guess 25 m off, are")
+    band_lo = statistics.fmean(values(three, "tracker1_nees_band_low"))
+    band_hi = statistics.fmean(values(three, "tracker1_nees_band_high"))
+    w(f"there to converge. The 95 % band of one run's mean NEES is about [{band_lo:.2f}, {band_hi:.2f}]; the")
+    w(f"means below are over the trackers and the seeds. Lost: runs whose final E_loc is above {LOST_M:.0f} m.\n")
+    w("| estimation | mean E_loc (m) | worst tracker (m) | lost | messages per run | bytes per run | NEES mean | told the truth: NEES mean | E_loc (m) |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    names = {"independent": "independent (each alone)", "centralized": "centralized (one filter, every range)",
+             "average": "distributed, average (the setup's)", "covariance_intersection": "distributed, covariance intersection",
+             "event_0.5": "average, event-triggered (threshold 0.5)", "event_2": "average, event-triggered (threshold 2)",
+             "event_8": "average, event-triggered (threshold 8)"}
+    for case in ["independent", "centralized", "average", "covariance_intersection", "event_0.5", "event_2", "event_8"]:
+        runs = est[case]
+        true = est.get(case + "_true")
+        tn = f3(statistics.fmean(values(true, "nees_mean"))) if true else "-"
+        te = f3(statistics.fmean(values(true, "target_err_mean_m"))) if true else "-"
+        w(f"| {names[case]} | {f3(statistics.fmean(values(runs, 'target_err_mean_m')))} | "
+          f"{f3(statistics.fmean(values(runs, 'target_err_worst_m')))} | {lost(runs)} | "
+          f"{statistics.fmean(values(runs, 'messages_sent')):.0f} | {statistics.fmean(values(runs, 'bytes_sent')):.0f} | "
+          f"{f3(statistics.fmean(values(runs, 'nees_mean')))} | {tn} | {te} |")
+    n_avg = statistics.fmean(values(est["average_true"], "nees_mean"))
+    n_cen = statistics.fmean(values(est["centralized_true"], "nees_mean"))
+    n_ci = statistics.fmean(values(est["covariance_intersection_true"], "nees_mean"))
+    n_ind = statistics.fmean(values(est["independent_true"], "nees_mean"))
+    n_setup = statistics.fmean(values(est["average"], "nees_mean"))
+    w("")
+    w(f"With the setup's R = 10 m² every filter's NEES is far below 4 ({f3(n_setup)} for the averaging one):")
+    w("the inflated R makes each covariance conservative, and hides whatever the fusion does. Told the")
+    w(f"truth, the independent filters' NEES is {f3(n_ind)}, the centralized filter's {f3(n_cen)}, the")
+    w(f"averaging filter's {f3(n_avg)} ({n_avg / n_cen:.2f} times the centralized one's) and covariance")
+    w(f"intersection's {f3(n_ci)}. The averaging filter does not overstate its certainty here: with one")
+    w("neighbour, Ω = (Ω_i + Ω_j)/2 is covariance intersection at the weight w = 1/2, consistent whatever")
+    w("the two share; what it counts twice (the common prior, the ranges already exchanged) it also")
+    w("halves. Its price is the other way: it keeps less than the team has "
+      f"({'its NEES below the centralized filter' if n_avg < n_cen else 'its NEES above the centralized filter'}'s,")
+    w(f"its error {f3(statistics.fmean(values(est['average'], 'target_err_mean_m')))} m against the centralized "
+      f"{f3(statistics.fmean(values(est['centralized'], 'target_err_mean_m')))} m with the setup's settings).")
+    w("Every NEES here is below its band: the process noise the setup assumes (1e-4 diag(10, 10, 1, 1)")
+    w("per 0.1 s) is far larger than the target's smooth sway needs.")
+    avg_msgs = statistics.fmean(values(est["average"], "messages_sent"))
+    sent = ", ".join(f"{statistics.fmean(values(est[c], 'messages_sent')):.0f} (threshold {c.split('_')[1]}, "
+                     f"E_loc {f3(statistics.fmean(values(est[c], 'target_err_mean_m')))} m)"
+                     for c in ["event_0.5", "event_2", "event_8"])
+    w(f"Event-triggered sending: of the periodic {avg_msgs:.0f} messages per run it sends {sent}.\n")
+
+    # (b)
+    w("## (b) How many trackers\n")
+    w("N trackers on a ring (`scripts/team-scenario.py N ring`: starts on a 50 m circle, phases spread")
+    w("evenly, coordinated), distributed averaging on the ring, seeds 1-20.\n")
+    w("| N | mean E_loc (m) | worst tracker (m) | final E_loc (m) | lost | separation min (m) | run time (s, the run's own) |")
+    w("|---|---|---|---|---|---|---|")
+    for n in (1, 2, 3, 4, 6):
+        runs = ns[f"n{n}"]
+        sep = values(runs, "separation_min_m")
+        w(f"| {n} | {f3(statistics.fmean(values(runs, 'target_err_mean_m')))} | "
+          f"{f3(statistics.fmean(values(runs, 'target_err_worst_m')))} | "
+          f"{f3(statistics.fmean(values(runs, 'target_err_final_m')))} | {lost(runs)} | {('%.1f' % min(sep)) if sep else '-'} | "
+          f"{statistics.fmean(values(runs, 'wall_time_s')):.3f} |")
+    w("")
+
+    # (c)
+    w("## (c) Bunched on one side: the team information barrier\n")
+    w("Three trackers start 12 m apart in a row 50 m south of the target and aim at one point of the")
+    w("circle (phase 0 each, no coordination: `scripts/team-scenario.py 3 bunched`), so that their lines")
+    w("of sight stay nearly parallel. Both barrier cases have the separation barrier (10 m); the team")
+    w("information barrier (level 0.5) asks for half the evenly spread team's information. Seeds")
+    w("1-100, output feedback.\n")
+    w("| barriers | mean E_loc after 200 s (m) | worst tracker (m) | final E_loc (m) | lost | separation min (m) | infeasible samples (tracker 1, mean) |")
+    w("|---|---|---|---|---|---|---|")
+    labels = {"none": "none", "separation": "separation", "separation_information": "separation + team information"}
+    for case in ["none", "separation", "separation_information"]:
+        runs = bunched[case]
+        w(f"| {labels[case]} | {f3(statistics.fmean(values(runs, 'target_err_mean_m')))} | "
+          f"{f3(statistics.fmean(values(runs, 'target_err_worst_m')))} | "
+          f"{f3(statistics.fmean(values(runs, 'target_err_final_m')))} | {lost(runs)} | {min(values(runs, 'separation_min_m')):.2f} | "
+          f"{statistics.fmean(values(runs, 'tracker1_filter_infeasible_steps')):.1f} |")
+    sep_alone = min(values(bunched["separation"], "separation_min_m"))
+    sep_both = min(values(bunched["separation_information"], "separation_min_m"))
+    below = sum(1 for v in values(bunched["separation_information"], "separation_min_m") if v < 10.0)
+    w("")
+    w(f"The separation barrier alone keeps the trackers at least {sep_alone:.2f} m apart over the 100 seeds"
+      f"{' (its bound holds)' if sep_alone >= 10.0 else ' (below its 10 m bound)'}. With the team information "
+      f"barrier beside it " + (f"the bound holds too ({sep_both:.2f} m)." if below == 0 else
+      f"{below} of 100 runs come below it, to {sep_both:.2f} m at worst: on the samples where the two hard "
+      "barriers cannot both be met (the infeasible column), the filter gives up the team information barrier "
+      "first, but its fallback between linearised conditions does not always find an input that meets "
+      "separation exactly; a known limit."))
+    m, lo, hi, lower, count = paired(bunched["separation"], bunched["separation_information"], "target_err_mean_m")
+    verdict = ("lowers" if hi < 0 else "raises" if lo > 0 else "does not change (within its interval)")
+    w("")
+    w(f"Paired over the seeds, the team information barrier {verdict} the mean E_loc after 200 s: by "
+      f"{m:+.3f} m (95 % interval [{lo:+.3f}, {hi:+.3f}]), lower on {lower} of {count} seeds.\n")
+
+    # (d)
+    w("## (d) Link losses\n")
+    w("The three-tracker case with its link losing messages (each hearer's copy on its own), seeds 1-100.\n")
+    w("| losses | mean E_loc (m) | worst tracker (m) | final E_loc (m) | runs lost | copies delivered per run | copies lost per run |")
+    w("|---|---|---|---|---|---|---|")
+    for case, label in [("loss_0", "none"), ("loss_0.1", "10 %"), ("loss_0.25", "25 %"), ("loss_0.5", "50 %"),
+                        ("bursty_0.25", "25 %, bursts of 3"), ("bursty_0.5", "50 %, bursts of 3")]:
+        runs = drop[case]
+        w(f"| {label} | {f3(statistics.fmean(values(runs, 'target_err_mean_m')))} | "
+          f"{f3(statistics.fmean(values(runs, 'target_err_worst_m')))} | "
+          f"{f3(statistics.fmean(values(runs, 'target_err_final_m')))} | {lost(runs)} | "
+          f"{statistics.fmean(values(runs, 'messages_delivered')):.0f} | {statistics.fmean(values(runs, 'messages_lost')):.0f} |")
+    w("")
+    w(f"A lost run ({LOST_M:.0f} m or more off at the end) is one where the trackers' estimates run away")
+    w("together: the team pursues a target that is not there, and its ranges, growing as it follows,")
+    w("are consistent with the runaway estimate. The means above include them.")
+    w("")
+
+    # cost
+    w("## Cost\n")
+    w("The run's own wall time (`wall_time_s`: set-up and loop, not writing its files) of a 450 s run of N")
+    w(f"trackers on a ring, seed 1, median of {cost[0]['runs']} runs each (the sizes interleaved, one run at a")
+    w("time), against N: a least-squares line t = a + b N.\n")
+    xs = [float(r["trackers"]) for r in cost]
+    ys = [float(r["wall_time_s_median"]) for r in cost]
+    mx, my = statistics.fmean(xs), statistics.fmean(ys)
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+    a = my - b * mx
+    res = [y - (a + b * x) for x, y in zip(xs, ys)]
+    ss_res = sum(r * r for r in res)
+    ss_tot = sum((y - my) ** 2 for y in ys)
+    w("| N | run time (s) | per tracker (s) | line a + b N (s) | residual (s) |")
+    w("|---|---|---|---|---|")
+    for x, y, r in zip(xs, ys, res):
+        w(f"| {x:.0f} | {y:.4f} | {y / x:.4f} | {a + b * x:.4f} | {r:+.4f} |")
+    w("")
+    w(f"a = {a:.4f} s, b = {b:.4f} s per tracker (per simulated second: {b / 450 * 1e3:.3f} ms per tracker), "
+      f"R² = {1 - ss_res / ss_tot:.4f}, largest residual {max(abs(r) for r in res) / max(ys) * 100:.1f} % of the "
+      f"largest time.")
+    ratio = whole["three"] / whole["one"]
+    w(f"Whole process (`obs_track run`, files written, median of 7 each, interleaved): the 450 s three-tracker "
+      f"run {whole['three']:.3f} s, the one-tracker run {whole['one']:.3f} s: {ratio:.2f} times"
+      f"{' (within 4 times)' if ratio <= 4 else ' (above 4 times)'}.\n")
+    w("## What is not here yet\n")
+    w("Ranges between trackers as a measurement, late ranges in a fused team, and teams in `table`,")
+    w("`sweep` and the Python bindings are not built yet. `obs_track bench` times teams (the per-step")
+    w("split summed over the trackers, and the line against N when given three sizes or more).")
+    return "\n".join(out) + "\n"
+
+
+def draw():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    paths = rows("paths_seed1.csv")
+    target = rows("target_seed1.csv")
+    e_loc = rows("e_loc_mean.csv")
+    colours = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"]
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.6))
+    left.plot([float(r["target_x"]) for r in target], [float(r["target_y"]) for r in target], color="black",
+              lw=2, label="target", zorder=3)
+    trackers = sorted({int(r["tracker"]) for r in paths})
+    for i in trackers:
+        mine = [r for r in paths if int(r["tracker"]) == i]
+        c = colours[(i - 1) % len(colours)]
+        left.plot([float(r["x"]) for r in mine], [float(r["y"]) for r in mine], color=c, lw=1, label=f"tracker {i}")
+        left.plot(float(mine[0]["x"]), float(mine[0]["y"]), "o", color=c)
+        every = [r for r in mine if abs(float(r["t"]) / 10 - round(float(r["t"]) / 10)) < 1e-6]
+        left.plot([float(r["target_est_x"]) for r in every], [float(r["target_est_y"]) for r in every], "x", color=c,
+                  ms=4)
+    left.set_aspect("equal")
+    left.set_xlabel("x (m)")
+    left.set_ylabel("y (m)")
+    left.set_title("seed 1: paths (o start; x estimate of the target every 10 s)")
+    left.legend(loc="lower right", fontsize=8)
+    t = [float(r["t"]) for r in e_loc]
+    for name in [k for k in e_loc[0] if k != "t"]:
+        c = "black" if name == "one_tracker" else colours[(int(name[len("tracker"):]) - 1) % len(colours)]
+        label = "one tracker alone" if name == "one_tracker" else name.replace("tracker", "tracker ")
+        right.plot(t, [float(r[name]) for r in e_loc], color=c, lw=1.2, ls="--" if name == "one_tracker" else "-",
+                   label=label)
+    right.set_yscale("log")
+    right.set_xlabel("t (s)")
+    right.set_ylabel("E_loc = ||x_t - x̂_t|| (m), mean over seeds 1-100")
+    right.axvline(200, color="grey", lw=0.8, ls=":")
+    right.legend(fontsize=8)
+    right.set_title("localization error over time")
+    fig.tight_layout()
+    fig.savefig(FIGURE, dpi=110)
+
+
+def main():
+    text = render()
+    if "--check" in sys.argv:
+        current = open(PAGE, encoding="utf-8").read() if os.path.exists(PAGE) else ""
+        if current != text:
+            print("render-teams: docs/results/teams.md differs from its data's rendering: run scripts/render-teams.py")
+            sys.exit(1)
+        return
+    with open(PAGE, "w", encoding="utf-8") as f:
+        f.write(text)
+    draw()
+    print(f"wrote {os.path.relpath(PAGE, ROOT)} and {os.path.relpath(FIGURE, ROOT)}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,41 @@
+#pragma once
+// A team's files (docs/model/teams.md, "Outputs"), written as the run goes like a tracker's
+// timeseries (io/timeseries_writer.hpp): timeseries.csv, the team's row per sample, and
+// trackers.csv, one row per tracker per sample (long form: the same columns whatever the
+// vehicles). Both go to temporaries and are published by commit(). The summary is one row: the
+// team's columns, then every tracker's summary columns prefixed tracker<i>_.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "obs_track/io/atomic_file.hpp"
+#include "obs_track/sim/team_record.hpp"
+
+namespace obs_track::io {
+
+class TeamFilesWriter final : public TeamSink {
+ public:
+  explicit TeamFilesWriter(const std::filesystem::path& directory);  // throws WriteError
+  void begin(const TeamLabels& labels) override;
+  void add(const TeamSample& team, const std::vector<const SampleRecord*>& trackers) override;
+  void finish();
+  void commit();
+
+ private:
+  void flush();
+  AtomicFileWriter team_file_, trackers_file_;
+  std::string team_block_, trackers_block_;
+  std::vector<long> heading_index_;  // per tracker, psi's place in its state (-1: none)
+};
+
+std::string team_summary_header(const TeamResult& result);
+std::string team_summary_line(const std::string& scenario, std::uint64_t seed, const TeamResult& result);
+
+// The long form's columns, in order.
+const std::vector<std::string>& tracker_row_columns();
+// The team timeseries' columns, in order.
+const std::vector<std::string>& team_row_columns();
+
+}  // namespace obs_track::io

@@ -1,0 +1,232 @@
+// A team's closed loop (docs/model/teams.md, "Order of a sample"). At each sample:
+//   every tracker senses (its range and its own update: a centralized team chains the updates
+//   through one estimate); the link delivers what has arrived and the distributed filters fuse;
+//   the coordination sets each pursuit law's rate; every tracker decides; the team's row; every
+//   tracker advances, with the messages in flight predicted beside it.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <Eigen/Cholesky>
+
+#include "obs_track/estimation/team_fusion.hpp"
+#include "obs_track/math/gaussian.hpp"
+#include "obs_track/sim/team_link.hpp"
+#include "obs_track/sim/team_record.hpp"
+#include "obs_track/sim/tracker_loop.hpp"
+#include "obs_track/sim/wall_clock.hpp"
+
+namespace obs_track {
+
+namespace {
+
+// Purpose tags of the team's streams: each tracker's seed (tracker 1 keeps the team's), and
+// the team link's draws.
+constexpr std::uint64_t kTrackerSeedStream = 1000;
+constexpr std::uint64_t kTeamLinkStream = 4;
+
+using Clock = std::chrono::steady_clock;
+
+// A message on its way: the sender's estimate at sending, predicted sample by sample to its
+// arrival (the receiver fuses it as of its own time).
+struct InFlight {
+  int hearer = 0;
+  long arrival = 0;
+  std::unique_ptr<Estimator> estimate;
+};
+
+void round_to_floats(Estimator& e) {
+  Belief b = e.belief();
+  for (Eigen::Index i = 0; i < b.mean.size(); ++i) b.mean[i] = static_cast<float>(b.mean[i]);
+  for (Eigen::Index i = 0; i < b.covariance.size(); ++i) b.covariance.data()[i] = static_cast<float>(b.covariance.data()[i]);
+  e.replace_belief(b);
+}
+
+// The squared Mahalanobis distance of `now` from `reference` in now's covariance.
+double divergence(const Belief& now, const Belief& reference) {
+  const Eigen::VectorXd d = now.mean - reference.mean;
+  return d.dot(now.covariance.ldlt().solve(d));
+}
+
+double mean_of(const std::vector<RunResult>& runs, double RunMetrics::*member) {
+  double sum = 0.0;
+  for (const RunResult& r : runs) sum += r.metrics.*member;
+  return sum / static_cast<double>(runs.size());
+}
+
+}  // namespace
+
+Scenario tracker_scenario(const Scenario& team, std::size_t i) {
+  Scenario sc = team.trackers.at(i);
+  sc.noise.seed = i == 0 ? team.noise.seed : derive_stream_seed(team.noise.seed, kTrackerSeedStream + i);
+  return sc;
+}
+
+TeamResult run_team(const Scenario& sc, TeamSink& sink) {
+  const Clock::time_point run_start = Clock::now();
+  const std::size_t n = sc.trackers.size();
+  const TeamParams& team = sc.team;
+  std::vector<Scenario> scenarios;
+  scenarios.reserve(n);  // each loop holds a reference to its scenario
+  for (std::size_t i = 0; i < n; ++i) scenarios.push_back(tracker_scenario(sc, i));
+  std::vector<std::unique_ptr<TrackerLoop>> loops;
+  for (const Scenario& s : scenarios) loops.push_back(std::make_unique<TrackerLoop>(s, run_start));
+
+  TeamResult result;
+  result.labels.estimation = to_string(team.estimation);
+  result.labels.fusion = to_string(team.fusion);
+  for (const auto& loop : loops) result.labels.trackers.push_back(loop->labels());
+  double output_seconds = 0.0;
+  Clock::time_point t0 = Clock::now();
+  sink.begin(result.labels);
+  output_seconds += seconds_since(t0);
+
+  const bool distributed = team.estimation == TeamEstimation::distributed;
+  const int states = static_cast<int>(loops.front()->estimator().belief().mean.size());
+  TeamLink link(team.link, distributed ? team.hears : std::vector<std::vector<int>>(n), states, sc.simulation.dt,
+                derive_stream_seed(sc.noise.seed, kTeamLinkStream));
+  std::vector<InFlight> in_flight;
+  std::vector<std::unique_ptr<Estimator>> last_sent(n);  // what each tracker's hearers last heard
+  std::vector<const Belief*> fusing;
+  std::vector<std::unique_ptr<Estimator>> sent_now(n);
+  std::vector<const SampleRecord*> rows(n);
+  std::vector<double> gamma(n);
+  // Each tracker's view of the others (the team barriers'), refilled at every sample.
+  std::vector<TeamView> views(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    views[i].positions.resize(n - 1);
+    views[i].velocities.resize(n - 1);
+    loops[i]->set_team_view(&views[i]);
+  }
+  const bool coordinated = team.coordination.gain > 0.0;
+  TeamSample ts;
+  TeamMetrics& m = result.metrics;
+  m.trackers = static_cast<double>(n);
+  m.separation_min_m = n > 1 ? std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
+  const Eigen::VectorXd no_input;
+  const TargetState no_target{};
+
+  const long samples = loops.front()->samples();
+  for (long k = 0; k <= samples; ++k) {
+    // Sense; a centralized team's updates run in tracker order through one estimate.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (team.estimation == TeamEstimation::centralized && i > 0)
+        loops[i]->estimator().replace_belief(loops[i - 1]->estimator().belief());
+      loops[i]->sense(k);
+    }
+    if (team.estimation == TeamEstimation::centralized) {
+      for (std::size_t i = 0; i + 1 < n; ++i) loops[i]->estimator().replace_belief(loops[n - 1]->estimator().belief());
+    }
+    ts = TeamSample{};
+    ts.t = static_cast<double>(k) * sc.simulation.dt;
+    if (distributed) {
+      // Send: every tracker's local estimate (after its own update, before fusing).
+      if (link.scheduled(k)) {
+        const std::vector<char>& lost = link.draw_losses();
+        for (std::size_t j = 0; j < n; ++j) {
+          sent_now[j].reset();
+          Estimator& e = loops[j]->estimator();
+          const bool send = team.link.event_threshold <= 0.0 || !last_sent[j] ||
+                            divergence(e.belief(), last_sent[j]->belief()) > team.link.event_threshold;
+          if (!send) continue;
+          sent_now[j] = e.clone();
+          if (link.in_floats()) round_to_floats(*sent_now[j]);
+          last_sent[j] = sent_now[j]->clone();
+          ++ts.messages_sent;
+          ts.bytes_sent += link.message_bytes();
+        }
+        const std::vector<TeamEdge>& edges = link.edges();
+        for (std::size_t e = 0; e < edges.size(); ++e) {
+          const std::unique_ptr<Estimator>& message = sent_now[static_cast<std::size_t>(edges[e].sender)];
+          if (!message) continue;
+          if (lost[e]) {
+            ++ts.messages_lost;
+            continue;
+          }
+          in_flight.push_back({edges[e].hearer, k + link.latency(), message->clone()});
+        }
+      }
+      // Deliver and fuse: each hearer its own estimate with every message arriving now.
+      for (std::size_t i = 0; i < n; ++i) {
+        fusing.assign(1, &loops[i]->estimator().belief());
+        for (const InFlight& f : in_flight)
+          if (f.arrival == k && f.hearer == static_cast<int>(i)) fusing.push_back(&f.estimate->belief());
+        if (fusing.size() == 1) continue;
+        ts.messages_delivered += static_cast<int>(fusing.size()) - 1;
+        const Belief fused = team.fusion == FusionRule::average ? average_information(fusing) : covariance_intersection(fusing);
+        loops[i]->estimator().replace_belief(fused);
+      }
+      std::erase_if(in_flight, [k](const InFlight& f) { return f.arrival == k; });
+    }
+    // Coordinate: every tracker's path parameter as the sample starts, then the ring law.
+    if (coordinated) {
+      for (std::size_t i = 0; i < n; ++i) gamma[i] = loops[i]->nominal().path_parameter().value_or(0.0);
+      for (std::size_t i = 0; i < n; ++i) {
+        double sum = 0.0;
+        for (int j : team.follows[i]) sum += gamma[i] - gamma[static_cast<std::size_t>(j)];
+        loops[i]->nominal().set_rate_correction(-team.coordination.gain * sum);
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      std::size_t slot = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        views[i].positions[slot] = loops[j]->position();
+        views[i].velocities[slot] = loops[j]->velocity();
+        ++slot;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      loops[i]->decide(k);
+      rows[i] = &loops[i]->sample();
+    }
+    // The team's row.
+    ts.target_position = rows.front()->target_position;
+    double err = 0.0, pursuit = 0.0;
+    for (const SampleRecord* r : rows) {
+      err += r->target_err;
+      pursuit += r->pursuit_err;
+    }
+    ts.target_err_mean = err / static_cast<double>(n);
+    ts.pursuit_err_mean = pursuit / static_cast<double>(n);
+    ts.separation_min = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < i; ++j) {
+        const double d = (loops[i]->position() - loops[j]->position()).norm();
+        ts.separation_min = std::isnan(ts.separation_min) ? d : std::min(ts.separation_min, d);
+      }
+    if (n > 1) m.separation_min_m = std::min(m.separation_min_m, ts.separation_min);
+    m.messages_sent += ts.messages_sent;
+    m.messages_delivered += ts.messages_delivered;
+    m.messages_lost += ts.messages_lost;
+    m.bytes_sent += static_cast<double>(ts.bytes_sent);
+    t0 = Clock::now();
+    sink.add(ts, rows);
+    output_seconds += seconds_since(t0);
+    if (k == samples) break;
+
+    for (const auto& loop : loops) loop->advance(k);
+    // The messages in flight and the hearers' last-heard references move with the target's model.
+    const double dt = sc.simulation.dt;
+    for (InFlight& f : in_flight) f.estimate->predict(no_input, dt, no_target, no_target);
+    for (auto& e : last_sent)
+      if (e) e->predict(no_input, dt, no_target, no_target);
+  }
+  for (const auto& loop : loops) {
+    loop->add_output_seconds(output_seconds);
+    result.trackers.push_back(loop->finish());
+  }
+  m.target_err_mean_m = mean_of(result.trackers, &RunMetrics::target_err_mean_m);
+  m.target_err_final_m = mean_of(result.trackers, &RunMetrics::target_err_final_m);
+  m.pursuit_err_mean_m = mean_of(result.trackers, &RunMetrics::pursuit_err_mean_m);
+  m.nees_mean = mean_of(result.trackers, &RunMetrics::nees_mean);
+  m.target_err_worst_m = result.trackers.front().metrics.target_err_mean_m;
+  for (const RunResult& r : result.trackers) m.target_err_worst_m = std::max(m.target_err_worst_m, r.metrics.target_err_mean_m);
+  m.wall_time_s = seconds_since(run_start) - output_seconds;
+  return result;
+}
+
+}  // namespace obs_track

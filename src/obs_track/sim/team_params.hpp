@@ -1,0 +1,112 @@
+#pragma once
+// A team's settings (the `team` section of a scenario with `trackers:`), declared once
+// (docs/model/teams.md): how the trackers' estimates of the target are combined, the acoustic
+// link their estimates travel over, and the coordination of their places on the circle about
+// the target. Each tracker's own settings are a full scenario of their own (the file's top level
+// with the tracker's entry over it); which trackers a tracker hears and follows are in its entry.
+
+#include <array>
+#include <vector>
+
+#include "obs_track/scenario/key_range.hpp"
+#include "obs_track/sim/ranging_params.hpp"
+
+namespace obs_track {
+
+// The most trackers a team has (a bound on the team's work and on its files' widths).
+inline constexpr int kMaxTrackers = 64;
+// A link message's header: sender, send time, sequence number.
+inline constexpr int kTeamMessageHeaderBytes = 8;
+
+// How the team estimates the target: each tracker alone; one filter over every tracker's
+// range (the reference: a fusion centre that hears every range at once); or each tracker its
+// own filter, fusing the estimates it hears over the link.
+enum class TeamEstimation { independent, centralized, distributed };
+inline constexpr std::array kTeamEstimations{TeamEstimation::independent, TeamEstimation::centralized,
+                                             TeamEstimation::distributed};
+constexpr const char* to_string(TeamEstimation e) {
+  return e == TeamEstimation::independent ? "independent" : e == TeamEstimation::centralized ? "centralized" : "distributed";
+}
+
+// The distributed filter's fusion of a tracker's estimate with those it heard: the average of
+// their information (z, Omega) (the reference setup's; it counts shared information twice), or
+// covariance intersection (consistent whatever the estimates share).
+enum class FusionRule { average, covariance_intersection };
+inline constexpr std::array kFusionRules{FusionRule::average, FusionRule::covariance_intersection};
+constexpr const char* to_string(FusionRule r) { return r == FusionRule::average ? "average" : "covariance_intersection"; }
+
+// The team's acoustic link: every tracker broadcasts its estimate on a schedule; each message
+// to each hearer is lost or kept on its own (independent or bursty, as the ranging link), and
+// arrives after a latency. A message holds the estimate's mean and covariance (its upper
+// triangle) and an 8-byte header, in doubles, or in floats when doubles exceed the budget.
+struct TeamLinkParams {
+  double period = 2.0;      // s, between messages (a whole number of simulation.dt)
+  double first_message = 0.0;  // s
+  double dropout = 0.0;
+  DropoutModel dropout_model = DropoutModel::independent;
+  double burst_length = 1.0;  // messages
+  double latency = 0.0;       // s, rounded to samples
+  double message_budget = 0.0;  // bytes per message; 0: no limit
+  // Event-triggered sending: at a scheduled time a tracker sends only when its estimate has moved,
+  // in its own covariance's metric, by more than this squared Mahalanobis distance from what its
+  // hearers last heard (predicted to now). 0: send at every scheduled time.
+  double event_threshold = 0.0;
+};
+
+// The coordination of the trackers' path parameters (the ring law): omega_i = omega +
+// v_c,i, v_c,i = -gain * sum over the followed trackers j of (gamma_i - gamma_j).
+struct CoordinationParams {
+  double gain = 0.0;  // 1/s; 0: no coordination
+  // even: each tracker's phase on the circle set to 2 pi (i - 1) / N, whatever its entry says.
+  bool even_spacing = false;
+};
+
+struct TeamParams {
+  TeamEstimation estimation = TeamEstimation::independent;
+  FusionRule fusion = FusionRule::average;
+  TeamLinkParams link;
+  CoordinationParams coordination;
+  // Per tracker (0-based in memory; 1-based in the file): whose estimates it fuses and whose path
+  // parameter its coordination term reads. Default: the reference setup's ring, tracker i hears
+  // i + 1 and follows i - 1 (cyclically).
+  std::vector<std::vector<int>> hears, follows;
+};
+
+template <class Keys>
+void declare_keys(Keys& keys, TeamLinkParams& p) {
+  keys.real("period", p.period, KeyRange::positive.at_most(1e4, "s"), "s",
+            "time between a tracker's messages (a whole number of simulation.dt)");
+  keys.real("first_message", p.first_message, KeyRange::non_negative.at_most(1e7, "s: as simulation.duration"), "s",
+            "the time of the first message (a whole number of simulation.dt)");
+  keys.real("dropout", p.dropout, KeyRange::unit_interval, "1", "probability that a message to a hearer is lost");
+  keys.choice("dropout_model", p.dropout_model, kDropoutModels,
+              "independent or bursty (a Gilbert-Elliott chain per hearer, mean burst burst_length)");
+  keys.real("burst_length", p.burst_length, KeyRange::between(1.0, 1e6, "messages"), "messages",
+            "mean length of a run of lost messages (bursty; at least 1)");
+  keys.real("latency", p.latency, KeyRange::non_negative.at_most(1e4, "s"), "s",
+            "from sending to arrival, rounded to samples; the message is predicted to its arrival");
+  keys.real("message_budget", p.message_budget, KeyRange::non_negative.at_most(1e6, "bytes"), "bytes",
+            "the largest message the link carries (0: no limit): doubles if they fit, else floats, else refused");
+  keys.real("event_threshold", p.event_threshold, KeyRange::non_negative.at_most(1e6, "1"), "1",
+            "send only when the estimate moved by more than this squared Mahalanobis distance from the last one "
+            "sent (0: at every scheduled time)");
+}
+
+template <class Keys>
+void declare_keys(Keys& keys, TeamParams& p) {
+  keys.choice("estimation", p.estimation, kTeamEstimations,
+              "independent (each tracker alone), centralized (one filter over every range) or distributed (each "
+              "tracker fuses the estimates it hears)");
+  keys.choice("fusion", p.fusion, kFusionRules,
+              "the distributed filter's rule: average (of the information, the reference setup's) or "
+              "covariance_intersection");
+  keys.section("link", "the acoustic link the estimates travel over", [&](auto& k) { declare_keys(k, p.link); });
+  keys.section("coordination", "the trackers' places on the circle about the target", [&](auto& k) {
+    k.real("gain", p.coordination.gain, KeyRange::non_negative.at_most(1e3, "1/s"), "1/s",
+           "k_c: omega_i = omega - k_c sum_j (gamma_i - gamma_j) over the followed trackers (0: none)");
+    k.boolean("even_spacing", p.coordination.even_spacing,
+              "set each tracker's phase to 2 pi (i - 1) / N (a formation spread evenly on the circle)");
+  });
+}
+
+}  // namespace obs_track

@@ -1,0 +1,134 @@
+// The team barriers (control/barriers/separation_barrier.hpp, team_information_barrier.hpp):
+// their values, their look-ahead against the geometry computed directly, and in a team's closed
+// loop, separation kept and the geometry spread.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "obs_track/control/barriers/separation_barrier.hpp"
+#include "obs_track/control/barriers/team_information_barrier.hpp"
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/sim/team_record.hpp"
+#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "scenario_refusal.hpp"
+#include "test_support.hpp"
+
+using namespace obs_track;
+
+namespace {
+
+Eigen::Vector2d at_angle(double a, double r = 30.0) { return {r * std::cos(a), r * std::sin(a)}; }
+
+}  // namespace
+
+TEST_CASE("the team's information share: 1 evenly spread, 0 in line with the target", "[barriers][team]") {
+  const double third = 2.0 * std::numbers::pi / 3.0;
+  CHECK(team_information_share({at_angle(0.0), at_angle(third), at_angle(2 * third)}) == Approx(1.0));
+  CHECK(team_information_share({at_angle(0.3), at_angle(0.3, 50.0), at_angle(0.3 + std::numbers::pi)}) ==
+        Approx(0.0).margin(1e-12));
+  // Two at right angles: det = 1, N^2 / 4 = 1.
+  CHECK(team_information_share({at_angle(0.0), at_angle(std::numbers::pi / 2)}) == Approx(1.0));
+  // A tracker on the target informs nothing.
+  CHECK(team_information_share({Eigen::Vector2d::Zero(), at_angle(1.0)}) == 0.0);
+}
+
+TEST_CASE("the team barriers ahead: the look-ahead geometry, exactly", "[barriers][team]") {
+  const Scenario sc = io::load_scenario_text("schema_version: 1\nvehicle:\n  type: speed_unicycle\nestimation:\n  unknown: target\n", "s.yaml");
+  std::unique_ptr<Vehicle> vehicle;
+  visit_vehicle(sc.vehicle, [&]<class Part>(Part) {
+    LoopParts parts;
+    Part::build(sc, TargetState{}, parts);
+    vehicle = std::move(parts.vehicle);
+  });
+  // The tracker at (10, 0) relative to a target at the origin moving (0, 0.3), heading north;
+  // another at (30, 5) moving (-1, 0).
+  TargetState target;
+  target.position = Eigen::Vector2d::Zero();
+  target.velocity = Eigen::Vector2d(0.0, 0.3);
+  target.acceleration = Eigen::Vector2d::Zero();
+  target.depth = 0.0;
+  TeamView team;
+  team.positions = {Eigen::Vector2d(30.0, 5.0)};
+  team.velocities = {Eigen::Vector2d(-1.0, 0.0)};
+  Eigen::VectorXd state(4);
+  state << 10.0, 0.0, std::numbers::pi / 2, 1.0;
+  const Feedback fb{0.0, state, target, Eigen::MatrixXd(), &team};
+  const RelativeMotion motion = vehicle->relative_motion(fb);
+  Eigen::VectorXd u(2);
+  u << 1.5, 0.0;  // straight on at 1.5 m/s
+  const BarrierContext ctx{fb, motion, *vehicle, nullptr, &u};
+  const double T = 2.0;
+  const SeparationBarrier sep(5.0, T, BarrierSoftness{});
+  // Ahead: the tracker at (10, 3) (1.5 m/s north for 2 s), the other at (28, 5), the target at (0, 0.6).
+  const Eigen::Vector2d me(10.0, 3.0), other(28.0, 5.0);
+  // Separation answers for this tracker's displacement (0, 3) only: c = 2 (p - p_j) . delta + h / 2
+  // with p - p_j = (-20, -5) now and h = 425 - 25 (one other tracker: the smooth minimum is c).
+  CHECK(sep.exact(ctx, u).residual == Approx(2.0 * (-5.0 * 3.0) + 0.5 * 400.0).epsilon(1e-9));
+  CHECK(sep.value(ctx) == Approx(Eigen::Vector2d(20.0, 5.0).squaredNorm() - 25.0));
+  // Standing still meets it wherever h >= 0: c = h / 2.
+  const Eigen::VectorXd stop = Eigen::VectorXd::Zero(2);
+  CHECK(sep.exact(ctx, stop).residual == Approx(200.0));
+  const TeamInformationBarrier info(0.5, T, BarrierSoftness{});
+  const Eigen::Vector2d q(0.0, 0.6);
+  CHECK(info.exact(ctx, u).residual == Approx(team_information_share({me - q, other - q}) - 0.5).epsilon(1e-9));
+  // The linearised row is exact at the input it was taken about.
+  const BarrierCondition c = sep.condition_about(ctx, u);
+  CHECK(c.at(u) == Approx(sep.exact(ctx, u).residual).epsilon(1e-6));
+}
+
+TEST_CASE("a tracker alone is refused a team barrier; a team of one too", "[barriers][team][io]") {
+  auto refusal = [](const std::string& text) { return test::scenario_refusal(text, "s.yaml"); };
+  const std::string top = "schema_version: 1\nvehicle:\n  type: speed_unicycle\nestimation:\n  unknown: target\n"
+                          "filter:\n  type: cbf\n  barriers:\n    det_op:\n      enabled: false\n    separation:\n"
+                          "      enabled: true\n";
+  CHECK_THAT(refusal(top), Catch::Matchers::StartsWith("s.yaml:12:16: filter.barriers.separation.enabled: barrier separation "
+                                                       "keeps a team's trackers apart"));
+  CHECK_THAT(refusal(top + "trackers:\n  - {}\n"), Catch::Matchers::Contains("a team barrier needs at least two trackers"));
+  CHECK_THAT(refusal(top + "trackers:\n  - initial:\n      relative_position: [0, -50]\n  - initial:\n"
+                           "      relative_position: [3, -50]\n"),
+             Catch::Matchers::Contains("within tracker 1's filter.barriers.separation.distance 10 m"));
+}
+
+namespace {
+
+// N trackers starting 12 m apart in a row 50 m south of the target, all pursuing the same point
+// of the circle (phase 0, no coordination): without a barrier they close on one another.
+std::string bunched_team(int n) {
+  std::string text = "schema_version: 1\nvehicle:\n  type: speed_unicycle\ntarget:\n  type: meander\n  start: [0, 0]\n"
+                     "  drift: [0, 0.3]\n  amplitude: [20, 0]\n  angular_rate: 0.01\n  phase: [3.141592653589793, 0]\n"
+                     "ranging:\n  period: 2\nestimation:\n  unknown: target\n  target_cv:\n"
+                     "    initial_position: [-20, -15]\n    initial_velocity: [-0.5, 0.5]\n"
+                     "    initial_variance: [250, 150, 0.5, 0.5]\n    process_variance_rate: [0.01, 0.01, 0.001, 0.001]\n"
+                     "    range_variance: 10\ncontroller:\n  pursuit_circle:\n    path_gain: 0.1\n"
+                     "filter:\n  type: cbf\n  barriers:\n    det_op:\n      enabled: false\n    separation:\n"
+                     "      enabled: true\n      distance: 10\nfeedback: state\nsimulation:\n  duration: 450\n  dt: 0.1\n"
+                     "team:\n  estimation: distributed\ntrackers:\n";
+  for (int i = 0; i < n; ++i) {
+    text += "  - initial:\n      relative_position: [" + std::to_string(12.0 * (i - (n - 1) / 2.0)) + ", -50]\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("separation: never below its bound under state feedback, 20 seeds, N = 3 and N = 6", "[barriers][team][regression]") {
+  for (const int n : {3, 6}) {
+    const Scenario base = io::load_scenario_text(bunched_team(n), "bunched.yaml");
+    double least = 1e9;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      Scenario sc = base;
+      sc.noise.seed = seed;
+      DiscardingTeamSink sink;
+      least = std::min(least, run_team(sc, sink).metrics.separation_min_m);
+    }
+    INFO("N = " << n << ": least separation over 20 seeds " << least << " m");
+    CHECK(least >= 10.0);
+    // Without the barrier the same team closes to within a few metres.
+    Scenario off = base;
+    for (Scenario& t : off.trackers) t.filter = FilterKind::none;
+    DiscardingTeamSink sink;
+    CHECK(run_team(off, sink).metrics.separation_min_m < 5.0);
+  }
+}
