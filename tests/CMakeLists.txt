@@ -58,6 +58,11 @@ add_test(NAME docs_teams_current
 add_test(NAME calibration_scenarios_current
          COMMAND ${OBS_TRACK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/calibration-scenarios.py --check)
 add_test(NAME docs_self_contained COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs.py)
+# A results page states no number its data does not give: the typed numbers of every template,
+# renderer and hand-written record page (scripts/check-page-numbers.py), and the check itself
+# on constructed sources with known answers.
+add_test(NAME docs_numbers_from_data COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-page-numbers.py)
+add_test(NAME docs_numbers_self_test COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-page-numbers.py --self-test)
 add_test(NAME install_staging COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(docs_shell_blocks docs_reference_current install_staging PROPERTIES TIMEOUT 600)
 # The guides' blocks draw figures and call obs_track from Python: a build without the Python
