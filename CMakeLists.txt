@@ -50,6 +50,12 @@ target_link_libraries(obs_track PRIVATE obs_track_lib CLI11::CLI11)
 if(OBS_TRACK_TOP_LEVEL)
   target_compile_options(obs_track PRIVATE -Wall -Wextra -Wpedantic)
 endif()
+# The bare-integration program of `obs_track bench --process` (src/floor/floor_main.cpp): the
+# run's plant under its recorded inputs and nothing else, as a whole process. Built beside
+# obs_track for the benchmark; not installed.
+add_executable(obs_track_floor src/floor/floor_main.cpp)
+target_link_libraries(obs_track_floor PRIVATE obs_track_lib)
+add_dependencies(obs_track obs_track_floor)
 
 # Installed in the usual places: the program, its configs and bundled scenarios, the cluster
 # script, and the documentation (docs/guide/installing.md); the Python package (readers,

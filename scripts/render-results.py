@@ -336,6 +336,7 @@ DATA_FILES = [
     ("runs/glider_runaway/cbf/summary.csv", "glider_seed7_cbf_summary.csv", None),
     ("bench_table3.txt", "bench_table3.txt", None),
     ("bench_paper.txt", "bench_paper.txt", None),
+    ("bench_process.txt", "bench_process.txt", None),
     ("RUN_INFO", "RUN_INFO", None),
 ]
 OPTIONAL_DATA = {"table2_brisk.csv", "table2_brisk.md", "table2_brisk_claims.csv"}

@@ -16,6 +16,7 @@
 #                                                 runaway setting with both barrier inputs
 #   results/glider_runaway*, results/glider_runaway_figure.png  the glider runaway study and its figure
 #   results/bench_{paper,table3}.txt              obs_track bench of the paper's cases (medians of 5 runs)
+#   results/bench_process.txt                     obs_track bench --process: whole processes (medians of 9)
 #   results/localization/                         the target-localization study (scripts/localization-study.sh:
 #                                                 docs/results/localization.md, its data and docs/localization_paths.png)
 #   docs/results/data/teams/                      the teams study (scripts/team-study.py, scripts/render-teams.py:
@@ -202,6 +203,13 @@ echo "== bench: the paper's cases (5 runs each, one thread)"
 bench_at="$(date -u '+%Y-%m-%d %H:%M UTC')"
 "$bin" bench scenarios/paper/table1/*.yaml scenarios/paper/table2/*.yaml --runs 5 > "$res/bench_paper.txt"
 "$bin" bench "${t3[@]}" --runs 5 > "$res/bench_table3.txt"
+# As a user sees it: `obs_track run` as a whole process against the bare-integration program
+# (CPU time, medians of 9 pairs).
+{
+  echo "# measured $(date -u '+%Y-%m-%d %H:%M UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg) before it"
+  "$bin" bench --process scenarios/paper/table1/output_cbf.yaml scenarios/paper/table1/state_nocbf.yaml \
+    scenarios/paper/table2/output_cbf.yaml --runs 9
+} > "$res/bench_process.txt"
 
 if [ "${SEEDS:-1-100}" = "1-100" ]; then
   # Its own data set (docs/results/data/localization/, with its own RUN_INFO) and page; the

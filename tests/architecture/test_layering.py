@@ -25,7 +25,8 @@ its own layer and any lower one):
   io           io/: YAML, files, CSV
   sweep        sweep/
   calibration  calibration/: the search of unstated settings (on io/ and the batch runner)
-  cli          src/cli/
+  cli          src/cli/, src/floor/ (the programs: obs_track and the benchmark's bare-integration
+               program)
 
 KNOWN (empty today) and KNOWN_YAML list what still goes the wrong way, each with its reason; the
 test fails on anything else, and on a listed exception that no longer exists (so the lists only
@@ -72,7 +73,7 @@ def layer(rel):
         return "registry"
     if rel in VOCABULARY or parts[1] == "math" or name.endswith(("_params.hpp", "_kind.hpp")):
         return "vocabulary"
-    if parts[0] == "cli":
+    if parts[0] in ("cli", "floor"):
         return "cli"
     if parts[1] == "vehicles":
         return "parts" if len(parts) > 3 else "vehicles"

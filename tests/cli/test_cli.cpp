@@ -124,3 +124,32 @@ TEST_CASE("table writes one row per scenario and the claims", "[cli]") {
   CHECK(r.out.find("C4") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("bench --process times the run and the bare-integration program as processes", "[cli][bench]") {
+  // A benchmark, not a timing test: the columns and their relations, never a time.
+  const CliResult r = cli("bench --process " + kScenario + " --runs 1 --set simulation.duration=10");
+  REQUIRE(r.code == 0);
+  std::istringstream lines(r.out);
+  std::string head, row;
+  std::getline(lines, head);
+  std::getline(lines, row);
+  CHECK(head.find("run_cpu_ms") != std::string::npos);
+  CHECK(head.find("floor_cpu_ms") != std::string::npos);
+  CHECK(head.find("ratio_bare") != std::string::npos);
+  std::istringstream cells(row);
+  std::string name;
+  int runs = 0;
+  double run_cpu = 0, floor_cpu = 0, ratio = 0, ratio_bare = 0;
+  cells >> name >> runs >> run_cpu >> floor_cpu >> ratio >> ratio_bare;
+  CHECK(name == kScenario);
+  CHECK(runs == 1);
+  CHECK(run_cpu > 0.0);
+  CHECK(floor_cpu > 0.0);
+  CHECK(ratio == Approx(run_cpu / floor_cpu).epsilon(1e-2));  // one pair: its ratio is the ratio
+  CHECK(ratio_bare >= ratio);                                  // the floor less its reading is cheaper
+
+  // Without the bare-integration program: a located refusal, exit 2.
+  const CliResult missing = cli("bench --process " + kScenario + " --runs 1 --floor /no/such/obs_track_floor");
+  CHECK(missing.code == 2);
+  CHECK(missing.err.find("/no/such/obs_track_floor") != std::string::npos);
+}
