@@ -1,5 +1,8 @@
 // obs_track: observability-aware range-only tracking, as a batch command-line simulator.
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
 
@@ -13,9 +16,31 @@ bool is_subcommand(const CLI::App& app, const std::string& name) {
   return false;
 }
 
+// Every command's last step: what it printed must have reached standard output. A full pipe or
+// device (`> /dev/full`), or a closed descriptor, is exit 1 with a line on stderr, whatever the
+// command, instead of a success whose report was lost.
+int finish(int code) {
+  std::cout.flush();
+  errno = 0;
+  const bool failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout.good();
+  if (failed) {
+    const int error = errno;
+    std::fprintf(stderr, "obs_track: cannot write standard output: %s\n",
+                 error ? std::strerror(error) : "the device is full, or the descriptor closed");
+    return obs_track::cli::kExitFailure;
+  }
+  return code;
+}
+
+int dispatch(int argc, char** argv);
+
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) { return finish(dispatch(argc, argv)); }
+
+namespace {
+
+int dispatch(int argc, char** argv) {
   using namespace obs_track::cli;
   CLI::App app{"obs_track: range-only target tracking with an observability barrier (CBF)"};
   app.set_version_flag("--version", std::string("obs_track ") + OBS_TRACK_VERSION);
@@ -57,3 +82,5 @@ int main(int argc, char** argv) {
   }
   return kExitBadInput;
 }
+
+}  // namespace

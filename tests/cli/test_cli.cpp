@@ -153,3 +153,23 @@ TEST_CASE("bench --process times the run and the bare-integration program as pro
   CHECK(missing.code == 2);
   CHECK(missing.err.find("/no/such/obs_track_floor") != std::string::npos);
 }
+
+TEST_CASE("a failure to write standard output is exit 1 for every command", "[cli]") {
+  // `> /dev/full`: every write fails with ENOSPC. Before, each command exited 0 with its report lost.
+  const fs::path out = scratch("full_out");
+  const std::vector<std::string> commands = {
+      "keys", "--version", "--help", "run --help", "validate " + kScenario,
+      "run " + kScenario + " -o " + out.string() + " --set simulation.duration=2",
+      "bench " + kScenario + " --runs 1 --set simulation.duration=2"};
+  for (const std::string& c : commands) {
+    const fs::path err = scratch("full_err.txt");
+    const std::string cmd = "cd '" + std::string(OBS_TRACK_SOURCE_DIR) + "' && '" + OBS_TRACK_CLI + "' " + c +
+                            " >/dev/full 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    INFO(c);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(slurp(err).find("obs_track: cannot write standard output") != std::string::npos);
+  }
+  fs::remove_all(out);
+}

@@ -1,4 +1,5 @@
 #include "obs_track/calibration/calibration_spec.hpp"
+#include "obs_track/io/yaml_syntax.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -360,7 +361,7 @@ CalibrationSpec spec_from_text(const std::optional<std::string>& text, const std
     try {
       root = YAML::Load(*text);
     } catch (const YAML::Exception& e) {
-      d.report_in_file(e.mark, "YAML syntax error: " + e.msg);
+      d.report_in_file(e.mark, io::yaml_syntax_problem(e));
       parsed = false;
     }
     if (parsed && !root.IsMap()) {

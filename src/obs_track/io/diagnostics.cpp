@@ -53,6 +53,27 @@ std::string single_line(const std::string& text) {
   return out;
 }
 
+// A problem quotes the input it is about, never more than an excerpt of it: a --set argument of
+// megabytes, or a key path built from one, would otherwise be echoed whole (a file's keys and
+// values are already quoted short where they are named: quote_scalar).
+constexpr std::size_t kArgumentShown = 80;
+constexpr std::size_t kProblemShown = 600;
+
+std::string argument_excerpt(std::string_view argument) {
+  if (argument.size() <= kArgumentShown) return std::string(argument);
+  return std::string(argument.substr(0, kArgumentShown)) + "... (" + std::to_string(argument.size()) + " characters)";
+}
+
+// The backstop: a problem longer than kProblemShown keeps its start and its end (where the
+// expectation is said) and says how much it left out.
+std::string bounded(std::string text) {
+  if (text.size() <= kProblemShown) return text;
+  const std::size_t head = kProblemShown / 2, tail = kProblemShown / 4;
+  const std::size_t cut = text.size() - head - tail;
+  return text.substr(0, head) + " ... (" + std::to_string(cut) + " characters not shown) ... " +
+         text.substr(text.size() - tail);
+}
+
 }  // namespace
 
 std::string describe(const YAML::Node& node) {
@@ -86,11 +107,12 @@ void Diagnostics::report(std::string_view key_path, const YAML::Mark& mark, std:
 void Diagnostics::report_in_file(const YAML::Mark& mark, std::string_view message) {
   const bool located = !mark.is_null() && mark.line >= 0 && mark.column >= 0;
   problems_.push_back(
-      {located ? 1 : 0, mark.line, mark.column, single_line(file_position(mark) + ": " + context_ + std::string(message))});
+      {located ? 1 : 0, mark.line, mark.column, bounded(single_line(file_position(mark) + ": " + context_ + std::string(message)))});
 }
 
 void Diagnostics::report_override(std::string_view argument, std::string_view message) {
-  problems_.push_back({2, 0, 0, single_line("--set " + std::string(argument) + ": " + context_ + std::string(message))});
+  problems_.push_back(
+      {2, 0, 0, bounded(single_line("--set " + argument_excerpt(argument) + ": " + context_ + std::string(message)))});
 }
 
 std::vector<std::string> Diagnostics::messages() const {

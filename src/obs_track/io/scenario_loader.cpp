@@ -1,4 +1,5 @@
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/io/yaml_syntax.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -36,7 +37,7 @@ std::optional<YAML::Node> parse_document(const std::string& text, Diagnostics& d
     outline = outline_stream(text);
     if (!outline.stuck && outline.documents == 1 && !outline.first_is_null) document = YAML::Load(text);
   } catch (const YAML::Exception& error) {
-    diagnostics.report_in_file(error.mark, "YAML syntax error: " + error.msg);
+    diagnostics.report_in_file(error.mark, yaml_syntax_problem(error));
     return std::nullopt;
   }
   if (outline.stuck) {

@@ -1,4 +1,5 @@
 #include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/yaml_syntax.hpp"
 
 #include <algorithm>
 #include <array>
@@ -203,7 +204,7 @@ std::optional<YAML::Node> parse_sweep_document(const std::string& text, io::Diag
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    diagnostics.report_in_file(e.mark, "YAML syntax error: " + e.msg);
+    diagnostics.report_in_file(e.mark, io::yaml_syntax_problem(e));
     return std::nullopt;
   }
   if (!root.IsMap()) {
