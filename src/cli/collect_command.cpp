@@ -29,6 +29,8 @@ int collect(const std::string& dir) {
     std::cerr << "obs_track collect: " << e.what() << '\n';
     return kExitFailure;
   }
+  for (const std::string& problem : counts.refused)
+    std::cerr << "obs_track collect: " << problem << " (counted missing)\n";
   std::printf("%s: %zu ok, %zu failed, %zu missing -> %s/runs.csv, %s/aggregate.csv\n", dir.c_str(), counts.ok,
               counts.failed, counts.missing, dir.c_str(), dir.c_str());
   if (counts.missing > 0)

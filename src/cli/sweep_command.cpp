@@ -136,7 +136,12 @@ int run(const SweepOptions& o) {
         }))
       return *refused;
     std::size_t finished = 0;
-    for (const sweep::PlannedRun& r : plan.runs) finished += sweep::run_finished(dir, plan, r);
+    try {
+      for (const sweep::PlannedRun& r : plan.runs) finished += sweep::run_finished(dir, plan, r);
+    } catch (const std::exception& e) {  // as the real sweep: a result.csv that cannot be read
+      std::cerr << "obs_track sweep: " << e.what() << '\n';
+      return kExitFailure;
+    }
     std::printf("%s: %zu runs (%zu grid points x %zu seeds), %zu already finished in %s\n", spec.name.c_str(),
                 plan.runs.size(), plan.groups.size(), plan.runs.size() / std::max<std::size_t>(1, plan.groups.size()),
                 finished, o.out_dir.c_str());
@@ -152,10 +157,20 @@ int run(const SweepOptions& o) {
 
   std::vector<const sweep::PlannedRun*> todo;
   std::size_t mine = 0;
-  for (const sweep::PlannedRun& r : plan.runs) {
-    if (shard && !shard->contains(r)) continue;
-    ++mine;
-    if (!sweep::run_finished(dir, plan, r)) todo.push_back(&r);
+  try {
+    for (const sweep::PlannedRun& r : plan.runs) {
+      if (shard && !shard->contains(r)) continue;
+      ++mine;
+      if (sweep::run_finished(dir, plan, r)) continue;
+      // A result.csv that is there but does not count (another plan's, edited, or with a number
+      // that does not read back) is said, and its run done again.
+      if (const std::optional<std::string> problem = sweep::result_problem(dir, plan, r))
+        std::cerr << "obs_track sweep: " << *problem << "; the run is done again\n";
+      todo.push_back(&r);
+    }
+  } catch (const std::exception& e) {  // a run's result.csv that cannot be read (not a regular file, too big)
+    std::cerr << "obs_track sweep: " << e.what() << '\n';
+    return kExitFailure;
   }
   const std::string label = shard ? "sweep shard " + o.shard : "sweep";
   ProgressLine progress(label, mine, mine - todo.size(), ::isatty(STDERR_FILENO) == 1);

@@ -1,5 +1,7 @@
 #include "obs_track/report/paper_values.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
@@ -25,24 +27,31 @@ std::map<std::string, std::map<std::string, double>> read_paper_values(const std
   auto read = io::read_input_file(path);
   if (auto* problem = std::get_if<io::InputFileProblem>(&read))
     throw std::runtime_error(path + ": cannot read file (" + problem->reason + ")");
-  std::istringstream in(std::get<std::string>(read));
+  std::string text = std::get<std::string>(std::move(read));
+  // A byte-order mark and CRLF line ends read as the scenarios' do (a spreadsheet's export).
+  if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
+  std::istringstream in(text);
   std::string line;
   std::getline(in, line);
+  if (line.ends_with('\r')) line.pop_back();
   const std::vector<std::string> header = split(line);
   if (header.empty() || header[0] != "scenario") throw std::runtime_error(path + ":1: expected a header starting with 'scenario'");
   std::map<std::string, std::map<std::string, double>> values;
   for (int lineno = 2; std::getline(in, line); ++lineno) {
+    if (line.ends_with('\r')) line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     const std::vector<std::string> f = split(line);
     if (f.size() != header.size())
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected " + std::to_string(header.size()) + " fields");
     for (std::size_t i = 1; i < f.size(); ++i) {
       if (f[i].empty()) continue;
-      try {
-        values[f[0]][header[i]] = std::stod(f[i]);
-      } catch (const std::exception&) {
-        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": '" + f[i] + "' is not a number");
-      }
+      // The whole field a finite number ("1.5abc", "nan" and "inf" are not a paper's value).
+      double value = 0.0;
+      const auto [end, error] = std::from_chars(f[i].data(), f[i].data() + f[i].size(), value);
+      if (error != std::errc() || end != f[i].data() + f[i].size() || !std::isfinite(value))
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + header[i].substr(0, 60) +
+                                 ": expected a finite number, got '" + f[i].substr(0, 40) + "'");
+      values[f[0]][header[i]] = value;
     }
   }
   return values;

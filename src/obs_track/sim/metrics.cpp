@@ -266,6 +266,29 @@ RunMetrics compute_metrics(const RunRecord& record) {
   return acc.finish(record.timings, record.integrator, record.health);
 }
 
+namespace {
+
+// NaN by design where the run has no such quantity: no update (NIS), an estimator that does not
+// name its truth (NEES of the state), no target estimate or no tracking reference, no sample
+// after settle_time.
+bool optional_column(const std::string& name) {
+  static const char* const optional[] = {"nis_mean", "nis_band_low", "nis_band_high", "nees_pos_mean",
+                                         "nees_pos_band_low", "nees_pos_band_high", "nees_mean", "nees_band_low",
+                                         "nees_band_high", "target_err_mean_m", "target_err_final_m",
+                                         "pursuit_err_mean_m"};
+  for (const char* n : optional)
+    if (name == n) return true;
+  return false;
+}
+
+}  // namespace
+
+bool column_may_be_nan(const MetricColumn& column) {
+  return column.barrier >= 0 || optional_column(column.name) || column.name == "safety_true_negative_steps" ||
+         column.name == "safety_filter_negative_steps" || column.name == "range_below_bound_steps" ||
+         column.name == "range_above_bound_steps";
+}
+
 std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std::vector<std::string>& present) {
   auto present_kind = [&](BarrierKind kind) {
     return std::find(present.begin(), present.end(), to_string(kind)) != present.end();
@@ -284,16 +307,7 @@ std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std
       return none_with([](RangeBound b) { return b != RangeBound::none; });
     if (column.name == "range_below_bound_steps") return none_with([](RangeBound b) { return b == RangeBound::lower; });
     if (column.name == "range_above_bound_steps") return none_with([](RangeBound b) { return b == RangeBound::upper; });
-    // NaN by design where the run has no such quantity: no update (NIS), an estimator that does
-    // not name its truth (NEES of the state), no target estimate or no tracking reference, no
-    // sample after settle_time.
-    static const char* const optional[] = {"nis_mean", "nis_band_low", "nis_band_high", "nees_pos_mean",
-                                           "nees_pos_band_low", "nees_pos_band_high", "nees_mean", "nees_band_low",
-                                           "nees_band_high", "target_err_mean_m", "target_err_final_m",
-                                           "pursuit_err_mean_m"};
-    for (const char* name : optional)
-      if (column.name == name) return true;
-    return false;
+    return optional_column(column.name);
   };
   for (const MetricColumn& c : metric_columns()) {
     const double v = c.of(metrics);

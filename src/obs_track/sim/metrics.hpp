@@ -178,6 +178,9 @@ RunMetrics compute_metrics(const RunRecord& record);
 // the run's filter does not have, which are NaN by design. The first column that breaks it
 // ("obs_score_s is inf"), or nullopt.
 std::optional<std::string> nonfinite_column(const RunMetrics& metrics, const std::vector<std::string>& barrier_names);
+// Whether a column can be NaN in some run by design (a barrier's, a bound's, one of a quantity a
+// run may not have): what a result file read back may hold there; every other column is finite.
+bool column_may_be_nan(const MetricColumn& column);
 
 // compute_metrics, then nonfinite_column: throws NonfiniteResult "non-finite result: COLUMN is
 // VALUE (the scenario's values are beyond what the numerics can carry)" instead of returning

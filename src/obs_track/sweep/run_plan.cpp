@@ -261,6 +261,21 @@ std::string plan_csv(const SweepPlan& plan) {
 }
 
 
+namespace {
+
+// A whole number of plan.csv, all of its field: "stoull" and a number with trailing text are
+// not messages, and not numbers.
+std::uint64_t plan_number(const std::string& text, const char* field, int base = 10) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value, base);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    throw std::runtime_error(std::string(field) + ": expected a whole number" + (base == 16 ? " in hexadecimal" : "") +
+                             ", got '" + text.substr(0, 40) + (text.size() > 40 ? "...'" : "'"));
+  return value;
+}
+
+}  // namespace
+
 SweepPlan parse_plan_csv(const std::string& text) {
   const std::vector<std::string_view> lines = text_lines(text);
   if (lines.empty()) throw std::runtime_error("plan.csv is empty");
@@ -276,12 +291,17 @@ SweepPlan parse_plan_csv(const std::string& text) {
     if (f.size() != header.size()) throw std::runtime_error("plan.csv:" + std::to_string(i + 1) + ": wrong field count");
     try {
       PlannedRun run;
-      run.index = std::stoull(f[0]);
+      run.index = plan_number(f[0], "run");
       run.name = f[1];
-      run.group = std::stoull(f[2]);
-      run.seed = std::stoull(f[3]);
-      run.scenario_hash = std::stoull(f[4], nullptr, 16);
-      if (plan.has_replicates) run.replicate = std::stoull(f.back());
+      // The name is a directory under DIR: one path component, as the planner makes it.
+      if (run.name.empty() || run.name == "." || run.name == ".." || run.name.size() > 255 ||
+          run.name.find('/') != std::string::npos || run.name.find('\0') != std::string::npos)
+        throw std::runtime_error("name: expected a run directory's name (one path component), got '" +
+                                 run.name.substr(0, 40) + "'");
+      run.group = plan_number(f[2], "group");
+      run.seed = plan_number(f[3], "seed");
+      run.scenario_hash = plan_number(f[4], "scenario_hash", 16);
+      if (plan.has_replicates) run.replicate = plan_number(f.back(), "replicate");
       if (run.index != plan.runs.size() || run.group > plan.group_values.size())
         throw std::runtime_error("runs out of order");
       if (run.group == plan.group_values.size())

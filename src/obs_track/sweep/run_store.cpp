@@ -4,8 +4,10 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <variant>
 
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/input_file.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sweep/aggregate.hpp"
@@ -29,13 +31,20 @@ std::string hash_line(const PlannedRun& run) {
   return std::string(kHashField) + buffer + "\n";
 }
 
-std::optional<std::string> read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::runtime_error("cannot read '" + path.string() + "'");
-  return text.str();
+// The sweep directory's own files are read back as untrusted input, through the scenarios' reader
+// (io/input_file.hpp): a regular file only, checked on the open descriptor (a FIFO put in a
+// run's place never blocks), and at most `max_bytes` (a result of a few kB; a plan of 1e7 runs).
+// nullopt when there is no such file; a file that is there but cannot be read is an error.
+constexpr std::size_t kMaxResultBytes = std::size_t{1} << 20;
+constexpr std::size_t kMaxPlanBytes = std::size_t{2} << 30;
+
+std::optional<std::string> read_file(const fs::path& path, std::size_t max_bytes = kMaxResultBytes) {
+  std::error_code error;
+  if (!fs::exists(fs::symlink_status(path, error))) return std::nullopt;
+  std::variant<std::string, io::InputFileProblem> read = io::read_input_file(path.string(), max_bytes);
+  if (const auto* problem = std::get_if<io::InputFileProblem>(&read))
+    throw std::runtime_error(path.string() + ": cannot read file (" + problem->reason + ")");
+  return std::get<std::string>(std::move(read));
 }
 
 // A temporary of io::write_file_atomic: ".NAME.<16 hex>.tmp".
@@ -49,7 +58,7 @@ bool is_temporary(const fs::path& p) {
 fs::path run_directory(const fs::path& dir, const PlannedRun& run) { return dir / run.name; }
 
 bool check_plan(const fs::path& dir, const std::string& plan_text) {
-  const std::optional<std::string> existing = read_file(dir / "plan.csv");
+  const std::optional<std::string> existing = read_file(dir / "plan.csv", kMaxPlanBytes);
   if (!existing) return false;
   if (*existing == plan_text) return true;
   throw PlanMismatch(dir.string() + ": holds the runs of a different sweep (its plan.csv differs: other axes, "
@@ -73,8 +82,26 @@ ResultCheck check_result(const std::string& text, const SweepPlan& plan, const P
     check.problem = "not a result of this run (expected one row)";
     return check;
   }
+  // Its numbers read back as any input's: a row that does not parse, or an 'ok' row with a
+  // non-finite metric, is no result (the run is done again), and the problem names its line (2)
+  // and field.
+  try {
+    parse_runs_row(plan, row.substr(0, row.size() - 1));
+  } catch (const std::exception& e) {
+    check.problem = std::string("line 2: ") + e.what();
+    return check;
+  }
   check.row = std::string(row);
   return check;
+}
+
+std::optional<std::string> result_problem(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run) {
+  const fs::path path = run_directory(dir, run) / kResult;
+  const std::optional<std::string> text = read_file(path);
+  if (!text) return std::nullopt;
+  const ResultCheck check = check_result(*text, plan, run);
+  if (check.row) return std::nullopt;
+  return path.string() + ": " + check.problem;
 }
 
 bool run_finished(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run) {
@@ -108,7 +135,7 @@ void store_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run
 }
 
 CollectCounts collect_tables(const fs::path& dir) {
-  const std::optional<std::string> plan_text = read_file(dir / "plan.csv");
+  const std::optional<std::string> plan_text = read_file(dir / "plan.csv", kMaxPlanBytes);
   if (!plan_text) throw std::runtime_error(dir.string() + ": no plan.csv (not a sweep output directory)");
   const SweepPlan plan = parse_plan_csv(*plan_text);
   const std::string header = runs_csv_header(plan);
@@ -126,19 +153,17 @@ CollectCounts collect_tables(const fs::path& dir) {
     }
     const ResultCheck check = check_result(*text, plan, run);
     if (!check.row) {
-      // A stale result (another plan's) is no result of this sweep: missing, to be run again.
+      // A stale result (another plan's) or one that does not read back is no result of this
+      // sweep: missing, to be run again.
       runs += missing_row(plan, run);
       rows.push_back({"missing", {}});
       ++counts.missing;
       ++counts.stale;
+      counts.refused.push_back(path.string() + ": " + check.problem);
       continue;
     }
     const std::string_view line = *check.row;
-    try {
-      rows.push_back(parse_runs_row(plan, line.substr(0, line.size() - 1)));
-    } catch (const std::exception& e) {
-      throw std::runtime_error(path.string() + ": " + e.what());
-    }
+    rows.push_back(parse_runs_row(plan, line.substr(0, line.size() - 1)));  // checked above
     (rows.back().status == "ok" ? counts.ok : counts.failed) += 1;
     runs += line;
   }

@@ -15,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "obs_track/io/timeseries_writer.hpp"
 #include "obs_track/scenario/scenario.hpp"
@@ -47,6 +48,10 @@ struct ResultCheck {
 };
 ResultCheck check_result(const std::string& text, const SweepPlan& plan, const PlannedRun& run);
 
+// Why the result.csv `run` has in DIR does not count ("FILE: PROBLEM"), or nullopt when it has
+// none or it counts.
+std::optional<std::string> result_problem(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run);
+
 // Whether `run` has a result in DIR that check_result accepts (a stale one does not count).
 bool run_finished(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run);
 
@@ -64,7 +69,8 @@ void store_run(const std::filesystem::path& dir, const SweepPlan& plan, const Pl
 
 struct CollectCounts {
   std::size_t ok = 0, failed = 0, missing = 0;
-  std::size_t stale = 0;  // of the missing: a result.csv is there but of another plan (scenario hash)
+  std::size_t stale = 0;  // of the missing: a result.csv is there but of another plan, or unreadable
+  std::vector<std::string> refused;  // each such file with its problem ("FILE: line 2: COLUMN: ...")
 };
 
 // Reads DIR/plan.csv and every run's result.csv, writes DIR/runs.csv and DIR/aggregate.csv.

@@ -1,5 +1,8 @@
 #include "obs_track/sweep/runs_table.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "obs_track/io/results_csv.hpp"
@@ -82,13 +85,32 @@ std::string missing_row(const SweepPlan& plan, const PlannedRun& run) {
 RunRow parse_runs_row(const SweepPlan& plan, std::string_view line) {
   const std::vector<std::string> f = split_csv_line(line);
   const std::size_t offset = metrics_offset(plan);
-  if (f.size() != offset + metric_columns().size()) throw std::runtime_error("wrong number of fields");
+  if (f.size() != offset + metric_columns().size())
+    throw std::runtime_error("expected " + std::to_string(offset + metric_columns().size()) + " fields, got " +
+                             std::to_string(f.size()));
   RunRow row{f[2], {}};
+  if (row.status != "ok" && row.status != "failed")
+    throw std::runtime_error("status: expected ok or failed, got '" + f[2].substr(0, 40) + "'");
   if (row.status != "ok") return row;
+  // A result file is read back as any input is: each metric a finite number (a run that gave a
+  // non-finite one failed, exit 3, and wrote no 'ok' row), named by its column when it is not.
   for (std::size_t i = offset; i < f.size(); ++i) {
-    std::size_t used = 0;
-    row.metrics.push_back(std::stod(f[i], &used));
-    if (used != f[i].size()) throw std::runtime_error("bad number '" + f[i] + "'");
+    const std::string& text = f[i];
+    const MetricColumn& column = metric_columns()[i - offset];
+    const std::string& name = column.name;
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    // A barrier the run does not have leaves its columns empty or NaN (sim/metrics.hpp).
+    const bool absent = text.empty() || text == "nan" || text == "-nan";
+    if (absent) {
+      if (!column_may_be_nan(column)) throw std::runtime_error(name + ": expected a finite number, got '" + text + "'");
+      row.metrics.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+      throw std::runtime_error(name + ": expected a finite number, got '" + text.substr(0, 40) +
+                               (text.size() > 40 ? "...'" : "'"));
+    row.metrics.push_back(value);
   }
   return row;
 }

@@ -1,0 +1,134 @@
+// Hardening, third round, class 1: the files the program itself wrote (a sweep's plan.csv and
+// result.csv, the paper's values file) are read back as untrusted input: through the regular-file,
+// size-limited reader, every number whole and finite or named by its file, line and field, a
+// non-finite metric never aggregated, CRLF and a byte-order mark read as the scenarios' are.
+
+#include <sys/stat.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_support.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using obs_track::test::cli;
+using obs_track::test::CliResult;
+using obs_track::test::scratch;
+using obs_track::test::slurp;
+
+namespace {
+
+const std::string kBase = obs_track::test::source_path("scenarios/paper/table1/output_nocbf.yaml");
+
+// A sweep of four short runs, run once; returns its output directory.
+fs::path small_sweep(const std::string& name) {
+  const fs::path dir = scratch(name);
+  fs::create_directories(dir);
+  std::ofstream(dir / "sweep.yaml") << "sweep_version: 1\nbase: " << kBase
+                                    << "\ntimeseries: false\nseeds: 1-2\naxes:\n  - filter.gamma: [0.1, 0.2]\n"
+                                       "set:\n  simulation.duration: 2\n";
+  REQUIRE(cli("sweep '" + (dir / "sweep.yaml").string() + "' -o '" + (dir / "out").string() + "'").code == 0);
+  return dir;
+}
+
+// The CSV text with one field of its second line replaced.
+std::string with_field(const std::string& text, const std::string& column, const std::string& value) {
+  std::istringstream in(text);
+  std::string header, row, rest, line;
+  std::getline(in, header);
+  std::getline(in, row);
+  while (std::getline(in, line)) rest += line + "\n";
+  std::vector<std::string> names, cells;
+  std::stringstream h(header), r(row);
+  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+  for (std::string c; std::getline(r, c, ',');) cells.push_back(c);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == column) cells[i] = value;
+  std::string out;
+  for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+  return header + "\n" + out + "\n" + rest;
+}
+
+// One field of a CSV text's second line.
+std::string field_of(const std::string& text, const std::string& column) {
+  std::istringstream in(text);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::stringstream h(header), r(row);
+  for (std::string name, cell; std::getline(h, name, ',') && std::getline(r, cell, ',');)
+    if (name == column) return cell;
+  return "(no column " + column + ")";
+}
+
+}  // namespace
+
+TEST_CASE("hardening 3.1: a result.csv with a non-finite metric is never aggregated, and its run is done again",
+          "[sweep_cli][hardening]") {
+  const fs::path dir = small_sweep("h31_nan");
+  const fs::path out = dir / "out";
+  const fs::path result = out / "0000_gamma=0.1_seed=1" / "result.csv";
+  const std::string good = slurp(result);
+  for (const std::string bad : {"nan", "inf", "1.2.3x", ""}) {
+    std::ofstream(result, std::ios::trunc) << with_field(good, "est_err_mean_m", bad);
+    const CliResult collected = cli("collect '" + out.string() + "'");
+    INFO(bad);
+    CHECK(collected.code == 3);  // counted missing, not aggregated
+    CHECK_THAT(collected.err, Contains("0000_gamma=0.1_seed=1/result.csv: line 2: est_err_mean_m: expected a finite "
+                                       "number, got '" + bad + "'"));
+    CHECK(slurp(out / "aggregate.csv").find(",nan,nan,nan,nan,nan,nan,0.") == std::string::npos);
+    // The sweep says so and runs it again: the same result as the first time (clock columns aside).
+    const CliResult again = cli("sweep '" + (dir / "sweep.yaml").string() + "' -o '" + out.string() + "'");
+    CHECK(again.code == 0);
+    CHECK_THAT(again.err, Contains("; the run is done again"));
+    CHECK(field_of(slurp(result), "est_err_mean_m") == field_of(good, "est_err_mean_m"));
+    CHECK(field_of(slurp(result), "obs_score_s") == field_of(good, "obs_score_s"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("hardening 3.1: a result.csv or plan.csv that is not a regular file never blocks; plan numbers are whole",
+          "[sweep_cli][hardening]") {
+  const fs::path dir = small_sweep("h31_fifo");
+  const fs::path out = dir / "out";
+  const fs::path result = out / "0000_gamma=0.1_seed=1" / "result.csv";
+  fs::remove(result);
+  REQUIRE(::mkfifo(result.c_str(), 0600) == 0);
+  const CliResult swept = cli("sweep '" + (dir / "sweep.yaml").string() + "' -o '" + out.string() + "'");
+  CHECK(swept.code == 1);
+  CHECK_THAT(swept.err, Contains("result.csv: cannot read file (it is a FIFO or pipe, not a regular file)"));
+  const CliResult dry = cli("sweep '" + (dir / "sweep.yaml").string() + "' -o '" + out.string() + "' --dry-run");
+  CHECK(dry.code == 1);  // --dry-run predicts the sweep's exit code
+  CHECK(cli("collect '" + out.string() + "'").code == 1);
+  fs::remove(result);
+
+  const std::string plan = slurp(out / "plan.csv");
+  std::string edited = plan;
+  edited.replace(edited.find("\n1,") + 1, 2, "1x,");
+  std::ofstream(out / "plan.csv", std::ios::trunc) << edited;
+  const CliResult collected = cli("collect '" + out.string() + "'");
+  CHECK(collected.code == 1);
+  CHECK_THAT(collected.err, Contains("plan.csv:3: run: expected a whole number, got '1x'"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("hardening 3.1: the paper's values file reads CRLF and a BOM, and names a bad number's line and column",
+          "[cli][hardening]") {
+  const fs::path dir = scratch("h31_paper");
+  fs::create_directories(dir);
+  const std::string table = "table scenarios/paper/table1/output_cbf.yaml --seeds 1 --set simulation.duration=1 -o '" +
+                            (dir / "t.csv").string() + "' --paper '" + (dir / "paper.csv").string() + "'";
+  std::ofstream(dir / "paper.csv") << "\xEF\xBB\xBFscenario,est_err_max_m\r\ntable1/output_cbf,0.5\r\n";
+  CHECK(cli(table).code == 0);
+  std::ofstream(dir / "paper.csv", std::ios::trunc) << "scenario,est_err_max_m\ntable1/output_cbf,0.5abc\n";
+  const CliResult bad = cli(table);
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.err, Contains("paper.csv:2: est_err_max_m: expected a finite number, got '0.5abc'"));
+  std::ofstream(dir / "paper.csv", std::ios::trunc) << "scenario,est_err_max_m\ntable1/output_cbf,nan\n";
+  CHECK(cli(table).code == 2);
+  fs::remove_all(dir);
+}
