@@ -86,6 +86,15 @@ int run(const RunOptions& o) {
   if (!within_work_limit("run", {sc}, 1.0, o.force)) return kExitBadInput;
   // An unwritable or full output directory is found now, not after the run.
   const std::filesystem::path dir(o.out_dir);
+  // An output never replaces an input: `run out/scenario.yaml -o out` would overwrite the
+  // scenario it reads (a resolved one, rerun in place).
+  try {
+    io::refuse_output_onto_input({dir / "scenario.yaml", dir / "summary.csv", dir / "timeseries.csv", dir / "trackers.csv"},
+                                 {o.scenario});
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track run: " << e.what() << '\n';
+    return kExitBadInput;
+  }
   io::CreatedDirectories created;
   try {
     created = io::check_output_directory(dir);

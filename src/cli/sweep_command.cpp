@@ -43,14 +43,19 @@ struct SweepOptions {
 // kept in `write_error` (the first one) and the run stays unfinished.
 bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::PlannedRun& run,
              const std::string& base_path, std::mutex& error_mutex, std::string& write_error) {
-  sweep::clear_unfinished(dir, run);
-  Scenario scenario = sweep::run_scenario(plan, run);
-  scenario.source_path = base_path;
-  BatchOutcome outcome;
   auto keep_write_error = [&](const std::exception& e) {
     const std::lock_guard<std::mutex> guard(error_mutex);
     if (write_error.empty()) write_error = e.what();
   };
+  if (!sweep::clear_unfinished(dir, run)) {
+    keep_write_error(std::runtime_error("'" + sweep::run_directory(dir, run).string() +
+                                        "' exists and is not a directory (a link or another file: never followed, "
+                                        "written through or removed)"));
+    return false;
+  }
+  Scenario scenario = sweep::run_scenario(plan, run);
+  scenario.source_path = base_path;
+  BatchOutcome outcome;
   // The timeseries is streamed into the run's directory as the run goes (io/timeseries_writer.hpp)
   // and renamed into place by store_run; without one, the run keeps no rows at all.
   std::optional<io::TimeseriesWriter> timeseries;

@@ -215,6 +215,15 @@ int run(const TableOptions& o) {
         return kExitBadInput;
       }
     }
+  // An output never replaces an input: `-o s.yaml` beside `s.yaml` would overwrite the scenario.
+  try {
+    std::vector<std::filesystem::path> inputs(o.scenarios.begin(), o.scenarios.end());
+    if (!o.paper.empty()) inputs.push_back(o.paper);
+    io::refuse_output_onto_input(std::vector<std::filesystem::path>(outputs.begin(), outputs.end()), inputs);
+  } catch (const std::exception& e) {
+    std::cerr << "obs_track table: " << e.what() << '\n';
+    return kExitBadInput;
+  }
   std::vector<io::LockFile> locks;
   try {
     std::set<std::filesystem::path> directories;

@@ -1,7 +1,9 @@
-// Hardening, third round, class 1: the files the program itself wrote (a sweep's plan.csv and
+// Hardening, third round, class 1 and class 2. Class 1: the files the program itself wrote (a sweep's plan.csv and
 // result.csv, the paper's values file) are read back as untrusted input: through the regular-file,
 // size-limited reader, every number whole and finite or named by its file, line and field, a
 // non-finite metric never aggregated, CRLF and a byte-order mark read as the scenarios' are.
+// Class 2: links and special files in output directories are never followed, replaced or removed,
+// and an output that is an input is refused.
 
 #include <sys/stat.h>
 
@@ -130,5 +132,69 @@ TEST_CASE("hardening 3.1: the paper's values file reads CRLF and a BOM, and name
   CHECK_THAT(bad.err, Contains("paper.csv:2: est_err_max_m: expected a finite number, got '0.5abc'"));
   std::ofstream(dir / "paper.csv", std::ios::trunc) << "scenario,est_err_max_m\ntable1/output_cbf,nan\n";
   CHECK(cli(table).code == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("hardening 3.2: links and special files in output directories are never followed, replaced or removed",
+          "[cli][hardening]") {
+  const std::string scenario = "scenarios/paper/table1/output_cbf.yaml";
+  const std::string run = "run " + scenario + " --set simulation.duration=1 -o ";
+  const fs::path dir = scratch("h32");
+  fs::create_directories(dir / "victims");
+  std::ofstream(dir / "victims" / "keep.txt") << "keep\n";
+
+  // A link at a result's name: exit 1, the link and what it names as they were, nothing else left.
+  fs::create_directories(dir / "a");
+  fs::create_symlink(dir / "victims" / "keep.txt", dir / "a" / "summary.csv");
+  const CliResult a = cli(run + "'" + (dir / "a").string() + "'");
+  CHECK(a.code == 1);
+  CHECK_THAT(a.err, Contains("summary.csv': it exists and is a symbolic link"));
+  CHECK(fs::is_symlink(fs::symlink_status(dir / "a" / "summary.csv")));
+  CHECK(slurp(dir / "victims" / "keep.txt") == "keep\n");
+  CHECK(std::distance(fs::directory_iterator(dir / "a"), fs::directory_iterator()) == 1);
+
+  // A link at the lock's name, to a file that does not exist: never created, written or removed.
+  fs::create_directories(dir / "b");
+  fs::create_symlink(dir / "victims" / "planted", dir / "b" / ".obs_track.lock");
+  const CliResult b = cli(run + "'" + (dir / "b").string() + "'");
+  CHECK(b.code == 1);
+  CHECK_THAT(b.err, Contains(".obs_track.lock': it is a symbolic link"));
+  CHECK_FALSE(fs::exists(dir / "victims" / "planted"));
+  CHECK(fs::is_symlink(fs::symlink_status(dir / "b" / ".obs_track.lock")));
+
+  // A FIFO at the lock's name: refused at once, never blocking.
+  fs::create_directories(dir / "c");
+  REQUIRE(::mkfifo((dir / "c" / ".obs_track.lock").c_str(), 0600) == 0);
+  const CliResult c = cli(run + "'" + (dir / "c").string() + "'");
+  CHECK(c.code == 1);
+  CHECK_THAT(c.err, Contains("not a regular file"));
+
+  // An output that is an input: refused (exit 2) before anything is written.
+  fs::copy_file(obs_track::test::source_path(scenario), dir / "s.yaml");
+  const std::string before = slurp(dir / "s.yaml");
+  const CliResult t = cli("table '" + (dir / "s.yaml").string() + "' --seeds 1 --set simulation.duration=1 -o '" +
+                          (dir / "s.yaml").string() + "'");
+  CHECK(t.code == 2);
+  CHECK_THAT(t.err, Contains("it is the input file"));
+  CHECK(slurp(dir / "s.yaml") == before);
+  REQUIRE(cli(run + "'" + (dir / "r").string() + "'").code == 0);
+  const CliResult r = cli("run '" + (dir / "r" / "scenario.yaml").string() + "' -o '" + (dir / "r").string() + "'");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("it is the input file"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("hardening 3.2: a sweep never writes through, or removes, a link in a run's place", "[sweep_cli][hardening]") {
+  const fs::path dir = small_sweep("h32_sweep");
+  const fs::path out = dir / "out";
+  fs::create_directories(dir / "elsewhere");
+  std::ofstream(dir / "elsewhere" / "keep.txt") << "keep\n";
+  fs::remove_all(out / "0001_gamma=0.1_seed=2");
+  fs::create_directory_symlink(dir / "elsewhere", out / "0001_gamma=0.1_seed=2");
+  const CliResult swept = cli("sweep '" + (dir / "sweep.yaml").string() + "' -o '" + out.string() + "'");
+  CHECK(swept.code == 1);
+  CHECK_THAT(swept.err, Contains("0001_gamma=0.1_seed=2' exists and is not a directory"));
+  CHECK(fs::is_symlink(fs::symlink_status(out / "0001_gamma=0.1_seed=2")));
+  CHECK(std::distance(fs::directory_iterator(dir / "elsewhere"), fs::directory_iterator()) == 1);
   fs::remove_all(dir);
 }

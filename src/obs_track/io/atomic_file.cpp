@@ -30,7 +30,13 @@ std::string random_suffix() {
 }
 
 fs::path temporary_beside(const fs::path& path) {
-  return path.parent_path() / ("." + path.filename().string() + "." + random_suffix() + ".tmp");
+  // Appended in place: GCC 12 warns (-Wrestrict, a false positive) on "." + std::string&&.
+  std::string name = ".";
+  name += path.filename().string();
+  name += '.';
+  name += random_suffix();
+  name += ".tmp";
+  return path.parent_path() / name;
 }
 
 [[noreturn]] void fail(const std::string& name, const std::string& why) {
@@ -97,7 +103,12 @@ void check_replaceable(const fs::path& path) {
   const std::string name = path.string();
   if (path.filename().empty()) fail(name, "not a file name");
   std::error_code error;
-  const fs::file_status existing = fs::status(path, error);  // a link to a regular file is fine
+  // The name itself, not what a link names: renaming over a link would delete the link, and a
+  // link is not a file of ours to replace.
+  const fs::file_status existing = fs::symlink_status(path, error);
+  if (fs::is_symlink(existing))
+    fail(name, "it exists and is a symbolic link (only regular files are replaced; links are never followed or "
+               "removed)");
   if (fs::exists(existing) && !fs::is_regular_file(existing))
     fail(name, "it exists and is not a regular file (only regular files are replaced)");
 }

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,20 +27,46 @@ std::string this_host() {
 }  // namespace
 
 std::optional<LockFile> LockFile::try_acquire(const fs::path& path, Mode mode) {
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot open lock file '" + path.string() + "': " + std::strerror(errno));
+  // Never through a link (O_NOFOLLOW: a link planted at the lock's name would have the lock
+  // created, written and then deleted elsewhere), never on a FIFO or device (checked on the
+  // descriptor, O_NONBLOCK so that opening cannot block).
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+  if (fd < 0) {
+    const int error = errno;
+    throw std::runtime_error("cannot open lock file '" + path.string() + "': " +
+                             (error == ELOOP ? std::string("it is a symbolic link (a lock file is never followed; "
+                                                           "remove the link)")
+                                             : std::string(std::strerror(error))));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw std::runtime_error("cannot open lock file '" + path.string() +
+                             "': it exists and is not a regular file (only a regular file is used as a lock)");
+  }
   LockFile lock(fd, path);
+  lock.device_ = st.st_dev;
+  lock.inode_ = st.st_ino;
   if (::flock(fd, (mode == Mode::shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) return std::nullopt;
   return lock;
 }
 
 LockFile::LockFile(LockFile&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)), path_(std::move(other.path_)), remove_(std::exchange(other.remove_, false)) {}
+    : fd_(std::exchange(other.fd_, -1)),
+      path_(std::move(other.path_)),
+      remove_(std::exchange(other.remove_, false)),
+      device_(other.device_),
+      inode_(other.inode_) {}
 
 LockFile::~LockFile() {
   if (fd_ < 0) return;
-  if (remove_) ::unlink(path_.c_str());  // while still held: nobody else holds this file now
-  ::close(fd_);                          // releases the flock
+  // While still held: nobody else holds this file now. Only if the name is still our file: what
+  // was put in its place meanwhile (a link, another file) is not ours to delete.
+  struct stat st {};
+  if (remove_ && ::lstat(path_.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_dev == device_ &&
+      st.st_ino == inode_)
+    ::unlink(path_.c_str());
+  ::close(fd_);  // releases the flock
 }
 
 void LockFile::record_holder() const {
@@ -50,6 +77,8 @@ void LockFile::record_holder() const {
 }
 
 std::string live_holder(const fs::path& path) {
+  std::error_code error;
+  if (!fs::is_regular_file(fs::symlink_status(path, error))) return "";  // not ours to read
   std::ifstream in(path);
   std::string text;
   std::getline(in, text);
@@ -68,7 +97,8 @@ std::string live_holder(const fs::path& path) {
 }
 
 bool lock_is_held(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);  // NFS emulates flock with write locks
+  // NFS emulates flock with write locks; never through a link, never blocking on a FIFO.
+  const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
   if (fd < 0) return false;
   const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   ::close(fd);  // drops the probe's lock if it got one

@@ -44,6 +44,8 @@ class LockFile {
   int fd_ = -1;
   std::filesystem::path path_;
   bool remove_ = false;
+  // The lock file as opened (st_dev, st_ino): only that file is removed on release.
+  unsigned long long device_ = 0, inode_ = 0;
 };
 
 // " (pid 1234 on host)" when the file names a holder that is alive (or on another host, where

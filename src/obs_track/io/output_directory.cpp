@@ -41,7 +41,10 @@ CreatedDirectories check_output_directory(const fs::path& directory) {
 
 CreatedDirectories check_output_file_directory(const fs::path& file) {
   std::error_code error;
-  const fs::file_status existing = fs::status(file, error);
+  const fs::file_status existing = fs::symlink_status(file, error);  // the name, not what a link names
+  if (fs::is_symlink(existing))
+    throw std::runtime_error("cannot write '" + file.string() + "': it exists and is a symbolic link (links are never "
+                                                                 "followed or replaced)");
   if (fs::exists(existing) && !fs::is_regular_file(existing))
     throw std::runtime_error("cannot write '" + file.string() + "': it exists and is not a regular file");
   return check_output_directory(file.parent_path());
@@ -51,6 +54,17 @@ void remove_created(const CreatedDirectories& created) {
   for (const fs::path& p : created.paths) {
     std::error_code ignored;
     fs::remove(p, ignored);  // removes only an empty directory: anything put there stays
+  }
+}
+
+void refuse_output_onto_input(const std::vector<fs::path>& outputs, const std::vector<fs::path>& inputs) {
+  for (const fs::path& out : outputs) {
+    for (const fs::path& in : inputs) {
+      std::error_code error;
+      if (!in.empty() && fs::exists(out, error) && fs::equivalent(out, in, error) && !error)
+        throw std::runtime_error("cannot write '" + out.string() + "': it is the input file '" + in.string() +
+                                 "' (an output never replaces an input; choose another output path)");
+    }
   }
 }
 

@@ -26,4 +26,10 @@ CreatedDirectories check_output_file_directory(const std::filesystem::path& file
 // Removes the directories `created` lists that are empty, deepest first.
 void remove_created(const CreatedDirectories& created);
 
+// Throws std::runtime_error when an output path names the same file as an input (the scenario,
+// a --paper file, a track file): `table s.yaml -o s.yaml` would replace the scenario with its
+// table. Compared by identity (fs::equivalent), so another spelling or a hard link is caught.
+void refuse_output_onto_input(const std::vector<std::filesystem::path>& outputs,
+                              const std::vector<std::filesystem::path>& inputs);
+
 }  // namespace obs_track::io

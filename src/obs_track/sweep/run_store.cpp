@@ -109,9 +109,15 @@ bool run_finished(const fs::path& dir, const SweepPlan& plan, const PlannedRun& 
   return text && check_result(*text, plan, run).row.has_value();
 }
 
-void clear_unfinished(const fs::path& dir, const PlannedRun& run) {
+bool clear_unfinished(const fs::path& dir, const PlannedRun& run) {
+  // Only a real directory is ours to clear: a link in a run's place (to a directory elsewhere)
+  // would be removed, or written through; a file or a FIFO there is not ours either.
   std::error_code ignored;
-  fs::remove_all(run_directory(dir, run), ignored);
+  const fs::path path = run_directory(dir, run);
+  const fs::file_status status = fs::symlink_status(path, ignored);
+  if (fs::exists(status) && !fs::is_directory(status)) return false;
+  fs::remove_all(path, ignored);
+  return true;
 }
 
 void remove_temporaries(const fs::path& dir) {

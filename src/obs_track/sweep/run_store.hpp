@@ -55,8 +55,9 @@ std::optional<std::string> result_problem(const std::filesystem::path& dir, cons
 // Whether `run` has a result in DIR that check_result accepts (a stale one does not count).
 bool run_finished(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run);
 
-// Removes what an interrupted attempt at `run` left (partial outputs, temporaries).
-void clear_unfinished(const std::filesystem::path& dir, const PlannedRun& run);
+// Removes what an interrupted attempt at `run` left (partial outputs, temporaries); false, removing
+// nothing, when its place holds something that is not a directory (a link, a file).
+[[nodiscard]] bool clear_unfinished(const std::filesystem::path& dir, const PlannedRun& run);
 
 // Removes temporaries of interrupted writes in DIR itself (runs.csv, aggregate.csv).
 void remove_temporaries(const std::filesystem::path& dir);
