@@ -3,7 +3,8 @@
 # against an obs_track executable: prints each command, its output (cut at 400 characters a
 # line), its exit code, and what it left behind where that is the point. Each command gets 20 s
 # (exit 124: killed, a hang). Scratch files go to a temporary directory, removed at the end.
-# Usage: scripts/hardening-examples.sh [OBS_TRACK]   (default: build/obs_track)
+# Usage: scripts/hardening-examples.sh [OBS_TRACK] [3]   (default: build/obs_track; 3: only the
+#        third round's examples)
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 B="$(realpath "${1:-$root/build/obs_track}")"
@@ -11,6 +12,7 @@ cd "$root"
 S=scenarios/paper/table1/output_nocbf.yaml
 T="$(mktemp -d)"
 trap 'rm -rf "$T"' EXIT
+round="${2:-all}"
 # The non-finite fields of a summary.csv's row, by column name.
 nonfinite() {
   [ -f "$1" ] || { echo "no $(basename "$1")"; return; }
@@ -27,6 +29,7 @@ ex() {
   echo "  [exit $rc$([ $rc = 124 ] && echo ': killed after 20 s')]"
   if [ -n "${2:-}" ]; then echo "  \$ $2"; eval "$2" 2>&1 | sed 's/^/    /'; fi
 }
+if [ "$round" != 3 ]; then
 ex "$B table $S --seeds 18446744073709551615-18446744073709551616 -o $T/t.csv"
 ex "$B table $S --seeds 18446744073709551615 -o $T/t.csv --set simulation.duration=1 > /dev/null" "tail -n 1 $T/t.csv | cut -c1-70"
 ex "$B run $S -o $T/r --seed -1"
@@ -97,3 +100,46 @@ slurm_script="$(dirname "$B")/../scripts/sweep-slurm.sh"
 cd "$T/slurm"
 ex "env PATH=$T/bin:\$PATH OBS_TRACK=$T/bin/obs_track bash $slurm_script sweep.yaml \"out dir 'q' x'\\\$(touch pwned)'y\" 2" "cat $T/calls.txt; ls $T/slurm"
 cd "$root"
+fi
+
+# The third round.
+echo "== third round"
+# Class 1: a sweep's own files read back. A small sweep, then its result.csv edited, replaced by a
+# FIFO, its plan.csv edited; the paper's values file with CRLF and a BOM, then with '0.5abc'.
+printf "sweep_version: 1\nbase: $root/$S\ntimeseries: false\nseeds: 1-2\naxes:\n  - filter.gamma: [0.1, 0.2]\nset:\n  simulation.duration: 2\n" > $T/sw.yaml
+$B sweep $T/sw.yaml -o $T/sw > /dev/null 2>&1
+R="$T/sw/0000_gamma=0.1_seed=1/result.csv"
+python3 - "$R" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+rows[1][rows[0].index('est_err_mean_m')] = 'nan'
+csv.writer(open(sys.argv[1], 'w'), lineterminator='\n').writerows(rows)
+PY
+ex "$B collect $T/sw" "grep -c ',nan,nan,nan,nan,nan,nan,0\.' $T/sw/aggregate.csv"
+ex "$B sweep $T/sw.yaml -o $T/sw"
+rm "$R"; mkfifo "$R"
+ex "$B sweep $T/sw.yaml -o $T/sw"
+rm "$R"; $B sweep $T/sw.yaml -o $T/sw > /dev/null 2>&1
+sed -i '3s/^1,/1x,/' $T/sw/plan.csv
+ex "$B collect $T/sw"
+printf 'scenario,est_err_max_m\ntable1/output_cbf,0.5abc\n' > $T/paper.csv
+ex "$B table scenarios/paper/table1/output_cbf.yaml --seeds 1 --set simulation.duration=1 -o $T/t.csv --paper $T/paper.csv"
+# Class 2: a link at a result's name and at the lock's; an output that is an input.
+mkdir -p $T/l1 $T/l2; echo keep > $T/victim.txt
+ln -s $T/victim.txt $T/l1/summary.csv
+ex "$B run $S -o $T/l1 --set simulation.duration=1" "cat $T/victim.txt; ls -A $T/l1"
+ln -s $T/planted $T/l2/.obs_track.lock
+ex "$B run $S -o $T/l2 --set simulation.duration=1" "ls $T/planted"
+cp $S $T/s.yaml
+ex "$B table $T/s.yaml --seeds 1 --set simulation.duration=1 -o $T/s.yaml" "head -c 60 $T/s.yaml; echo"
+# Class 5: two documents in one --set value; a key reached through an alias; stdout on a full device.
+ex "$B validate $S --set 'filter.gamma=0.3
+---
+0.5'"
+printf "schema_version: 1\nvehicle:\n  type: unicycle\n  speed_max: &s 1.0\nsimulation:\n  duration: *s\n" > $T/alias.yaml
+ex "$B run $T/alias.yaml -o $T/al --set vehicle.speed_max=2" "grep -E '^  (speed_max|duration):' $T/al/scenario.yaml"
+ex "$B keys > /dev/full"
+# Class 10: a huge --set value; nesting deeper than the parser's guard.
+ex "$B validate $S --set vehicle.speed_max=\$(head -c 100000 /dev/zero | tr '\\0' z)"
+python3 -c "print('schema_version: 1\na: ' + '[' * 3000 + ']' * 3000)" > $T/deep.yaml
+ex "$B validate $T/deep.yaml"

@@ -557,6 +557,18 @@ void CbfFilter::filter_into(const Feedback& fb, const InputBox& box, const Eigen
   for (std::size_t j = 0; j < barriers_.size(); ++j) conditions_[j] = barriers_[j]->condition(context);
   solve_conditions(fb, box, u_nominal, motion, out);
   if (checked) check_linearised(context, box, u_nominal, motion, out);
+  // "inactive" says that u_nominal meets every condition. A filter that kept it while a
+  // condition is not met did not: it relaxed a soft one (it acted) or failed a hard one.
+  if (out.status == FilterStatus::inactive) {
+    for (std::size_t j = 0; j < out.barriers.size(); ++j) {
+      if (out.barriers[j].met) continue;
+      if (!barriers_[j]->softness().soft) {
+        out.status = FilterStatus::infeasible;
+        break;
+      }
+      out.status = FilterStatus::active;
+    }
+  }
 }
 
 void CbfFilter::solve_conditions(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal,
