@@ -8,7 +8,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 B="$(realpath "${1:-$root/build/obs_track}")"
-cd "$root"
+cd "$root" || exit 1
 S=scenarios/paper/table1/output_nocbf.yaml
 T="$(mktemp -d)"
 trap 'rm -rf "$T"' EXIT
@@ -97,9 +97,9 @@ printf '#!/bin/sh\nfor a in "$@"; do case "$a" in --wrap=*) sh -c "${a#--wrap=}"
 printf '#!/bin/sh\necho "obs_track called with: $*" >> "%s/calls.txt"\n' "$T" > "$T/bin/obs_track"
 chmod +x "$T/bin/sbatch" "$T/bin/obs_track"
 slurm_script="$(dirname "$B")/../scripts/sweep-slurm.sh"
-cd "$T/slurm"
+cd "$T/slurm" || exit 1
 ex "env PATH=$T/bin:\$PATH OBS_TRACK=$T/bin/obs_track bash $slurm_script sweep.yaml \"out dir 'q' x'\\\$(touch pwned)'y\" 2" "cat $T/calls.txt; ls $T/slurm"
-cd "$root"
+cd "$root" || exit 1
 fi
 
 # The third round.

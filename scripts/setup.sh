@@ -26,6 +26,7 @@ packages=(
   python3-pytest         # the Python package's tests
   file dpkg-dev          # the Debian package: CPack finds its library dependencies with file and dpkg-shlibdeps
   lintian man-db         # the Debian package's test (install_staging): lintian, and man to render its manual page
+  shellcheck             # scripts_shellcheck: every script's quoting of the text it passes on, checked
 )
 
 usage() { echo "usage: $0 [--with slurm] [--with fuzz] [--with debroot]" >&2; exit 2; }

@@ -102,7 +102,7 @@ strip() {
            { for (i in c) $i = ""; print }' OFS=, "$1"
 }
 if [ -f "$t/out/runs.csv" ] && [ "$(strip "$t/out/runs.csv")" = "$(strip "$t/whole/runs.csv")" ] &&
-   [ "$(ls "$t/out/slurm" | grep -c '^shard-')" -eq 3 ]; then
+   [ "$(find "$t/out/slurm" -maxdepth 1 -name 'shard-*' | wc -l)" -eq 3 ]; then
   echo "test-slurm: passed: 3 array tasks and the collect job gave the unsharded runs.csv"
 else
   echo "test-slurm: runs.csv differs or is missing" >&2

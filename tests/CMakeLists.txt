@@ -58,6 +58,12 @@ add_test(NAME docs_teams_current
 add_test(NAME calibration_scenarios_current
          COMMAND ${OBS_TRACK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/calibration-scenarios.py --check)
 add_test(NAME docs_self_contained COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs.py)
+# Every script passes user text (paths, labels, values) on quoted or validated: shellcheck's
+# warnings over scripts/*.sh, none allowed (skipped when shellcheck is absent; setup.sh installs it).
+file(GLOB OBS_TRACK_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*.sh)
+add_test(NAME scripts_shellcheck
+         COMMAND sh -c "command -v shellcheck >/dev/null || { echo 'skipped: needs shellcheck'; exit 77; }; shellcheck -S warning \"$@\"" sh ${OBS_TRACK_SCRIPTS})
+set_tests_properties(scripts_shellcheck PROPERTIES SKIP_RETURN_CODE 77)
 # A results page states no number its data does not give: the typed numbers of every template,
 # renderer and hand-written record page (scripts/check-page-numbers.py), and the check itself
 # on constructed sources with known answers.
