@@ -138,6 +138,7 @@ int run(const SweepOptions& o) {
             throw std::runtime_error("cannot create directory '" + o.out_dir + "': it exists and is not a directory");
           sweep::DirectoryLock::check_free(dir, shard);
           sweep::check_plan(dir, sweep::plan_csv(plan));
+          if (shard && fs::is_directory(dir, error)) sweep::check_sharding(dir, *shard, false);
         }))
       return *refused;
     std::size_t finished = 0;
@@ -156,6 +157,7 @@ int run(const SweepOptions& o) {
   if (const std::optional<int> refused = refusal_of([&] {
         lock.emplace(sweep::DirectoryLock::acquire(dir, shard));
         sweep::prepare_plan(dir, sweep::plan_csv(plan));
+        if (shard) sweep::check_sharding(dir, *shard, true);
         if (!shard) sweep::remove_temporaries(dir);  // only a whole sweep owns DIR's own files
       }))
     return *refused;

@@ -198,3 +198,29 @@ TEST_CASE("hardening 3.2: a sweep never writes through, or removes, a link in a 
   CHECK(std::distance(fs::directory_iterator(dir / "elsewhere"), fs::directory_iterator()) == 1);
   fs::remove_all(dir);
 }
+
+TEST_CASE("hardening 3.4: a sweep's record covers its timeseries setting, and two shardings of one directory are refused",
+          "[sweep_cli][hardening]") {
+  const fs::path dir = small_sweep("h34");  // timeseries: false
+  const fs::path out = dir / "out";
+  // The same sweep with its timeseries wanted: its stored runs have none, so they are not its runs.
+  std::string spec = slurp(dir / "sweep.yaml");
+  spec.replace(spec.find("timeseries: false"), 17, "timeseries: true");
+  std::ofstream(dir / "with_timeseries.yaml") << spec;
+  const CliResult switched = cli("sweep '" + (dir / "with_timeseries.yaml").string() + "' -o '" + out.string() + "'");
+  CHECK(switched.code == 2);
+  CHECK_THAT(switched.err, Contains("holds the runs of a different sweep"));
+
+  const fs::path sharded = dir / "sharded";
+  const std::string sweep = "sweep '" + (dir / "sweep.yaml").string() + "' -o '" + sharded.string() + "'";
+  REQUIRE(cli(sweep + " --shard 1/2").code == 0);
+  for (const std::string other : {" --shard 1/3", " --shard 1/3 --dry-run"}) {
+    const CliResult r = cli(sweep + other);
+    INFO(other);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("its runs are split into shards as 'shards: 2'"));
+  }
+  CHECK(cli(sweep + " --shard 2/2").code == 0);
+  CHECK(cli("collect '" + sharded.string() + "'").code == 0);
+  fs::remove_all(dir);
+}

@@ -230,7 +230,10 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
       Scenario s = plan.groups[g];
       s.noise.seed = run.seed;
       s.source_path.clear();  // the hash must not depend on where the sweep was started
-      run.scenario_hash = fnv1a(io::scenario_to_yaml(s) + track);
+      // The hash covers what changes a run's outputs beyond its scenario: a recorded track's
+      // fixes, and the sweep's `timeseries: false` (a run stored without its timeseries is not
+      // the same result as one with it). The default adds nothing, so its hashes stay as they were.
+      run.scenario_hash = fnv1a(io::scenario_to_yaml(s) + track + (spec.timeseries ? "" : "\n# timeseries: false\n"));
       plan.runs.push_back(std::move(run));
     }
   }

@@ -62,7 +62,8 @@ bool check_plan(const fs::path& dir, const std::string& plan_text) {
   if (!existing) return false;
   if (*existing == plan_text) return true;
   throw PlanMismatch(dir.string() + ": holds the runs of a different sweep (its plan.csv differs: other axes, "
-                                    "values, seeds or scenario settings); use another output directory");
+                                    "values, seeds, scenario settings or the sweep's timeseries setting); use another output "
+                                    "directory");
 }
 
 void prepare_plan(const fs::path& dir, const std::string& plan_text) {
@@ -93,6 +94,22 @@ ResultCheck check_result(const std::string& text, const SweepPlan& plan, const P
   }
   check.row = std::string(row);
   return check;
+}
+
+void check_sharding(const fs::path& dir, const Shard& shard, bool record) {
+  const fs::path path = dir / "sharding.txt";
+  const std::string mine = "shards: " + std::to_string(shard.count) + "\n";
+  const std::optional<std::string> text = read_file(path);
+  if (!text) {
+    if (record) io::write_file_atomic(path, mine);
+    return;
+  }
+  if (*text == mine) return;
+  const std::string recorded = text->substr(0, std::min<std::size_t>(text->find('\n'), 40));
+  throw PlanMismatch(dir.string() + ": its runs are split into shards as '" + recorded + "' (" + path.string() +
+                     "); --shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                     " would split them another way (runs done twice, or by two processes at once): use the same "
+                     "number of shards, or another output directory");
 }
 
 std::optional<std::string> result_problem(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run) {

@@ -48,6 +48,11 @@ struct ResultCheck {
 };
 ResultCheck check_result(const std::string& text, const SweepPlan& plan, const PlannedRun& run);
 
+// A sharded sweep's directory records its number of shards (DIR/sharding.txt, written by the first
+// shard): a shard of another number would split the runs another way (some done twice, or by two
+// processes at once), so it is refused (PlanMismatch). `record` false: check only (--dry-run).
+void check_sharding(const std::filesystem::path& dir, const Shard& shard, bool record);
+
 // Why the result.csv `run` has in DIR does not count ("FILE: PROBLEM"), or nullopt when it has
 // none or it counts.
 std::optional<std::string> result_problem(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run);
