@@ -32,7 +32,7 @@ def help_text(binary, *args):
     return r.stdout
 
 
-def parse_help(text):
+def parse_help(text, binary=None):
     """CLI11's help: a description line, "Usage: ...", then sections ("Options:", ...) of
     entries "  SPEC   DESCRIPTION", a description that does not fit beside its SPEC continuing
     on lines indented further. Returns (description, usage, [(section, [(spec, desc)])])."""
@@ -44,8 +44,11 @@ def parse_help(text):
         if usage is None:
             if line.startswith("Usage: "):
                 usage = line[len("Usage: "):].strip()
-                # The program as it was called (a path): its name.
-                first, _, rest = usage.partition(" ")
+                # The program as it was called (a path, which may hold spaces): its name.
+                if binary and usage.startswith(binary):
+                    first, rest = binary, usage[len(binary):].strip()
+                else:
+                    first, _, rest = usage.partition(" ")
                 usage = " ".join(filter(None, [os.path.basename(first), rest]))
             else:
                 description.append(line.strip())
@@ -117,7 +120,7 @@ def entries_roff(entries, literal=False):
 
 
 def manpage(binary, version, date, docdir, datadir):
-    description, usage, sections = parse_help(help_text(binary))
+    description, usage, sections = parse_help(help_text(binary), binary)
     name = os.path.basename(usage.split(" ")[0])
     summary = description.split(": ", 1)[1] if description.startswith(name + ": ") else description
     subcommands = dict(sections).get("Subcommands")
@@ -125,7 +128,7 @@ def manpage(binary, version, date, docdir, datadir):
         fail(f"{binary} --help lists no subcommands")
     subs = []
     for sub, sub_summary in subcommands:
-        sub_description, sub_usage, sub_sections = parse_help(help_text(binary, sub))
+        sub_description, sub_usage, sub_sections = parse_help(help_text(binary, sub), binary)
         if not sub_usage.startswith(f"{name} {sub}"):
             fail(f"{name} {sub} --help: usage {sub_usage!r}")
         subs.append((sub, sub_description or sub_summary, sub_usage, sub_sections))
