@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <system_error>
 #include <thread>
 
 #include "obs_track/sim/closed_loop.hpp"
@@ -26,7 +27,8 @@ std::vector<BatchOutcome> run_batch(const std::vector<Scenario>& runs, int jobs)
   return out;
 }
 
-void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& task) {
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& task,
+                  const ThreadSpawner& spawn) {
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < count; i = next++) task(i);
@@ -34,7 +36,13 @@ void parallel_for(std::size_t count, int jobs, const std::function<void(std::siz
   unsigned workers = jobs > 0 ? static_cast<unsigned>(jobs) : std::max(1u, std::thread::hardware_concurrency());
   workers = std::min<unsigned>(workers, static_cast<unsigned>(std::max<std::size_t>(1, count)));
   std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(worker);
+  for (unsigned w = 1; w < workers; ++w) {
+    try {
+      pool.push_back(spawn ? spawn(worker) : std::thread(worker));
+    } catch (const std::system_error&) {
+      break;  // fewer threads: the ones running and this one share what is left
+    }
+  }
   worker();
   for (std::thread& t : pool) t.join();
 }

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "obs_track/scenario/scenario.hpp"
@@ -27,6 +28,12 @@ std::vector<BatchOutcome> run_batch(const std::vector<Scenario>& runs, int jobs)
 // Calls task(i) once for every i in [0, count), on `jobs` threads (<= 0: one per hardware
 // thread), each taking the next index when it is free. task must not throw; it runs
 // concurrently with itself, so it may share nothing mutable without synchronising.
-void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& task);
+// A thread that cannot be created (std::system_error: the process's or the system's limit) is
+// not an error: the tasks are shared by the threads that could be, the caller's among them, so
+// every task still runs once. `spawn` starts one worker thread (the default: std::thread; a
+// test gives one that fails).
+using ThreadSpawner = std::function<std::thread(std::function<void()>)>;
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& task,
+                  const ThreadSpawner& spawn = {});
 
 }  // namespace obs_track
