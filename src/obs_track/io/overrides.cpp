@@ -69,23 +69,29 @@ std::string join(const std::vector<std::string>& keys, std::size_t count) {
   return path;
 }
 
+// The 0-based item a key names in a list of `size` items ("2" is the second), or nullopt.
+std::optional<std::size_t> list_item(const std::string& key, std::size_t size) {
+  const bool digits = !key.empty() && key.size() < 10 &&
+                      std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits) return std::nullopt;
+  const std::size_t number = static_cast<std::size_t>(std::stoul(key));
+  if (number < 1 || number > size) return std::nullopt;
+  return number - 1;
+}
+
 // A list's item by its number from 1 (a team's `trackers.2`, as the file's messages number them);
 // nullopt, after reporting, when `key` is no such number.
 std::optional<std::size_t> item_of(const YAML::Node& list, const std::string& key, const Override& change,
                                    std::size_t depth, const std::string& argument, Diagnostics& diagnostics) {
-  std::size_t number = 0;
-  const bool digits = !key.empty() && key.size() < 10 && std::all_of(key.begin(), key.end(), [](char c) {
-    return c >= '0' && c <= '9';
-  });
-  if (digits) number = static_cast<std::size_t>(std::stoul(key));
-  if (!digits || number < 1 || number > list.size()) {
+  const std::optional<std::size_t> item = list_item(key, list.size());
+  if (!item) {
     diagnostics.report_override(argument, "cannot set '" + join(change.keys, change.keys.size()) + "': '" +
                                               join(change.keys, depth) + "' is a list of " + std::to_string(list.size()) +
                                               " items: expected an item number from 1 to " + std::to_string(list.size()) +
                                               ", got '" + key + "'");
     return std::nullopt;
   }
-  return number - 1;
+  return *item;
 }
 
 // Walks down to the map (or list) that holds the last key, creating missing maps on the way; a
@@ -205,12 +211,9 @@ void unshare_path(YAML::Node& document, const Override& change, const SharedNode
       step.key = key;
       next.reset(node[key]);
     } else if (node.IsSequence()) {
-      const bool digits = !key.empty() && key.size() < 10 &&
-                          std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; });
-      if (!digits) return;
-      const std::size_t number = static_cast<std::size_t>(std::stoul(key));
-      if (number < 1 || number > node.size()) return;
-      step.item = number - 1;
+      const std::optional<std::size_t> item = list_item(key, node.size());
+      if (!item) return;
+      step.item = *item;
       next.reset(node[step.item]);
     } else {
       return;

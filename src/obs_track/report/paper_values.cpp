@@ -1,13 +1,12 @@
 #include "obs_track/report/paper_values.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
 #include <vector>
 
 #include "obs_track/io/input_file.hpp"
+#include "obs_track/math/finite_number.hpp"
 
 namespace obs_track {
 
@@ -46,12 +45,11 @@ std::map<std::string, std::map<std::string, double>> read_paper_values(const std
     for (std::size_t i = 1; i < f.size(); ++i) {
       if (f[i].empty()) continue;
       // The whole field a finite number ("1.5abc", "nan" and "inf" are not a paper's value).
-      double value = 0.0;
-      const auto [end, error] = std::from_chars(f[i].data(), f[i].data() + f[i].size(), value);
-      if (error != std::errc() || end != f[i].data() + f[i].size() || !std::isfinite(value))
+      const std::optional<double> value = parse_finite(f[i]);
+      if (!value)
         throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + header[i].substr(0, 60) +
                                  ": expected a finite number, got '" + f[i].substr(0, 40) + "'");
-      values[f[0]][header[i]] = value;
+      values[f[0]][header[i]] = *value;
     }
   }
   return values;

@@ -1,11 +1,10 @@
 #include "obs_track/sweep/runs_table.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "obs_track/io/results_csv.hpp"
+#include "obs_track/math/finite_number.hpp"
 #include "obs_track/sim/metrics.hpp"
 #include "obs_track/sweep/csv_line.hpp"
 #include "obs_track/sweep/run_plan.hpp"
@@ -98,8 +97,6 @@ RunRow parse_runs_row(const SweepPlan& plan, std::string_view line) {
     const std::string& text = f[i];
     const MetricColumn& column = metric_columns()[i - offset];
     const std::string& name = column.name;
-    double value = 0.0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     // A barrier the run does not have leaves its columns empty or NaN (sim/metrics.hpp).
     const bool absent = text.empty() || text == "nan" || text == "-nan";
     if (absent) {
@@ -107,10 +104,11 @@ RunRow parse_runs_row(const SweepPlan& plan, std::string_view line) {
       row.metrics.push_back(std::numeric_limits<double>::quiet_NaN());
       continue;
     }
-    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    const std::optional<double> value = parse_finite(text);
+    if (!value)
       throw std::runtime_error(name + ": expected a finite number, got '" + text.substr(0, 40) +
                                (text.size() > 40 ? "...'" : "'"));
-    row.metrics.push_back(value);
+    row.metrics.push_back(*value);
   }
   return row;
 }

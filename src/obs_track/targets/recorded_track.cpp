@@ -1,13 +1,12 @@
 #include "obs_track/targets/recorded_track.hpp"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
 
 #include "obs_track/io/input_file.hpp"
+#include "obs_track/math/finite_number.hpp"
 
 namespace obs_track {
 namespace {
@@ -23,14 +22,6 @@ std::vector<std::string> split(const std::string& line) {
   }
   if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
-}
-
-std::optional<double> parse_number(const std::string& text) {
-  double value = 0.0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
-  return value;
 }
 
 // The ranges of a fix: those of the keyed paths' keys (target_bounds.hpp), so that a file can
@@ -97,7 +88,7 @@ std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, 
     }
     double v[4] = {0, 0, 0, 0};
     for (std::size_t i = 0; i < cells.size(); ++i) {
-      const std::optional<double> value = parse_number(cells[i]);
+      const std::optional<double> value = parse_finite(cells[i]);
       if (!value) return TrackProblem{number, header[i] + ": expected a finite number, got '" + cells[i] + "'"};
       if (!ranges[i]->contains(*value)) return TrackProblem{number, range_problem(header[i], *value, *ranges[i])};
       v[i] = *value;
