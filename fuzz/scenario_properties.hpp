@@ -58,7 +58,8 @@ inline std::optional<std::string> check_scenario_properties(std::string_view byt
   try {
     // The resolved file is read as written; limits were checked on the original already.
     Scenario again = io::load_scenario_text(resolved, kName, {}, LimitPolicy::lift);
-    again.source_path = loaded.source_path;
+    again.source_path = loaded.source_path;  // where it came from, not a setting
+    again.source_sha256 = loaded.source_sha256;
     if (io::scenario_to_yaml(again) != resolved) return "the resolved form does not load back to itself:\n" + resolved;
   } catch (const io::ScenarioError& e) {
     return "the resolved form does not load: " + std::string(e.what()) + "\n" + resolved;

@@ -132,6 +132,13 @@ ln -s $T/planted $T/l2/.obs_track.lock
 ex "$B run $S -o $T/l2 --set simulation.duration=1" "ls $T/planted"
 cp $S $T/s.yaml
 ex "$B table $T/s.yaml --seeds 1 --set simulation.duration=1 -o $T/s.yaml" "head -c 60 $T/s.yaml; echo"
+# Class 4: a record names the files it read by SHA-256; the track edited after the record.
+mkdir -p $T/rec; cp scenarios/examples/tracks/survey_boat.csv $T/rec/track.csv
+sed 's#^  file: .*#  file: track.csv#' scenarios/examples/recorded_track.yaml > $T/rec/s.yaml
+$B run $T/rec/s.yaml -o $T/rec/out --set simulation.duration=2 > /dev/null 2>&1
+ex "grep -E 'SHA-256|file_sha256' $T/rec/out/scenario.yaml" "sha256sum $T/rec/track.csv $T/rec/s.yaml"
+echo >> $T/rec/track.csv
+ex "$B run $T/rec/out/scenario.yaml -o $T/rec/again"
 # Class 5: two documents in one --set value; a key reached through an alias; stdout on a full device.
 ex "$B validate $S --set 'filter.gamma=0.3
 ---

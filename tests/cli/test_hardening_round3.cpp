@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "obs_track/math/sha256.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -222,5 +223,36 @@ TEST_CASE("hardening 3.4: a sweep's record covers its timeseries setting, and tw
   }
   CHECK(cli(sweep + " --shard 2/2").code == 0);
   CHECK(cli("collect '" + sharded.string() + "'").code == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("hardening 3.4: the resolved scenario names every file read by its SHA-256, and a changed file refuses it",
+          "[run_cli][hardening]") {
+  const fs::path dir = scratch("h34_sha");
+  fs::create_directories(dir);
+  fs::copy_file(obs_track::test::source_path("scenarios/examples/tracks/survey_boat.csv"), dir / "track.csv");
+  std::string scenario = slurp(obs_track::test::source_path("scenarios/examples/recorded_track.yaml"));
+  const std::size_t file = scenario.find("file:");
+  REQUIRE(file != std::string::npos);
+  scenario.replace(file, scenario.find('\n', file) - file, "file: track.csv");
+  std::ofstream(dir / "s.yaml") << scenario;
+  REQUIRE(cli("run '" + (dir / "s.yaml").string() + "' -o '" + (dir / "r").string() + "' --set simulation.duration=2").code == 0);
+  const std::string resolved = slurp(dir / "r" / "scenario.yaml");
+  // The hashes are those `sha256sum` prints for the two files (computed here independently of the
+  // loader: the test vectors of tests/math/test_sha256.cpp fix the function).
+  CHECK_THAT(resolved, Contains("file_sha256: \"" + obs_track::sha256_hex(slurp(dir / "track.csv")) + "\""));
+  CHECK_THAT(resolved, Contains("(SHA-256 " + obs_track::sha256_hex(slurp(dir / "s.yaml")) + ")"));
+  // The record reruns as it is; after one byte of the track changes, it is refused, located.
+  CHECK(cli("validate '" + (dir / "r" / "scenario.yaml").string() + "'").code == 0);
+  std::ofstream(dir / "track.csv", std::ios::app) << "\n";
+  const CliResult changed = cli("validate '" + (dir / "r" / "scenario.yaml").string() + "'");
+  CHECK(changed.code == 2);
+  CHECK_THAT(changed.err, Contains("target.file_sha256: "));
+  CHECK_THAT(changed.err, Contains("the file changed since the scenario was written"));
+  // A scenario that names no hash takes any content, as before.
+  CHECK(cli("validate '" + (dir / "s.yaml").string() + "'").code == 0);
+  const CliResult bad = cli("validate '" + (dir / "s.yaml").string() + "' --set target.file_sha256=abc");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.err, Contains("expected 64 lowercase hex digits"));
   fs::remove_all(dir);
 }

@@ -1,4 +1,5 @@
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/math/sha256.hpp"
 #include "obs_track/io/yaml_syntax.hpp"
 
 #include <algorithm>
@@ -69,6 +70,7 @@ Scenario read(const std::string& path, const Source& text, const std::vector<std
               LimitPolicy limits, Diagnostics& diagnostics) {
   Scenario scenario;
   scenario.source_path = path;
+  if (text) scenario.source_sha256 = sha256_hex(*text);
   scenario.name = std::filesystem::path(path).stem().string();
   std::optional<YAML::Node> document;
   if (text) document = parse_document(*text, diagnostics);

@@ -17,6 +17,7 @@
 
 #include "obs_track/io/cross_key_checks.hpp"
 #include "obs_track/io/key_reader.hpp"
+#include "obs_track/math/sha256.hpp"
 #include "obs_track/scenario/scenario_keys.hpp"
 
 // The keys themselves, their types, ranges and defaults are declared once beside their parts
@@ -137,6 +138,7 @@ void start_from_defaults(Scenario& scenario, VehicleKind vehicle) {
   Scenario fresh = default_scenario(vehicle);
   fresh.name = std::move(scenario.name);
   fresh.source_path = std::move(scenario.source_path);
+  fresh.source_sha256 = std::move(scenario.source_sha256);
   scenario = std::move(fresh);
 }
 
@@ -182,12 +184,25 @@ void load_recorded_track(const CrossKeyChecks& c, Scenario& scenario) {
                                      : "target.file: missing (a recorded target needs its track file, a CSV of t,x,y[,z])");
     return;
   }
+  if (!p.file_sha256.empty() && !is_sha256_hex(p.file_sha256)) {
+    c.report("target", "file_sha256",
+             "target.file_sha256: expected 64 lowercase hex digits (the file's SHA-256, as `sha256sum` prints), got '" +
+                 p.file_sha256.substr(0, 80) + "'");
+    return;
+  }
   const std::filesystem::path file(p.file);
   p.resolved = (file.is_absolute() ? file : scenario_directory(scenario) / file).lexically_normal().string();
   auto track = std::make_shared<TrackData>();
   if (const std::optional<TrackProblem> problem = load_track(p.resolved, *track)) {
     const std::string where = problem->line ? p.resolved + ":" + std::to_string(problem->line) : p.resolved;
     c.report("target", "file", "target.file: " + where + ": " + problem->message);
+    return;
+  }
+  // A record names the content it ran on: another content is another run, never this one's.
+  if (!p.file_sha256.empty() && p.file_sha256 != track->sha256) {
+    c.report("target", "file_sha256",
+             "target.file_sha256: " + p.resolved + " has SHA-256 " + track->sha256 + ", not the " + p.file_sha256 +
+                 " given (the file changed since the scenario was written; give its new hash, or none to accept any)");
     return;
   }
   p.track = std::move(track);

@@ -211,6 +211,7 @@ Scenario as_written(const Scenario& s) {
   if (!recorded.resolved.empty()) {
     recorded.file = std::filesystem::absolute(recorded.resolved).lexically_normal().string();
   }
+  if (recorded.track) recorded.file_sha256 = recorded.track->sha256;  // the content read, not only its name
   return copy;
 }
 
@@ -256,7 +257,8 @@ std::string tracker_entry(const Scenario& tracker, const std::vector<int>& hears
 std::string scenario_to_yaml(const Scenario& s) {
   Writer out;
   out.comment("Resolved by obs_track " OBS_TRACK_VERSION ": every setting written out, so loading this file gives the same scenario.");
-  if (!s.source_path.empty()) out.comment("From: " + s.source_path);
+  if (!s.source_path.empty())
+    out.comment("From: " + s.source_path + (s.source_sha256.empty() ? "" : " (SHA-256 " + s.source_sha256 + ")"));
   Scenario written = as_written(s);
   KeyWriter keys{out};
   declare_scenario_keys(keys, written);

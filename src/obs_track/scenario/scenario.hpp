@@ -43,6 +43,7 @@ struct Scenario {
   int schema_version = kScenarioSchemaVersion;
   std::string name;         // free text; defaults to the file's stem
   std::string source_path;  // the path as given on the command line (not written back)
+  std::string source_sha256;  // of the file's bytes as read (math/sha256.hpp; written as a comment)
 
   VehicleKind vehicle = kVehicleKinds.front();
   // The chosen vehicle's Part::Spec (vehicles/vehicle_kind.hpp: spec_of<Part>(scenario)), held

@@ -1,4 +1,3 @@
-#include "obs_track/targets/recorded_track.hpp"
 #include "obs_track/sweep/run_plan.hpp"
 
 #include <algorithm>
@@ -83,18 +82,6 @@ std::string relocate(const std::string& message, const std::map<std::string, std
 }
 
 std::string key_of(const std::string& argument) { return argument.substr(0, argument.find('=')); }
-
-// What a run's hash covers beyond its resolved YAML: a recorded track's fixes. The YAML names
-// the track's file only, so without them an edited track file would let the results of the old
-// track pass a resume as the new one's. "" for every other target path.
-std::string track_text(const Scenario& s) {
-  if (s.target.type != TargetKind::recorded || !s.target.as<RecordedTrackParams>().track) return "";
-  std::string bytes;
-  const TrackData& d = *s.target.as<RecordedTrackParams>().track;
-  for (const std::vector<double>* column : {&d.t, &d.x, &d.y, &d.z})
-    bytes.append(reinterpret_cast<const char*>(column->data()), column->size() * sizeof(double)).push_back(';');
-  return "\n# track " + hex(fnv1a(bytes)) + "\n";
-}
 
 }  // namespace
 
@@ -218,7 +205,6 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
   const std::vector<std::string> short_keys = short_names(plan.keys);
   const std::size_t total = points * replicates;
   for (std::size_t g = 0; g < points; ++g) {
-    const std::string track = track_text(plan.groups[g]);
     for (std::size_t r = 0; r < replicates; ++r) {
       PlannedRun run;
       run.index = plan.runs.size();
@@ -230,10 +216,10 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
       Scenario s = plan.groups[g];
       s.noise.seed = run.seed;
       s.source_path.clear();  // the hash must not depend on where the sweep was started
-      // The hash covers what changes a run's outputs beyond its scenario: a recorded track's
-      // fixes, and the sweep's `timeseries: false` (a run stored without its timeseries is not
-      // the same result as one with it). The default adds nothing, so its hashes stay as they were.
-      run.scenario_hash = fnv1a(io::scenario_to_yaml(s) + track + (spec.timeseries ? "" : "\n# timeseries: false\n"));
+      // The hash covers what changes a run's outputs: its resolved scenario (which names a
+      // recorded track's file by its SHA-256), and the sweep's `timeseries: false` (a run stored
+      // without its timeseries is not the same result as one with it; the default adds nothing).
+      run.scenario_hash = fnv1a(io::scenario_to_yaml(s) + (spec.timeseries ? "" : "\n# timeseries: false\n"));
       plan.runs.push_back(std::move(run));
     }
   }

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "obs_track/io/input_file.hpp"
+#include "obs_track/math/sha256.hpp"
 #include "obs_track/math/finite_number.hpp"
 
 namespace obs_track {
@@ -55,7 +56,8 @@ std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, 
   if (const auto* problem = std::get_if<io::InputFileProblem>(&file)) {
     return TrackProblem{0, "cannot read the track file (" + problem->reason + ")"};
   }
-  std::istringstream in(std::get<std::string>(file));
+  const std::string& bytes = std::get<std::string>(file);
+  std::istringstream in(bytes);
   std::string line;
   std::size_t number = 0;
   // Header: t, x, y and optionally z, in that order.
@@ -111,6 +113,7 @@ std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, 
     if (with_z) data.z.push_back(v[3]);
   }
   if (data.t.size() < 2) return TrackProblem{0, "expected at least two rows of t,x,y, got " + std::to_string(data.t.size())};
+  data.sha256 = sha256_hex(bytes);
   out = std::move(data);
   return std::nullopt;
 }

@@ -23,10 +23,14 @@ namespace obs_track {
 
 struct TrackData {
   std::vector<double> t, x, y, z;  // z empty without a z column
+  std::string sha256;              // of the file's bytes as read (math/sha256.hpp)
 };
 
 struct RecordedTrackParams {
   std::string file;      // as written in the scenario: relative to the scenario file's directory
+  // The SHA-256 the file must have; empty: any. The resolved scenario writes the one read, so
+  // that rerunning a record with an edited track file is refused, not run on other data.
+  std::string file_sha256;
   double depth = 0.0;    // used when the file has no z column
   std::string resolved;  // the path read (not a key); empty until loaded
   std::shared_ptr<const TrackData> track;  // loaded with the scenario (not a key)
@@ -35,6 +39,9 @@ struct RecordedTrackParams {
 template <class Keys>
 void declare_keys(Keys& keys, RecordedTrackParams& p) {
   keys.text("file", p.file, "CSV file of the track, `t,x,y[,z]` in s and m, relative to the scenario file");
+  keys.text("file_sha256", p.file_sha256,
+            "SHA-256 the track file must have (64 hex digits, as `sha256sum` prints); empty: any. The resolved "
+            "scenario writes the one read");
   keys.real("depth", p.depth, target_bounds::kDepth, "m", "the target's depth when the file has no z column");
 }
 

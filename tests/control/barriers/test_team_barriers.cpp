@@ -132,3 +132,160 @@ TEST_CASE("separation: never below its bound under state feedback, 20 seeds, N =
     CHECK(run_team(off, sink).metrics.separation_min_m < 5.0);
   }
 }
+
+namespace {
+
+// Keeps every tracker's rows.
+struct RowsSink final : TeamSink {
+  std::vector<std::vector<SampleRecord>> trackers;
+  void add(const TeamSample&, const std::vector<const SampleRecord*>& rows) override {
+    trackers.resize(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) trackers[i].push_back(*rows[i]);
+  }
+};
+
+struct Tally {
+  int refused = 0, failed = 0, finished = 0;
+};
+
+// A team scenario's three endings, as the one-tracker combination test has them
+// (tests/sim/test_every_combination.cpp): a located refusal, a one-line run error, or finite
+// results with every barrier's value and residual finite at every sample the filter ran and no
+// sample called "inactive" (u_nom kept) where a condition is not met.
+void check_team(const std::string& text, const std::string& label, Tally& tally) {
+  INFO(label);
+  Scenario sc;
+  try {
+    sc = io::load_scenario_text(text, "team.yaml");
+  } catch (const io::ScenarioError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.rfind("team.yaml", 0) == 0);
+    ++tally.refused;
+    return;
+  }
+  RowsSink rows;
+  TeamResult result;
+  try {
+    result = run_team(sc, rows);
+  } catch (const RunError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK_FALSE(what.empty());
+    CHECK(what.find('\n') == std::string::npos);
+    ++tally.failed;
+    return;
+  }
+  ++tally.finished;
+  for (std::size_t i = 0; i < result.trackers.size(); ++i)
+    CHECK_NOTHROW(check_finite(result.trackers[i].metrics, result.labels.trackers[i].barrier_names));
+  CHECK(std::isfinite(result.metrics.separation_min_m));
+  int nonfinite = 0, inactive_unmet = 0;
+  for (const std::vector<SampleRecord>& tracker : rows.trackers)
+    for (const SampleRecord& s : tracker) {
+      if (s.filter_status == FilterStatus::off) continue;
+      for (const BarrierReport& b : s.barriers) {
+        if (!std::isfinite(b.value) || !std::isfinite(b.residual)) ++nonfinite;
+        if (s.filter_status == FilterStatus::inactive && !b.met) ++inactive_unmet;
+      }
+    }
+  CHECK(nonfinite == 0);
+  CHECK(inactive_unmet == 0);
+}
+
+std::string team_text(VehicleKind vehicle, bool information, bool separation, bool soft, FeedbackKind feedback,
+                      const std::vector<std::string>& starts) {
+  const std::string softness = soft ? "true" : "false";
+  std::string text = "schema_version: 1\nvehicle:\n  type: " + std::string(to_string(vehicle)) +
+                     "\nfilter:\n  type: cbf\n  barriers:\n    det_op:\n      enabled: false\n"
+                     "    team_information:\n      enabled: " + (information ? "true" : "false") +
+                     "\n      soft: " + softness + "\n    separation:\n      enabled: " + (separation ? "true" : "false") +
+                     "\n      distance: 10\n      soft: " + softness + "\nfeedback: " + to_string(feedback) +
+                     "\nsimulation:\n  duration: 4\ntrackers:\n";
+  for (const std::string& start : starts) text += "  - initial:\n      relative_position: " + start + "\n";
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("the team barriers at their singular points: trackers on the target, on one another, a hair apart",
+          "[barriers][team][combinations]") {
+  // The barriers' own values where the geometry is singular, on the speed unicycle: the other
+  // tracker at this one's place, both on the target, one a hair (1e-300 m) from it.
+  const Scenario sc = io::load_scenario_text("schema_version: 1\nvehicle:\n  type: speed_unicycle\nestimation:\n  unknown: target\n", "s.yaml");
+  std::unique_ptr<Vehicle> vehicle;
+  visit_vehicle(sc.vehicle, [&]<class Part>(Part) {
+    LoopParts parts;
+    Part::build(sc, TargetState{}, parts);
+    vehicle = std::move(parts.vehicle);
+  });
+  TargetState target;
+  target.position = Eigen::Vector2d(3.0, -2.0);
+  target.velocity = Eigen::Vector2d(0.0, 0.3);
+  target.acceleration = Eigen::Vector2d::Zero();
+  const SeparationBarrier sep(5.0, 2.0, BarrierSoftness{});
+  const TeamInformationBarrier info(0.5, 2.0, BarrierSoftness{});
+  struct Case {
+    const char* what;
+    Eigen::Vector2d own_relative, other_absolute;
+  };
+  const Case cases[] = {
+      {"another tracker at this one's place", {10.0, 0.0}, target.position + Eigen::Vector2d(10.0, 0.0)},
+      {"both on the target", {0.0, 0.0}, target.position},
+      {"this one on the target", {0.0, 0.0}, target.position + Eigen::Vector2d(0.0, 30.0)},
+      {"the other a hair from the target", {0.0, 20.0}, target.position + Eigen::Vector2d(1e-300, 0.0)},
+  };
+  for (const Case& c : cases) {
+    INFO(c.what);
+    TeamView team;
+    team.positions = {c.other_absolute};
+    team.velocities = {Eigen::Vector2d::Zero()};
+    Eigen::VectorXd state(4);
+    state << c.own_relative.x(), c.own_relative.y(), 0.0, 0.0;  // standing still
+    const Feedback fb{0.0, state, target, Eigen::MatrixXd(), &team};
+    const RelativeMotion motion = vehicle->relative_motion(fb);
+    for (const double speed : {0.0, 1.0}) {
+      Eigen::VectorXd u(2);
+      u << speed, 0.0;
+      const BarrierContext ctx{fb, motion, *vehicle, nullptr, &u};
+      for (const Barrier* b : {static_cast<const Barrier*>(&sep), static_cast<const Barrier*>(&info)}) {
+        INFO(b->name() << " at speed " << speed);
+        CHECK(std::isfinite(b->value(ctx)));
+        const BarrierCondition row = b->condition(ctx);
+        CHECK(std::isfinite(row.at(u)));
+        CHECK(std::isfinite(row.value));
+        CHECK(std::isfinite(row.drift));
+        CHECK(std::isfinite(b->exact(ctx, u).residual));
+      }
+    }
+    // Coincident trackers are the separation's worst case (h = -d^2), never a NaN.
+    if (c.own_relative + target.position == c.other_absolute) {
+      const Eigen::VectorXd u = Eigen::VectorXd::Zero(2);
+      CHECK(sep.value(BarrierContext{fb, vehicle->relative_motion(fb), *vehicle, nullptr, &u}) == Approx(-25.0));
+    }
+  }
+
+  // Then whole team runs from such starts, for every vehicle, each barrier alone and both, hard
+  // and soft, state and output feedback: a tracker on the target, one 1.1 mm from it (the reader
+  // refuses starts closer than 1 mm) and one a hair from it; and, for separation, trackers a
+  // hair over its bound apart, pursuing one point (the barrier binding from the first sample).
+  // The on-target starts are refused with separation on (they start within its bound): counted.
+  Tally tally;
+  int runs = 0;
+  const std::vector<std::string> on_target = {"[0, 0]", "[0.0011, 0]", "[1e-300, 30]"};
+  const std::vector<std::string> converging = {"[0, -50]", "[10.000001, -50]", "[-10.000001, -50]"};
+  for (const VehicleKind vehicle_kind : kVehicleKinds)
+    for (const bool soft : {false, true})
+      for (const FeedbackKind feedback : {FeedbackKind::state, FeedbackKind::output})
+        for (const auto& [information, separation] : {std::pair{true, false}, {false, true}, {true, true}})
+          for (const auto* starts : {&on_target, &converging}) {
+            const std::string label = std::string(to_string(vehicle_kind)) + (information ? ", team_information" : "") +
+                                      (separation ? ", separation" : "") + (soft ? ", soft, " : ", hard, ") +
+                                      to_string(feedback) + " feedback, from " + starts->front() + " " + (*starts)[1];
+            check_team(team_text(vehicle_kind, information, separation, soft, feedback, *starts), label, tally);
+            ++runs;
+          }
+  WARN("team singular starts: " << runs << " teams, " << tally.finished << " finished, " << tally.failed
+                                << " failed with a reason, " << tally.refused << " refused");
+  CHECK(tally.finished > 0);
+}
