@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
+#include <functional>
+#include <optional>
 #include <iostream>
 #include <set>
 
@@ -15,6 +18,7 @@
 #include "obs_track/io/lock_file.hpp"
 #include "obs_track/io/output_directory.hpp"
 #include "obs_track/io/results_csv.hpp"
+#include "obs_track/io/spill_file.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/report/column_stats.hpp"
 #include "obs_track/report/comparison_pairs.hpp"
@@ -61,66 +65,88 @@ CaseIndex find_cases(const std::vector<Scenario>& scenarios) {
   return idx;
 }
 
-// Per-seed evaluation of a list of claims. cases_at(k) gives seed k's cases, or nothing when
-// one of its runs failed. Fills the per-seed CSV and returns the pass-rate lines.
-// With a `label`, the CSV gets a leading "vehicle" column holding it, and its header is written
-// only when the CSV is still empty (several comparisons share one file).
-template <class ClaimT, class CasesAt>
-std::string evaluate_claims(const std::vector<ClaimT>& claims, const std::vector<std::uint64_t>& seeds,
-                            CasesAt&& cases_at, std::string& per_seed_csv, const std::string& label = "") {
-  std::vector<int> passed(claims.size(), 0);
-  int evaluated = 0;
-  if (label.empty() || per_seed_csv.empty()) {
-    per_seed_csv += label.empty() ? "seed" : "vehicle,seed";
-    for (const ClaimT& c : claims) per_seed_csv += std::string(",") + c.id;
-    per_seed_csv += "\n";
+// One list of claims evaluated seed by seed, as the runs finish: the pass counts, and for
+// --claims a line per seed, kept on disk until the end (io/spill_file.hpp). With a `label`, each
+// line starts with a "vehicle" column holding it (several comparisons share one file).
+template <class ClaimT>
+class ClaimTally {
+ public:
+  ClaimTally(const std::vector<ClaimT>& claims, std::string label, const std::optional<std::filesystem::path>& spill)
+      : claims_(&claims), label_(std::move(label)), passed_(claims.size(), 0) {
+    if (spill) lines_.emplace(*spill);
   }
-  for (std::size_t k = 0; k < seeds.size(); ++k) {
-    const auto cases = cases_at(k);
-    if (!cases) continue;
-    ++evaluated;
-    if (!label.empty()) per_seed_csv += label + ",";
-    per_seed_csv += std::to_string(seeds[k]);
-    for (std::size_t c = 0; c < claims.size(); ++c) {
-      const bool ok = claims[c].holds(*cases);
-      passed[c] += ok;
-      per_seed_csv += ok ? ",1" : ",0";
-    }
-    per_seed_csv += "\n";
-  }
-  std::string out = "\nClaims (docs/model/claims.md), per seed, over " + std::to_string(evaluated) + " seeds:\n";
-  for (std::size_t c = 0; c < claims.size(); ++c) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "  %-6s %3d/%d (%5.1f%%)  %s\n", claims[c].id, passed[c], evaluated,
-                  evaluated ? 100.0 * passed[c] / evaluated : 0.0, claims[c].statement);
-    out += buf;
-  }
-  return out;
-}
 
-// T3: the CBF's cost over the MPC's, per run (whole run) and per controller call, as means
+  template <class Cases>
+  void add(std::uint64_t seed, const Cases& cases) {
+    ++evaluated_;
+    std::string line = label_.empty() ? "" : label_ + ",";
+    line += std::to_string(seed);
+    for (std::size_t c = 0; c < claims_->size(); ++c) {
+      const bool ok = (*claims_)[c].holds(cases);
+      passed_[c] += ok;
+      line += ok ? ",1" : ",0";
+    }
+    if (lines_) lines_->write(line + "\n");
+  }
+
+  std::string header() const {
+    std::string text = label_.empty() ? "seed" : "vehicle,seed";
+    for (const ClaimT& c : *claims_) text += std::string(",") + c.id;
+    return text + "\n";
+  }
+
+  // Copies the per-seed lines into `out`.
+  void write_lines(io::AtomicFileWriter& out) {
+    if (lines_) lines_->read_all([&](std::string_view piece) { out.write(piece); });
+  }
+
+  std::string report() const {
+    std::string out = "\nClaims (docs/model/claims.md), per seed, over " + std::to_string(evaluated_) + " seeds:\n";
+    for (std::size_t c = 0; c < claims_->size(); ++c) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "  %-6s %3d/%d (%5.1f%%)  %s\n", (*claims_)[c].id, passed_[c], evaluated_,
+                    evaluated_ ? 100.0 * passed_[c] / evaluated_ : 0.0, (*claims_)[c].statement);
+      out += buf;
+    }
+    return out;
+  }
+
+ private:
+  const std::vector<ClaimT>* claims_;
+  std::string label_;
+  std::vector<int> passed_;
+  int evaluated_ = 0;
+  std::optional<io::SpillFile> lines_;
+};
+
+// T3's sums: the CBF's cost over the MPC's, per run (whole run) and per controller call, as means
 // over the seeds where both ran. Under `table` the runs share the cores, so `bench` gives the
 // figures to quote; the ratio is what the paper reports.
-std::string time_ratio_line(VehicleKind vehicle, const std::vector<std::pair<const RunMetrics*, const RunMetrics*>>& runs) {
+struct RunTimeSums {
   double mpc_run = 0, cbf_run = 0, mpc_ctrl = 0, cbf_ctrl = 0;
-  for (const auto& [mpc, cbf] : runs) {
-    mpc_run += mpc->wall_time_s;
-    cbf_run += cbf->wall_time_s;
-    mpc_ctrl += mpc->controller_time_s;
-    cbf_ctrl += cbf->controller_time_s;
+  std::size_t runs = 0;
+  void add(const RunMetrics& mpc, const RunMetrics& cbf) {
+    mpc_run += mpc.wall_time_s;
+    cbf_run += cbf.wall_time_s;
+    mpc_ctrl += mpc.controller_time_s;
+    cbf_ctrl += cbf.controller_time_s;
+    ++runs;
   }
-  const double n = static_cast<double>(std::max<std::size_t>(1, runs.size()));
+};
+
+std::string time_ratio_line(VehicleKind vehicle, const RunTimeSums& t) {
+  const double n = static_cast<double>(std::max<std::size_t>(1, t.runs));
   const std::string paper = paper_run_time_text(vehicle);
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "  T3 %s, CBF / MPC: run time %.4f (%.4f s / %.4f s per run), controller time %.4f "
                 "(%.4f s / %.4f s per run); paper (run time): %s\n",
-                to_string(vehicle), mpc_run > 0 ? cbf_run / mpc_run : 0.0, cbf_run / n, mpc_run / n,
-                mpc_ctrl > 0 ? cbf_ctrl / mpc_ctrl : 0.0, cbf_ctrl / n, mpc_ctrl / n, paper.c_str());
+                to_string(vehicle), t.mpc_run > 0 ? t.cbf_run / t.mpc_run : 0.0, t.cbf_run / n, t.mpc_run / n,
+                t.mpc_ctrl > 0 ? t.cbf_ctrl / t.mpc_ctrl : 0.0, t.cbf_ctrl / n, t.mpc_ctrl / n, paper.c_str());
   return buf;
 }
 
-// Whether claims_report has claims for this set of scenarios (decided before any run, so that a
+// Whether TableClaims has claims for this set of scenarios (decided before any run, so that a
 // --claims the set cannot satisfy is refused before hours of work rather than after).
 bool has_claims(const std::vector<Scenario>& scenarios) {
   if (!find_comparison_pairs(scenarios).empty()) return true;
@@ -129,42 +155,106 @@ bool has_claims(const std::vector<Scenario>& scenarios) {
   return find_cases(scenarios).complete();
 }
 
-std::string claims_report(const std::vector<Scenario>& scenarios, const std::vector<std::uint64_t>& seeds,
-                          const std::vector<BatchOutcome>& outcomes, std::string& per_seed_csv) {
-  auto at = [&](int i, std::size_t k) -> const std::optional<RunMetrics>& {
-    return outcomes[static_cast<std::size_t>(i) * seeds.size() + k].metrics;
-  };
+// The claims a set of scenarios checks: per comparison pair (the observability MPC against a
+// CBF case, per vehicle), or the four cases of one vehicle, or none; fed one seed at a time.
+class TableClaims {
+ public:
+  using MetricsOf = std::function<const std::optional<RunMetrics>&(int scenario)>;
 
-  if (const std::vector<ComparisonPair> pairs = find_comparison_pairs(scenarios); !pairs.empty()) {
-    std::string out;
-    for (const ComparisonPair& p : pairs) {
-      const char* vehicle = to_string(p.vehicle);
-      std::vector<std::pair<const RunMetrics*, const RunMetrics*>> timed;
-      auto cases_at = [&](std::size_t k) -> std::optional<ComparisonCases> {
-        if (!at(p.optimize, k) || !at(p.cbf, k)) return std::nullopt;
-        timed.emplace_back(&*at(p.optimize, k), &*at(p.cbf, k));
-        return ComparisonCases{*at(p.optimize, k), *at(p.cbf, k)};
-      };
-      const char* table = comparison_table(p.vehicle);
-      out += "\n" + std::string(vehicle) + (table ? std::string(" (") + table + ")" : std::string()) + ":";
-      out += evaluate_claims(comparison_claims(), seeds, cases_at, per_seed_csv, vehicle);
-      out += time_ratio_line(p.vehicle, timed);
+  // `spill`: where the per-seed lines wait for the --claims file (none: not kept).
+  TableClaims(const std::vector<Scenario>& scenarios, const std::optional<std::filesystem::path>& spill) {
+    for (const ComparisonPair& p : find_comparison_pairs(scenarios))
+      pairs_.push_back({p, ClaimTally<ComparisonClaim>(comparison_claims(), to_string(p.vehicle), spill), {}});
+    if (!pairs_.empty()) return;
+    for (const Scenario& s : scenarios)
+      if (s.vehicle != scenarios.front().vehicle) return;  // a mixed table has no claims
+    if (const CaseIndex idx = find_cases(scenarios); idx.complete()) {
+      cases_ = idx;
+      vehicle_ = scenarios.front().vehicle;
+      table_.emplace(table_claims(vehicle_), "", spill);
     }
+  }
+
+  void add_seed(std::uint64_t seed, const MetricsOf& at) {
+    for (Pair& p : pairs_) {
+      const std::optional<RunMetrics>& mpc = at(p.pair.optimize);
+      const std::optional<RunMetrics>& cbf = at(p.pair.cbf);
+      if (!mpc || !cbf) continue;
+      p.times.add(*mpc, *cbf);
+      p.tally.add(seed, ComparisonCases{*mpc, *cbf});
+    }
+    if (table_) {
+      const CaseIndex& i = *cases_;
+      if (!at(i.sn) || !at(i.on) || !at(i.sc) || !at(i.oc)) return;
+      table_->add(seed, TableCases{*at(i.sn), *at(i.on), *at(i.sc), *at(i.oc)});
+    }
+  }
+
+  std::string report() const {
+    std::string out;
+    for (const Pair& p : pairs_) {
+      const char* table = comparison_table(p.pair.vehicle);
+      out += "\n" + std::string(to_string(p.pair.vehicle)) + (table ? std::string(" (") + table + ")" : std::string()) + ":";
+      out += p.tally.report();
+      out += time_ratio_line(p.pair.vehicle, p.times);
+    }
+    if (table_) out += table_->report();
     return out;
   }
 
-  const VehicleKind vehicle = scenarios.front().vehicle;
-  for (const Scenario& s : scenarios)
-    if (s.vehicle != vehicle) return "";  // a mixed table has no claims
-  if (const CaseIndex idx = find_cases(scenarios); idx.complete()) {
-    auto cases_at = [&](std::size_t k) -> std::optional<TableCases> {
-      if (!at(idx.sn, k) || !at(idx.on, k) || !at(idx.sc, k) || !at(idx.oc, k)) return std::nullopt;
-      return TableCases{*at(idx.sn, k), *at(idx.on, k), *at(idx.sc, k), *at(idx.oc, k)};
-    };
-    return evaluate_claims(table_claims(vehicle), seeds, cases_at, per_seed_csv);
+  // The --claims file: one header, then every seed's line, comparison by comparison.
+  void write_csv(io::AtomicFileWriter& out) {
+    if (!pairs_.empty()) out.write(pairs_.front().tally.header());
+    for (Pair& p : pairs_) p.tally.write_lines(out);
+    if (table_) {
+      out.write(table_->header());
+      table_->write_lines(out);
+    }
   }
-  return "";
-}
+
+ private:
+  struct Pair {
+    ComparisonPair pair;
+    ClaimTally<ComparisonClaim> tally;
+    RunTimeSums times;
+  };
+  std::vector<Pair> pairs_;
+  std::optional<CaseIndex> cases_;
+  VehicleKind vehicle_{};
+  std::optional<ClaimTally<Claim>> table_;
+};
+
+// What the table keeps of each run until the end, on disk: per scenario one record per seed,
+// in seed order: the seed, whether it ran, and every metric column (metric_columns()).
+struct RunRecordLayout {
+  std::size_t columns = metric_columns().size();
+  std::size_t doubles() const { return columns + 2; }
+  std::size_t bytes() const { return doubles() * sizeof(double); }
+
+  void append(std::string& out, std::uint64_t seed, const std::optional<RunMetrics>& m) const {
+    std::vector<double> row(doubles(), 0.0);
+    std::memcpy(&row[0], &seed, sizeof seed);
+    row[1] = m ? 1.0 : 0.0;
+    if (m)
+      for (std::size_t c = 0; c < columns; ++c) row[2 + c] = metric_columns()[c].of(*m);
+    out.append(reinterpret_cast<const char*>(row.data()), bytes());
+  }
+  // Calls visit(seed, ok, values) for every record of a piece read back (whole records only).
+  template <class Visit>
+  void each(std::string_view piece, Visit&& visit) const {
+    std::vector<double> row(doubles());
+    for (std::size_t at = 0; at + bytes() <= piece.size(); at += bytes()) {
+      std::memcpy(row.data(), piece.data() + at, bytes());
+      std::uint64_t seed = 0;
+      std::memcpy(&seed, &row[0], sizeof seed);
+      visit(seed, row[1] != 0.0, row.data() + 2);
+    }
+  }
+};
+
+// A block of seeds runs at once (every scenario's runs of it on all cores) and is then folded
+// into the records and the claims: the most the table holds in memory, whatever --seeds says.
+constexpr std::size_t kSeedsPerBlock = 256;
 
 int run(const TableOptions& o) {
   const auto seeds = parse_seed_range(o.seeds);
@@ -239,87 +329,156 @@ int run(const TableOptions& o) {
     return kExitFailure;
   }
 
-  std::vector<Scenario> runs;
-  for (const Scenario& s : scenarios) {
-    for (std::uint64_t seed : *seeds) {
-      runs.push_back(s);
-      runs.back().noise.seed = seed;
-    }
-  }
+  // The runs, a block of seeds at a time, each block folded in seed order into what the outputs
+  // need: a record per run on disk (for the statistics' two passes and --runs) and the claims'
+  // counts. Memory is a block's runs, whatever the number of seeds. Nothing in a block depends
+  // on the blocking: each run is its scenario at its seed alone.
+  const std::size_t count = scenarios.size(), n_seeds = seeds->size();
+  const RunRecordLayout layout;
+  const std::filesystem::path parent = std::filesystem::path(o.out_csv).parent_path();
+  const std::filesystem::path spill = parent.empty() ? std::filesystem::path(".") : parent;
+  std::vector<io::SpillFile> records;
+  std::optional<TableClaims> claims;
+  std::vector<int> failed(count, 0);
   // Progress on stderr as the sweep's (progress_line.hpp): on a terminal one line rewritten in
   // place, otherwise (a log, a cluster job) a line every 5 s and one at the end.
-  std::vector<BatchOutcome> outcomes(runs.size());
-  ProgressLine progress("table", runs.size(), 0, ::isatty(STDERR_FILENO) == 1);
-  parallel_for(runs.size(), o.jobs, [&](std::size_t i) {
-    outcomes[i] = std::move(run_batch({runs[i]}, 1).front());  // one run, on this worker's thread
-    progress.run_finished(outcomes[i].metrics.has_value());
-  });
+  ProgressLine progress("table", count * n_seeds, 0, ::isatty(STDERR_FILENO) == 1);
+  try {
+    for (std::size_t i = 0; i < count; ++i) records.emplace_back(spill);
+    claims.emplace(scenarios, o.claims_csv.empty() ? std::nullopt : std::optional<std::filesystem::path>(spill));
+    std::vector<BatchOutcome> block;
+    std::string bytes;
+    for (std::size_t first = 0; first < n_seeds; first += kSeedsPerBlock) {
+      const std::size_t width = std::min(kSeedsPerBlock, n_seeds - first);
+      block.assign(count * width, BatchOutcome{});
+      parallel_for(block.size(), o.jobs, [&](std::size_t j) {
+        Scenario run = scenarios[j / width];
+        run.noise.seed = (*seeds)[first + j % width];
+        block[j] = std::move(run_batch({run}, 1).front());  // one run, on this worker's thread
+        progress.run_finished(block[j].metrics.has_value());
+      });
+      for (std::size_t i = 0; i < count; ++i) {
+        bytes.clear();
+        for (std::size_t k = 0; k < width; ++k) {
+          const BatchOutcome& r = block[i * width + k];
+          const std::uint64_t seed = (*seeds)[first + k];
+          layout.append(bytes, seed, r.metrics);
+          if (!r.metrics) {
+            ++failed[i];
+            std::cerr << o.scenarios[i] << ": seed " << seed << " failed: " << r.error << '\n';
+          } else if (r.metrics->health_ok == 0.0) {
+            std::cerr << o.scenarios[i] << ": seed " << seed << ": warning: numerical health check failed "
+                      << "(see the health_* columns)\n";
+          }
+        }
+        records[i].write(bytes);
+      }
+      for (std::size_t k = 0; k < width; ++k)
+        claims->add_seed((*seeds)[first + k], [&](int i) -> const std::optional<RunMetrics>& {
+          return block[static_cast<std::size_t>(i) * width + k].metrics;
+        });
+    }
+  } catch (const io::WriteError& e) {
+    progress.finish();
+    std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
+    return kExitFailure;
+  }
   progress.finish();
 
   std::string csv = "scenario,seeds";
   for (const MetricColumn& c : metric_columns())
     for (const char* stat : {"mean", "std", "min", "max"}) csv += std::string(",") + c.name + "_" + stat;
   csv += ",runs_failed\n";
-  // --runs: one row per run (scenario, seed, every metric; the metrics empty when it failed),
-  // for paired comparisons of two sets over the same seeds (scripts/guards.py).
-  std::string runs_csv = "scenario,seed";
-  for (const MetricColumn& c : metric_columns()) runs_csv += std::string(",") + c.name;
-  runs_csv += "\n";
   std::vector<TableColumn> columns;
   int failed_total = 0;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    TableColumn col;
-    col.title = scenarios[i].name;
-    col.filter = to_string(scenarios[i].filter);
-    col.feedback = to_string(scenarios[i].feedback);
-    col.controller = to_string(scenarios[i].nominal);
-    if (auto p = paper.find(scenarios[i].name); p != paper.end()) col.paper = p->second;
-    std::vector<const RunMetrics*> ok;
-    for (std::size_t k = 0; k < seeds->size(); ++k) {
-      const BatchOutcome& r = outcomes[i * seeds->size() + k];
-      runs_csv += io::csv_field(o.scenarios[i]) + "," + std::to_string((*seeds)[k]);
-      for (const MetricColumn& c : metric_columns()) {
-        runs_csv += ',';
-        if (r.metrics) io::append_number(runs_csv, c.of(*r.metrics));
-      }
-      runs_csv += '\n';
-      if (r.metrics) {
-        ok.push_back(&*r.metrics);
-        if (r.metrics->health_ok == 0.0)
-          std::cerr << o.scenarios[i] << ": seed " << (*seeds)[k] << ": warning: numerical health check failed "
-                    << "(see the health_* columns)\n";
-      } else {
-        ++col.failed;
-        std::cerr << o.scenarios[i] << ": seed " << (*seeds)[k] << " failed: " << r.error << '\n';
-      }
-    }
-    failed_total += col.failed;
-    col.seeds = static_cast<int>(seeds->size());
-    csv += io::csv_field(o.scenarios[i]) + "," + o.seeds;
-    for (const MetricColumn& c : metric_columns()) {
-      std::vector<double> values;
-      for (const RunMetrics* m : ok) values.push_back(c.of(*m));
-      const ColumnStats s = column_stats(values);
-      col.stats[c.name] = s;
-      for (double v : {s.mean, s.std, s.min, s.max}) {
-        csv += ',';
-        io::append_number(csv, v);
-      }
-    }
-    csv += "," + std::to_string(col.failed) + "\n";
-    columns.push_back(std::move(col));
-  }
-
-  std::string per_seed_claims;
-  const std::string markdown = markdown_table(columns) + claims_report(scenarios, *seeds, outcomes, per_seed_claims);
+  std::string markdown;
   try {
-    // One set: the CSV, its markdown and its claims are all new or all old.
+    // --runs: one row per run (scenario, seed, every metric; the metrics empty when it failed),
+    // for paired comparisons of two sets over the same seeds (scripts/guards.py); streamed from
+    // the records, as is --claims, and published with the other outputs as one set.
+    std::optional<io::AtomicFileWriter> runs_file, claims_file;
+    std::string rows;
+    if (!o.runs_csv.empty()) {
+      runs_file.emplace(o.runs_csv);
+      rows = "scenario,seed";
+      for (const MetricColumn& c : metric_columns()) rows += std::string(",") + c.name;
+      rows += "\n";
+    }
+    const std::size_t chunk = layout.bytes() * 4096;
+    for (std::size_t i = 0; i < count; ++i) {
+      TableColumn col;
+      col.title = scenarios[i].name;
+      col.filter = to_string(scenarios[i].filter);
+      col.feedback = to_string(scenarios[i].feedback);
+      col.controller = to_string(scenarios[i].nominal);
+      if (auto p = paper.find(scenarios[i].name); p != paper.end()) col.paper = p->second;
+      col.failed = failed[i];
+      col.seeds = static_cast<int>(n_seeds);
+      ColumnStatsTwoPass stats(layout.columns);
+      const std::string scenario_field = io::csv_field(o.scenarios[i]);
+      records[i].read_all(
+          [&](std::string_view piece) {
+            layout.each(piece, [&](std::uint64_t seed, bool ok, const double* values) {
+              if (ok) stats.first(values);
+              if (!runs_file) return;
+              rows += scenario_field + "," + std::to_string(seed);
+              for (std::size_t c = 0; c < layout.columns; ++c) {
+                rows += ',';
+                if (ok) io::append_number(rows, values[c]);
+              }
+              rows += '\n';
+              if (rows.size() >= (std::size_t(1) << 20)) {
+                runs_file->write(rows);
+                rows.clear();
+              }
+            });
+          },
+          chunk);
+      stats.end_first();
+      records[i].read_all(
+          [&](std::string_view piece) {
+            layout.each(piece, [&](std::uint64_t, bool ok, const double* values) {
+              if (ok) stats.second(values);
+            });
+          },
+          chunk);
+      failed_total += col.failed;
+      csv += io::csv_field(o.scenarios[i]) + "," + o.seeds;
+      for (std::size_t c = 0; c < layout.columns; ++c) {
+        const ColumnStats st = stats.stats(c);
+        col.stats[metric_columns()[c].name] = st;
+        for (double v : {st.mean, st.std, st.min, st.max}) {
+          csv += ',';
+          io::append_number(csv, v);
+        }
+      }
+      csv += "," + std::to_string(col.failed) + "\n";
+      columns.push_back(std::move(col));
+    }
+    if (runs_file) {
+      runs_file->write(rows);
+      runs_file->finish();
+    }
+    if (!o.claims_csv.empty()) {
+      claims_file.emplace(o.claims_csv);
+      claims->write_csv(*claims_file);
+      claims_file->finish();
+    }
+    markdown = markdown_table(columns) + claims->report();
+    // One set: the CSV, its markdown, its claims and its runs are all new or all old.
     std::vector<std::pair<std::filesystem::path, std::string>> files;
     if (!o.markdown.empty()) files.emplace_back(o.markdown, markdown);
-    if (!o.claims_csv.empty()) files.emplace_back(o.claims_csv, per_seed_claims);
-    if (!o.runs_csv.empty()) files.emplace_back(o.runs_csv, runs_csv);
     files.emplace_back(o.out_csv, csv);
-    io::write_files_atomic(files);
+    io::write_files_atomic(files, [&] {
+      // The table is the set's mark: an old one goes before a streamed member is renamed (as
+      // write_files_atomic does for the set it holds), so a kill in between never leaves it
+      // beside new runs.
+      std::error_code ignored;
+      if ((claims_file || runs_file) && std::filesystem::is_regular_file(std::filesystem::symlink_status(o.out_csv, ignored)))
+        std::filesystem::remove(o.out_csv, ignored);
+      if (claims_file) claims_file->commit();
+      if (runs_file) runs_file->commit();
+    });
   } catch (const std::exception& e) {
     std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
     return kExitFailure;

@@ -8,12 +8,17 @@
 #include <sys/stat.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
+#include <map>
+#include <set>
+#include <vector>
 #include <fstream>
 #include <sstream>
 
 #include "cli_support.hpp"
 #include "obs_track/math/sha256.hpp"
+#include "obs_track/report/column_stats.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -254,5 +259,61 @@ TEST_CASE("hardening 3.4: the resolved scenario names every file read by its SHA
   const CliResult bad = cli("validate '" + (dir / "s.yaml").string() + "' --set target.file_sha256=abc");
   CHECK(bad.code == 2);
   CHECK_THAT(bad.err, Contains("expected 64 lowercase hex digits"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("hardening 3.3: a table over several blocks of seeds gives the statistics of its runs and leaves nothing else",
+          "[table_cli][hardening]") {
+  // 300 seeds: two blocks of the table's fold (256 and 44). The per-scenario statistics must be
+  // those of the --runs rows, every seed once and in order, and the directory must hold the
+  // outputs only (the runs' records were nameless files there).
+  const fs::path dir = scratch("h33_table");
+  fs::create_directories(dir);
+  const CliResult r = cli("table scenarios/paper/table1/state_nocbf.yaml scenarios/paper/table1/output_cbf.yaml --seeds 1-300 "
+                          "--set simulation.duration=0.6 -j 2 -o '" + (dir / "t.csv").string() + "' --runs '" +
+                          (dir / "runs.csv").string() + "' --claims '" + (dir / "claims.csv").string() + "'");
+  REQUIRE(r.code == 2);  // --claims needs the four cases: refused before any run
+  const CliResult ok = cli("table scenarios/paper/table1/state_nocbf.yaml scenarios/paper/table1/output_cbf.yaml --seeds 1-300 "
+                           "--set simulation.duration=0.6 -j 2 -o '" + (dir / "t.csv").string() + "' --runs '" +
+                           (dir / "runs.csv").string() + "'");
+  REQUIRE(ok.code == 0);
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
+  CHECK(names == std::set<std::string>{"t.csv", "runs.csv"});
+  std::istringstream runs(slurp(dir / "runs.csv"));
+  std::string line;
+  std::getline(runs, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto column = std::find(header.begin(), header.end(), "est_err_mean_m") - header.begin();
+  REQUIRE(column < static_cast<long>(header.size()));
+  std::map<std::string, std::vector<double>> values;
+  std::map<std::string, std::vector<long>> seeds;
+  while (std::getline(runs, line)) {
+    std::vector<std::string> f;
+    for (std::istringstream in(line); std::getline(in, line, ',');) f.push_back(line);
+    seeds[f[0]].push_back(std::stol(f[1]));
+    values[f[0]].push_back(std::stod(f[static_cast<std::size_t>(column)]));
+  }
+  REQUIRE(values.size() == 2);
+  std::vector<long> expected(300);
+  for (long s = 1; s <= 300; ++s) expected[static_cast<std::size_t>(s - 1)] = s;
+  std::istringstream table(slurp(dir / "t.csv"));
+  std::getline(table, line);
+  std::vector<std::string> table_header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) table_header.push_back(line);
+  const auto mean_at = std::find(table_header.begin(), table_header.end(), "est_err_mean_m_mean") - table_header.begin();
+  while (std::getline(table, line)) {
+    std::vector<std::string> f;
+    for (std::istringstream in(line); std::getline(in, line, ',');) f.push_back(line);
+    INFO(f[0]);
+    CHECK(seeds[f[0]] == expected);
+    const obs_track::ColumnStats s = obs_track::column_stats(values[f[0]]);
+    // The files hold 12 significant digits.
+    CHECK(std::stod(f[static_cast<std::size_t>(mean_at)]) == Approx(s.mean).epsilon(1e-10));
+    CHECK(std::stod(f[static_cast<std::size_t>(mean_at + 1)]) == Approx(s.std).epsilon(1e-8));
+    CHECK(std::stod(f[static_cast<std::size_t>(mean_at + 2)]) == Approx(s.min).epsilon(1e-11));
+    CHECK(std::stod(f[static_cast<std::size_t>(mean_at + 3)]) == Approx(s.max).epsilon(1e-11));
+  }
   fs::remove_all(dir);
 }
