@@ -132,6 +132,8 @@ ln -s $T/planted $T/l2/.obs_track.lock
 ex "$B run $S -o $T/l2 --set simulation.duration=1" "ls $T/planted"
 cp $S $T/s.yaml
 ex "$B table $T/s.yaml --seeds 1 --set simulation.duration=1 -o $T/s.yaml" "head -c 60 $T/s.yaml; echo"
+# Class 3: a table whose backup-set rollouts would take hours, refused up front.
+ex "$B table $S --seeds 1-1000 -o $T/w.csv --set filter.type=cbf --set filter.barriers.backup_set.enabled=true --set filter.barriers.backup_set.horizon=600 --set filter.barriers.backup_set.step=0.06"
 # Class 4: a record names the files it read by SHA-256; the track edited after the record.
 mkdir -p $T/rec; cp scenarios/examples/tracks/survey_boat.csv $T/rec/track.csv
 sed 's#^  file: .*#  file: track.csv#' scenarios/examples/recorded_track.yaml > $T/rec/s.yaml

@@ -42,10 +42,19 @@ struct SweepOptions {
 // Runs one planned run and stores it. Returns whether it finished ok; a failure to write is
 // kept in `write_error` (the first one) and the run stays unfinished.
 bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::PlannedRun& run,
-             const std::string& base_path, std::mutex& error_mutex, std::string& write_error) {
+             const std::string& base_path, std::mutex& error_mutex, std::string& write_error,
+             std::atomic<std::size_t>& stored) {
   auto keep_write_error = [&](const std::exception& e) {
     const std::lock_guard<std::mutex> guard(error_mutex);
     if (write_error.empty()) write_error = e.what();
+  };
+  std::optional<io::TimeseriesWriter> timeseries;
+  // A write that fails (a full disk) leaves nothing of this attempt: the run's directory was
+  // cleared before it (clear_unfinished), so all it holds is this attempt's, and it goes.
+  auto discard_attempt = [&](const std::exception& e) {
+    keep_write_error(e);
+    timeseries.reset();  // its temporary first
+    sweep::clear_unfinished(dir, run);
   };
   if (!sweep::clear_unfinished(dir, run)) {
     keep_write_error(std::runtime_error("'" + sweep::run_directory(dir, run).string() +
@@ -58,14 +67,13 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
   BatchOutcome outcome;
   // The timeseries is streamed into the run's directory as the run goes (io/timeseries_writer.hpp)
   // and renamed into place by store_run; without one, the run keeps no rows at all.
-  std::optional<io::TimeseriesWriter> timeseries;
   try {
     if (plan.timeseries) {
       fs::create_directories(sweep::run_directory(dir, run));
       timeseries.emplace(sweep::run_directory(dir, run) / "timeseries.csv");
     }
   } catch (const std::exception& e) {
-    keep_write_error(e);
+    discard_attempt(e);
     return false;
   }
   try {
@@ -76,7 +84,7 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
     outcome.metrics = result.metrics;
     outcome.labels = std::move(result.labels);
   } catch (const io::WriteError& e) {
-    keep_write_error(e);  // the run stays unfinished; its temporary is removed with the writer
+    discard_attempt(e);  // the run stays unfinished
     return false;
   } catch (const std::exception& e) {
     outcome.error = e.what();
@@ -84,8 +92,9 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
   }
   try {
     sweep::store_run(dir, plan, run, scenario, timeseries ? &*timeseries : nullptr, outcome);
+    ++stored;
   } catch (const std::exception& e) {
-    keep_write_error(e);
+    discard_attempt(e);
   }
   return outcome.metrics.has_value();
 }
@@ -108,7 +117,22 @@ std::optional<int> refusal_of(Checks checks) {
   }
 }
 
+// The sweep's directory when this command created it (not a shard's: other shards may write
+// there too): removed again, whole, when the command fails with nothing stored in it (a full
+// disk at plan.csv or at every run), so that the failure leaves nothing new behind.
+struct NewDirectory {
+  fs::path dir;
+  bool created = false;
+  bool remove = false;
+  ~NewDirectory() {
+    if (!created || !remove) return;
+    std::error_code ignored;
+    if (fs::is_directory(fs::symlink_status(dir, ignored))) fs::remove_all(dir, ignored);
+  }
+};
+
 int run(const SweepOptions& o) {
+  std::error_code ignored_error;
   if (!jobs_ok("sweep", o.jobs)) return kExitBadInput;
   std::optional<sweep::Shard> shard;
   if (!o.shard.empty()) {
@@ -153,14 +177,18 @@ int run(const SweepOptions& o) {
                 finished, o.out_dir.c_str());
     return kExitOk;
   }
+  // Declared before the lock, so that it acts once the lock is released.
+  NewDirectory created{dir, !shard && !fs::exists(fs::symlink_status(dir, ignored_error))};
   std::optional<sweep::DirectoryLock> lock;
   if (const std::optional<int> refused = refusal_of([&] {
         lock.emplace(sweep::DirectoryLock::acquire(dir, shard));
         sweep::prepare_plan(dir, sweep::plan_csv(plan));
         if (shard) sweep::check_sharding(dir, *shard, true);
         if (!shard) sweep::remove_temporaries(dir);  // only a whole sweep owns DIR's own files
-      }))
+      })) {
+    if (*refused == kExitFailure) created.remove = true;  // plan.csv not written (a full disk): nothing stays
     return *refused;
+  }
 
   std::vector<const sweep::PlannedRun*> todo;
   std::size_t mine = 0;
@@ -183,15 +211,17 @@ int run(const SweepOptions& o) {
   ProgressLine progress(label, mine, mine - todo.size(), ::isatty(STDERR_FILENO) == 1);
   std::mutex error_mutex;
   std::string write_error;
-  std::atomic<std::size_t> failed_now{0};
+  std::atomic<std::size_t> failed_now{0}, stored{0};
   parallel_for(todo.size(), o.jobs, [&](std::size_t i) {
-    const bool ok = execute(dir, plan, *todo[i], spec.base_path, error_mutex, write_error);
+    const bool ok = execute(dir, plan, *todo[i], spec.base_path, error_mutex, write_error, stored);
     if (!ok) ++failed_now;
     progress.run_finished(ok);
   });
   progress.finish();
   if (!write_error.empty()) {
     std::cerr << "obs_track sweep: cannot write results: " << write_error << '\n';
+    // A directory this command made, holding no stored run: nothing of it is worth keeping.
+    if (stored == 0) created.remove = true;
     return kExitFailure;
   }
   if (shard) {

@@ -315,10 +315,17 @@ int run(const TableOptions& o) {
     return kExitBadInput;
   }
   std::vector<io::LockFile> locks;
+  // The directories the checks created: a table that then cannot write (a full disk) removes
+  // them again, its locks released first, so that the failure leaves nothing new behind.
+  std::vector<io::CreatedDirectories> created;
+  auto leave_nothing = [&] {
+    locks.clear();
+    for (const io::CreatedDirectories& c : created) io::remove_created(c);
+  };
   try {
     std::set<std::filesystem::path> directories;
     for (const std::string& file : outputs) {
-      io::check_output_file_directory(file);
+      created.push_back(io::check_output_file_directory(file));
       const std::filesystem::path parent = std::filesystem::path(file).parent_path();
       std::error_code ignored;
       directories.insert(std::filesystem::weakly_canonical(parent.empty() ? "." : parent, ignored));
@@ -326,6 +333,7 @@ int run(const TableOptions& o) {
     for (const std::filesystem::path& d : directories) locks.push_back(io::lock_output_directory(d));
   } catch (const std::exception& e) {
     std::cerr << "obs_track table: " << e.what() << '\n';
+    leave_nothing();
     return kExitFailure;
   }
 
@@ -381,6 +389,7 @@ int run(const TableOptions& o) {
   } catch (const io::WriteError& e) {
     progress.finish();
     std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
+    leave_nothing();
     return kExitFailure;
   }
   progress.finish();
@@ -481,6 +490,7 @@ int run(const TableOptions& o) {
     });
   } catch (const std::exception& e) {
     std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
+    leave_nothing();
     return kExitFailure;
   }
   std::cout << markdown;

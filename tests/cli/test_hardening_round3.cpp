@@ -5,9 +5,11 @@
 // Class 2: links and special files in output directories are never followed, replaced or removed,
 // and an output that is an input is refused.
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <catch2/catch.hpp>
+#include <csignal>
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -16,6 +18,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "child_process.hpp"
 #include "cli_support.hpp"
 #include "obs_track/math/sha256.hpp"
 #include "obs_track/report/column_stats.hpp"
@@ -315,5 +318,57 @@ TEST_CASE("hardening 3.3: a table over several blocks of seeds gives the statist
     CHECK(std::stod(f[static_cast<std::size_t>(mean_at + 2)]) == Approx(s.min).epsilon(1e-11));
     CHECK(std::stod(f[static_cast<std::size_t>(mean_at + 3)]) == Approx(s.max).epsilon(1e-11));
   }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("hardening 3.3: a full disk leaves nothing new behind, directories included", "[cli][faults][hardening]") {
+  // RLIMIT_FSIZE makes every write past 64 kB fail (EFBIG) as a full disk would (ENOSPC); the
+  // directories' start-up probes fit, the outputs do not. SIGXFSZ ignored, so write() returns it.
+  auto full_disk = [] {
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{64 * 1024, 64 * 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+  };
+  const fs::path dir = scratch("h33_disk");
+  fs::create_directories(dir);
+  const std::string scenario = obs_track::test::source_path("scenarios/paper/table1/output_cbf.yaml");
+  // A table into directories it creates, whose --runs file outgrows the disk.
+  const fs::path table = dir / "new" / "deeper" / "t.csv";
+  const auto t = obs_track::test::run_cli({"table", scenario, "--seeds", "1-200", "--set", "simulation.duration=1", "-o",
+                                           table.string(), "--runs", (dir / "new" / "deeper" / "runs.csv").string()},
+                                          dir / "err_table", full_disk);
+  INFO(t.err);
+  CHECK(t.code == 1);
+  CHECK_THAT(t.err, Contains("File too large"));
+  CHECK_FALSE(fs::exists(dir / "new"));
+  // A sweep into a directory it creates, whose first timeseries outgrows the disk: no run stored,
+  // so neither a run's directory nor the sweep's stays.
+  std::ofstream(dir / "sweep.yaml") << "sweep_version: 1\nbase: " << scenario
+                                    << "\nseeds: 1-2\nset:\n  simulation.duration: 100\n";
+  const fs::path out = dir / "sweep_out";
+  const auto sw = obs_track::test::run_cli({"sweep", (dir / "sweep.yaml").string(), "-o", out.string(), "-j", "1"},
+                                           dir / "err_sweep", full_disk);
+  INFO(sw.err);
+  CHECK(sw.code == 1);
+  CHECK_THAT(sw.err, Contains("cannot write results"));
+  CHECK_FALSE(fs::exists(out));
+  // Into a directory that was there, with a run finished before: the finished run stays (it is
+  // a result), the failed ones leave nothing.
+  std::ofstream(dir / "short.yaml") << "sweep_version: 1\nbase: " << scenario
+                                    << "\nseeds: 1-2\nset:\n  simulation.duration: 100\n";
+  REQUIRE(obs_track::test::run_cli({"sweep", (dir / "short.yaml").string(), "-o", out.string(), "-j", "1"}, dir / "err_ok")
+              .code == 0);
+  std::size_t runs_before = 0;
+  for (const auto& e : fs::directory_iterator(out)) runs_before += e.is_directory();
+  fs::remove_all(out / "0001_seed=2");
+  const auto resumed = obs_track::test::run_cli({"sweep", (dir / "short.yaml").string(), "-o", out.string(), "-j", "1"},
+                                                dir / "err_resume", full_disk);
+  INFO(resumed.err);
+  CHECK(resumed.code == 1);
+  CHECK(fs::exists(out / "0000_seed=1" / "result.csv"));
+  CHECK_FALSE(fs::exists(out / "0001_seed=2"));
+  std::size_t runs_after = 0;
+  for (const auto& e : fs::directory_iterator(out)) runs_after += e.is_directory();
+  CHECK(runs_after == runs_before - 1);
   fs::remove_all(dir);
 }

@@ -1,4 +1,5 @@
 #include "obs_track/control/one_step_mpc_params.hpp"
+#include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/scenario/run_work.hpp"
@@ -16,6 +17,39 @@ std::string number(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.15g", value);
   return buffer;
+}
+
+// Adds `count` units of `unit` plain samples, said as "COUNT WHAT x UNIT".
+void add_share(RunWork& w, double count, double unit, const std::string& what) {
+  if (!(count > 0.0)) return;
+  w.per_sample += count * unit;
+  w.optimiser += (w.optimiser.empty() ? "" : " + ") + number(count) + " " + what + " x " + number(unit);
+}
+
+// The inner loops beyond the controller's (run_work.hpp): the integrator's cap, the filter's
+// grid and polish, the Gramian's window and the barriers' own loops.
+void add_inner_loops(const Scenario& s, RunWork& w) {
+  const IntegratorParams defaults_integrator;
+  add_share(w, static_cast<double>(s.integrator.max_steps - defaults_integrator.max_steps), kIntegratorStepWork,
+            "CVODE steps beyond " + number(static_cast<double>(defaults_integrator.max_steps)) + " a sample");
+  const double window = std::min<double>(s.scores.gramian_window, w.samples);
+  add_share(w, window - ScoreParams{}.gramian_window, kGramianTermWork,
+            "Gramian window terms beyond " + number(ScoreParams{}.gramian_window));
+  if (s.filter != FilterKind::cbf) return;
+  const CbfSolverParams defaults_solver;
+  add_share(w, s.cbf.solver.grid - defaults_solver.grid, kFilterGridPointWork,
+            "filter grid points beyond " + number(defaults_solver.grid));
+  add_share(w, s.cbf.solver.max_evaluations - defaults_solver.max_evaluations, kFilterGridPointWork,
+            "filter polish evaluations beyond " + number(defaults_solver.max_evaluations));
+  for_each_barrier(s.cbf.barriers, [&]<class Part>(Part, BarrierKind kind, const typename Part::Params& p) {
+    if constexpr (requires { Part::work_per_sample(p); }) {
+      if (p.enabled) {
+        const double share = Part::work_per_sample(p);
+        w.per_sample += share;
+        w.optimiser += (w.optimiser.empty() ? "" : " + ") + std::string(to_string(kind)) + "'s own loop " + number(share);
+      }
+    }
+  });
 }
 
 }  // namespace
@@ -55,6 +89,7 @@ RunWork run_work(const Scenario& s) {
     w.per_sample += extra * kTurnRateGridPointWork;
     w.optimiser = number(extra) + " grid points beyond 41 x " + number(kTurnRateGridPointWork);
   }
+  add_inner_loops(s, w);
   return w;
 }
 
@@ -76,7 +111,7 @@ std::optional<std::string> work_limit_problem(const std::vector<Scenario>& scena
   char limit[32];
   std::snprintf(limit, sizeof limit, "%g", limits::kMaxSamplesPerCommand);
   return what + ", above the limit of " + limit +
-         " samples per command (hours of compute on 2 cores); use fewer seeds, runs or evaluations, or pass --force "
+         " samples per command (hours of compute on 2 cores); use fewer seeds, runs, evaluations or inner-loop steps, or pass --force "
          "to lift the limits";
 }
 

@@ -48,11 +48,12 @@ inline constexpr int kMaxTurnRateGrid = 100001;
 // active sample.
 inline constexpr int kMaxFilterGrid = 10000;
 
-// The empirical Gramian score is computed after the run: at every sample it sums the samples
-// of its window (scores.gramian_window), samples x min(window, samples) terms in all, about
-// 0.3 us each for the unicycle and 0.6 us for the glider (four measurements per term). The
-// default window of 10 costs 4 to 8 ms per 1251-sample run; 2e8 terms are one to two minutes,
-// as long as the longest run kMaxSamplesPerRun allows. A window longer than the run costs what
+// The empirical Gramian score sums, at every sample, the terms of its window
+// (scores.gramian_window), samples x min(window, samples) terms in all. Each term is computed
+// once as its sample is made and summed about 1 ns each (measured 2026-12-25: a window of 1000
+// adds 1.3 ms to a 1251-sample run of Table I's output_cbf), so 2e8 terms are a fraction of a
+// second; the limit stays as the bound on what one run may ask, and the command's work counts
+// the terms beyond the default window (run_work.hpp). A window longer than the run costs what
 // the whole run costs, so at the paper's run length every window is inside the limit.
 inline constexpr double kMaxGramianTermsPerRun = 2e8;
 

@@ -3,6 +3,7 @@
 // keys and builder (backup_set_barrier.cpp). It needs the vehicle's backup model.
 
 #include <array>
+#include <cmath>
 
 #include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/vehicles/backup_law.hpp"
@@ -41,6 +42,13 @@ struct BackupSetBarrierPart {
       "h_b' by central differences of rollouts";
   static constexpr RangeBound range_bound = RangeBound::lower;
   static constexpr VehicleCapability needs = VehicleCapability::backup_model;
+
+  // Its rollouts' cost per sample, in plain samples (scenario/run_work.hpp): horizon / step RK4
+  // steps, 5.1 us a step per sample measured on the glider's continuous condition (central
+  // differences of rollouts over its inputs: the costliest; the AUV's sampled condition took
+  // 2.0 us), over a 25 us plain sample. All of it counts: no other barrier rolls out.
+  static constexpr double kRolloutStepWork = 0.2;
+  static double work_per_sample(const Params& p) { return std::ceil(p.horizon / p.step) * kRolloutStepWork; }
 
   template <class Keys>
   static void declare(Keys& k, Params& p, const BarrierKeyOptions&) {
