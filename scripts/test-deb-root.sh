@@ -79,7 +79,8 @@ in_root sh -c "cd /tmp && apt-get install -y -q --no-install-recommends ./$name"
   { tail -n 30 "$work/install.log" >&2; echo "FAIL: apt-get install ./$name" >&2; exit 1; }
 installed="$(awk '$1 == "Setting" && $2 == "up" { sub(/:.*/, "", $3); print $3 }' "$work/install.log" | sort)"
 echo "  apt installed $(printf '%s\n' "$installed" | wc -l) packages:"
-printf '%s ' $installed | fold -s -w 96 | sed 's/^/    /'; echo
+echo "$installed" | tr '\n' ' ' | fold -s -w 96 | sed 's/^/    /'; echo
+# shellcheck disable=SC2016 # dpkg-query's own ${field} syntax, not the shell's
 in_root dpkg-query -W -f='  ${Package} ${Version}: ${Status}\n' obs-track
 # postinst byte-compiled the Python package (py3compile); the purge below must remove it.
 in_root test -d /usr/lib/python3/dist-packages/obs_track/__pycache__ ||
@@ -103,7 +104,8 @@ print(r)
 if [ $recommends = 1 ]; then
   recommended="$(dpkg-deb -f "$deb" Recommends | tr -d ',')"
   step "apt-get install $recommended (the Recommends)"
-  in_root apt-get install -y -q --no-install-recommends $recommended >"$work/recommends.log" 2>&1 ||
+  read -ra recommended_packages <<< "$recommended"  # one word per package
+  in_root apt-get install -y -q --no-install-recommends "${recommended_packages[@]}" >"$work/recommends.log" 2>&1 ||
     { tail -n 30 "$work/recommends.log" >&2; echo "FAIL: the Recommends do not install" >&2; exit 1; }
   step "the Python package's readers and figures"
   in_root sh -c 'cd /tmp && MPLBACKEND=Agg python3 -c "

@@ -58,12 +58,17 @@ add_test(NAME docs_teams_current
 add_test(NAME calibration_scenarios_current
          COMMAND ${OBS_TRACK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/calibration-scenarios.py --check)
 add_test(NAME docs_self_contained COMMAND ${OBS_TRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-docs.py)
-# Every script passes user text (paths, labels, values) on quoted or validated: shellcheck's
-# warnings over scripts/*.sh, none allowed (skipped when shellcheck is absent; setup.sh installs it).
+# Every script passes user text (paths, labels, values) on quoted or validated: shellcheck over
+# scripts/*.sh at every severity, notes included (an unquoted expansion, SC2086, is a note), none
+# allowed but where a directive says why (skipped when shellcheck is absent; setup.sh installs it).
 file(GLOB OBS_TRACK_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*.sh)
 add_test(NAME scripts_shellcheck
-         COMMAND sh -c "command -v shellcheck >/dev/null || { echo 'skipped: needs shellcheck'; exit 77; }; shellcheck -S warning \"$@\"" sh ${OBS_TRACK_SCRIPTS})
+         COMMAND sh -c "command -v shellcheck >/dev/null || { echo 'skipped: needs shellcheck'; exit 77; }; shellcheck -S info \"$@\"" sh ${OBS_TRACK_SCRIPTS})
 set_tests_properties(scripts_shellcheck PROPERTIES SKIP_RETURN_CODE 77)
+# And the scripts run from a copy of the tree in a path with spaces and a quote, the executable in
+# a directory with a space (scripts/test-spaced-path.sh lists which and why).
+add_test(NAME scripts_from_a_spaced_path
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-spaced-path.sh ${PROJECT_BINARY_DIR} ${OBS_TRACK_DEBIAN_PYTHON3})
 # A results page states no number its data does not give: the typed numbers of every template,
 # renderer and hand-written record page (scripts/check-page-numbers.py), and the check itself
 # on constructed sources with known answers.
