@@ -12,3 +12,9 @@ target_link_libraries(sweep_file_fuzzer PRIVATE obs_track_lib)
 target_compile_definitions(sweep_file_fuzzer PRIVATE OBS_TRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(sweep_file_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(sweep_file_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The data files beside the scenarios: a track, the paper's values, a sweep directory's own files.
+add_executable(data_file_fuzzer data_file_fuzzer.cpp)
+target_link_libraries(data_file_fuzzer PRIVATE obs_track_lib)
+target_compile_options(data_file_fuzzer PRIVATE -fsanitize=fuzzer)
+target_link_options(data_file_fuzzer PRIVATE -fsanitize=fuzzer)

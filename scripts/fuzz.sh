@@ -1,22 +1,24 @@
 #!/usr/bin/env bash
-# Fuzzes the scenario loader and validator, and the sweep-file reader and planner, for SECONDS
-# each (default 60) with libFuzzer, ASan and UBSan: builds build-fuzz/ (or
-# $OBS_TRACK_FUZZ_BUILD_DIR) with clang, seeds each corpus with the bundled files and past
-# findings, and fails if either fuzzer finds anything. FUZZERS (default "scenario sweep")
-# picks which run; FUZZ_TIMEOUT (default 10 s) is the time one input may take before it counts
-# as a hang (raise it on a loaded machine). Findings are written to build-fuzz/artifacts/; each one becomes a regression
-# test when copied to tests/fuzz_regressions/ (scenario) or tests/fuzz_regressions_sweep/
-# (sweep): test_fuzz_regressions.cpp replays every file there.
+# Fuzzes every reader for SECONDS each (default 60) with libFuzzer, ASan and UBSan: the scenario
+# loader and validator, the sweep-file reader and planner, and the data files beside them (a
+# recorded track, the paper's values, a sweep directory's plan.csv and result.csv). Builds
+# build-fuzz/ (or $OBS_TRACK_FUZZ_BUILD_DIR) with clang, seeds each corpus with the bundled files
+# and past findings, and fails if any fuzzer finds anything. FUZZERS (default "scenario sweep
+# track paper sweep_dir") picks which run; FUZZ_TIMEOUT (default 10 s) is the time one input may
+# take before it counts as a hang (raise it on a loaded machine). Findings are written to
+# build-fuzz/artifacts/; each one becomes a regression test when copied to tests/fuzz_regressions/
+# (scenario), tests/fuzz_regressions_sweep/ (sweep) or tests/fuzz_regressions_data/READER/ (the
+# data files): test_fuzz_regressions.cpp replays every file there.
 # Usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${OBS_TRACK_FUZZ_BUILD_DIR:-$root/build-fuzz}"
-fuzzers="${FUZZERS:-scenario sweep}"
+fuzzers="${FUZZERS:-scenario sweep track paper sweep_dir}"
 command -v clang++ >/dev/null || { echo "fuzz: needs clang (scripts/setup.sh --with fuzz)" >&2; exit 1; }
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DOBS_TRACK_BUILD_TESTS=OFF -DOBS_TRACK_BUILD_FUZZERS=ON -DOBS_TRACK_BUILD_PYTHON=OFF >/dev/null
-cmake --build "$build" --target scenario_loader_fuzzer sweep_file_fuzzer -j "$(nproc)"
+cmake --build "$build" --target scenario_loader_fuzzer sweep_file_fuzzer data_file_fuzzer -j "$(nproc)"
 
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
@@ -50,7 +52,22 @@ for fuzzer in $fuzzers; do
         -max_len=8192 -dict="$build/sweep-all.dict" -artifact_prefix="$build/artifacts/sweep-" \
         -print_final_stats=1 "$build/corpus-sweep"
       ;;
-    *) echo "$0: unknown fuzzer '$fuzzer' (expected scenario or sweep)" >&2; exit 2 ;;
+    track | paper | sweep_dir)
+      corpus="$build/corpus-$fuzzer"
+      case "$fuzzer" in
+        track) seed_corpus "$corpus" "$root/scenarios/examples/tracks" "$root/tests/fuzz_regressions_data/track" ;;
+        paper)
+          mkdir -p "$corpus"
+          while IFS= read -r -d '' seed; do cp -f "$seed" "$corpus/seed_$(basename "$(dirname "$seed")").csv"; done \
+            < <(find "$root/scenarios" -name paper.csv -print0)
+          seed_corpus "$corpus" "$root/tests/fuzz_regressions_data/paper" ;;
+        sweep_dir) seed_corpus "$corpus" "$root/tests/fuzz_regressions_data/sweep_dir" ;;
+      esac
+      OBS_TRACK_FUZZ_READER="$fuzzer" "$build/fuzz/data_file_fuzzer" -max_total_time="$seconds" \
+        -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -max_len=16384 -artifact_prefix="$build/artifacts/$fuzzer-" \
+        -print_final_stats=1 "$corpus"
+      ;;
+    *) echo "$0: unknown fuzzer '$fuzzer' (expected scenario, sweep, track, paper or sweep_dir)" >&2; exit 2 ;;
   esac
 done
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "data_file_properties.hpp"
 #include "scenario_properties.hpp"
 #include "sweep_properties.hpp"
 #include "test_support.hpp"
@@ -75,4 +76,34 @@ TEST_CASE("every past sweep-fuzzer finding and every bundled sweep file satisfy 
     const auto problem = obs_track::fuzz::check_sweep_properties(bytes_of(f));
     CHECK(problem.value_or("") == "");
   }
+}
+
+TEST_CASE("every past data-file finding and every bundled data file satisfy the data readers' properties", "[fuzz]") {
+  using obs_track::fuzz::DataReader;
+  // Per reader: the fuzzer's seeds (the bundled files where there are any) and its findings.
+  const std::pair<DataReader, std::vector<fs::path>> readers[] = {
+      {DataReader::track, files_under("scenarios/examples/tracks")},
+      {DataReader::paper, {}},
+      {DataReader::sweep_dir, {}},
+  };
+  std::size_t checked = 0;
+  for (auto [reader, inputs] : readers) {
+    const char* name = reader == DataReader::track ? "track" : reader == DataReader::paper ? "paper" : "sweep_dir";
+    for (const fs::path& f : files_under(std::string("tests/fuzz_regressions_data/") + name)) inputs.push_back(f);
+    if (reader == DataReader::paper)
+      for (const fs::path& f : files_under("scenarios"))
+        if (f.filename() == "paper.csv") inputs.push_back(f);
+    CHECK_FALSE(inputs.empty());
+    for (const fs::path& f : inputs) {
+      INFO(name << ": " << f.string());
+      const auto problem = obs_track::fuzz::check_data_file_properties(reader, bytes_of(f));
+      CHECK(problem.value_or("") == "");
+      ++checked;
+    }
+  }
+  // A broken file of each kind reads as a located refusal, not a pass by accident.
+  CHECK(obs_track::fuzz::check_track_properties("t,x,y\n0,0,0\n").value_or("") == "");
+  CHECK(obs_track::fuzz::check_paper_properties("scenario,est_err_max_m\nx,0.5abc\n").value_or("") == "");
+  CHECK(obs_track::fuzz::check_sweep_dir_properties("run,name\n1x,a\n").value_or("") == "");
+  CHECK(checked >= 5);
 }

@@ -1,4 +1,5 @@
 #include "obs_track/sweep/run_plan.hpp"
+#include "obs_track/math/text_excerpt.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -271,7 +272,8 @@ SweepPlan parse_plan_csv(const std::string& text) {
   const std::vector<std::string> header = split_csv_line(lines[0]);
   constexpr std::size_t kFixed = 5;  // run,name,group,seed,scenario_hash
   if (header.size() < kFixed || header[0] != "run" || header[4] != "scenario_hash")
-    throw std::runtime_error("plan.csv: unexpected header '" + std::string(lines[0]) + "'");
+    throw std::runtime_error("plan.csv:1: expected the header 'run,name,group,seed,scenario_hash,...', got " +
+                             quoted_excerpt(lines[0]));
   SweepPlan plan;
   plan.has_replicates = header.back() == "replicate";
   plan.keys.assign(header.begin() + kFixed, header.end() - (plan.has_replicates ? 1 : 0));

@@ -160,7 +160,13 @@ void store_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run
 CollectCounts collect_tables(const fs::path& dir) {
   const std::optional<std::string> plan_text = read_file(dir / "plan.csv", kMaxPlanBytes);
   if (!plan_text) throw std::runtime_error(dir.string() + ": no plan.csv (not a sweep output directory)");
-  const SweepPlan plan = parse_plan_csv(*plan_text);
+  SweepPlan plan;
+  try {
+    plan = parse_plan_csv(*plan_text);
+  } catch (const std::runtime_error& e) {
+    // Located at the directory's file ("DIR/plan.csv:3: ..."), as every other reader's refusal.
+    throw std::runtime_error(dir.string() + "/" + e.what());
+  }
   const std::string header = runs_csv_header(plan);
   std::string runs = header;
   std::vector<RunRow> rows;

@@ -1,4 +1,5 @@
 #include "obs_track/sweep/runs_table.hpp"
+#include "obs_track/math/text_excerpt.hpp"
 
 #include <limits>
 #include <stdexcept>
@@ -100,7 +101,7 @@ RunRow parse_runs_row(const SweepPlan& plan, std::string_view line) {
     // A barrier the run does not have leaves its columns empty or NaN (sim/metrics.hpp).
     const bool absent = text.empty() || text == "nan" || text == "-nan";
     if (absent) {
-      if (!column_may_be_nan(column)) throw std::runtime_error(name + ": expected a finite number, got '" + text + "'");
+      if (!column_may_be_nan(column)) throw std::runtime_error(name + ": expected a finite number, got " + quoted_excerpt(text));
       row.metrics.push_back(std::numeric_limits<double>::quiet_NaN());
       continue;
     }

@@ -1,4 +1,5 @@
 #include "obs_track/targets/recorded_track.hpp"
+#include "obs_track/math/text_excerpt.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -71,11 +72,11 @@ std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, 
   const bool with_z = header.size() == 4;
   const std::vector<std::string> expected{"t", "x", "y", "z"};
   if (header.size() < 3 || header.size() > 4) {
-    return TrackProblem{number, "expected the header 't,x,y' or 't,x,y,z', got '" + line + "'"};
+    return TrackProblem{number, "expected the header 't,x,y' or 't,x,y,z', got " + quoted_excerpt(line)};
   }
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] != expected[i]) {
-      return TrackProblem{number, "unknown column '" + header[i] + "' (expected the header 't,x,y' or 't,x,y,z')"};
+      return TrackProblem{number, "unknown column " + quoted_excerpt(header[i]) + " (expected the header 't,x,y' or 't,x,y,z')"};
     }
   }
   const KeyRange* ranges[4] = {&kTime, &target_bounds::kPlace, &target_bounds::kPlace, &target_bounds::kDepth};
@@ -91,7 +92,7 @@ std::optional<TrackProblem> load_track(const std::string& path, TrackData& out, 
     double v[4] = {0, 0, 0, 0};
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::optional<double> value = parse_finite(cells[i]);
-      if (!value) return TrackProblem{number, header[i] + ": expected a finite number, got '" + cells[i] + "'"};
+      if (!value) return TrackProblem{number, header[i] + ": expected a finite number, got " + quoted_excerpt(cells[i])};
       if (!ranges[i]->contains(*value)) return TrackProblem{number, range_problem(header[i], *value, *ranges[i])};
       v[i] = *value;
     }
