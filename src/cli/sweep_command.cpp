@@ -161,7 +161,7 @@ int run(const SweepOptions& o) {
           if (fs::exists(dir, error) && !fs::is_directory(dir, error))
             throw std::runtime_error("cannot create directory '" + o.out_dir + "': it exists and is not a directory");
           sweep::DirectoryLock::check_free(dir, shard);
-          sweep::check_plan(dir, sweep::plan_csv(plan));
+          sweep::check_plan(dir, plan);
           if (shard && fs::is_directory(dir, error)) sweep::check_sharding(dir, *shard, false);
         }))
       return *refused;
@@ -182,7 +182,7 @@ int run(const SweepOptions& o) {
   std::optional<sweep::DirectoryLock> lock;
   if (const std::optional<int> refused = refusal_of([&] {
         lock.emplace(sweep::DirectoryLock::acquire(dir, shard));
-        sweep::prepare_plan(dir, sweep::plan_csv(plan));
+        sweep::prepare_plan(dir, plan);
         if (shard) sweep::check_sharding(dir, *shard, true);
         if (!shard) sweep::remove_temporaries(dir);  // only a whole sweep owns DIR's own files
       })) {
@@ -190,7 +190,8 @@ int run(const SweepOptions& o) {
     return *refused;
   }
 
-  std::vector<const sweep::PlannedRun*> todo;
+  // The runs still to do, by index (the runs themselves are made on demand: run_plan.hpp).
+  std::vector<std::size_t> todo;
   std::size_t mine = 0;
   try {
     for (const sweep::PlannedRun& r : plan.runs) {
@@ -201,7 +202,7 @@ int run(const SweepOptions& o) {
       // that does not read back) is said, and its run done again.
       if (const std::optional<std::string> problem = sweep::result_problem(dir, plan, r))
         std::cerr << "obs_track sweep: " << *problem << "; the run is done again\n";
-      todo.push_back(&r);
+      todo.push_back(r.index);
     }
   } catch (const std::exception& e) {  // a run's result.csv that cannot be read (not a regular file, too big)
     std::cerr << "obs_track sweep: " << e.what() << '\n';
@@ -213,7 +214,7 @@ int run(const SweepOptions& o) {
   std::string write_error;
   std::atomic<std::size_t> failed_now{0}, stored{0};
   parallel_for(todo.size(), o.jobs, [&](std::size_t i) {
-    const bool ok = execute(dir, plan, *todo[i], spec.base_path, error_mutex, write_error, stored);
+    const bool ok = execute(dir, plan, plan.runs[todo[i]], spec.base_path, error_mutex, write_error, stored);
     if (!ok) ++failed_now;
     progress.run_finished(ok);
   });

@@ -70,4 +70,46 @@ std::variant<std::string, InputFileProblem> read_input_file(const std::string& p
   return text;
 }
 
+InputFileReader::~InputFileReader() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::optional<InputFileProblem> InputFileReader::open(const std::string& path, std::size_t max_bytes) {
+  max_bytes_ = max_bytes;
+  done_ = 0;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return InputFileProblem{std::strerror(errno)};
+  Descriptor owned(fd);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return InputFileProblem{std::strerror(errno)};
+  if (S_ISDIR(st.st_mode)) return InputFileProblem{"it is a directory"};
+  if (!S_ISREG(st.st_mode)) return InputFileProblem{std::string("it is ") + kind_of(st.st_mode) + ", not a regular file"};
+  if (static_cast<unsigned long long>(st.st_size) > max_bytes)
+    return InputFileProblem{too_big(static_cast<std::size_t>(st.st_size), max_bytes)};
+  fd_ = ::dup(fd);  // `owned` closes its own on return
+  if (fd_ < 0) return InputFileProblem{std::strerror(errno)};
+  return std::nullopt;
+}
+
+std::size_t InputFileReader::read(char* out, std::size_t size, std::optional<InputFileProblem>& problem) {
+  std::size_t got = 0;
+  while (got < size) {
+    const ssize_t n = ::read(fd_, out + got, size - got);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+    if (n < 0) {
+      problem = InputFileProblem{std::strerror(errno)};
+      return 0;
+    }
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+    // A file that grows while it is read is still cut at the cap.
+    if (done_ + got > max_bytes_) {
+      problem = InputFileProblem{too_big(done_ + got, max_bytes_)};
+      return 0;
+    }
+  }
+  done_ += got;
+  return got;
+}
+
 }  // namespace obs_track::io

@@ -6,6 +6,7 @@
 // multi-gigabyte file would be read into memory only to be refused later.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -27,5 +28,25 @@ struct InputFileProblem {
 // with no writer is refused at once instead of hanging the command.
 std::variant<std::string, InputFileProblem> read_input_file(const std::string& path,
                                                             std::size_t max_bytes = kMaxInputFileBytes);
+
+// The same file read in pieces, for one too large to hold (a sweep's plan.csv of ten million
+// runs): opened and checked as read_input_file does, then read on demand, and refused (a problem
+// from read()) past `max_bytes`.
+class InputFileReader {
+ public:
+  InputFileReader() = default;
+  ~InputFileReader();
+  InputFileReader(const InputFileReader&) = delete;
+  InputFileReader& operator=(const InputFileReader&) = delete;
+  // nullopt when the file is open for reading; else why it cannot be read.
+  std::optional<InputFileProblem> open(const std::string& path, std::size_t max_bytes);
+  // Up to `size` bytes into `out` (fewer only at the end); 0 at the end. A problem (a read
+  // error, the cap passed) is returned through `problem` with 0.
+  std::size_t read(char* out, std::size_t size, std::optional<InputFileProblem>& problem);
+
+ private:
+  int fd_ = -1;
+  std::size_t max_bytes_ = 0, done_ = 0;
+};
 
 }  // namespace obs_track::io

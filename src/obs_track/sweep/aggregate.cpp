@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
+
+#include "obs_track/report/column_stats.hpp"
 
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/sim/metrics.hpp"
@@ -24,65 +27,86 @@ double student_t_975(std::size_t dof) {
          (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v);
 }
 
-MetricSummary summarize(const std::vector<double>& values) {
+namespace {
+
+// A grid point's statistics from its ok runs' metrics (two passes), as summarize() gives them.
+MetricSummary summary_of(const ColumnStats& st) {
   MetricSummary s;
-  s.count = values.size();
-  if (values.empty()) return s;
-  double sum = 0.0;
-  for (double x : values) sum += x;
-  s.mean = sum / static_cast<double>(s.count);
-  double squares = 0.0;
-  for (double x : values) squares += (x - s.mean) * (x - s.mean);
+  s.count = static_cast<std::size_t>(st.count);
+  if (s.count == 0) return s;
+  s.mean = st.mean;
   if (s.count > 1) {
-    s.std = std::sqrt(squares / static_cast<double>(s.count - 1));
+    s.std = st.std;
     const double half = student_t_975(s.count - 1) * s.std / std::sqrt(static_cast<double>(s.count));
     s.ci95_lo = s.mean - half;
     s.ci95_hi = s.mean + half;
   }
-  s.min = *std::min_element(values.begin(), values.end());
-  s.max = *std::max_element(values.begin(), values.end());
+  s.min = st.min;
+  s.max = st.max;
   return s;
 }
 
-std::string aggregate_csv(const SweepPlan& plan, const std::vector<RunRow>& rows) {
-  const std::vector<MetricColumn>& columns = metric_columns();
+}  // namespace
+
+MetricSummary summarize(const std::vector<double>& values) { return summary_of(column_stats(values)); }
+
+AggregateCsvWriter::AggregateCsvWriter(const std::filesystem::path& spill_dir) : spill_dir_(spill_dir) {}
+
+std::string AggregateCsvWriter::header(const SweepPlan& plan) const {
   std::string out = "group";
   for (const std::string& k : plan.keys) append_field(out, io::csv_field(k));
   out += ",runs,ok,failed";
-  for (const MetricColumn& c : columns)
+  for (const MetricColumn& c : metric_columns())
     for (const char* stat : {"mean", "std", "ci95_lo", "ci95_hi", "min", "max"}) {
       append_field(out, c.name);
       out += '_';
       out += stat;
     }
-  out += "\n";
+  return out + "\n";
+}
 
-  // Runs of one group are contiguous in the plan, but collect them by index to rely on nothing.
-  std::vector<std::vector<std::size_t>> members(plan.group_values.size());
-  for (const PlannedRun& r : plan.runs) members[r.group].push_back(r.index);
-  for (std::size_t g = 0; g < members.size(); ++g) {
-    std::size_t ok = 0;
-    std::vector<std::vector<double>> values(columns.size());
-    for (std::size_t i : members[g]) {
-      if (rows[i].status != "ok") continue;
-      ++ok;
-      for (std::size_t c = 0; c < columns.size(); ++c) values[c].push_back(rows[i].metrics[c]);
+void AggregateCsvWriter::add(const RunRow& row) {
+  ++runs_;
+  if (row.status != "ok") return;
+  ++ok_;
+  if (!values_) values_.emplace(spill_dir_);
+  values_->write(std::string_view(reinterpret_cast<const char*>(row.metrics.data()), row.metrics.size() * sizeof(double)));
+}
+
+std::string AggregateCsvWriter::end_group(const SweepPlan& plan, std::size_t group) {
+  const std::size_t columns = metric_columns().size();
+  ColumnStatsTwoPass stats(columns);
+  const std::size_t record = columns * sizeof(double);
+  std::vector<double> row(columns);
+  auto each = [&](auto&& visit) {
+    if (!values_) return;
+    values_->read_all(
+        [&](std::string_view piece) {
+          for (std::size_t at = 0; at + record <= piece.size(); at += record) {
+            std::memcpy(row.data(), piece.data() + at, record);
+            visit(row.data());
+          }
+        },
+        record * 4096);
+  };
+  each([&](const double* r) { stats.first(r); });
+  stats.end_first();
+  each([&](const double* r) { stats.second(r); });
+  std::string out = std::to_string(group);
+  for (const std::string& v : plan.group_values[group]) append_field(out, io::csv_field(v));
+  for (std::size_t count : {runs_, ok_, runs_ - ok_}) append_field(out, std::to_string(count));
+  for (std::size_t c = 0; c < columns; ++c) {
+    const MetricSummary s = summary_of(stats.stats(c));
+    const bool spread = s.count > 1;
+    for (auto [value, shown] : {std::pair{s.mean, s.count > 0}, {s.std, spread}, {s.ci95_lo, spread},
+                                {s.ci95_hi, spread}, {s.min, s.count > 0}, {s.max, s.count > 0}}) {
+      out += ',';
+      if (shown) io::append_number(out, value);
     }
-    out += std::to_string(g);
-    for (const std::string& v : plan.group_values[g]) append_field(out, io::csv_field(v));
-    for (std::size_t count : {members[g].size(), ok, members[g].size() - ok}) append_field(out, std::to_string(count));
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      const MetricSummary s = summarize(values[c]);
-      const bool spread = s.count > 1;
-      for (auto [value, shown] : {std::pair{s.mean, s.count > 0}, {s.std, spread}, {s.ci95_lo, spread},
-                                  {s.ci95_hi, spread}, {s.min, s.count > 0}, {s.max, s.count > 0}}) {
-        out += ',';
-        if (shown) io::append_number(out, value);
-      }
-    }
-    out += "\n";
   }
-  return out;
+  values_.reset();
+  runs_ = ok_ = 0;
+  return out + "\n";
 }
 
 }  // namespace obs_track::sweep

@@ -6,9 +6,12 @@
 //   <metric>_ci95_hi,<metric>_min,<metric>_max,...
 // A statistic that needs more runs than there are (std and interval need two) is empty.
 
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "obs_track/io/spill_file.hpp"
 #include "obs_track/sweep/run_plan.hpp"
 #include "obs_track/sweep/runs_table.hpp"
 
@@ -24,7 +27,23 @@ struct MetricSummary {
 };
 MetricSummary summarize(const std::vector<double>& values);
 
-// rows[i] is run i's row (status missing for a run without a result).
-std::string aggregate_csv(const SweepPlan& plan, const std::vector<RunRow>& rows);
+// aggregate.csv a grid point at a time, for a sweep too large to hold: header() once, then for each
+// grid point in order, add() for each of its runs and end_group() after its last. The ok runs'
+// metrics wait in a nameless file (io/spill_file.hpp) in `spill_dir` for the two passes of their
+// statistics, so memory does not grow with the runs of a grid point; the statistics are, bit for
+// bit, summarize()'s.
+class AggregateCsvWriter {
+ public:
+  explicit AggregateCsvWriter(const std::filesystem::path& spill_dir);
+  std::string header(const SweepPlan& plan) const;
+  void add(const RunRow& row);
+  // The grid point's row of aggregate.csv.
+  std::string end_group(const SweepPlan& plan, std::size_t group);
+
+ private:
+  std::filesystem::path spill_dir_;
+  std::optional<io::SpillFile> values_;
+  std::size_t runs_ = 0, ok_ = 0;
+};
 
 }  // namespace obs_track::sweep

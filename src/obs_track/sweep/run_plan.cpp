@@ -203,28 +203,43 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
     if (const std::optional<std::string> problem = work_limit_problem(plan.groups, static_cast<double>(replicates)))
       throw io::ScenarioError({spec.path + ": " + *problem});
 
-  const std::vector<std::string> short_keys = short_names(plan.keys);
-  const std::size_t total = points * replicates;
-  for (std::size_t g = 0; g < points; ++g) {
-    for (std::size_t r = 0; r < replicates; ++r) {
-      PlannedRun run;
-      run.index = plan.runs.size();
-      run.group = g;
-      if (spec.seeds) run.replicate = (*spec.seeds)[r];
-      run.seed = derive_run_seed(spec.seed_mode, plan.groups[g].noise.seed, run.replicate, plan.keys,
-                                 plan.group_values[g]);
-      run.name = run_name(run.index, total, short_keys, plan.group_values[g], run.replicate);
-      Scenario s = plan.groups[g];
-      s.noise.seed = run.seed;
-      s.source_path.clear();  // the hash must not depend on where the sweep was started
-      // The hash covers what changes a run's outputs: its resolved scenario (which names a
-      // recorded track's file by its SHA-256), and the sweep's `timeseries: false` (a run stored
-      // without its timeseries is not the same result as one with it; the default adds nothing).
-      run.scenario_hash = fnv1a(io::scenario_to_yaml(s) + (spec.timeseries ? "" : "\n# timeseries: false\n"));
-      plan.runs.push_back(std::move(run));
-    }
+  // The runs are made on demand from the grid (PlannedRuns); what a run cannot be made from
+  // cheaply, its scenario's hash, is computed here once, a run at a time.
+  auto grid = std::make_shared<PlannedRuns::Grid>();
+  grid->keys = plan.keys;
+  grid->short_keys = short_names(plan.keys);
+  grid->group_values = plan.group_values;
+  for (const Scenario& g : plan.groups) grid->group_seeds.push_back(g.noise.seed);
+  grid->replicates = spec.seeds;
+  grid->seed_mode = spec.seed_mode;
+  const PlannedRuns unhashed(grid);
+  grid->hashes.reserve(unhashed.size());
+  for (std::size_t i = 0; i < unhashed.size(); ++i) {
+    const PlannedRun run = unhashed[i];
+    Scenario s = plan.groups[run.group];
+    s.noise.seed = run.seed;
+    s.source_path.clear();  // the hash must not depend on where the sweep was started
+    // The hash covers what changes a run's outputs: its resolved scenario (which names a
+    // recorded track's file by its SHA-256), and the sweep's `timeseries: false` (a run stored
+    // without its timeseries is not the same result as one with it; the default adds nothing).
+    grid->hashes.push_back(fnv1a(io::scenario_to_yaml(s) + (spec.timeseries ? "" : "\n# timeseries: false\n")));
   }
+  plan.runs = PlannedRuns(std::move(grid));
   return plan;
+}
+
+PlannedRun PlannedRuns::operator[](std::size_t index) const {
+  if (!grid_) return stored_[index];
+  const Grid& g = *grid_;
+  const std::size_t per = g.per_group();
+  PlannedRun run;
+  run.index = index;
+  run.group = index / per;
+  if (g.replicates) run.replicate = (*g.replicates)[index % per];
+  run.seed = derive_run_seed(g.seed_mode, g.group_seeds[run.group], run.replicate, g.keys, g.group_values[run.group]);
+  run.name = run_name(index, size(), g.short_keys, g.group_values[run.group], run.replicate);
+  run.scenario_hash = index < g.hashes.size() ? g.hashes[index] : 0;
+  return run;
 }
 
 Scenario run_scenario(const SweepPlan& plan, const PlannedRun& run) {
@@ -233,7 +248,7 @@ Scenario run_scenario(const SweepPlan& plan, const PlannedRun& run) {
   return s;
 }
 
-std::string plan_csv(const SweepPlan& plan) {
+void write_plan_csv(const SweepPlan& plan, const std::function<void(std::string_view)>& piece) {
   std::string out = "run,name,group,seed,scenario_hash";
   for (const std::string& k : plan.keys) append_field(out, io::csv_field(k));
   if (plan.has_replicates) out += ",replicate";
@@ -246,10 +261,19 @@ std::string plan_csv(const SweepPlan& plan) {
     for (const std::string& v : plan.group_values[r.group]) append_field(out, io::csv_field(v));
     if (r.replicate) append_field(out, std::to_string(*r.replicate));
     out += "\n";
+    if (out.size() >= (std::size_t{1} << 20)) {
+      piece(out);
+      out.clear();
+    }
   }
-  return out;
+  piece(out);
 }
 
+std::string plan_csv(const SweepPlan& plan) {
+  std::string whole;
+  write_plan_csv(plan, [&](std::string_view part) { whole.append(part); });
+  return whole;
+}
 
 namespace {
 
@@ -266,42 +290,54 @@ std::uint64_t plan_number(const std::string& text, const char* field, int base =
 
 }  // namespace
 
-SweepPlan parse_plan_csv(const std::string& text) {
-  const std::vector<std::string_view> lines = text_lines(text);
-  if (lines.empty()) throw std::runtime_error("plan.csv is empty");
-  const std::vector<std::string> header = split_csv_line(lines[0]);
+void PlanCsvReader::header(std::string_view line, SweepPlan& plan) {
+  const std::vector<std::string> header = split_csv_line(line);
   constexpr std::size_t kFixed = 5;  // run,name,group,seed,scenario_hash
   if (header.size() < kFixed || header[0] != "run" || header[4] != "scenario_hash")
     throw std::runtime_error("plan.csv:1: expected the header 'run,name,group,seed,scenario_hash,...', got " +
-                             quoted_excerpt(lines[0]));
-  SweepPlan plan;
+                             quoted_excerpt(line));
   plan.has_replicates = header.back() == "replicate";
   plan.keys.assign(header.begin() + kFixed, header.end() - (plan.has_replicates ? 1 : 0));
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string> f = split_csv_line(lines[i]);
-    if (f.size() != header.size()) throw std::runtime_error("plan.csv:" + std::to_string(i + 1) + ": wrong field count");
-    try {
-      PlannedRun run;
-      run.index = plan_number(f[0], "run");
-      run.name = f[1];
-      // The name is a directory under DIR: one path component, as the planner makes it.
-      if (run.name.empty() || run.name == "." || run.name == ".." || run.name.size() > 255 ||
-          run.name.find('/') != std::string::npos || run.name.find('\0') != std::string::npos)
-        throw std::runtime_error("name: expected a run directory's name (one path component), got '" +
-                                 run.name.substr(0, 40) + "'");
-      run.group = plan_number(f[2], "group");
-      run.seed = plan_number(f[3], "seed");
-      run.scenario_hash = plan_number(f[4], "scenario_hash", 16);
-      if (plan.has_replicates) run.replicate = plan_number(f.back(), "replicate");
-      if (run.index != plan.runs.size() || run.group > plan.group_values.size())
-        throw std::runtime_error("runs out of order");
-      if (run.group == plan.group_values.size())
-        plan.group_values.emplace_back(f.begin() + kFixed, f.begin() + kFixed + static_cast<long>(plan.keys.size()));
-      plan.runs.push_back(std::move(run));
-    } catch (const std::exception& e) {
-      throw std::runtime_error("plan.csv:" + std::to_string(i + 1) + ": " + e.what());
-    }
+  fields_ = header.size();
+}
+
+PlannedRun PlanCsvReader::run(std::string_view line, std::size_t line_number, SweepPlan& plan) {
+  constexpr std::size_t kFixed = 5;
+  const std::vector<std::string> f = split_csv_line(line);
+  if (f.size() != fields_) throw std::runtime_error("plan.csv:" + std::to_string(line_number) + ": wrong field count");
+  try {
+    PlannedRun run;
+    run.index = plan_number(f[0], "run");
+    run.name = f[1];
+    // The name is a directory under DIR: one path component, as the planner makes it.
+    if (run.name.empty() || run.name == "." || run.name == ".." || run.name.size() > 255 ||
+        run.name.find('/') != std::string::npos || run.name.find('\0') != std::string::npos)
+      throw std::runtime_error("name: expected a run directory's name (one path component), got " +
+                               quoted_excerpt(run.name));
+    run.group = plan_number(f[2], "group");
+    run.seed = plan_number(f[3], "seed");
+    run.scenario_hash = plan_number(f[4], "scenario_hash", 16);
+    if (plan.has_replicates) run.replicate = plan_number(f.back(), "replicate");
+    // In index order, each grid point's runs together (as the planner writes them), so that a
+    // reader going line by line has each grid point whole when the next begins.
+    const std::size_t groups = plan.group_values.size();
+    if (run.index != next_index_ || run.group + 1 < groups || run.group > groups) throw std::runtime_error("runs out of order");
+    if (run.group == groups)
+      plan.group_values.emplace_back(f.begin() + kFixed, f.begin() + kFixed + static_cast<long>(plan.keys.size()));
+    ++next_index_;
+    return run;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("plan.csv:" + std::to_string(line_number) + ": " + e.what());
   }
+}
+
+SweepPlan parse_plan_csv(const std::string& text) {
+  const std::vector<std::string_view> lines = text_lines(text);
+  if (lines.empty()) throw std::runtime_error("plan.csv is empty");
+  SweepPlan plan;
+  PlanCsvReader reader;
+  reader.header(lines[0], plan);
+  for (std::size_t i = 1; i < lines.size(); ++i) plan.runs.push_back(reader.run(lines[i], i + 1, plan));
   return plan;
 }
 

@@ -4,9 +4,13 @@
 // and a noise seed derived from the base scenario's seed and its values alone. Nothing here
 // depends on how many threads or shards will run it, so neither can change a result.
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "obs_track/scenario/scenario.hpp"
@@ -24,11 +28,62 @@ struct PlannedRun {
   std::uint64_t scenario_hash = 0;  // of its resolved scenario, so a resume notices any change
 };
 
+// The runs of a plan, indexed as a vector is (a run by value): a planned sweep's are made on
+// demand from its grid and its seeds, so that a plan holds a hash per run and nothing else per
+// run (memory that does not grow with the seeds beyond 8 bytes each); a plan read back from
+// plan.csv holds its runs as read.
+class PlannedRuns {
+ public:
+  // What a planned sweep's runs are made from.
+  struct Grid {
+    std::vector<std::string> keys, short_keys;
+    std::vector<std::vector<std::string>> group_values;
+    std::vector<std::uint64_t> group_seeds;                // each grid point's base noise seed
+    std::optional<std::vector<std::uint64_t>> replicates;  // the seeds axis, if the sweep has one
+    SeedMode seed_mode = SeedMode::common;
+    std::vector<std::uint64_t> hashes;                     // per run, once planned
+    std::size_t per_group() const { return replicates ? replicates->size() : 1; }
+  };
+
+  PlannedRuns() = default;
+  explicit PlannedRuns(std::shared_ptr<const Grid> grid) : grid_(std::move(grid)) {}
+
+  std::size_t size() const { return grid_ ? grid_->group_values.size() * grid_->per_group() : stored_.size(); }
+  bool empty() const { return size() == 0; }
+  PlannedRun operator[](std::size_t index) const;
+  PlannedRun front() const { return (*this)[0]; }
+  void push_back(PlannedRun run) { stored_.push_back(std::move(run)); }  // a plan read back
+
+  class iterator {
+   public:
+    using value_type = PlannedRun;
+    using difference_type = std::ptrdiff_t;
+    iterator(const PlannedRuns* runs, std::size_t index) : runs_(runs), index_(index) {}
+    PlannedRun operator*() const { return (*runs_)[index_]; }
+    iterator& operator++() {
+      ++index_;
+      return *this;
+    }
+    bool operator!=(const iterator& other) const { return index_ != other.index_; }
+    bool operator==(const iterator& other) const { return index_ == other.index_; }
+
+   private:
+    const PlannedRuns* runs_;
+    std::size_t index_;
+  };
+  iterator begin() const { return {this, 0}; }
+  iterator end() const { return {this, size()}; }
+
+ private:
+  std::shared_ptr<const Grid> grid_;
+  std::vector<PlannedRun> stored_;
+};
+
 struct SweepPlan {
   std::vector<std::string> keys;                       // varied scenario keys, axis order
   std::vector<std::vector<std::string>> group_values;  // per grid point, one text per key
   std::vector<Scenario> groups;                        // per grid point, resolved (base seed)
-  std::vector<PlannedRun> runs;                        // grid points in order, seeds fastest
+  PlannedRuns runs;                                    // grid points in order, seeds fastest
   bool has_replicates = false;
   bool timeseries = true;
 };
@@ -64,7 +119,10 @@ struct Shard {
 std::optional<Shard> parse_shard(const std::string& text);
 
 // plan.csv: one line per run (index, name, group, seed, scenario hash, the varied values).
-// Written once into the output directory; a rerun must find the same text.
+// Written once into the output directory; a rerun must find the same text. write_plan_csv
+// hands it to `piece` in pieces of about a megabyte (a plan of millions of runs is never held
+// whole); plan_csv gives it whole.
+void write_plan_csv(const SweepPlan& plan, const std::function<void(std::string_view)>& piece);
 std::string plan_csv(const SweepPlan& plan);
 
 // FNV-1a, 64 bits: a stable hash of text (std::hash may differ between builds).
@@ -73,5 +131,18 @@ std::uint64_t fnv1a(std::string_view text);
 // Reads plan.csv back (collect has only the output directory): keys, grid values and runs,
 // without the resolved scenarios. Throws std::runtime_error on a malformed file.
 SweepPlan parse_plan_csv(const std::string& text);
+
+// The same, a line at a time, for a plan too large to hold: header() with the first line fills
+// `plan`'s keys; run() with each later line (numbered from 1) gives its run, and the first run
+// of a grid point adds the point's values to plan.group_values. Runs must come in index order,
+// each grid point's together. Throws std::runtime_error "plan.csv:LINE: ..." on a malformed line.
+class PlanCsvReader {
+ public:
+  void header(std::string_view line, SweepPlan& plan);
+  PlannedRun run(std::string_view line, std::size_t line_number, SweepPlan& plan);
+
+ private:
+  std::size_t fields_ = 0, next_index_ = 0;
+};
 
 }  // namespace obs_track::sweep

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/spill_file.hpp"
 #include "obs_track/io/input_file.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
@@ -57,17 +58,48 @@ bool is_temporary(const fs::path& p) {
 
 fs::path run_directory(const fs::path& dir, const PlannedRun& run) { return dir / run.name; }
 
-bool check_plan(const fs::path& dir, const std::string& plan_text) {
-  const std::optional<std::string> existing = read_file(dir / "plan.csv", kMaxPlanBytes);
-  if (!existing) return false;
-  if (*existing == plan_text) return true;
+namespace {
+
+// Opens DIR's own file for reading in pieces, as read_file does whole: nullopt when it is not there.
+bool open_own_file(io::InputFileReader& reader, const fs::path& path, std::size_t max_bytes) {
+  std::error_code error;
+  if (!fs::exists(fs::symlink_status(path, error))) return false;
+  if (const std::optional<io::InputFileProblem> problem = reader.open(path.string(), max_bytes))
+    throw std::runtime_error(path.string() + ": cannot read file (" + problem->reason + ")");
+  return true;
+}
+
+}  // namespace
+
+bool check_plan(const fs::path& dir, const SweepPlan& plan) {
+  const fs::path path = dir / "plan.csv";
+  io::InputFileReader file;
+  if (!open_own_file(file, path, kMaxPlanBytes)) return false;
+  // The plan as it would be written, piece by piece, against the file's bytes: neither is held whole.
+  bool same = true;
+  std::string read;
+  std::optional<io::InputFileProblem> problem;
+  write_plan_csv(plan, [&](std::string_view piece) {
+    if (!same || problem) return;
+    read.resize(piece.size());
+    const std::size_t got = file.read(read.data(), piece.size(), problem);
+    same = !problem && got == piece.size() && std::string_view(read.data(), got) == piece;
+  });
+  if (problem) throw std::runtime_error(path.string() + ": cannot read file (" + problem->reason + ")");
+  char extra = 0;
+  if (same && file.read(&extra, 1, problem) != 0) same = false;  // the file goes on past the plan
+  if (problem) throw std::runtime_error(path.string() + ": cannot read file (" + problem->reason + ")");
+  if (same) return true;
   throw PlanMismatch(dir.string() + ": holds the runs of a different sweep (its plan.csv differs: other axes, "
                                     "values, seeds, scenario settings or the sweep's timeseries setting); use another output "
                                     "directory");
 }
 
-void prepare_plan(const fs::path& dir, const std::string& plan_text) {
-  if (!check_plan(dir, plan_text)) io::write_file_atomic(dir / "plan.csv", plan_text);
+void prepare_plan(const fs::path& dir, const SweepPlan& plan) {
+  if (check_plan(dir, plan)) return;
+  io::AtomicFileWriter file(dir / "plan.csv");
+  write_plan_csv(plan, [&](std::string_view piece) { file.write(piece); });
+  file.commit();
 }
 
 ResultCheck check_result(const std::string& text, const SweepPlan& plan, const PlannedRun& run) {
@@ -158,46 +190,88 @@ void store_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run
 }
 
 CollectCounts collect_tables(const fs::path& dir) {
-  const std::optional<std::string> plan_text = read_file(dir / "plan.csv", kMaxPlanBytes);
-  if (!plan_text) throw std::runtime_error(dir.string() + ": no plan.csv (not a sweep output directory)");
+  // plan.csv a line at a time, each run's result read as its line comes, runs.csv and
+  // aggregate.csv streamed into their temporaries and a grid point's statistics made when its
+  // last run is read (AggregateCsvWriter): memory does not grow with the number of runs.
+  const fs::path plan_path = dir / "plan.csv";
+  io::InputFileReader file;
+  if (!open_own_file(file, plan_path, kMaxPlanBytes))
+    throw std::runtime_error(dir.string() + ": no plan.csv (not a sweep output directory)");
   SweepPlan plan;
-  try {
-    plan = parse_plan_csv(*plan_text);
-  } catch (const std::runtime_error& e) {
-    // Located at the directory's file ("DIR/plan.csv:3: ..."), as every other reader's refusal.
-    throw std::runtime_error(dir.string() + "/" + e.what());
-  }
-  const std::string header = runs_csv_header(plan);
-  std::string runs = header;
-  std::vector<RunRow> rows;
+  PlanCsvReader reader;
+  io::AtomicFileWriter runs_file(dir / "runs.csv"), aggregate_file(dir / "aggregate.csv");
+  AggregateCsvWriter aggregate(dir);
+  std::string runs, aggregated;
   CollectCounts counts;
-  for (const PlannedRun& run : plan.runs) {
-    const fs::path path = run_directory(dir, run) / kResult;
-    const std::optional<std::string> text = read_file(path);
-    if (!text) {
-      runs += missing_row(plan, run);
-      rows.push_back({"missing", {}});
-      ++counts.missing;
-      continue;
+  std::size_t line_number = 0;
+  std::optional<std::size_t> group;  // the grid point being read
+  auto flush = [&](bool always) {
+    if (always || runs.size() >= (std::size_t{1} << 20)) runs_file.write(runs), runs.clear();
+    if (always || aggregated.size() >= (std::size_t{1} << 20)) aggregate_file.write(aggregated), aggregated.clear();
+  };
+  auto line = [&](std::string_view text) {
+    ++line_number;
+    try {
+      if (line_number == 1) {
+        reader.header(text, plan);
+        runs = runs_csv_header(plan);
+        aggregated = aggregate.header(plan);
+        return;
+      }
+      const PlannedRun run = reader.run(text, line_number, plan);
+      if (group && *group != run.group) aggregated += aggregate.end_group(plan, *group);
+      group = run.group;
+      const fs::path path = run_directory(dir, run) / kResult;
+      const std::optional<std::string> result = read_file(path);
+      std::optional<ResultCheck> check;
+      if (result) check = check_result(*result, plan, run);
+      if (!result || !check->row) {
+        // No result, or a stale one (another plan's) or one that does not read back: no result of
+        // this sweep, missing, to be run again.
+        runs += missing_row(plan, run);
+        aggregate.add({"missing", {}});
+        ++counts.missing;
+        if (result) {
+          ++counts.stale;
+          counts.refused.push_back(path.string() + ": " + check->problem);
+        }
+      } else {
+        const std::string_view row = *check->row;
+        const RunRow parsed = parse_runs_row(plan, row.substr(0, row.size() - 1));  // checked above
+        (parsed.status == "ok" ? counts.ok : counts.failed) += 1;
+        aggregate.add(parsed);
+        runs += row;
+      }
+      flush(false);
+    } catch (const io::WriteError&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      // A plan line's problem is located at the directory's file ("DIR/plan.csv:3: ..."), as every
+      // other reader's refusal; a result's names its own file already.
+      if (what.rfind("plan.csv", 0) == 0) throw std::runtime_error(dir.string() + "/" + what);
+      throw;
     }
-    const ResultCheck check = check_result(*text, plan, run);
-    if (!check.row) {
-      // A stale result (another plan's) or one that does not read back is no result of this
-      // sweep: missing, to be run again.
-      runs += missing_row(plan, run);
-      rows.push_back({"missing", {}});
-      ++counts.missing;
-      ++counts.stale;
-      counts.refused.push_back(path.string() + ": " + check.problem);
-      continue;
-    }
-    const std::string_view line = *check.row;
-    rows.push_back(parse_runs_row(plan, line.substr(0, line.size() - 1)));  // checked above
-    (rows.back().status == "ok" ? counts.ok : counts.failed) += 1;
-    runs += line;
+  };
+  // Lines from the file's pieces: a line may span two pieces.
+  std::string pending, block(std::size_t{1} << 20, '\0');
+  std::optional<io::InputFileProblem> problem;
+  for (;;) {
+    const std::size_t got = file.read(block.data(), block.size(), problem);
+    if (problem) throw std::runtime_error(plan_path.string() + ": cannot read file (" + problem->reason + ")");
+    if (got == 0) break;
+    pending.append(block.data(), got);
+    std::size_t start = 0;
+    for (std::size_t end; (end = pending.find('\n', start)) != std::string::npos; start = end + 1)
+      line(std::string_view(pending).substr(start, end - start));
+    pending.erase(0, start);
   }
-  io::write_file_atomic(dir / "runs.csv", runs);
-  io::write_file_atomic(dir / "aggregate.csv", aggregate_csv(plan, rows));
+  if (!pending.empty()) line(pending);
+  if (line_number == 0) throw std::runtime_error(plan_path.string() + " is empty");
+  if (group) aggregated += aggregate.end_group(plan, *group);
+  flush(true);
+  runs_file.commit();
+  aggregate_file.commit();
   return counts;
 }
 

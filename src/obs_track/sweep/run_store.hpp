@@ -33,12 +33,13 @@ class PlanMismatch : public std::runtime_error {
 
 std::filesystem::path run_directory(const std::filesystem::path& dir, const PlannedRun& run);
 
-// Writes DIR/plan.csv, or checks that the one there is `plan_text`. Throws PlanMismatch.
-void prepare_plan(const std::filesystem::path& dir, const std::string& plan_text);
+// Writes DIR/plan.csv (plan_csv's text, streamed), or checks that the one there is it. Throws
+// PlanMismatch.
+void prepare_plan(const std::filesystem::path& dir, const SweepPlan& plan);
 
-// prepare_plan's check alone (for --dry-run): true when DIR/plan.csv is `plan_text`, false when
-// there is none; throws PlanMismatch when it differs.
-bool check_plan(const std::filesystem::path& dir, const std::string& plan_text);
+// prepare_plan's check alone (for --dry-run): true when DIR/plan.csv is the plan's text, false
+// when there is none; throws PlanMismatch when it differs. Neither is held whole.
+bool check_plan(const std::filesystem::path& dir, const SweepPlan& plan);
 
 // Whether a result.csv's text is `run`'s: the plan's header, one row, and the run's scenario
 // hash as the last line. `row` is the row (with its newline) when it is; else `problem` says why.
