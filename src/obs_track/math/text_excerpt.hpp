@@ -11,10 +11,33 @@ namespace obs_track {
 
 inline constexpr std::size_t kQuotedExcerptChars = 40;
 
-// 'text', or 'first 40 characters...' (N characters) when it is longer.
+// The first `shown` characters of `text`, a control character (a CR, a newline, a NUL) shown as
+// its escape (\r, \n, \x00) so that a message stays one line, then "..." when it is longer.
+inline std::string text_excerpt(std::string_view text, std::size_t shown = kQuotedExcerptChars) {
+  std::string out;
+  for (const char c : text.substr(0, shown)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\r') out += "\\r";
+    else if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (byte < 0x20 || byte == 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return text.size() <= shown ? out : out + "...";
+}
+
+// 'text', or 'first 40 characters...' (N characters) when it is longer, escaped as text_excerpt.
 inline std::string quoted_excerpt(std::string_view text, std::size_t shown = kQuotedExcerptChars) {
-  if (text.size() <= shown) return "'" + std::string(text) + "'";
-  return "'" + std::string(text.substr(0, shown)) + "...' (" + std::to_string(text.size()) + " characters)";
+  std::string quoted(1, '\'');  // appended to, not "'" + ...: GCC 12 warns falsely (-Wrestrict) on that form
+  quoted += text_excerpt(text, shown);
+  quoted += '\'';
+  return text.size() <= shown ? quoted : quoted + " (" + std::to_string(text.size()) + " characters)";
 }
 
 }  // namespace obs_track

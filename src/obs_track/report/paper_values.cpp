@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "obs_track/io/input_file.hpp"
+#include "obs_track/math/text_excerpt.hpp"
 #include "obs_track/math/finite_number.hpp"
 
 namespace obs_track {
@@ -47,8 +48,8 @@ std::map<std::string, std::map<std::string, double>> read_paper_values(const std
       // The whole field a finite number ("1.5abc", "nan" and "inf" are not a paper's value).
       const std::optional<double> value = parse_finite(f[i]);
       if (!value)
-        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + header[i].substr(0, 60) +
-                                 ": expected a finite number, got '" + f[i].substr(0, 40) + "'");
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + text_excerpt(header[i], 60) +
+                                 ": expected a finite number, got " + quoted_excerpt(f[i]));
       values[f[0]][header[i]] = *value;
     }
   }

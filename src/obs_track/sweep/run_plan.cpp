@@ -284,7 +284,7 @@ std::uint64_t plan_number(const std::string& text, const char* field, int base =
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value, base);
   if (text.empty() || error != std::errc() || end != text.data() + text.size())
     throw std::runtime_error(std::string(field) + ": expected a whole number" + (base == 16 ? " in hexadecimal" : "") +
-                             ", got '" + text.substr(0, 40) + (text.size() > 40 ? "...'" : "'"));
+                             ", got " + quoted_excerpt(text));
   return value;
 }
 

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "obs_track/io/atomic_file.hpp"
+#include "obs_track/math/text_excerpt.hpp"
 #include "obs_track/io/spill_file.hpp"
 #include "obs_track/io/input_file.hpp"
 #include "obs_track/io/results_csv.hpp"
@@ -137,8 +138,8 @@ void check_sharding(const fs::path& dir, const Shard& shard, bool record) {
     return;
   }
   if (*text == mine) return;
-  const std::string recorded = text->substr(0, std::min<std::size_t>(text->find('\n'), 40));
-  throw PlanMismatch(dir.string() + ": its runs are split into shards as '" + recorded + "' (" + path.string() +
+  const std::string recorded = quoted_excerpt(text->substr(0, text->find('\n')));
+  throw PlanMismatch(dir.string() + ": its runs are split into shards as " + recorded + " (" + path.string() +
                      "); --shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
                      " would split them another way (runs done twice, or by two processes at once): use the same "
                      "number of shards, or another output directory");

@@ -90,7 +90,7 @@ RunRow parse_runs_row(const SweepPlan& plan, std::string_view line) {
                              std::to_string(f.size()));
   RunRow row{f[2], {}};
   if (row.status != "ok" && row.status != "failed")
-    throw std::runtime_error("status: expected ok or failed, got '" + f[2].substr(0, 40) + "'");
+    throw std::runtime_error("status: expected ok or failed, got " + quoted_excerpt(f[2]));
   if (row.status != "ok") return row;
   // A result file is read back as any input is: each metric a finite number (a run that gave a
   // non-finite one failed, exit 3, and wrote no 'ok' row), named by its column when it is not.
@@ -107,8 +107,7 @@ RunRow parse_runs_row(const SweepPlan& plan, std::string_view line) {
     }
     const std::optional<double> value = parse_finite(text);
     if (!value)
-      throw std::runtime_error(name + ": expected a finite number, got '" + text.substr(0, 40) +
-                               (text.size() > 40 ? "...'" : "'"));
+      throw std::runtime_error(name + ": expected a finite number, got " + quoted_excerpt(text));
     row.metrics.push_back(*value);
   }
   return row;
