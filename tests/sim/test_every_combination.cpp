@@ -18,18 +18,16 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/targets/target_kind.hpp"
+#include "sample_checks.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
 
 namespace {
 
-struct Tally {
-  int refused = 0, failed = 0, finished = 0;
-};
 
 // One combination: load, run, check. `label` names it in a failure.
-void check_combination(const std::vector<std::string>& sets, const std::string& label, Tally& tally) {
+void check_combination(const std::vector<std::string>& sets, const std::string& label, test::Tally& tally) {
   INFO(label);
   Scenario sc;
   try {
@@ -42,29 +40,12 @@ void check_combination(const std::vector<std::string>& sets, const std::string& 
     return;
   }
   RunRecord record;
-  try {
-    record = run_closed_loop(sc);
-  } catch (const RunError& e) {
-    const std::string what = e.what();
-    INFO(what);
-    CHECK_FALSE(what.empty());
-    CHECK(what.find('\n') == std::string::npos);
-    ++tally.failed;
-    return;
-  }
-  ++tally.finished;
+  if (!test::finished_run(tally, [&] { record = run_closed_loop(sc); })) return;
   const RunMetrics m = compute_metrics(record);
   CHECK_NOTHROW(check_finite(m, record.labels.barrier_names));
-  int nonfinite = 0, inactive_unmet = 0;
-  for (const SampleRecord& s : record.samples) {
-    if (s.filter_status == FilterStatus::off) continue;
-    for (const BarrierReport& b : s.barriers) {
-      if (!std::isfinite(b.value) || !std::isfinite(b.residual)) ++nonfinite;
-      if (s.filter_status == FilterStatus::inactive && !b.met) ++inactive_unmet;
-    }
-  }
-  CHECK(nonfinite == 0);
-  CHECK(inactive_unmet == 0);
+  const test::SampleFaults faults = test::sample_faults(record.samples);
+  CHECK(faults.nonfinite == 0);
+  CHECK(faults.inactive_unmet == 0);
 }
 
 std::vector<std::string> base_sets(VehicleKind vehicle, FeedbackKind feedback) {
@@ -82,7 +63,7 @@ void enable(std::vector<std::string>& sets, BarrierKind b, bool soft) {
 
 TEST_CASE("every combination of vehicle, target path, barriers, softness and feedback: a refusal, a reason or finite results",
           "[combinations][barriers][closed_loop][contract]") {
-  Tally tally;
+  test::Tally tally;
   int combinations = 0;
   for (const VehicleKind vehicle : kVehicleKinds) {
     for (const TargetKind target : kTargetKinds) {
@@ -117,7 +98,7 @@ TEST_CASE("every combination of vehicle, target path, barriers, softness and fee
 
 TEST_CASE("every vehicle with every barrier from the singular starts, on the target or a hair from it",
           "[combinations][barriers][closed_loop][contract]") {
-  Tally tally;
+  test::Tally tally;
   for (const VehicleKind vehicle : kVehicleKinds) {
     for (const char* start : {"[0, 0]", "[1e-9, 0]", "[0, 1e-300]"}) {
       for (const FeedbackKind feedback : {FeedbackKind::state, FeedbackKind::output}) {

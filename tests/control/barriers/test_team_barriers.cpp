@@ -12,6 +12,7 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/team_record.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
+#include "sample_checks.hpp"
 #include "scenario_refusal.hpp"
 #include "test_support.hpp"
 
@@ -20,6 +21,18 @@ using namespace obs_track;
 namespace {
 
 Eigen::Vector2d at_angle(double a, double r = 30.0) { return {r * std::cos(a), r * std::sin(a)}; }
+
+// The speed unicycle of a target-localization scenario (the team barriers' usual tracker).
+std::unique_ptr<Vehicle> speed_unicycle() {
+  const Scenario sc = io::load_scenario_text("schema_version: 1\nvehicle:\n  type: speed_unicycle\nestimation:\n  unknown: target\n", "s.yaml");
+  std::unique_ptr<Vehicle> vehicle;
+  visit_vehicle(sc.vehicle, [&]<class Part>(Part) {
+    LoopParts parts;
+    Part::build(sc, TargetState{}, parts);
+    vehicle = std::move(parts.vehicle);
+  });
+  return vehicle;
+}
 
 }  // namespace
 
@@ -35,13 +48,7 @@ TEST_CASE("the team's information share: 1 evenly spread, 0 in line with the tar
 }
 
 TEST_CASE("the team barriers ahead: the look-ahead geometry, exactly", "[barriers][team]") {
-  const Scenario sc = io::load_scenario_text("schema_version: 1\nvehicle:\n  type: speed_unicycle\nestimation:\n  unknown: target\n", "s.yaml");
-  std::unique_ptr<Vehicle> vehicle;
-  visit_vehicle(sc.vehicle, [&]<class Part>(Part) {
-    LoopParts parts;
-    Part::build(sc, TargetState{}, parts);
-    vehicle = std::move(parts.vehicle);
-  });
+  const std::unique_ptr<Vehicle> vehicle = speed_unicycle();
   // The tracker at (10, 0) relative to a target at the origin moving (0, 0.3), heading north;
   // another at (30, 5) moving (-1, 0).
   TargetState target;
@@ -144,15 +151,12 @@ struct RowsSink final : TeamSink {
   }
 };
 
-struct Tally {
-  int refused = 0, failed = 0, finished = 0;
-};
 
 // A team scenario's three endings, as the one-tracker combination test has them
 // (tests/sim/test_every_combination.cpp): a located refusal, a one-line run error, or finite
 // results with every barrier's value and residual finite at every sample the filter ran and no
 // sample called "inactive" (u_nom kept) where a condition is not met.
-void check_team(const std::string& text, const std::string& label, Tally& tally) {
+void check_team(const std::string& text, const std::string& label, test::Tally& tally) {
   INFO(label);
   Scenario sc;
   try {
@@ -166,31 +170,15 @@ void check_team(const std::string& text, const std::string& label, Tally& tally)
   }
   RowsSink rows;
   TeamResult result;
-  try {
-    result = run_team(sc, rows);
-  } catch (const RunError& e) {
-    const std::string what = e.what();
-    INFO(what);
-    CHECK_FALSE(what.empty());
-    CHECK(what.find('\n') == std::string::npos);
-    ++tally.failed;
-    return;
-  }
-  ++tally.finished;
+  if (!test::finished_run(tally, [&] { result = run_team(sc, rows); })) return;
   for (std::size_t i = 0; i < result.trackers.size(); ++i)
     CHECK_NOTHROW(check_finite(result.trackers[i].metrics, result.labels.trackers[i].barrier_names));
   CHECK(std::isfinite(result.metrics.separation_min_m));
-  int nonfinite = 0, inactive_unmet = 0;
-  for (const std::vector<SampleRecord>& tracker : rows.trackers)
-    for (const SampleRecord& s : tracker) {
-      if (s.filter_status == FilterStatus::off) continue;
-      for (const BarrierReport& b : s.barriers) {
-        if (!std::isfinite(b.value) || !std::isfinite(b.residual)) ++nonfinite;
-        if (s.filter_status == FilterStatus::inactive && !b.met) ++inactive_unmet;
-      }
-    }
-  CHECK(nonfinite == 0);
-  CHECK(inactive_unmet == 0);
+  for (const std::vector<SampleRecord>& tracker : rows.trackers) {
+    const test::SampleFaults faults = test::sample_faults(tracker);
+    CHECK(faults.nonfinite == 0);
+    CHECK(faults.inactive_unmet == 0);
+  }
 }
 
 std::string team_text(VehicleKind vehicle, bool information, bool separation, bool soft, FeedbackKind feedback,
@@ -212,13 +200,7 @@ TEST_CASE("the team barriers at their singular points: trackers on the target, o
           "[barriers][team][combinations]") {
   // The barriers' own values where the geometry is singular, on the speed unicycle: the other
   // tracker at this one's place, both on the target, one a hair (1e-300 m) from it.
-  const Scenario sc = io::load_scenario_text("schema_version: 1\nvehicle:\n  type: speed_unicycle\nestimation:\n  unknown: target\n", "s.yaml");
-  std::unique_ptr<Vehicle> vehicle;
-  visit_vehicle(sc.vehicle, [&]<class Part>(Part) {
-    LoopParts parts;
-    Part::build(sc, TargetState{}, parts);
-    vehicle = std::move(parts.vehicle);
-  });
+  const std::unique_ptr<Vehicle> vehicle = speed_unicycle();
   TargetState target;
   target.position = Eigen::Vector2d(3.0, -2.0);
   target.velocity = Eigen::Vector2d(0.0, 0.3);
@@ -270,7 +252,7 @@ TEST_CASE("the team barriers at their singular points: trackers on the target, o
   // refuses starts closer than 1 mm) and one a hair from it; and, for separation, trackers a
   // hair over its bound apart, pursuing one point (the barrier binding from the first sample).
   // The on-target starts are refused with separation on (they start within its bound): counted.
-  Tally tally;
+  test::Tally tally;
   int runs = 0;
   const std::vector<std::string> on_target = {"[0, 0]", "[0.0011, 0]", "[1e-300, 30]"};
   const std::vector<std::string> converging = {"[0, -50]", "[10.000001, -50]", "[-10.000001, -50]"};
