@@ -54,7 +54,9 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
   auto discard_attempt = [&](const std::exception& e) {
     keep_write_error(e);
     timeseries.reset();  // its temporary first
-    sweep::clear_unfinished(dir, run);
+    // False only when the run's place is not a real directory (a link, a file): nothing of ours
+    // to remove there, and the attempt has already said why it failed.
+    (void)sweep::clear_unfinished(dir, run);
   };
   if (!sweep::clear_unfinished(dir, run)) {
     keep_write_error(std::runtime_error("'" + sweep::run_directory(dir, run).string() +
