@@ -34,7 +34,10 @@ inline std::optional<std::string> check_problems(const io::ScenarioError& e, con
   for (const std::string& p : e.errors()) {
     if (p.find('\n') != std::string::npos || p.find('\r') != std::string::npos)
       return "a problem spans several lines: " + p;
-    if (p.rfind(sweep_fuzz_path(), 0) != 0 && (base.empty() || p.rfind(base, 0) != 0) && p.rfind("--set ", 0) != 0)
+    // A problem is bounded (io/diagnostics: its first 300 characters kept), so a long base path is
+    // matched by what of it the problem keeps.
+    if (p.rfind(sweep_fuzz_path(), 0) != 0 && (base.empty() || p.rfind(base.substr(0, 250), 0) != 0) &&
+        p.rfind("--set ", 0) != 0)
       return "a problem is not located: " + p;
   }
   return std::nullopt;

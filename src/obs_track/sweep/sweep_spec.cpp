@@ -1,4 +1,5 @@
 #include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/math/text_excerpt.hpp"
 #include "obs_track/io/yaml_syntax.hpp"
 
 #include <algorithm>
@@ -21,6 +22,10 @@ namespace obs_track::sweep {
 const char* to_string(SeedMode mode) { return mode == SeedMode::common ? "common" : "per_run"; }
 
 namespace {
+
+// What a POSIX file system names (NAME_MAX, PATH_MAX on Linux).
+constexpr std::size_t kMaxFileNameBytes = 255;
+constexpr std::size_t kMaxPathBytes = 4095;
 
 namespace fs = std::filesystem;
 
@@ -236,6 +241,19 @@ void read_spec(const YAML::Node& root, io::Diagnostics& diagnostics, SweepSpec& 
   if (reader.has("base") && base.empty() && diagnostics.empty())
     reader.report("base", "base: expected the path of the base scenario, got an empty text");
   if (!base.empty()) spec.base_path = (fs::path(spec.path).parent_path() / base).lexically_normal().string();
+  // A name no file system holds (a component over NAME_MAX, a path over PATH_MAX) is the sweep
+  // file's problem, said at its key, not a failed read of a file named at length (found by the
+  // sweep fuzzer: "File name too long", with the name).
+  if (!spec.base_path.empty()) {
+    std::size_t longest = 0;
+    for (const fs::path& part : fs::path(spec.base_path)) longest = std::max(longest, part.native().size());
+    if (longest > kMaxFileNameBytes || spec.base_path.size() > kMaxPathBytes) {
+      reader.report("base", "base: expected the path of a file (names of at most " + std::to_string(kMaxFileNameBytes) +
+                                " bytes, a path of at most " + std::to_string(kMaxPathBytes) + "), got " +
+                                quoted_excerpt(base) + " (a name of " + std::to_string(longest) + " bytes)");
+      spec.base_path.clear();
+    }
+  }
   reader.choice("seed_mode", spec.seed_mode, std::array{SeedMode::common, SeedMode::per_run});
   reader.boolean("timeseries", spec.timeseries);
   SpecReader parts(diagnostics, spec.path);
