@@ -41,6 +41,13 @@ TEST_CASE("a spill file reads back what was written, in whole pieces, and leaves
       CHECK(short_pieces <= 1);  // the last one only
       CHECK(pieces == (expected.size() + 4095) / 4096);
     }
+    // Emptied for reuse, it reads back only what is written after.
+    spill.clear();
+    CHECK(spill.size() == 0);
+    spill.write("again");
+    std::string back;
+    spill.read_all([&](std::string_view piece) { back.append(piece); });
+    CHECK(back == "again");
   }
   CHECK(fs::is_empty(dir));
   fs::remove_all(dir);

@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "obs_track/io/input_file.hpp"
+#include "obs_track/math/text_excerpt.hpp"
 
 namespace obs_track::io {
 namespace {
@@ -30,28 +31,7 @@ std::string quote_scalar(const std::string& text) {
 
 // Each problem is one line whatever text it quotes (a key or a --set argument may hold a
 // newline or a carriage return): control characters are shown escaped.
-std::string single_line(const std::string& text) {
-  static const char* const hex = "0123456789abcdef";
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      out += "\\x";
-      out += hex[byte >> 4];
-      out += hex[byte & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+std::string single_line(const std::string& text) { return escape_control(text); }
 
 // A problem quotes the input it is about, never more than an excerpt of it: a --set argument of
 // megabytes, or a key path built from one, would otherwise be echoed whole (a file's keys and

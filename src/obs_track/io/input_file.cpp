@@ -19,20 +19,6 @@ const char* kind_of(mode_t mode) {
   return "a special file";
 }
 
-class Descriptor {
- public:
-  explicit Descriptor(int fd) : fd_(fd) {}
-  ~Descriptor() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  Descriptor(const Descriptor&) = delete;
-  Descriptor& operator=(const Descriptor&) = delete;
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-};
-
 std::string too_big(std::size_t size, std::size_t max_bytes) {
   return "it is " + std::to_string(size) + " bytes or more, above the limit of " + std::to_string(max_bytes) +
          " bytes for an input file";
@@ -41,32 +27,15 @@ std::string too_big(std::size_t size, std::size_t max_bytes) {
 }  // namespace
 
 std::variant<std::string, InputFileProblem> read_input_file(const std::string& path, std::size_t max_bytes) {
-  Descriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
-  if (fd.get() < 0) return InputFileProblem{std::strerror(errno)};
-  struct stat st {};
-  if (::fstat(fd.get(), &st) != 0) return InputFileProblem{std::strerror(errno)};
-  // The descriptor's own type, not the path's: nothing can swap the file in between.
-  if (S_ISDIR(st.st_mode)) return InputFileProblem{"it is a directory"};
-  if (!S_ISREG(st.st_mode)) return InputFileProblem{std::string("it is ") + kind_of(st.st_mode) + ", not a regular file"};
-  if (static_cast<unsigned long long>(st.st_size) > max_bytes)
-    return InputFileProblem{too_big(static_cast<std::size_t>(st.st_size), max_bytes)};
-  // Sized for the file as it is now plus one byte; a file that grows while it is read is still
-  // cut at the cap (one byte past it proves it).
-  std::string text(static_cast<std::size_t>(st.st_size) + 1, '\0');
-  std::size_t done = 0;
-  for (;;) {
-    if (done == text.size()) {
-      if (text.size() > max_bytes) break;
-      text.resize(std::min(max_bytes + 1, 2 * text.size()));
-    }
-    const ssize_t n = ::read(fd.get(), text.data() + done, text.size() - done);
-    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-    if (n < 0) return InputFileProblem{std::strerror(errno)};
-    if (n == 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-  if (done > max_bytes) return InputFileProblem{too_big(done, max_bytes)};
-  text.resize(done);
+  InputFileReader file;
+  if (std::optional<InputFileProblem> problem = file.open(path, max_bytes)) return *std::move(problem);
+  // Sized for the file as it is now; one that grows while it is read is still cut at the cap.
+  std::string text;
+  text.reserve(file.size_when_opened());
+  char block[1 << 16];
+  std::optional<InputFileProblem> problem;
+  while (const std::size_t got = file.read(block, sizeof block, problem)) text.append(block, got);
+  if (problem) return *std::move(problem);
   return text;
 }
 
@@ -75,26 +44,33 @@ InputFileReader::~InputFileReader() {
 }
 
 std::optional<InputFileProblem> InputFileReader::open(const std::string& path, std::size_t max_bytes) {
+  if (fd_ >= 0) ::close(fd_);
   max_bytes_ = max_bytes;
-  done_ = 0;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) return InputFileProblem{std::strerror(errno)};
-  Descriptor owned(fd);
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) return InputFileProblem{std::strerror(errno)};
-  if (S_ISDIR(st.st_mode)) return InputFileProblem{"it is a directory"};
-  if (!S_ISREG(st.st_mode)) return InputFileProblem{std::string("it is ") + kind_of(st.st_mode) + ", not a regular file"};
-  if (static_cast<unsigned long long>(st.st_size) > max_bytes)
-    return InputFileProblem{too_big(static_cast<std::size_t>(st.st_size), max_bytes)};
-  fd_ = ::dup(fd);  // `owned` closes its own on return
+  done_ = size_ = 0;
+  fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd_ < 0) return InputFileProblem{std::strerror(errno)};
+  // The descriptor's own type, not the path's: nothing can swap the file in between.
+  auto refuse = [&](std::string reason) {
+    ::close(fd_);
+    fd_ = -1;
+    return InputFileProblem{std::move(reason)};
+  };
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) return refuse(std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) return refuse("it is a directory");
+  if (!S_ISREG(st.st_mode)) return refuse(std::string("it is ") + kind_of(st.st_mode) + ", not a regular file");
+  if (static_cast<unsigned long long>(st.st_size) > max_bytes)
+    return refuse(too_big(static_cast<std::size_t>(st.st_size), max_bytes));
+  size_ = static_cast<std::size_t>(st.st_size);
   return std::nullopt;
 }
 
 std::size_t InputFileReader::read(char* out, std::size_t size, std::optional<InputFileProblem>& problem) {
   std::size_t got = 0;
   while (got < size) {
-    const ssize_t n = ::read(fd_, out + got, size - got);
+    // Never more than one byte past the cap: that byte proves the file grew beyond it.
+    const std::size_t allowed = max_bytes_ + 1 - (done_ + got);
+    const ssize_t n = ::read(fd_, out + got, std::min(size - got, allowed));
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (n < 0) {
       problem = InputFileProblem{std::strerror(errno)};

@@ -30,8 +30,9 @@ std::variant<std::string, InputFileProblem> read_input_file(const std::string& p
                                                             std::size_t max_bytes = kMaxInputFileBytes);
 
 // The same file read in pieces, for one too large to hold (a sweep's plan.csv of ten million
-// runs): opened and checked as read_input_file does, then read on demand, and refused (a problem
-// from read()) past `max_bytes`.
+// runs): opened and checked (regular, within `max_bytes`, on the descriptor), then read on
+// demand, and refused (a problem from read()) past `max_bytes`. read_input_file is this, read
+// to the end.
 class InputFileReader {
  public:
   InputFileReader() = default;
@@ -43,10 +44,12 @@ class InputFileReader {
   // Up to `size` bytes into `out` (fewer only at the end); 0 at the end. A problem (a read
   // error, the cap passed) is returned through `problem` with 0.
   std::size_t read(char* out, std::size_t size, std::optional<InputFileProblem>& problem);
+  // Its size when opened (fstat), for sizing a buffer.
+  std::size_t size_when_opened() const { return size_; }
 
  private:
   int fd_ = -1;
-  std::size_t max_bytes_ = 0, done_ = 0;
+  std::size_t max_bytes_ = 0, done_ = 0, size_ = 0;
 };
 
 }  // namespace obs_track::io

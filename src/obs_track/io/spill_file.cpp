@@ -59,6 +59,12 @@ void SpillFile::flush() {
   buffer_.clear();
 }
 
+void SpillFile::clear() {
+  buffer_.clear();
+  written_ = 0;
+  if (::ftruncate(fd_, 0) != 0) fail(directory_, "cannot empty it", errno);
+}
+
 void SpillFile::read_all(const std::function<void(std::string_view)>& piece, std::size_t chunk) {
   flush();
   std::string block(chunk, '\0');

@@ -29,6 +29,8 @@ class SpillFile {
   // one shorter); may be called again (a second pass). Throws WriteError when it cannot be read back.
   void read_all(const std::function<void(std::string_view)>& piece, std::size_t chunk = std::size_t(1) << 20);
   std::size_t size() const { return written_ + buffer_.size(); }
+  // Empties it for reuse (a grid point's values after another's). Throws WriteError.
+  void clear();
 
  private:
   void flush();

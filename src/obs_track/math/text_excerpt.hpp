@@ -11,17 +11,18 @@ namespace obs_track {
 
 inline constexpr std::size_t kQuotedExcerptChars = 40;
 
-// The first `shown` characters of `text`, a control character (a CR, a newline, a NUL) shown as
-// its escape (\r, \n, \x00) so that a message stays one line, then "..." when it is longer.
-inline std::string text_excerpt(std::string_view text, std::size_t shown = kQuotedExcerptChars) {
+// `text` with each control character (a CR, a newline, a tab, a NUL, DEL) shown as its escape
+// (\r, \n, \t, \x00), so that a message quoting it stays one line.
+inline std::string escape_control(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
-  for (const char c : text.substr(0, shown)) {
+  out.reserve(text.size());
+  for (const char c : text) {
     const auto byte = static_cast<unsigned char>(c);
     if (c == '\r') out += "\\r";
     else if (c == '\n') out += "\\n";
     else if (c == '\t') out += "\\t";
     else if (byte < 0x20 || byte == 0x7f) {
-      static constexpr char kHex[] = "0123456789abcdef";
       out += "\\x";
       out += kHex[byte >> 4];
       out += kHex[byte & 0xf];
@@ -29,6 +30,12 @@ inline std::string text_excerpt(std::string_view text, std::size_t shown = kQuot
       out += c;
     }
   }
+  return out;
+}
+
+// The first `shown` characters of `text`, escaped (escape_control), then "..." when it is longer.
+inline std::string text_excerpt(std::string_view text, std::size_t shown = kQuotedExcerptChars) {
+  const std::string out = escape_control(text.substr(0, shown));
   return text.size() <= shown ? out : out + "...";
 }
 

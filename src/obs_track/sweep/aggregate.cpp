@@ -104,7 +104,7 @@ std::string AggregateCsvWriter::end_group(const SweepPlan& plan, std::size_t gro
       if (shown) io::append_number(out, value);
     }
   }
-  values_.reset();
+  if (values_) values_->clear();  // one file for every grid point in turn
   runs_ = ok_ = 0;
   return out + "\n";
 }

@@ -206,9 +206,11 @@ CollectCounts collect_tables(const fs::path& dir) {
   CollectCounts counts;
   std::size_t line_number = 0;
   std::optional<std::size_t> group;  // the grid point being read
-  auto flush = [&](bool always) {
-    if (always || runs.size() >= (std::size_t{1} << 20)) runs_file.write(runs), runs.clear();
-    if (always || aggregated.size() >= (std::size_t{1} << 20)) aggregate_file.write(aggregated), aggregated.clear();
+  // Hands a buffer to its file once it holds a megabyte (or at the end).
+  auto flush = [](std::string& buffer, io::AtomicFileWriter& file, bool always) {
+    if (!always && buffer.size() < (std::size_t{1} << 20)) return;
+    file.write(buffer);
+    buffer.clear();
   };
   auto line = [&](std::string_view text) {
     ++line_number;
@@ -243,7 +245,8 @@ CollectCounts collect_tables(const fs::path& dir) {
         aggregate.add(parsed);
         runs += row;
       }
-      flush(false);
+      flush(runs, runs_file, false);
+      flush(aggregated, aggregate_file, false);
     } catch (const io::WriteError&) {
       throw;
     } catch (const std::runtime_error& e) {
@@ -270,7 +273,8 @@ CollectCounts collect_tables(const fs::path& dir) {
   if (!pending.empty()) line(pending);
   if (line_number == 0) throw std::runtime_error(plan_path.string() + " is empty");
   if (group) aggregated += aggregate.end_group(plan, *group);
-  flush(true);
+  flush(runs, runs_file, true);
+  flush(aggregated, aggregate_file, true);
   runs_file.commit();
   aggregate_file.commit();
   return counts;
