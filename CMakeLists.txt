@@ -29,9 +29,23 @@ if(OBS_TRACK_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Each registry's includes, from its list (cmake/RegisteredParts.cmake): a new part is its files
+# and its one line.
+include(cmake/RegisteredParts.cmake)
+obs_track_registered_includes(LIST src/obs_track/control/barriers/barrier_kind.hpp MACRO OBS_TRACK_BARRIERS
+  ARGUMENT 1 PATTERN obs_track/control/barriers/@NAME@_barrier_part.hpp OUTPUT obs_track/generated/barrier_parts.hpp)
+obs_track_registered_includes(LIST src/obs_track/vehicles/vehicle_kind.hpp MACRO OBS_TRACK_VEHICLES
+  ARGUMENT 1 PATTERN obs_track/vehicles/@NAME@/@NAME@_part.hpp OUTPUT obs_track/generated/vehicle_parts.hpp)
+obs_track_registered_includes(LIST src/obs_track/targets/target_kind.hpp MACRO OBS_TRACK_TARGET_PATHS
+  ARGUMENT 3 PATTERN obs_track/targets/@NAME@.hpp OUTPUT obs_track/generated/target_paths.hpp)
+obs_track_registered_includes(LIST src/obs_track/control/nominal_kind.hpp MACRO OBS_TRACK_NOMINALS
+  ARGUMENT 2 PATTERN obs_track/control/@NAME@.hpp OUTPUT obs_track/generated/nominal_params.hpp SKIP NoNominalParams)
+obs_track_registered_includes(LIST src/obs_track/estimation/estimator_kind.hpp MACRO OBS_TRACK_ESTIMATORS
+  ARGUMENT 2 PATTERN obs_track/estimation/@NAME@.hpp OUTPUT obs_track/generated/estimator_params.hpp SKIP NoEstimatorParams)
+
 file(GLOB_RECURSE OBS_TRACK_LIB_SOURCES CONFIGURE_DEPENDS src/obs_track/*.cpp)
 add_library(obs_track_lib STATIC ${OBS_TRACK_LIB_SOURCES})
-target_include_directories(obs_track_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(obs_track_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${OBS_TRACK_GENERATED_INCLUDE_DIR})
 target_compile_features(obs_track_lib PUBLIC cxx_std_20)
 target_compile_definitions(obs_track_lib PUBLIC OBS_TRACK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(obs_track_lib

@@ -3,10 +3,11 @@
 
 Usage: scripts/rebuild-coupling.py NINJA_BUILD_DIR [HEADER ...] [--list]
 
-Reads the dependencies the compiler recorded for every object of a built Ninja tree (`ninja -t
-deps`; configure with `cmake -G Ninja -S . -B DIR` and build it once) and prints, for each
-header, the objects whose recorded dependencies include it: exactly what `ninja` recompiles
-after the header is touched. Without headers: every registered part's headers (each vehicle's
+Reads the dependencies the compiler recorded for every object of a built tree and prints, for
+each header, the objects whose recorded dependencies include it: exactly what the build
+recompiles after the header is touched. A Ninja tree is read with `ninja -t deps`; a Makefile
+tree (CMake's default generator, as scripts/build.sh makes it) from the compiler's own
+dependency files beside the objects (`*.o.d`, written by -MD). Without headers: every registered part's headers (each vehicle's
 part, parameters and model, each barrier's part and class). --list names the objects.
 """
 
@@ -16,7 +17,22 @@ import subprocess
 import sys
 
 
+def makefile_dependencies(build):
+    deps = {}
+    for depfile in glob.glob(os.path.join(build, "**", "*.o.d"), recursive=True):
+        obj = depfile[: -len(".d")]
+        if not os.path.exists(obj):
+            continue
+        text = open(depfile, encoding="utf-8", errors="replace").read().replace("\\\n", " ")
+        _, _, listed = text.partition(": ")
+        deps[os.path.relpath(obj, build)] = {
+            os.path.realpath(os.path.join(build, d)) for d in listed.split()}
+    return deps
+
+
 def recorded_dependencies(build):
+    if not os.path.exists(os.path.join(build, "build.ninja")):
+        return makefile_dependencies(build)
     out = subprocess.run(["ninja", "-C", build, "-t", "deps"], capture_output=True, text=True, check=True).stdout
     deps, current = {}, None
     for line in out.splitlines():

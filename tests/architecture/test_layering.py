@@ -22,6 +22,8 @@ its own layer and any lower one):
                vehicles/vehicle_facts.*, scenario/scenario_keys.hpp, scenario/run_work.*,
                scenario/scenario_defaults.cpp,
                sim/build_parts.cpp (the composition root)
+  (generated)  obs_track/generated/*.hpp, the build's include lists of the registered parts
+               (cmake/RegisteredParts.cmake): each in the layer of what it includes
   io           io/: YAML, files, CSV
   sweep        sweep/
   calibration  calibration/: the search of unstated settings (on io/ and the batch runner)
@@ -51,6 +53,11 @@ VOCABULARY = {"obs_track/scenario/key_range.hpp", "obs_track/scenario/key_range.
               # a plain reader of regular files (size-limited, located errors), no project header:
               # the scenario loader, a recorded track and the paper's values file use it
               "obs_track/io/input_file.hpp", "obs_track/io/input_file.cpp"}
+# The headers the build generates from the registries' lists (cmake/RegisteredParts.cmake), each
+# in the layer of the parts it includes.
+GENERATED = {"obs_track/generated/barrier_parts.hpp": "control", "obs_track/generated/vehicle_parts.hpp": "parts",
+             "obs_track/generated/target_paths.hpp": "targets", "obs_track/generated/nominal_params.hpp": "vocabulary",
+             "obs_track/generated/estimator_params.hpp": "vocabulary"}
 # Edges that still go the wrong way, each with the reason it is left: none today.
 KNOWN = set()
 
@@ -71,6 +78,8 @@ def layer(rel):
     parts = rel.split("/")
     if rel in REGISTRY:
         return "registry"
+    if rel in GENERATED:
+        return GENERATED[rel]
     if rel in VOCABULARY or parts[1] == "math" or name.endswith(("_params.hpp", "_kind.hpp")):
         return "vocabulary"
     if parts[0] in ("cli", "floor"):

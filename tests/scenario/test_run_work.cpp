@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "child_process.hpp"
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/backup_set_barrier_part.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/scenario/run_work.hpp"
 #include "obs_track/scenario/scenario_limits.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "obs_track/io/scenario_loader.hpp"
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/barrier_facts.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/team_record.hpp"
 #include "test_support.hpp"

@@ -14,7 +14,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/barrier_facts.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/targets/target_kind.hpp"

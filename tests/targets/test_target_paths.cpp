@@ -20,7 +20,7 @@
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/targets/target_paths.hpp"
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/vehicles/vehicle_facts.hpp"
 
 namespace {
 
@@ -296,7 +296,7 @@ TEST_CASE("every target path loads, writes back to itself and runs in the closed
     const std::string vehicle = to_string(kind);
     // A vehicle commanded in velocity has no barrier (control/barriers/barrier_part.hpp).
     const std::string filter =
-        visit_vehicle(kind, []<class Part>(Part) { return Part::capabilities.acceleration_input; }) ? "cbf" : "none";
+        facts_of(kind).capabilities.acceleration_input ? "cbf" : "none";
     for (const std::string& target : targets) {
       INFO(vehicle << ", " << target);
       const std::string path =

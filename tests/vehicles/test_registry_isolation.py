@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A vehicle with its own folder lives there and in its one registration line: no source file
 outside src/obs_track/vehicles/<name>/ and the registry (vehicles/vehicle_kind.hpp, its line;
-vehicles/vehicle_registry.hpp, its include) names it in code
+the build generates its include from that line) names it in code
 (comments, which may explain a design by its example, aside). This is what makes a new vehicle
 one folder and one line (docs/guide/extending.md, "A new vehicle"); it fails, naming the file
 and line, when shared code starts to special-case a vehicle."""
@@ -13,7 +13,6 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SRC = ROOT / "src"
 REGISTRY = SRC / "obs_track/vehicles/vehicle_kind.hpp"
-INCLUDES = SRC / "obs_track/vehicles/vehicle_registry.hpp"
 
 
 def code_only(text):
@@ -57,7 +56,7 @@ def main():
         checked += 1
         word = re.compile(r"\b" + name + r"\b|\b" + name.capitalize() + r"[A-Z_a-z]*")
         for path in sorted(SRC.rglob("*.[ch]pp")):
-            if path in (REGISTRY, INCLUDES) or folder in path.parents:
+            if path == REGISTRY or folder in path.parents:
                 continue
             for number, line in enumerate(code_only(path.read_text()).splitlines(), 1):
                 if word.search(line):

@@ -28,7 +28,9 @@
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/control/barriers/barrier_kind.hpp"
+#include "obs_track/math/small_qp.hpp"
+#include "obs_track/vehicles/vehicle_facts.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -133,9 +135,12 @@ TEST_CASE("vehicle contract: every registered vehicle's declared part matches th
       const Scenario sc = default_scenario(kind);
       const LoopParts parts = build_parts(sc);
       const Vehicle& vehicle = *parts.vehicle;
-      visit_vehicle(kind, [&]<class Part>(Part) {
-        CHECK(vehicle.input_names().size() == static_cast<std::size_t>(Part::input_count));
-        CHECK(Part::input_count <= kMaxVehicleInputs);
+      {
+        const VehicleFacts& part = facts_of(kind);
+        CHECK(vehicle.input_names().size() == static_cast<std::size_t>(part.input_count));
+        // The filter's QP holds every input and a slack per barrier (sim/build_parts.cpp checks the
+        // registry's largest at compile time).
+        CHECK(part.input_count + static_cast<int>(kBarrierCount) <= kSmallQpMaxVariables);
         const Eigen::Index range = vehicle.range_measurement();
         REQUIRE(range >= 0);
         REQUIRE(static_cast<std::size_t>(range) < vehicle.measurement_names().size());
@@ -146,7 +151,7 @@ TEST_CASE("vehicle contract: every registered vehicle's declared part matches th
         // The true range is the measurement at range_measurement() (noise-free).
         const Eigen::Vector3d p = vehicle.relative_motion(s.feedback).position;
         CHECK(vehicle.measure(s.x, s.target)[range] == Approx(p.norm()).epsilon(1e-12));
-        const VehicleCapabilities& c = Part::capabilities;
+        const VehicleCapabilities& c = part.capabilities;
         CHECK(c.braking_deceleration == vehicle.braking_deceleration(s.feedback).has_value());
         CHECK(c.backup_model == (vehicle.backup_model(s.feedback, BackupLaw::brake) != nullptr));
         CHECK(c.covariance_model == (parts.estimator->covariance_model(sc.simulation.dt) != nullptr));
@@ -156,7 +161,7 @@ TEST_CASE("vehicle contract: every registered vehicle's declared part matches th
         if (!c.backup_model) WARN("skipped: vehicle " << to_string(kind) << " has no backup model");
         if (!c.covariance_model) WARN("skipped: vehicle " << to_string(kind) << " has no estimator covariance model");
         if (!c.acceleration_input) WARN("skipped: vehicle " << to_string(kind) << " is commanded in velocity (no det_op, inverse_condition)");
-      });
+      }
     }
   }
 }
@@ -189,7 +194,7 @@ TEST_CASE("vehicle contract: every registered vehicle's layouts and relative kin
       // A vehicle commanded in velocity moves at the input it holds: relative() reports the
       // velocity of the last sample's input, relative_motion() the next one's (s.u), so they
       // agree in position only; its v_r(u) is checked against the plant below.
-      const bool acceleration_input = visit_vehicle(kind, []<class Part>(Part) { return Part::capabilities.acceleration_input; });
+      const bool acceleration_input = facts_of(kind).capabilities.acceleration_input;
       if (acceleration_input)
         CHECK((motion.velocity_at(s.u).head<2>() - rel.velocity).norm() <= 1e-12 * (1.0 + rel.velocity.norm()));
 

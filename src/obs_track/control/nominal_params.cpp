@@ -1,7 +1,6 @@
 #include "obs_track/control/nominal_kind.hpp"
 #include "obs_track/control/observability_mpc_params.hpp"
-#include "obs_track/control/one_step_mpc_params.hpp"
-#include "obs_track/control/pursuit_circle_params.hpp"
+#include "obs_track/generated/nominal_params.hpp"
 
 namespace obs_track {
 

@@ -1,6 +1,5 @@
 #include "obs_track/estimation/estimator_kind.hpp"
-#include "obs_track/estimation/target_cv_params.hpp"
-#include "obs_track/estimation/target_singer_params.hpp"
+#include "obs_track/generated/estimator_params.hpp"
 
 namespace obs_track {
 

@@ -12,6 +12,8 @@
 namespace obs_track {
 
 struct TargetCvParams {
+  // The meaning of its section, estimation.target_cv (scenario/scenario_keys.hpp).
+  static constexpr const char* section_meaning = "the target's constant-velocity EKF (estimation.estimator: target_cv)";
   TargetInitialGuess initial;
   std::array<double, 4> initial_variance{250.0, 150.0, 0.5, 0.5};
   std::array<double, 4> process_variance_rate{0.01, 0.01, 0.001, 0.001};

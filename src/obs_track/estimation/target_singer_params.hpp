@@ -11,6 +11,8 @@
 namespace obs_track {
 
 struct TargetSingerParams {
+  // The meaning of its section, estimation.target_singer (scenario/scenario_keys.hpp).
+  static constexpr const char* section_meaning = "the target's Singer-model EKF (estimation.estimator: target_singer)";
   TargetInitialGuess initial;
   std::array<double, 6> initial_variance{250.0, 150.0, 0.5, 0.5, 1e-4, 1e-4};  // over [q, v, a]
   double maneuver_time = 60.0;        // s, tau: the acceleration's correlation time

@@ -1,6 +1,7 @@
 #include "obs_track/control/one_step_mpc_params.hpp"
 #include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/control/barriers/barrier_facts.hpp"
 #include "obs_track/control/barriers/barrier_registry.hpp"
 #include "obs_track/io/scenario_schema.hpp"
 
@@ -306,7 +307,7 @@ void check_barrier_needs(const CrossKeyChecks& c, const Scenario& s) {
   if (unknown_of(s.estimator) == EstimationUnknown::target) capabilities.covariance_model = false;
   for (BarrierKind kind : unsupported_barriers(capabilities, s.cbf.barriers)) {
     const VehicleCapability need =
-        missing(capabilities, visit_barrier(kind, []<class Barrier>(Barrier) { return Barrier::needs; }));
+        missing(capabilities, needs_of(kind));
     // The covariance model is the estimator's: an estimator of the target has none.
     const std::string who = need == VehicleCapability::covariance_model && Part::capabilities.covariance_model
                                 ? std::string("estimator ") + to_string(s.estimator)
@@ -325,25 +326,22 @@ void check_range_bounds(const CrossKeyChecks& c, const Scenario& s) {
   if (s.filter != FilterKind::cbf) return;
   double lower = 0.0, upper = std::numeric_limits<double>::infinity();
   std::string lower_name, upper_name;
-  for_each_barrier(s.cbf.barriers, [&]<class Part>(Part, BarrierKind kind, const typename Part::Params& p) {
-    if constexpr (Part::range_bound != RangeBound::none) {
-      if (!p.enabled) return;
-      const std::string section = std::string("filter.barriers.") + to_string(kind);
-      if constexpr (Part::range_bound == RangeBound::lower) {
-        if (p.distance + p.buffer > lower) {
-          lower = p.distance + p.buffer;
-          lower_name = section;
-        }
-      } else {
-        c.expect(section, "buffer", p.buffer, p.buffer < p.distance,
-                 "a buffer below " + section + ".distance = " + CrossKeyChecks::number(p.distance));
-        if (p.distance - p.buffer < upper) {
-          upper = p.distance - p.buffer;
-          upper_name = section;
-        }
+  for (const DistanceBound& p : enabled_distance_bounds(s.cbf.barriers)) {
+    const std::string section = std::string("filter.barriers.") + to_string(p.kind);
+    if (p.bound == RangeBound::lower) {
+      if (p.distance + p.buffer > lower) {
+        lower = p.distance + p.buffer;
+        lower_name = section;
+      }
+    } else {
+      c.expect(section, "buffer", p.buffer, p.buffer < p.distance,
+               "a buffer below " + section + ".distance = " + CrossKeyChecks::number(p.distance));
+      if (p.distance - p.buffer < upper) {
+        upper = p.distance - p.buffer;
+        upper_name = section;
       }
     }
-  });
+  }
   if (!lower_name.empty() && !upper_name.empty() && !(lower < upper))
     c.report(upper_name, "distance",
              upper_name + ".distance: expected its distance - buffer = " + CrossKeyChecks::number(upper) + " above " +

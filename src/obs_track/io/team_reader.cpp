@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/barrier_facts.hpp"
+#include "obs_track/control/barriers/separation_barrier_part.hpp"
 #include "obs_track/control/pursuit_circle_params.hpp"
 #include "obs_track/io/cross_key_checks.hpp"
 #include "obs_track/io/key_reader.hpp"

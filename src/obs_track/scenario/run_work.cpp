@@ -1,5 +1,5 @@
 #include "obs_track/control/one_step_mpc_params.hpp"
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/barrier_facts.hpp"
 #include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/scenario/run_work.hpp"
@@ -41,15 +41,11 @@ void add_inner_loops(const Scenario& s, RunWork& w) {
             "filter grid points beyond " + number(defaults_solver.grid));
   add_share(w, s.cbf.solver.max_evaluations - defaults_solver.max_evaluations, kFilterGridPointWork,
             "filter polish evaluations beyond " + number(defaults_solver.max_evaluations));
-  for_each_barrier(s.cbf.barriers, [&]<class Part>(Part, BarrierKind kind, const typename Part::Params& p) {
-    if constexpr (requires { Part::work_per_sample(p); }) {
-      if (p.enabled) {
-        const double share = Part::work_per_sample(p);
-        w.per_sample += share;
-        w.optimiser += (w.optimiser.empty() ? "" : " + ") + std::string(to_string(kind)) + "'s own loop " + number(share);
-      }
-    }
-  });
+  for (const BarrierLoop& loop : enabled_barrier_loops(s.cbf.barriers)) {
+    w.per_sample += loop.work_per_sample;
+    w.optimiser += (w.optimiser.empty() ? "" : " + ") + std::string(to_string(loop.kind)) + "'s own loop " +
+                   number(loop.work_per_sample);
+  }
 }
 
 }  // namespace

@@ -19,10 +19,10 @@
 // reading (io/scenario_schema.cpp).
 
 #include <string>
+#include <type_traits>
 
 #include "obs_track/control/barriers/barrier_registry.hpp"
-#include "obs_track/estimation/target_cv_params.hpp"
-#include "obs_track/estimation/target_singer_params.hpp"
+#include "obs_track/generated/estimator_params.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/targets/target_paths.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
@@ -122,10 +122,14 @@ void declare_scenario_keys(Keys& keys, Scenario& s) {
                "target's position and velocity are estimated from range; docs/model/target-localization.md)");
       k.choice("estimator", s.estimator, kEstimatorKinds, estimator_meaning());
       declare_keys(k, s.robust);
-      k.section("target_cv", "the target's constant-velocity EKF (estimation.estimator: target_cv)",
-                [&](auto& t) { declare_keys(t, s.estimators.template of<TargetCvParams>()); });
-      k.section("target_singer", "the target's Singer-model EKF (estimation.estimator: target_singer)",
-                [&](auto& t) { declare_keys(t, s.estimators.template of<TargetSingerParams>()); });
+      // Each registered estimator with settings of its own: its section, estimation.<name>.
+      auto section_of = [&]<class Params>(std::type_identity<Params>, const char* name) {
+        if constexpr (!std::is_same_v<Params, NoEstimatorParams>)
+          k.section(name, Params::section_meaning, [&](auto& t) { declare_keys(t, s.estimators.template of<Params>()); });
+      };
+#define OBS_TRACK_ESTIMATOR_SECTION(name, Params, unknown, meaning) section_of(std::type_identity<Params>{}, #name);
+      OBS_TRACK_ESTIMATORS(OBS_TRACK_ESTIMATOR_SECTION)
+#undef OBS_TRACK_ESTIMATOR_SECTION
     });
     keys.section("ekf", "the vehicle's EKF", [&](auto& k) { Part::ekf_keys(k, s); });
     keys.section("controller", "the nominal tracking controller", [&](auto& k) {

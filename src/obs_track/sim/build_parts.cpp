@@ -8,7 +8,7 @@
 #include <string>
 
 #include "obs_track/targets/target_paths.hpp"
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/barrier_facts.hpp"
 #include "obs_track/vehicles/vehicle_registry.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/estimation/target_cv_ekf.hpp"
@@ -47,11 +47,7 @@ BarrierList barriers(const Scenario& sc, const Estimator& estimator) {
     if constexpr (Part::det_op_input) return Part::det_op_turn_gain(sc);
     else return 0.0;
   });
-  BarrierList list;
-  for_each_barrier(sc.cbf.barriers, [&]<class Part>(Part, BarrierKind, const typename Part::Params& p) {
-    if (p.enabled) list.push_back(Part::build(p, context));
-  });
-  return list;
+  return build_enabled_barriers(sc.cbf.barriers, context);
 }
 
 // One filter for every vehicle (-Wswitch flags a new FilterKind here, before it could silently

@@ -1,4 +1,4 @@
-#include "obs_track/control/barriers/barrier_registry.hpp"
+#include "obs_track/control/barriers/barrier_facts.hpp"
 #include "obs_track/sim/metrics.hpp"
 
 #include "obs_track/math/chi_square.hpp"

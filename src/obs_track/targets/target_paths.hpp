@@ -7,15 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "obs_track/targets/circle.hpp"
-#include "obs_track/targets/figure_eight.hpp"
-#include "obs_track/targets/lissajous.hpp"
-#include "obs_track/targets/meander.hpp"
-#include "obs_track/targets/recorded_track.hpp"
-#include "obs_track/targets/straight_line.hpp"
+#include "obs_track/generated/target_paths.hpp"
 #include "obs_track/targets/target_kind.hpp"
 #include "obs_track/targets/target_path.hpp"
-#include "obs_track/targets/waypoints.hpp"
 
 namespace obs_track {
 

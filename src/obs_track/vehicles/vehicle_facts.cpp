@@ -14,6 +14,8 @@ namespace {
 template <class Part>
 VehicleFacts facts_for() {
   VehicleFacts f;
+  f.input_count = Part::input_count;
+  f.capabilities = Part::capabilities;
   f.integrated_prediction = Part::integrated_prediction;
   f.comparison_table = Part::comparison_table;
   f.paper_run_time_ratio = Part::paper_run_time_ratio;

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "obs_track/control/barriers/barrier_part.hpp"
 #include "obs_track/vehicles/vehicle_kind.hpp"
 
 namespace obs_track {
@@ -15,6 +16,10 @@ struct Claim;
 struct Scenario;
 
 struct VehicleFacts {
+  // Part::input_count and Part::capabilities: its inputs (which size the filter's QP) and what
+  // it offers the barriers that need more than the interface (control/barriers/barrier_part.hpp).
+  int input_count = 0;
+  VehicleCapabilities capabilities;
   // Part::integrated_prediction: its observability MPC predicts with an integrator whose
   // substeps the work limit counts (scenario/run_work.cpp).
   bool integrated_prediction = false;

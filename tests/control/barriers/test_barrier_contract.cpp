@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "obs_track/control/barriers/barrier_registry.hpp"
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/control/barriers/barrier_facts.hpp"
+#include "obs_track/vehicles/vehicle_facts.hpp"
 #include "obs_track/sim/rk4_step.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/io/declared_keys.hpp"
@@ -48,9 +48,7 @@ bool supported(const std::string& vehicle, const std::string& barrier) {
     if (vehicle != to_string(v)) continue;
     for (const BarrierKind b : kBarrierKinds) {
       if (barrier != to_string(b)) continue;
-      return visit_vehicle(v, [&]<class Part>(Part) {
-        return visit_barrier(b, [&]<class Barrier>(Barrier) { return has(Part::capabilities, Barrier::needs); });
-      });
+      return has(facts_of(v).capabilities, needs_of(b));
     }
   }
   return true;

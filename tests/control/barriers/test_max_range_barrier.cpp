@@ -10,7 +10,7 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/vehicles/vehicle_facts.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
@@ -29,7 +29,7 @@ TEST_CASE("max_range: under state feedback on every vehicle the true range never
           "[barriers][closed_loop][max_range]") {
   for (const VehicleKind kind : kVehicleKinds) {
     // A vehicle commanded in velocity has no barrier (control/barriers/barrier_part.hpp).
-    if (!visit_vehicle(kind, []<class Part>(Part) { return Part::capabilities.acceleration_input; })) continue;
+    if (!facts_of(kind).capabilities.acceleration_input) continue;
     DYNAMIC_SECTION("vehicle " << to_string(kind)) {
       // The vehicle's own scenario with the paper's barrier, state feedback, started close to the
       // target so that the bound can hold from the first sample.

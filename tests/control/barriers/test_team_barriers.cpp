@@ -11,7 +11,7 @@
 #include "obs_track/control/barriers/team_information_barrier.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/team_record.hpp"
-#include "obs_track/vehicles/vehicle_registry.hpp"
+#include "obs_track/sim/closed_loop.hpp"
 #include "sample_checks.hpp"
 #include "scenario_refusal.hpp"
 #include "test_support.hpp"
@@ -25,13 +25,7 @@ Eigen::Vector2d at_angle(double a, double r = 30.0) { return {r * std::cos(a), r
 // The speed unicycle of a target-localization scenario (the team barriers' usual tracker).
 std::unique_ptr<Vehicle> speed_unicycle() {
   const Scenario sc = io::load_scenario_text("schema_version: 1\nvehicle:\n  type: speed_unicycle\nestimation:\n  unknown: target\n", "s.yaml");
-  std::unique_ptr<Vehicle> vehicle;
-  visit_vehicle(sc.vehicle, [&]<class Part>(Part) {
-    LoopParts parts;
-    Part::build(sc, TargetState{}, parts);
-    vehicle = std::move(parts.vehicle);
-  });
-  return vehicle;
+  return std::move(build_parts(sc).vehicle);
 }
 
 }  // namespace
