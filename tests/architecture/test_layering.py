@@ -50,6 +50,8 @@ REGISTRY = {"obs_track/vehicles/vehicle_registry.hpp", "obs_track/vehicles/vehic
 VOCABULARY = {"obs_track/scenario/key_range.hpp", "obs_track/scenario/key_range.cpp",
               "obs_track/estimation/ekf_std_bound.hpp", "obs_track/scenario/scenario_limits.hpp",
               "obs_track/scenario/part_slots.hpp",
+              # the backup laws' names, a plain enum that the backup set's parameters name
+              "obs_track/vehicles/backup_law.hpp",
               # a plain reader of regular files (size-limited, located errors), no project header:
               # the scenario loader, a recorded track and the paper's values file use it
               "obs_track/io/input_file.hpp", "obs_track/io/input_file.cpp"}

@@ -23,11 +23,11 @@
 #include "obs_track/control/one_step_mpc_params.hpp"
 #include "obs_track/control/observability_mpc_params.hpp"
 #include "obs_track/targets/figure_eight.hpp"
-#include "obs_track/control/barriers/covariance_barrier_part.hpp"
-#include "obs_track/control/barriers/det_op_barrier_part.hpp"
+#include "obs_track/control/barriers/covariance_barrier_params.hpp"
+#include "obs_track/control/barriers/det_op_barrier_params.hpp"
 #include "obs_track/vehicles/glider/glider_part.hpp"
-#include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
-#include "obs_track/control/barriers/min_range_barrier_part.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier_params.hpp"
+#include "obs_track/control/barriers/min_range_barrier_params.hpp"
 #include "obs_track/vehicles/unicycle/unicycle_part.hpp"
 #include "obs_track/io/atomic_file.hpp"
 #include "obs_track/io/did_you_mean.hpp"
@@ -212,27 +212,27 @@ void check_same_fields(const Scenario& a, const Scenario& b) {
   CHECK(a.filter == b.filter);
   CHECK(a.cbf.gamma == b.cbf.gamma);
   const obs_track::BarrierParams &ba = a.cbf.barriers, &bb = b.cbf.barriers;
-  CHECK(ba.of<obs_track::DetOpBarrierPart>().enabled == bb.of<obs_track::DetOpBarrierPart>().enabled);
-  CHECK(ba.of<obs_track::DetOpBarrierPart>().margin == bb.of<obs_track::DetOpBarrierPart>().margin);
-  CHECK(ba.of<obs_track::DetOpBarrierPart>().soft == bb.of<obs_track::DetOpBarrierPart>().soft);
-  CHECK(ba.of<obs_track::DetOpBarrierPart>().penalty == bb.of<obs_track::DetOpBarrierPart>().penalty);
-  CHECK(ba.of<obs_track::DetOpBarrierPart>().input == bb.of<obs_track::DetOpBarrierPart>().input);
-  CHECK(ba.of<obs_track::InverseConditionBarrierPart>().enabled == bb.of<obs_track::InverseConditionBarrierPart>().enabled);
-  CHECK(ba.of<obs_track::InverseConditionBarrierPart>().threshold == bb.of<obs_track::InverseConditionBarrierPart>().threshold);
-  CHECK(ba.of<obs_track::InverseConditionBarrierPart>().soft == bb.of<obs_track::InverseConditionBarrierPart>().soft);
-  CHECK(ba.of<obs_track::InverseConditionBarrierPart>().penalty == bb.of<obs_track::InverseConditionBarrierPart>().penalty);
-  CHECK(ba.of<obs_track::CovarianceBarrierPart>().enabled == bb.of<obs_track::CovarianceBarrierPart>().enabled);
-  CHECK(ba.of<obs_track::CovarianceBarrierPart>().trace_max == bb.of<obs_track::CovarianceBarrierPart>().trace_max);
-  CHECK(ba.of<obs_track::CovarianceBarrierPart>().rate == bb.of<obs_track::CovarianceBarrierPart>().rate);
-  CHECK(ba.of<obs_track::CovarianceBarrierPart>().soft == bb.of<obs_track::CovarianceBarrierPart>().soft);
-  CHECK(ba.of<obs_track::CovarianceBarrierPart>().penalty == bb.of<obs_track::CovarianceBarrierPart>().penalty);
-  CHECK(ba.of<obs_track::MinRangeBarrierPart>().enabled == bb.of<obs_track::MinRangeBarrierPart>().enabled);
-  CHECK(ba.of<obs_track::MinRangeBarrierPart>().distance == bb.of<obs_track::MinRangeBarrierPart>().distance);
-  CHECK(ba.of<obs_track::MinRangeBarrierPart>().buffer == bb.of<obs_track::MinRangeBarrierPart>().buffer);
-  CHECK(ba.of<obs_track::MinRangeBarrierPart>().estimate_sigmas == bb.of<obs_track::MinRangeBarrierPart>().estimate_sigmas);
-  CHECK(ba.of<obs_track::MinRangeBarrierPart>().rate == bb.of<obs_track::MinRangeBarrierPart>().rate);
-  CHECK(ba.of<obs_track::MinRangeBarrierPart>().soft == bb.of<obs_track::MinRangeBarrierPart>().soft);
-  CHECK(ba.of<obs_track::MinRangeBarrierPart>().penalty == bb.of<obs_track::MinRangeBarrierPart>().penalty);
+  CHECK(ba.of<obs_track::DetOpBarrierParams>().enabled == bb.of<obs_track::DetOpBarrierParams>().enabled);
+  CHECK(ba.of<obs_track::DetOpBarrierParams>().margin == bb.of<obs_track::DetOpBarrierParams>().margin);
+  CHECK(ba.of<obs_track::DetOpBarrierParams>().soft == bb.of<obs_track::DetOpBarrierParams>().soft);
+  CHECK(ba.of<obs_track::DetOpBarrierParams>().penalty == bb.of<obs_track::DetOpBarrierParams>().penalty);
+  CHECK(ba.of<obs_track::DetOpBarrierParams>().input == bb.of<obs_track::DetOpBarrierParams>().input);
+  CHECK(ba.of<obs_track::InverseConditionBarrierParams>().enabled == bb.of<obs_track::InverseConditionBarrierParams>().enabled);
+  CHECK(ba.of<obs_track::InverseConditionBarrierParams>().threshold == bb.of<obs_track::InverseConditionBarrierParams>().threshold);
+  CHECK(ba.of<obs_track::InverseConditionBarrierParams>().soft == bb.of<obs_track::InverseConditionBarrierParams>().soft);
+  CHECK(ba.of<obs_track::InverseConditionBarrierParams>().penalty == bb.of<obs_track::InverseConditionBarrierParams>().penalty);
+  CHECK(ba.of<obs_track::CovarianceBarrierParams>().enabled == bb.of<obs_track::CovarianceBarrierParams>().enabled);
+  CHECK(ba.of<obs_track::CovarianceBarrierParams>().trace_max == bb.of<obs_track::CovarianceBarrierParams>().trace_max);
+  CHECK(ba.of<obs_track::CovarianceBarrierParams>().rate == bb.of<obs_track::CovarianceBarrierParams>().rate);
+  CHECK(ba.of<obs_track::CovarianceBarrierParams>().soft == bb.of<obs_track::CovarianceBarrierParams>().soft);
+  CHECK(ba.of<obs_track::CovarianceBarrierParams>().penalty == bb.of<obs_track::CovarianceBarrierParams>().penalty);
+  CHECK(ba.of<obs_track::MinRangeBarrierParams>().enabled == bb.of<obs_track::MinRangeBarrierParams>().enabled);
+  CHECK(ba.of<obs_track::MinRangeBarrierParams>().distance == bb.of<obs_track::MinRangeBarrierParams>().distance);
+  CHECK(ba.of<obs_track::MinRangeBarrierParams>().buffer == bb.of<obs_track::MinRangeBarrierParams>().buffer);
+  CHECK(ba.of<obs_track::MinRangeBarrierParams>().estimate_sigmas == bb.of<obs_track::MinRangeBarrierParams>().estimate_sigmas);
+  CHECK(ba.of<obs_track::MinRangeBarrierParams>().rate == bb.of<obs_track::MinRangeBarrierParams>().rate);
+  CHECK(ba.of<obs_track::MinRangeBarrierParams>().soft == bb.of<obs_track::MinRangeBarrierParams>().soft);
+  CHECK(ba.of<obs_track::MinRangeBarrierParams>().penalty == bb.of<obs_track::MinRangeBarrierParams>().penalty);
   CHECK(a.feedback == b.feedback);
   CHECK(a.simulation.duration == b.simulation.duration);
   CHECK(a.simulation.dt == b.simulation.dt);
@@ -1033,9 +1033,9 @@ TEST_CASE("scenario_to_yaml round-trips every field exactly", "[io]") {
   CHECK(changed_mpc.nominals.of<obs_track::ObservabilityMpcParams>().max_evaluations == std::numeric_limits<int>::max());
   CHECK(changed_mpc.nominals.of<obs_track::ObservabilityMpcParams>().tolerance == 1.0000000000000002e-15);
   const Scenario& changed_barriers = originals[originals.size() - 6];
-  CHECK_FALSE(changed_barriers.cbf.barriers.of<obs_track::DetOpBarrierPart>().enabled);
-  CHECK(changed_barriers.cbf.barriers.of<obs_track::MinRangeBarrierPart>().estimate_sigmas == 2.5);
-  CHECK(changed_barriers.cbf.barriers.of<obs_track::InverseConditionBarrierPart>().threshold == 0.30000000000000004);
+  CHECK_FALSE(changed_barriers.cbf.barriers.of<obs_track::DetOpBarrierParams>().enabled);
+  CHECK(changed_barriers.cbf.barriers.of<obs_track::MinRangeBarrierParams>().estimate_sigmas == 2.5);
+  CHECK(changed_barriers.cbf.barriers.of<obs_track::InverseConditionBarrierParams>().threshold == 0.30000000000000004);
   const Scenario& changed_glider = originals[originals.size() - 8];
   CHECK(obs_track::spec_of<obs_track::GliderPart>(changed_glider).vehicle.lift_cos_alpha);
   CHECK(obs_track::spec_of<obs_track::GliderPart>(changed_glider).vehicle.mass == std::array{4.1, 10.000000000000002, 5.0});

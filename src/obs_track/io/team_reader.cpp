@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "obs_track/control/barriers/barrier_facts.hpp"
-#include "obs_track/control/barriers/separation_barrier_part.hpp"
+#include "obs_track/control/barriers/separation_barrier_params.hpp"
 #include "obs_track/control/pursuit_circle_params.hpp"
 #include "obs_track/io/cross_key_checks.hpp"
 #include "obs_track/io/key_reader.hpp"
@@ -107,7 +107,7 @@ void check_team(const YAML::Node& root, const YAML::Node& list, Scenario& sc, Di
       // A separation barrier cannot make safe what starts unsafe.
       for (const std::size_t k : {j, i}) {
         const Scenario& t = sc.trackers[k];
-        const SeparationBarrierParams& sep = t.cbf.barriers.of<SeparationBarrierPart>();
+        const SeparationBarrierParams& sep = t.cbf.barriers.of<SeparationBarrierParams>();
         if (t.filter == FilterKind::cbf && sep.enabled && gap < sep.distance) {
           d.report("trackers", list[i].Mark(),
                    "tracker " + std::to_string(i + 1) + ": starts " + number(gap) + " m from tracker " +

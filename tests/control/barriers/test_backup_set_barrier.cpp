@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "obs_track/control/barriers/backup_set_barrier_params.hpp"
 #include "obs_track/control/barriers/backup_set_barrier.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
@@ -119,7 +120,7 @@ TEST_CASE("backup_set: under state feedback the true distance never falls below 
     REQUIRE(out[i].metrics.has_value());
     const RunMetrics& m = *out[i].metrics;
     CHECK(m.range_below_bound_steps == 0);
-    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<BackupSetBarrierPart>().distance);
+    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<BackupSetBarrierParams>().distance);
     CHECK(std::isnan(m.barrier(BarrierKind::stopping_distance).min));
     CHECK(m.barrier(BarrierKind::backup_set).min == Approx(m.barrier(BarrierKind::backup_set).min));  // present, finite
   }

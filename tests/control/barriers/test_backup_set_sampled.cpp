@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "obs_track/control/barriers/backup_set_barrier_params.hpp"
 #include "obs_track/control/barriers/backup_set_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/io/scenario_loader.hpp"
@@ -134,7 +135,7 @@ TEST_CASE("backup_set sampled: under state feedback the unicycle's true distance
     REQUIRE(out[i].metrics.has_value());
     const RunMetrics& m = *out[i].metrics;
     CHECK(m.range_below_bound_steps == 0);
-    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<BackupSetBarrierPart>().distance);
+    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<BackupSetBarrierParams>().distance);
     // Unmet samples are those inside the buffer where recovery at the gain's rate was out of
     // reach (the header).
     CHECK(m.barrier(BarrierKind::backup_set).unmet_steps < 100);

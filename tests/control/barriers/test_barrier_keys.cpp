@@ -3,10 +3,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "obs_track/control/barriers/covariance_barrier_part.hpp"
-#include "obs_track/control/barriers/det_op_barrier_part.hpp"
-#include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
-#include "obs_track/control/barriers/min_range_barrier_part.hpp"
+#include "obs_track/control/barriers/min_range_barrier_params.hpp"
+#include "obs_track/control/barriers/covariance_barrier_params.hpp"
+#include "obs_track/control/barriers/det_op_barrier_params.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier_params.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "test_support.hpp"
 
@@ -25,12 +25,12 @@ const std::string kGlider = "scenarios/paper/table2/output_cbf.yaml";
 
 TEST_CASE("filter.barriers defaults to the paper's det_op barrier alone", "[io][barriers]") {
   const Scenario s = io::load_scenario(test::source_path(kUnicycle));
-  CHECK(s.cbf.barriers.of<DetOpBarrierPart>().enabled);
-  CHECK(s.cbf.barriers.of<DetOpBarrierPart>().margin == 0.0);
-  CHECK_FALSE(s.cbf.barriers.of<DetOpBarrierPart>().soft);
-  CHECK_FALSE(s.cbf.barriers.of<InverseConditionBarrierPart>().enabled);
-  CHECK_FALSE(s.cbf.barriers.of<CovarianceBarrierPart>().enabled);
-  CHECK_FALSE(s.cbf.barriers.of<MinRangeBarrierPart>().enabled);
+  CHECK(s.cbf.barriers.of<DetOpBarrierParams>().enabled);
+  CHECK(s.cbf.barriers.of<DetOpBarrierParams>().margin == 0.0);
+  CHECK_FALSE(s.cbf.barriers.of<DetOpBarrierParams>().soft);
+  CHECK_FALSE(s.cbf.barriers.of<InverseConditionBarrierParams>().enabled);
+  CHECK_FALSE(s.cbf.barriers.of<CovarianceBarrierParams>().enabled);
+  CHECK_FALSE(s.cbf.barriers.of<MinRangeBarrierParams>().enabled);
 }
 
 TEST_CASE("filter.barriers values are checked with their expectation", "[io][barriers]") {

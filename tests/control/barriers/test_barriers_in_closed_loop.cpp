@@ -5,9 +5,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "obs_track/control/barriers/covariance_barrier_part.hpp"
-#include "obs_track/control/barriers/min_range_barrier_part.hpp"
-#include "obs_track/control/barriers/stopping_distance_barrier_part.hpp"
+#include "obs_track/control/barriers/min_range_barrier_params.hpp"
+#include "obs_track/control/barriers/covariance_barrier_params.hpp"
+#include "obs_track/control/barriers/stopping_distance_barrier_params.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"
@@ -39,9 +39,9 @@ TEST_CASE("min_range holds at every sample beside each observability barrier", "
     CHECK(m.barrier(BarrierKind::min_range).violated_steps == 0);
     CHECK(m.barrier(BarrierKind::min_range).left_set_steps == 0);
     CHECK(m.barrier(BarrierKind::min_range).min >= 0.0);
-    if (runs[i].feedback == FeedbackKind::state) CHECK(m.track_err_min_m >= runs[i].cbf.barriers.of<MinRangeBarrierPart>().distance);
+    if (runs[i].feedback == FeedbackKind::state) CHECK(m.track_err_min_m >= runs[i].cbf.barriers.of<MinRangeBarrierParams>().distance);
     // A soft barrier that starts violated reports the slack it used.
-    if (runs[i].cbf.barriers.of<CovarianceBarrierPart>().enabled && runs[i].cbf.barriers.of<CovarianceBarrierPart>().soft)
+    if (runs[i].cbf.barriers.of<CovarianceBarrierParams>().enabled && runs[i].cbf.barriers.of<CovarianceBarrierParams>().soft)
       CHECK(m.barrier(BarrierKind::covariance).slack_max > 0.0);
   }
 }
@@ -85,7 +85,7 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
     // min_range's condition was met. Where the filter had to give min_range up (the glider
     // cannot always brake: unmet steps), h may dip and then return.
     CHECK(m.barrier(BarrierKind::min_range).left_set_steps == 0);
-    const double d = runs[i].cbf.barriers.of<MinRangeBarrierPart>().distance;
+    const double d = runs[i].cbf.barriers.of<MinRangeBarrierParams>().distance;
     if (m.barrier(BarrierKind::min_range).unmet_steps == 0) {
       ++always_met;
       CHECK(m.barrier(BarrierKind::min_range).violated_steps == 0);
@@ -94,7 +94,7 @@ TEST_CASE("glider: min_range holds at every feasible sample beside each observab
       // measured with 1 cm noise, well inside the 3 cm buffer).
       if (runs[i].feedback == FeedbackKind::state) CHECK(m.range_min_m >= d);
     }
-    if (runs[i].cbf.barriers.of<CovarianceBarrierPart>().enabled && runs[i].feedback == FeedbackKind::output)
+    if (runs[i].cbf.barriers.of<CovarianceBarrierParams>().enabled && runs[i].feedback == FeedbackKind::output)
       CHECK(m.barrier(BarrierKind::covariance).slack_max > 0.0);
   }
   // The runs where min_range's condition could be met throughout (11 of these 16 when written)
@@ -116,7 +116,7 @@ TEST_CASE("stopping_distance: under state feedback the true distance never falls
     // measured depth (the AUV's, 2 cm noise), heading and speed, and h charges the closing speed.
     CHECK(m.safety_true_negative_steps == 0);
     CHECK(m.range_below_bound_steps == 0);
-    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<StoppingDistanceBarrierPart>().distance);
+    CHECK(m.range_min_m >= runs[i].cbf.barriers.of<StoppingDistanceBarrierParams>().distance);
     CHECK(std::isnan(m.barrier(BarrierKind::min_range).min));
   }
 }

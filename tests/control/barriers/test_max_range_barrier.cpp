@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "obs_track/control/barriers/max_range_barrier_part.hpp"
+#include "obs_track/control/barriers/max_range_barrier_params.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"
@@ -51,8 +51,8 @@ TEST_CASE("max_range: under state feedback on every vehicle the true range never
       const bool strays = farthest > start + 0.05;
       const double bound = strays ? farthest : start + 0.2;
       Scenario bounded = free;
-      bounded.cbf.barriers.of<MaxRangeBarrierPart>().enabled = true;
-      bounded.cbf.barriers.of<MaxRangeBarrierPart>().distance = bound;
+      bounded.cbf.barriers.of<MaxRangeBarrierParams>().enabled = true;
+      bounded.cbf.barriers.of<MaxRangeBarrierParams>().distance = bound;
       std::vector<Scenario> runs;
       int free_beyond = 0;  // seeds whose free run leaves the bound
       for (std::uint64_t seed = 1; seed <= 20; ++seed) {

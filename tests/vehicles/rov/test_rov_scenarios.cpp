@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
-#include "obs_track/control/barriers/det_op_barrier_part.hpp"
+#include "obs_track/control/barriers/det_op_barrier_params.hpp"
 #include "obs_track/vehicles/rov/rov_part.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/scenario/scenario.hpp"
@@ -39,7 +39,7 @@ TEST_CASE("ROV: the four scenarios load as the ROV's defaults with their feedbac
     CHECK(s.feedback == c.feedback);
     CHECK(s.nominal == obs_track::NominalKind::one_step_mpc);
     CHECK(obs_track::spec_of<obs_track::RovPart>(s) == obs_track::RovSpec{});
-    if (c.filter == obs_track::FilterKind::cbf) CHECK(s.cbf.barriers.of<obs_track::DetOpBarrierPart>().enabled);
+    if (c.filter == obs_track::FilterKind::cbf) CHECK(s.cbf.barriers.of<obs_track::DetOpBarrierParams>().enabled);
   }
 }
 

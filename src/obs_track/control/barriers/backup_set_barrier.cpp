@@ -1,4 +1,5 @@
 #include "obs_track/control/barriers/backup_set_barrier.hpp"
+#include "obs_track/control/barriers/backup_set_barrier_part.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -61,7 +61,7 @@
 // feedback); the reported value is the unbuffered h_b, in metres.
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/backup_set_barrier_part.hpp"
+#include "obs_track/control/barriers/backup_set_barrier_params.hpp"
 #include "obs_track/vehicles/backup_model.hpp"
 
 namespace obs_track {

@@ -1,4 +1,5 @@
 #include "obs_track/control/barriers/bearing_rate_barrier.hpp"
+#include "obs_track/control/barriers/bearing_rate_barrier_part.hpp"
 
 #include <algorithm>
 #include <cmath>

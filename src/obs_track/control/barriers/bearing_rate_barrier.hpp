@@ -18,7 +18,7 @@
 // the filter linearised about the nominal input and checked exactly there (Barrier::linearised).
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/bearing_rate_barrier_part.hpp"
+#include "obs_track/control/barriers/bearing_rate_barrier_params.hpp"
 
 namespace obs_track {
 

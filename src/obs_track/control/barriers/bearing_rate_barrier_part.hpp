@@ -3,16 +3,9 @@
 // builder (bearing_rate_barrier.cpp).
 
 #include "obs_track/control/barriers/barrier_part.hpp"
+#include "obs_track/control/barriers/bearing_rate_barrier_params.hpp"
 
 namespace obs_track {
-
-struct BearingRateBarrierParams {  // h = |p_r x v_r| - rate ||p_r||^2 at the next sample
-  bool enabled = false;
-  double rate = 0.02;              // rad/s, the least line-of-sight rate kept
-  double horizon = 3.0;            // s, how far ahead it is asked (at least the sample period)
-  bool soft = false;
-  double penalty = 1e4;
-};
 
 struct BearingRatePart {
   using Params = BearingRateBarrierParams;

@@ -1,4 +1,5 @@
 #include "obs_track/control/barriers/covariance_barrier.hpp"
+#include "obs_track/control/barriers/covariance_barrier_part.hpp"
 
 #include <stdexcept>
 

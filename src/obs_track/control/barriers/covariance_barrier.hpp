@@ -19,7 +19,7 @@
 #include <memory>
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/covariance_barrier_part.hpp"
+#include "obs_track/control/barriers/covariance_barrier_params.hpp"
 #include "obs_track/estimation/covariance_model.hpp"
 
 namespace obs_track {

@@ -3,16 +3,9 @@
 // and builder (covariance_barrier.cpp). It needs the estimator's covariance model.
 
 #include "obs_track/control/barriers/barrier_part.hpp"
+#include "obs_track/control/barriers/covariance_barrier_params.hpp"
 
 namespace obs_track {
-
-struct CovarianceBarrierParams {   // h = trace_max - trace(P_pos), exponential CBF
-  bool enabled = false;
-  double trace_max = 0.02;         // m^2
-  double rate = 0.5;               // lambda, 1/s: double pole of the exponential CBF
-  bool soft = false;
-  double penalty = 1e4;
-};
 
 struct CovarianceBarrierPart {
   using Params = CovarianceBarrierParams;

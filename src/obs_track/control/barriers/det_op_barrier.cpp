@@ -1,4 +1,5 @@
 #include "obs_track/control/barriers/det_op_barrier.hpp"
+#include "obs_track/control/barriers/det_op_barrier_part.hpp"
 
 #include <optional>
 #include <stdexcept>

@@ -19,7 +19,7 @@
 // vehicle without that model is refused.
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/det_op_barrier_part.hpp"
+#include "obs_track/control/barriers/det_op_barrier_params.hpp"
 
 namespace obs_track {
 

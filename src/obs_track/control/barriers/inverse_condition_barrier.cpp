@@ -1,4 +1,5 @@
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
 
 #include <algorithm>
 #include <cmath>

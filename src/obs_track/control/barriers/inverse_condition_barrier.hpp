@@ -17,7 +17,7 @@
 // from the boundary whenever c_min < 0.999, where the gain's size does not matter.
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/inverse_condition_barrier_part.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier_params.hpp"
 
 namespace obs_track {
 

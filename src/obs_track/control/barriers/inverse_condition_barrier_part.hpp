@@ -3,15 +3,9 @@
 // parameters, keys and builder (inverse_condition_barrier.cpp).
 
 #include "obs_track/control/barriers/barrier_part.hpp"
+#include "obs_track/control/barriers/inverse_condition_barrier_params.hpp"
 
 namespace obs_track {
-
-struct InverseConditionBarrierParams {  // h = sigma_min / sigma_max of O_p - threshold
-  bool enabled = false;
-  double threshold = 0.1;          // in [0, 1)
-  bool soft = false;
-  double penalty = 1e4;
-};
 
 struct InverseConditionBarrierPart {
   using Params = InverseConditionBarrierParams;

@@ -1,4 +1,5 @@
 #include "obs_track/control/barriers/max_range_barrier.hpp"
+#include "obs_track/control/barriers/max_range_barrier_part.hpp"
 
 #include <algorithm>
 #include <cmath>

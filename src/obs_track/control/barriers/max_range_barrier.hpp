@@ -16,7 +16,7 @@
 // reported value is the unbuffered h (m^2).
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/max_range_barrier_part.hpp"
+#include "obs_track/control/barriers/max_range_barrier_params.hpp"
 
 namespace obs_track {
 

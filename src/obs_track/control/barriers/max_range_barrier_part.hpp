@@ -3,23 +3,9 @@
 // parameters, keys and builder (max_range_barrier.cpp).
 
 #include "obs_track/control/barriers/barrier_part.hpp"
+#include "obs_track/control/barriers/max_range_barrier_params.hpp"
 
 namespace obs_track {
-
-// h = distance^2 - ||p_r||^2, exponential CBF. The default pole is slow (0.2 /s, min_range's is
-// 1 /s): the barrier does not see the input limits, and with a fast pole the glider, which turns
-// and changes depth slowly, is asked too late to turn back and leaves the bound (measured over 20
-// seeds at the farthest its free run strays: 43 samples out at 1 /s on seed 2, none at 0.2 /s;
-// the unicycle none at either). docs/model/barriers.md, "max_range".
-struct MaxRangeBarrierParams {
-  bool enabled = false;
-  double distance = 10.0;          // m: an acoustic modem's reach, a tether's length
-  double buffer = 0.03;            // m, taken off distance in the condition (sampled-data margin)
-  double estimate_sigmas = 0.0;    // k: the buffer grows by k sqrt(lambda_max(P_pos)) of the EKF
-  double rate = 0.2;               // lambda, 1/s: a slow pole (below)
-  bool soft = false;
-  double penalty = 1e4;
-};
 
 struct MaxRangeBarrierPart {
   using Params = MaxRangeBarrierParams;

@@ -27,7 +27,7 @@
 // EKF has converged).
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/min_range_barrier_part.hpp"
+#include "obs_track/control/barriers/min_range_barrier_params.hpp"
 
 namespace obs_track {
 

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/separation_barrier_part.hpp"
+#include "obs_track/control/barriers/separation_barrier_params.hpp"
 
 namespace obs_track {
 

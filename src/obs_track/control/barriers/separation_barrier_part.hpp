@@ -3,16 +3,9 @@
 // closer than a distance (docs/model/barriers.md, "Team barriers").
 
 #include "obs_track/control/barriers/barrier_part.hpp"
+#include "obs_track/control/barriers/separation_barrier_params.hpp"
 
 namespace obs_track {
-
-struct SeparationBarrierParams {  // h = min_j ||p - p_j||^2 - distance^2, ahead with u held
-  bool enabled = false;
-  double distance = 10.0;          // m, the least distance kept to every other tracker
-  double horizon = 2.0;            // s, how far ahead it is asked (at least the sample period)
-  bool soft = false;
-  double penalty = 1e4;
-};
 
 struct SeparationBarrierPart {
   using Params = SeparationBarrierParams;

@@ -1,4 +1,5 @@
 #include "obs_track/control/barriers/stopping_distance_barrier.hpp"
+#include "obs_track/control/barriers/stopping_distance_barrier_part.hpp"
 
 #include <algorithm>
 #include <cmath>

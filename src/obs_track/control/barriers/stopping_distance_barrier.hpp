@@ -27,7 +27,7 @@
 // feedback); the reported value is the unbuffered h, in metres.
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/stopping_distance_barrier_part.hpp"
+#include "obs_track/control/barriers/stopping_distance_barrier_params.hpp"
 
 namespace obs_track {
 

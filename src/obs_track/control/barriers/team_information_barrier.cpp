@@ -1,4 +1,5 @@
 #include "obs_track/control/barriers/team_information_barrier.hpp"
+#include "obs_track/control/barriers/team_information_barrier_part.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "obs_track/control/barrier.hpp"
-#include "obs_track/control/barriers/team_information_barrier_part.hpp"
+#include "obs_track/control/barriers/team_information_barrier_params.hpp"
 
 namespace obs_track {
 

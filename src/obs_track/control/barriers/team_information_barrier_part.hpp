@@ -4,16 +4,9 @@
 // (docs/model/barriers.md, "Team barriers").
 
 #include "obs_track/control/barriers/barrier_part.hpp"
+#include "obs_track/control/barriers/team_information_barrier_params.hpp"
 
 namespace obs_track {
-
-struct TeamInformationBarrierParams {  // h = det(sum_k u_k u_k^T) / (N^2 / 4) - level, ahead
-  bool enabled = false;
-  double level = 0.5;              // the least share of the evenly spread team's information
-  double horizon = 3.0;            // s
-  bool soft = false;
-  double penalty = 1e4;
-};
 
 struct TeamInformationBarrierPart {
   using Params = TeamInformationBarrierParams;
