@@ -51,8 +51,23 @@ def default_headers(root):
         name = os.path.basename(os.path.dirname(folder))
         found += [os.path.join(folder, f"{name}{suffix}.hpp") for suffix in ("_part", "_params", "")]
     for part in sorted(glob.glob(os.path.join(src, "control/barriers/*_barrier_part.hpp"))):
-        found += [part, part.replace("_part.hpp", ".hpp")]
+        found += [part, part.replace("_part.hpp", "_params.hpp"), part.replace("_part.hpp", ".hpp")]
     return [h for h in found if os.path.exists(h)]
+
+
+def own_files(rel):
+    """Whether an object is the part's own (its source folder or files, and its tests) for a
+    header at `rel` (relative to src/obs_track): a vehicle's folder and tests/vehicles/<name>/, a
+    barrier's <name>_barrier* files and its tests and fixture in tests/control/barriers/."""
+    parts = rel.split("/")
+    if parts[0] == "vehicles" and len(parts) > 2:
+        name = parts[1]
+        return lambda o: o.startswith(f"src/obs_track/vehicles/{name}/") or o.startswith(f"vehicles/{name}/")
+    if parts[:2] == ["control", "barriers"] and "_barrier" in parts[2]:
+        name = parts[2].split("_barrier")[0]
+        return lambda o: (o.startswith(f"src/obs_track/control/barriers/{name}_barrier")
+                          or o.startswith(f"control/barriers/{name}_") or o.startswith(f"control/barriers/test_{name}_"))
+    return None
 
 
 def main(argv):
@@ -69,7 +84,10 @@ def main(argv):
     for header in headers or default_headers(root):
         path = os.path.realpath(header)
         objects = sorted(o for o, d in deps.items() if path in d)
-        print(f"{len(objects):4d} of {len(deps)}  {os.path.relpath(path, root)}")
+        rel = os.path.relpath(path, root)
+        own = own_files(os.path.relpath(path, os.path.join(root, "src/obs_track")))
+        outside = f"  ({sum(1 for o in objects if not own(o.split('.dir/')[-1]))} outside its own files and tests)" if own else ""
+        print(f"{len(objects):4d} of {len(deps)}  {rel}{outside}")
         if "--list" in argv:
             for o in objects:
                 print(f"        {o.split('.dir/')[-1]}")

@@ -15,10 +15,9 @@
 #include "obs_track/control/barriers/inverse_condition_barrier.hpp"
 #include "obs_track/control/barriers/min_range_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
-#include "obs_track/vehicles/unicycle/unicycle_ekf.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "obs_track/math/small_qp.hpp"
 #include "test_support.hpp"
+#include "vehicle_fixture.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define OBS_TRACK_NO_MALLOC_COUNT 1
@@ -66,7 +65,8 @@ long count_allocations(F&& f) {
 
 BarrierList four_barriers() {
   BarrierList list;
-  const UnicycleEkf estimator(EkfParams{}, UnicycleParams{}.speed_max, Eigen::Vector4d::Zero());
+  // The unicycle's EKF at its defaults (its registered fixture's).
+  const Estimator& estimator = *test::registered_vehicle_fixture("unicycle").estimator;
   list.push_back(std::make_unique<DetOpBarrier>(0.1, 0.0, BarrierSoftness{false, 1e4}));
   list.push_back(std::make_unique<InverseConditionBarrier>(0.1, 0.1, BarrierSoftness{false, 1e4}));
   list.push_back(std::make_unique<CovarianceBarrier>(estimator.covariance_model(0.2), 0.004, 2.0, BarrierSoftness{true, 1e4}));
@@ -162,7 +162,7 @@ TEST_CASE("the four-barrier filter's allocations and time per step", "[barriers]
   WARN("malloc is not counted under a sanitizer: the Release suite counts it");
   return;
 #endif
-  const Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   CbfFilter filter(four_barriers(), vehicle);
   const InputBox box{Eigen::Vector2d(-0.3, -0.785), Eigen::Vector2d(0.3, 0.785)};
   test::RandomPoints rng(8);
@@ -181,7 +181,7 @@ TEST_CASE("the one-barrier filter (the paper's) allocates nothing per step", "[b
   return;
 #endif
   // Table I's output_cbf: det_op alone, hard, through the one-halfspace breakpoint solver.
-  const Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   BarrierList list;
   list.push_back(std::make_unique<DetOpBarrier>(0.1, 0.0, BarrierSoftness{false, 1e4}));
   CbfFilter filter(std::move(list), vehicle);

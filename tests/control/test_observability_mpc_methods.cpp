@@ -10,7 +10,6 @@
 #include <string>
 
 #include "obs_track/io/scenario_loader.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "mpc_method_comparison.hpp"
 #include "test_support.hpp"
 

@@ -7,8 +7,9 @@
 #include <limits>
 
 #include "obs_track/control/one_step_mpc.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
+#include "obs_track/vehicles/unicycle_kinematics.hpp"
 #include "test_support.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
@@ -23,7 +24,7 @@ double step_cost(const Feedback& fb, const Eigen::Vector2d& u, double dt) {
 
 TEST_CASE("one-step MPC finds the optimum of a dense brute-force search", "[mpc]") {
   const double dt = 0.2;
-  Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   OneStepMpcParams params;
   params.turn_rate_search = GENERATE(TurnRateSearch::golden_section, TurnRateSearch::brent);
   INFO("search " << to_string(params.turn_rate_search));
@@ -60,7 +61,7 @@ TEST_CASE("one-step MPC drives straight at a target ahead", "[mpc]") {
   Feedback fb;
   fb.state = Eigen::Vector4d(-1.0, 0.0, 0.0, 0.1);
   fb.target.velocity.setZero();
-  Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   OneStepMpc mpc(OneStepMpcParams{}, 0.2);
   const Eigen::VectorXd u = mpc.command(fb, vehicle.input_box(fb, 0.2));
   CHECK(u[0] == Approx(0.3));
@@ -136,7 +137,7 @@ TEST_CASE("one-step MPC: the faster search chooses the former search's input to 
   // bound, saturated acceleration boxes, several grids (the coarse-first search, and the plain
   // loop beyond its largest grid) and dt: the same u and cost, bit for bit.
   test::RandomPoints rng(15);
-  Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   int differing_turns = 0;
   for (int trial = 0; trial < 12000; ++trial) {
     OneStepMpcParams params;
@@ -164,7 +165,7 @@ TEST_CASE("one-step MPC: Brent's refinement reaches the golden-section search's 
   // section's to the rounding of the costs, and its turn rate lies within the bracket width of
   // the golden section's wherever the minimum is a sharp one.
   test::RandomPoints rng(16);
-  Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   int close_turns = 0, strictly_better = 0, worse_than_rounding = 0;
   for (int trial = 0; trial < 12000; ++trial) {
     OneStepMpcParams golden;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "obs_track/math/observability.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
+#include "obs_track/vehicles/unicycle_kinematics.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;

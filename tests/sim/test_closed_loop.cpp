@@ -4,7 +4,7 @@
 
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/sim/closed_loop.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
@@ -34,7 +34,7 @@ TEST_CASE("same scenario and seed give a byte-identical timeseries", "[closed_lo
 TEST_CASE("measurement noise does not depend on the controller", "[closed_loop][determinism]") {
   // The noise of each sample is measurement minus the noise-free measurement of the true state.
   auto noise_of = [](const RunRecord& r) {
-    Unicycle vehicle{UnicycleParams{}};
+    const Vehicle& vehicle = test::fixture_vehicle("unicycle");
     std::vector<Eigen::VectorXd> n;
     for (const SampleRecord& s : r.samples) {
       TargetState tg{s.target_position, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};

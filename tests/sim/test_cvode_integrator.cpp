@@ -3,14 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include "obs_track/sim/cvode_integrator.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
+#include "obs_track/vehicles/unicycle_kinematics.hpp"
 #include "test_support.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
 TEST_CASE("CVODE matches the exact unicycle step", "[integrator]") {
   for (IntegratorMethod method : {IntegratorMethod::adams, IntegratorMethod::bdf}) {
-    Unicycle vehicle{UnicycleParams{}};
+    const Vehicle& vehicle = test::fixture_vehicle("unicycle");
     auto plant = vehicle.make_plant();
     IntegratorParams params;
     params.method = method;
@@ -35,7 +36,7 @@ TEST_CASE("CVODE matches the exact unicycle step", "[integrator]") {
 }
 
 TEST_CASE("straight line at constant speed", "[integrator]") {
-  Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   auto plant = vehicle.make_plant();
   CvodeIntegrator integrator(*plant, IntegratorParams{});
   Eigen::VectorXd x = Eigen::Vector4d(0, 0, 0.5, 0.2);
@@ -46,7 +47,7 @@ TEST_CASE("straight line at constant speed", "[integrator]") {
 }
 
 TEST_CASE("integrator failure is a typed error with the time", "[integrator]") {
-  Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   auto plant = vehicle.make_plant();
   IntegratorParams params;
   params.max_steps = 1;  // cannot reach the end of the sample

@@ -10,8 +10,10 @@
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/empirical_gramian.hpp"
 #include "obs_track/sim/metrics.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
+#include "obs_track/vehicles/unicycle/unicycle_params.hpp"
+#include "obs_track/vehicles/unicycle_kinematics.hpp"
 #include "test_support.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
@@ -43,7 +45,7 @@ Run random_run(const Eigen::Vector4d& x0, int n, double dt, test::RandomPoints& 
 TEST_CASE("empirical Gramian: shifting the record equals re-simulating perturbed starts", "[gramian]") {
   test::RandomPoints rng(9);
   const UnicycleParams params;
-  const Unicycle vehicle(params);
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   const FigureEight target(7.0, 3.0, 250.0, Eigen::Vector2d::Zero());
   const double dt = 0.2, eps = 0.01;
   for (int trial = 0; trial < 20; ++trial) {
@@ -79,7 +81,7 @@ TEST_CASE("empirical Gramian: shifting the record equals re-simulating perturbed
 }
 
 TEST_CASE("empirical Gramian: a fixed line of sight is unobservable, a turning one is not", "[gramian]") {
-  const Unicycle vehicle{UnicycleParams{}};
+  const Vehicle& vehicle = test::fixture_vehicle("unicycle");
   const FigureEight parked(0.0, 0.0, 250.0, Eigen::Vector2d::Zero());  // a static target at the origin
   const double dt = 0.2;
   // Driving straight at the target: the line of sight never turns.

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,17 @@ inline std::vector<VehicleFixture>& registered_vehicle_fixtures() {
   static std::vector<VehicleFixture> fixtures;
   return fixtures;
 }
+
+// The registered fixture's vehicle by name, at its part's default parameters: the reference
+// vehicle of the tests of shared code (the integrator, the loop, the filter, the barriers),
+// reached through the Vehicle interface so that those tests do not recompile when the vehicle's
+// class changes.
+inline const VehicleFixture& registered_vehicle_fixture(const std::string& name) {
+  for (const VehicleFixture& f : registered_vehicle_fixtures())
+    if (f.name == name) return f;
+  throw std::logic_error("no vehicle fixture registered as '" + name + "'");
+}
+inline const Vehicle& fixture_vehicle(const std::string& name) { return *registered_vehicle_fixture(name).vehicle; }
 
 struct VehicleFixtureRegistration {
   explicit VehicleFixtureRegistration(const std::function<VehicleFixture()>& make) {

@@ -11,17 +11,16 @@
 #include "obs_track/control/barriers/backup_set_barrier.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
-#include "obs_track/vehicles/auv/auv.hpp"
 #include "obs_track/vehicles/glider/glider.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "barrier_test_support.hpp"
 #include "min_range_study_runs.hpp"
 #include "test_support.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
 TEST_CASE("backup_set: at rest beside a target at rest, h_b is the range minus the distance", "[barriers][backup_set]") {
-  const Unicycle unicycle{UnicycleParams{}};
+  const Vehicle& unicycle = test::fixture_vehicle("unicycle");
   const Feedback fb{0.0, Eigen::Vector4d(1.0, 0.5, 0.3, 0.0), TargetState{}, {}};
   for (const BackupLaw law : kBackupLaws) {
     INFO(to_string(law));
@@ -37,7 +36,7 @@ TEST_CASE("backup_set: at rest beside a target at rest, h_b is the range minus t
 TEST_CASE("backup_set: accelerating toward the target lowers h_b, away raises it", "[barriers][backup_set]") {
   // The unicycle 1 m from the target, heading at it at 0.2 m/s: under the brake law it stops
   // 6.7 cm further on; a push forward now costs range at the stop.
-  const Unicycle unicycle{UnicycleParams{}};
+  const Vehicle& unicycle = test::fixture_vehicle("unicycle");
   const Feedback fb{0.0, Eigen::Vector4d(1.0, 0.0, M_PI, 0.2), TargetState{}, {}};
   const BackupSetBarrier barrier(BackupSetSettings{0.3, 0.0, 0.0, 0.0, 3.0, 0.1, BackupLaw::brake}, BarrierSoftness{});
   const BarrierCondition c = test::condition_at(barrier, unicycle, fb);
@@ -48,8 +47,8 @@ TEST_CASE("backup_set: accelerating toward the target lowers h_b, away raises it
 
 TEST_CASE("backup_set: every vehicle has a backup model, the barrier refuses a vehicle without one",
           "[barriers][backup_set]") {
-  const Unicycle unicycle{UnicycleParams{}};
-  const Auv auv{AuvParams{}};
+  const Vehicle& unicycle = test::fixture_vehicle("unicycle");
+  const Vehicle& auv = test::fixture_vehicle("auv");
   const Glider glider{GliderParams{}};
   CHECK(unicycle.backup_model(Feedback{0.0, Eigen::Vector4d::Zero(), {}, {}}, BackupLaw::brake) != nullptr);
   CHECK(auv.backup_model(Feedback{0.0, Eigen::VectorXd::Zero(5), {}, {}}, BackupLaw::brake) != nullptr);
@@ -65,8 +64,8 @@ TEST_CASE("backup_set: where h_b >= 0 the backup input itself meets the conditio
   // rollout from the next state is not the tail of this one where the law's turn saturates
   // (measured: -0.13 m/s at the worst of these states; docs/results/min-range-input-aware.md,
   // "Not done").
-  const Unicycle unicycle{UnicycleParams{}};
-  const Auv auv{AuvParams{}};
+  const Vehicle& unicycle = test::fixture_vehicle("unicycle");
+  const Vehicle& auv = test::fixture_vehicle("auv");
   test::RandomPoints rng(5);
   double worst = 0.0;
   int checked = 0;

@@ -13,11 +13,10 @@
 #include "obs_track/control/barriers/backup_set_barrier.hpp"
 #include "obs_track/control/cbf_filter.hpp"
 #include "obs_track/io/scenario_loader.hpp"
-#include "obs_track/vehicles/auv/auv.hpp"
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "barrier_test_support.hpp"
 #include "min_range_study_runs.hpp"
 #include "test_support.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
@@ -44,8 +43,8 @@ Feedback random_feedback(test::RandomPoints& rng, bool planar) {
 
 TEST_CASE("backup_set sampled: where h_b >= 0 the backup input meets the exact condition",
           "[barriers][backup_set][sampled]") {
-  const Unicycle unicycle{UnicycleParams{}};
-  const Auv auv{AuvParams{}};
+  const Vehicle& unicycle = test::fixture_vehicle("unicycle");
+  const Vehicle& auv = test::fixture_vehicle("auv");
   const BackupSetBarrier barrier(sampled(1.0), BarrierSoftness{});
   REQUIRE(barrier.linearised());
   test::RandomPoints rng(11);
@@ -76,7 +75,7 @@ TEST_CASE("backup_set sampled: at rest the input reaches h_b, where the continuo
   // stop by v^2 / (2 a), nothing to first order; held for a sample it moves the vehicle a dt^2 / 2
   // and its stop (a dt)^2 / (2 a_max) further: the sampled condition's gain on the surge is
   // negative (toward the target), about -(dt^2 / 2 + dt^2 / 2) / dt = -dt for a = a_max.
-  const Unicycle unicycle{UnicycleParams{}};
+  const Vehicle& unicycle = test::fixture_vehicle("unicycle");
   const Feedback fb{0.0, Eigen::Vector4d(1.0, 0.0, M_PI, 0.0), TargetState{}, {}};
   const RelativeMotion motion = unicycle.relative_motion(fb);
   const InputBox box = unicycle.input_box(fb, 0.2);
@@ -98,7 +97,7 @@ TEST_CASE("backup_set sampled: the filter applies an input that meets the exact 
   // The nominal drives at full acceleration straight at the target; with the sampled barrier
   // alone, the applied input meets the exact condition at every random state with h_b >= 0 (the
   // QP's answer, re-linearised, or the backup input).
-  const Unicycle unicycle{UnicycleParams{}};
+  const Vehicle& unicycle = test::fixture_vehicle("unicycle");
   BarrierList list;
   list.push_back(std::make_unique<BackupSetBarrier>(sampled(1.0, 0.03), BarrierSoftness{}));
   CbfFilter filter(std::move(list), unicycle);

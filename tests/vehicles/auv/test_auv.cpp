@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "obs_track/vehicles/unicycle/unicycle.hpp"
 #include "obs_track/sim/cvode_integrator.hpp"
 #include "obs_track/targets/figure_eight.hpp"
 #include "obs_track/vehicles/auv/auv.hpp"
 #include "test_support.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
@@ -173,7 +173,7 @@ TEST_CASE("AUV input box: the speed rows and the surface row", "[auv]") {
 
 TEST_CASE("AUV's observability score is the unicycle's on the horizontal relative state", "[auv]") {
   Auv auv{AuvParams{}};
-  Unicycle unicycle{UnicycleParams{}};
+  const Vehicle& unicycle = test::fixture_vehicle("unicycle");
   TargetState tg{Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(0.1, -0.05), Eigen::Vector2d(0.0, 0.01), 0.5};
   Eigen::VectorXd x(5);
   x << 2.0, 1.5, 3.0, 0.7, 0.25;
