@@ -16,7 +16,7 @@
 
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sweep/run_plan.hpp"
-#include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/sweep_file.hpp"
 
 namespace obs_track::fuzz {
 

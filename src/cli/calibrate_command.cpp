@@ -17,7 +17,7 @@
 #include "commands.hpp"
 #include "obs_track/calibration/calibration_log.hpp"
 #include "obs_track/calibration/calibration_run.hpp"
-#include "obs_track/calibration/calibration_spec.hpp"
+#include "obs_track/io/calibration_file.hpp"
 #include "obs_track/io/atomic_file.hpp"
 #include "obs_track/io/lock_file.hpp"
 #include "obs_track/io/output_directory.hpp"

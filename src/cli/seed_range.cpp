@@ -1,6 +1,6 @@
 #include "seed_range.hpp"
 
-#include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/sweep_file.hpp"
 
 namespace obs_track::cli {
 

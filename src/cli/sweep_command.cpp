@@ -1,5 +1,5 @@
 // obs_track sweep SWEEP.yaml -o DIR [-j N] [--shard I/N] [--set key.path=value ...]
-// Runs every run of a sweep file (sweep/sweep_spec.hpp) that DIR does not hold finished yet,
+// Runs every run of a sweep file (io/sweep_file.hpp) that DIR does not hold finished yet,
 // in parallel, each into DIR/<run>/, then writes DIR/runs.csv and DIR/aggregate.csv. With
 // --shard it runs one share of the runs and leaves the tables to `obs_track collect DIR`.
 
@@ -20,7 +20,7 @@
 #include "obs_track/sweep/directory_lock.hpp"
 #include "obs_track/sweep/run_plan.hpp"
 #include "obs_track/sweep/run_store.hpp"
-#include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/sweep_file.hpp"
 #include "progress_line.hpp"
 
 namespace obs_track::cli {

@@ -26,7 +26,7 @@
 #include "obs_track/report/paper_claims.hpp"
 #include "obs_track/report/paper_values.hpp"
 #include "obs_track/sim/batch.hpp"
-#include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/sweep_file.hpp"
 #include "progress_line.hpp"
 #include "seed_range.hpp"
 

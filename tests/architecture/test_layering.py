@@ -52,6 +52,9 @@ VOCABULARY = {"obs_track/scenario/key_range.hpp", "obs_track/scenario/key_range.
               "obs_track/scenario/part_slots.hpp",
               # the backup laws' names, a plain enum that the backup set's parameters name
               "obs_track/vehicles/backup_law.hpp",
+              # the calibration's parameters and their unit-cube map, a value type with its own
+              # arithmetic and no project header: the calibration file's reader builds it
+              "obs_track/calibration/parameter_space.hpp", "obs_track/calibration/parameter_space.cpp",
               # a plain reader of regular files (size-limited, located errors), no project header:
               # the scenario loader, a recorded track and the paper's values file use it
               "obs_track/io/input_file.hpp", "obs_track/io/input_file.cpp"}
@@ -63,15 +66,9 @@ GENERATED = {"obs_track/generated/barrier_parts.hpp": "control", "obs_track/gene
 # Edges that still go the wrong way, each with the reason it is left: none today.
 KNOWN = set()
 
-# Files outside io/ that still include yaml-cpp, with the reason.
-KNOWN_YAML = {
-    # The sweep spec's reader walks its YAML itself (with io/'s located errors); to move onto
-    # io/'s map reader.
-    "obs_track/sweep/sweep_spec.cpp",
-    # The calibration spec's reader, the same way (lists of scenarios and parameters beside io/'s
-    # MapReader for its sections).
-    "obs_track/calibration/calibration_spec.cpp",
-}
+# Files outside io/ that still include yaml-cpp, with the reason: none today (the sweep and
+# calibration files' readers are io/sweep_file.cpp and io/calibration_file.cpp).
+KNOWN_YAML = set()
 
 
 def layer(rel):

@@ -18,7 +18,7 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sweep/directory_lock.hpp"
 #include "obs_track/sweep/run_plan.hpp"
-#include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/sweep_file.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@
 #include "obs_track/sweep/aggregate.hpp"
 #include "obs_track/sweep/csv_line.hpp"
 #include "obs_track/sweep/run_plan.hpp"
-#include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/sweep_file.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

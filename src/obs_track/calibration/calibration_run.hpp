@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "obs_track/calibration/calibration_spec.hpp"
+#include "obs_track/calibration/search.hpp"
+#include "obs_track/calibration/table_distance.hpp"
+#include "obs_track/io/calibration_file.hpp"
 
 namespace obs_track::calibration {
 

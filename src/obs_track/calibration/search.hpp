@@ -17,18 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "obs_track/calibration/search_params.hpp"
+
 namespace obs_track::calibration {
-
-enum class Algorithm { sbplx, bobyqa, neldermead };
-inline constexpr std::array kAlgorithms{Algorithm::sbplx, Algorithm::bobyqa, Algorithm::neldermead};
-const char* to_string(Algorithm algorithm);
-
-struct SearchSettings {
-  Algorithm algorithm = Algorithm::sbplx;
-  int max_evaluations = 100;
-  double initial_step = 0.25;   // the first steps, in u (a quarter of each parameter's range)
-  double x_tolerance = 1e-4;    // stop when a step moves every u by less than this
-};
 
 struct SearchOutcome {
   std::vector<double> best_unit;

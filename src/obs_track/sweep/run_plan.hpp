@@ -15,7 +15,7 @@
 
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/scenario/scenario_limits.hpp"
-#include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/sweep_file.hpp"
 
 namespace obs_track::sweep {
 

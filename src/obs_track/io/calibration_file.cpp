@@ -1,4 +1,4 @@
-#include "obs_track/calibration/calibration_spec.hpp"
+#include "obs_track/io/calibration_file.hpp"
 #include "obs_track/io/yaml_syntax.hpp"
 
 #include <algorithm>
@@ -13,10 +13,10 @@
 #include "obs_track/io/diagnostics.hpp"
 #include "obs_track/io/map_reader.hpp"
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/io/sweep_file.hpp"
 #include "obs_track/io/yaml_numbers.hpp"
 #include "obs_track/report/paper_values.hpp"
 #include "obs_track/sim/metrics.hpp"
-#include "obs_track/sweep/sweep_spec.hpp"
 
 namespace obs_track::calibration {
 

@@ -1,5 +1,6 @@
 #pragma once
-// A calibration file: which table to match, the scenarios that make its columns, the seeds, the
+// The calibration file's format and its reader, here in io/ with the other files' readers (the
+// one place that knows YAML); calibration/ searches what it describes. A calibration file: which table to match, the scenarios that make its columns, the seeds, the
 // distance's weights, the parameters with their bounds and the search. Read with the scenario
 // files' machinery (io/map_reader.hpp), so an unknown key, a wrong type or a bad bound is one
 // located line ("FILE:LINE:COL: parameters[1].max: ...").
@@ -37,9 +38,9 @@
 #include <string>
 #include <vector>
 
+#include "obs_track/calibration/distance_params.hpp"
 #include "obs_track/calibration/parameter_space.hpp"
-#include "obs_track/calibration/search.hpp"
-#include "obs_track/calibration/table_distance.hpp"
+#include "obs_track/calibration/search_params.hpp"
 
 namespace obs_track::calibration {
 

@@ -1,8 +1,9 @@
 #pragma once
-// A sweep file: a base scenario, fixed settings, and the axes along which runs vary (any
+// The sweep file's format and its reader, here in io/ with the other files' readers (the one
+// place that knows YAML); sweep/ plans and runs what it describes. A sweep file: a base scenario, fixed settings, and the axes along which runs vary (any
 // scenario key as a list of values, zipped or crossed, and the seeds as a range). Parsing only
 // checks the sweep file's own structure; whether each value suits its scenario key is checked
-// by the scenario loader when the plan is made (run_plan.hpp), so every key is sweepable with
+// by the scenario loader when the plan is made (sweep/run_plan.hpp), so every key is sweepable with
 // the scenario's own validation.
 //
 //   sweep_version: 1

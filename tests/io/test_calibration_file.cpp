@@ -2,7 +2,7 @@
 #include <regex>
 #include <string>
 
-#include "obs_track/calibration/calibration_spec.hpp"
+#include "obs_track/io/calibration_file.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "test_support.hpp"
 

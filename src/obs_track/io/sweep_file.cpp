@@ -1,4 +1,4 @@
-#include "obs_track/sweep/sweep_spec.hpp"
+#include "obs_track/io/sweep_file.hpp"
 #include "obs_track/math/text_excerpt.hpp"
 #include "obs_track/io/yaml_syntax.hpp"
 
