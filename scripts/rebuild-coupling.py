@@ -25,8 +25,10 @@ def makefile_dependencies(build):
             continue
         text = open(depfile, encoding="utf-8", errors="replace").read().replace("\\\n", " ")
         _, _, listed = text.partition(": ")
-        deps[os.path.relpath(obj, build)] = {
-            os.path.realpath(os.path.join(build, d)) for d in listed.split()}
+        files = [os.path.realpath(os.path.join(build, d)) for d in listed.split()]
+        if not files or not os.path.exists(files[0]):
+            continue  # an object left from a source since removed or moved
+        deps[os.path.relpath(obj, build)] = set(files)
     return deps
 
 

@@ -4,7 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/glider/glider_layout.hpp"
+#include "obs_track/vehicles/glider/glider_model.hpp"
 #include "obs_track/vehicles/glider/glider_model.hpp"
 #include "test_support.hpp"
 

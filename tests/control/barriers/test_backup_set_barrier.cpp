@@ -11,7 +11,7 @@
 #include "obs_track/control/barriers/backup_set_barrier.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/batch.hpp"
-#include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/glider/glider_layout.hpp"
 #include "barrier_test_support.hpp"
 #include "min_range_study_runs.hpp"
 #include "test_support.hpp"
@@ -49,7 +49,7 @@ TEST_CASE("backup_set: every vehicle has a backup model, the barrier refuses a v
           "[barriers][backup_set]") {
   const Vehicle& unicycle = test::fixture_vehicle("unicycle");
   const Vehicle& auv = test::fixture_vehicle("auv");
-  const Glider glider{GliderParams{}};
+  const Vehicle& glider = test::fixture_vehicle("glider");
   CHECK(unicycle.backup_model(Feedback{0.0, Eigen::Vector4d::Zero(), {}, {}}, BackupLaw::brake) != nullptr);
   CHECK(auv.backup_model(Feedback{0.0, Eigen::VectorXd::Zero(5), {}, {}}, BackupLaw::brake) != nullptr);
   CHECK(glider.backup_model(Feedback{0.0, Eigen::VectorXd::Zero(GliderFeedbackIndex::size), {}, {}}, BackupLaw::brake) !=

@@ -10,6 +10,7 @@
 #include "obs_track/vehicles/glider/glider_ekf.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/glider/glider_model.hpp"
 #include "glider_test_support.hpp"
 
 using namespace obs_track;

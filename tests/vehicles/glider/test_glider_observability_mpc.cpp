@@ -9,6 +9,7 @@
 #include "obs_track/sim/cvode_integrator.hpp"
 #include "obs_track/vehicles/glider/glider.hpp"
 #include "obs_track/vehicles/glider/glider_model.hpp"
+#include "obs_track/vehicles/glider/glider_model.hpp"
 #include "glider_test_support.hpp"
 #include "regression_support.hpp"
 

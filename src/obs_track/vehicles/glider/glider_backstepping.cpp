@@ -5,7 +5,8 @@
 #include <Eigen/Geometry>
 #include <numbers>
 
-#include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/glider/glider_layout.hpp"
+#include "obs_track/vehicles/glider/glider_model.hpp"
 #include "obs_track/vehicles/glider/glider_model.hpp"
 
 namespace obs_track {

@@ -3,7 +3,8 @@
 #include <cmath>
 
 #include "obs_track/estimation/position_covariance_model.hpp"
-#include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/glider/glider_layout.hpp"
+#include "obs_track/vehicles/glider/glider_model.hpp"
 #include "obs_track/vehicles/glider/glider_model.hpp"
 
 namespace obs_track {

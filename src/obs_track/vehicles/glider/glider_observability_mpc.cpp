@@ -6,7 +6,8 @@
 
 #include "obs_track/control/slsqp_solve.hpp"
 #include "obs_track/math/observability.hpp"
-#include "obs_track/vehicles/glider/glider.hpp"
+#include "obs_track/vehicles/glider/glider_layout.hpp"
+#include "obs_track/vehicles/glider/glider_model.hpp"
 #include "obs_track/vehicles/glider/glider_model.hpp"
 
 namespace obs_track {
