@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "obs_track/vehicles/glider/glider.hpp"
 #include "obs_track/vehicles/glider/glider_braking.hpp"
+#include "vehicle_fixture.hpp"
 
 using namespace obs_track;
 
@@ -29,7 +29,8 @@ TEST_CASE("glider braking deceleration: the worst glide's best brake, every run 
   CHECK(a == worst);
   CHECK(a > 0.05);
   CHECK(a < 1.0);
-  const Glider glider(p);
+  // The vehicle at the same (default) parameters, its registered fixture's.
+  const Vehicle& glider = test::fixture_vehicle("glider");
   CHECK(glider.braking_deceleration(Feedback{}).value() == a);
   // Holding the glide's own input is no brake: the glider does not stop in 20 s.
   const GliderInput glide{0.03, 0.005, 0.0};
