@@ -88,6 +88,16 @@ TEST_CASE("what does not make a team is one located line, exit 2", "[io][team]")
   CHECK_THAT(refusal("schema_version: 1\nteam:\n  coordination:\n    gain: 0.1\ntrackers:\n  - {}\n  - initial:\n"
                      "      relative_position: [40, 0]\n"),
              Contains("team.coordination: coordinates the path parameters of pursuit_circle"));
+  // The path parameters over the link ride on the estimates' messages: a team that sends none is
+  // refused, and a message budget counts the two values they add.
+  CHECK_THAT(refusal(team_of("team:\n  coordination:\n    sharing: link\n", kTwo)),
+             Contains("team.coordination.sharing: link carries the path parameters in the estimates' messages, and "
+                      "team.estimation independent sends none"));
+  CHECK_THAT(refusal(team_of("team:\n  estimation: distributed\n  coordination:\n    sharing: link\n  link:\n"
+                             "    message_budget: 64\n", kTwo)),
+             Contains("team.link.message_budget: expected at least 72 bytes"));
+  CHECK_THAT(refusal(team_of("team:\n  coordination:\n    sharing: radio\n", kTwo)),
+             Contains("team.coordination.sharing"));
 }
 
 TEST_CASE("a team's resolved scenario.yaml reads back as the same team", "[io][team]") {

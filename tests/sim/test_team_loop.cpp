@@ -156,3 +156,70 @@ TEST_CASE("average fusion is the information mean; covariance intersection stays
   const Belief vague = belief({0, 0}, Eigen::Vector2d(10, 10).asDiagonal());
   CHECK(covariance_intersection_weight(sharp, vague) == Approx(1.0));
 }
+
+namespace {
+
+// How far the trackers are from a third of a turn apart about the true target at sample k: the
+// largest |angle between ring neighbours - 2 pi / 3| (rad), the angles of their true relative
+// positions.
+double spacing_error(const KeepingTeamSink& sink, std::size_t k) {
+  const double third = 2.0 * std::acos(-1.0) / 3.0;
+  double worst = 0.0;
+  const std::size_t n = sink.trackers.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = sink.trackers[i][k].true_relative, b = sink.trackers[(i + 1) % n][k].true_relative;
+    const double gap = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));  // from i to i + 1, (-pi, pi]
+    worst = std::max(worst, std::fabs(std::fabs(gap) - third));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("coordination over a perfect link is the ideal sharing, bit for bit", "[sim][team]") {
+  // A message at every sample, none lost or late: each hearer extrapolates over no time, so the
+  // ring law reads what the ideal sharing reads; only the messages' size differs (gamma and rate).
+  Scenario ideal = three(30.0);
+  ideal.team.link.period = ideal.simulation.dt;
+  Scenario linked = ideal;
+  linked.team.coordination.sharing = CoordinationSharing::link;
+  REQUIRE(ideal.team.coordination.gain > 0.0);
+  KeepingTeamSink a, b;
+  const TeamResult ra = run_team(ideal, a);
+  const TeamResult rb = run_team(linked, b);
+  REQUIRE(a.trackers.size() == b.trackers.size());
+  for (std::size_t i = 0; i < a.trackers.size(); ++i)
+    for (std::size_t k = 0; k < a.trackers[i].size(); ++k) {
+      REQUIRE(a.trackers[i][k].true_state == b.trackers[i][k].true_state);
+      REQUIRE(a.trackers[i][k].u == b.trackers[i][k].u);
+    }
+  CHECK(ra.metrics.messages_sent == rb.metrics.messages_sent);
+  // The follows ring differs from the hears ring: each message also reaches the tracker that
+  // follows its sender.
+  CHECK(rb.metrics.messages_delivered == 2 * ra.metrics.messages_delivered);
+  CHECK(rb.metrics.bytes_sent == ra.metrics.bytes_sent + 16.0 * ra.metrics.messages_sent);
+}
+
+TEST_CASE("coordination over the setup's 2 s link still spreads the trackers a third of a turn apart", "[sim][team]") {
+  Scenario ideal = three(450.0);
+  Scenario linked = ideal, late = ideal, none = ideal;
+  linked.team.coordination.sharing = CoordinationSharing::link;
+  late.team.coordination.sharing = CoordinationSharing::link;
+  late.team.link.latency = 1.0;
+  late.team.link.dropout = 0.3;
+  none.team.coordination.gain = 0.0;
+  KeepingTeamSink a, b, c, d;
+  run_team(ideal, a);
+  run_team(linked, b);
+  run_team(late, c);
+  run_team(none, d);
+  const std::size_t end = a.team.size() - 1;
+  INFO("spacing error at 450 s: ideal " << spacing_error(a, end) << ", link " << spacing_error(b, end)
+                                        << ", late and lossy link " << spacing_error(c, end) << ", uncoordinated "
+                                        << spacing_error(d, end));
+  CHECK(spacing_error(b, end) < 0.2);
+  CHECK(spacing_error(c, end) < 0.2);
+  CHECK(spacing_error(d, end) > 2.0 * spacing_error(b, end));
+  // The path parameters travel only with messages: a lossy, late link is not the ideal run.
+  CHECK(c.trackers[1][end].true_state != a.trackers[1][end].true_state);
+}

@@ -45,6 +45,8 @@ class NominalController {
   // correction to its desired rate for the next command on (omega_i = omega + v_c,i). The schema
   // lets a team coordinate only the controllers that have one.
   virtual std::optional<double> path_parameter() const { return std::nullopt; }
+  // The path parameter's rate at this sample (what a hearer extrapolates it by).
+  virtual std::optional<double> path_rate() const { return std::nullopt; }
   virtual void set_rate_correction(double /*correction*/) {}
 };
 

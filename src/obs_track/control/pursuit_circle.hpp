@@ -27,6 +27,7 @@ class PursuitCircle final : public NominalController {
   // the circle about the target of `truth` (the true relative state): the setup's pursuit error.
   double tracking_error(const Feedback& truth) const override;
   std::optional<double> path_parameter() const override { return gamma_; }
+  std::optional<double> path_rate() const override { return gamma_rate_; }
   void set_rate_correction(double correction) override { rate_correction_ = correction; }
 
  private:

@@ -155,13 +155,15 @@ void check_team(const YAML::Node& root, const YAML::Node& list, Scenario& sc, Di
   if (team_params.estimation == TeamEstimation::distributed && team_params.link.message_budget > 0.0 &&
       sc.trackers.front().unknown == EstimationUnknown::target) {
     const int states = sc.trackers.front().estimator == EstimatorKind::target_singer ? 6 : 4;
-    const int values = states + states * (states + 1) / 2;
+    const bool with_gamma = team_params.coordination.sharing == CoordinationSharing::link;
+    const int values = states + states * (states + 1) / 2 + (with_gamma ? 2 : 0);
     const int smallest = kTeamMessageHeaderBytes + 4 * values;
     if (team_params.link.message_budget < smallest) {
       d.report("team.link.message_budget", at_team("link"),
                "team.link.message_budget: expected at least " + std::to_string(smallest) + " bytes (an " +
                    std::to_string(kTeamMessageHeaderBytes) + "-byte header and " + std::to_string(values) +
-                   " floats: the mean and covariance of " + std::to_string(states) + " states), got " +
+                   " floats: the mean and covariance of " + std::to_string(states) + " states" +
+                   (with_gamma ? ", the path parameter and its rate" : "") + "), got " +
                    number(team_params.link.message_budget));
     }
   }
@@ -175,6 +177,13 @@ void check_team(const YAML::Node& root, const YAML::Node& list, Scenario& sc, Di
   };
   whole_steps(team_params.link.period, "team.link.period");
   whole_steps(team_params.link.first_message, "team.link.first_message");
+  if (team_params.coordination.sharing == CoordinationSharing::link &&
+      team_params.estimation != TeamEstimation::distributed) {
+    d.report("team.coordination.sharing", at_team("coordination"),
+             std::string("team.coordination.sharing: link carries the path parameters in the estimates' messages, "
+                         "and team.estimation ") +
+                 to_string(team_params.estimation) + " sends none: expected team.estimation: distributed, or sharing: ideal");
+  }
   if (team_params.coordination.gain > 0.0 || team_params.coordination.even_spacing) {
     for (std::size_t i = 0; i < n; ++i) {
       if (sc.trackers[i].nominal != NominalKind::pursuit_circle) {

@@ -15,16 +15,22 @@
 
 namespace obs_track {
 
-// One directed edge: `sender`'s messages to `hearer`.
+// One directed edge: `sender`'s messages to `hearer`, whose estimate the hearer fuses (`fuses`:
+// the sender is in its `hears`) and whose path parameter it follows (`coordinates`: in its
+// `follows`, when the coordination travels over the link).
 struct TeamEdge {
   int hearer = 0, sender = 0;
+  bool fuses = true, coordinates = false;
 };
 
 class TeamLink {
  public:
-  // `hears[i]`: the trackers whose messages tracker i receives; `states`: the estimate's size.
-  TeamLink(const TeamLinkParams& params, const std::vector<std::vector<int>>& hears, int states, double dt,
-           std::uint64_t seed);
+  // `hears[i]`: the trackers whose estimates tracker i fuses; `follows[i]`: those whose path
+  // parameters it hears (empty unless the coordination travels over the link: a message then also
+  // holds its sender's gamma and rate); `states`: the estimate's size. An edge for each pair, the
+  // hears first: with no follows the edges and their draws are the fusion's alone.
+  TeamLink(const TeamLinkParams& params, const std::vector<std::vector<int>>& hears,
+           const std::vector<std::vector<int>>& follows, int states, double dt, std::uint64_t seed);
 
   bool scheduled(long k) const { return k >= first_ && (k - first_) % every_ == 0; }
   long latency() const { return latency_; }

@@ -33,9 +33,18 @@ using Clock = std::chrono::steady_clock;
 // A message on its way: the sender's estimate at sending, predicted sample by sample to its
 // arrival (the receiver fuses it as of its own time).
 struct InFlight {
-  int hearer = 0;
-  long arrival = 0;
+  int hearer = 0, sender = 0;
+  long arrival = 0, sent = 0;
+  bool fuses = true, coordinates = false;
   std::unique_ptr<Estimator> estimate;
+  double gamma = 0.0, gamma_rate = 0.0;  // the sender's path parameter and rate at sending
+};
+
+// What a hearer last heard of a followed tracker's path parameter (coordination over the link).
+struct HeardPath {
+  bool heard = false;
+  long sent = 0;
+  double gamma = 0.0, gamma_rate = 0.0;
 };
 
 void round_to_floats(Estimator& e) {
@@ -86,8 +95,12 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
 
   const bool distributed = team.estimation == TeamEstimation::distributed;
   const int states = static_cast<int>(loops.front()->estimator().belief().mean.size());
-  TeamLink link(team.link, distributed ? team.hears : std::vector<std::vector<int>>(n), states, sc.simulation.dt,
-                derive_stream_seed(sc.noise.seed, kTeamLinkStream));
+  const bool coordination_over_link = team.coordination.sharing == CoordinationSharing::link;
+  TeamLink link(team.link, distributed ? team.hears : std::vector<std::vector<int>>(n),
+                distributed && coordination_over_link ? team.follows : std::vector<std::vector<int>>(n), states,
+                sc.simulation.dt, derive_stream_seed(sc.noise.seed, kTeamLinkStream));
+  // heard[i][j]: what tracker i last heard of tracker j's path parameter.
+  std::vector<std::vector<HeardPath>> heard(n, std::vector<HeardPath>(n));
   std::vector<InFlight> in_flight;
   std::vector<std::unique_ptr<Estimator>> last_sent(n);  // what each tracker's hearers last heard
   std::vector<const Belief*> fusing;
@@ -146,16 +159,22 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
             ++ts.messages_lost;
             continue;
           }
-          in_flight.push_back({edges[e].hearer, k + link.latency(), message->clone()});
+          const NominalController& sender = loops[static_cast<std::size_t>(edges[e].sender)]->nominal();
+          in_flight.push_back({edges[e].hearer, edges[e].sender, k + link.latency(), k, edges[e].fuses,
+                               edges[e].coordinates, message->clone(), sender.path_parameter().value_or(0.0),
+                               sender.path_rate().value_or(0.0)});
         }
       }
       // Deliver and fuse: each hearer its own estimate with every message arriving now.
       for (std::size_t i = 0; i < n; ++i) {
         fusing.assign(1, &loops[i]->estimator().belief());
-        for (const InFlight& f : in_flight)
-          if (f.arrival == k && f.hearer == static_cast<int>(i)) fusing.push_back(&f.estimate->belief());
+        for (const InFlight& f : in_flight) {
+          if (f.arrival != k || f.hearer != static_cast<int>(i)) continue;
+          ++ts.messages_delivered;
+          if (f.coordinates) heard[i][static_cast<std::size_t>(f.sender)] = {true, f.sent, f.gamma, f.gamma_rate};
+          if (f.fuses) fusing.push_back(&f.estimate->belief());
+        }
         if (fusing.size() == 1) continue;
-        ts.messages_delivered += static_cast<int>(fusing.size()) - 1;
         const Belief fused = team.fusion == FusionRule::average ? average_information(fusing) : covariance_intersection(fusing);
         loops[i]->estimator().replace_belief(fused);
       }
@@ -166,7 +185,15 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
       for (std::size_t i = 0; i < n; ++i) gamma[i] = loops[i]->nominal().path_parameter().value_or(0.0);
       for (std::size_t i = 0; i < n; ++i) {
         double sum = 0.0;
-        for (int j : team.follows[i]) sum += gamma[i] - gamma[static_cast<std::size_t>(j)];
+        for (int j : team.follows[i]) {
+          if (!coordination_over_link) {
+            sum += gamma[i] - gamma[static_cast<std::size_t>(j)];
+            continue;
+          }
+          // The last heard, extrapolated at its rate; a tracker not heard yet is left out.
+          const HeardPath& h = heard[i][static_cast<std::size_t>(j)];
+          if (h.heard) sum += gamma[i] - (h.gamma + h.gamma_rate * static_cast<double>(k - h.sent) * sc.simulation.dt);
+        }
         loops[i]->nominal().set_rate_correction(-team.coordination.gain * sum);
       }
     }

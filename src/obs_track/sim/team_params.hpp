@@ -35,6 +35,14 @@ enum class FusionRule { average, covariance_intersection };
 inline constexpr std::array kFusionRules{FusionRule::average, FusionRule::covariance_intersection};
 constexpr const char* to_string(FusionRule r) { return r == FusionRule::average ? "average" : "covariance_intersection"; }
 
+// How a tracker learns the others' path parameters for the ring law: `ideal`, read from every
+// followed tracker as each sample starts (the reference setup's assumption); `link`, carried by
+// the estimates' messages (its sender's gamma and rate at sending, two more values in a message)
+// and extrapolated by the hearer from the last it heard, gamma_j + rate_j (t - t_sent).
+enum class CoordinationSharing { ideal, link };
+inline constexpr std::array kCoordinationSharings{CoordinationSharing::ideal, CoordinationSharing::link};
+constexpr const char* to_string(CoordinationSharing s) { return s == CoordinationSharing::ideal ? "ideal" : "link"; }
+
 // The team's acoustic link: every tracker broadcasts its estimate on a schedule; each message
 // to each hearer is lost or kept on its own (independent or bursty, as the ranging link), and
 // arrives after a latency. A message holds the estimate's mean and covariance (its upper
@@ -59,6 +67,7 @@ struct CoordinationParams {
   double gain = 0.0;  // 1/s; 0: no coordination
   // even: each tracker's phase on the circle set to 2 pi (i - 1) / N, whatever its entry says.
   bool even_spacing = false;
+  CoordinationSharing sharing = CoordinationSharing::ideal;
 };
 
 struct TeamParams {
@@ -106,6 +115,9 @@ void declare_keys(Keys& keys, TeamParams& p) {
            "k_c: omega_i = omega - k_c sum_j (gamma_i - gamma_j) over the followed trackers (0: none)");
     k.boolean("even_spacing", p.coordination.even_spacing,
               "set each tracker's phase to 2 pi (i - 1) / N (a formation spread evenly on the circle)");
+    k.choice("sharing", p.coordination.sharing, kCoordinationSharings,
+             "how a tracker learns the followed trackers' path parameters: ideal (read at every sample) or link "
+             "(carried by the estimates' messages, extrapolated from the last heard; needs estimation distributed)");
   });
 }
 
