@@ -116,9 +116,16 @@ class Run:
       (float64; ``nominal_evaluations`` and ``barrier_*_active`` int64; ``filter_status`` and
       ``nominal_status`` str objects), or None when the run kept no rows;
     - ``ok``, ``error``: a failed run of run_many has ok False and the command line's message.
+
+    A team's run (a scenario with ``trackers:``, docs/model/teams.md) has ``team`` True and
+    - ``summary``: every numeric column of its summary.csv (the team's, then ``tracker<i>_...``);
+    - ``labels``: estimation, fusion, and ``trackers``, each tracker's labels;
+    - ``timeseries``: the team's timeseries.csv; ``trackers``: trackers.csv (long form, one row per
+      tracker per sample) in ``tracker_columns`` order (``tracker`` int64, ``filter_status`` str).
     Units: docs/reference/output-columns.md, or ``obs_track.units``."""
 
-    __slots__ = ("scenario", "seed", "ok", "error", "labels", "summary", "columns", "timeseries")
+    __slots__ = ("scenario", "seed", "ok", "error", "labels", "summary", "columns", "timeseries", "team",
+                 "tracker_columns", "trackers")
 
     def __init__(self, raw):
         self.scenario = raw["scenario"]
@@ -129,16 +136,24 @@ class Run:
         self.summary = raw.get("summary", {})
         self.columns = raw.get("columns")
         self.timeseries = raw.get("timeseries")
+        self.team = raw.get("team", False)
+        self.tracker_columns = raw.get("tracker_columns")
+        self.trackers = raw.get("trackers")
 
     def __repr__(self):
         if not self.ok:
             return f"<obs_track.Run {self.scenario} seed {self.seed}: failed>"
         s = self.summary
+        if self.team:
+            return (f"<obs_track.Run {self.scenario} seed {self.seed}: team of {int(s['trackers'])}, target err mean "
+                    f"{s['target_err_mean_m']:.4g} m, messages {int(s['messages_sent'])}>")
         return (f"<obs_track.Run {self.scenario} seed {self.seed}: est err mean {s['est_err_mean_m']:.4g} m, "
                 f"track err mean {s['track_err_mean_m']:.4g} m, obs score {s['obs_score_s']:.4g} s>")
 
     def summary_frame(self):
         """summary.csv's row as a one-row DataFrame (its columns, its dtypes)."""
+        if self.team:
+            return _team_summary_frame(self)
         return summaries([self]).drop(columns=["status", "error"])
 
     def timeseries_frame(self):
@@ -147,8 +162,44 @@ class Run:
             raise ValueError(f"{self.scenario} seed {self.seed}: the run kept no timeseries (timeseries=False)")
         import pandas as pd
 
+        if self.team:
+            return pd.DataFrame({c: self.timeseries[c] for c in self.columns})
         from .readers import timeseries_dtypes
         return timeseries_dtypes(pd.DataFrame({c: self.timeseries[c] for c in self.columns}))
+
+    def trackers_frame(self):
+        """A team's trackers.csv (long form) as load_trackers reads it."""
+        if not self.team:
+            raise ValueError(f"{self.scenario}: not a team's run (no trackers:)")
+        if self.trackers is None:
+            raise ValueError(f"{self.scenario} seed {self.seed}: the run kept no timeseries (timeseries=False)")
+        import pandas as pd
+
+        from .readers import TRACKER_UNITS
+        frame = pd.DataFrame({c: self.trackers[c] for c in self.tracker_columns})
+        frame["filter_status"] = frame["filter_status"].astype("category")
+        frame.attrs["units"] = {c: TRACKER_UNITS.get(c, "") for c in frame.columns}
+        return frame
+
+
+def _team_summary_frame(run):
+    """A team's summary.csv row: scenario, seed, estimation, fusion, the team's columns, then each
+    tracker's vehicle, controller, filter, feedback and metrics, prefixed tracker<i>_."""
+    import pandas as pd
+
+    row = {"scenario": run.scenario, "seed": run.seed, "estimation": run.labels.get("estimation", ""),
+           "fusion": run.labels.get("fusion", "")}
+    names = list(run.summary)
+    team_names = [n for n in names if not n.startswith("tracker") or n == "trackers"]
+    row.update({n: run.summary[n] for n in team_names})
+    for i, labels in enumerate(run.labels.get("trackers", []), 1):
+        prefix = f"tracker{i}_"
+        for key in TEXT_SUMMARY_COLUMNS[1:]:
+            row[prefix + key] = labels.get(key, "")
+        row.update({n: run.summary[n] for n in names if n.startswith(prefix)})
+    frame = pd.DataFrame([row])
+    frame["seed"] = frame["seed"].astype("uint64")
+    return frame
 
 
 def run(scenario, seed=None, set=None, force=False, timeseries=True):
@@ -190,6 +241,9 @@ def summaries(runs):
     import pandas as pd
 
     metric_names = _core().metric_columns()
+    if any(r.team for r in runs):
+        raise ValueError("summaries() takes single trackers' runs; a team's run has its own row: Run.summary_frame() "
+                         "(pandas.concat them for several teams)")
     rows = []
     for r in runs:
         row = {"scenario": r.scenario}

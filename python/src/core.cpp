@@ -23,10 +23,12 @@
 #include "obs_track/io/declared_keys.hpp"
 #include "obs_track/io/results_csv.hpp"
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/io/team_writer.hpp"
 #include "obs_track/scenario/run_work.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/metrics.hpp"
+#include "obs_track/sim/team_record.hpp"
 
 namespace py = pybind11;
 using namespace obs_track;
@@ -148,12 +150,50 @@ class ArraySink final : public SampleSink {
 };
 
 // What one run gives back, built without the GIL and turned into Python objects with it.
+// A team's rows as its files hold them (io/team_writer.hpp): the team's timeseries.csv and the
+// long form trackers.csv, column by column, the values from the writer's own functions.
+class TeamArraySink final : public TeamSink {
+ public:
+  void begin(const TeamLabels& labels) override {
+    headings_.clear();
+    for (const RunLabels& l : labels.trackers) headings_.push_back(io::heading_index(l));
+    team_.assign(io::team_row_columns().size(), {});
+    trackers_.assign(io::tracker_row_columns().size() - 2, {});  // but tracker and filter_status
+    tracker_numbers_.clear();
+    statuses_.clear();
+  }
+  void add(const TeamSample& ts, const std::vector<const SampleRecord*>& rows) override {
+    team_[0].push_back(ts.t);
+    const std::array<double, 9> team = io::team_row_values(ts);
+    for (std::size_t c = 0; c < team.size(); ++c) team_[c + 1].push_back(team[c]);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      trackers_[0].push_back(rows[i]->t);
+      const std::array<double, 15> v = io::tracker_row_values(*rows[i], i < headings_.size() ? headings_[i] : -1);
+      for (std::size_t c = 0; c < v.size(); ++c) trackers_[c + 1].push_back(v[c]);
+      tracker_numbers_.push_back(static_cast<std::int64_t>(i + 1));
+      statuses_.push_back(to_string(rows[i]->filter_status));
+    }
+    if (team_.size() != team.size() + 1 || trackers_.size() != 16)
+      throw OutOfDate("obs_track._core: a team row's fields no longer match io::team_row_columns and "
+                      "io::tracker_row_columns: python/src/core.cpp is out of date");
+  }
+  std::vector<std::vector<double>> team_, trackers_;  // trackers_: t, then x ... pos_var_max
+  std::vector<std::int64_t> tracker_numbers_;
+  std::vector<const char*> statuses_;
+
+ private:
+  std::vector<long> headings_;
+};
+
 struct Outcome {
   std::string scenario;  // the path as given
   std::uint64_t seed = 0;
   std::optional<RunResult> result;
+  bool is_team = false;            // a scenario with trackers:
+  std::optional<TeamResult> team;
   std::string error;  // the command line's message when it failed
   std::optional<ArraySink> rows;
+  std::optional<TeamArraySink> team_rows;
 };
 
 Scenario load(const std::string& path, const std::vector<std::string>& overrides, bool force) {
@@ -171,7 +211,30 @@ void check_work(const char* command, const std::vector<Scenario>& scenarios, dou
 }
 
 // One run, as `obs_track run` does it (src/cli/run_command.cpp) without the files; never throws.
+// A team's run as `obs_track run` makes it (src/cli/run_command.cpp): every tracker's results
+// finite, or the run failed.
+void simulate_team(const Scenario& sc, Outcome& out, bool keep_rows) {
+  try {
+    if (keep_rows) {
+      out.team_rows.emplace();
+      out.team = run_team(sc, *out.team_rows);
+    } else {
+      DiscardingTeamSink discard;
+      out.team = run_team(sc, discard);
+    }
+    for (const RunResult& r : out.team->trackers) check_finite(r.metrics, r.labels.barrier_names);
+  } catch (const OutOfDate&) {
+    throw;
+  } catch (const std::exception& e) {
+    out.team.reset();
+    out.team_rows.reset();
+    out.error = out.scenario + ": run failed (seed " + std::to_string(sc.noise.seed) + "): " + e.what();
+  }
+}
+
 void simulate(const Scenario& sc, Outcome& out, bool keep_rows) {
+  out.is_team = sc.is_team();
+  if (out.is_team) return simulate_team(sc, out, keep_rows);
   try {
     if (keep_rows) {
       const double samples = sc.simulation.duration / sc.simulation.dt + 2.0;  // t = 0, dt, ..., duration
@@ -209,12 +272,58 @@ py::array_t<T> to_array(std::vector<T>&& v) {
                         owned->data(), free);
 }
 
+py::dict columns_dict(const std::vector<std::string>& names, std::vector<std::vector<double>>& values) {
+  py::dict series;
+  for (std::size_t c = 0; c < names.size(); ++c) series[names[c].c_str()] = to_array(std::move(values[c]));
+  return series;
+}
+
+// A team's run: the summary.csv's row (the team's columns, then tracker<i>_ of every tracker's)
+// at full precision, the labels of each tracker, and with the rows the team's timeseries and the
+// trackers' long form, each with its columns in the files' order.
+py::dict team_to_python(Outcome& o, py::dict d) {
+  const TeamResult& r = *o.team;
+  py::dict labels;
+  labels["estimation"] = r.labels.estimation;
+  labels["fusion"] = r.labels.fusion;
+  py::list trackers;
+  for (const RunResult& t : r.trackers) trackers.append(labels_dict(t.labels));
+  labels["trackers"] = trackers;
+  d["labels"] = labels;
+  py::dict summary;
+  for (const io::TeamMetricColumn& c : io::team_metric_columns()) summary[c.name] = r.metrics.*c.member;
+  for (std::size_t i = 0; i < r.trackers.size(); ++i) {
+    const std::string prefix = "tracker" + std::to_string(i + 1) + "_";
+    for (const MetricColumn& c : metric_columns()) summary[(prefix + c.name).c_str()] = c.of(r.trackers[i].metrics);
+  }
+  d["summary"] = summary;
+  if (o.team_rows) {
+    TeamArraySink& rows = *o.team_rows;
+    d["columns"] = io::team_row_columns();
+    d["timeseries"] = columns_dict(io::team_row_columns(), rows.team_);
+    const std::vector<std::string>& all = io::tracker_row_columns();
+    std::vector<std::string> numeric;
+    for (const std::string& c : all)
+      if (c != "tracker" && c != "filter_status") numeric.push_back(c);
+    py::dict long_form = columns_dict(numeric, rows.trackers_);
+    long_form["tracker"] = to_array(std::move(rows.tracker_numbers_));
+    py::list statuses(rows.statuses_.size());
+    for (std::size_t k = 0; k < rows.statuses_.size(); ++k) statuses[k] = py::str(rows.statuses_[k]);
+    long_form["filter_status"] = py::module_::import("numpy").attr("array")(statuses, "object");
+    d["tracker_columns"] = all;
+    d["trackers"] = long_form;
+  }
+  return d;
+}
+
 py::dict to_python(Outcome& o) {
   py::dict d;
   d["scenario"] = o.scenario;
   d["seed"] = o.seed;
-  d["ok"] = o.result.has_value();
+  d["ok"] = o.result.has_value() || o.team.has_value();
   d["error"] = o.error;
+  d["team"] = o.is_team;
+  if (o.team) return team_to_python(o, d);
   if (!o.result) return d;
   d["labels"] = labels_dict(o.result->labels);
   py::dict summary;
@@ -263,7 +372,7 @@ py::dict run(const std::string& path, std::optional<std::uint64_t> seed, const s
     out.seed = sc.noise.seed;
     simulate(sc, out, timeseries);
   }
-  if (!out.result) throw RunFailed(out.error);
+  if (!out.result && !out.team) throw RunFailed(out.error);
   return to_python(out);
 }
 

@@ -237,3 +237,54 @@ def test_arrays_have_the_documented_dtypes():
     assert r.summary_frame()["seed"].dtype == np.uint64
     assert obs_track.run(scenario("scenarios/paper/table1/output_cbf.yaml"), timeseries=False).timeseries is None
     assert os.path.isfile(CLI)
+
+
+def test_a_teams_run_is_bit_identical_to_the_command_line(tmp_path):
+    # A team (trackers:): its summary.csv row, timeseries.csv and trackers.csv, field for field.
+    path = scenario("scenarios/localization/three_trackers.yaml")
+    overrides = ["simulation.duration=30"]
+    out = os.path.join(str(tmp_path), "team")
+    cli("run", path, "-o", out, "--seed", "2", "--set", overrides[0])
+    r = obs_track.run(path, seed=2, set=overrides)
+    assert r.team and r.ok and r.seed == 2
+    assert [t["vehicle"] for t in r.labels["trackers"]] == ["speed_unicycle"] * 3
+    assert r.labels["estimation"] == "distributed"
+
+    header, rows = read_csv(os.path.join(out, "summary.csv"))
+    line = dict(zip(header, rows[0]))
+    frame = r.summary_frame()
+    assert list(frame.columns) == header
+    for name, value in r.summary.items():
+        if name in CLOCK or any(name.endswith("_" + c) for c in CLOCK):
+            continue
+        assert obs_track.format_numbers([value]) == [line[name]], f"summary column {name}"
+    for i in (1, 2, 3):
+        assert frame[f"tracker{i}_vehicle"].iloc[0] == line[f"tracker{i}_vehicle"]
+
+    for csv_name, columns, values in (("timeseries.csv", r.columns, r.timeseries),
+                                      ("trackers.csv", r.tracker_columns, r.trackers)):
+        header, rows = read_csv(os.path.join(out, csv_name))
+        assert columns == header
+        assert len(rows) == len(values["t"]) > 10
+        for i, name in enumerate(header):
+            column = values[name]
+            if column.dtype == object:
+                got = list(column)
+            elif column.dtype.kind == "i":
+                got = [str(v) for v in column]
+            else:
+                got = obs_track.format_numbers(column)
+            assert got == [row[i] for row in rows], f"{csv_name} column {name}"
+    assert r.trackers_frame()["tracker"].max() == 3
+    assert len(r.timeseries_frame()) == len(rows) // 3
+
+
+def test_run_many_runs_teams_and_keeps_them_apart_from_summaries():
+    path = scenario("scenarios/localization/three_trackers.yaml")
+    runs = obs_track.run_many(path, "1-2", set={"simulation.duration": 10}, jobs=2)
+    assert [r.team for r in runs] == [True, True]
+    one = obs_track.run(path, seed=2, set={"simulation.duration": 10}, timeseries=False)
+    assert runs[1].summary["target_err_final_m"] == one.summary["target_err_final_m"]
+    assert runs[1].trackers is None and one.timeseries is None
+    with pytest.raises(ValueError, match="a team's run has its own row"):
+        obs_track.summaries(runs)

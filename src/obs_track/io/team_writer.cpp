@@ -10,12 +10,7 @@ namespace {
 
 constexpr std::size_t kBlock = 1 << 16;
 
-// The team's own summary columns, in order.
-struct TeamColumn {
-  const char* name;
-  double TeamMetrics::*member;
-};
-constexpr TeamColumn kTeamColumns[] = {
+constexpr TeamMetricColumn kTeamColumns[] = {
     {"trackers", &TeamMetrics::trackers},
     {"target_err_mean_m", &TeamMetrics::target_err_mean_m},
     {"target_err_final_m", &TeamMetrics::target_err_final_m},
@@ -31,6 +26,31 @@ constexpr TeamColumn kTeamColumns[] = {
 };
 
 }  // namespace
+
+std::span<const TeamMetricColumn> team_metric_columns() { return kTeamColumns; }
+
+std::array<double, 9> team_row_values(const TeamSample& ts) {
+  return {ts.target_position.x(), ts.target_position.y(), ts.separation_min, double(ts.messages_sent),
+          double(ts.messages_delivered), double(ts.messages_lost), double(ts.bytes_sent), ts.target_err_mean,
+          ts.pursuit_err_mean};
+}
+
+long heading_index(const RunLabels& labels) {
+  for (std::size_t j = 0; j < labels.state_names.size(); ++j)
+    if (labels.state_names[j] == "psi") return static_cast<long>(j);
+  return -1;
+}
+
+std::array<double, 15> tracker_row_values(const SampleRecord& s, long heading) {
+  // The absolute position: the target's plus the true relative position.
+  const Eigen::Vector2d p = s.target_position + s.true_relative;
+  const Eigen::Vector2d q_hat = p - s.estimated_relative;
+  const double psi = heading >= 0 ? s.true_state[heading] : std::nan("");
+  const double u0 = s.u.size() > 0 ? s.u[0] : std::nan(""), u1 = s.u.size() > 1 ? s.u[1] : std::nan("");
+  const double range = s.measurement.size() > 0 ? s.measurement[0] : std::nan("");
+  return {p.x(), p.y(), psi, u0, u1, range, s.true_range, s.range_fresh ? 1.0 : 0.0, q_hat.x(),
+          q_hat.y(), s.target_err, s.pursuit_err, s.nis, s.nees, s.ekf_pos_var_max};
+}
 
 const std::vector<std::string>& team_row_columns() {
   static const std::vector<std::string> columns{"t",          "target_x",      "target_y",       "separation_min",
@@ -55,12 +75,7 @@ TeamFilesWriter::TeamFilesWriter(const std::filesystem::path& directory)
 void TeamFilesWriter::begin(const TeamLabels& labels) {
   // Each vehicle's heading, where its state names one (psi).
   heading_index_.clear();
-  for (const RunLabels& l : labels.trackers) {
-    long index = -1;
-    for (std::size_t j = 0; j < l.state_names.size(); ++j)
-      if (l.state_names[j] == "psi") index = static_cast<long>(j);
-    heading_index_.push_back(index);
-  }
+  for (const RunLabels& l : labels.trackers) heading_index_.push_back(heading_index(l));
   auto header = [](const std::vector<std::string>& columns) {
     std::string h;
     for (const std::string& c : columns) h += (h.empty() ? "" : ",") + c;
@@ -73,9 +88,7 @@ void TeamFilesWriter::begin(const TeamLabels& labels) {
 void TeamFilesWriter::add(const TeamSample& ts, const std::vector<const SampleRecord*>& trackers) {
   std::string& o = team_block_;
   append_number(o, ts.t);
-  for (double v : {ts.target_position.x(), ts.target_position.y(), ts.separation_min, double(ts.messages_sent),
-                   double(ts.messages_delivered), double(ts.messages_lost), double(ts.bytes_sent), ts.target_err_mean,
-                   ts.pursuit_err_mean}) {
+  for (double v : team_row_values(ts)) {
     o += ',';
     append_number(o, v);
   }
@@ -85,15 +98,7 @@ void TeamFilesWriter::add(const TeamSample& ts, const std::vector<const SampleRe
     std::string& r = trackers_block_;
     append_number(r, s.t);
     r += ',' + std::to_string(i + 1);
-    // The absolute position: the target's plus the true relative position.
-    const Eigen::Vector2d p = s.target_position + s.true_relative;
-    const Eigen::Vector2d q_hat = p - s.estimated_relative;
-    const long h = i < heading_index_.size() ? heading_index_[i] : -1;
-    const double heading = h >= 0 ? s.true_state[h] : std::nan("");
-    const double u0 = s.u.size() > 0 ? s.u[0] : std::nan(""), u1 = s.u.size() > 1 ? s.u[1] : std::nan("");
-    const double range = s.measurement.size() > 0 ? s.measurement[0] : std::nan("");
-    for (double v : {p.x(), p.y(), heading, u0, u1, range, s.true_range, s.range_fresh ? 1.0 : 0.0, q_hat.x(),
-                     q_hat.y(), s.target_err, s.pursuit_err, s.nis, s.nees, s.ekf_pos_var_max}) {
+    for (double v : tracker_row_values(s, i < heading_index_.size() ? heading_index_[i] : -1)) {
       r += ',';
       append_number(r, v);
     }
@@ -124,7 +129,7 @@ void TeamFilesWriter::commit() {
 
 std::string team_summary_header(const TeamResult& result) {
   std::string out = "scenario,seed,estimation,fusion";
-  for (const TeamColumn& c : kTeamColumns) out += std::string(",") + c.name;
+  for (const TeamMetricColumn& c : kTeamColumns) out += std::string(",") + c.name;
   for (std::size_t i = 0; i < result.trackers.size(); ++i) {
     const std::string prefix = ",tracker" + std::to_string(i + 1) + "_";
     out += prefix + "vehicle" + prefix + "controller" + prefix + "filter" + prefix + "feedback";
@@ -136,7 +141,7 @@ std::string team_summary_header(const TeamResult& result) {
 std::string team_summary_line(const std::string& scenario, std::uint64_t seed, const TeamResult& result) {
   std::string out = csv_field(scenario) + ',' + std::to_string(seed) + ',' + result.labels.estimation + ',' +
                     result.labels.fusion;
-  for (const TeamColumn& c : kTeamColumns) {
+  for (const TeamMetricColumn& c : kTeamColumns) {
     out += ',';
     append_number(out, result.metrics.*c.member);
   }

@@ -5,8 +5,10 @@
 // vehicles). Both go to temporaries and are published by commit(). The summary is one row: the
 // team's columns, then every tracker's summary columns prefixed tracker<i>_.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,20 @@ class TeamFilesWriter final : public TeamSink {
   std::string team_block_, trackers_block_;
   std::vector<long> heading_index_;  // per tracker, psi's place in its state (-1: none)
 };
+
+// The team's own summary columns (after scenario, seed, estimation, fusion), in order.
+struct TeamMetricColumn {
+  const char* name;
+  double TeamMetrics::*member;
+};
+std::span<const TeamMetricColumn> team_metric_columns();
+
+// A row's values as the files hold them (Python's arrays take the same): the team's after its
+// t, a tracker's after its t and tracker number and before its filter_status; `heading`: psi's
+// place in the tracker's state (heading_index; -1: none, NaN written).
+std::array<double, 9> team_row_values(const TeamSample& team);
+long heading_index(const RunLabels& labels);
+std::array<double, 15> tracker_row_values(const SampleRecord& sample, long heading);
 
 std::string team_summary_header(const TeamResult& result);
 std::string team_summary_line(const std::string& scenario, std::uint64_t seed, const TeamResult& result);
