@@ -8,13 +8,14 @@
 namespace obs_track::cli {
 
 bool within_work_limit(const char* command, const std::vector<Scenario>& scenarios, double runs_each, bool force) {
-  // Only `run` and `bench` run a team (docs/model/teams.md): the batch commands' outputs are one
-  // tracker's.
-  if (std::string_view(command) != "run" && std::string_view(command) != "bench") {
+  // `run`, `table` and `bench` run a team (docs/model/teams.md); the sweep's and the
+  // calibration's outputs are one tracker's.
+  const std::string_view c(command);
+  if (c != "run" && c != "bench" && c != "table") {
     for (const Scenario& s : scenarios) {
       if (!s.is_team()) continue;
       std::cerr << "obs_track " << command << ": " << s.source_path
-                << ": a team scenario (trackers:) runs with `obs_track run`, one seed per call; " << command
+                << ": a team scenario (trackers:) runs with `obs_track run` or `obs_track table`; " << command
                 << " runs one tracker\n";
       return false;
     }

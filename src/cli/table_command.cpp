@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -29,6 +30,7 @@
 #include "obs_track/io/sweep_file.hpp"
 #include "progress_line.hpp"
 #include "seed_range.hpp"
+#include "team_table.hpp"
 
 namespace obs_track::cli {
 
@@ -285,6 +287,20 @@ int run(const TableOptions& o) {
     for (const auto& e : errors) std::cerr << e << '\n';
     return kExitBadInput;
   }
+  // Teams (trackers:) have a table of their own (team_table.hpp): their summary's columns, no
+  // claims and no paper's values.
+  const std::size_t teams = static_cast<std::size_t>(
+      std::count_if(scenarios.begin(), scenarios.end(), [](const Scenario& s) { return s.is_team(); }));
+  if (teams > 0 && teams < scenarios.size()) {
+    std::cerr << "obs_track table: teams (scenarios with trackers:) and single trackers in separate calls: their "
+                 "columns differ\n";
+    return kExitBadInput;
+  }
+  if (teams > 0 && (!o.claims_csv.empty() || !o.paper.empty())) {
+    std::cerr << "obs_track table: " << (o.claims_csv.empty() ? "--paper" : "--claims")
+              << ": a team's table has no claims and no paper's values (they are the single tracker's tables)\n";
+    return kExitBadInput;
+  }
   if (!within_work_limit("table", scenarios, static_cast<double>(seeds->size()), o.force)) return kExitBadInput;
   if (!o.claims_csv.empty() && !has_claims(scenarios)) {
     std::cerr << "obs_track table: --claims needs the four cases (state/output x none/cbf) of one vehicle, "
@@ -345,6 +361,17 @@ int run(const TableOptions& o) {
   const RunRecordLayout layout;
   const std::filesystem::path parent = std::filesystem::path(o.out_csv).parent_path();
   const std::filesystem::path spill = parent.empty() ? std::filesystem::path(".") : parent;
+  if (teams > 0) {
+    TeamTableRequest request{&o.scenarios, &scenarios, &*seeds, o.seeds, o.jobs, o.out_csv, o.markdown, o.runs_csv,
+                             spill};
+    try {
+      return run_team_table(request);
+    } catch (const std::exception& e) {  // io::WriteError: a full disk, an unwritable output
+      std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';
+      leave_nothing();
+      return kExitFailure;
+    }
+  }
   std::vector<io::SpillFile> records;
   std::optional<TableClaims> claims;
   std::vector<int> failed(count, 0);
@@ -501,7 +528,8 @@ int run(const TableOptions& o) {
 
 Action add_table_command(CLI::App& app) {
   auto o = std::make_shared<TableOptions>();
-  CLI::App* cmd = app.add_subcommand("table", "Run scenarios over seeds; write per-scenario statistics and the paper's table");
+  CLI::App* cmd = app.add_subcommand(
+      "table", "Run scenarios over seeds; write per-scenario statistics and the paper's table (teams: their summary's)");
   cmd->add_option("scenarios", o->scenarios, "Scenario YAML files (one table column each)")->required();
   cmd->add_option("--seeds", o->seeds, "Seeds: N or A-B (inclusive)")->capture_default_str();
   cmd->add_option("-o,--output", o->out_csv, "Output CSV (one row per scenario)")->required();

@@ -1,0 +1,225 @@
+#include "team_table.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <optional>
+
+#include "commands.hpp"
+#include "obs_track/io/atomic_file.hpp"
+#include "obs_track/io/results_csv.hpp"
+#include "obs_track/io/spill_file.hpp"
+#include "obs_track/io/team_writer.hpp"
+#include "obs_track/report/column_stats.hpp"
+#include "obs_track/sim/batch.hpp"
+#include "obs_track/sim/metrics.hpp"
+#include "obs_track/sim/team_record.hpp"
+#include "progress_line.hpp"
+
+namespace obs_track::cli {
+
+namespace {
+
+// As the single trackers' table: a block of seeds at a time, so that memory does not grow with
+// --seeds; each run's record waits on disk for the statistics' two passes.
+constexpr std::size_t kSeedsPerBlock = 256;
+
+// The columns of a team's summary.csv that are numbers: the team's own, then every tracker's
+// metrics for trackers 1 to `trackers` (the largest team of the table).
+std::vector<std::string> team_table_columns(std::size_t trackers) {
+  std::vector<std::string> names;
+  for (const io::TeamMetricColumn& c : io::team_metric_columns()) names.emplace_back(c.name);
+  for (std::size_t i = 0; i < trackers; ++i)
+    for (const MetricColumn& c : metric_columns()) names.push_back("tracker" + std::to_string(i + 1) + "_" + c.name);
+  return names;
+}
+
+// One run's record: its seed's bits, 1 if it ran, then every column (NaN past its last tracker).
+struct TeamRecordLayout {
+  std::size_t columns = 0;
+  std::size_t bytes() const { return (columns + 2) * sizeof(double); }
+
+  void append(std::string& out, std::uint64_t seed, const std::optional<TeamResult>& r) const {
+    std::vector<double> row(columns + 2, std::nan(""));
+    std::memcpy(&row[0], &seed, sizeof seed);
+    row[1] = r ? 1.0 : 0.0;
+    if (r) {
+      std::size_t c = 2;
+      for (const io::TeamMetricColumn& t : io::team_metric_columns()) row[c++] = r->metrics.*t.member;
+      for (const RunResult& tracker : r->trackers)
+        for (const MetricColumn& m : metric_columns()) row[c++] = m.of(tracker.metrics);
+    }
+    out.append(reinterpret_cast<const char*>(row.data()), bytes());
+  }
+  template <class Visit>
+  void each(std::string_view piece, Visit&& visit) const {
+    std::vector<double> row(columns + 2);
+    for (std::size_t at = 0; at + bytes() <= piece.size(); at += bytes()) {
+      std::memcpy(row.data(), piece.data() + at, bytes());
+      std::uint64_t seed = 0;
+      std::memcpy(&seed, &row[0], sizeof seed);
+      visit(seed, row[1] != 0.0, row.data() + 2);
+    }
+  }
+};
+
+struct TeamOutcome {
+  std::optional<TeamResult> result;
+  std::string error;
+};
+
+// A team's run as `obs_track run` makes it: every tracker's results finite, or it failed.
+TeamOutcome run_one(const Scenario& sc) {
+  TeamOutcome out;
+  try {
+    DiscardingTeamSink sink;
+    TeamResult r = run_team(sc, sink);
+    for (const RunResult& t : r.trackers) check_finite(t.metrics, t.labels.barrier_names);
+    out.result = std::move(r);
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+// mean +- std of a column, as the single trackers' markdown prints a cell.
+std::string cell(const ColumnStats& s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g ± %.2g", s.mean, s.std);
+  return buf;
+}
+
+}  // namespace
+
+int run_team_table(const TeamTableRequest& q) {
+  const std::vector<Scenario>& scenarios = *q.scenarios;
+  const std::vector<std::uint64_t>& seeds = *q.seeds;
+  std::size_t trackers = 0;
+  for (const Scenario& s : scenarios) trackers = std::max(trackers, s.trackers.size());
+  const std::vector<std::string> names = team_table_columns(trackers);
+  const TeamRecordLayout layout{names.size()};
+  const std::size_t count = scenarios.size(), n_seeds = seeds.size();
+
+  std::vector<io::SpillFile> records;
+  for (std::size_t i = 0; i < count; ++i) records.emplace_back(q.spill);
+  std::vector<int> failed(count, 0);
+  ProgressLine progress("table", count * n_seeds, 0, ::isatty(STDERR_FILENO) == 1);
+  std::vector<TeamOutcome> block;
+  std::string bytes;
+  for (std::size_t first = 0; first < n_seeds; first += kSeedsPerBlock) {
+    const std::size_t width = std::min(kSeedsPerBlock, n_seeds - first);
+    block.assign(count * width, TeamOutcome{});
+    parallel_for(block.size(), q.jobs, [&](std::size_t j) {
+      Scenario run = scenarios[j / width];
+      run.noise.seed = seeds[first + j % width];
+      block[j] = run_one(run);
+      progress.run_finished(block[j].result.has_value());
+    });
+    for (std::size_t i = 0; i < count; ++i) {
+      bytes.clear();
+      for (std::size_t k = 0; k < width; ++k) {
+        const TeamOutcome& r = block[i * width + k];
+        const std::uint64_t seed = seeds[first + k];
+        layout.append(bytes, seed, r.result);
+        if (!r.result) {
+          ++failed[i];
+          std::cerr << (*q.paths)[i] << ": seed " << seed << " failed: " << r.error << '\n';
+        }
+      }
+      records[i].write(bytes);
+    }
+  }
+  progress.finish();
+
+  std::string csv = "scenario,seeds";
+  for (const std::string& n : names)
+    for (const char* stat : {"mean", "std", "min", "max"}) csv += "," + n + "_" + stat;
+  csv += ",runs_failed\n";
+  std::optional<io::AtomicFileWriter> runs_file;
+  std::string rows;
+  if (!q.runs_csv.empty()) {
+    runs_file.emplace(q.runs_csv);
+    rows = "scenario,seed";
+    for (const std::string& n : names) rows += "," + n;
+    rows += "\n";
+  }
+  // The markdown: the team's own columns (not each tracker's), a column per team.
+  const std::size_t team_columns = io::team_metric_columns().size();
+  std::vector<std::vector<ColumnStats>> team_stats(count);
+  int failed_total = 0;
+  const std::size_t chunk = layout.bytes() * 4096;
+  for (std::size_t i = 0; i < count; ++i) {
+    ColumnStatsTwoPass stats(layout.columns);
+    const std::string scenario_field = io::csv_field((*q.paths)[i]);
+    records[i].read_all(
+        [&](std::string_view piece) {
+          layout.each(piece, [&](std::uint64_t seed, bool ok, const double* values) {
+            if (ok) stats.first(values);
+            if (!runs_file) return;
+            rows += scenario_field + "," + std::to_string(seed);
+            for (std::size_t c = 0; c < layout.columns; ++c) {
+              rows += ',';
+              if (ok) io::append_number(rows, values[c]);
+            }
+            rows += '\n';
+            if (rows.size() >= (std::size_t(1) << 20)) {
+              runs_file->write(rows);
+              rows.clear();
+            }
+          });
+        },
+        chunk);
+    stats.end_first();
+    records[i].read_all(
+        [&](std::string_view piece) {
+          layout.each(piece, [&](std::uint64_t, bool ok, const double* values) {
+            if (ok) stats.second(values);
+          });
+        },
+        chunk);
+    failed_total += failed[i];
+    csv += scenario_field + "," + q.seeds_text;
+    for (std::size_t c = 0; c < layout.columns; ++c) {
+      const ColumnStats st = stats.stats(c);
+      if (c < team_columns) team_stats[i].push_back(st);
+      for (double v : {st.mean, st.std, st.min, st.max}) {
+        csv += ',';
+        io::append_number(csv, v);
+      }
+    }
+    csv += "," + std::to_string(failed[i]) + "\n";
+  }
+  if (runs_file) {
+    runs_file->write(rows);
+    runs_file->finish();
+  }
+  std::string markdown = "| team (mean ± std over seeds " + q.seeds_text + ") |";
+  for (const Scenario& s : scenarios) markdown += " " + s.name + " |";
+  markdown += "\n|---|";
+  for (std::size_t i = 0; i < count; ++i) markdown += "---|";
+  markdown += "\n";
+  for (std::size_t c = 0; c < team_columns; ++c) {
+    markdown += "| " + names[c] + " |";
+    for (std::size_t i = 0; i < count; ++i) markdown += " " + cell(team_stats[i][c]) + " |";
+    markdown += "\n";
+  }
+  markdown += "| runs failed |";
+  for (std::size_t i = 0; i < count; ++i) markdown += " " + std::to_string(failed[i]) + " |";
+  markdown += "\n";
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  if (!q.markdown.empty()) files.emplace_back(q.markdown, markdown);
+  files.emplace_back(q.out_csv, csv);
+  io::write_files_atomic(files, [&] {
+    std::error_code ignored;
+    if (runs_file && std::filesystem::is_regular_file(std::filesystem::symlink_status(q.out_csv, ignored)))
+      std::filesystem::remove(q.out_csv, ignored);
+    if (runs_file) runs_file->commit();
+  });
+  std::cout << markdown;
+  return failed_total == 0 ? kExitOk : kExitRunFailed;
+}
+
+}  // namespace obs_track::cli
