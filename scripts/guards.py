@@ -45,14 +45,26 @@ import sys
 from statistics import NormalDist, mean as _mean, stdev as _stdev
 
 # The golden sets the guards stand behind: tests/golden/<name>_seed1.csv. The first three have
-# per-seed claims (`obs_track table --claims`); the barrier study has none.
-TABLES = ["table1", "table2", "table3", "barriers"]
+# per-seed claims (`obs_track table --claims`); the barrier study has none; "teams" is the team
+# golden's (tests/golden/team_seed1.csv: three_trackers.yaml, a team's table, no claims).
+TABLES = ["table1", "table2", "table3", "barriers", "teams"]
 CLAIM_TABLES = {"table1", "table2", "table3"}
 
 # The tables' metrics (the rows of the paper's tables and of the barrier study's pages).
 METRICS = ["est_err_max_m", "est_err_mean_m", "track_err_min_m", "track_err_max_m", "track_err_mean_m",
            "obs_score_s", "obs_score_est_s", "obs_score_full_s", "filter_infeasible_steps"]
 BARRIER_METRICS = ["obs_score_gramian_s", "ekf_pos_var_max_integral_m2s", "range_min_m"]
+# A team's own summary columns (docs/model/teams.md, "Outputs") that its guards hold.
+TEAM_METRICS = ["target_err_mean_m", "target_err_final_m", "target_err_worst_m", "pursuit_err_mean_m", "nees_mean",
+                "messages_sent", "messages_delivered", "bytes_sent", "separation_min_m"]
+
+
+def metrics_of(table):
+    """The metrics a table's mean guards hold."""
+    if table == "teams":
+        return TEAM_METRICS
+    return METRICS + (BARRIER_METRICS if table == "barriers" else [])
+
 
 COUNT_TOLERANCE = 3      # failed runs
 CLAIM_ALPHA = 0.05       # McNemar's exact test, two-sided
@@ -63,7 +75,7 @@ Z95 = 1.959963984540054  # two-sided 95 % normal quantile
 # evaluated); a failed-run guard's lost seeds, space-separated; empty for a mean (its per-seed
 # values are in the runs file beside the guards file: RUNS_FIELDS).
 FIELDS = ["kind", "table", "case", "name", "value", "std", "n", "half_width", "per_seed"]
-RUNS_FIELDS = ["table", "case", "seed"] + METRICS + BARRIER_METRICS
+RUNS_FIELDS = ["table", "case", "seed"] + METRICS + BARRIER_METRICS + TEAM_METRICS
 
 
 class GuardError(Exception):
@@ -111,7 +123,7 @@ def guards_from_outputs(directory):
             rows = list(csv.DictReader(f))
         with open(runs_path, newline="", encoding="utf-8") as f:
             per_run = list(csv.DictReader(f))
-        metrics = METRICS + (BARRIER_METRICS if table == "barriers" else [])
+        metrics = metrics_of(table)
         first = last = None
         for r in rows:
             failed = int(float(r["runs_failed"]))
@@ -120,7 +132,7 @@ def guards_from_outputs(directory):
             runs = [x for x in per_run if x["scenario"] == r["scenario"]]
             if len(runs) != last - first + 1:
                 raise GuardError(f"{runs_path}: {len(runs)} rows of {r['scenario']}, expected {last - first + 1}")
-            lost = [x["seed"] for x in runs if x[METRICS[0]] == ""]
+            lost = [x["seed"] for x in runs if x[metrics[0]] == ""]
             if len(lost) != failed:
                 raise GuardError(f"{runs_path}: {len(lost)} failed runs of {r['scenario']}, {mc} says {failed}")
             out.append({"kind": "failed", "table": table, "case": r["scenario"], "name": "runs_failed",
@@ -188,7 +200,7 @@ def write_guards(path, guards, header):
         w.writerow(RUNS_FIELDS)
         for (table, case, seed) in sorted(rows, key=lambda k: (order[k[:2]], k[2])):
             values = rows[(table, case, seed)]
-            w.writerow([table, case, seed] + [values.get(m, "") for m in METRICS + BARRIER_METRICS])
+            w.writerow([table, case, seed] + [values.get(m, "") for m in RUNS_FIELDS[3:]])
 
 
 def read_guards(path):
@@ -202,7 +214,7 @@ def read_guards(path):
     if os.path.exists(runs_file(path)):
         with open(runs_file(path), newline="", encoding="utf-8") as f:
             for r in csv.DictReader(f):
-                for m in METRICS + BARRIER_METRICS:
+                for m in RUNS_FIELDS[3:]:
                     if r.get(m, "") != "" and not math.isnan(_num(r[m])):
                         per_seed.setdefault((r["table"], r["case"], m), {})[int(r["seed"])] = _num(r[m])
     guards = []

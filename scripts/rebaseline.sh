@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Re-baselines the seed-1 golden files, allowed only when the statistical guards hold
 # (docs/guide/testing.md, "Golden values and re-baselining"; the logic is scripts/guards.py).
-#   1. Runs Tables I-III and the barrier study over seeds 1-100 with the obs_track under test
+#   1. Runs Tables I-III, the barrier study and the team golden's team over seeds 1-100 with the obs_track under test
 #      (niced): each claim's verdict per seed, the failed runs, and every run's metrics.
 #   2. Compares them with the baseline tests/golden/guards.csv (and its per-seed values,
 #      tests/golden/guards_runs.csv), over the same seeds, and refuses (exit 1, a table of what
@@ -66,10 +66,11 @@ else
   mkdir -p "$out"
   # Run a copy: a rebuild during the 20 minutes must not mix two programs in one baseline.
   cp "$bin" "$out/obs_track"
-  for t in table1 table2 table3 barriers; do
-    mapfile -t cases < <(golden_scenarios "$t")
+  # "teams": the team golden's scenario (tests/golden/team_seed1.csv), a team's table (no claims).
+  for t in table1 table2 table3 barriers teams; do
+    if [ "$t" = teams ]; then mapfile -t cases < <(golden_scenarios team); else mapfile -t cases < <(golden_scenarios "$t"); fi
     claims=()
-    [ "$t" = barriers ] || claims=(--claims "$out/${t}_claims.csv")
+    [ "$t" = barriers ] || [ "$t" = teams ] || claims=(--claims "$out/${t}_claims.csv")
     echo "== $t: ${#cases[@]} scenarios, seeds $seeds"
     # Exit code 3: some runs failed; they are counted (runs_failed is a guard).
     nice -n 10 "$out/obs_track" table "${cases[@]}" --seeds "$seeds" "${jobs[@]}" -o "$out/${t}_mc.csv" "${claims[@]}" \
@@ -112,8 +113,9 @@ for t in table1 table2 table3 barriers localization; do
     [ $? -eq 3 ] || { cat "$out/${t}_seed1.log" >&2; exit 1; }
   grep -h "seed 1 failed" "$out/${t}_seed1.log" | sed 's/^/== lost in the golden: /' || true
 done
-# The team golden is the summary of one run (a team's summary has its own columns); no 100-seed
-# guard yet either (tests/regression/test_team_regression.cpp checks its 20-seed claims).
+# The team golden is the summary of one run (a team's summary has its own columns); its 100-seed
+# guards are the "teams" table's above (tests/regression/test_team_regression.cpp checks its
+# 20-seed claims).
 rm -rf "$out/team_seed1"
 nice -n 10 "$bin" run "$root/scenarios/localization/three_trackers.yaml" --seed 1 -o "$out/team_seed1" > "$out/team_seed1.log" 2>&1 ||
   { cat "$out/team_seed1.log" >&2; exit 1; }

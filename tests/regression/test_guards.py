@@ -174,12 +174,12 @@ class GuardLogic(unittest.TestCase):
 
     def test_guards_read_from_table_outputs_and_written_back(self):
         with tempfile.TemporaryDirectory() as d:
-            cols = ["scenario", "seeds"]
-            for m in guards.METRICS + guards.BARRIER_METRICS:
-                cols += [m + "_mean", m + "_std", m + "_min", m + "_max"]
-            cols.append("runs_failed")
-            metrics = guards.METRICS + guards.BARRIER_METRICS
             for t in guards.TABLES:
+                metrics = guards.metrics_of(t)
+                cols = ["scenario", "seeds"]
+                for m in metrics:
+                    cols += [m + "_mean", m + "_std", m + "_min", m + "_max"]
+                cols.append("runs_failed")
                 with open(os.path.join(d, t + "_mc.csv"), "w") as f:
                     f.write(",".join(cols) + "\n")
                     values = ["2.0", "1.0", "0", "9"] * len(metrics)
