@@ -117,7 +117,7 @@ done
 # guards are the "teams" table's above (tests/regression/test_team_regression.cpp checks its
 # 20-seed claims).
 rm -rf "$out/team_seed1"
-nice -n 10 "$bin" run "$root/scenarios/localization/three_trackers.yaml" --seed 1 -o "$out/team_seed1" > "$out/team_seed1.log" 2>&1 ||
+nice -n 10 "$bin" run scenarios/localization/three_trackers.yaml --seed 1 -o "$out/team_seed1" > "$out/team_seed1.log" 2>&1 ||
   { cat "$out/team_seed1.log" >&2; exit 1; }
 for t in table1 table2 table3 barriers localization; do cp "$out/${t}_seed1.csv" "$golden/${t}_seed1.csv"; done
 cp "$out/team_seed1/summary.csv" "$golden/team_seed1.csv"
