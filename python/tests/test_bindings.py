@@ -24,6 +24,21 @@ def read_csv(path):
     return rows[0], rows[1:]
 
 
+def assert_columns_as_printed(arrays, header, rows, csv_name):
+    """Every column of a CSV the command line wrote, field for field, is the array printed as it
+    prints numbers (texts as they are, integers in decimal)."""
+    assert len(rows) == len(arrays["t"]) > 10
+    for i, name in enumerate(header):
+        column = arrays[name]
+        if column.dtype == object:
+            got = list(column)
+        elif column.dtype.kind == "i":
+            got = [str(v) for v in column]
+        else:
+            got = obs_track.format_numbers(column)
+        assert got == [row[i] for row in rows], f"{csv_name} column {name}"
+
+
 def assert_same_as_cli(tmp, path, seed, overrides=()):
     args = []
     for o in overrides:
@@ -34,17 +49,7 @@ def assert_same_as_cli(tmp, path, seed, overrides=()):
 
     header, rows = read_csv(os.path.join(out, "timeseries.csv"))
     assert r.columns == header  # the names, in order
-    assert len(rows) == len(r.timeseries["t"]) > 10
-    for i, name in enumerate(header):
-        expected = [row[i] for row in rows]
-        values = r.timeseries[name]
-        if values.dtype == object:
-            got = list(values)
-        elif values.dtype.kind == "i":
-            got = [str(v) for v in values]
-        else:
-            got = obs_track.format_numbers(values)
-        assert got == expected, f"timeseries column {name}"
+    assert_columns_as_printed(r.timeseries, header, rows, "timeseries.csv")
 
     header, rows = read_csv(os.path.join(out, "summary.csv"))
     assert len(rows) == 1
@@ -265,16 +270,7 @@ def test_a_teams_run_is_bit_identical_to_the_command_line(tmp_path):
                                       ("trackers.csv", r.tracker_columns, r.trackers)):
         header, rows = read_csv(os.path.join(out, csv_name))
         assert columns == header
-        assert len(rows) == len(values["t"]) > 10
-        for i, name in enumerate(header):
-            column = values[name]
-            if column.dtype == object:
-                got = list(column)
-            elif column.dtype.kind == "i":
-                got = [str(v) for v in column]
-            else:
-                got = obs_track.format_numbers(column)
-            assert got == [row[i] for row in rows], f"{csv_name} column {name}"
+        assert_columns_as_printed(values, header, rows, csv_name)
     assert r.trackers_frame()["tracker"].max() == 3
     assert len(r.timeseries_frame()) == len(rows) // 3
 

@@ -29,6 +29,7 @@
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/io/sweep_file.hpp"
 #include "progress_line.hpp"
+#include "run_records.hpp"
 #include "seed_range.hpp"
 #include "team_table.hpp"
 
@@ -226,34 +227,6 @@ class TableClaims {
   std::optional<ClaimTally<Claim>> table_;
 };
 
-// What the table keeps of each run until the end, on disk: per scenario one record per seed,
-// in seed order: the seed, whether it ran, and every metric column (metric_columns()).
-struct RunRecordLayout {
-  std::size_t columns = metric_columns().size();
-  std::size_t doubles() const { return columns + 2; }
-  std::size_t bytes() const { return doubles() * sizeof(double); }
-
-  void append(std::string& out, std::uint64_t seed, const std::optional<RunMetrics>& m) const {
-    std::vector<double> row(doubles(), 0.0);
-    std::memcpy(&row[0], &seed, sizeof seed);
-    row[1] = m ? 1.0 : 0.0;
-    if (m)
-      for (std::size_t c = 0; c < columns; ++c) row[2 + c] = metric_columns()[c].of(*m);
-    out.append(reinterpret_cast<const char*>(row.data()), bytes());
-  }
-  // Calls visit(seed, ok, values) for every record of a piece read back (whole records only).
-  template <class Visit>
-  void each(std::string_view piece, Visit&& visit) const {
-    std::vector<double> row(doubles());
-    for (std::size_t at = 0; at + bytes() <= piece.size(); at += bytes()) {
-      std::memcpy(row.data(), piece.data() + at, bytes());
-      std::uint64_t seed = 0;
-      std::memcpy(&seed, &row[0], sizeof seed);
-      visit(seed, row[1] != 0.0, row.data() + 2);
-    }
-  }
-};
-
 // A block of seeds runs at once (every scenario's runs of it on all cores) and is then folded
 // into the records and the claims: the most the table holds in memory, whatever --seeds says.
 constexpr std::size_t kSeedsPerBlock = 256;
@@ -358,7 +331,7 @@ int run(const TableOptions& o) {
   // counts. Memory is a block's runs, whatever the number of seeds. Nothing in a block depends
   // on the blocking: each run is its scenario at its seed alone.
   const std::size_t count = scenarios.size(), n_seeds = seeds->size();
-  const RunRecordLayout layout;
+  const RunRecordLayout layout{metric_columns().size()};
   const std::filesystem::path parent = std::filesystem::path(o.out_csv).parent_path();
   const std::filesystem::path spill = parent.empty() ? std::filesystem::path(".") : parent;
   if (teams > 0) {
@@ -383,6 +356,7 @@ int run(const TableOptions& o) {
     claims.emplace(scenarios, o.claims_csv.empty() ? std::nullopt : std::optional<std::filesystem::path>(spill));
     std::vector<BatchOutcome> block;
     std::string bytes;
+    std::vector<double> values(layout.columns);
     for (std::size_t first = 0; first < n_seeds; first += kSeedsPerBlock) {
       const std::size_t width = std::min(kSeedsPerBlock, n_seeds - first);
       block.assign(count * width, BatchOutcome{});
@@ -397,7 +371,9 @@ int run(const TableOptions& o) {
         for (std::size_t k = 0; k < width; ++k) {
           const BatchOutcome& r = block[i * width + k];
           const std::uint64_t seed = (*seeds)[first + k];
-          layout.append(bytes, seed, r.metrics);
+          if (r.metrics)
+            for (std::size_t c = 0; c < layout.columns; ++c) values[c] = metric_columns()[c].of(*r.metrics);
+          layout.append(bytes, seed, r.metrics ? values.data() : nullptr);
           if (!r.metrics) {
             ++failed[i];
             std::cerr << o.scenarios[i] << ": seed " << seed << " failed: " << r.error << '\n';
@@ -432,15 +408,10 @@ int run(const TableOptions& o) {
     // --runs: one row per run (scenario, seed, every metric; the metrics empty when it failed),
     // for paired comparisons of two sets over the same seeds (scripts/guards.py); streamed from
     // the records, as is --claims, and published with the other outputs as one set.
-    std::optional<io::AtomicFileWriter> runs_file, claims_file;
-    std::string rows;
-    if (!o.runs_csv.empty()) {
-      runs_file.emplace(o.runs_csv);
-      rows = "scenario,seed";
-      for (const MetricColumn& c : metric_columns()) rows += std::string(",") + c.name;
-      rows += "\n";
-    }
-    const std::size_t chunk = layout.bytes() * 4096;
+    std::optional<io::AtomicFileWriter> claims_file;
+    std::vector<std::string> names;
+    for (const MetricColumn& c : metric_columns()) names.emplace_back(c.name);
+    RunsCsv runs(o.runs_csv, names);
     for (std::size_t i = 0; i < count; ++i) {
       TableColumn col;
       col.title = scenarios[i].name;
@@ -450,34 +421,7 @@ int run(const TableOptions& o) {
       if (auto p = paper.find(scenarios[i].name); p != paper.end()) col.paper = p->second;
       col.failed = failed[i];
       col.seeds = static_cast<int>(n_seeds);
-      ColumnStatsTwoPass stats(layout.columns);
-      const std::string scenario_field = io::csv_field(o.scenarios[i]);
-      records[i].read_all(
-          [&](std::string_view piece) {
-            layout.each(piece, [&](std::uint64_t seed, bool ok, const double* values) {
-              if (ok) stats.first(values);
-              if (!runs_file) return;
-              rows += scenario_field + "," + std::to_string(seed);
-              for (std::size_t c = 0; c < layout.columns; ++c) {
-                rows += ',';
-                if (ok) io::append_number(rows, values[c]);
-              }
-              rows += '\n';
-              if (rows.size() >= (std::size_t(1) << 20)) {
-                runs_file->write(rows);
-                rows.clear();
-              }
-            });
-          },
-          chunk);
-      stats.end_first();
-      records[i].read_all(
-          [&](std::string_view piece) {
-            layout.each(piece, [&](std::uint64_t, bool ok, const double* values) {
-              if (ok) stats.second(values);
-            });
-          },
-          chunk);
+      const ColumnStatsTwoPass stats = record_statistics(records[i], layout, runs, io::csv_field(o.scenarios[i]));
       failed_total += col.failed;
       csv += io::csv_field(o.scenarios[i]) + "," + o.seeds;
       for (std::size_t c = 0; c < layout.columns; ++c) {
@@ -491,10 +435,7 @@ int run(const TableOptions& o) {
       csv += "," + std::to_string(col.failed) + "\n";
       columns.push_back(std::move(col));
     }
-    if (runs_file) {
-      runs_file->write(rows);
-      runs_file->finish();
-    }
+    runs.finish();
     if (!o.claims_csv.empty()) {
       claims_file.emplace(o.claims_csv);
       claims->write_csv(*claims_file);
@@ -510,10 +451,10 @@ int run(const TableOptions& o) {
       // write_files_atomic does for the set it holds), so a kill in between never leaves it
       // beside new runs.
       std::error_code ignored;
-      if ((claims_file || runs_file) && std::filesystem::is_regular_file(std::filesystem::symlink_status(o.out_csv, ignored)))
+      if ((claims_file || runs.wanted()) && std::filesystem::is_regular_file(std::filesystem::symlink_status(o.out_csv, ignored)))
         std::filesystem::remove(o.out_csv, ignored);
       if (claims_file) claims_file->commit();
-      if (runs_file) runs_file->commit();
+      runs.commit();
     });
   } catch (const std::exception& e) {
     std::cerr << "obs_track table: cannot write results: " << e.what() << '\n';

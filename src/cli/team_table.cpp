@@ -18,6 +18,7 @@
 #include "obs_track/sim/metrics.hpp"
 #include "obs_track/sim/team_record.hpp"
 #include "progress_line.hpp"
+#include "run_records.hpp"
 
 namespace obs_track::cli {
 
@@ -37,34 +38,15 @@ std::vector<std::string> team_table_columns(std::size_t trackers) {
   return names;
 }
 
-// One run's record: its seed's bits, 1 if it ran, then every column (NaN past its last tracker).
-struct TeamRecordLayout {
-  std::size_t columns = 0;
-  std::size_t bytes() const { return (columns + 2) * sizeof(double); }
-
-  void append(std::string& out, std::uint64_t seed, const std::optional<TeamResult>& r) const {
-    std::vector<double> row(columns + 2, std::nan(""));
-    std::memcpy(&row[0], &seed, sizeof seed);
-    row[1] = r ? 1.0 : 0.0;
-    if (r) {
-      std::size_t c = 2;
-      for (const io::TeamMetricColumn& t : io::team_metric_columns()) row[c++] = r->metrics.*t.member;
-      for (const RunResult& tracker : r->trackers)
-        for (const MetricColumn& m : metric_columns()) row[c++] = m.of(tracker.metrics);
-    }
-    out.append(reinterpret_cast<const char*>(row.data()), bytes());
-  }
-  template <class Visit>
-  void each(std::string_view piece, Visit&& visit) const {
-    std::vector<double> row(columns + 2);
-    for (std::size_t at = 0; at + bytes() <= piece.size(); at += bytes()) {
-      std::memcpy(row.data(), piece.data() + at, bytes());
-      std::uint64_t seed = 0;
-      std::memcpy(&seed, &row[0], sizeof seed);
-      visit(seed, row[1] != 0.0, row.data() + 2);
-    }
-  }
-};
+// A team's columns (team_table_columns' order): NaN past its last tracker.
+std::vector<double> team_values(const TeamResult& r, std::size_t columns) {
+  std::vector<double> row(columns, std::nan(""));
+  std::size_t c = 0;
+  for (const io::TeamMetricColumn& t : io::team_metric_columns()) row[c++] = r.metrics.*t.member;
+  for (const RunResult& tracker : r.trackers)
+    for (const MetricColumn& m : metric_columns()) row[c++] = m.of(tracker.metrics);
+  return row;
+}
 
 struct TeamOutcome {
   std::optional<TeamResult> result;
@@ -100,7 +82,7 @@ int run_team_table(const TeamTableRequest& q) {
   std::size_t trackers = 0;
   for (const Scenario& s : scenarios) trackers = std::max(trackers, s.trackers.size());
   const std::vector<std::string> names = team_table_columns(trackers);
-  const TeamRecordLayout layout{names.size()};
+  const RunRecordLayout layout{names.size()};
   const std::size_t count = scenarios.size(), n_seeds = seeds.size();
 
   std::vector<io::SpillFile> records;
@@ -123,7 +105,7 @@ int run_team_table(const TeamTableRequest& q) {
       for (std::size_t k = 0; k < width; ++k) {
         const TeamOutcome& r = block[i * width + k];
         const std::uint64_t seed = seeds[first + k];
-        layout.append(bytes, seed, r.result);
+        layout.append(bytes, seed, r.result ? team_values(*r.result, layout.columns).data() : nullptr);
         if (!r.result) {
           ++failed[i];
           std::cerr << (*q.paths)[i] << ": seed " << seed << " failed: " << r.error << '\n';
@@ -138,48 +120,14 @@ int run_team_table(const TeamTableRequest& q) {
   for (const std::string& n : names)
     for (const char* stat : {"mean", "std", "min", "max"}) csv += "," + n + "_" + stat;
   csv += ",runs_failed\n";
-  std::optional<io::AtomicFileWriter> runs_file;
-  std::string rows;
-  if (!q.runs_csv.empty()) {
-    runs_file.emplace(q.runs_csv);
-    rows = "scenario,seed";
-    for (const std::string& n : names) rows += "," + n;
-    rows += "\n";
-  }
+  RunsCsv runs(q.runs_csv, names);
   // The markdown: the team's own columns (not each tracker's), a column per team.
   const std::size_t team_columns = io::team_metric_columns().size();
   std::vector<std::vector<ColumnStats>> team_stats(count);
   int failed_total = 0;
-  const std::size_t chunk = layout.bytes() * 4096;
   for (std::size_t i = 0; i < count; ++i) {
-    ColumnStatsTwoPass stats(layout.columns);
     const std::string scenario_field = io::csv_field((*q.paths)[i]);
-    records[i].read_all(
-        [&](std::string_view piece) {
-          layout.each(piece, [&](std::uint64_t seed, bool ok, const double* values) {
-            if (ok) stats.first(values);
-            if (!runs_file) return;
-            rows += scenario_field + "," + std::to_string(seed);
-            for (std::size_t c = 0; c < layout.columns; ++c) {
-              rows += ',';
-              if (ok) io::append_number(rows, values[c]);
-            }
-            rows += '\n';
-            if (rows.size() >= (std::size_t(1) << 20)) {
-              runs_file->write(rows);
-              rows.clear();
-            }
-          });
-        },
-        chunk);
-    stats.end_first();
-    records[i].read_all(
-        [&](std::string_view piece) {
-          layout.each(piece, [&](std::uint64_t, bool ok, const double* values) {
-            if (ok) stats.second(values);
-          });
-        },
-        chunk);
+    const ColumnStatsTwoPass stats = record_statistics(records[i], layout, runs, scenario_field);
     failed_total += failed[i];
     csv += scenario_field + "," + q.seeds_text;
     for (std::size_t c = 0; c < layout.columns; ++c) {
@@ -192,10 +140,7 @@ int run_team_table(const TeamTableRequest& q) {
     }
     csv += "," + std::to_string(failed[i]) + "\n";
   }
-  if (runs_file) {
-    runs_file->write(rows);
-    runs_file->finish();
-  }
+  runs.finish();
   std::string markdown = "| team (mean ± std over seeds " + q.seeds_text + ") |";
   for (const Scenario& s : scenarios) markdown += " " + s.name + " |";
   markdown += "\n|---|";
@@ -214,9 +159,9 @@ int run_team_table(const TeamTableRequest& q) {
   files.emplace_back(q.out_csv, csv);
   io::write_files_atomic(files, [&] {
     std::error_code ignored;
-    if (runs_file && std::filesystem::is_regular_file(std::filesystem::symlink_status(q.out_csv, ignored)))
+    if (runs.wanted() && std::filesystem::is_regular_file(std::filesystem::symlink_status(q.out_csv, ignored)))
       std::filesystem::remove(q.out_csv, ignored);
-    if (runs_file) runs_file->commit();
+    runs.commit();
   });
   std::cout << markdown;
   return failed_total == 0 ? kExitOk : kExitRunFailed;

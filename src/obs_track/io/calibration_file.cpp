@@ -12,6 +12,7 @@
 
 #include "obs_track/io/diagnostics.hpp"
 #include "obs_track/io/map_reader.hpp"
+#include "obs_track/io/overrides.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/io/sweep_file.hpp"
 #include "obs_track/io/yaml_numbers.hpp"
@@ -23,23 +24,6 @@ namespace obs_track::calibration {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The value as `--set key=TEXT` takes it: a plain scalar as written, a quoted one quoted again,
-// lists and maps in flow style (as a sweep file's values).
-std::string value_text(const YAML::Node& node) {
-  if (node.IsScalar() && !io::is_quoted(node)) return node.Scalar();
-  if (node.IsScalar()) {
-    std::string out = "\"";
-    for (char c : node.Scalar()) {
-      if (c == '"' || c == '\\') out += '\\';
-      out += c;
-    }
-    return out + "\"";
-  }
-  YAML::Emitter emitter;
-  emitter << YAML::Flow << node;
-  return emitter.c_str();
-}
 
 bool one_line(const std::string& text) {
   return std::none_of(text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
@@ -135,7 +119,7 @@ class SpecReader {
         report(it->first, "set: " + key + " cannot be set here (the seeds are 'seeds: A-B')");
         continue;
       }
-      const std::string text = value_text(it->second);
+      const std::string text = io::override_text(it->second);
       if (!one_line(text)) {
         report(it->second, "set." + key + ": expected a value without line breaks or control characters");
         continue;

@@ -267,4 +267,19 @@ void apply_overrides(YAML::Node& document, const std::vector<std::string>& argum
   }
 }
 
+std::string override_text(const YAML::Node& node) {
+  if (node.IsScalar() && !is_quoted(node)) return node.Scalar();
+  if (node.IsScalar()) {
+    std::string out = "\"";
+    for (char c : node.Scalar()) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + "\"";
+  }
+  YAML::Emitter emitter;
+  emitter << YAML::Flow << node;
+  return emitter.c_str();
+}
+
 }  // namespace obs_track::io

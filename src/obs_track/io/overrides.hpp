@@ -19,4 +19,9 @@ namespace obs_track::io {
 void apply_overrides(YAML::Node& document, const std::vector<std::string>& arguments,
                      Diagnostics& diagnostics);
 
+// A YAML value as `--set key=TEXT` takes it back: a plain scalar as written, a quoted one quoted
+// again (so "0.2" stays text), lists and maps in flow style. The sweep and calibration files'
+// values become overrides this way.
+std::string override_text(const YAML::Node& node);
+
 }  // namespace obs_track::io

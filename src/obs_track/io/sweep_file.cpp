@@ -15,6 +15,7 @@
 
 #include "obs_track/io/diagnostics.hpp"
 #include "obs_track/io/map_reader.hpp"
+#include "obs_track/io/overrides.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 
 namespace obs_track::sweep {
@@ -41,23 +42,6 @@ std::string location(const std::string& file, const YAML::Mark& mark) {
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
-// The value as `--set key=TEXT` takes it: a plain scalar as written, a quoted one quoted again
-// (so "0.2" stays text), lists and maps in flow style.
-std::string value_text(const YAML::Node& node) {
-  if (node.IsScalar() && !io::is_quoted(node)) return node.Scalar();
-  if (node.IsScalar()) {
-    std::string out = "\"";
-    for (char c : node.Scalar()) {
-      if (c == '"' || c == '\\') out += '\\';
-      out += c;
-    }
-    return out + "\"";
-  }
-  YAML::Emitter emitter;
-  emitter << YAML::Flow << node;
-  return emitter.c_str();
-}
-
 // The parts of the file that are not plain typed fields: set, seeds, axes.
 class SpecReader {
  public:
@@ -79,7 +63,7 @@ class SpecReader {
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string where = "set";
       if (!key_ok(it->first, where)) continue;
-      const std::string text = value_text(it->second);
+      const std::string text = io::override_text(it->second);
       if (!one_line(it->second, text, "set." + it->first.Scalar())) continue;
       spec.settings.push_back({it->first.Scalar(), {text, location(file_, it->second.Mark())}});
     }
@@ -188,7 +172,7 @@ class SpecReader {
     KeyValues kv{key.Scalar(), {}};
     std::set<std::string> distinct;
     for (std::size_t i = 0; i < values.size(); ++i) {
-      ValueText v{value_text(values[i]), location(file_, values[i].Mark())};
+      ValueText v{io::override_text(values[i]), location(file_, values[i].Mark())};
       if (!one_line(values[i], v.text, where + "." + key.Scalar())) return std::nullopt;
       if (!distinct.insert(v.text).second && distinct_values) {
         report(values[i], where + "." + key.Scalar() + ": the value " + io::describe(values[i]) + " is listed twice");
