@@ -1,6 +1,7 @@
 #pragma once
 // Every nominal tracking controller a scenario can name (controller.nominal), registered here
-// and nowhere else: one X(name, Params, meaning) line in OBS_TRACK_NOMINALS. From it come
+// and nowhere else: one X(name, Params, meaning) line in OBS_TRACK_NOMINALS (the build includes
+// its parameters' header, control/<Params in snake case>.hpp, from it). From it come
 // NominalKind, kNominalKinds, its spelling, its meaning in the key reference and its slot of
 // parameters in the scenario (NominalParams, of<Params>(); NoNominalParams for a controller
 // whose settings are its vehicle's, as the glider's backstepping law). A nominal controller is

@@ -1,6 +1,7 @@
 #pragma once
 // Every estimator a scenario can name (estimation.estimator), registered here and nowhere else:
-// one X(name, Params, meaning) line in OBS_TRACK_ESTIMATORS. From it come EstimatorKind,
+// one X(name, Params, unknown, meaning) line in OBS_TRACK_ESTIMATORS (the build includes its
+// parameters' header, estimation/<Params in snake case>.hpp, from it). From it come EstimatorKind,
 // kEstimatorKinds, its spelling, its meaning in the key reference and its slot of parameters in
 // the scenario (EstimatorParams, of<Params>(); NoEstimatorParams for an estimator whose settings
 // are its vehicle's, as each vehicle's own EKF, set in the vehicle's ekf section). As with the

@@ -1,9 +1,10 @@
 #pragma once
 // The target paths a scenario can name (`target.type`), registered here and nowhere else: one
-// X(name, Params, Path) line in OBS_TRACK_TARGET_PATHS (and the include of its file pair in
-// targets/target_paths.hpp, which only the files that reach into every path include). A new
-// path is its file pair (its parameters with declare_keys, and its TargetPath with a
-// constructor from them), its include and its line (docs/guide/extending.md).
+// X(name, Params, Path) line in OBS_TRACK_TARGET_PATHS (the build includes its header,
+// targets/<Path in snake case>.hpp, from it for targets/target_paths.hpp, which only the files that
+// reach into every path include: cmake/RegisteredParts.cmake). A new path is its file pair (its
+// parameters with declare_keys, and its TargetPath with a constructor from them) and its line
+// (docs/guide/extending.md).
 //
 // This header names the paths without their definitions (forward declarations), so that the
 // scenario type does not recompile when a path changes.

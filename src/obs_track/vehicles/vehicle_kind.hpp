@@ -1,7 +1,8 @@
 #pragma once
 // Every vehicle a scenario can name, registered here and nowhere else: one X(name, Part) line in
-// OBS_TRACK_VEHICLES (and the include of its part in vehicles/vehicle_registry.hpp, which only
-// the few files that reach into the parts include). From that line come the VehicleKind value,
+// OBS_TRACK_VEHICLES (the build includes its part, vehicles/<name>/<name>_part.hpp, from it for
+// vehicles/vehicle_registry.hpp, which only the few files that reach into the parts include:
+// cmake/RegisteredParts.cmake). From that line come the VehicleKind value,
 // its spelling in scenario files and CSV columns and its case in visit_vehicle, through which
 // the schema, the writer of the resolved scenario, `obs_track keys`, the configs, the
 // composition root (sim/build_parts.cpp), the work limits and the reports reach it. Nothing

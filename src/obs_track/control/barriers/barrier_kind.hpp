@@ -1,8 +1,8 @@
 #pragma once
 // Every barrier a scenario can enable, registered here and nowhere else: one X(name, Part) line
-// in OBS_TRACK_BARRIERS (and the include of its part, <name>_barrier_part.hpp with its
-// parameters, keys, the capability it needs and its builder, in barrier_registry.hpp, which
-// only the few files that reach into the parts include). From that line come the BarrierKind
+// in OBS_TRACK_BARRIERS (the build includes its part, <name>_barrier_part.hpp with its keys,
+// the capability it needs and its builder, from it for barrier_registry.hpp, which only the few
+// files that reach into the parts include: cmake/RegisteredParts.cmake). From that line come the BarrierKind
 // value, its spelling (filter.barriers.<name> and the summary's barrier_<name>_* columns), its
 // slot in BarrierParams, its section of keys, its place in the filter's list (the composition
 // root, sim/build_parts.cpp), its summary statistics (sim/metrics.hpp) and its contract tests.
