@@ -99,6 +99,28 @@ TEST_CASE("table of a team: every run is obs_track run's, the statistics are its
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("table of teams of two sizes: the smaller team's missing tracker's columns are nan", "[cli][team]") {
+  const std::filesystem::path dir = test::scratch("team_table_sizes");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path two = dir / "two.yaml";
+  std::ofstream(two) << "schema_version: 1\nsimulation:\n  duration: 20\ntrackers:\n"
+                        "  - initial:\n      relative_position: [0, -50]\n"
+                        "  - initial:\n      relative_position: [40, 0]\n";
+  const test::CliResult t =
+      test::cli("table scenarios/localization/three_trackers.yaml '" + two.string() +
+                "' --set simulation.duration=20 --seeds 1-2 -o '" + (dir / "t.csv").string() + "'");
+  INFO(t.err);
+  REQUIRE(t.code == 0);
+  const auto table = read_rows(dir / "t.csv");
+  REQUIRE(table.size() == 2);
+  CHECK(table[0].at("trackers_mean") == "3");
+  CHECK(table[1].at("trackers_mean") == "2");
+  CHECK(table[0].at("tracker3_est_err_mean_m_mean") != "nan");
+  CHECK(table[1].at("tracker3_est_err_mean_m_mean") == "nan");
+  CHECK(table[1].at("tracker2_est_err_mean_m_mean") != "nan");
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("table refuses a team beside a single tracker, and a team's claims or paper", "[cli][team]") {
   const std::string team = "scenarios/localization/three_trackers.yaml";
   const std::filesystem::path dir = test::scratch("team_table_refused");
