@@ -36,7 +36,7 @@ struct InFlight {
   int hearer = 0, sender = 0;
   long arrival = 0, sent = 0;
   bool fuses = true, coordinates = false;
-  std::unique_ptr<Estimator> estimate;
+  std::unique_ptr<Estimator> estimate;   // what a fusing hearer fuses (none on a path-parameter-only edge)
   double gamma = 0.0, gamma_rate = 0.0;  // the sender's path parameter and rate at sending
 };
 
@@ -161,7 +161,8 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
           }
           const NominalController& sender = loops[static_cast<std::size_t>(edges[e].sender)]->nominal();
           in_flight.push_back({edges[e].hearer, edges[e].sender, k + link.latency(), k, edges[e].fuses,
-                               edges[e].coordinates, message->clone(), sender.path_parameter().value_or(0.0),
+                               edges[e].coordinates, edges[e].fuses ? message->clone() : nullptr,
+                               sender.path_parameter().value_or(0.0),
                                sender.path_rate().value_or(0.0)});
         }
       }
@@ -238,7 +239,8 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
     for (const auto& loop : loops) loop->advance(k);
     // The messages in flight and the hearers' last-heard references move with the target's model.
     const double dt = sc.simulation.dt;
-    for (InFlight& f : in_flight) f.estimate->predict(no_input, dt, no_target, no_target);
+    for (InFlight& f : in_flight)
+      if (f.estimate) f.estimate->predict(no_input, dt, no_target, no_target);
     for (auto& e : last_sent)
       if (e) e->predict(no_input, dt, no_target, no_target);
   }

@@ -73,7 +73,7 @@ TEST_CASE("the registry's answers follow the enabled barriers in list order", "[
   CHECK(any_enabled(b));
   set_enabled(b, BarrierKind::det_op, false);
   CHECK_FALSE(any_enabled(b));
-  CHECK_FALSE(is_enabled(b, BarrierKind::det_op));
+  CHECK(enabled_barriers(b).empty());
 
   // Enabled out of order, listed in the registry's order.
   set_enabled(b, BarrierKind::max_range, true);

@@ -36,8 +36,7 @@ inline bool is_safety(BarrierKind kind) { return range_bound_of(kind) != RangeBo
 inline bool needs_team(BarrierKind kind) { return facts_of(kind).needs_team; }
 inline VehicleCapability needs_of(BarrierKind kind) { return facts_of(kind).needs; }
 
-// Whether the barrier of `kind` is enabled in `b`; switching it on or off.
-bool is_enabled(const BarrierParams& b, BarrierKind kind);
+// Switches the barrier of `kind` on or off in `b`.
 void set_enabled(BarrierParams& b, BarrierKind kind, bool enabled);
 
 // The enabled barriers, in list order.

@@ -31,14 +31,6 @@ const BarrierFacts& facts_of(BarrierKind kind) {
   return facts[index_of(kind)];
 }
 
-bool is_enabled(const BarrierParams& b, BarrierKind kind) {
-  bool enabled = false;
-  for_each_barrier(b, [&](auto, BarrierKind k, const auto& p) {
-    if (k == kind) enabled = p.enabled;
-  });
-  return enabled;
-}
-
 void set_enabled(BarrierParams& b, BarrierKind kind, bool enabled) {
   for_each_barrier(b, [&](auto, BarrierKind k, auto& p) {
     if (k == kind) p.enabled = enabled;
