@@ -2,6 +2,7 @@
 ``obs_track._core``), with no files in between. Same scenario and seed, same numbers as the
 command line, bit for bit (python/tests/test_bindings.py checks it)."""
 
+import re
 import math
 import os
 
@@ -190,7 +191,7 @@ def _team_summary_frame(run):
     row = {"scenario": run.scenario, "seed": run.seed, "estimation": run.labels.get("estimation", ""),
            "fusion": run.labels.get("fusion", "")}
     names = list(run.summary)
-    team_names = [n for n in names if not n.startswith("tracker") or n == "trackers"]
+    team_names = [n for n in names if not re.match(r"tracker\d+_", n)]
     row.update({n: run.summary[n] for n in team_names})
     for i, labels in enumerate(run.labels.get("trackers", []), 1):
         prefix = f"tracker{i}_"

@@ -164,20 +164,20 @@ class TeamArraySink final : public TeamSink {
   }
   void add(const TeamSample& ts, const std::vector<const SampleRecord*>& rows) override {
     team_[0].push_back(ts.t);
-    const std::array<double, 9> team = io::team_row_values(ts);
+    const io::TeamRowValues team = io::team_row_values(ts);
     for (std::size_t c = 0; c < team.size(); ++c) team_[c + 1].push_back(team[c]);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       trackers_[0].push_back(rows[i]->t);
-      const std::array<double, 15> v = io::tracker_row_values(*rows[i], i < headings_.size() ? headings_[i] : -1);
+      const io::TrackerRowValues v = io::tracker_row_values(*rows[i], i < headings_.size() ? headings_[i] : -1);
       for (std::size_t c = 0; c < v.size(); ++c) trackers_[c + 1].push_back(v[c]);
       tracker_numbers_.push_back(static_cast<std::int64_t>(i + 1));
       statuses_.push_back(to_string(rows[i]->filter_status));
     }
-    if (team_.size() != team.size() + 1 || trackers_.size() != 16)
+    if (team_.size() != team.size() + 1 || trackers_.size() != std::tuple_size_v<io::TrackerRowValues> + 1)
       throw OutOfDate("obs_track._core: a team row's fields no longer match io::team_row_columns and "
                       "io::tracker_row_columns: python/src/core.cpp is out of date");
   }
-  std::vector<std::vector<double>> team_, trackers_;  // trackers_: t, then x ... pos_var_max
+  std::vector<std::vector<double>> team_, trackers_;  // trackers_: t, then x ... est_err
   std::vector<std::int64_t> tracker_numbers_;
   std::vector<const char*> statuses_;
 

@@ -134,3 +134,50 @@ TEST_CASE("a --set reaches one tracker by its number: trackers.N.KEY", "[io][tea
   REQUIRE(problems.size() == 1);
   CHECK_THAT(problems[0], StartsWith("--set trackers.2.hears=[5]: trackers[2].hears[0]: expected a tracker number"));
 }
+
+TEST_CASE("ranges between trackers: both ends estimate their own positions, one located line otherwise", "[io][team]") {
+  // The paper's problem (estimation.unknown: tracker, the default).
+  const std::string own = "schema_version: 1\n";
+  const std::string two = "trackers:\n  - ranges_to: [2]\n  - initial:\n      relative_position: [40, 0]\n";
+  const Scenario sc = io::load_scenario_text(own + two, "t.yaml");
+  CHECK(sc.team.ranges_to == std::vector<std::vector<int>>{{1}, {}});
+  CHECK(sc.team.has_tracker_ranges());
+  CHECK(sc.team.tracker_ranges.update == TeammateRangeRule::split_covariance_intersection);
+  CHECK_THAT(refusal(own + "trackers:\n  - ranges_to: [1]\n  - initial:\n      relative_position: [40, 0]\n"),
+             StartsWith("t.yaml:3:17: trackers[1].ranges_to[0]: a tracker cannot name itself (1)"));
+  CHECK_THAT(refusal(own + "trackers:\n  - ranges_to: [3]\n  - initial:\n      relative_position: [40, 0]\n"),
+             Contains("trackers[1].ranges_to[0]: expected a tracker number from 1 to 2 (the team has 2), got '3'"));
+  CHECK_THAT(refusal(own + "trackers:\n  - ranges_to: 2\n  - initial:\n      relative_position: [40, 0]\n"),
+             Contains("trackers[1].ranges_to: expected a list of tracker numbers"));
+  // A tracker that knows its own position (the target's estimator) learns nothing from a range
+  // to a teammate, and sends no estimate of its position to range against.
+  CHECK_THAT(refusal(team_of("", "  - ranges_to: [2]\n" + kTwo.substr(kTwo.find("  - initial", 4)))),
+             StartsWith("t.yaml:9:16: trackers[1].ranges_to: tracker 1 has estimation.unknown: target and knows its own "
+                        "position"));
+  CHECK_THAT(refusal(own + "trackers:\n  - ranges_to: [2]\n  - initial:\n      relative_position: [40, 0]\n"
+                     "    estimation:\n      unknown: target\n      estimator: target_cv\n    vehicle:\n"
+                     "      type: speed_unicycle\n"),
+             Contains("trackers[1].ranges_to: tracker 2 has estimation.unknown: target and sends no estimate"));
+  CHECK_THAT(refusal(own + "ranging:\n  delay: 0.4\n" + two),
+             Contains("trackers[1].ranges_to: tracker 1 has late ranges (ranging.delay)"));
+  CHECK_THAT(refusal(own + "team:\n  tracker_ranges:\n    period: 0.3\n" + two),
+             Contains("team.tracker_ranges.period: expected a whole number of simulation.dt (0.2 s), got 0.3"));
+  CHECK_THAT(refusal(own + "team:\n  tracker_ranges:\n    range_std: 0\n" + two),
+             Contains("team.tracker_ranges.range_std"));
+  CHECK_THAT(refusal(own + "team:\n  tracker_ranges:\n    update: naive\n" + two),
+             Contains("team.tracker_ranges.update"));
+}
+
+TEST_CASE("a team with ranges between trackers reads back from its scenario.yaml", "[io][team]") {
+  const Scenario sc =
+      io::load_scenario(std::string(OBS_TRACK_SOURCE_DIR) + "/scenarios/studies/teams/paper_problem_ranges.yaml");
+  REQUIRE(sc.trackers.size() == 3);
+  CHECK(sc.team.ranges_to == std::vector<std::vector<int>>{{1, 2}, {0, 2}, {0, 1}});
+  const std::string text = io::scenario_to_yaml(sc);
+  const Scenario again = io::load_scenario_text(text, "again.yaml");
+  const std::string again_text = io::scenario_to_yaml(again);
+  CHECK(again_text.substr(again_text.find("schema_version")) == text.substr(text.find("schema_version")));
+  CHECK(again.team.ranges_to == sc.team.ranges_to);
+  CHECK(again.team.tracker_ranges.update == sc.team.tracker_ranges.update);
+  CHECK(again.team.tracker_ranges.range_std == sc.team.tracker_ranges.range_std);
+}

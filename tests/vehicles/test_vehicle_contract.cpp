@@ -198,6 +198,11 @@ TEST_CASE("vehicle contract: every registered vehicle's layouts and relative kin
       if (acceleration_input)
         CHECK((motion.velocity_at(s.u).head<2>() - rel.velocity).norm() <= 1e-12 * (1.0 + rel.velocity.norm()));
 
+      // depth(): the range to a target at the vehicle's own horizontal position and depth 0.
+      TargetState overhead{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.0};
+      overhead.position = vehicle.relative(s.x, overhead).position;
+      const double overhead_range = vehicle.measure(s.x, overhead)[vehicle.range_measurement()];
+      CHECK(std::fabs(overhead_range - std::fabs(vehicle.depth(s.x))) <= 1e-9 * (1.0 + overhead_range));
       const double score = vehicle.full_observability_inverse_condition(s.x, s.target, s.u);
       CHECK(score >= 0.0);
       CHECK(score <= 1.0 + 1e-12);

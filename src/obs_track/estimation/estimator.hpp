@@ -6,6 +6,7 @@
 
 #include "obs_track/estimation/covariance_model.hpp"
 #include "obs_track/estimation/kalman.hpp"
+#include "obs_track/estimation/teammate_range.hpp"
 #include "obs_track/targets/target_path.hpp"
 #include "obs_track/vehicles/vehicle.hpp"
 
@@ -48,6 +49,12 @@ class Estimator {
   // schema fuses no other (the default refuses).
   virtual void replace_belief(const Belief& /*belief*/) {
     throw std::logic_error("replace_belief: this estimator's state is its own tracker's and cannot be fused");
+  }
+  // An update with a range to a teammate (estimation/teammate_range_update.hpp): only an
+  // estimator of the tracker's own position takes one; the schema gives no other (the default
+  // refuses).
+  virtual UpdateReport update_teammate_range(const TeammateRange& /*range*/) {
+    throw std::logic_error("update_teammate_range: this estimator knows its tracker's position");
   }
   // The estimated horizontal position relative to the target.
   virtual Eigen::Vector2d relative_position() const = 0;

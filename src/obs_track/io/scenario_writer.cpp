@@ -227,13 +227,15 @@ std::string tracker_list(const std::vector<int>& trackers) {
 
 // A tracker's entry: its whole resolved scenario but the team's keys (team_reader.hpp) and the
 // seed, as a list item. Read back over the top level, every key is the entry's own.
-std::string tracker_entry(const Scenario& tracker, const std::vector<int>& hears, const std::vector<int>& follows) {
+std::string tracker_entry(const Scenario& tracker, const std::vector<int>& hears, const std::vector<int>& follows,
+                          const std::vector<int>& ranges_to) {
   Writer out;
   Scenario written = as_written(tracker);
   KeyWriter keys{out};
   declare_scenario_keys(keys, written);
   const std::string full = out.take();
-  std::string entry = "  - hears: " + tracker_list(hears) + "\n    follows: " + tracker_list(follows) + "\n";
+  std::string entry = "  - hears: " + tracker_list(hears) + "\n    follows: " + tracker_list(follows) +
+                      "\n    ranges_to: " + tracker_list(ranges_to) + "\n";
   bool skipping = false, in_noise = false;
   std::size_t start = 0;
   while (start < full.size()) {
@@ -266,7 +268,9 @@ std::string scenario_to_yaml(const Scenario& s) {
   // A team: the team's settings, then each tracker in full (docs/model/teams.md, "The file").
   keys.section("team", "", [&](auto& k) { declare_keys(k, written.team); });
   std::string text = out.take() + "trackers:\n";
-  for (std::size_t i = 0; i < s.trackers.size(); ++i) text += tracker_entry(s.trackers[i], s.team.hears[i], s.team.follows[i]);
+  for (std::size_t i = 0; i < s.trackers.size(); ++i)
+    text += tracker_entry(s.trackers[i], s.team.hears[i], s.team.follows[i],
+                          i < s.team.ranges_to.size() ? s.team.ranges_to[i] : std::vector<int>{});
   return text;
 }
 
@@ -356,10 +360,10 @@ std::vector<DeclaredKey> declared_keys() {
     KeyLister lister{to_string(vehicle), "", "", out};
     declare_scenario_keys(lister, defaults);
     // A team's own keys (a scenario with `trackers:`, docs/model/teams.md); each entry of
-    // `trackers:` takes the keys above, and `hears` and `follows`.
+    // `trackers:` takes the keys above, and `hears`, `follows` and `ranges_to`.
     lister.section("team",
                    "a team's settings, in a scenario with `trackers:` (a list of trackers, each the keys above over "
-                   "the top level's, and `hears` and `follows`: lists of tracker numbers; docs/model/teams.md)",
+                   "the top level's, and `hears`, `follows` and `ranges_to`: lists of tracker numbers; docs/model/teams.md)",
                    [&](auto& k) { declare_keys(k, defaults.team); });
   }
   return out;

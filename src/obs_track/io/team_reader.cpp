@@ -21,6 +21,8 @@ namespace {
 // Keys only a tracker's entry has: whose estimates it fuses, whose path parameter it follows.
 constexpr const char* kHears = "hears";
 constexpr const char* kFollows = "follows";
+// And whose range it measures (ranges between trackers).
+constexpr const char* kRangesTo = "ranges_to";
 
 // Two trackers closer than this at the start are one point: their ranges carry one geometry,
 // and a separation bound could not hold.
@@ -40,7 +42,7 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& entry, bool top) {
   for (const auto& kv : entry) {
     if (!kv.first.IsScalar()) continue;  // reported by the reader of the merged map
     const std::string key = kv.first.Scalar();
-    if (top && (key == kHears || key == kFollows)) continue;
+    if (top && (key == kHears || key == kFollows || key == kRangesTo)) continue;
     const bool replaces = top && key == "vehicle" && kv.second.IsMap() && kv.second["type"];
     if (!replaces && out[key] && out[key].IsMap() && kv.second.IsMap()) {
       out[key] = merged(out[key], kv.second, false);
@@ -168,21 +170,54 @@ void check_team(const YAML::Node& root, const YAML::Node& list, Scenario& sc, Di
     }
   }
   const double dt = sc.simulation.dt;
-  auto whole_steps = [&](double seconds, const char* key) {
+  auto whole_steps = [&](double seconds, const char* key, const char* section) {
     const double steps = seconds / dt;
     if (std::fabs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps)) {
-      d.report(key, at_team("link"), std::string(key) + ": expected a whole number of simulation.dt (" + number(dt) +
-                                         " s), got " + number(seconds));
+      d.report(key, at_team(section), std::string(key) + ": expected a whole number of simulation.dt (" + number(dt) +
+                                          " s), got " + number(seconds));
     }
   };
-  whole_steps(team_params.link.period, "team.link.period");
-  whole_steps(team_params.link.first_message, "team.link.first_message");
+  whole_steps(team_params.link.period, "team.link.period", "link");
+  whole_steps(team_params.link.first_message, "team.link.first_message", "link");
   if (team_params.coordination.sharing == CoordinationSharing::link &&
       team_params.estimation != TeamEstimation::distributed) {
     d.report("team.coordination.sharing", at_team("coordination"),
              std::string("team.coordination.sharing: link carries the path parameters in the estimates' messages, "
                          "and team.estimation ") +
                  to_string(team_params.estimation) + " sends none: expected team.estimation: distributed, or sharing: ideal");
+  }
+  // Ranges between trackers: both ends estimate their own positions (a tracker that knows its
+  // own learns nothing from a teammate's range, and sends no estimate of its position).
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<int>& to = team_params.ranges_to[i];
+    if (to.empty()) continue;
+    const YAML::Node entry_node = list[i][kRangesTo];
+    const YAML::Mark mark = entry_node ? entry_node.Mark() : list[i].Mark();
+    const std::string key = "trackers[" + std::to_string(i + 1) + "].ranges_to";
+    const Scenario& t = sc.trackers[i];
+    if (t.unknown != EstimationUnknown::tracker) {
+      d.report("trackers." + std::to_string(i + 1) + ".ranges_to", mark,
+               key + ": tracker " + std::to_string(i + 1) +
+                   " has estimation.unknown: target and knows its own position, so a range to a teammate tells it "
+                   "nothing: expected estimation.unknown: tracker, or no ranges_to");
+    } else if (t.ranging.delay > 0.0 || t.ranging.delay_spread > 0.0) {
+      d.report("trackers." + std::to_string(i + 1) + ".ranges_to", mark,
+               key + ": tracker " + std::to_string(i + 1) +
+                   " has late ranges (ranging.delay), whose re-processing would drop its teammates' ranges: "
+                   "expected ranging.delay: 0 and delay_spread: 0, or no ranges_to");
+    }
+    for (int j : to) {
+      if (sc.trackers[static_cast<std::size_t>(j)].unknown != EstimationUnknown::tracker) {
+        d.report("trackers." + std::to_string(i + 1) + ".ranges_to", mark,
+                 key + ": tracker " + std::to_string(j + 1) +
+                     " has estimation.unknown: target and sends no estimate of its own position to range against: "
+                     "expected estimation.unknown: tracker for every tracker ranged");
+      }
+    }
+  }
+  if (team_params.has_tracker_ranges()) {
+    whole_steps(team_params.tracker_ranges.period, "team.tracker_ranges.period", "tracker_ranges");
+    whole_steps(team_params.tracker_ranges.first_range, "team.tracker_ranges.first_range", "tracker_ranges");
   }
   if (team_params.coordination.gain > 0.0 || team_params.coordination.even_spacing) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -252,6 +287,7 @@ void read_team_scenario(const YAML::Node& root, Scenario& sc, Diagnostics& d, Li
   sc.trackers.assign(list.size(), Scenario());
   sc.team.hears.assign(list.size(), {});
   sc.team.follows.assign(list.size(), {});
+  sc.team.ranges_to.assign(list.size(), {});
   for (int i = 0; i < count; ++i) {
     const YAML::Node entry = list[static_cast<std::size_t>(i)];
     const std::string name = "tracker " + std::to_string(i + 1);
@@ -282,6 +318,11 @@ void read_team_scenario(const YAML::Node& root, Scenario& sc, Diagnostics& d, Li
       sc.team.follows[static_cast<std::size_t>(i)] =
           read_tracker_list(entry[kFollows], "trackers[" + std::to_string(i + 1) + "].follows",
                             "trackers." + std::to_string(i + 1) + ".follows", i, count, d);
+    }
+    if (entry[kRangesTo]) {
+      sc.team.ranges_to[static_cast<std::size_t>(i)] =
+          read_tracker_list(entry[kRangesTo], "trackers[" + std::to_string(i + 1) + "].ranges_to",
+                            "trackers." + std::to_string(i + 1) + ".ranges_to", i, count, d);
     }
     const YAML::Node doc = merged(base, entry, true);
     Scenario& tracker = sc.trackers[static_cast<std::size_t>(i)];

@@ -22,6 +22,10 @@ constexpr TeamMetricColumn kTeamColumns[] = {
     {"messages_lost", &TeamMetrics::messages_lost},
     {"bytes_sent", &TeamMetrics::bytes_sent},
     {"separation_min_m", &TeamMetrics::separation_min_m},
+    {"est_err_mean_m", &TeamMetrics::est_err_mean_m},
+    {"est_err_worst_m", &TeamMetrics::est_err_worst_m},
+    {"nees_pos_mean", &TeamMetrics::nees_pos_mean},
+    {"inter_tracker_ranges", &TeamMetrics::inter_tracker_ranges},
     {"wall_time_s", &TeamMetrics::wall_time_s},
 };
 
@@ -29,10 +33,10 @@ constexpr TeamMetricColumn kTeamColumns[] = {
 
 std::span<const TeamMetricColumn> team_metric_columns() { return kTeamColumns; }
 
-std::array<double, 9> team_row_values(const TeamSample& ts) {
+TeamRowValues team_row_values(const TeamSample& ts) {
   return {ts.target_position.x(), ts.target_position.y(), ts.separation_min, double(ts.messages_sent),
           double(ts.messages_delivered), double(ts.messages_lost), double(ts.bytes_sent), ts.target_err_mean,
-          ts.pursuit_err_mean};
+          ts.pursuit_err_mean, ts.est_err_mean, double(ts.inter_tracker_ranges)};
 }
 
 long heading_index(const RunLabels& labels) {
@@ -41,7 +45,7 @@ long heading_index(const RunLabels& labels) {
   return -1;
 }
 
-std::array<double, 15> tracker_row_values(const SampleRecord& s, long heading) {
+TrackerRowValues tracker_row_values(const SampleRecord& s, long heading) {
   // The absolute position: the target's plus the true relative position.
   const Eigen::Vector2d p = s.target_position + s.true_relative;
   const Eigen::Vector2d q_hat = p - s.estimated_relative;
@@ -49,13 +53,14 @@ std::array<double, 15> tracker_row_values(const SampleRecord& s, long heading) {
   const double u0 = s.u.size() > 0 ? s.u[0] : std::nan(""), u1 = s.u.size() > 1 ? s.u[1] : std::nan("");
   const double range = s.measurement.size() > 0 ? s.measurement[0] : std::nan("");
   return {p.x(), p.y(), psi, u0, u1, range, s.true_range, s.range_fresh ? 1.0 : 0.0, q_hat.x(),
-          q_hat.y(), s.target_err, s.pursuit_err, s.nis, s.nees, s.ekf_pos_var_max};
+          q_hat.y(), s.target_err, s.pursuit_err, s.nis, s.nees, s.ekf_pos_var_max,
+          (s.estimated_relative - s.true_relative).norm()};
 }
 
 const std::vector<std::string>& team_row_columns() {
   static const std::vector<std::string> columns{"t",          "target_x",      "target_y",       "separation_min",
                                                 "messages_sent", "messages_delivered", "messages_lost", "bytes_sent",
-                                                "target_err_mean", "pursuit_err_mean"};
+                                                "target_err_mean", "pursuit_err_mean", "est_err_mean", "inter_tracker_ranges"};
   return columns;
 }
 
@@ -65,7 +70,7 @@ const std::vector<std::string>& tracker_row_columns() {
   static const std::vector<std::string> columns{
       "t",        "tracker",       "x",           "y",           "heading",   "u_0",         "u_1",
       "range",    "range_true",    "range_fresh", "target_est_x", "target_est_y", "target_err", "pursuit_err",
-      "nis",      "nees",          "pos_var_max", "filter_status"};
+      "nis",      "nees",          "pos_var_max", "est_err",      "filter_status"};
   return columns;
 }
 

@@ -42,9 +42,11 @@ std::span<const TeamMetricColumn> team_metric_columns();
 // A row's values as the files hold them (Python's arrays take the same): the team's after its
 // t, a tracker's after its t and tracker number and before its filter_status; `heading`: psi's
 // place in the tracker's state (heading_index; -1: none, NaN written).
-std::array<double, 9> team_row_values(const TeamSample& team);
+using TeamRowValues = std::array<double, 11>;
+using TrackerRowValues = std::array<double, 16>;
+TeamRowValues team_row_values(const TeamSample& team);
 long heading_index(const RunLabels& labels);
-std::array<double, 15> tracker_row_values(const SampleRecord& sample, long heading);
+TrackerRowValues tracker_row_values(const SampleRecord& sample, long heading);
 
 std::string team_summary_header(const TeamResult& result);
 std::string team_summary_line(const std::string& scenario, std::uint64_t seed, const TeamResult& result);

@@ -16,6 +16,7 @@
 #include "obs_track/math/gaussian.hpp"
 #include "obs_track/sim/team_link.hpp"
 #include "obs_track/sim/team_record.hpp"
+#include "obs_track/sim/tracker_ranging.hpp"
 #include "obs_track/sim/tracker_loop.hpp"
 #include "obs_track/sim/wall_clock.hpp"
 
@@ -27,6 +28,7 @@ namespace {
 // the team link's draws.
 constexpr std::uint64_t kTrackerSeedStream = 1000;
 constexpr std::uint64_t kTeamLinkStream = 4;
+constexpr std::uint64_t kTrackerRangeLossStream = 5, kTrackerRangeNoiseStream = 6;
 
 using Clock = std::chrono::steady_clock;
 
@@ -99,6 +101,11 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
   TeamLink link(team.link, distributed ? team.hears : std::vector<std::vector<int>>(n),
                 distributed && coordination_over_link ? team.follows : std::vector<std::vector<int>>(n), states,
                 sc.simulation.dt, derive_stream_seed(sc.noise.seed, kTeamLinkStream));
+  TrackerRanging ranging(team.tracker_ranges, team.ranges_to.empty() ? std::vector<std::vector<int>>(n) : team.ranges_to,
+                         sc.simulation.dt, derive_stream_seed(sc.noise.seed, kTrackerRangeLossStream),
+                         derive_stream_seed(sc.noise.seed, kTrackerRangeNoiseStream));
+  const double range_variance = team.tracker_ranges.range_std * team.tracker_ranges.range_std;
+  std::vector<TeammateRange> broadcast(n);  // each sender's ranging message, as sent at this sample
   // heard[i][j]: what tracker i last heard of tracker j's path parameter.
   std::vector<std::vector<HeardPath>> heard(n, std::vector<HeardPath>(n));
   std::vector<InFlight> in_flight;
@@ -135,6 +142,40 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
     }
     ts = TeamSample{};
     ts.t = static_cast<double>(k) * sc.simulation.dt;
+    if (ranging.scheduled(k)) {
+      // Ranges between trackers: every ranged tracker's message holds its estimate after its own
+      // update (all taken before any is updated with a teammate's range, so the order of the
+      // trackers changes nothing); each ranger updates with its pairs in turn.
+      for (int j : ranging.senders()) {
+        const Estimator& e = loops[static_cast<std::size_t>(j)]->estimator();
+        broadcast[static_cast<std::size_t>(j)].teammate_relative = e.relative_position();
+        broadcast[static_cast<std::size_t>(j)].teammate_covariance = e.relative_position_covariance();
+        ++ts.messages_sent;
+        ts.bytes_sent += kTrackerRangeMessageBytes;
+      }
+      const std::vector<TrackerRangeDraw>& draws = ranging.draw();
+      const Clock::time_point t_ranges = Clock::now();
+      for (std::size_t e = 0; e < draws.size(); ++e) {
+        if (draws[e].lost) {
+          ++ts.messages_lost;
+          continue;
+        }
+        const TrackerLoop& ranger = *loops[static_cast<std::size_t>(ranging.pairs()[e].ranger)];
+        const TrackerLoop& ranged = *loops[static_cast<std::size_t>(ranging.pairs()[e].ranged)];
+        TeammateRange r = broadcast[static_cast<std::size_t>(ranging.pairs()[e].ranged)];
+        r.depth_offset = ranger.depth() - ranged.depth();
+        const double true_range =
+            std::sqrt((ranger.position() - ranged.position()).squaredNorm() + r.depth_offset * r.depth_offset);
+        r.range = true_range + team.tracker_ranges.range_std * draws[e].noise;
+        r.variance = range_variance;
+        r.rule = team.tracker_ranges.update;
+        loops[static_cast<std::size_t>(ranging.pairs()[e].ranger)]->estimator().update_teammate_range(r);
+        ++ts.messages_delivered;
+        ++ts.inter_tracker_ranges;
+      }
+      const double seconds = seconds_since(t_ranges) / static_cast<double>(n);
+      for (const auto& loop : loops) loop->add_estimation_seconds(seconds);
+    }
     if (distributed) {
       // Send: every tracker's local estimate (after its own update, before fusing).
       if (link.scheduled(k)) {
@@ -213,13 +254,15 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
     }
     // The team's row.
     ts.target_position = rows.front()->target_position;
-    double err = 0.0, pursuit = 0.0;
+    double err = 0.0, pursuit = 0.0, own = 0.0;
     for (const SampleRecord* r : rows) {
       err += r->target_err;
       pursuit += r->pursuit_err;
+      own += (r->estimated_relative - r->true_relative).norm();
     }
     ts.target_err_mean = err / static_cast<double>(n);
     ts.pursuit_err_mean = pursuit / static_cast<double>(n);
+    ts.est_err_mean = own / static_cast<double>(n);
     ts.separation_min = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < i; ++j) {
@@ -231,6 +274,7 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
     m.messages_delivered += ts.messages_delivered;
     m.messages_lost += ts.messages_lost;
     m.bytes_sent += static_cast<double>(ts.bytes_sent);
+    m.inter_tracker_ranges += ts.inter_tracker_ranges;
     t0 = Clock::now();
     sink.add(ts, rows);
     output_seconds += seconds_since(t0);
@@ -252,6 +296,10 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
   m.target_err_final_m = mean_of(result.trackers, &RunMetrics::target_err_final_m);
   m.pursuit_err_mean_m = mean_of(result.trackers, &RunMetrics::pursuit_err_mean_m);
   m.nees_mean = mean_of(result.trackers, &RunMetrics::nees_mean);
+  m.est_err_mean_m = mean_of(result.trackers, &RunMetrics::est_err_mean_m);
+  m.nees_pos_mean = mean_of(result.trackers, &RunMetrics::nees_pos_mean);
+  m.est_err_worst_m = result.trackers.front().metrics.est_err_mean_m;
+  for (const RunResult& r : result.trackers) m.est_err_worst_m = std::max(m.est_err_worst_m, r.metrics.est_err_mean_m);
   m.target_err_worst_m = result.trackers.front().metrics.target_err_mean_m;
   for (const RunResult& r : result.trackers) m.target_err_worst_m = std::max(m.target_err_worst_m, r.metrics.target_err_mean_m);
   m.wall_time_s = seconds_since(run_start) - output_seconds;

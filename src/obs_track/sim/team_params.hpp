@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "obs_track/estimation/teammate_range_params.hpp"
 #include "obs_track/scenario/key_range.hpp"
 #include "obs_track/sim/ranging_params.hpp"
 
@@ -70,16 +71,63 @@ struct CoordinationParams {
   CoordinationSharing sharing = CoordinationSharing::ideal;
 };
 
+// Ranges between trackers (docs/model/teams.md, "Ranges between trackers"), for the paper's
+// problem where each tracker estimates its own position: at the scheduled samples every tracker
+// that another ranges broadcasts a ranging message with its estimated position (relative to the
+// communicated target), its covariance and its depth; each tracker that ranges it measures the
+// message's travel time (one-way ranging on synchronised clocks), so the range and the
+// teammate's estimate arrive together, or are lost together.
+struct TrackerRangeParams {
+  double period = 0.0;        // s; 0: at every sample
+  double first_range = 0.0;   // s
+  double range_std = 0.5;     // m, the range's noise
+  TeammateRangeRule update = TeammateRangeRule::split_covariance_intersection;
+  double dropout = 0.0;
+  DropoutModel dropout_model = DropoutModel::independent;
+  double burst_length = 1.0;  // messages
+};
+// A ranging message: the 8-byte header, the estimated position (2 values), the upper triangle
+// of its covariance (3) and the depth (1), in doubles.
+inline constexpr int kTrackerRangeMessageBytes = kTeamMessageHeaderBytes + 8 * 6;
+
 struct TeamParams {
   TeamEstimation estimation = TeamEstimation::independent;
   FusionRule fusion = FusionRule::average;
   TeamLinkParams link;
   CoordinationParams coordination;
+  TrackerRangeParams tracker_ranges;
   // Per tracker (0-based in memory; 1-based in the file): whose estimates it fuses and whose path
   // parameter its coordination term reads. Default: the reference setup's ring, tracker i hears
   // i + 1 and follows i - 1 (cyclically).
   std::vector<std::vector<int>> hears, follows;
+  // Per tracker: the trackers whose range it measures (default none).
+  std::vector<std::vector<int>> ranges_to;
+  bool has_tracker_ranges() const {
+    for (const auto& r : ranges_to)
+      if (!r.empty()) return true;
+    return false;
+  }
 };
+
+template <class Keys>
+void declare_keys(Keys& keys, TrackerRangeParams& p) {
+  keys.real("period", p.period, KeyRange::non_negative.at_most(1e4, "s"), "s",
+            "time between ranging messages (a whole number of simulation.dt); 0: at every sample");
+  keys.real("first_range", p.first_range, KeyRange::non_negative.at_most(1e7, "s: as simulation.duration"), "s",
+            "the time of the first ranging message (a whole number of simulation.dt)");
+  keys.real("range_std", p.range_std, KeyRange::positive.at_most(1e4, "m"), "m",
+            "standard deviation of a range between two trackers (the filters assume it)");
+  keys.choice("update", p.update, kTeammateRangeRules,
+              "how a tracker's filter takes the teammate's estimate: independent (the plain EKF update, "
+              "overconfident once the two have ranged each other) or split_covariance_intersection (consistent "
+              "whatever they share)");
+  keys.real("dropout", p.dropout, KeyRange::unit_interval, "1",
+            "probability that a ranging message to a tracker is lost (its range with it)");
+  keys.choice("dropout_model", p.dropout_model, kDropoutModels,
+              "independent or bursty (a Gilbert-Elliott chain per pair, mean burst burst_length)");
+  keys.real("burst_length", p.burst_length, KeyRange::between(1.0, 1e6, "messages"), "messages",
+            "mean length of a run of lost ranging messages (bursty; at least 1)");
+}
 
 template <class Keys>
 void declare_keys(Keys& keys, TeamLinkParams& p) {
@@ -119,6 +167,10 @@ void declare_keys(Keys& keys, TeamParams& p) {
              "how a tracker learns the followed trackers' path parameters: ideal (read at every sample) or link "
              "(carried by the estimates' messages, extrapolated from the last heard; needs estimation distributed)");
   });
+  keys.section("tracker_ranges",
+               "ranges between trackers that estimate their own positions (each tracker's ranges_to lists whose "
+               "range it measures)",
+               [&](auto& k) { declare_keys(k, p.tracker_ranges); });
 }
 
 }  // namespace obs_track

@@ -21,6 +21,8 @@ struct TeamSample {
   long bytes_sent = 0;
   double target_err_mean = 0.0;   // the mean over the trackers of their target_err
   double pursuit_err_mean = 0.0;  // and of their pursuit_err
+  double est_err_mean = 0.0;      // and of their estimates' error of their relative positions
+  int inter_tracker_ranges = 0;   // ranges between trackers fused at this sample
 };
 
 struct TeamLabels {
@@ -51,6 +53,10 @@ struct TeamMetrics {
   double nees_mean = 0;  // the mean of the trackers' NEES means
   double messages_sent = 0, messages_delivered = 0, messages_lost = 0, bytes_sent = 0;
   double separation_min_m = 0;  // NaN for one tracker
+  // Over the trackers: the mean of their est_err_mean_m, and the worst one's.
+  double est_err_mean_m = 0, est_err_worst_m = 0;
+  double nees_pos_mean = 0;  // the mean of the trackers' relative-position NEES means (2 dof)
+  double inter_tracker_ranges = 0;  // ranges between trackers fused over the run
   double wall_time_s = 0;
 };
 

@@ -116,6 +116,7 @@ void TrackerLoop::sense(long k) {
   const RelativeKinematics own = vehicle.relative(x_, kOrigin);
   own_position_ = own.position;
   own_velocity_ = own.velocity;
+  own_depth_ = vehicle.depth(x_);
   // The ranging link: a ping at this sample (its range may come back off a multipath), and the
   // ranges arriving now, each for the sample it was measured at.
   ping_ = link_.at(k, true_range_, y_[range_index_], arrivals_);

@@ -53,10 +53,14 @@ class TrackerLoop {
   // The tracker's true horizontal position and velocity at the last sense.
   Eigen::Vector2d position() const { return own_position_; }
   Eigen::Vector2d velocity() const { return own_velocity_; }
+  // Its true depth at the last sense (Vehicle::depth).
+  double depth() const { return own_depth_; }
   // The team's other trackers as this one sees them from now on (the team barriers'); null:
   // alone. The view must outlive the decides that read it.
   void set_team_view(const TeamView* view) { team_view_ = view; }
 
+  // Time its estimator spent in the team's updates (ranges between trackers): the estimation's.
+  void add_estimation_seconds(double seconds) { result_.timings.estimation += seconds; }
   // Time spent outside the run's work (writing its rows): subtracted from the total.
   void add_output_seconds(double seconds) { output_seconds_ += seconds; }
   // The run's statistics; call once, after the last decide.
@@ -101,6 +105,7 @@ class TrackerLoop {
   RelativeKinematics truth_;
   Eigen::Vector2d own_position_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d own_velocity_ = Eigen::Vector2d::Zero();
+  double own_depth_ = 0.0;
   const TeamView* team_view_ = nullptr;
   double true_range_ = 0.0;
   int target_messages_ = 0, rejected_ = 0;

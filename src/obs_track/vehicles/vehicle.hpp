@@ -74,6 +74,10 @@ class Vehicle {
   // Noise-free measurement of the true plant state.
   virtual Eigen::VectorXd measure(const Eigen::VectorXd& x, const TargetState& target) const = 0;
   virtual RelativeKinematics relative(const Eigen::VectorXd& x, const TargetState& target) const = 0;
+  // The vehicle's true depth (m, down): 0 for one on the surface or in the plane. With a target at
+  // its own horizontal position and depth 0 its range is |depth| (the vehicle contract checks it);
+  // a team's ranges between trackers read it (sim/tracker_ranging.hpp).
+  virtual double depth(const Eigen::VectorXd& /*x*/) const { return 0.0; }
 
   // The controller-side state: the given relative position with everything else measured.
   virtual Eigen::VectorXd feedback_state(const Eigen::Vector2d& relative_position,

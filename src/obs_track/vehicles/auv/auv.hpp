@@ -57,6 +57,7 @@ class Auv final : public Vehicle {
   // The horizontal O_p of the unicycle (paper Eq. 19) at the relative state: with the depth
   // difference measured, the 3D range's square has the same gradients in [x_r, y_r, psi, v] as
   // the horizontal one's, and so does its first Lie derivative.
+  double depth(const Eigen::VectorXd& x) const override { return x[2]; }
   double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
                                               const Eigen::VectorXd& u) const override;
 

@@ -12,6 +12,7 @@
 // (d range / d x_r = x_r / range): the 3D geometry, not the filter, limits the estimate then.
 
 #include "obs_track/estimation/estimator.hpp"
+#include "obs_track/estimation/teammate_range_update.hpp"
 #include "obs_track/vehicles/auv/auv_params.hpp"
 
 namespace obs_track {
@@ -28,6 +29,9 @@ class AuvEkf final : public CopyableEstimator<AuvEkf> {
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
                const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
+  UpdateReport update_teammate_range(const TeammateRange& range) override {
+    return teammate_range_update(belief_, range);
+  }
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"x_r", "y_r", "psi", "v"}; }

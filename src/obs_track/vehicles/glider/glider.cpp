@@ -74,6 +74,8 @@ Eigen::VectorXd Glider::measure(const Eigen::VectorXd& x, const TargetState& tar
   return y;
 }
 
+double Glider::depth(const Eigen::VectorXd& x) const { return unpack_glider_state(x.data()).position.z(); }
+
 Eigen::VectorXd Glider::derived(const Eigen::VectorXd& x) const {
   const GliderState s = unpack_glider_state(x.data());
   const FlowAngles flow = flow_angles(s.velocity);

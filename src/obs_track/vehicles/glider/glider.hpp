@@ -61,6 +61,7 @@ class Glider final : public Vehicle {
   // roll, pitch, yaw (rad, from R), speed V (m/s) and angle of attack alpha (rad) of the true state.
   std::vector<std::string> derived_names() const override { return {"roll", "pitch", "yaw", "speed", "alpha"}; }
   Eigen::VectorXd derived(const Eigen::VectorXd& x) const override;
+  double depth(const Eigen::VectorXd& x) const override;
   double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
                                               const Eigen::VectorXd& u) const override;
 

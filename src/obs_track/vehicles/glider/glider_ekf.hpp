@@ -7,6 +7,7 @@
 // next measurement arrives, just before that measurement's range update.
 
 #include "obs_track/estimation/estimator.hpp"
+#include "obs_track/estimation/teammate_range_update.hpp"
 #include "obs_track/vehicles/glider/glider_ekf_params.hpp"
 
 namespace obs_track {
@@ -20,6 +21,9 @@ class GliderEkf final : public CopyableEstimator<GliderEkf> {
   UpdateReport last_update() const override { return last_update_; }
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
+  UpdateReport update_teammate_range(const TeammateRange& range) override {
+    return teammate_range_update(belief_, range);
+  }
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"x_r", "y_r"}; }

@@ -80,6 +80,7 @@ class Rov final : public Vehicle {
   InputBox input_box(const Feedback& feedback, double dt) const override;
   // sigma_min / sigma_max of the observability matrix of the EKF's model (state [x_r, y_r, u, v],
   // outputs the half squared range, its first Lie derivative and the DVL's u, v); docs/model/rov.md.
+  double depth(const Eigen::VectorXd& x) const override { return x[2]; }
   double full_observability_inverse_condition(const Eigen::VectorXd& x, const TargetState& target,
                                               const Eigen::VectorXd& u) const override;
 

@@ -20,6 +20,7 @@
 // range's variance to first order.
 
 #include "obs_track/estimation/estimator.hpp"
+#include "obs_track/estimation/teammate_range_update.hpp"
 #include "obs_track/vehicles/rov/rov_params.hpp"
 
 namespace obs_track {
@@ -36,6 +37,9 @@ class RovEkf final : public CopyableEstimator<RovEkf> {
   UpdateReport last_update() const override { return last_update_; }
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
+  UpdateReport update_teammate_range(const TeammateRange& range) override {
+    return teammate_range_update(belief_, range);
+  }
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"x_r", "y_r", "u", "v"}; }

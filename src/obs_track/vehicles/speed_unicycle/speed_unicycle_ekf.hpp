@@ -4,6 +4,7 @@
 // the target's known displacement subtracted.
 
 #include "obs_track/estimation/estimator.hpp"
+#include "obs_track/estimation/teammate_range_update.hpp"
 #include "obs_track/vehicles/speed_unicycle/speed_unicycle_params.hpp"
 
 namespace obs_track {
@@ -16,6 +17,9 @@ class SpeedUnicycleEkf final : public CopyableEstimator<SpeedUnicycleEkf> {
   void update(const Eigen::VectorXd& measurement, const MeasurementContext& context) override;
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
+  UpdateReport update_teammate_range(const TeammateRange& range) override {
+    return teammate_range_update(belief_, range);
+  }
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"x_r", "y_r", "psi"}; }

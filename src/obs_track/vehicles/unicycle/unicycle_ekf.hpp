@@ -3,6 +3,7 @@
 // [range, heading, speed]; prediction by the exact unicycle step with the applied input.
 
 #include "obs_track/estimation/estimator.hpp"
+#include "obs_track/estimation/teammate_range_update.hpp"
 #include "obs_track/vehicles/unicycle/unicycle_ekf_params.hpp"
 
 namespace obs_track {
@@ -17,6 +18,9 @@ class UnicycleEkf final : public CopyableEstimator<UnicycleEkf> {
   void predict(const Eigen::VectorXd& u, double dt, const TargetState& now,
                const TargetState& next) override;
   const Belief& belief() const override { return belief_; }
+  UpdateReport update_teammate_range(const TeammateRange& range) override {
+    return teammate_range_update(belief_, range);
+  }
   Eigen::Vector2d relative_position() const override { return belief_.mean.head<2>(); }
   RelativeKinematics relative_kinematics(const TargetState& target) const override;
   std::vector<std::string> state_names() const override { return {"x_r", "y_r", "psi", "v"}; }

@@ -1,0 +1,113 @@
+// Ranges between trackers in a team (sim/tracker_ranging.hpp, docs/model/teams.md): sent on
+// schedule and counted; a lost message is a range not fused, so with every one lost the team is
+// the team without ranges, bit for bit (their draws come from streams of their own); and the
+// ranges fix the paper's problem where a lone tracker drifts, split covariance intersection
+// without the independent rule's overconfidence.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/sim/team_record.hpp"
+#include "test_support.hpp"
+
+using namespace obs_track;
+
+namespace {
+
+struct KeepingTeamSink final : TeamSink {
+  std::vector<TeamSample> team;
+  std::vector<std::vector<SampleRecord>> trackers;
+  void add(const TeamSample& t, const std::vector<const SampleRecord*>& rows) override {
+    team.push_back(t);
+    trackers.resize(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) trackers[i].push_back(*rows[i]);
+  }
+};
+
+Scenario ranging_team(double duration, std::uint64_t seed = 1) {
+  Scenario sc = io::load_scenario(test::source_path("scenarios/studies/teams/paper_problem_ranges.yaml"));
+  sc.simulation.duration = duration;
+  sc.noise.seed = seed;
+  for (Scenario& t : sc.trackers) {
+    t.simulation.duration = duration;
+    t.noise.seed = seed;
+  }
+  return sc;
+}
+
+Scenario without_ranges(Scenario sc) {
+  for (auto& r : sc.team.ranges_to) r.clear();
+  return sc;
+}
+
+}  // namespace
+
+TEST_CASE("ranges between trackers: sent on schedule, counted, and a lost one is not fused", "[sim][team]") {
+  Scenario sc = ranging_team(60.0);
+  sc.team.tracker_ranges.period = 1.0;  // every 5 samples: t = 0, 1, ..., 60
+  DiscardingTeamSink discard;
+  TeamResult r = run_team(sc, discard);
+  // Three trackers are ranged, each broadcasts 61 messages; six pairs each fuse 61 ranges.
+  CHECK(r.metrics.messages_sent == 3 * 61);
+  CHECK(r.metrics.bytes_sent == 3 * 61 * kTrackerRangeMessageBytes);
+  CHECK(r.metrics.inter_tracker_ranges == 6 * 61);
+  CHECK(r.metrics.messages_delivered == 6 * 61);
+  sc.team.tracker_ranges.dropout = 0.5;
+  r = run_team(sc, discard);
+  CHECK(r.metrics.messages_lost + r.metrics.inter_tracker_ranges == 6 * 61);
+  // Binomial(366, 0.5): within 4 standard deviations (9.6 each) of 183.
+  CHECK(std::abs(r.metrics.messages_lost - 183.0) < 40.0);
+}
+
+TEST_CASE("ranges between trackers all lost: the team without ranges, bit for bit", "[sim][team]") {
+  Scenario sc = ranging_team(60.0);
+  sc.team.tracker_ranges.dropout = 1.0;
+  KeepingTeamSink lost, none;
+  const TeamResult a = run_team(sc, lost);
+  const TeamResult b = run_team(without_ranges(sc), none);
+  CHECK(a.metrics.inter_tracker_ranges == 0);
+  CHECK(a.metrics.messages_lost == 6 * 301);
+  CHECK(b.metrics.messages_sent == 0);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t k = 0; k < lost.trackers[i].size(); ++k) {
+      REQUIRE(lost.trackers[i][k].true_state == none.trackers[i][k].true_state);
+      REQUIRE(lost.trackers[i][k].estimate == none.trackers[i][k].estimate);
+      REQUIRE(lost.trackers[i][k].measurement == none.trackers[i][k].measurement);
+    }
+  // And with them: the estimates (and so the paths) move, the range noise does not.
+  KeepingTeamSink kept;
+  sc.team.tracker_ranges.dropout = 0.0;
+  run_team(sc, kept);
+  CHECK(kept.trackers[0][1].estimate != none.trackers[0][1].estimate);
+  for (std::size_t k = 0; k < kept.trackers[0].size(); k += 50) {
+    const SampleRecord& a = kept.trackers[0][k];
+    const SampleRecord& b = none.trackers[0][k];
+    CHECK(a.measurement[0] - a.true_range == Approx(b.measurement[0] - b.true_range).margin(1e-9));
+  }
+}
+
+TEST_CASE("ranges between trackers fix the drifting tracker of the paper's problem, split CI the consistent rule",
+          "[sim][team]") {
+  // Output feedback, no observability barrier, 250 s, seeds 1-5.
+  double alone = 0.0, split = 0.0, independent = 0.0, nees_split = 0.0, nees_independent = 0.0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    DiscardingTeamSink discard;
+    Scenario sc = ranging_team(250.0, seed);
+    alone += run_team(without_ranges(sc), discard).metrics.est_err_worst_m / 5.0;
+    const TeamResult s = run_team(sc, discard);
+    split += s.metrics.est_err_worst_m / 5.0;
+    nees_split += s.metrics.nees_pos_mean / 5.0;
+    sc.team.tracker_ranges.update = TeammateRangeRule::independent;
+    const TeamResult i = run_team(sc, discard);
+    independent += i.metrics.est_err_worst_m / 5.0;
+    nees_independent += i.metrics.nees_pos_mean / 5.0;
+  }
+  INFO("worst tracker's mean error: alone " << alone << " m, split CI " << split << " m, independent " << independent
+                                            << " m; position NEES split " << nees_split << ", independent "
+                                            << nees_independent);
+  CHECK(split < 0.1 * alone);
+  CHECK(independent < 0.1 * alone);
+  CHECK(nees_split < 0.5 * nees_independent);
+}
