@@ -82,6 +82,7 @@ def render():
     ns = by_case(rows("trackers_n.csv"))
     bunched = by_case(rows("bunched.csv"))
     drop = by_case(rows("dropout.csv"))
+    ranges = by_case(rows("ranges.csv"))
     cost = rows("cost.csv")
     whole = {r["case"]: float(r["median_s"]) for r in rows("whole_process.csv")}
     three, one = main["three"], main["one"]
@@ -93,7 +94,8 @@ def render():
     w("estimates it with its own constant-velocity EKF and averages its information with the one")
     w("neighbour it hears every 2 s, and they pursue it on a 30 m circle about their estimates, a third")
     w("of a turn apart, their path parameters coordinated on the ring. Beside it the one-tracker case")
-    w("([localization.md](localization.md)), and four studies of what the team's design changes.\n")
+    w("([localization.md](localization.md)), four studies of what the team's design changes, and a fifth")
+    w("of the paper's own problem in a team: trackers that estimate their own positions and range each other.\n")
     w("Regenerate: `/usr/bin/python3 scripts/team-study.py && /usr/bin/python3 scripts/render-teams.py`")
     w("(the study runs `obs_track run` once per seed; data in `docs/results/data/teams/`).\n")
     w("Run: " + "; ".join(line for line in info if not line.startswith("  ")) + ".\n")
@@ -250,6 +252,79 @@ def render():
     w("are consistent with the runaway estimate. The means above include them.")
     w("")
 
+    # (e)
+    w("## (e) The paper's problem in a team: ranges between trackers\n")
+    w("Three unicycles of Table I's setting (`scenarios/studies/teams/paper_problem_ranges.yaml`), each")
+    w("estimating its own position from its range to the communicated target under output feedback;")
+    w("tracker 1 starts as the paper's tracker, 3.2 m from the target, the others 50 m and 44.7 m off.")
+    w("With ranges, every tracker also ranges the other two at every sample (0.5 m noise), the range")
+    w("and the teammate's estimate arriving together ([teams.md](../model/teams.md#ranges-between-trackers)).")
+    w("E = ||x_r - x_r_hat||, the error of a tracker's estimate of its own position, its mean over the")
+    w("run (`est_err_mean_m`); NEES of that position (2 dof: about 2 when the filter's covariance is")
+    w("honest), each run's mean over its trackers, then the median (and mean) over the runs. Seeds 1-100.\n")
+    w("| barrier | ranges between trackers | mean E (m) | worst tracker: mean (m) | worst tracker: median (m) | runs with a tracker off by more than 1 m | position NEES: median (mean) | ranges fused per run | separation min (m) |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    labels_e = [("alone", "none", "none"), ("split", "none", "split covariance intersection"),
+                ("independent", "none", "independent (plain EKF)"),
+                ("split_period_2", "none", "split CI, every 2 s"), ("split_loss_0.5", "none", "split CI, half lost"),
+                ("alone_cbf", "det_op (the paper's)", "none"), ("split_cbf", "det_op (the paper's)", "split CI"),
+                ("independent_cbf", "det_op (the paper's)", "independent"),
+                ("split_cbf_separation", "det_op + separation 5 m", "split CI")]
+    off = {c: sum(1 for v in values(ranges[c], "est_err_worst_m") if v > 1.0) for c, _, _ in labels_e}
+    nees_median = {c: statistics.median(values(ranges[c], "nees_pos_mean")) for c, _, _ in labels_e}
+    for case, barrier, label in labels_e:
+        runs = ranges[case]
+        w(f"| {barrier} | {label} | {f3(statistics.fmean(values(runs, 'est_err_mean_m')))} | "
+          f"{f3(statistics.fmean(values(runs, 'est_err_worst_m')))} | "
+          f"{f3(statistics.median(values(runs, 'est_err_worst_m')))} | {off[case]} | "
+          f"{nees_median[case]:.3g} ({statistics.fmean(values(runs, 'nees_pos_mean')):.3g}) | "
+          f"{statistics.fmean(values(runs, 'inter_tracker_ranges')):.0f} | {min(values(runs, 'separation_min_m')):.2f} |")
+    w("")
+    m1, lo1, hi1, lower1, count1 = paired(ranges["alone"], ranges["split"], "est_err_worst_m")
+    m2, lo2, hi2, lower2, count2 = paired(ranges["independent"], ranges["split"], "est_err_worst_m")
+    m3, lo3, hi3, lower3, count3 = paired(ranges["alone_cbf"], ranges["split_cbf"], "est_err_mean_m")
+    m4, lo4, hi4, _, _ = paired(ranges["alone_cbf"], ranges["independent_cbf"], "est_err_mean_m")
+
+    def verdict(lo, hi):
+        return "lower" if hi < 0 else "higher" if lo > 0 else "not different (within its interval)"
+    w(f"With no barrier, a lone tracker of the paper's problem that drives straight at the target drifts: "
+      f"{off['alone']} of 100 runs have a tracker more than 1 m off. With split CI ranges between the trackers "
+      f"{off['split']} do, and the worst tracker's mean error is {verdict(lo1, hi1)}: by {m1:+.3f} m (paired, "
+      f"95 % interval [{lo1:+.3f}, {hi1:+.3f}], lower on {lower1} of {count1} seeds): the teammates' lines of "
+      f"sight do what the paper's barrier does by turning the tracker.")
+    split_off = [r for r in ranges["split"] if float(r["est_err_worst_m"]) > 1.0]
+    split_off_nees = min((max(float(r[f"tracker{i}_nees_pos_mean"]) for i in (1, 2, 3)) for r in split_off),
+                         default=float("nan"))
+    ind_seed = {r["seed"]: r for r in ranges["independent"]}
+    ind_on_split_off = max((float(ind_seed[r["seed"]]["est_err_worst_m"]) for r in split_off), default=float("nan"))
+    w(f"Split CI against the independent rule (worst tracker, paired): {m2:+.3f} m ([{lo2:+.3f}, {hi2:+.3f}], "
+      f"lower on {lower2} of {count2} seeds; {verdict(lo2, hi2)}). The two fail differently. The independent "
+      f"rule takes the teammate's error as independent of its own when both have used each other's estimates "
+      f"at every sample: its median position NEES is {nees_median['independent']:.3g} against the honest 2, "
+      f"about {nees_median['independent'] / 2:.0f} times overconfident, and its worst run is "
+      f"{max(values(ranges['independent'], 'est_err_worst_m')):.2f} m off. Split CI's median is "
+      f"{nees_median['split']:.3g} (with the barrier and no ranges the filters' own is "
+      f"{nees_median['alone_cbf']:.3g}), but it gains nothing from a teammate no better placed than itself "
+      f"as its own covariance says, so a tracker that has drifted while its covariance stayed small is not "
+      f"pulled back: in its {len(split_off)} runs off by more than 1 m (worst "
+      f"{max(values(ranges['split'], 'est_err_worst_m')):.1f} m) a tracker's position NEES is "
+      f"{split_off_nees:.3g} or more, the lone EKF's overconfidence; the independent rule, on those seeds, "
+      f"is at most {ind_on_split_off:.2f} m off.")
+    w(f"With the paper's barrier every tracker already manoeuvres for its own observability; split CI "
+      f"ranges then change the mean error by {m3:+.3f} m ([{lo3:+.3f}, {hi3:+.3f}]: {verdict(lo3, hi3)}), "
+      f"and keep the NEES honest ({nees_median['split_cbf']:.3g}); the independent rule's mean error is "
+      f"{verdict(lo4, hi4)} than without ranges ({m4:+.3f} m, [{lo4:+.3f}, {hi4:+.3f}]) and it is "
+      f"overconfident ({nees_median['independent_cbf']:.3g}).")
+    w(f"Ranging every 2 s instead of every sample, split CI leaves {off['split_period_2']} runs off by more "
+      f"than 1 m; with half the ranging messages lost, {off['split_loss_0.5']}.")
+    sep_free = min(values(ranges["split"], "separation_min_m"))
+    sep_kept = min(values(ranges["split_cbf_separation"], "separation_min_m"))
+    w(f"The paper's tracking objective drives every tracker onto the target, so trackers without the "
+      f"separation barrier meet there (closest approach {sep_free:.2f} m); with it (5 m) the closest is "
+      f"{sep_kept:.2f} m" + ("." if sep_kept >= 5.0 else
+      " (below its bound: under output feedback the filter acts on each tracker's estimate of where it is, "
+      "which is off by the estimation error).") + "\n")
+
     # cost
     w("## Cost\n")
     w("The run's own wall time (`wall_time_s`: set-up and loop, not writing its files) of a 450 s run of N")
@@ -276,9 +351,11 @@ def render():
       f"run {whole['three']:.3f} s, the one-tracker run {whole['one']:.3f} s: {ratio:.2f} times"
       f"{' (within 4 times)' if ratio <= 4 else ' (above 4 times)'}.\n")
     w("## What is not here yet\n")
-    w("Ranges between trackers as a measurement, late ranges in a fused team, and teams in `table`,")
-    w("`sweep` and the Python bindings are not built yet. `obs_track bench` times teams (the per-step")
-    w("split summed over the trackers, and the line against N when given three sizes or more).")
+    w("Late ranges (`ranging.delay`) in a fused team or with ranges between trackers, a joint solve of")
+    w("the team barriers over all trackers, a centralized filter over the trackers' own positions (the")
+    w("reference for (e)), and teams in `sweep` are not built yet. `obs_track bench` times teams (the")
+    w("per-step split summed over the trackers, and the line against N when given three sizes or more);")
+    w("`obs_track table` and the Python bindings take teams.")
     return "\n".join(out) + "\n"
 
 

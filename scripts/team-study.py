@@ -17,6 +17,11 @@ scripts/render-teams.py renders the page from them.
         barrier off and on, seeds 1-100;
   (d)   the three-tracker case with its link losing 0, 10, 25, 50 % of the messages
         (independent) and 25, 50 % in bursts (mean 3), seeds 1-100;
+  (e)   the paper's problem in a team (scenarios/studies/teams/paper_problem_ranges.yaml: three
+        unicycles that estimate their own positions): without ranges between them, with them
+        (split covariance intersection, the independent rule, every 2 s, half of them lost),
+        with no barrier and with the paper's observability barrier (and the separation barrier),
+        seeds 1-100;
   cost  N = 1, 2, 4, 6, 8, 12, 16 trackers (ring), the run's own wall time (summary wall_time_s,
         median of 5 runs each; seed 1), and the whole-process time of the 450 s three-tracker run
         against the one-tracker run (median of 7 each, interleaved).
@@ -42,15 +47,16 @@ BIN = os.environ.get("OBS_TRACK_BIN", os.path.join(ROOT, "build", "obs_track"))
 JOBS = int(os.environ.get("JOBS", "0")) or os.cpu_count() or 1
 THREE = os.path.join(ROOT, "scenarios", "localization", "three_trackers.yaml")
 ONE = os.path.join(ROOT, "scenarios", "localization", "one_tracker.yaml")
+RANGES = os.path.join(ROOT, "scenarios", "studies", "teams", "paper_problem_ranges.yaml")
 SEEDS = range(1, 101)
 BARRIERS_OFF = ["filter.type=cbf", "filter.barriers.det_op.enabled=false"]
 
 # The team summary's columns kept per run (the team's), and per tracker.
 TEAM_COLUMNS = ["trackers", "target_err_mean_m", "target_err_final_m", "target_err_worst_m", "pursuit_err_mean_m",
                 "nees_mean", "messages_sent", "messages_delivered", "messages_lost", "bytes_sent", "separation_min_m",
-                "wall_time_s"]
+                "est_err_mean_m", "est_err_worst_m", "nees_pos_mean", "inter_tracker_ranges", "wall_time_s"]
 TRACKER_COLUMNS = ["target_err_mean_m", "target_err_final_m", "nees_mean", "nees_band_low", "nees_band_high",
-                   "filter_infeasible_steps"]
+                   "filter_infeasible_steps", "est_err_mean_m", "nees_pos_mean"]
 
 
 def team_scenario(work, n, layout):
@@ -92,7 +98,9 @@ def row_of(case, seed, s):
                     "target_err_final_m": s["target_err_final_m"], "target_err_worst_m": s["target_err_mean_m"],
                     "pursuit_err_mean_m": s["pursuit_err_mean_m"], "nees_mean": s["nees_mean"],
                     "messages_sent": 0, "messages_delivered": 0, "messages_lost": 0, "bytes_sent": 0,
-                    "separation_min_m": "nan", "wall_time_s": s["wall_time_s"]})
+                    "separation_min_m": "nan", "est_err_mean_m": s["est_err_mean_m"],
+                    "est_err_worst_m": s["est_err_mean_m"], "nees_pos_mean": s["nees_pos_mean"],
+                    "inter_tracker_ranges": 0, "wall_time_s": s["wall_time_s"]})
         for c in TRACKER_COLUMNS:
             row[f"tracker1_{c}"] = s[c]
         return row
@@ -248,6 +256,23 @@ def main():
         rows, _, f = run_cases(work, cases)
         failures += f
         write_rows("dropout.csv", rows)
+
+        # (e)
+        print("== (e) the paper's problem in a team: ranges between trackers, seeds 1-100", flush=True)
+        no_ranges = [f"trackers.{i}.ranges_to=[]" for i in (1, 2, 3)]
+        independent = ["team.tracker_ranges.update=independent"]
+        cbf = ["filter.type=cbf"]
+        separation = cbf + ["filter.barriers.separation.enabled=true", "filter.barriers.separation.distance=5"]
+        cases = [("alone", RANGES, SEEDS, no_ranges), ("split", RANGES, SEEDS, []),
+                 ("independent", RANGES, SEEDS, independent),
+                 ("split_period_2", RANGES, SEEDS, ["team.tracker_ranges.period=2"]),
+                 ("split_loss_0.5", RANGES, SEEDS, ["team.tracker_ranges.dropout=0.5"]),
+                 ("alone_cbf", RANGES, SEEDS, no_ranges + cbf), ("split_cbf", RANGES, SEEDS, cbf),
+                 ("independent_cbf", RANGES, SEEDS, cbf + independent),
+                 ("split_cbf_separation", RANGES, SEEDS, separation)]
+        rows, _, f = run_cases(work, cases)
+        failures += f
+        write_rows("ranges.csv", rows)
 
         # cost: one run at a time, so that the runs do not share the cores.
         print("== cost: N = 1 to 16, the run's own time (median of 5, interleaved), seed 1", flush=True)

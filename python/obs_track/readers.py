@@ -135,7 +135,7 @@ def load_summary(path):
 # trackers.csv's units (docs/model/teams.md, "Outputs").
 TRACKER_UNITS = {"t": "s", "tracker": "-", "x": "m", "y": "m", "heading": "rad", "u_0": "input", "u_1": "input",
                  "range": "m", "range_true": "m", "range_fresh": "1", "target_est_x": "m", "target_est_y": "m",
-                 "target_err": "m", "pursuit_err": "m", "nis": "1", "nees": "1", "pos_var_max": "m^2",
+                 "target_err": "m", "pursuit_err": "m", "nis": "1", "nees": "1", "pos_var_max": "m^2", "est_err": "m",
                  "filter_status": "-"}
 
 
