@@ -322,8 +322,12 @@ def render():
     w(f"The paper's tracking objective drives every tracker onto the target, so trackers without the "
       f"separation barrier meet there (closest approach {sep_free:.2f} m); with it (5 m) the closest is "
       f"{sep_kept:.2f} m" + ("." if sep_kept >= 5.0 else
-      " (below its bound: under output feedback the filter acts on each tracker's estimate of where it is, "
-      "which is off by the estimation error).") + "\n")
+      f" (below its bound on {sum(1 for v in values(ranges['split_cbf_separation'], 'separation_min_m') if v < 5.0)} "
+      f"of 100 runs, in each tracker's own view as well as in truth: on the samples where the separation and "
+      f"the observability barrier cannot both be met within the unicycle's input bounds (tracker 1: "
+      f"{statistics.fmean(values(ranges['split_cbf_separation'], 'tracker1_filter_infeasible_steps')):.0f} "
+      f"infeasible samples per run on average) the filter's fallback does not always find an input that keeps "
+      f"the separation: the limit of (c)).") + "\n")
 
     # cost
     w("## Cost\n")

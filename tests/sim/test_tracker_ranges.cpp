@@ -6,8 +6,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
+#include "obs_track/control/barriers/separation_barrier_params.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/team_record.hpp"
 #include "test_support.hpp"
@@ -17,6 +19,8 @@ using namespace obs_track;
 namespace {
 
 struct KeepingTeamSink final : TeamSink {
+  TeamLabels labels;
+  void begin(const TeamLabels& l) override { labels = l; }
   std::vector<TeamSample> team;
   std::vector<std::vector<SampleRecord>> trackers;
   void add(const TeamSample& t, const std::vector<const SampleRecord*>& rows) override {
@@ -110,4 +114,44 @@ TEST_CASE("ranges between trackers fix the drifting tracker of the paper's probl
   CHECK(split < 0.1 * alone);
   CHECK(independent < 0.1 * alone);
   CHECK(nees_split < 0.5 * nees_independent);
+}
+
+TEST_CASE("under output feedback a tracker sees its teammates where they believe they are, under state feedback "
+          "where they are",
+          "[sim][team]") {
+  // Two unicycles of the paper's problem, the separation barrier on: its value is the least
+  // squared distance to a teammate as the tracker's controllers see it, less the bound squared.
+  for (FeedbackKind feedback : {FeedbackKind::output, FeedbackKind::state}) {
+    INFO("feedback " << to_string(feedback));
+    Scenario sc = ranging_team(20.0);
+    sc.trackers.resize(2);
+    sc.team.ranges_to = {{1}, {0}};
+    sc.team.hears.assign(2, {});
+    sc.team.follows.assign(2, {});
+    for (Scenario& t : sc.trackers) {
+      t.feedback = feedback;
+      t.filter = FilterKind::cbf;
+      t.cbf.barriers.of<SeparationBarrierParams>().enabled = true;
+      t.cbf.barriers.of<SeparationBarrierParams>().distance = 5.0;
+    }
+    KeepingTeamSink sink;
+    run_team(sc, sink);
+    const std::vector<std::string>& names = sink.labels.trackers.at(0).barrier_names;
+    const auto at = std::find(names.begin(), names.end(), "separation");
+    REQUIRE(at != names.end());
+    const std::size_t slot = static_cast<std::size_t>(at - names.begin());
+    double largest_gap = 0.0;
+    for (std::size_t k = 0; k < sink.team.size(); k += 10) {
+      const SampleRecord& a = sink.trackers[0][k];
+      const SampleRecord& b = sink.trackers[1][k];
+      // Relative positions: estimated under output feedback, true under state feedback.
+      const bool output = feedback == FeedbackKind::output;
+      const Eigen::Vector2d mine = output ? a.estimated_relative : a.true_relative;
+      const Eigen::Vector2d theirs = output ? b.estimated_relative : b.true_relative;
+      const double expected = (mine - theirs).squaredNorm() - 25.0;
+      CHECK(a.barriers.at(slot).value == Approx(expected).epsilon(1e-9).margin(1e-9));
+      largest_gap = std::max(largest_gap, (b.estimated_relative - b.true_relative).norm());
+    }
+    CHECK(largest_gap > 0.01);  // the two views differ: the test can tell them apart
+  }
 }

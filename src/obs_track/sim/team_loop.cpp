@@ -243,8 +243,11 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
       std::size_t slot = 0;
       for (std::size_t j = 0; j < n; ++j) {
         if (j == i) continue;
-        views[i].positions[slot] = loops[j]->position();
-        views[i].velocities[slot] = loops[j]->velocity();
+        // As tracker i's controllers see the world: the truth under state feedback, the others'
+        // navigation (what they share) under output feedback.
+        const bool shared = scenarios[i].feedback == FeedbackKind::output;
+        views[i].positions[slot] = shared ? loops[j]->navigated_position() : loops[j]->position();
+        views[i].velocities[slot] = shared ? loops[j]->navigated_velocity() : loops[j]->velocity();
         ++slot;
       }
     }

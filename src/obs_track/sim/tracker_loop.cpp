@@ -138,6 +138,16 @@ void TrackerLoop::sense(long k) {
   result_.timings.estimation += seconds_since(t0);
 }
 
+Eigen::Vector2d TrackerLoop::navigated_position() const {
+  if (sc_.unknown == EstimationUnknown::target) return own_position_;
+  return known_.position + parts_.estimator->relative_position();
+}
+
+Eigen::Vector2d TrackerLoop::navigated_velocity() const {
+  if (sc_.unknown == EstimationUnknown::target) return own_velocity_;
+  return known_.velocity + parts_.estimator->relative_kinematics(known_).velocity;
+}
+
 void TrackerLoop::decide(long k) {
   const Vehicle& vehicle = *parts_.vehicle;
   Estimator& estimator = *parts_.estimator;

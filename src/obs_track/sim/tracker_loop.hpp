@@ -53,6 +53,12 @@ class TrackerLoop {
   // The tracker's true horizontal position and velocity at the last sense.
   Eigen::Vector2d position() const { return own_position_; }
   Eigen::Vector2d velocity() const { return own_velocity_; }
+  // Where it believes it is and how it moves at the last sense, horizontal and absolute: its
+  // navigation, what it shares with its team. A tracker that estimates its own position places
+  // it at the target as communicated plus its estimated relative position; one that estimates the
+  // target knows its own (the truth).
+  Eigen::Vector2d navigated_position() const;
+  Eigen::Vector2d navigated_velocity() const;
   // Its true depth at the last sense (Vehicle::depth).
   double depth() const { return own_depth_; }
   // The team's other trackers as this one sees them from now on (the team barriers'); null:

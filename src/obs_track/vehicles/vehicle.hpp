@@ -23,9 +23,11 @@ struct InputBox {
 
 // What a controller sees at a sample: the vehicle's controller-side state (relative position
 // from the truth or the estimate, the rest from measurements) and the target's known motion.
-// The other trackers of a team as a tracker knows them at a sample (docs/model/teams.md,
-// "Barriers over the team"): their horizontal positions and velocities, absolute, as they share
-// them (their own navigation). Empty for a tracker alone.
+// The other trackers of a team as a tracker's controllers see them at a sample (docs/model/teams.md,
+// "Barriers over the team"): their horizontal positions and velocities, absolute; under output
+// feedback as they share them (their own navigation: the truth for a tracker that knows its
+// position, the communicated target plus its estimate for one that estimates it), under state
+// feedback the truth. Empty for a tracker alone.
 struct TeamView {
   std::vector<Eigen::Vector2d> positions, velocities;
 };
