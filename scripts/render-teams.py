@@ -247,6 +247,20 @@ def render():
           f"{f3(statistics.fmean(values(runs, 'target_err_final_m')))} | {lost(runs)} | "
           f"{statistics.fmean(values(runs, 'messages_delivered')):.0f} | {statistics.fmean(values(runs, 'messages_lost')):.0f} |")
     w("")
+    if "late_1" in drop:
+        w("With every range arriving late (`ranging.delay`; each tracker's filter re-runs from the range's")
+        w("sample, fusing again what it heard then), seeds 1-100:\n")
+        w("| ranges | mean E_loc (m) | worst tracker (m) | final E_loc (m) | runs lost | NEES mean |")
+        w("|---|---|---|---|---|---|")
+        for case, label in [("loss_0", "on time"), ("late_1", "1 s late"), ("late_4", "4 s late")]:
+            runs = drop[case]
+            w(f"| {label} | {f3(statistics.fmean(values(runs, 'target_err_mean_m')))} | "
+              f"{f3(statistics.fmean(values(runs, 'target_err_worst_m')))} | "
+              f"{f3(statistics.fmean(values(runs, 'target_err_final_m')))} | {lost(runs)} | "
+              f"{statistics.fmean(values(runs, 'nees_mean')):.3f} |")
+        w("")
+        w("A late range reaches the filter after the estimates sent in the meantime, and the pursuit")
+        w("acts on an estimate that lacks it until it arrives.\n")
     w(f"A lost run ({LOST_M:.0f} m or more off at the end) is one where the trackers' estimates run away")
     w("together: the team pursues a target that is not there, and its ranges, growing as it follows,")
     w("are consistent with the runaway estimate. The means above include them.")
@@ -355,9 +369,9 @@ def render():
       f"run {whole['three']:.3f} s, the one-tracker run {whole['one']:.3f} s: {ratio:.2f} times"
       f"{' (within 4 times)' if ratio <= 4 else ' (above 4 times)'}.\n")
     w("## What is not here yet\n")
-    w("Late ranges (`ranging.delay`) in a fused team or with ranges between trackers, a joint solve of")
-    w("the team barriers over all trackers, a centralized filter over the trackers' own positions (the")
-    w("reference for (e)), and teams in `sweep` are not built yet. `obs_track bench` times teams (the")
+    w("Late ranges in a centralized team, a joint solve of the team barriers over all trackers, a")
+    w("centralized filter over the trackers' own positions (the reference for (e)), and teams in")
+    w("`sweep` are not built yet. `obs_track bench` times teams (the")
     w("per-step split summed over the trackers, and the line against N when given three sizes or more);")
     w("`obs_track table` and the Python bindings take teams.")
     return "\n".join(out) + "\n"

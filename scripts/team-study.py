@@ -16,7 +16,8 @@ scripts/render-teams.py renders the page from them.
         (scripts/team-scenario.py 3 bunched), the separation barrier on, the team information
         barrier off and on, seeds 1-100;
   (d)   the three-tracker case with its link losing 0, 10, 25, 50 % of the messages
-        (independent) and 25, 50 % in bursts (mean 3), seeds 1-100;
+        (independent) and 25, 50 % in bursts (mean 3), and with its ranges arriving 1 s and 4 s
+        late (ranging.delay), seeds 1-100;
   (e)   the paper's problem in a team (scenarios/studies/teams/paper_problem_ranges.yaml: three
         unicycles that estimate their own positions): without ranges between them, with them
         (split covariance intersection, the independent rule, every 2 s, half of them lost),
@@ -253,6 +254,7 @@ def main():
         cases = [(f"loss_{p}", THREE, SEEDS, [f"team.link.dropout={p}"]) for p in ("0", "0.1", "0.25", "0.5")]
         cases += [(f"bursty_{p}", THREE, SEEDS, [f"team.link.dropout={p}", "team.link.dropout_model=bursty",
                                                   "team.link.burst_length=3"]) for p in ("0.25", "0.5")]
+        cases += [(f"late_{d}", THREE, SEEDS, [f"ranging.delay={d}"]) for d in ("1", "4")]
         rows, _, f = run_cases(work, cases)
         failures += f
         write_rows("dropout.csv", rows)

@@ -158,8 +158,8 @@ TEST_CASE("ranges between trackers: both ends estimate their own positions, one 
                      "    estimation:\n      unknown: target\n      estimator: target_cv\n    vehicle:\n"
                      "      type: speed_unicycle\n"),
              Contains("trackers[1].ranges_to: tracker 2 has estimation.unknown: target and sends no estimate"));
-  CHECK_THAT(refusal(own + "ranging:\n  delay: 0.4\n" + two),
-             Contains("trackers[1].ranges_to: tracker 1 has late ranges (ranging.delay)"));
+  // Late ranges re-run a tracker's filter with its teammates' ranges again (sim/measurement_history.hpp).
+  CHECK(io::load_scenario_text(own + "ranging:\n  delay: 0.4\n" + two, "t.yaml").trackers.at(0).ranging.delay == 0.4);
   CHECK_THAT(refusal(own + "team:\n  tracker_ranges:\n    period: 0.3\n" + two),
              Contains("team.tracker_ranges.period: expected a whole number of simulation.dt (0.2 s), got 0.3"));
   CHECK_THAT(refusal(own + "team:\n  tracker_ranges:\n    range_std: 0\n" + two),

@@ -155,3 +155,33 @@ TEST_CASE("under output feedback a tracker sees its teammates where they believe
     CHECK(largest_gap > 0.01);  // the two views differ: the test can tell them apart
   }
 }
+
+TEST_CASE("late ranges in a distributed team: once a range has caught up, the estimate of the same range on time",
+          "[sim][team][latency]") {
+  // State feedback: the controllers do not see the estimates, so both runs move alike. Pings every
+  // 2 s arrive 1 s late; the estimates travel at 1 s past each ping (first_message 1), when the
+  // late range has arrived: from then until the next ping the team's estimates are the on-time
+  // ones to the bit, the fusions before included.
+  const std::string path = test::source_path("scenarios/localization/three_trackers.yaml");
+  const std::vector<std::string> base{"feedback=state", "team.link.first_message=1", "simulation.duration=60"};
+  std::vector<std::string> delayed = base;
+  delayed.push_back("ranging.delay=1");
+  KeepingTeamSink on_time, late;
+  run_team(io::load_scenario(path, base), on_time);
+  run_team(io::load_scenario(path, delayed), late);
+  REQUIRE(on_time.team.size() == late.team.size());
+  int compared = 0, differed = 0;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t k = 0; k < on_time.team.size(); ++k) {
+      REQUIRE(on_time.trackers[i][k].true_state == late.trackers[i][k].true_state);
+      const double d = (on_time.trackers[i][k].estimate - late.trackers[i][k].estimate).cwiseAbs().maxCoeff();
+      if (k % 20 >= 10) {
+        CHECK(d == 0.0);
+        ++compared;
+      } else {
+        differed += d > 0.0;
+      }
+    }
+  CHECK(compared == 3 * 300);
+  CHECK(differed > 3 * 200);
+}

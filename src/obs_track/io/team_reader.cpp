@@ -146,11 +146,14 @@ void check_team(const YAML::Node& root, const YAML::Node& list, Scenario& sc, Di
                      " needs one estimator for the team: tracker 1 has " + to_string(first.estimator) + ", tracker " +
                      std::to_string(i + 1) + " " + to_string(t.estimator));
       }
-      if (t.ranging.delay > 0.0 || t.ranging.delay_spread > 0.0) {
+      // One estimate chained through every tracker's update cannot re-run one tracker's past alone
+      // (a distributed filter re-runs its own, fusing again what it heard then).
+      if (team_params.estimation == TeamEstimation::centralized && (t.ranging.delay > 0.0 || t.ranging.delay_spread > 0.0)) {
         d.report("team.estimation", at_team("estimation"),
-                 std::string("team.estimation: ") + to_string(team_params.estimation) + ": tracker " +
-                     std::to_string(i + 1) + " has late ranges (ranging.delay), which a team's fused estimate cannot "
-                     "re-process yet (expected ranging.delay: 0 and delay_spread: 0, or team.estimation: independent)");
+                 "team.estimation: centralized: tracker " + std::to_string(i + 1) +
+                     " has late ranges (ranging.delay), which the one estimate chained through every tracker's "
+                     "update cannot re-process (expected ranging.delay: 0 and delay_spread: 0, or team.estimation: "
+                     "distributed or independent)");
       }
     }
   }
@@ -200,11 +203,6 @@ void check_team(const YAML::Node& root, const YAML::Node& list, Scenario& sc, Di
                key + ": tracker " + std::to_string(i + 1) +
                    " has estimation.unknown: target and knows its own position, so a range to a teammate tells it "
                    "nothing: expected estimation.unknown: tracker, or no ranges_to");
-    } else if (t.ranging.delay > 0.0 || t.ranging.delay_spread > 0.0) {
-      d.report("trackers." + std::to_string(i + 1) + ".ranges_to", mark,
-               key + ": tracker " + std::to_string(i + 1) +
-                   " has late ranges (ranging.delay), whose re-processing would drop its teammates' ranges: "
-                   "expected ranging.delay: 0 and delay_spread: 0, or no ranges_to");
     }
     for (int j : to) {
       if (sc.trackers[static_cast<std::size_t>(j)].unknown != EstimationUnknown::tracker) {

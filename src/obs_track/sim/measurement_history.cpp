@@ -14,6 +14,13 @@ void MeasurementHistory::record(long k, const Estimator& before, const Eigen::Ve
   else s.before = before.clone();
   s.y = y;
   s.context = context;
+  s.steps.clear();
+}
+
+void MeasurementHistory::record_step(long k, Step step) {
+  Sample& s = at(k);
+  if (s.k != k) throw std::logic_error("MeasurementHistory: a step for a sample not recorded");
+  s.steps.push_back(std::move(step));
 }
 
 void MeasurementHistory::record_prediction(long k, const Eigen::VectorXd& u, double dt, const TargetState& now,
@@ -42,7 +49,9 @@ int MeasurementHistory::update(long from, long k, Estimator& estimator) {
     estimator.update(s.y, s.context);
     if (s.just_delivered) rejected += estimator.last_update().rejected ? 1 : 0;
     s.just_delivered = false;
-    if (j < k) estimator.predict(s.u, s.dt, s.now, s.next);
+    if (j == k) break;  // sample k's own steps come after this call
+    for (const Step& step : s.steps) step(estimator);
+    estimator.predict(s.u, s.dt, s.now, s.next);
   }
   return rejected;
 }

@@ -3,9 +3,12 @@
 // at the time it describes (docs/model/estimation.md, "Ranges as an acoustic link"): its sample's
 // measurement gains the range, and the estimator is re-run from its state before that sample
 // through the present, with the inputs and target motion each prediction had. With nothing else
-// arrived in between, the result is the estimate the range would have given on time.
+// arrived in between, the result is the estimate the range would have given on time. A team's
+// steps after a sample's update (fusing the estimates heard, a range to a teammate) are kept with
+// the sample and applied again in a re-run, with what was heard then.
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -21,6 +24,10 @@ class MeasurementHistory {
   // Sample k, before its update: the estimator's state and this sample's measurement (its range
   // channel not yet delivered).
   void record(long k, const Estimator& before, const Eigen::VectorXd& y, const MeasurementContext& context);
+  // A step after sample k's update (a team's: sim/team_loop.cpp), applied again in every re-run
+  // through sample k, after its update and the steps recorded before it.
+  using Step = std::function<void(Estimator&)>;
+  void record_step(long k, Step step);
   // The prediction that followed sample k's update.
   void record_prediction(long k, const Eigen::VectorXd& u, double dt, const TargetState& now, const TargetState& next);
   // A range measured at sample j (within the window) reaches the estimator.
@@ -36,6 +43,7 @@ class MeasurementHistory {
     std::unique_ptr<Estimator> before;
     Eigen::VectorXd y, u;
     MeasurementContext context;
+    std::vector<Step> steps;
     bool just_delivered = false;
     double dt = 0.0;
     TargetState now, next;

@@ -110,7 +110,6 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
   std::vector<std::vector<HeardPath>> heard(n, std::vector<HeardPath>(n));
   std::vector<InFlight> in_flight;
   std::vector<std::unique_ptr<Estimator>> last_sent(n);  // what each tracker's hearers last heard
-  std::vector<const Belief*> fusing;
   std::vector<std::unique_ptr<Estimator>> sent_now(n);
   std::vector<const SampleRecord*> rows(n);
   std::vector<double> gamma(n);
@@ -154,7 +153,6 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
         ts.bytes_sent += kTrackerRangeMessageBytes;
       }
       const std::vector<TrackerRangeDraw>& draws = ranging.draw();
-      const Clock::time_point t_ranges = Clock::now();
       for (std::size_t e = 0; e < draws.size(); ++e) {
         if (draws[e].lost) {
           ++ts.messages_lost;
@@ -169,12 +167,11 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
         r.range = true_range + team.tracker_ranges.range_std * draws[e].noise;
         r.variance = range_variance;
         r.rule = team.tracker_ranges.update;
-        loops[static_cast<std::size_t>(ranging.pairs()[e].ranger)]->estimator().update_teammate_range(r);
+        loops[static_cast<std::size_t>(ranging.pairs()[e].ranger)]->apply_step(
+            k, [r](Estimator& estimator) { estimator.update_teammate_range(r); });
         ++ts.messages_delivered;
         ++ts.inter_tracker_ranges;
       }
-      const double seconds = seconds_since(t_ranges) / static_cast<double>(n);
-      for (const auto& loop : loops) loop->add_estimation_seconds(seconds);
     }
     if (distributed) {
       // Send: every tracker's local estimate (after its own update, before fusing).
@@ -209,16 +206,20 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
       }
       // Deliver and fuse: each hearer its own estimate with every message arriving now.
       for (std::size_t i = 0; i < n; ++i) {
-        fusing.assign(1, &loops[i]->estimator().belief());
+        std::vector<Belief> arrived;  // kept by the step: a re-run fuses what was heard then
         for (const InFlight& f : in_flight) {
           if (f.arrival != k || f.hearer != static_cast<int>(i)) continue;
           ++ts.messages_delivered;
           if (f.coordinates) heard[i][static_cast<std::size_t>(f.sender)] = {true, f.sent, f.gamma, f.gamma_rate};
-          if (f.fuses) fusing.push_back(&f.estimate->belief());
+          if (f.fuses) arrived.push_back(f.estimate->belief());
         }
-        if (fusing.size() == 1) continue;
-        const Belief fused = team.fusion == FusionRule::average ? average_information(fusing) : covariance_intersection(fusing);
-        loops[i]->estimator().replace_belief(fused);
+        if (arrived.empty()) continue;
+        loops[i]->apply_step(k, [arrived = std::move(arrived), rule = team.fusion](Estimator& estimator) {
+          std::vector<const Belief*> fusing{&estimator.belief()};
+          for (const Belief& b : arrived) fusing.push_back(&b);
+          estimator.replace_belief(rule == FusionRule::average ? average_information(fusing)
+                                                               : covariance_intersection(fusing));
+        });
       }
       std::erase_if(in_flight, [k](const InFlight& f) { return f.arrival == k; });
     }

@@ -138,6 +138,13 @@ void TrackerLoop::sense(long k) {
   result_.timings.estimation += seconds_since(t0);
 }
 
+void TrackerLoop::apply_step(long k, const MeasurementHistory::Step& step) {
+  const Clock::time_point t0 = Clock::now();
+  step(*parts_.estimator);
+  if (history_) history_->record_step(k, step);
+  result_.timings.estimation += seconds_since(t0);
+}
+
 Eigen::Vector2d TrackerLoop::navigated_position() const {
   if (sc_.unknown == EstimationUnknown::target) return own_position_;
   return known_.position + parts_.estimator->relative_position();

@@ -65,8 +65,10 @@ class TrackerLoop {
   // alone. The view must outlive the decides that read it.
   void set_team_view(const TeamView* view) { team_view_ = view; }
 
-  // Time its estimator spent in the team's updates (ranges between trackers): the estimation's.
-  void add_estimation_seconds(double seconds) { result_.timings.estimation += seconds; }
+  // A team's step on its estimator after sample k's update (fusing what it heard, a range to a
+  // teammate): applied now, and kept to be applied again when a late range re-runs the estimator
+  // through sample k (sim/measurement_history.hpp). Its time counts as the estimation's.
+  void apply_step(long k, const MeasurementHistory::Step& step);
   // Time spent outside the run's work (writing its rows): subtracted from the total.
   void add_output_seconds(double seconds) { output_seconds_ += seconds; }
   // The run's statistics; call once, after the last decide.
