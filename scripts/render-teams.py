@@ -283,7 +283,9 @@ def render():
                 ("split_period_2", "none", "split CI, every 2 s"), ("split_loss_0.5", "none", "split CI, half lost"),
                 ("alone_cbf", "det_op (the paper's)", "none"), ("split_cbf", "det_op (the paper's)", "split CI"),
                 ("independent_cbf", "det_op (the paper's)", "independent"),
-                ("split_cbf_separation", "det_op + separation 5 m", "split CI")]
+                ("split_cbf_separation", "det_op + separation 5 m", "split CI"),
+                ("split_cbf_separation_state", "det_op + separation 5 m, state feedback", "split CI"),
+                ("split_separation_only_state", "separation 5 m alone, state feedback", "split CI")]
     off = {c: sum(1 for v in values(ranges[c], "est_err_worst_m") if v > 1.0) for c, _, _ in labels_e}
     nees_median = {c: statistics.median(values(ranges[c], "nees_pos_mean")) for c, _, _ in labels_e}
     for case, barrier, label in labels_e:
@@ -342,6 +344,21 @@ def render():
       f"{statistics.fmean(values(ranges['split_cbf_separation'], 'tracker1_filter_infeasible_steps')):.0f} "
       f"infeasible samples per run on average) the filter's fallback does not always find an input that keeps "
       f"the separation: the limit of (c)).") + "\n")
+    for case, label in [("split_cbf_separation_state", "with the observability barrier"),
+                        ("split_separation_only_state", "alone")]:
+        v = values(ranges[case], "separation_min_m")
+        w(f"Under state feedback, the separation barrier {label}: {sum(1 for x in v if x < 5.0)} of 100 runs "
+          f"below 5 m, the closest {min(v):.2f} m (tracker 1: "
+          f"{statistics.fmean(values(ranges[case], 'tracker1_filter_infeasible_steps')):.0f} infeasible samples "
+          f"per run on average).")
+    w("In a run examined (seed 9, the barrier alone, state feedback) a tracker nearly at rest sits between")
+    w("two teammates that lie ahead of and behind it along its heading, 4.93 m from one of them for")
+    w("seconds: a unicycle cannot move sideways, turning moves it only at second order within the")
+    w("2 s look-ahead, and no input meets the condition; the filter keeps the fallback's. The")
+    w("separation barrier is a look-ahead condition, not a guarantee, for trackers that converge on")
+    w("one point; on the circle of the localization setup, where the trackers keep moving, it holds")
+    w("(study (c) above, and the test `separation: never below its bound under state feedback, 20 seeds,")
+    w("N = 3 and N = 6`).\n")
 
     # cost
     w("## Cost\n")

@@ -271,7 +271,10 @@ def main():
                  ("split_loss_0.5", RANGES, SEEDS, ["team.tracker_ranges.dropout=0.5"]),
                  ("alone_cbf", RANGES, SEEDS, no_ranges + cbf), ("split_cbf", RANGES, SEEDS, cbf),
                  ("independent_cbf", RANGES, SEEDS, cbf + independent),
-                 ("split_cbf_separation", RANGES, SEEDS, separation)]
+                 ("split_cbf_separation", RANGES, SEEDS, separation),
+                 ("split_cbf_separation_state", RANGES, SEEDS, separation + ["feedback=state"]),
+                 ("split_separation_only_state", RANGES, SEEDS,
+                  separation + ["feedback=state", "filter.barriers.det_op.enabled=false"])]
         rows, _, f = run_cases(work, cases)
         failures += f
         write_rows("ranges.csv", rows)
