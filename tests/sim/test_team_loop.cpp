@@ -10,22 +10,14 @@
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/closed_loop.hpp"
 #include "obs_track/sim/team_record.hpp"
+#include "keeping_team_sink.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
 
 namespace {
 
-// Keeps every tracker's rows and the team's.
-struct KeepingTeamSink final : TeamSink {
-  std::vector<TeamSample> team;
-  std::vector<std::vector<SampleRecord>> trackers;
-  void add(const TeamSample& t, const std::vector<const SampleRecord*>& rows) override {
-    team.push_back(t);
-    trackers.resize(rows.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) trackers[i].push_back(*rows[i]);
-  }
-};
+using test::KeepingTeamSink;
 
 Scenario three(double duration = 60.0) {
   Scenario sc = io::load_scenario(test::source_path("scenarios/localization/three_trackers.yaml"));

@@ -12,23 +12,14 @@
 #include "obs_track/control/barriers/separation_barrier_params.hpp"
 #include "obs_track/io/scenario_loader.hpp"
 #include "obs_track/sim/team_record.hpp"
+#include "keeping_team_sink.hpp"
 #include "test_support.hpp"
 
 using namespace obs_track;
 
 namespace {
 
-struct KeepingTeamSink final : TeamSink {
-  TeamLabels labels;
-  void begin(const TeamLabels& l) override { labels = l; }
-  std::vector<TeamSample> team;
-  std::vector<std::vector<SampleRecord>> trackers;
-  void add(const TeamSample& t, const std::vector<const SampleRecord*>& rows) override {
-    team.push_back(t);
-    trackers.resize(rows.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) trackers[i].push_back(*rows[i]);
-  }
-};
+using test::KeepingTeamSink;
 
 Scenario ranging_team(double duration, std::uint64_t seed = 1) {
   Scenario sc = io::load_scenario(test::source_path("scenarios/studies/teams/paper_problem_ranges.yaml"));
