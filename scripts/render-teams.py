@@ -224,10 +224,12 @@ def render():
     w(f"The separation barrier alone keeps the trackers at least {sep_alone:.2f} m apart over the 100 seeds"
       f"{' (its bound holds)' if sep_alone >= 10.0 else ' (below its 10 m bound)'}. With the team information "
       f"barrier beside it " + (f"the bound holds too ({sep_both:.2f} m)." if below == 0 else
-      f"{below} of 100 runs come below it, to {sep_both:.2f} m at worst: on the samples where the two hard "
-      "barriers cannot both be met (the infeasible column), the filter gives up the team information barrier "
-      "first, but its fallback between linearised conditions does not always find an input that meets "
-      "separation exactly; a known limit."))
+      f"{below} of 100 runs come below it, to {sep_both:.2f} m at worst. In the worst run, examined (seed 68: "
+      "9.72 m), neither tracker's filter was infeasible at any sample of the dip, their "
+      "separation conditions met: the condition asks for the distance at t + T with the tracker's own input "
+      "held and the other where it is (the pair's bound shared between the two), and the two, turning toward "
+      "each other at full speed, closed in between those predictions. The look-ahead form is a condition, "
+      "not a guarantee; a known limit."))
     m, lo, hi, lower, count = paired(bunched["separation"], bunched["separation_information"], "target_err_mean_m")
     verdict = ("lowers" if hi < 0 else "raises" if lo > 0 else "does not change (within its interval)")
     w("")
@@ -343,7 +345,7 @@ def render():
       f"the observability barrier cannot both be met within the unicycle's input bounds (tracker 1: "
       f"{statistics.fmean(values(ranges['split_cbf_separation'], 'tracker1_filter_infeasible_steps')):.0f} "
       f"infeasible samples per run on average) the filter's fallback does not always find an input that keeps "
-      f"the separation: the limit of (c)).") + "\n")
+      f"the separation).") + "\n")
     for case, label in [("split_cbf_separation_state", "with the observability barrier"),
                         ("split_separation_only_state", "alone")]:
         v = values(ranges[case], "separation_min_m")
