@@ -95,7 +95,7 @@ void append_timeseries_row(std::string& out, const SampleRecord& s) {
   w.numbers(s.measurement);
   w.numbers(s.u_nominal);
   w.numbers(s.u);
-  for (double v : {s.true_relative.norm(), (s.estimated_relative - s.true_relative).norm(), s.barrier_true,
+  for (double v : {s.true_relative.norm(), s.est_err(), s.barrier_true,
                    s.barrier_filter, s.filter_residual, s.inv_cond_true, s.inv_cond_estimate, s.inv_cond_full})
     w.number(v);
   w.text(filter_status, filter_chars);

@@ -53,8 +53,7 @@ TrackerRowValues tracker_row_values(const SampleRecord& s, long heading) {
   const double u0 = s.u.size() > 0 ? s.u[0] : std::nan(""), u1 = s.u.size() > 1 ? s.u[1] : std::nan("");
   const double range = s.measurement.size() > 0 ? s.measurement[0] : std::nan("");
   return {p.x(), p.y(), psi, u0, u1, range, s.true_range, s.range_fresh ? 1.0 : 0.0, q_hat.x(),
-          q_hat.y(), s.target_err, s.pursuit_err, s.nis, s.nees, s.ekf_pos_var_max,
-          (s.estimated_relative - s.true_relative).norm()};
+          q_hat.y(), s.target_err, s.pursuit_err, s.nis, s.nees, s.ekf_pos_var_max, s.est_err()};
 }
 
 const std::vector<std::string>& team_row_columns() {

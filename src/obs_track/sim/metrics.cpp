@@ -148,7 +148,7 @@ void MetricsAccumulator::add_point(Trapezoid& integral, double t, double y, bool
 // barrier's condition was not met at the applied input.
 void MetricsAccumulator::add(const SampleRecord& s) {
   const bool first = count_ == 0;
-  est_.add((s.estimated_relative - s.true_relative).norm());
+  est_.add(s.est_err());
   track_.add(s.true_relative.norm());
   range_.add(s.true_range);
   add_point(c_true_, s.t, s.inv_cond_true, first);

@@ -23,6 +23,8 @@ struct SampleRecord {
   Eigen::Vector2d true_relative_velocity;
   Eigen::VectorXd estimate;        // estimator's posterior mean after this sample's update
   Eigen::Vector2d estimated_relative;
+  // ||kappa_e||: the estimate's error of the relative position (every file's est_err).
+  double est_err() const { return (estimated_relative - true_relative).norm(); }
   Eigen::VectorXd measurement;     // with noise
   Eigen::VectorXd u_nominal;
   Eigen::VectorXd u;               // applied

@@ -68,6 +68,13 @@ double mean_of(const std::vector<RunResult>& runs, double RunMetrics::*member) {
   return sum / static_cast<double>(runs.size());
 }
 
+// The worst tracker's: the largest (std::max from the first, as a NaN first stays NaN).
+double worst_of(const std::vector<RunResult>& runs, double RunMetrics::*member) {
+  double worst = runs.front().metrics.*member;
+  for (const RunResult& r : runs) worst = std::max(worst, r.metrics.*member);
+  return worst;
+}
+
 }  // namespace
 
 Scenario tracker_scenario(const Scenario& team, std::size_t i) {
@@ -101,8 +108,8 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
   TeamLink link(team.link, distributed ? team.hears : std::vector<std::vector<int>>(n),
                 distributed && coordination_over_link ? team.follows : std::vector<std::vector<int>>(n), states,
                 sc.simulation.dt, derive_stream_seed(sc.noise.seed, kTeamLinkStream));
-  TrackerRanging ranging(team.tracker_ranges, team.ranges_to.empty() ? std::vector<std::vector<int>>(n) : team.ranges_to,
-                         sc.simulation.dt, derive_stream_seed(sc.noise.seed, kTrackerRangeLossStream),
+  TrackerRanging ranging(team.tracker_ranges, team.ranges_to, sc.simulation.dt,
+                         derive_stream_seed(sc.noise.seed, kTrackerRangeLossStream),
                          derive_stream_seed(sc.noise.seed, kTrackerRangeNoiseStream));
   const double range_variance = team.tracker_ranges.range_std * team.tracker_ranges.range_std;
   std::vector<TeammateRange> broadcast(n);  // each sender's ranging message, as sent at this sample
@@ -158,17 +165,17 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
           ++ts.messages_lost;
           continue;
         }
-        const TrackerLoop& ranger = *loops[static_cast<std::size_t>(ranging.pairs()[e].ranger)];
-        const TrackerLoop& ranged = *loops[static_cast<std::size_t>(ranging.pairs()[e].ranged)];
-        TeammateRange r = broadcast[static_cast<std::size_t>(ranging.pairs()[e].ranged)];
+        const TrackerRangePair& pair = ranging.pairs()[e];
+        TrackerLoop& ranger = *loops[static_cast<std::size_t>(pair.ranger)];
+        const TrackerLoop& ranged = *loops[static_cast<std::size_t>(pair.ranged)];
+        TeammateRange r = broadcast[static_cast<std::size_t>(pair.ranged)];
         r.depth_offset = ranger.depth() - ranged.depth();
         const double true_range =
             std::sqrt((ranger.position() - ranged.position()).squaredNorm() + r.depth_offset * r.depth_offset);
         r.range = true_range + team.tracker_ranges.range_std * draws[e].noise;
         r.variance = range_variance;
         r.rule = team.tracker_ranges.update;
-        loops[static_cast<std::size_t>(ranging.pairs()[e].ranger)]->apply_step(
-            k, [r](Estimator& estimator) { estimator.update_teammate_range(r); });
+        ranger.apply_step(k, [r](Estimator& estimator) { estimator.update_teammate_range(r); });
         ++ts.messages_delivered;
         ++ts.inter_tracker_ranges;
       }
@@ -262,7 +269,7 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
     for (const SampleRecord* r : rows) {
       err += r->target_err;
       pursuit += r->pursuit_err;
-      own += (r->estimated_relative - r->true_relative).norm();
+      own += r->est_err();
     }
     ts.target_err_mean = err / static_cast<double>(n);
     ts.pursuit_err_mean = pursuit / static_cast<double>(n);
@@ -302,10 +309,8 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
   m.nees_mean = mean_of(result.trackers, &RunMetrics::nees_mean);
   m.est_err_mean_m = mean_of(result.trackers, &RunMetrics::est_err_mean_m);
   m.nees_pos_mean = mean_of(result.trackers, &RunMetrics::nees_pos_mean);
-  m.est_err_worst_m = result.trackers.front().metrics.est_err_mean_m;
-  for (const RunResult& r : result.trackers) m.est_err_worst_m = std::max(m.est_err_worst_m, r.metrics.est_err_mean_m);
-  m.target_err_worst_m = result.trackers.front().metrics.target_err_mean_m;
-  for (const RunResult& r : result.trackers) m.target_err_worst_m = std::max(m.target_err_worst_m, r.metrics.target_err_mean_m);
+  m.est_err_worst_m = worst_of(result.trackers, &RunMetrics::est_err_mean_m);
+  m.target_err_worst_m = worst_of(result.trackers, &RunMetrics::target_err_mean_m);
   m.wall_time_s = seconds_since(run_start) - output_seconds;
   return result;
 }
