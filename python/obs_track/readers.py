@@ -59,11 +59,12 @@ def _is_active_column(name):
     return name.startswith("barrier_") and name.endswith("_active")
 
 
-def _read(path, text=(), integer=(), boolean=(), category=(), unsigned=("seed",)):
-    """read_csv with each column's dtype decided by its name: the given sets, else float64."""
+def _read(path, text=(), integer=(), boolean=(), category=(), unsigned=("seed",), names=None):
+    """read_csv with each column's dtype decided by its name: the given sets, else float64.
+    ``names``: the columns' names instead of the header's (as many)."""
     import pandas as pd
 
-    header = _header(path)
+    header = names if names is not None else _header(path)
     dtypes, na = {}, {}
     for c in header:
         if c in text or c in category:
@@ -73,7 +74,8 @@ def _read(path, text=(), integer=(), boolean=(), category=(), unsigned=("seed",)
         else:
             dtypes[c] = "float64"
             na[c] = NAN_TEXTS
-    frame = pd.read_csv(path, dtype=dtypes, keep_default_na=False, na_values=na)
+    frame = pd.read_csv(path, dtype=dtypes, keep_default_na=False, na_values=na, header=0,
+                        names=names if names is not None else None)
     for c in header:
         if c in category:
             frame[c] = frame[c].astype("category")
@@ -220,6 +222,25 @@ def _axis_values(column):
         return column
 
 
+def _axis_column(key, header):
+    """A varied key's column: the key, or ``axis:KEY`` where a result column has its name (a team
+    sweep varying ``trackers``, whose size is the result column ``trackers``)."""
+    return f"axis:{key}" if header.count(key) > 1 else key
+
+
+def _read_axes(path, header, axes, text):
+    """A sweep's CSV with each varied key's column named by _axis_column and read by _axis_values;
+    returns the frame and the varied columns' names."""
+    columns, named = list(header), {}
+    for key in axes:
+        named[key] = _axis_column(key, header)
+        columns[header.index(key)] = named[key]
+    frame = _read(path, text=text | set(named.values()), integer=INTEGER_COLUMNS, names=columns)
+    for column in named.values():
+        frame[column] = _axis_values(frame[column])
+    return frame, list(named.values())
+
+
 def load_sweep(directory):
     """A sweep's runs.csv: one row per run, in run order: run, name, status (ok, failed, missing),
     error, each varied key (a column named as the key, e.g. ``noise.range_std``, numeric where
@@ -235,9 +256,7 @@ def load_sweep(directory):
     axes = _axes(header)
     if axes is None:
         raise ValueError(f"{path}: not a sweep's runs.csv (expected run,name,status,error,... in its header)")
-    frame = _read(path, text=TEXT_COLUMNS | set(axes), integer=INTEGER_COLUMNS)
-    for key in axes:
-        frame[key] = _axis_values(frame[key])
+    frame, axes = _read_axes(path, header, axes, TEXT_COLUMNS | _team_text_columns(header))
     frame["status"] = frame["status"].astype("category")
     frame = attach_units(frame, "summary")
     frame.attrs["axes"] = axes
@@ -254,9 +273,7 @@ def load_aggregate(directory):
     if header[:1] != ["group"] or "runs" not in header:
         raise ValueError(f"{path}: not a sweep's aggregate.csv (expected group,<varied keys>,runs,...)")
     axes = header[1:header.index("runs")]
-    frame = _read(path, text=set(axes), integer=INTEGER_COLUMNS)
-    for key in axes:
-        frame[key] = _axis_values(frame[key])
+    frame, axes = _read_axes(path, header, axes, set())
     frame = attach_units(frame, "summary")
     frame.attrs["axes"] = axes
     return frame

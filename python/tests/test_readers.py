@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 import obs_track
-from conftest import scenario
+from conftest import cli, scenario
 
 
 def test_load_run(small):
@@ -76,6 +76,39 @@ def test_load_sweep(small):
     assert agg["runs"].dtype == np.int64 and (agg["ok"] == 2).all()
     first = runs[(runs["noise.range_std"] == 0.1) & (runs["filter.type"] == "none")]
     assert np.isclose(agg["track_err_mean_m_mean"].iloc[0], first["track_err_mean_m"].mean(), rtol=1e-10)
+
+
+TEAM_SWEEP = """sweep_version: 1
+name: team_sizes
+base: {base}
+seeds: 1-2
+set: {{simulation.duration: 20}}
+axes:
+  - trackers:
+      - [{{hears: [], follows: []}}]
+      - [{{hears: [2], follows: [2]}}, {{hears: [1], follows: [1], initial: {{relative_position: [0, 30]}}}}]
+"""
+
+
+def test_load_sweep_of_teams(workdir):
+    # A sweep varying the trackers list: the varied column is axis:trackers (the team's size is the
+    # result column trackers), every tracker<i>_ column NaN past a smaller team's last tracker.
+    sweep_file = os.path.join(workdir, "team_sizes.yaml")
+    with open(sweep_file, "w") as f:
+        f.write(TEAM_SWEEP.format(base=scenario("scenarios/localization/three_trackers.yaml")))
+    out = os.path.join(workdir, "team_sweep")
+    cli("sweep", sweep_file, "-o", out, "-j", "2")
+    runs = obs_track.load_sweep(out)
+    assert runs.attrs["axes"] == ["axis:trackers"]
+    assert runs["trackers"].tolist() == [1.0, 1.0, 2.0, 2.0]
+    assert runs["estimation"].tolist() == ["distributed"] * 4
+    assert runs["tracker2_est_err_mean_m"].isna().tolist() == [True, True, False, False]
+    for _, row in runs.iterrows():
+        one = obs_track.load_run(os.path.join(out, row["name"]))
+        assert one.summary["target_err_final_m"].iloc[0] == row["target_err_final_m"]
+    agg = obs_track.load_aggregate(out)
+    assert agg.attrs["axes"] == ["trackers"] and agg["trackers_mean"].tolist() == [1.0, 2.0]
+    assert np.isnan(agg["tracker2_est_err_mean_m_mean"].iloc[0])
 
 
 def test_load_sweep_with_failed_runs(small):

@@ -14,12 +14,15 @@
 
 #include "commands.hpp"
 #include "obs_track/io/scenario_loader.hpp"
+#include "obs_track/io/team_writer.hpp"
 #include "obs_track/io/timeseries_writer.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/closed_loop.hpp"
+#include "obs_track/sim/team_record.hpp"
 #include "obs_track/sweep/directory_lock.hpp"
 #include "obs_track/sweep/run_plan.hpp"
 #include "obs_track/sweep/run_store.hpp"
+#include "obs_track/sweep/team_outcome.hpp"
 #include "obs_track/io/sweep_file.hpp"
 #include "progress_line.hpp"
 
@@ -66,6 +69,28 @@ bool execute(const fs::path& dir, const sweep::SweepPlan& plan, const sweep::Pla
   }
   Scenario scenario = sweep::run_scenario(plan, run);
   scenario.source_path = base_path;
+  if (scenario.is_team()) {
+    // A team's run (docs/model/teams.md): its files streamed as `obs_track run` writes them.
+    std::optional<io::TeamFilesWriter> files;
+    sweep::TeamOutcome team;
+    try {
+      if (plan.timeseries) {
+        fs::create_directories(sweep::run_directory(dir, run));
+        files.emplace(sweep::run_directory(dir, run));
+      }
+      DiscardingTeamSink discard;
+      team = sweep::run_team_outcome(scenario, files ? static_cast<TeamSink&>(*files) : discard);
+      if (!team.result) files.reset();
+      sweep::store_team_run(dir, plan, run, scenario, files ? &*files : nullptr, team);
+      ++stored;
+    } catch (const std::exception& e) {
+      keep_write_error(e);
+      files.reset();
+      (void)sweep::clear_unfinished(dir, run);
+      return false;
+    }
+    return team.result.has_value();
+  }
   BatchOutcome outcome;
   // The timeseries is streamed into the run's directory as the run goes (io/timeseries_writer.hpp)
   // and renamed into place by store_run; without one, the run keeps no rows at all.

@@ -17,6 +17,7 @@
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/metrics.hpp"
 #include "obs_track/sim/team_record.hpp"
+#include "obs_track/sweep/team_outcome.hpp"
 #include "progress_line.hpp"
 #include "run_records.hpp"
 
@@ -27,45 +28,6 @@ namespace {
 // As the single trackers' table: a block of seeds at a time, so that memory does not grow with
 // --seeds; each run's record waits on disk for the statistics' two passes.
 constexpr std::size_t kSeedsPerBlock = 256;
-
-// The columns of a team's summary.csv that are numbers: the team's own, then every tracker's
-// metrics for trackers 1 to `trackers` (the largest team of the table).
-std::vector<std::string> team_table_columns(std::size_t trackers) {
-  std::vector<std::string> names;
-  for (const io::TeamMetricColumn& c : io::team_metric_columns()) names.emplace_back(c.name);
-  for (std::size_t i = 0; i < trackers; ++i)
-    for (const MetricColumn& c : metric_columns()) names.push_back("tracker" + std::to_string(i + 1) + "_" + c.name);
-  return names;
-}
-
-// A team's columns (team_table_columns' order): NaN past its last tracker.
-std::vector<double> team_values(const TeamResult& r, std::size_t columns) {
-  std::vector<double> row(columns, std::nan(""));
-  std::size_t c = 0;
-  for (const io::TeamMetricColumn& t : io::team_metric_columns()) row[c++] = r.metrics.*t.member;
-  for (const RunResult& tracker : r.trackers)
-    for (const MetricColumn& m : metric_columns()) row[c++] = m.of(tracker.metrics);
-  return row;
-}
-
-struct TeamOutcome {
-  std::optional<TeamResult> result;
-  std::string error;
-};
-
-// A team's run as `obs_track run` makes it: every tracker's results finite, or it failed.
-TeamOutcome run_one(const Scenario& sc) {
-  TeamOutcome out;
-  try {
-    DiscardingTeamSink sink;
-    TeamResult r = run_team(sc, sink);
-    for (const RunResult& t : r.trackers) check_finite(t.metrics, t.labels.barrier_names);
-    out.result = std::move(r);
-  } catch (const std::exception& e) {
-    out.error = e.what();
-  }
-  return out;
-}
 
 // mean +- std of a column, as the single trackers' markdown prints a cell.
 std::string cell(const ColumnStats& s) {
@@ -81,7 +43,7 @@ int run_team_table(const TeamTableRequest& q) {
   const std::vector<std::uint64_t>& seeds = *q.seeds;
   std::size_t trackers = 0;
   for (const Scenario& s : scenarios) trackers = std::max(trackers, s.trackers.size());
-  const std::vector<std::string> names = team_table_columns(trackers);
+  const std::vector<std::string> names = io::team_result_columns(trackers);
   const RunRecordLayout layout{names.size()};
   const std::size_t count = scenarios.size(), n_seeds = seeds.size();
 
@@ -89,23 +51,24 @@ int run_team_table(const TeamTableRequest& q) {
   for (std::size_t i = 0; i < count; ++i) records.emplace_back(q.spill);
   std::vector<int> failed(count, 0);
   ProgressLine progress("table", count * n_seeds, 0, ::isatty(STDERR_FILENO) == 1);
-  std::vector<TeamOutcome> block;
+  std::vector<sweep::TeamOutcome> block;
   std::string bytes;
   for (std::size_t first = 0; first < n_seeds; first += kSeedsPerBlock) {
     const std::size_t width = std::min(kSeedsPerBlock, n_seeds - first);
-    block.assign(count * width, TeamOutcome{});
+    block.assign(count * width, sweep::TeamOutcome{});
     parallel_for(block.size(), q.jobs, [&](std::size_t j) {
       Scenario run = scenarios[j / width];
       run.noise.seed = seeds[first + j % width];
-      block[j] = run_one(run);
+      DiscardingTeamSink sink;
+      block[j] = sweep::run_team_outcome(run, sink);
       progress.run_finished(block[j].result.has_value());
     });
     for (std::size_t i = 0; i < count; ++i) {
       bytes.clear();
       for (std::size_t k = 0; k < width; ++k) {
-        const TeamOutcome& r = block[i * width + k];
+        const sweep::TeamOutcome& r = block[i * width + k];
         const std::uint64_t seed = seeds[first + k];
-        layout.append(bytes, seed, r.result ? team_values(*r.result, layout.columns).data() : nullptr);
+        layout.append(bytes, seed, r.result ? io::team_result_values(*r.result, trackers).data() : nullptr);
         if (!r.result) {
           ++failed[i];
           std::cerr << (*q.paths)[i] << ": seed " << seed << " failed: " << r.error << '\n';

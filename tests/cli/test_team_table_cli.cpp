@@ -132,6 +132,5 @@ TEST_CASE("table refuses a team beside a single tracker, and a team's claims or 
   CHECK(claims.code == 2);
   CHECK_THAT(claims.err, Contains("--claims: a team's table has no claims"));
   CHECK_FALSE(std::filesystem::exists(dir / "t.csv"));
-  // The sweep still runs one tracker.
   std::filesystem::remove_all(dir);
 }

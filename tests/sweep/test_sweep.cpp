@@ -136,6 +136,38 @@ TEST_CASE("plan.csv reads back into the same plan", "[sweep]") {
   CHECK(plan.runs[0].seed != plan.runs[3].seed);  // per_run: the grid points differ in noise
 }
 
+TEST_CASE("a value in block style is its flow-style text, and a team's plan.csv reads back", "[sweep]") {
+  const fs::path flow = write_sweep("flow.yaml", "axes:\n  - initial.relative_position: [[3, 1], [2, 2]]\n");
+  const fs::path block = write_sweep("block.yaml", "axes:\n  - initial.relative_position:\n      - - 3\n        - 1\n"
+                                                   "      - [2, 2]\n");
+  CHECK(plan_csv(plan_sweep(load_sweep_spec(block.string()), {})) ==
+        plan_csv(plan_sweep(load_sweep_spec(flow.string()), {})));
+
+  // A team's plan: each run's number of trackers after the hash, the largest team read back.
+  const fs::path dir = fs::temp_directory_path() / ("obs_track_sweep_unit_" + std::to_string(::getpid()));
+  const fs::path teams = dir / "teams.yaml";
+  std::ofstream(teams) << "sweep_version: 1\nbase: " << test::source_path("scenarios/localization/three_trackers.yaml")
+                       << "\nseeds: 1-2\naxes:\n  - trackers:\n      - - {}\n      - - {}\n        - initial: {relative_position: [40, 0]}\n";
+  const SweepPlan plan = plan_sweep(load_sweep_spec(teams.string()), {});
+  CHECK(plan.team_trackers == 2);
+  CHECK(plan.group_trackers == std::vector<std::size_t>{1, 2});
+  const std::string text = plan_csv(plan);
+  CHECK(text.rfind("run,name,group,seed,scenario_hash,team_size,trackers,replicate\n", 0) == 0);
+  const SweepPlan back = parse_plan_csv(text);
+  CHECK(plan_csv(back) == text);
+  CHECK(back.team_trackers == 2);
+  CHECK(back.group_trackers == plan.group_trackers);
+  CHECK(back.keys == std::vector<std::string>{"trackers"});
+  // A grid point whose runs disagree on their size is no plan.
+  std::string bad = text;
+  const std::size_t second = bad.find('\n', bad.find('\n') + 1) + 1;  // run 1, of grid point 0 (size 1)
+  std::size_t at = second;
+  for (int comma = 0; comma < 5; ++comma) at = bad.find(',', at) + 1;  // its team_size
+  REQUIRE(bad.substr(at, 2) == "1,");
+  bad[at] = '2';
+  CHECK_THROWS_WITH(parse_plan_csv(bad), Catch::Contains("plan.csv:3: team_size: a grid point's runs differ"));
+}
+
 TEST_CASE("shards partition the runs", "[sweep]") {
   CHECK(!parse_shard("0/3"));
   CHECK(!parse_shard("4/3"));

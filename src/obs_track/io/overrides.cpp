@@ -277,8 +277,21 @@ std::string override_text(const YAML::Node& node) {
     }
     return out + "\"";
   }
+  // Flow style all the way down: a node written in block style keeps that style when emitted
+  // (yaml-cpp), so a list of maps in a sweep file's block style would come out on many lines.
+  YAML::Node flow = YAML::Clone(node);
+  std::vector<YAML::Node> pending{flow};
+  while (!pending.empty()) {
+    YAML::Node n = pending.back();
+    pending.pop_back();
+    if (n.IsSequence() || n.IsMap()) n.SetStyle(YAML::EmitterStyle::Flow);
+    if (n.IsSequence())
+      for (YAML::Node child : n) pending.push_back(child);
+    if (n.IsMap())
+      for (auto it = n.begin(); it != n.end(); ++it) pending.push_back(it->second);
+  }
   YAML::Emitter emitter;
-  emitter << YAML::Flow << node;
+  emitter << YAML::Flow << flow;
   return emitter.c_str();
 }
 

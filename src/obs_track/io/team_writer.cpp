@@ -1,6 +1,8 @@
 #include "obs_track/io/team_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "obs_track/io/results_csv.hpp"
 
@@ -32,6 +34,31 @@ constexpr TeamMetricColumn kTeamColumns[] = {
 }  // namespace
 
 std::span<const TeamMetricColumn> team_metric_columns() { return kTeamColumns; }
+
+bool team_column_may_be_nan(const std::string& name) {
+  static const char* const optional[] = {"target_err_mean_m", "target_err_final_m", "target_err_worst_m",
+                                         "pursuit_err_mean_m", "nees_mean", "nees_pos_mean", "separation_min_m"};
+  for (const char* n : optional)
+    if (name == n) return true;
+  return false;
+}
+
+std::vector<std::string> team_result_columns(std::size_t trackers) {
+  std::vector<std::string> names;
+  for (const TeamMetricColumn& c : kTeamColumns) names.emplace_back(c.name);
+  for (std::size_t i = 0; i < trackers; ++i)
+    for (const MetricColumn& c : metric_columns()) names.push_back("tracker" + std::to_string(i + 1) + "_" + c.name);
+  return names;
+}
+
+std::vector<double> team_result_values(const TeamResult& result, std::size_t trackers) {
+  std::vector<double> row(std::size(kTeamColumns) + trackers * metric_columns().size(), std::nan(""));
+  std::size_t c = 0;
+  for (const TeamMetricColumn& t : kTeamColumns) row[c++] = result.metrics.*t.member;
+  for (std::size_t i = 0; i < std::min(trackers, result.trackers.size()); ++i)
+    for (const MetricColumn& m : metric_columns()) row[c++] = m.of(result.trackers[i].metrics);
+  return row;
+}
 
 TeamRowValues team_row_values(const TeamSample& ts) {
   return {ts.target_position.x(), ts.target_position.y(), ts.separation_min, double(ts.messages_sent),

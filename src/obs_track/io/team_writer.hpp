@@ -38,6 +38,15 @@ struct TeamMetricColumn {
   double TeamMetrics::*member;
 };
 std::span<const TeamMetricColumn> team_metric_columns();
+// Whether a team column may be NaN by design: the means of tracker columns that may be
+// (sim/metrics.hpp: no target estimate, no truth to score against), separation for one tracker.
+bool team_column_may_be_nan(const std::string& name);
+
+// A team's numbers as `obs_track table` and a sweep's runs.csv hold them: the team's columns,
+// then every metric of trackers 1 to `trackers` (the largest team of the table or sweep) named
+// tracker<i>_<metric>; team_result_values gives them in that order, NaN past the team's last tracker.
+std::vector<std::string> team_result_columns(std::size_t trackers);
+std::vector<double> team_result_values(const TeamResult& result, std::size_t trackers);
 
 // A row's values as the files hold them (Python's arrays take the same): the team's after its
 // t, a tracker's after its t and tracker number and before its filter_status; `heading`: psi's

@@ -56,9 +56,9 @@ std::string AggregateCsvWriter::header(const SweepPlan& plan) const {
   std::string out = "group";
   for (const std::string& k : plan.keys) append_field(out, io::csv_field(k));
   out += ",runs,ok,failed";
-  for (const MetricColumn& c : metric_columns())
+  for (const std::string& name : result_column_names(plan))
     for (const char* stat : {"mean", "std", "ci95_lo", "ci95_hi", "min", "max"}) {
-      append_field(out, c.name);
+      append_field(out, name);
       out += '_';
       out += stat;
     }
@@ -74,7 +74,7 @@ void AggregateCsvWriter::add(const RunRow& row) {
 }
 
 std::string AggregateCsvWriter::end_group(const SweepPlan& plan, std::size_t group) {
-  const std::size_t columns = metric_columns().size();
+  const std::size_t columns = result_column_names(plan).size();
   ColumnStatsTwoPass stats(columns);
   const std::size_t record = columns * sizeof(double);
   std::vector<double> row(columns);

@@ -4,7 +4,9 @@
 // t with n - 1 degrees of freedom) and the min and max over the runs that finished ok:
 //   group,<varied keys>,runs,ok,failed,<metric>_mean,<metric>_std,<metric>_ci95_lo,
 //   <metric>_ci95_hi,<metric>_min,<metric>_max,...
-// A statistic that needs more runs than there are (std and interval need two) is empty.
+// A statistic that needs more runs than there are (std and interval need two) is empty. A sweep
+// of teams has its numbers (runs_table.hpp: result_column_names); a tracker column of a grid
+// point whose team is smaller is nan.
 
 #include <filesystem>
 #include <optional>

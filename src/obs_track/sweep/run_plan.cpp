@@ -183,9 +183,18 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
     }
     try {
       Scenario s = io::load_scenario(spec.base_path, arguments, limits);
+      // One layout for the sweep's tables: every grid point a team, or none.
+      if (!plan.groups.empty() && s.is_team() != plan.groups.front().is_team()) {
+        std::string point;
+        for (std::size_t k = 0; k < values.size(); ++k) point += (k ? ", " : "") + plan.keys[k] + "=" + values[k];
+        throw io::ScenarioError({spec.path + ": grid point " + std::to_string(g + 1) + " (" + point + ") is " +
+                                 (s.is_team() ? "a team (trackers:)" : "one tracker") + " and grid point 1 is " +
+                                 (s.is_team() ? "one tracker" : "a team") +
+                                 ": a sweep's grid points are all teams or all single trackers"});
+      }
       if (s.is_team()) {
-        throw io::ScenarioError({spec.base_path + ": a team scenario (trackers:) runs with `obs_track run`, one seed per "
-                                                  "call; a sweep runs one tracker (docs/model/teams.md)"});
+        plan.group_trackers.push_back(s.trackers.size());
+        plan.team_trackers = std::max(plan.team_trackers, s.trackers.size());
       }
       plan.groups.push_back(std::move(s));
       plan.group_values.push_back(std::move(values));
@@ -250,6 +259,7 @@ Scenario run_scenario(const SweepPlan& plan, const PlannedRun& run) {
 
 void write_plan_csv(const SweepPlan& plan, const std::function<void(std::string_view)>& piece) {
   std::string out = "run,name,group,seed,scenario_hash";
+  if (plan.team()) out += ",team_size";
   for (const std::string& k : plan.keys) append_field(out, io::csv_field(k));
   if (plan.has_replicates) out += ",replicate";
   out += "\n";
@@ -258,6 +268,7 @@ void write_plan_csv(const SweepPlan& plan, const std::function<void(std::string_
     for (const std::string& f : {io::csv_field(r.name), std::to_string(r.group), std::to_string(r.seed),
                                  hex(r.scenario_hash)})
       append_field(out, f);
+    if (plan.team()) append_field(out, std::to_string(plan.group_trackers[r.group]));
     for (const std::string& v : plan.group_values[r.group]) append_field(out, io::csv_field(v));
     if (r.replicate) append_field(out, std::to_string(*r.replicate));
     out += "\n";
@@ -297,12 +308,17 @@ void PlanCsvReader::header(std::string_view line, SweepPlan& plan) {
     throw std::runtime_error("plan.csv:1: expected the header 'run,name,group,seed,scenario_hash,...', got " +
                              quoted_excerpt(line));
   plan.has_replicates = header.back() == "replicate";
-  plan.keys.assign(header.begin() + kFixed, header.end() - (plan.has_replicates ? 1 : 0));
+  // A team's plan has its number of trackers after the hash (no scenario key is named so: a varied `trackers` comes after it).
+  fixed_ = header.size() > kFixed && header[kFixed] == "team_size" ? kFixed + 1 : kFixed;
+  if (fixed_ + (plan.has_replicates ? 1 : 0) > header.size())
+    throw std::runtime_error("plan.csv:1: expected the header 'run,name,group,seed,scenario_hash,...', got " +
+                             quoted_excerpt(line));
+  plan.keys.assign(header.begin() + static_cast<long>(fixed_), header.end() - (plan.has_replicates ? 1 : 0));
   fields_ = header.size();
 }
 
 PlannedRun PlanCsvReader::run(std::string_view line, std::size_t line_number, SweepPlan& plan) {
-  constexpr std::size_t kFixed = 5;
+  const std::size_t kFixed = fixed_;
   const std::vector<std::string> f = split_csv_line(line);
   if (f.size() != fields_) throw std::runtime_error("plan.csv:" + std::to_string(line_number) + ": wrong field count");
   try {
@@ -322,8 +338,18 @@ PlannedRun PlanCsvReader::run(std::string_view line, std::size_t line_number, Sw
     // reader going line by line has each grid point whole when the next begins.
     const std::size_t groups = plan.group_values.size();
     if (run.index != next_index_ || run.group + 1 < groups || run.group > groups) throw std::runtime_error("runs out of order");
+    if (kFixed > 5) {
+      const std::uint64_t trackers = plan_number(f[5], "team_size");
+      if (trackers < 1 || trackers > 1000000)
+        throw std::runtime_error("team_size: expected a team's number of trackers (1 or more), got " + quoted_excerpt(f[5]));
+      if (run.group < groups && plan.group_trackers[run.group] != trackers)
+        throw std::runtime_error("team_size: a grid point's runs differ in their number of trackers");
+      if (run.group == groups) plan.group_trackers.push_back(static_cast<std::size_t>(trackers));
+      plan.team_trackers = std::max(plan.team_trackers, static_cast<std::size_t>(trackers));
+    }
     if (run.group == groups)
-      plan.group_values.emplace_back(f.begin() + kFixed, f.begin() + kFixed + static_cast<long>(plan.keys.size()));
+      plan.group_values.emplace_back(f.begin() + static_cast<long>(kFixed),
+                                     f.begin() + static_cast<long>(kFixed + plan.keys.size()));
     ++next_index_;
     return run;
   } catch (const std::exception& e) {

@@ -86,6 +86,13 @@ struct SweepPlan {
   PlannedRuns runs;                                    // grid points in order, seeds fastest
   bool has_replicates = false;
   bool timeseries = true;
+  // A sweep of teams (scenarios with trackers:, docs/model/teams.md): each grid point's number of
+  // trackers, and the largest, whose tracker<i>_ columns runs.csv and aggregate.csv carry (0: a
+  // sweep of one tracker, group_trackers empty). plan.csv holds them, so collect lays out the
+  // tables from the output directory alone.
+  std::vector<std::size_t> group_trackers;
+  std::size_t team_trackers = 0;
+  bool team() const { return team_trackers > 0; }
 };
 
 // Applies, to the base scenario, the sweep's fixed settings, then `overrides` (the command
@@ -118,7 +125,8 @@ struct Shard {
 };
 std::optional<Shard> parse_shard(const std::string& text);
 
-// plan.csv: one line per run (index, name, group, seed, scenario hash, the varied values).
+// plan.csv: one line per run (index, name, group, seed, scenario hash, for a team its number of
+// trackers, the varied values).
 // Written once into the output directory; a rerun must find the same text. write_plan_csv
 // hands it to `piece` in pieces of about a megabyte (a plan of millions of runs is never held
 // whole); plan_csv gives it whole.
@@ -140,9 +148,10 @@ class PlanCsvReader {
  public:
   void header(std::string_view line, SweepPlan& plan);
   PlannedRun run(std::string_view line, std::size_t line_number, SweepPlan& plan);
+  bool team() const { return fixed_ > 5; }  // after header(): a plan of teams (its team_size column)
 
  private:
-  std::size_t fields_ = 0, next_index_ = 0;
+  std::size_t fields_ = 0, fixed_ = 0, next_index_ = 0;
 };
 
 }  // namespace obs_track::sweep

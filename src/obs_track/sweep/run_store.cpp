@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <variant>
@@ -68,6 +69,24 @@ bool open_own_file(io::InputFileReader& reader, const fs::path& path, std::size_
   if (const std::optional<io::InputFileProblem> problem = reader.open(path.string(), max_bytes))
     throw std::runtime_error(path.string() + ": cannot read file (" + problem->reason + ")");
   return true;
+}
+
+// Hands each line of `file` (its pieces read a megabyte at a time; a line may span two) to
+// `line` while it returns true.
+void each_line(io::InputFileReader& file, const fs::path& path, const std::function<bool(std::string_view)>& line) {
+  std::string pending, block(std::size_t{1} << 20, '\0');
+  std::optional<io::InputFileProblem> problem;
+  for (;;) {
+    const std::size_t got = file.read(block.data(), block.size(), problem);
+    if (problem) throw std::runtime_error(path.string() + ": cannot read file (" + problem->reason + ")");
+    if (got == 0) break;
+    pending.append(block.data(), got);
+    std::size_t start = 0;
+    for (std::size_t end; (end = pending.find('\n', start)) != std::string::npos; start = end + 1)
+      if (!line(std::string_view(pending).substr(start, end - start))) return;
+    pending.erase(0, start);
+  }
+  if (!pending.empty()) line(pending);
 }
 
 }  // namespace
@@ -190,6 +209,24 @@ void store_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run
   io::write_file_atomic(out / kResult, runs_csv_header(plan) + runs_csv_row(plan, run, scenario, outcome) + hash_line(run));
 }
 
+void store_team_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run, const Scenario& scenario,
+                    io::TeamFilesWriter* files, const TeamOutcome& outcome) {
+  const fs::path out = run_directory(dir, run);
+  fs::create_directories(out);
+  io::write_file_atomic(out / "scenario.yaml", io::scenario_to_yaml(scenario));
+  if (outcome.result) {
+    if (files) {
+      files->finish();
+      files->commit();
+    }
+    io::write_file_atomic(out / "summary.csv",
+                          io::team_summary_header(*outcome.result) +
+                              io::team_summary_line(run.name + "/scenario.yaml", scenario.noise.seed, *outcome.result));
+  }
+  // Last: from here on the run counts as finished.
+  io::write_file_atomic(out / kResult, runs_csv_header(plan) + runs_csv_row(plan, run, scenario, outcome) + hash_line(run));
+}
+
 CollectCounts collect_tables(const fs::path& dir) {
   // plan.csv a line at a time, each run's result read as its line comes, runs.csv and
   // aggregate.csv streamed into their temporaries and a grid point's statistics made when its
@@ -257,20 +294,34 @@ CollectCounts collect_tables(const fs::path& dir) {
       throw;
     }
   };
-  // Lines from the file's pieces: a line may span two pieces.
-  std::string pending, block(std::size_t{1} << 20, '\0');
-  std::optional<io::InputFileProblem> problem;
-  for (;;) {
-    const std::size_t got = file.read(block.data(), block.size(), problem);
-    if (problem) throw std::runtime_error(plan_path.string() + ": cannot read file (" + problem->reason + ")");
-    if (got == 0) break;
-    pending.append(block.data(), got);
-    std::size_t start = 0;
-    for (std::size_t end; (end = pending.find('\n', start)) != std::string::npos; start = end + 1)
-      line(std::string_view(pending).substr(start, end - start));
-    pending.erase(0, start);
+  // A team's plan: its largest team first (runs.csv's header has its columns), from a reading of
+  // its own. A line that does not read ends that reading; the reading below refuses it.
+  {
+    io::InputFileReader first;
+    SweepPlan sizes;
+    PlanCsvReader sizes_reader;
+    std::size_t number = 0;
+    if (open_own_file(first, plan_path, kMaxPlanBytes)) {
+      try {
+        each_line(first, plan_path, [&](std::string_view text) {
+          if (++number == 1) {
+            sizes_reader.header(text, sizes);
+            return sizes_reader.team();  // one tracker's plan: nothing more to learn
+          }
+          sizes_reader.run(text, number, sizes);
+          return true;
+        });
+      } catch (const io::WriteError&) {
+        throw;
+      } catch (const std::runtime_error&) {
+      }
+    }
+    plan.team_trackers = sizes.team_trackers;
   }
-  if (!pending.empty()) line(pending);
+  each_line(file, plan_path, [&](std::string_view text) {
+    line(text);
+    return true;
+  });
   if (line_number == 0) throw std::runtime_error(plan_path.string() + " is empty");
   if (group) aggregated += aggregate.end_group(plan, *group);
   flush(runs, runs_file, true);

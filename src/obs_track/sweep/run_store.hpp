@@ -1,7 +1,8 @@
 #pragma once
 // A sweep's output directory, and what makes it safe to kill and resume:
 //   DIR/plan.csv          the runs (run_plan.hpp); a rerun must find the same plan
-//   DIR/<run>/            scenario.yaml, summary.csv, timeseries.csv (unless turned off), and
+//   DIR/<run>/            scenario.yaml, summary.csv, timeseries.csv (unless turned off; a team's
+//                         trackers.csv beside it), and
 //   DIR/<run>/result.csv  written last: the run's runs.csv row and its scenario hash, its
 //                         "finished" marker (check_result)
 //   DIR/runs.csv, DIR/aggregate.csv   made from the result files (collect_tables)
@@ -17,11 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "obs_track/io/team_writer.hpp"
 #include "obs_track/io/timeseries_writer.hpp"
 #include "obs_track/scenario/scenario.hpp"
 #include "obs_track/sim/batch.hpp"
 #include "obs_track/sim/run_record.hpp"
 #include "obs_track/sweep/run_plan.hpp"
+#include "obs_track/sweep/team_outcome.hpp"
 
 namespace obs_track::sweep {
 
@@ -73,6 +76,11 @@ void remove_temporaries(const std::filesystem::path& dir);
 // summary written. Throws std::runtime_error when a file cannot be written.
 void store_run(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run,
                const Scenario& scenario, io::TimeseriesWriter* timeseries, const BatchOutcome& outcome);
+
+// The same for a team's run (team_outcome.hpp): `files` (not null when the plan keeps timeseries)
+// is committed, timeseries.csv and trackers.csv, and summary.csv is the team's (io/team_writer.hpp).
+void store_team_run(const std::filesystem::path& dir, const SweepPlan& plan, const PlannedRun& run,
+                    const Scenario& scenario, io::TeamFilesWriter* files, const TeamOutcome& outcome);
 
 struct CollectCounts {
   std::size_t ok = 0, failed = 0, missing = 0;
