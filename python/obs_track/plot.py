@@ -455,6 +455,17 @@ def _offsets(xs, count, log, categorical):
     return [xs + s * width for s in steps]
 
 
+def _value_label(agg, key, value):
+    """A varied key's value as a tick or a legend shows it: a team's ``trackers`` list by its
+    size (the aggregate's trackers_mean), any other text cut to 28 characters."""
+    text = str(value)
+    if key == "trackers" and "trackers_mean" in agg.columns:
+        size = agg.loc[agg[key] == value, "trackers_mean"].iloc[0]
+        if size == size:  # not NaN: a grid point with an ok run
+            return f"{size:g} tracker" + ("" if size == 1 else "s")
+    return text if len(text) <= 28 else text[:27] + "\u2026"
+
+
 def figure_sweep(directory, xkey=None, metrics=None, fraction=None, names=None, logx=False, title=""):
     import numpy as np
     from .readers import load_aggregate, load_sweep
@@ -484,7 +495,8 @@ def figure_sweep(directory, xkey=None, metrics=None, fraction=None, names=None, 
     series_names = []
     for key, _ in groups:
         key = key if isinstance(key, tuple) else (key,)
-        series_names.append(" ".join(f"{k}={v}" for k, v in zip(others, key)) or "all runs")
+        series_names.append(" ".join(f"{k}={v}" if k != "trackers" else _value_label(agg, k, v)
+                                     for k, v in zip(others, key)) or "all runs")
     if names:
         if len(names) != len(groups):
             raise InputError(f"-k: {len(names)} names for {len(groups)} lines")
@@ -563,7 +575,7 @@ def figure_sweep(directory, xkey=None, metrics=None, fraction=None, names=None, 
             ax.set_xscale("log")
         if categorical:
             ax.set_xticks(range(len(xs_all)))
-            ax.set_xticklabels([str(v) for v in xs_all])
+            ax.set_xticklabels([_value_label(agg, xkey, v) for v in xs_all])
         elif len(xs_all) <= 12:
             ax.set_xticks([float(v) for v in xs_all])
             ax.set_xticklabels([f"{float(v):g}" for v in xs_all])

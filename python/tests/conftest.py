@@ -77,3 +77,26 @@ def small(workdir):
     cli("table", *cases, "--seeds", "1-3", "--set", "simulation.duration=60", "-j", "2", "-o", out["table"],
         "--claims", out["claims"])
     return out
+
+
+TEAM_SWEEP = """sweep_version: 1
+name: team_sizes
+base: {base}
+seeds: 1-2
+set: {{simulation.duration: 20}}
+axes:
+  - trackers:
+      - [{{hears: [], follows: []}}]
+      - [{{hears: [2], follows: [2]}}, {{hears: [1], follows: [1], initial: {{relative_position: [0, 30]}}}}]
+"""
+
+
+@pytest.fixture(scope="session")
+def team_sweep(workdir):
+    """A sweep of teams of one and two trackers (the trackers list as its axis), seeds 1-2."""
+    sweep_file = os.path.join(workdir, "team_sizes.yaml")
+    with open(sweep_file, "w") as f:
+        f.write(TEAM_SWEEP.format(base=scenario("scenarios/localization/three_trackers.yaml")))
+    out = os.path.join(workdir, "team_sweep")
+    cli("sweep", sweep_file, "-o", out, "-j", "2")
+    return out

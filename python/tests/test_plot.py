@@ -96,6 +96,13 @@ def test_sweep(small, tmp_path):
     check_files(out2)
 
 
+def test_sweep_of_teams_labels_a_trackers_axis_by_its_size(team_sweep, tmp_path):
+    out = str(tmp_path / "teams")
+    code, _, err = draw("sweep", "-o", out, "-x", "trackers", "-m", "target_err_final_m,est_err_mean_m", team_sweep)
+    assert code == 0, err
+    check_files(out, must_contain=["1 tracker", "2 trackers"])
+
+
 def test_table(small, tmp_path):
     out = str(tmp_path / "table")
     code, _, err = draw("table", "-o", out, "--claims", small["claims"], small["table"])

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 import obs_track
-from conftest import cli, scenario
+from conftest import scenario
 
 
 def test_load_run(small):
@@ -78,26 +78,10 @@ def test_load_sweep(small):
     assert np.isclose(agg["track_err_mean_m_mean"].iloc[0], first["track_err_mean_m"].mean(), rtol=1e-10)
 
 
-TEAM_SWEEP = """sweep_version: 1
-name: team_sizes
-base: {base}
-seeds: 1-2
-set: {{simulation.duration: 20}}
-axes:
-  - trackers:
-      - [{{hears: [], follows: []}}]
-      - [{{hears: [2], follows: [2]}}, {{hears: [1], follows: [1], initial: {{relative_position: [0, 30]}}}}]
-"""
-
-
-def test_load_sweep_of_teams(workdir):
+def test_load_sweep_of_teams(team_sweep):
     # A sweep varying the trackers list: the varied column is axis:trackers (the team's size is the
     # result column trackers), every tracker<i>_ column NaN past a smaller team's last tracker.
-    sweep_file = os.path.join(workdir, "team_sizes.yaml")
-    with open(sweep_file, "w") as f:
-        f.write(TEAM_SWEEP.format(base=scenario("scenarios/localization/three_trackers.yaml")))
-    out = os.path.join(workdir, "team_sweep")
-    cli("sweep", sweep_file, "-o", out, "-j", "2")
+    out = team_sweep
     runs = obs_track.load_sweep(out)
     assert runs.attrs["axes"] == ["axis:trackers"]
     assert runs["trackers"].tolist() == [1.0, 1.0, 2.0, 2.0]
