@@ -287,7 +287,10 @@ def render():
                 ("independent_cbf", "det_op (the paper's)", "independent"),
                 ("split_cbf_separation", "det_op + separation 5 m", "split CI"),
                 ("split_cbf_separation_state", "det_op + separation 5 m, state feedback", "split CI"),
-                ("split_separation_only_state", "separation 5 m alone, state feedback", "split CI")]
+                ("split_separation_only_state", "separation 5 m alone, state feedback", "split CI"),
+                ("split_cbf_separation_joint", "det_op + separation 5 m, joint solve", "split CI"),
+                ("split_cbf_separation_state_joint", "det_op + separation 5 m, state feedback, joint solve", "split CI"),
+                ("split_separation_only_state_joint", "separation 5 m alone, state feedback, joint solve", "split CI")]
     off = {c: sum(1 for v in values(ranges[c], "est_err_worst_m") if v > 1.0) for c, _, _ in labels_e}
     nees_median = {c: statistics.median(values(ranges[c], "nees_pos_mean")) for c, _, _ in labels_e}
     for case, barrier, label in labels_e:
@@ -361,6 +364,32 @@ def render():
     w("one point; on the circle of the localization setup, where the trackers keep moving, it holds")
     w("(study (c) above, and the test `separation: never below its bound under state feedback, 20 seeds,")
     w("N = 3 and N = 6`).\n")
+    w("**Solved jointly** (`team.barrier_solve: joint`, [barriers.md](../model/barriers.md#the-joint-solve)):")
+    w("one problem over the three trackers' inputs, each pair's separation shared as their inputs allow")
+    w("(the squeezed tracker's share taken by the other) and asked at four times over the 2 s look-ahead,")
+    w("so that two trackers cannot close in between.\n")
+    w("| case | runs below 5 m, per tracker | jointly | below 4.95 m, per tracker | jointly | closest (m), per tracker | jointly | observability given up (samples per run) | NLopt errors (all runs) | mean E, jointly minus per tracker (m, paired 95 %) |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    for case, label in [("split_cbf_separation", "det_op + separation, output feedback"),
+                        ("split_cbf_separation_state", "det_op + separation, state feedback"),
+                        ("split_separation_only_state", "separation alone, state feedback")]:
+        alone_v = values(ranges[case], "separation_min_m")
+        joint_v = values(ranges[case + "_joint"], "separation_min_m")
+        mj, loj, hij, _, _ = paired(ranges[case], ranges[case + "_joint"], "est_err_mean_m")
+        w(f"| {label} | {sum(1 for x in alone_v if x < 5.0)} | {sum(1 for x in joint_v if x < 5.0)} | "
+          f"{sum(1 for x in alone_v if x < 4.95)} | {sum(1 for x in joint_v if x < 4.95)} | {min(alone_v):.3f} | "
+          f"{min(joint_v):.3f} | {statistics.fmean(values(ranges[case + '_joint'], 'joint_relaxed_samples')):.1f} | "
+          f"{sum(values(ranges[case + '_joint'], 'joint_solver_errors')):.0f} | {mj:+.4f} [{loj:+.4f}, {hij:+.4f}] |")
+    state_joint = values(ranges["split_cbf_separation_state_joint"], "separation_min_m")
+    w("")
+    w(f"Under state feedback the joint solve keeps every run within {100 * (1 - min(state_joint) / 5.0):.1f} % of "
+      f"the bound (closest {min(state_joint):.3f} m), where per tracker the closest is "
+      f"{min(values(ranges['split_cbf_separation_state'], 'separation_min_m')):.2f} m. It is not above it "
+      f"either: the trackers converge on the target until their pairs' constraints are active and ride "
+      f"them, and the look-ahead (a second-order expansion with the inputs held) misses the unicycle's "
+      f"turning by that much between samples. Under output feedback the pairs are kept in the trackers' "
+      f"estimates of their positions, and the truth differs by their errors (the mean E above). "
+      f"The joint solve's own cost: `obs_track bench` prints it (`joint_us`, per sample).\n")
 
     # cost
     w("## Cost\n")

@@ -21,8 +21,8 @@ scripts/render-teams.py renders the page from them.
   (e)   the paper's problem in a team (scenarios/studies/teams/paper_problem_ranges.yaml: three
         unicycles that estimate their own positions): without ranges between them, with them
         (split covariance intersection, the independent rule, every 2 s, half of them lost),
-        with no barrier and with the paper's observability barrier (and the separation barrier),
-        seeds 1-100;
+        with no barrier and with the paper's observability barrier (and the separation barrier, its
+        pairs solved per tracker and jointly), seeds 1-100;
   cost  N = 1, 2, 4, 6, 8, 12, 16 trackers (ring), the run's own wall time (summary wall_time_s,
         median of 5 runs each; seed 1), and the whole-process time of the 450 s three-tracker run
         against the one-tracker run (median of 7 each, interleaved).
@@ -55,7 +55,8 @@ BARRIERS_OFF = ["filter.type=cbf", "filter.barriers.det_op.enabled=false"]
 # The team summary's columns kept per run (the team's), and per tracker.
 TEAM_COLUMNS = ["trackers", "target_err_mean_m", "target_err_final_m", "target_err_worst_m", "pursuit_err_mean_m",
                 "nees_mean", "messages_sent", "messages_delivered", "messages_lost", "bytes_sent", "separation_min_m",
-                "est_err_mean_m", "est_err_worst_m", "nees_pos_mean", "inter_tracker_ranges", "wall_time_s"]
+                "est_err_mean_m", "est_err_worst_m", "nees_pos_mean", "inter_tracker_ranges", "wall_time_s",
+                "joint_relaxed_samples", "joint_solver_errors"]
 TRACKER_COLUMNS = ["target_err_mean_m", "target_err_final_m", "nees_mean", "nees_band_low", "nees_band_high",
                    "filter_infeasible_steps", "est_err_mean_m", "nees_pos_mean"]
 
@@ -101,7 +102,8 @@ def row_of(case, seed, s):
                     "messages_sent": 0, "messages_delivered": 0, "messages_lost": 0, "bytes_sent": 0,
                     "separation_min_m": "nan", "est_err_mean_m": s["est_err_mean_m"],
                     "est_err_worst_m": s["est_err_mean_m"], "nees_pos_mean": s["nees_pos_mean"],
-                    "inter_tracker_ranges": 0, "wall_time_s": s["wall_time_s"]})
+                    "inter_tracker_ranges": 0, "wall_time_s": s["wall_time_s"], "joint_relaxed_samples": 0,
+                    "joint_solver_errors": 0})
         for c in TRACKER_COLUMNS:
             row[f"tracker1_{c}"] = s[c]
         return row
@@ -274,7 +276,13 @@ def main():
                  ("split_cbf_separation", RANGES, SEEDS, separation),
                  ("split_cbf_separation_state", RANGES, SEEDS, separation + ["feedback=state"]),
                  ("split_separation_only_state", RANGES, SEEDS,
-                  separation + ["feedback=state", "filter.barriers.det_op.enabled=false"])]
+                  separation + ["feedback=state", "filter.barriers.det_op.enabled=false"]),
+                 # The same three with the team's barriers solved jointly.
+                 ("split_cbf_separation_joint", RANGES, SEEDS, separation + ["team.barrier_solve=joint"]),
+                 ("split_cbf_separation_state_joint", RANGES, SEEDS,
+                  separation + ["feedback=state", "team.barrier_solve=joint"]),
+                 ("split_separation_only_state_joint", RANGES, SEEDS,
+                  separation + ["feedback=state", "filter.barriers.det_op.enabled=false", "team.barrier_solve=joint"])]
         rows, _, f = run_cases(work, cases)
         failures += f
         write_rows("ranges.csv", rows)

@@ -71,12 +71,12 @@ double median(std::vector<double> v) {
 // simulated second against the number of trackers and its residuals (the cost is linear in N when
 // every tracker's loop is its own).
 int bench_teams(const BenchOptions& o, const std::vector<Scenario>& scenarios) {
-  std::printf("%-44s %5s %8s %10s %10s %10s %10s %10s %10s %12s\n", "scenario", "runs", "trackers", "run_ms", "min_ms",
-              "integr_us", "ekf_us", "nominal_us", "filter_us", "ms_per_sim_s");
+  std::printf("%-44s %5s %8s %10s %10s %10s %10s %10s %10s %12s %10s\n", "scenario", "runs", "trackers", "run_ms",
+              "min_ms", "integr_us", "ekf_us", "nominal_us", "filter_us", "ms_per_sim_s", "joint_us");
   std::vector<double> sizes, per_second;
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const Scenario& sc = scenarios[k];
-    std::vector<double> total, integ, est, nom, filt;
+    std::vector<double> total, integ, est, nom, filt, joint;
     for (int i = 0; i < o.runs; ++i) {
       DiscardingTeamSink sink;
       TeamResult r;
@@ -99,17 +99,19 @@ int bench_teams(const BenchOptions& o, const std::vector<Scenario>& scenarios) {
       est.push_back(b / steps * 1e6);
       nom.push_back(c / steps * 1e6);
       filt.push_back(d / steps * 1e6);
+      joint.push_back(r.metrics.joint_solve_time_s / steps * 1e6);
     }
     const double n = static_cast<double>(sc.trackers.size());
     const double ms = median(total);
     sizes.push_back(n);
     per_second.push_back(ms / sc.simulation.duration);
-    std::printf("%-44s %5d %8.0f %10.3f %10.3f %10.2f %10.2f %10.2f %10.2f %12.4f\n", o.scenarios[k].c_str(), o.runs, n,
-                ms, *std::min_element(total.begin(), total.end()), median(integ), median(est), median(nom), median(filt),
-                per_second.back());
+    std::printf("%-44s %5d %8.0f %10.3f %10.3f %10.2f %10.2f %10.2f %10.2f %12.4f %10.2f\n", o.scenarios[k].c_str(),
+                o.runs, n, ms, *std::min_element(total.begin(), total.end()), median(integ), median(est), median(nom),
+                median(filt), per_second.back(), median(joint));
   }
   std::printf("run_ms: median wall time of a whole team run (the loop, not its files); *_us: median cost per sample\n"
-              "summed over the trackers; ms_per_sim_s: run_ms per simulated second.\n");
+              "summed over the trackers; ms_per_sim_s: run_ms per simulated second; joint_us: the joint solve of the\n"
+              "team's barriers per sample (team.barrier_solve: joint; 0 per tracker).\n");
   std::vector<double> distinct = sizes;
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,12 @@ struct ExactCheck {
   bool met = true;
 };
 
+// What a barrier that keeps the team's trackers apart (separation) keeps: its bound and its
+// look-ahead horizon, which a team's joint solve takes pair by pair (control/joint_solve.hpp).
+struct PairKeeping {
+  double distance = 0.0, horizon = 0.0;
+};
+
 class Barrier {
  public:
   virtual ~Barrier() = default;
@@ -102,6 +109,8 @@ class Barrier {
   }
   // An input in the box that meets the exact condition wherever h >= 0 (the backup law's own).
   virtual Eigen::VectorXd fallback_input(const BarrierContext& /*context*/) const { return {}; }
+  // A barrier between the team's trackers says what it keeps (none for the others).
+  virtual std::optional<PairKeeping> pair_keeping() const { return std::nullopt; }
 
  protected:
   explicit Barrier(BarrierSoftness softness) : softness_(softness) {}

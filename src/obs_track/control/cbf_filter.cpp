@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "obs_track/control/barriers/look_ahead.hpp"
+#include "obs_track/control/joint_solve.hpp"
 #include "obs_track/math/halfspace_box_qp.hpp"
 #include "obs_track/math/small_qp.hpp"
 
@@ -540,6 +542,42 @@ double CbfFilter::last_safety_value() const {
   for (std::size_t j = 0; j < barriers_.size() && j < conditions_.size(); ++j)
     if (barriers_[j]->safety()) h = std::isnan(h) ? conditions_[j].value : std::min(h, conditions_[j].value);
   return h;
+}
+
+bool CbfFilter::joint_part(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                           const Eigen::VectorXd& u, JointTracker& out) const {
+  const RelativeMotion motion = vehicle_->relative_motion(fb);
+  const Eigen::Index n = u.size();
+  out.nominal = u_nominal;
+  out.start = u;
+  out.lower = box.lower;
+  out.upper = box.upper;
+  out.scale.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) out.scale[i] = objective_scale(settings_, box, i);
+  out.rows.clear();
+  out.distance = out.horizon = 0.0;
+  for (std::size_t j = 0; j < barriers_.size(); ++j) {
+    const Barrier& b = *barriers_[j];
+    if (const std::optional<PairKeeping> keep = b.pair_keeping()) {
+      out.distance = keep->distance;
+      out.horizon = keep->horizon;
+      out.separation_soft = b.softness().soft;
+      out.separation_penalty = b.softness().penalty;
+      continue;
+    }
+    if (!conditions_[j].affine())
+      throw std::invalid_argument(std::string("team.barrier_solve: joint takes conditions affine in the input; the ") +
+                                  b.name() + " barrier's is curved on this vehicle");
+    out.rows.push_back({conditions_[j], b.softness().soft, b.softness().penalty, b.outranks_observability()});
+  }
+  // Its displacement T ahead with u held, absolute (the separation barrier's look-ahead).
+  const TargetState q = fb.target;
+  out.position = motion.position.head<2>() + q.position;
+  out.displacement = [motion, q](const Eigen::VectorXd& input, double T) -> Eigen::Vector2d {
+    return look_ahead::relative(motion, input, T).position + T * q.velocity + 0.5 * T * T * q.acceleration -
+           motion.position.head<2>();
+  };
+  return true;
 }
 
 FilterResult CbfFilter::filter(const Feedback& fb, const InputBox& box, const Eigen::VectorXd& u_nominal) {

@@ -68,6 +68,10 @@ class CbfFilter final : public SafetyFilter {
   double safety_max_distance() const override;
   double safety_value(const Feedback& feedback) const override;
   double last_safety_value() const override;
+  // Its rows as the last filter_into() left them (affine ones only: a curved condition is refused,
+  // std::invalid_argument), the separation barrier's as the pair it keeps.
+  bool joint_part(const Feedback& feedback, const InputBox& box, const Eigen::VectorXd& u_nominal,
+                  const Eigen::VectorXd& u, JointTracker& out) const override;
 
   // The conditions of the last filter() call (for tests).
   const std::vector<BarrierCondition>& last_conditions() const { return conditions_; }

@@ -13,6 +13,8 @@
 
 namespace obs_track {
 
+struct JointTracker;  // control/joint_solve.hpp
+
 // How an optimising nominal controller's solve ended at a sample (recorded in every row).
 enum class SolverStatus {
   none,            // the controller does not iterate (closed form, a law)
@@ -117,6 +119,12 @@ class SafetyFilter {
   // safety_value at the feedback of the last filter() call, from the conditions that call
   // already evaluated (no second evaluation in the loop).
   virtual double last_safety_value() const { return std::numeric_limits<double>::quiet_NaN(); }
+  // The last filter() call's problem as a team's joint solve takes it (control/joint_solve.hpp),
+  // with `u` the input that call chose; false for a filter that has none (the default).
+  virtual bool joint_part(const Feedback& /*feedback*/, const InputBox& /*box*/, const Eigen::VectorXd& /*u_nominal*/,
+                          const Eigen::VectorXd& /*u*/, JointTracker& /*out*/) const {
+    return false;
+  }
 };
 
 // The pass-through filter for the "no CBF" cases; it still reports B for the record.

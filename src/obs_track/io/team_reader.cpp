@@ -172,6 +172,19 @@ void check_team(const YAML::Node& root, const YAML::Node& list, Scenario& sc, Di
                    number(team_params.link.message_budget));
     }
   }
+  // A joint solve couples the trackers through their separation pairs: every tracker has one.
+  if (team_params.barrier_solve == BarrierSolve::joint) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Scenario& t = sc.trackers[i];
+      if (t.filter == FilterKind::cbf && t.cbf.barriers.of<SeparationBarrierParams>().enabled) continue;
+      d.report("team.barrier_solve", at_team("barrier_solve"),
+               "team.barrier_solve: joint solves the team's separation pairs together: tracker " + std::to_string(i + 1) +
+                   (t.filter == FilterKind::cbf ? " has no separation barrier" : " has no CBF filter") +
+                   " (expected filter.type: cbf with filter.barriers.separation.enabled: true on every tracker, or "
+                   "barrier_solve: per_tracker)");
+      break;
+    }
+  }
   const double dt = sc.simulation.dt;
   auto whole_steps = [&](double seconds, const char* key, const char* section) {
     const double steps = seconds / dt;

@@ -29,6 +29,8 @@ constexpr TeamMetricColumn kTeamColumns[] = {
     {"nees_pos_mean", &TeamMetrics::nees_pos_mean},
     {"inter_tracker_ranges", &TeamMetrics::inter_tracker_ranges},
     {"wall_time_s", &TeamMetrics::wall_time_s},
+    {"joint_relaxed_samples", &TeamMetrics::joint_relaxed_samples},
+    {"joint_solver_errors", &TeamMetrics::joint_solver_errors},
 };
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "obs_track/estimation/team_fusion.hpp"
 #include "obs_track/math/gaussian.hpp"
 #include "obs_track/sim/team_link.hpp"
+#include "obs_track/control/joint_solve.hpp"
 #include "obs_track/sim/team_record.hpp"
 #include "obs_track/sim/tracker_ranging.hpp"
 #include "obs_track/sim/tracker_loop.hpp"
@@ -128,6 +129,9 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
     loops[i]->set_team_view(&views[i]);
   }
   const bool coordinated = team.coordination.gain > 0.0;
+  std::vector<JointTracker> joint(team.barrier_solve == BarrierSolve::joint ? n : 0);
+  JointSolveSettings joint_settings;
+  joint_settings.params = team.joint;
   TeamSample ts;
   TeamMetrics& m = result.metrics;
   m.trackers = static_cast<double>(n);
@@ -259,9 +263,29 @@ TeamResult run_team(const Scenario& sc, TeamSink& sink) {
         ++slot;
       }
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      loops[i]->decide(k);
-      rows[i] = &loops[i]->sample();
+    if (team.barrier_solve == BarrierSolve::joint) {
+      // Every tracker's own filter first (its input the joint solve's start), then one problem over
+      // every input (control/joint_solve.hpp), then the rows with the inputs applied.
+      for (std::size_t i = 0; i < n; ++i) {
+        loops[i]->choose(k);
+        if (!loops[i]->joint_part(joint[i]))
+          throw RunError("team.barrier_solve: joint: tracker " + std::to_string(i + 1) + " has no CBF filter");
+      }
+      const Clock::time_point solve_start = Clock::now();
+      const JointOutcome solved = solve_jointly(joint, joint_settings);
+      m.joint_solve_time_s += seconds_since(solve_start);
+      if (solved.solver_error) ++m.joint_solver_errors;
+      if (solved.stage != JointStage::all_hard) ++m.joint_relaxed_samples;
+      for (std::size_t i = 0; i < n; ++i) {
+        loops[i]->override_input(solved.u[i]);
+        loops[i]->record(k);
+        rows[i] = &loops[i]->sample();
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        loops[i]->decide(k);
+        rows[i] = &loops[i]->sample();
+      }
     }
     // The team's row.
     ts.target_position = rows.front()->target_position;

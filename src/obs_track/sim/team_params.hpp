@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "obs_track/control/joint_solve_params.hpp"
 #include "obs_track/estimation/teammate_range_params.hpp"
 #include "obs_track/scenario/key_range.hpp"
 #include "obs_track/sim/ranging_params.hpp"
@@ -35,6 +36,14 @@ constexpr const char* to_string(TeamEstimation e) {
 enum class FusionRule { average, covariance_intersection };
 inline constexpr std::array kFusionRules{FusionRule::average, FusionRule::covariance_intersection};
 constexpr const char* to_string(FusionRule r) { return r == FusionRule::average ? "average" : "covariance_intersection"; }
+
+// How the team's barriers are solved: each tracker its own filter with the others' last known
+// states (each answering for half of every pair's separation), or one problem over every
+// tracker's input (control/joint_solve.hpp), in which a pair shares its separation as the inputs
+// allow.
+enum class BarrierSolve { per_tracker, joint };
+inline constexpr std::array kBarrierSolves{BarrierSolve::per_tracker, BarrierSolve::joint};
+constexpr const char* to_string(BarrierSolve s) { return s == BarrierSolve::per_tracker ? "per_tracker" : "joint"; }
 
 // How a tracker learns the others' path parameters for the ring law: `ideal`, read from every
 // followed tracker as each sample starts (the reference setup's assumption); `link`, carried by
@@ -93,6 +102,8 @@ inline constexpr int kTrackerRangeMessageBytes = kTeamMessageHeaderBytes + 8 * 6
 struct TeamParams {
   TeamEstimation estimation = TeamEstimation::independent;
   FusionRule fusion = FusionRule::average;
+  BarrierSolve barrier_solve = BarrierSolve::per_tracker;
+  JointSolveParams joint;
   TeamLinkParams link;
   CoordinationParams coordination;
   TrackerRangeParams tracker_ranges;
@@ -157,6 +168,12 @@ void declare_keys(Keys& keys, TeamParams& p) {
   keys.choice("fusion", p.fusion, kFusionRules,
               "the distributed filter's rule: average (of the information, the reference setup's) or "
               "covariance_intersection");
+  keys.choice("barrier_solve", p.barrier_solve, kBarrierSolves,
+              "per_tracker (each tracker's filter with the others' last known states, half of each pair's "
+              "separation its own) or joint (one problem over every tracker's input: the pairs' separation shared "
+              "as the inputs allow; needs the separation barrier on every tracker)");
+  keys.section("joint", "the joint solve of the team's barriers (barrier_solve: joint)",
+               [&](auto& k) { declare_keys(k, p.joint); });
   keys.section("link", "the acoustic link the estimates travel over", [&](auto& k) { declare_keys(k, p.link); });
   keys.section("coordination", "the trackers' places on the circle about the target", [&](auto& k) {
     k.real("gain", p.coordination.gain, KeyRange::non_negative.at_most(1e3, "1/s"), "1/s",

@@ -58,6 +58,10 @@ struct TeamMetrics {
   double nees_pos_mean = 0;  // the mean of the trackers' relative-position NEES means (2 dof)
   double inter_tracker_ranges = 0;  // ranges between trackers fused over the run
   double wall_time_s = 0;
+  // A joint solve of the team's barriers (team.barrier_solve: joint; 0 per tracker): samples
+  // where it gave up observability rows (or every row) to find an input, samples where NLopt
+  // failed (the trackers' own inputs applied), and its wall time over the run (bench).
+  double joint_relaxed_samples = 0, joint_solver_errors = 0, joint_solve_time_s = 0;
 };
 
 struct TeamResult {

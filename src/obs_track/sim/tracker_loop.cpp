@@ -155,33 +155,42 @@ Eigen::Vector2d TrackerLoop::navigated_velocity() const {
   return known_.velocity + parts_.estimator->relative_kinematics(known_).velocity;
 }
 
-void TrackerLoop::decide(long k) {
+void TrackerLoop::choose(long k) {
   const Vehicle& vehicle = *parts_.vehicle;
   Estimator& estimator = *parts_.estimator;
   const RunLabels& labels = result_.labels;
   LoopTimings& timing = result_.timings;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   health_.check_covariance(estimator.belief().covariance, k);
 
   // Under output feedback the controllers see the estimator's target: the communicated one in
   // the paper's problem, the estimate when the target is the unknown.
   if (sc_.feedback == FeedbackKind::output) estimated_target_ = estimator.controller_target(known_);
   const TargetState& seen_target = sc_.feedback == FeedbackKind::output ? estimated_target_ : target_;
-  const Feedback feedback{t_, controller_state(sc_.feedback, vehicle, truth_.position, estimator, y_), seen_target,
-                          estimator.belief().covariance, team_view_};
-  const InputBox box = vehicle.input_box(feedback, dt_);
+  feedback_ = Feedback{t_, controller_state(sc_.feedback, vehicle, truth_.position, estimator, y_), seen_target,
+                       estimator.belief().covariance, team_view_};
+  box_ = vehicle.input_box(feedback_, dt_);
 
   Clock::time_point t0 = Clock::now();
-  const Eigen::VectorXd u_nominal = parts_.nominal->command(feedback, box);
+  u_nominal_ = parts_.nominal->command(feedback_, box_);
   timing.nominal += seconds_since(t0);
   t0 = Clock::now();
-  parts_.filter->filter_into(feedback, box, u_nominal, filtered_);  // kept from step to step
+  parts_.filter->filter_into(feedback_, box_, u_nominal_, filtered_);  // kept from step to step
   timing.filter += seconds_since(t0);
   health_.check_barrier(filtered_);
-  if (!filtered_.u.allFinite() || !u_nominal.allFinite()) {
+  if (!filtered_.u.allFinite() || !u_nominal_.allFinite()) {
     throw RunError("controller produced a non-finite input at " + describe_state(t_, x_, labels.state_names));
   }
+}
 
+bool TrackerLoop::joint_part(JointTracker& out) const {
+  return parts_.filter->joint_part(feedback_, box_, u_nominal_, filtered_.u, out);
+}
+
+void TrackerLoop::record(long /*k*/) {
+  const Vehicle& vehicle = *parts_.vehicle;
+  Estimator& estimator = *parts_.estimator;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::VectorXd& u_nominal = u_nominal_;
   SampleRecord& s = s_;
   s.t = t_;
   s.true_state = x_;

@@ -38,8 +38,20 @@ class TrackerLoop {
   long samples() const { return samples_; }
 
   void sense(long k);
-  void decide(long k);
+  void decide(long k) {
+    choose(k);
+    record(k);
+  }
   void advance(long k);
+  // decide() in two parts, for a team that solves its barriers jointly between them: choose(k)
+  // runs the nominal controller and the safety filter (the input the tracker would apply alone);
+  // record(k) makes the sample's row and statistics with the input applied.
+  void choose(long k);
+  void record(long k);
+  // The filter's problem of the last choose() (control/joint_solve.hpp); false without one.
+  bool joint_part(JointTracker& out) const;
+  // The input a joint solve chose instead of the filter's, between choose() and record().
+  void override_input(const Eigen::VectorXd& u) { filtered_.u = u; }
 
   // The row the last decide made (valid until the next decide).
   const SampleRecord& sample() const { return s_; }
@@ -107,6 +119,10 @@ class TrackerLoop {
   Eigen::VectorXd y_;       // this sample's measurement, with noise
   Eigen::VectorXd y_true_;  // and without
   Feedback true_feedback_;  // the controllers' view of the true state at each sample
+  // What choose() saw and chose, for record() and a joint solve.
+  Feedback feedback_;
+  InputBox box_;
+  Eigen::VectorXd u_nominal_;
   // What sense() found, for decide().
   double t_ = 0.0;
   TargetState target_, known_;

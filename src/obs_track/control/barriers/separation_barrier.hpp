@@ -42,6 +42,7 @@ class SeparationBarrier final : public Barrier {
   // Standing still: the input of the box nearest zero (for a vehicle commanded in speed, a stop,
   // which meets the condition wherever h >= 0).
   Eigen::VectorXd fallback_input(const BarrierContext& context) const override;
+  std::optional<PairKeeping> pair_keeping() const override { return PairKeeping{distance_, horizon_}; }
 
  private:
   // The smooth minimum of the pairs' conditions ahead with u held.
