@@ -210,8 +210,9 @@ def render():
     w("1-100, output feedback.\n")
     w("| barriers | mean E_loc after 200 s (m) | worst tracker (m) | final E_loc (m) | lost | separation min (m) | infeasible samples (tracker 1, mean) |")
     w("|---|---|---|---|---|---|---|")
-    labels = {"none": "none", "separation": "separation", "separation_information": "separation + team information"}
-    for case in ["none", "separation", "separation_information"]:
+    labels = {"none": "none", "separation": "separation", "separation_information": "separation + team information",
+              "separation_information_joint": "separation + team information, joint solve"}
+    for case in ["none", "separation", "separation_information", "separation_information_joint"]:
         runs = bunched[case]
         w(f"| {labels[case]} | {f3(statistics.fmean(values(runs, 'target_err_mean_m')))} | "
           f"{f3(statistics.fmean(values(runs, 'target_err_worst_m')))} | "
@@ -235,6 +236,20 @@ def render():
     w("")
     w(f"Paired over the seeds, the team information barrier {verdict} the mean E_loc after 200 s: by "
       f"{m:+.3f} m (95 % interval [{lo:+.3f}, {hi:+.3f}]), lower on {lower} of {count} seeds.\n")
+    joint_runs = bunched["separation_information_joint"]
+    mj, loj, hij, lowerj, countj = paired(bunched["separation_information"], joint_runs, "target_err_mean_m")
+    verdict_j = ("lowers" if hij < 0 else "raises" if loj > 0 else "does not change (within its interval)")
+    sep_joint = values(joint_runs, "separation_min_m")
+    w(f"Solved jointly (`team.barrier_solve: joint`, [barriers.md](../model/barriers.md#the-joint-solve): the "
+      f"team's information one row over the three trackers' inputs, each moving as its own input makes it, "
+      f"instead of each tracker's row with the others moving on at their velocities; the separation pairs "
+      f"shared): against the per-tracker solve it {verdict_j} the mean E_loc after 200 s, "
+      f"by {mj:+.4f} m (paired, 95 % interval [{loj:+.4f}, {hij:+.4f}]), lower on {lowerj} of {countj} seeds. "
+      f"The observability rows were given up on "
+      f"{statistics.fmean(values(joint_runs, 'joint_relaxed_samples')):.1f} samples per run to keep the pairs "
+      f"({sum(values(joint_runs, 'joint_solver_errors')):.0f} NLopt errors over the runs). The trackers ride "
+      f"the separation bound: {sum(1 for x in sep_joint if x < 10.0)} of 100 runs come below 10 m, to "
+      f"{min(sep_joint):.3f} m at worst ({100 * (1 - min(sep_joint) / 10.0):.2f} %).\n")
 
     # (d)
     w("## (d) Link losses\n")

@@ -14,7 +14,7 @@ scripts/render-teams.py renders the page from them.
   (b)   N = 1, 2, 3, 4, 6 trackers on a ring (scripts/team-scenario.py N ring), seeds 1-20;
   (c)   three trackers bunched on one side of the target, all aiming at one point of the circle
         (scripts/team-scenario.py 3 bunched), the separation barrier on, the team information
-        barrier off and on, seeds 1-100;
+        barrier off and on (solved per tracker and jointly), seeds 1-100;
   (d)   the three-tracker case with its link losing 0, 10, 25, 50 % of the messages
         (independent) and 25, 50 % in bursts (mean 3), and with its ranges arriving 1 s and 4 s
         late (ranging.delay), seeds 1-100;
@@ -246,6 +246,8 @@ def main():
         sep = BARRIERS_OFF + ["filter.barriers.separation.enabled=true"]
         cases = [("separation", bunched, SEEDS, sep),
                  ("separation_information", bunched, SEEDS, sep + ["filter.barriers.team_information.enabled=true"]),
+                 ("separation_information_joint", bunched, SEEDS,
+                  sep + ["filter.barriers.team_information.enabled=true", "team.barrier_solve=joint"]),
                  ("none", bunched, SEEDS, [])]
         rows, _, f = run_cases(work, cases)
         failures += f

@@ -102,3 +102,38 @@ TEST_CASE("joint solve: without pairs, each tracker's own problem", "[control][j
   CHECK(out.u[0].norm() == Approx(0.0).margin(1e-7));
   CHECK((out.u[1] - Eigen::Vector2d(-1, 0)).norm() == Approx(0.0).margin(1e-7));
 }
+
+TEST_CASE("joint solve: the team's information as one row over every input", "[control][joint]") {
+  // Two points nearly on one line of sight through the target at the origin (5.7 degrees apart),
+  // kept apart by no pair; the team's information level 0.05 asks for sin^2 of their angle >= 0.05
+  // (12.9 degrees) T ahead. Standing still (their nominal) does not meet it. Jointly both move
+  // across the line; the second alone, the first unable to move, cannot open it enough
+  // (11.3 degrees at most) and the row is given up.
+  auto spread_point = [](Eigen::Vector2d position, double reach) {
+    JointTracker t = point(position, {0, 0}, reach, 0.0);
+    t.spread = true;
+    t.spread_level = 0.05;
+    t.spread_horizon = 2.0;
+    t.relative_ahead = [position](const Eigen::VectorXd& u, double T) -> Eigen::Vector2d {
+      return position + T * u.head<2>();
+    };
+    return t;
+  };
+  const std::vector<JointTracker> team{spread_point({0, -20}, 2.0), spread_point({4, -40}, 2.0)};
+  const JointOutcome out = solve_jointly(team);
+  REQUIRE_FALSE(out.solver_error);
+  CHECK(out.spread_row);
+  CHECK(out.stage == JointStage::all_hard);
+  CHECK(out.spread_residual >= -1e-3);  // met, up to the linearisation's error after its second pass
+  // Beyond it, by what the linearisation about standing still misses of the share's curvature
+  // (convex there: the linear row asks for more than the exact condition): conservative.
+  CHECK(out.spread_residual < 0.05);
+  CHECK(out.u[0][0] < -0.05);           // the first moves across too
+  CHECK(out.u[1][0] > 0.05);
+  const std::vector<JointTracker> alone{spread_point({0, -20}, 0.0), spread_point({4, -40}, 2.0)};
+  const JointOutcome relaxed = solve_jointly(alone);
+  REQUIRE_FALSE(relaxed.solver_error);
+  CHECK(relaxed.stage == JointStage::observability_relaxed);
+  CHECK(relaxed.spread_residual < 0.0);
+  CHECK(relaxed.u[1][0] == Approx(2.0).epsilon(1e-6));  // as far across as it can
+}

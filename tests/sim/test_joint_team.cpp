@@ -48,7 +48,7 @@ TEST_CASE("joint solve: the separation kept where the per-tracker barrier crosse
   CHECK(relaxed > 0);
 }
 
-TEST_CASE("joint solve: refused without the separation barrier on every tracker, one located line", "[sim][team][joint]") {
+TEST_CASE("joint solve: refused without a team barrier or a CBF filter, one located line", "[sim][team][joint]") {
   const std::string path = test::source_path("scenarios/studies/teams/paper_problem_ranges.yaml");
   try {
     io::load_scenario(path, {"filter.type=cbf", "team.barrier_solve=joint"});
@@ -56,8 +56,14 @@ TEST_CASE("joint solve: refused without the separation barrier on every tracker,
   } catch (const io::ScenarioError& e) {
     REQUIRE(e.errors().size() == 1);
     CHECK_THAT(e.errors().front(),
-               Catch::Contains("team.barrier_solve: joint solves the team's separation pairs together: tracker 1 has "
-                               "no separation barrier"));
+               Catch::Contains("team.barrier_solve: joint solves the team's barriers together, and no tracker has one"));
     CHECK_THAT(e.errors().front(), Catch::StartsWith("--set team.barrier_solve=joint: "));
+  }
+  try {
+    io::load_scenario(path, {"team.barrier_solve=joint"});
+    FAIL("expected a refusal");
+  } catch (const io::ScenarioError& e) {
+    REQUIRE(e.errors().size() == 1);
+    CHECK_THAT(e.errors().front(), Catch::Contains("tracker 1 has filter.type: none (expected cbf on every tracker"));
   }
 }

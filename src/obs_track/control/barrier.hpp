@@ -73,6 +73,11 @@ struct ExactCheck {
 struct PairKeeping {
   double distance = 0.0, horizon = 0.0;
 };
+// What the team observability barrier (team_information) keeps: its level and horizon, which a
+// joint solve takes as one row over every tracker's input.
+struct TeamSpread {
+  double level = 0.0, horizon = 0.0;
+};
 
 class Barrier {
  public:
@@ -111,6 +116,7 @@ class Barrier {
   virtual Eigen::VectorXd fallback_input(const BarrierContext& /*context*/) const { return {}; }
   // A barrier between the team's trackers says what it keeps (none for the others).
   virtual std::optional<PairKeeping> pair_keeping() const { return std::nullopt; }
+  virtual std::optional<TeamSpread> team_spread() const { return std::nullopt; }
 
  protected:
   explicit Barrier(BarrierSoftness softness) : softness_(softness) {}

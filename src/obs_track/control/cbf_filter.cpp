@@ -556,13 +556,23 @@ bool CbfFilter::joint_part(const Feedback& fb, const InputBox& box, const Eigen:
   for (Eigen::Index i = 0; i < n; ++i) out.scale[i] = objective_scale(settings_, box, i);
   out.rows.clear();
   out.distance = out.horizon = 0.0;
+  out.spread = false;
   for (std::size_t j = 0; j < barriers_.size(); ++j) {
     const Barrier& b = *barriers_[j];
+    // The team's barriers become the joint problem's own rows: the pairs and the team's information.
     if (const std::optional<PairKeeping> keep = b.pair_keeping()) {
       out.distance = keep->distance;
       out.horizon = keep->horizon;
       out.separation_soft = b.softness().soft;
       out.separation_penalty = b.softness().penalty;
+      continue;
+    }
+    if (const std::optional<TeamSpread> spread = b.team_spread()) {
+      out.spread = true;
+      out.spread_level = spread->level;
+      out.spread_horizon = spread->horizon;
+      out.spread_soft = b.softness().soft;
+      out.spread_penalty = b.softness().penalty;
       continue;
     }
     if (!conditions_[j].affine())
@@ -576,6 +586,9 @@ bool CbfFilter::joint_part(const Feedback& fb, const InputBox& box, const Eigen:
   out.displacement = [motion, q](const Eigen::VectorXd& input, double T) -> Eigen::Vector2d {
     return look_ahead::relative(motion, input, T).position + T * q.velocity + 0.5 * T * T * q.acceleration -
            motion.position.head<2>();
+  };
+  out.relative_ahead = [motion](const Eigen::VectorXd& input, double T) -> Eigen::Vector2d {
+    return look_ahead::relative(motion, input, T).position;
   };
   return true;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <nlopt.hpp>
 
+#include "obs_track/control/barriers/team_information_barrier.hpp"
 #include "obs_track/control/slsqp_solve.hpp"
 
 namespace obs_track {
@@ -35,6 +36,22 @@ double pair_condition(const JointTracker& a, const JointTracker& b, const Pair& 
   return 2.0 * apart.dot(moved) + apart.squaredNorm() - p.distance * p.distance;
 }
 
+// The team information row: its level, horizon and softness (present false: no tracker has it).
+struct Spread {
+  bool present = false;
+  double level = 0.0, horizon = 0.0;
+  bool soft = true;
+  double penalty = 0.0;
+};
+
+// The team's information share T ahead minus the level, every tracker with its own input held.
+double spread_condition(const std::vector<JointTracker>& trackers, const Spread& spread,
+                        const std::vector<Eigen::VectorXd>& u) {
+  std::vector<Eigen::Vector2d> lines;
+  for (std::size_t i = 0; i < trackers.size(); ++i) lines.push_back(trackers[i].relative_ahead(u[i], spread.horizon));
+  return team_information_share(lines) - spread.level;
+}
+
 // The displacement's Jacobian about u (central differences, as look_ahead::linearised).
 Eigen::Matrix<double, 2, Eigen::Dynamic> displacement_jacobian(const JointTracker& t, const Eigen::VectorXd& u,
                                                                double T) {
@@ -56,7 +73,7 @@ struct Problem {
 };
 
 // The rows of one stage, the pairs linearised about `about` (per tracker).
-Problem build(const std::vector<JointTracker>& trackers, const std::vector<Pair>& pairs,
+Problem build(const std::vector<JointTracker>& trackers, const std::vector<Pair>& pairs, const Spread& spread,
               const std::vector<Eigen::VectorXd>& about, JointStage stage, const JointSolveSettings& settings,
               const std::vector<Eigen::Index>& offset, Eigen::Index inputs) {
   struct Pending {
@@ -113,6 +130,32 @@ Problem build(const std::vector<JointTracker>& trackers, const std::vector<Pair>
       continue;
     }
     pending.push_back(stage == JointStage::all_relaxed ? relax(row, row.a.norm()) : Pending{row, false, 0.0});
+  }
+  if (spread.present) {
+    // One row over every input: central differences of the share about the trackers' inputs.
+    LinearRow row;
+    row.a = Eigen::VectorXd::Zero(inputs);
+    std::vector<Eigen::VectorXd> up = about, down = about;
+    for (std::size_t i = 0; i < trackers.size(); ++i)
+      for (Eigen::Index k = 0; k < about[i].size(); ++k) {
+        const double step = 1e-5 * (1.0 + std::abs(about[i][k]));
+        up[i][k] = about[i][k] + step;
+        down[i][k] = about[i][k] - step;
+        row.a[offset[i] + k] =
+            (spread_condition(trackers, spread, up) - spread_condition(trackers, spread, down)) / (2.0 * step);
+        up[i][k] = down[i][k] = about[i][k];
+      }
+    Eigen::VectorXd at(inputs);
+    for (std::size_t i = 0; i < trackers.size(); ++i) at.segment(offset[i], about[i].size()) = about[i];
+    row.b = spread_condition(trackers, spread, about) - row.a.dot(at);
+    row.size = 1.0;  // a share, between -level and 1 - level
+    if (spread.soft) {
+      row.hard = false;
+      pending.push_back({row, true, spread.penalty});
+    } else {
+      const bool give_up = stage != JointStage::all_hard;  // an observability row
+      pending.push_back(give_up ? relax(row, row.a.norm()) : Pending{row, false, 0.0});
+    }
   }
 
   Eigen::Index slacks = 0;
@@ -260,6 +303,16 @@ JointOutcome solve_jointly(const std::vector<JointTracker>& trackers, const Join
                          std::max(trackers[i].separation_penalty, trackers[j].separation_penalty)});
     }
   out.pairs = static_cast<int>(pairs.size());
+  Spread spread;
+  for (const JointTracker& t : trackers) {
+    if (!t.spread) continue;
+    spread.present = true;
+    spread.level = std::max(spread.level, t.spread_level);
+    spread.horizon = std::max(spread.horizon, t.spread_horizon);
+    spread.soft = spread.soft && t.spread_soft;
+    spread.penalty = std::max(spread.penalty, t.spread_penalty);
+  }
+  out.spread_row = spread.present;
   auto split = [&](const Eigen::VectorXd& x) {
     std::vector<Eigen::VectorXd> u;
     for (std::size_t i = 0; i < trackers.size(); ++i) u.push_back(x.segment(offset[i], trackers[i].start.size()));
@@ -270,19 +323,21 @@ JointOutcome solve_jointly(const std::vector<JointTracker>& trackers, const Join
     for (const Pair& p : pairs) least = std::min(least, pair_condition(trackers[p.i], trackers[p.j], p, u[p.i], u[p.j]));
     return least;
   };
-  auto pairs_met = [&](const std::vector<Eigen::VectorXd>& u) {
+  // The rows that are linearisations, checked exactly: the pairs and the team information row
+  // (a hard one: a soft row may be unmet).
+  auto linearised_rows_met = [&](const std::vector<Eigen::VectorXd>& u) {
     for (const Pair& p : pairs)
-      if (pair_condition(trackers[p.i], trackers[p.j], p, u[p.i], u[p.j]) < -1e-9 * p.distance * p.distance)
+      if (!p.soft && pair_condition(trackers[p.i], trackers[p.j], p, u[p.i], u[p.j]) < -1e-9 * p.distance * p.distance)
         return false;
-    return true;
+    return !spread.present || spread.soft || spread_condition(trackers, spread, u) >= -1e-9;
   };
   for (JointStage stage : {JointStage::all_hard, JointStage::observability_relaxed, JointStage::all_relaxed}) {
     std::vector<Eigen::VectorXd> about = out.u;
-    Solved s = solve(build(trackers, pairs, about, stage, settings, offset, inputs), start, settings);
+    Solved s = solve(build(trackers, pairs, spread, about, stage, settings, offset, inputs), start, settings);
     // The displacements are not linear in u: a pair not met at the answer is taken again about it.
-    if (!s.error && s.hard_met && !pairs_met(split(s.x))) {
+    if (!s.error && s.hard_met && !linearised_rows_met(split(s.x))) {
       about = split(s.x);
-      Solved again = solve(build(trackers, pairs, about, stage, settings, offset, inputs), start, settings);
+      Solved again = solve(build(trackers, pairs, spread, about, stage, settings, offset, inputs), start, settings);
       again.report.evaluations += s.report.evaluations;
       s = again;
     }
@@ -297,6 +352,7 @@ JointOutcome solve_jointly(const std::vector<JointTracker>& trackers, const Join
     break;
   }
   out.pair_residual_min = pairs.empty() ? std::numeric_limits<double>::quiet_NaN() : least_pair(out.u);
+  out.spread_residual = spread.present ? spread_condition(trackers, spread, out.u) : std::numeric_limits<double>::quiet_NaN();
   return out;
 }
 

@@ -17,6 +17,12 @@
 // it and the problem solved once more. Each pair is asked at `look_ahead_points` times over the
 // horizon (joint_solve_params.hpp), so that two trackers cannot close in between.
 //
+// The team observability barrier (team_information) becomes one row over every input: the
+// team's information share det(sum_k l_k l_k^T) / (N^2 / 4) - level >= 0 with every tracker's
+// line of sight l_k T ahead with its own input held (per tracker, the others move on at their
+// velocities), at the largest level and horizon of the trackers that have it; an observability
+// row, given up before the pairs. Linearised about the trackers' inputs and checked as the pairs.
+//
 // Order of giving up, as each tracker's filter does: if no input meets every hard row, the
 // observability rows (the hard rows that do not outrank observability) become soft with
 // `fallback_penalty` on their condition divided by the gain's norm, the separation pairs and the
@@ -54,6 +60,13 @@ struct JointTracker {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // where it is, as it sees itself (absolute)
   // Its displacement over T with u held (absolute, m).
   std::function<Eigen::Vector2d(const Eigen::VectorXd& u, double T)> displacement;
+  // Its team information barrier (spread false: none): the level and horizon it keeps.
+  bool spread = false;
+  double spread_level = 0.0, spread_horizon = 0.0;
+  bool spread_soft = false;
+  double spread_penalty = 0.0;
+  // Its position relative to the target it sees, T ahead with u held (m).
+  std::function<Eigen::Vector2d(const Eigen::VectorXd& u, double T)> relative_ahead;
 };
 
 struct JointSolveSettings {
@@ -68,7 +81,9 @@ struct JointOutcome {
   std::vector<Eigen::VectorXd> u;  // per tracker
   JointStage stage = JointStage::all_hard;
   bool solver_error = false;  // an NLopt error: the trackers' own inputs kept
-  int pairs = 0;              // pairs in the problem
+  int pairs = 0;              // pair rows in the problem (a pair has one per look-ahead point)
+  bool spread_row = false;    // the team information row is in the problem
+  double spread_residual = 0.0;  // its exact condition at the answer (NaN without it)
   double pair_residual_min = 0.0;  // the least pair condition at the answer (exact), m^2
   SolverReport report;
 };

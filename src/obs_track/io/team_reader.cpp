@@ -172,18 +172,26 @@ void check_team(const YAML::Node& root, const YAML::Node& list, Scenario& sc, Di
                    number(team_params.link.message_budget));
     }
   }
-  // A joint solve couples the trackers through their separation pairs: every tracker has one.
+  // A joint solve couples the trackers through their team barriers (separation's pairs, the team's
+  // information): every tracker's filter is a CBF filter, and the team has one of them.
   if (team_params.barrier_solve == BarrierSolve::joint) {
+    bool coupled = false;
     for (std::size_t i = 0; i < n; ++i) {
       const Scenario& t = sc.trackers[i];
-      if (t.filter == FilterKind::cbf && t.cbf.barriers.of<SeparationBarrierParams>().enabled) continue;
-      d.report("team.barrier_solve", at_team("barrier_solve"),
-               "team.barrier_solve: joint solves the team's separation pairs together: tracker " + std::to_string(i + 1) +
-                   (t.filter == FilterKind::cbf ? " has no separation barrier" : " has no CBF filter") +
-                   " (expected filter.type: cbf with filter.barriers.separation.enabled: true on every tracker, or "
-                   "barrier_solve: per_tracker)");
-      break;
+      if (t.filter != FilterKind::cbf) {
+        d.report("team.barrier_solve", at_team("barrier_solve"),
+                 "team.barrier_solve: joint solves every tracker's filter together: tracker " + std::to_string(i + 1) +
+                     " has filter.type: " + to_string(t.filter) + " (expected cbf on every tracker, or barrier_solve: "
+                     "per_tracker)");
+        coupled = true;  // said
+        break;
+      }
+      coupled = coupled || !enabled_team_barriers(t.cbf.barriers).empty();
     }
+    if (!coupled)
+      d.report("team.barrier_solve", at_team("barrier_solve"),
+               "team.barrier_solve: joint solves the team's barriers together, and no tracker has one (expected "
+               "filter.barriers.separation or filter.barriers.team_information enabled, or barrier_solve: per_tracker)");
   }
   const double dt = sc.simulation.dt;
   auto whole_steps = [&](double seconds, const char* key, const char* section) {

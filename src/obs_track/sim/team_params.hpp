@@ -171,7 +171,7 @@ void declare_keys(Keys& keys, TeamParams& p) {
   keys.choice("barrier_solve", p.barrier_solve, kBarrierSolves,
               "per_tracker (each tracker's filter with the others' last known states, half of each pair's "
               "separation its own) or joint (one problem over every tracker's input: the pairs' separation shared "
-              "as the inputs allow; needs the separation barrier on every tracker)");
+              "as the inputs allow; needs a CBF filter on every tracker and a team barrier)");
   keys.section("joint", "the joint solve of the team's barriers (barrier_solve: joint)",
                [&](auto& k) { declare_keys(k, p.joint); });
   keys.section("link", "the acoustic link the estimates travel over", [&](auto& k) { declare_keys(k, p.link); });

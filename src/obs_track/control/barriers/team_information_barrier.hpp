@@ -30,6 +30,7 @@ class TeamInformationBarrier final : public Barrier {
   bool linearised() const override { return true; }
   ExactCheck exact(const BarrierContext& context, const Eigen::VectorXd& u) const override;
   BarrierCondition condition_about(const BarrierContext& context, const Eigen::VectorXd& u) const override;
+  std::optional<TeamSpread> team_spread() const override { return TeamSpread{level_, horizon_}; }
 
  private:
   double ahead(const BarrierContext& context, const Eigen::VectorXd& u) const;
