@@ -52,19 +52,25 @@ double spread_condition(const std::vector<JointTracker>& trackers, const Spread&
   return team_information_share(lines) - spread.level;
 }
 
-// The displacement's Jacobian about u (central differences, as look_ahead::linearised).
-Eigen::Matrix<double, 2, Eigen::Dynamic> displacement_jacobian(const JointTracker& t, const Eigen::VectorXd& u,
-                                                               double T) {
-  Eigen::Matrix<double, 2, Eigen::Dynamic> J(2, u.size());
-  Eigen::VectorXd up = u, down = u;
-  for (Eigen::Index k = 0; k < u.size(); ++k) {
-    const double step = 1e-5 * (1.0 + std::abs(u[k]));
-    up[k] = u[k] + step;
-    down[k] = u[k] - step;
-    J.col(k) = (t.displacement(up, T) - t.displacement(down, T)) / (2.0 * step);
-    up[k] = down[k] = u[k];
+// The Jacobian of f about x by central differences, at the step look_ahead::linearised takes.
+template <int Rows, class F>
+Eigen::Matrix<double, Rows, Eigen::Dynamic> central_jacobian(F&& f, const Eigen::VectorXd& x) {
+  Eigen::Matrix<double, Rows, Eigen::Dynamic> J(Rows, x.size());
+  Eigen::VectorXd up = x, down = x;
+  for (Eigen::Index k = 0; k < x.size(); ++k) {
+    const double step = 1e-5 * (1.0 + std::abs(x[k]));
+    up[k] = x[k] + step;
+    down[k] = x[k] - step;
+    J.col(k) = (f(up) - f(down)) / (2.0 * step);
+    up[k] = down[k] = x[k];
   }
   return J;
+}
+
+// The displacement's Jacobian about u.
+Eigen::Matrix<double, 2, Eigen::Dynamic> displacement_jacobian(const JointTracker& t, const Eigen::VectorXd& u,
+                                                               double T) {
+  return central_jacobian<2>([&](const Eigen::VectorXd& v) -> Eigen::Vector2d { return t.displacement(v, T); }, u);
 }
 
 struct Problem {
@@ -133,20 +139,15 @@ Problem build(const std::vector<JointTracker>& trackers, const std::vector<Pair>
   }
   if (spread.present) {
     // One row over every input: central differences of the share about the trackers' inputs.
-    LinearRow row;
-    row.a = Eigen::VectorXd::Zero(inputs);
-    std::vector<Eigen::VectorXd> up = about, down = about;
-    for (std::size_t i = 0; i < trackers.size(); ++i)
-      for (Eigen::Index k = 0; k < about[i].size(); ++k) {
-        const double step = 1e-5 * (1.0 + std::abs(about[i][k]));
-        up[i][k] = about[i][k] + step;
-        down[i][k] = about[i][k] - step;
-        row.a[offset[i] + k] =
-            (spread_condition(trackers, spread, up) - spread_condition(trackers, spread, down)) / (2.0 * step);
-        up[i][k] = down[i][k] = about[i][k];
-      }
     Eigen::VectorXd at(inputs);
     for (std::size_t i = 0; i < trackers.size(); ++i) at.segment(offset[i], about[i].size()) = about[i];
+    std::vector<Eigen::VectorXd> u = about;
+    auto share = [&](const Eigen::VectorXd& x) -> Eigen::Matrix<double, 1, 1> {
+      for (std::size_t i = 0; i < trackers.size(); ++i) u[i] = x.segment(offset[i], about[i].size());
+      return Eigen::Matrix<double, 1, 1>(spread_condition(trackers, spread, u));
+    };
+    LinearRow row;
+    row.a = central_jacobian<1>(share, at).transpose();
     row.b = spread_condition(trackers, spread, about) - row.a.dot(at);
     row.size = 1.0;  // a share, between -level and 1 - level
     if (spread.soft) {

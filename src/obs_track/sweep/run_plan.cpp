@@ -183,15 +183,8 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::vector<std::string>& over
     }
     try {
       Scenario s = io::load_scenario(spec.base_path, arguments, limits);
-      // One layout for the sweep's tables: every grid point a team, or none.
-      if (!plan.groups.empty() && s.is_team() != plan.groups.front().is_team()) {
-        std::string point;
-        for (std::size_t k = 0; k < values.size(); ++k) point += (k ? ", " : "") + plan.keys[k] + "=" + values[k];
-        throw io::ScenarioError({spec.path + ": grid point " + std::to_string(g + 1) + " (" + point + ") is " +
-                                 (s.is_team() ? "a team (trackers:)" : "one tracker") + " and grid point 1 is " +
-                                 (s.is_team() ? "one tracker" : "a team") +
-                                 ": a sweep's grid points are all teams or all single trackers"});
-      }
+      // Every grid point sets every varied key, and a trackers list cannot be empty or null: the
+      // grid points are all teams or all single trackers, as their base is.
       if (s.is_team()) {
         plan.group_trackers.push_back(s.trackers.size());
         plan.team_trackers = std::max(plan.team_trackers, s.trackers.size());
@@ -303,7 +296,7 @@ std::uint64_t plan_number(const std::string& text, const char* field, int base =
 
 void PlanCsvReader::header(std::string_view line, SweepPlan& plan) {
   const std::vector<std::string> header = split_csv_line(line);
-  constexpr std::size_t kFixed = 5;  // run,name,group,seed,scenario_hash
+  constexpr std::size_t kFixed = kFixedFields;
   if (header.size() < kFixed || header[0] != "run" || header[4] != "scenario_hash")
     throw std::runtime_error("plan.csv:1: expected the header 'run,name,group,seed,scenario_hash,...', got " +
                              quoted_excerpt(line));
@@ -318,7 +311,7 @@ void PlanCsvReader::header(std::string_view line, SweepPlan& plan) {
 }
 
 PlannedRun PlanCsvReader::run(std::string_view line, std::size_t line_number, SweepPlan& plan) {
-  const std::size_t kFixed = fixed_;
+  const std::size_t fixed = fixed_;
   const std::vector<std::string> f = split_csv_line(line);
   if (f.size() != fields_) throw std::runtime_error("plan.csv:" + std::to_string(line_number) + ": wrong field count");
   try {
@@ -338,18 +331,19 @@ PlannedRun PlanCsvReader::run(std::string_view line, std::size_t line_number, Sw
     // reader going line by line has each grid point whole when the next begins.
     const std::size_t groups = plan.group_values.size();
     if (run.index != next_index_ || run.group + 1 < groups || run.group > groups) throw std::runtime_error("runs out of order");
-    if (kFixed > 5) {
-      const std::uint64_t trackers = plan_number(f[5], "team_size");
+    if (team()) {
+      const std::uint64_t trackers = plan_number(f[kFixedFields], "team_size");
       if (trackers < 1 || trackers > 1000000)
-        throw std::runtime_error("team_size: expected a team's number of trackers (1 or more), got " + quoted_excerpt(f[5]));
+        throw std::runtime_error("team_size: expected a team's number of trackers (1 or more), got " +
+                                 quoted_excerpt(f[kFixedFields]));
       if (run.group < groups && plan.group_trackers[run.group] != trackers)
         throw std::runtime_error("team_size: a grid point's runs differ in their number of trackers");
       if (run.group == groups) plan.group_trackers.push_back(static_cast<std::size_t>(trackers));
       plan.team_trackers = std::max(plan.team_trackers, static_cast<std::size_t>(trackers));
     }
     if (run.group == groups)
-      plan.group_values.emplace_back(f.begin() + static_cast<long>(kFixed),
-                                     f.begin() + static_cast<long>(kFixed + plan.keys.size()));
+      plan.group_values.emplace_back(f.begin() + static_cast<long>(fixed),
+                                     f.begin() + static_cast<long>(fixed + plan.keys.size()));
     ++next_index_;
     return run;
   } catch (const std::exception& e) {

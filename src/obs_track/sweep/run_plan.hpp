@@ -148,9 +148,10 @@ class PlanCsvReader {
  public:
   void header(std::string_view line, SweepPlan& plan);
   PlannedRun run(std::string_view line, std::size_t line_number, SweepPlan& plan);
-  bool team() const { return fixed_ > 5; }  // after header(): a plan of teams (its team_size column)
+  bool team() const { return fixed_ > kFixedFields; }  // after header(): a plan of teams (its team_size column)
 
  private:
+  static constexpr std::size_t kFixedFields = 5;  // run,name,group,seed,scenario_hash
   std::size_t fields_ = 0, fixed_ = 0, next_index_ = 0;
 };
 

@@ -195,36 +195,49 @@ void remove_temporaries(const fs::path& dir) {
     if (e.is_regular_file() && is_temporary(e.path())) fs::remove(e.path(), error);
 }
 
-void store_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run, const Scenario& scenario,
-               io::TimeseriesWriter* timeseries, const BatchOutcome& outcome) {
+namespace {
+
+// A run's directory as every run leaves it: its resolved scenario, its summary (a finished run's),
+// and last its result.csv (the runs.csv row and the scenario hash), from which on the run counts as
+// finished. `commit` publishes the run's streamed files first.
+void store_files(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run, const Scenario& scenario,
+                 const std::optional<std::string>& summary, const std::function<void()>& commit,
+                 const std::string& row) {
   const fs::path out = run_directory(dir, run);
   fs::create_directories(out);
   io::write_file_atomic(out / "scenario.yaml", io::scenario_to_yaml(scenario));
-  if (outcome.metrics) {
-    if (timeseries) timeseries->commit();
-    const io::SummaryRow row{run.name + "/scenario.yaml", outcome.labels, scenario.noise.seed, *outcome.metrics};
-    io::write_file_atomic(out / "summary.csv", io::summary_csv_header() + io::summary_csv_line(row));
+  if (summary) {
+    commit();
+    io::write_file_atomic(out / "summary.csv", *summary);
   }
-  // Last: from here on the run counts as finished.
-  io::write_file_atomic(out / kResult, runs_csv_header(plan) + runs_csv_row(plan, run, scenario, outcome) + hash_line(run));
+  io::write_file_atomic(out / kResult, runs_csv_header(plan) + row + hash_line(run));
+}
+
+}  // namespace
+
+void store_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run, const Scenario& scenario,
+               io::TimeseriesWriter* timeseries, const BatchOutcome& outcome) {
+  std::optional<std::string> summary;
+  if (outcome.metrics) {
+    const io::SummaryRow row{run.name + "/scenario.yaml", outcome.labels, scenario.noise.seed, *outcome.metrics};
+    summary = io::summary_csv_header() + io::summary_csv_line(row);
+  }
+  store_files(dir, plan, run, scenario, summary, [&] {
+    if (timeseries) timeseries->commit();
+  }, runs_csv_row(plan, run, scenario, outcome));
 }
 
 void store_team_run(const fs::path& dir, const SweepPlan& plan, const PlannedRun& run, const Scenario& scenario,
                     io::TeamFilesWriter* files, const TeamOutcome& outcome) {
-  const fs::path out = run_directory(dir, run);
-  fs::create_directories(out);
-  io::write_file_atomic(out / "scenario.yaml", io::scenario_to_yaml(scenario));
-  if (outcome.result) {
-    if (files) {
-      files->finish();
-      files->commit();
-    }
-    io::write_file_atomic(out / "summary.csv",
-                          io::team_summary_header(*outcome.result) +
-                              io::team_summary_line(run.name + "/scenario.yaml", scenario.noise.seed, *outcome.result));
-  }
-  // Last: from here on the run counts as finished.
-  io::write_file_atomic(out / kResult, runs_csv_header(plan) + runs_csv_row(plan, run, scenario, outcome) + hash_line(run));
+  std::optional<std::string> summary;
+  if (outcome.result)
+    summary = io::team_summary_header(*outcome.result) +
+              io::team_summary_line(run.name + "/scenario.yaml", scenario.noise.seed, *outcome.result);
+  store_files(dir, plan, run, scenario, summary, [&] {
+    if (!files) return;
+    files->finish();
+    files->commit();
+  }, runs_csv_row(plan, run, scenario, outcome));
 }
 
 CollectCounts collect_tables(const fs::path& dir) {

@@ -190,13 +190,15 @@ RunRow parse_runs_row(const SweepPlan& plan, std::string_view line) {
     const std::optional<double> value = parse_finite(text);
     if (!value)
       throw std::runtime_error(name + ": expected a finite number, got " + quoted_excerpt(text));
-    if (past_team) throw std::runtime_error(name + ": expected nan (the team has " + f[offset] + " trackers), got " + quoted_excerpt(text));
+    if (past_team)
+      throw std::runtime_error(name + ": expected nan (the team has " + f[offset] + " trackers), got " + quoted_excerpt(text));
+    // A team's first number, its size, says where its trackers' columns end: checked before any is read.
+    if (plan.team() && c == 0 &&
+        (*value < 1 || *value > static_cast<double>(plan.team_trackers) || *value != std::floor(*value)))
+      throw std::runtime_error("trackers: expected a team's size from 1 to " + std::to_string(plan.team_trackers) +
+                               ", got " + quoted_excerpt(text));
     row.metrics.push_back(*value);
   }
-  if (plan.team() && (row.metrics.front() < 1 || row.metrics.front() > static_cast<double>(plan.team_trackers) ||
-                      row.metrics.front() != std::floor(row.metrics.front())))
-    throw std::runtime_error("trackers: expected a team's size from 1 to " + std::to_string(plan.team_trackers) + ", got " +
-                             quoted_excerpt(f[offset]));
   return row;
 }
 
